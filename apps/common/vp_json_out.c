@@ -2,6 +2,7 @@
 #include "vp_json_out.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 char *vp_json_format_number(char *buf, double v)
@@ -43,28 +44,80 @@ void vp_json_number(FILE *f, double v)
     fputs(vp_json_format_number(buf, v), f);
 }
 
+size_t vp_utf8_seq(const char *s, size_t n)
+{
+    const unsigned char *u = (const unsigned char *)s;
+    size_t len, i;
+    uint32_t cp, min;
+    if (n == 0) {
+        return 0;
+    }
+    if (u[0] < 0x80) {
+        return 1;
+    }
+    if (u[0] >= 0xC2 && u[0] <= 0xDF) {
+        len = 2;
+        cp = u[0] & 0x1Fu;
+        min = 0x80;
+    } else if (u[0] >= 0xE0 && u[0] <= 0xEF) {
+        len = 3;
+        cp = u[0] & 0x0Fu;
+        min = 0x800;
+    } else if (u[0] >= 0xF0 && u[0] <= 0xF4) {
+        len = 4;
+        cp = u[0] & 0x07u;
+        min = 0x10000;
+    } else {
+        return 0; /* a continuation byte, an overlong lead (C0, C1) or beyond U+10FFFF (F5..FF) */
+    }
+    if (n < len) {
+        return 0;
+    }
+    for (i = 1; i < len; i++) {
+        if ((u[i] & 0xC0u) != 0x80u) {
+            return 0;
+        }
+        cp = (cp << 6) | (u[i] & 0x3Fu);
+    }
+    if (cp < min || cp > 0x10FFFFu || (cp >= 0xD800u && cp <= 0xDFFFu)) {
+        return 0; /* overlong, too large, or a UTF-16 surrogate */
+    }
+    return len;
+}
+
 void vp_json_string(FILE *f, const char *s)
 {
+    size_t n;
     if (s == NULL) {
         fputs("null", f);
         return;
     }
+    n = strlen(s);
     fputc('"', f);
-    for (const unsigned char *p = (const unsigned char *)s; *p != '\0'; p++) {
-        switch (*p) {
-        case '"': fputs("\\\"", f); break;
-        case '\\': fputs("\\\\", f); break;
-        case '\n': fputs("\\n", f); break;
-        case '\r': fputs("\\r", f); break;
-        case '\t': fputs("\\t", f); break;
-        default:
-            if (*p < 0x20 || *p == 0x7f) {
-                fprintf(f, "\\u%04x", (unsigned)*p);
-            } else {
-                fputc((int)*p, f);
-            }
-            break;
+    for (size_t i = 0; i < n;) {
+        unsigned char ch = (unsigned char)s[i];
+        size_t k;
+        switch (ch) {
+        case '"': fputs("\\\"", f); i++; continue;
+        case '\\': fputs("\\\\", f); i++; continue;
+        case '\n': fputs("\\n", f); i++; continue;
+        case '\r': fputs("\\r", f); i++; continue;
+        case '\t': fputs("\\t", f); i++; continue;
+        default: break;
         }
+        if (ch < 0x20 || ch == 0x7f) {
+            fprintf(f, "\\u%04x", (unsigned)ch);
+            i++;
+            continue;
+        }
+        k = vp_utf8_seq(s + i, n - i);
+        if (k == 0) {
+            fputs("\\ufffd", f); /* a byte that is not part of valid UTF-8: the replacement character */
+            i++;
+            continue;
+        }
+        fwrite(s + i, 1, k, f);
+        i += k;
     }
     fputc('"', f);
 }

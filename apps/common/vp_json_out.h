@@ -1,6 +1,6 @@
 /*
  * vp_json_out.h — write JSON values to a stream: numbers with 9 significant digits ("%.9g"), the same
- * in every locale ('.' as decimal point, no grouping), strings escaped. Host code.
+ * in every locale ('.' as decimal point, no grouping), strings escaped and always valid UTF-8. Host code.
  */
 #ifndef VP_JSON_OUT_H
 #define VP_JSON_OUT_H
@@ -17,10 +17,19 @@ extern "C" {
 #define VP_JSON_NUM_MAX 32
 char *vp_json_format_number(char *buf, double v);
 
-/* Write a number (as above), a string (quoted, escaped; NULL writes null), a point [x, y]. */
+/* Write a number (as above), a string (quoted; '"', '\\' and control characters escaped; NULL writes
+ * null), a point [x, y]. The string is written as valid UTF-8 JSON whatever the bytes: each byte that
+ * is not part of a well-formed UTF-8 sequence (RFC 3629: no overlong forms, no surrogates, at most
+ * U+10FFFF) is written as \ufffd, the replacement character. Scenario strings are UTF-8 already
+ * (vp_scenario rejects others); file names from a command line and messages quoting them may not be. */
 void vp_json_number(FILE *f, double v);
 void vp_json_string(FILE *f, const char *s);
 void vp_json_point(FILE *f, vp_vec2_t p);
+
+/* Length of the well-formed UTF-8 sequence at s (n bytes available, n may be 0): 1..4, or 0 when the
+ * bytes there are not one (a stray continuation byte, an overlong form, a surrogate, beyond U+10FFFF,
+ * or cut short by n). */
+size_t vp_utf8_seq(const char *s, size_t n);
 
 #ifdef __cplusplus
 }

@@ -1,5 +1,6 @@
 /* vp_scenario.c: see vp_scenario.h */
 #include "vp_scenario.h"
+#include "vp_json_out.h"
 
 #include <cjson/cJSON.h>
 #include <errno.h>
@@ -14,6 +15,8 @@
 #define FIELD_MAX 96                          /* a field path: "unknown[12345].polygon[15][1]" */
 #define FILE_MAX_BYTES ((size_t)1 << 30)      /* refuse to read more than 1 GiB (e.g. /dev/zero) */
 #define MAX_WARNINGS 10                       /* unknown-field warnings printed per file */
+#define NUM_MAX 40                            /* a number in a message: "-1.2345678901234567e-308" */
+#define WALK_DEPTH (CJSON_NESTING_LIMIT + 2)  /* deepest document cJSON parses, plus the root */
 
 typedef struct {
     const char *file;
@@ -25,6 +28,8 @@ typedef struct {
 static vp_scn_status_t fail(ctx_t *c, vp_scn_status_t st, const char *field, const char *fmt, ...);
 static void warn_field(ctx_t *c, const char *field, const char *fmt, ...);
 static const char *type_name(const cJSON *item);
+static const char *num(char *buf, double v);
+static void line_col(const char *text, size_t off, size_t *line, size_t *col);
 static void append(char *out, const char *src);
 static void join(char *out, const char *prefix, const char *key);
 static void join_index(char *out, const char *prefix, size_t i);
@@ -43,6 +48,9 @@ static vp_scn_status_t parse_obstacle_list(ctx_t *c, const cJSON *root, const ch
                                            vp_obstacle_t **out, size_t *n);
 static vp_scn_status_t check_unique_ids(ctx_t *c, const vp_scenario_t *scn);
 static vp_scn_status_t check_inside(ctx_t *c, const vp_scenario_t *scn, const char *field, vp_vec2_t q);
+static vp_scn_status_t check_inflated(ctx_t *c, const vp_scenario_t *scn, const char *list,
+                                      const vp_obstacle_t *ob, size_t n);
+static vp_scn_status_t check_strings(ctx_t *c, const cJSON *root, const char *text, size_t len);
 static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *scn);
 static vp_scn_status_t read_file(ctx_t *c, const char *path, char **text, size_t *len);
 static char *default_name(const char *path);
@@ -102,6 +110,43 @@ static const char *type_name(const cJSON *item)
     if (cJSON_IsBool(item)) return "a boolean";
     if (cJSON_IsNull(item)) return "null";
     return "an invalid value";
+}
+
+/* v in the shortest "%.Ng" that reads back as exactly v (at most 17 digits), so that a message shows
+ * the value that was wrong: -30000.0000001 stays -30000.0000001, 0.1 stays 0.1; at least the digits
+ * of the integer part, so that 30000 is not written 3e+04. buf: NUM_MAX bytes. */
+static const char *num(char *buf, double v)
+{
+    int first = 1;
+    if (!isfinite(v)) {
+        snprintf(buf, NUM_MAX, "%g", v); /* inf, -inf, nan */
+        return buf;
+    }
+    if (fabs(v) >= 1.0 && fabs(v) < 1e17) {
+        first = snprintf(buf, NUM_MAX, "%.0f", fabs(v)); /* digits of the integer part (or one more) */
+    }
+    for (int prec = first; prec <= 17; prec++) {
+        snprintf(buf, NUM_MAX, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v) {
+            break;
+        }
+    }
+    return buf;
+}
+
+/* 1-based line and column (in bytes) of offset off in text */
+static void line_col(const char *text, size_t off, size_t *line, size_t *col)
+{
+    *line = 1;
+    *col = 1;
+    for (size_t i = 0; i < off; i++) {
+        if (text[i] == '\n') {
+            ++*line;
+            *col = 1;
+        } else {
+            ++*col;
+        }
+    }
 }
 
 /* Append src to out (FIELD_MAX bytes, NUL-terminated), truncating: field paths are short. */
@@ -183,13 +228,16 @@ static vp_scn_status_t get_object(ctx_t *c, const cJSON *parent, const char *key
     return VP_SCN_OK;
 }
 
+/* *out is written on every path (NaN when the item is rejected), so no caller reads an unset value. */
 static vp_scn_status_t as_number(ctx_t *c, const cJSON *item, const char *field, double *out)
 {
+    char b[NUM_MAX];
+    *out = NAN;
     if (!cJSON_IsNumber(item)) {
         return fail(c, VP_SCN_INVALID, field, "must be a number (got %s)", type_name(item));
     }
     if (!isfinite(item->valuedouble)) {
-        return fail(c, VP_SCN_INVALID, field, "must be a finite number (got %g)", item->valuedouble);
+        return fail(c, VP_SCN_INVALID, field, "must be a finite number (got %s)", num(b, item->valuedouble));
     }
     *out = item->valuedouble;
     return VP_SCN_OK;
@@ -214,13 +262,14 @@ static vp_scn_status_t get_number(ctx_t *c, const cJSON *obj, const char *key, c
 /* A coordinate or length: finite and within the planner's range. */
 static vp_scn_status_t as_coord(ctx_t *c, const cJSON *item, const char *field, double *out)
 {
+    char b[2][NUM_MAX];
     vp_scn_status_t st = as_number(c, item, field, out);
     if (st != VP_SCN_OK) {
         return st;
     }
     if (fabs(*out) > (double)VP_COORD_MAX) {
-        return fail(c, VP_SCN_INVALID, field, "beyond the planner's coordinate range of +-%g m (got %.9g)",
-                    (double)VP_COORD_MAX, *out);
+        return fail(c, VP_SCN_INVALID, field, "beyond the planner's coordinate range of +-%s m (got %s)",
+                    num(b[0], (double)VP_COORD_MAX), num(b[1], *out));
     }
     return VP_SCN_OK;
 }
@@ -267,6 +316,7 @@ static vp_scn_status_t parse_obstacle(ctx_t *c, const cJSON *item, const char *f
     static const char *const keys[] = {"id", "circle", "polygon", NULL};
     static const char *const circle_keys[] = {"center", "radius", NULL};
     char sub[FIELD_MAX];
+    char b[2][NUM_MAX];
     vp_scn_status_t st;
     const cJSON *id, *circle, *poly;
     double v;
@@ -289,7 +339,7 @@ static vp_scn_status_t parse_obstacle(ctx_t *c, const cJSON *item, const char *f
         return st;
     }
     if (v != floor(v) || v < (double)INT32_MIN || v > (double)INT32_MAX) {
-        return fail(c, VP_SCN_INVALID, sub, "must be an integer in the 32-bit range (got %.9g)", v);
+        return fail(c, VP_SCN_INVALID, sub, "must be an integer in the 32-bit range (got %s)", num(b[0], v));
     }
     ob->id = (int32_t)v;
 
@@ -321,11 +371,11 @@ static vp_scn_status_t parse_obstacle(ctx_t *c, const cJSON *item, const char *f
         }
         join(sub, shape, "radius");
         if (!(v > 0.0)) {
-            return fail(c, VP_SCN_INVALID, sub, "must be > 0 (got %.9g)", v);
+            return fail(c, VP_SCN_INVALID, sub, "must be > 0 (got %s)", num(b[0], v));
         }
         if (v > (double)VP_COORD_MAX) {
-            return fail(c, VP_SCN_INVALID, sub, "beyond the planner's range of %g m (got %.9g)",
-                        (double)VP_COORD_MAX, v);
+            return fail(c, VP_SCN_INVALID, sub, "beyond the planner's range of %s m (got %s)",
+                        num(b[0], (double)VP_COORD_MAX), num(b[1], v));
         }
         ob->circle.r = (vp_real)v;
         st = VP_SCN_OK;
@@ -492,12 +542,190 @@ static vp_scn_status_t check_unique_ids(ctx_t *c, const vp_scenario_t *scn)
 
 static vp_scn_status_t check_inside(ctx_t *c, const vp_scenario_t *scn, const char *field, vp_vec2_t q)
 {
+    char b[6][NUM_MAX];
     if (q.x < scn->ws_min.x || q.x > scn->ws_max.x || q.y < scn->ws_min.y || q.y > scn->ws_max.y) {
-        return fail(c, VP_SCN_INVALID, field, "[%.9g, %.9g] is outside the workspace [%.9g, %.9g]..[%.9g, %.9g]",
-                    (double)q.x, (double)q.y, (double)scn->ws_min.x, (double)scn->ws_min.y,
-                    (double)scn->ws_max.x, (double)scn->ws_max.y);
+        return fail(c, VP_SCN_INVALID, field, "[%s, %s] is outside the workspace [%s, %s]..[%s, %s]",
+                    num(b[0], (double)q.x), num(b[1], (double)q.y), num(b[2], (double)scn->ws_min.x),
+                    num(b[3], (double)scn->ws_min.y), num(b[4], (double)scn->ws_max.x),
+                    num(b[5], (double)scn->ws_max.y));
     }
     return VP_SCN_OK;
+}
+
+/* The planner makes one generator of each obstacle: its circumscribed circle inflated by
+ * robot.radius + robot.safety, computed as the planner computes it (the same vp_real sum, in the same
+ * order), whose centre and radius it snaps to its grid. Check here, where a field can be named, that
+ * the inflated radius is within VP_COORD_MAX and that the whole inflated circle lies inside the
+ * coordinate range +-VP_COORD_MAX (else the build would fail with "coordinate out of range"). */
+static vp_scn_status_t check_inflated(ctx_t *c, const vp_scenario_t *scn, const char *list,
+                                      const vp_obstacle_t *ob, size_t n)
+{
+    const double lim = (double)VP_COORD_MAX;
+    char b[6][NUM_MAX];
+    for (size_t i = 0; i < n; i++) {
+        char field[FIELD_MAX], sub[FIELD_MAX], rad[FIELD_MAX];
+        const bool circle = ob[i].shape == VP_SHAPE_CIRCLE;
+        const vp_circle_t cc = vp_obstacle_circle(&ob[i]);
+        const vp_real r = cc.r + scn->robot_radius + scn->safety;
+        const double ext_x = fabs((double)cc.c.x) + (double)r, ext_y = fabs((double)cc.c.y) + (double)r;
+        const bool on_x = ext_x >= ext_y;
+        const double centre = (double)(on_x ? cc.c.x : cc.c.y);
+        join_index(field, list, i);
+        join(sub, field, circle ? "circle" : "polygon");
+        if ((double)r > lim) {
+            if (circle) {
+                join(rad, sub, "radius");
+                return fail(c, VP_SCN_INVALID, rad,
+                            "radius + robot.radius + robot.safety = %s m (the inflated circle) is out of range "
+                            "(max %s m, the planner's coordinate range)",
+                            num(b[0], (double)r), num(b[1], lim));
+            }
+            return fail(c, VP_SCN_INVALID, sub,
+                        "circumscribed radius %s + robot.radius + robot.safety = %s m (the inflated circle) is out "
+                        "of range (max %s m, the planner's coordinate range)",
+                        num(b[0], (double)cc.r), num(b[1], (double)r), num(b[2], lim));
+        }
+        if (ext_x > lim || ext_y > lim) {
+            return fail(c, VP_SCN_INVALID, sub,
+                        "the inflated circle (centre [%s, %s], radius %s%s + robot.radius + robot.safety = %s m) "
+                        "reaches %s = %s, beyond the planner's coordinate range of +-%s m",
+                        num(b[0], (double)cc.c.x), num(b[1], (double)cc.c.y), circle ? "" : "(circumscribed) ",
+                        num(b[2], (double)cc.r), num(b[3], (double)r), on_x ? "x" : "y",
+                        num(b[4], centre >= 0.0 ? centre + (double)r : centre - (double)r), num(b[5], lim));
+        }
+    }
+    return VP_SCN_OK;
+}
+
+/* ---- strings --------------------------------------------------------------------------------- */
+
+/* JSON text is UTF-8 (RFC 8259), and a C string ends at its first NUL: cJSON copies bytes that are not
+ * UTF-8 into its strings unchecked, and decodes \u0000 into a NUL that silently cuts the string short
+ * ("voroplan-scenario/1\u0000junk" would read as the format). So every string of the document, keys
+ * included, must be well-formed UTF-8 without an escaped NUL. The raw text is scanned for the first
+ * string that is not; cJSON keeps members and elements in document order, so that string is the k-th
+ * of a pre-order walk of the tree (each member's key, then its value), which names its field. */
+typedef struct {
+    size_t token;      /* which string, in document order, from 0 */
+    size_t offset;     /* byte offset of the bad byte or of the "\u0000" escape */
+    bool nul;          /* an escaped NUL (else bytes that are not UTF-8) */
+    unsigned char byte; /* the first bad byte (UTF-8 case) */
+} bad_string_t;
+
+/* text: a document cJSON parsed completely, so its '"' outside strings all open strings. */
+static bool find_bad_string(const char *text, size_t len, bad_string_t *bad)
+{
+    size_t i = 0, token = 0;
+    bool in = false;
+    while (i < len) {
+        unsigned char ch = (unsigned char)text[i];
+        if (!in) {
+            in = ch == '"';
+            i++;
+        } else if (ch == '"') {
+            in = false;
+            token++;
+            i++;
+        } else if (ch == '\\') {
+            if (i + 5 < len && text[i + 1] == 'u' && memcmp(text + i + 2, "0000", 4) == 0) {
+                bad->token = token;
+                bad->offset = i;
+                bad->nul = true;
+                bad->byte = 0;
+                return true;
+            }
+            i += 2; /* the escaped character; the hex digits of \uXXXX are ASCII and pass below */
+        } else if (ch < 0x80) {
+            i++;
+        } else {
+            size_t k = vp_utf8_seq(text + i, len - i);
+            if (k == 0) {
+                bad->token = token;
+                bad->offset = i;
+                bad->nul = false;
+                bad->byte = ch;
+                return true;
+            }
+            i += k;
+        }
+    }
+    return false;
+}
+
+/* The field of the k-th string of the tree (see above): its path into `path`, *is_key when the string
+ * is a member's name (path is then the object holding it). Iterative; depth bounded by cJSON's limit. */
+static bool string_field(const cJSON *root, size_t k, char *path, bool *is_key)
+{
+    const cJSON *stack[WALK_DEPTH];
+    size_t index[WALK_DEPTH];
+    size_t d = 0, count = 0;
+    stack[0] = root;
+    index[0] = 0;
+    for (;;) {
+        const cJSON *n = stack[d];
+        bool member = d > 0 && cJSON_IsObject(stack[d - 1]);
+        bool key_hit = member && count == k;
+        bool value_hit = false;
+        count += member ? 1u : 0u;
+        if (!key_hit && cJSON_IsString(n)) {
+            value_hit = count == k;
+            count++;
+        }
+        if (key_hit || value_hit) {
+            size_t upto = key_hit ? d - 1 : d;
+            path[0] = '\0';
+            for (size_t j = 1; j <= upto; j++) {
+                if (cJSON_IsObject(stack[j - 1])) {
+                    if (path[0] != '\0') {
+                        append(path, ".");
+                    }
+                    append(path, stack[j]->string != NULL ? stack[j]->string : "?");
+                } else {
+                    char idx[32];
+                    snprintf(idx, sizeof idx, "[%zu]", index[j]);
+                    append(path, idx);
+                }
+            }
+            *is_key = key_hit;
+            return true;
+        }
+        if ((cJSON_IsObject(n) || cJSON_IsArray(n)) && n->child != NULL && d + 1 < WALK_DEPTH) {
+            d++;
+            stack[d] = n->child;
+            index[d] = 0;
+            continue;
+        }
+        while (d > 0 && stack[d]->next == NULL) {
+            d--;
+        }
+        if (d == 0) {
+            return false;
+        }
+        stack[d] = stack[d]->next;
+        index[d]++;
+    }
+}
+
+static vp_scn_status_t check_strings(ctx_t *c, const cJSON *root, const char *text, size_t len)
+{
+    bad_string_t bad;
+    char field[FIELD_MAX], where[64];
+    bool is_key = false;
+    size_t line, col;
+    if (!find_bad_string(text, len, &bad)) {
+        return VP_SCN_OK;
+    }
+    line_col(text, bad.offset, &line, &col);
+    snprintf(where, sizeof where, "at line %zu, column %zu", line, col);
+    if (!string_field(root, bad.token, field, &is_key)) {
+        field[0] = '\0'; /* cannot happen for a document cJSON parsed; the position still says where */
+    }
+    if (bad.nul) {
+        return fail(c, VP_SCN_INVALID, field, "%s contains an escaped NUL character (\\u0000 %s), which no "
+                    "string may contain", is_key ? "a field name" : "the string", where);
+    }
+    return fail(c, VP_SCN_INVALID, field, "%s is not valid UTF-8 (byte 0x%02x %s)",
+                is_key ? "a field name" : "the string", (unsigned)bad.byte, where);
 }
 
 /* ---- the document ---------------------------------------------------------------------------- */
@@ -511,6 +739,7 @@ static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *sc
     static const char *const sensor_keys[] = {"range", "fov_deg", NULL};
     const cJSON *it, *ws, *robot, *sensor;
     vp_scn_status_t st;
+    char b[3][NUM_MAX];
     double v;
 
     if (!cJSON_IsObject(root)) {
@@ -552,9 +781,10 @@ static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *sc
         return st;
     }
     if (!(scn->ws_min.x < scn->ws_max.x) || !(scn->ws_min.y < scn->ws_max.y)) {
-        return fail(c, VP_SCN_INVALID, "workspace",
-                    "inverted or empty: min [%.9g, %.9g] must be < max [%.9g, %.9g] on both axes",
-                    (double)scn->ws_min.x, (double)scn->ws_min.y, (double)scn->ws_max.x, (double)scn->ws_max.y);
+        char w[4][NUM_MAX];
+        return fail(c, VP_SCN_INVALID, "workspace", "inverted or empty: min [%s, %s] must be < max [%s, %s] on both axes",
+                    num(w[0], (double)scn->ws_min.x), num(w[1], (double)scn->ws_min.y), num(w[2], (double)scn->ws_max.x),
+                    num(w[3], (double)scn->ws_max.y));
     }
 
     /* robot */
@@ -566,23 +796,29 @@ static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *sc
         return st;
     }
     if (!(v > 0.0) || v > (double)VP_COORD_MAX) {
-        return fail(c, VP_SCN_INVALID, "robot.radius", "must be > 0 and at most %g (got %.9g)",
-                    (double)VP_COORD_MAX, v);
+        return fail(c, VP_SCN_INVALID, "robot.radius", "must be > 0 and at most %s (got %s)",
+                    num(b[0], (double)VP_COORD_MAX), num(b[1], v));
     }
     scn->robot_radius = (vp_real)v;
     if ((st = get_number(c, robot, "safety", "robot", false, VP_SCENARIO_DEFAULT_SAFETY, &v)) != VP_SCN_OK) {
         return st;
     }
     if (!(v >= 0.0) || v > (double)VP_COORD_MAX) {
-        return fail(c, VP_SCN_INVALID, "robot.safety", "must be >= 0 and at most %g (got %.9g)",
-                    (double)VP_COORD_MAX, v);
+        return fail(c, VP_SCN_INVALID, "robot.safety", "must be >= 0 and at most %s (got %s)",
+                    num(b[0], (double)VP_COORD_MAX), num(b[1], v));
     }
     scn->safety = (vp_real)v;
+    /* the margin every inflated circle gets, summed as the planner sums it (check_inflated) */
+    if ((double)(scn->robot_radius + scn->safety) > (double)VP_COORD_MAX) {
+        return fail(c, VP_SCN_INVALID, "robot.safety",
+                    "robot.radius + robot.safety = %s m is out of range (max %s m, the planner's coordinate range)",
+                    num(b[0], (double)(scn->robot_radius + scn->safety)), num(b[1], (double)VP_COORD_MAX));
+    }
     if ((st = get_number(c, robot, "speed", "robot", false, VP_SCENARIO_DEFAULT_SPEED, &v)) != VP_SCN_OK) {
         return st;
     }
     if (!(v > 0.0)) {
-        return fail(c, VP_SCN_INVALID, "robot.speed", "must be > 0 (got %.9g)", v);
+        return fail(c, VP_SCN_INVALID, "robot.speed", "must be > 0 (got %s)", num(b[0], v));
     }
     scn->speed = (vp_real)v;
 
@@ -597,7 +833,7 @@ static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *sc
         return st;
     }
     if (!(v > 0.0)) {
-        return fail(c, VP_SCN_INVALID, "sensor.range", "must be > 0 (got %.9g)", v);
+        return fail(c, VP_SCN_INVALID, "sensor.range", "must be > 0 (got %s)", num(b[0], v));
     }
     scn->sensor_range = (vp_real)v;
     if ((st = get_number(c, sensor, "fov_deg", "sensor", false, VP_SCENARIO_DEFAULT_FOV_DEG, &v)) !=
@@ -605,7 +841,7 @@ static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *sc
         return st;
     }
     if (!(v > 0.0 && v <= 360.0)) {
-        return fail(c, VP_SCN_INVALID, "sensor.fov_deg", "must be > 0 and <= 360 (got %.9g)", v);
+        return fail(c, VP_SCN_INVALID, "sensor.fov_deg", "must be > 0 and <= 360 (got %s)", num(b[0], v));
     }
     scn->sensor_fov_deg = (vp_real)v;
 
@@ -625,7 +861,9 @@ static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *sc
                     "%zu obstacles + %zu unknown, more than the planner's capacity VP_MAX_OBSTACLES = %d",
                     scn->n_obst, scn->n_unknown, VP_MAX_OBSTACLES);
     }
-    if ((st = check_unique_ids(c, scn)) != VP_SCN_OK) {
+    if ((st = check_inflated(c, scn, "obstacles", scn->obst, scn->n_obst)) != VP_SCN_OK ||
+        (st = check_inflated(c, scn, "unknown", scn->unknown, scn->n_unknown)) != VP_SCN_OK ||
+        (st = check_unique_ids(c, scn)) != VP_SCN_OK) {
         return st;
     }
 
@@ -755,17 +993,10 @@ vp_scn_status_t vp_scenario_parse(const char *path, const char *text, size_t len
     root = cJSON_ParseWithLengthOpts(buf, len + 1, &end, 1);
     if (root == NULL) {
         size_t off = (end != NULL && end >= buf && end <= buf + len) ? (size_t)(end - buf) : len;
-        size_t line = 1, col = 1;
+        size_t line, col;
         char near[24];
         size_t k = 0;
-        for (size_t i = 0; i < off; i++) {
-            if (buf[i] == '\n') {
-                line++;
-                col = 1;
-            } else {
-                col++;
-            }
-        }
+        line_col(buf, off, &line, &col);
         for (size_t i = off; i < len && k + 1 < sizeof near && buf[i] != '\n'; i++) {
             unsigned char ch = (unsigned char)buf[i];
             near[k++] = (ch >= 0x20 && ch < 0x7f) ? (char)ch : '?';
@@ -781,7 +1012,10 @@ vp_scn_status_t vp_scenario_parse(const char *path, const char *text, size_t len
         free(buf);
         return st;
     }
-    st = parse_root(&c, root, scn);
+    st = check_strings(&c, root, buf, len);
+    if (st == VP_SCN_OK) {
+        st = parse_root(&c, root, scn);
+    }
     cJSON_Delete(root);
     free(buf);
     if (st != VP_SCN_OK) {
@@ -829,14 +1063,14 @@ static vp_scn_status_t check_position(ctx_t *c, const vp_scenario_t *scn, const 
                                       const char *field, vp_vec2_t q)
 {
     int32_t id = 0;
+    char b[3][NUM_MAX];
     vp_err_t e = vp_planner_check_position(p, q, &id);
     switch (e) {
     case VP_OK:
         break;
     case VP_ERR_OUTSIDE:
-        return fail(c, VP_SCN_INVALID, field,
-                    "[%.9g, %.9g] is closer than robot.radius %.9g to the workspace boundary", (double)q.x,
-                    (double)q.y, (double)scn->robot_radius);
+        return fail(c, VP_SCN_INVALID, field, "[%s, %s] is closer than robot.radius %s to the workspace boundary",
+                    num(b[0], (double)q.x), num(b[1], (double)q.y), num(b[2], (double)scn->robot_radius));
     case VP_ERR_COLLISION:
         return fail(c, VP_SCN_INVALID, field, "in collision with obstacle %ld", (long)id);
     default:

@@ -5,7 +5,13 @@
  * vp_scenario_free. Every rule of SCENARIO.md is checked here, once, at the edge; a rejected file
  * produces one line naming the file and the field, e.g.
  *     maps/a.json: obstacles[1].circle.radius: must be > 0 (got -1)
- * Shapes are checked with the library's vp_obstacle_check (the geometry lives in lib/ only).
+ * Shapes are checked with the library's vp_obstacle_check (the geometry lives in lib/ only), and each
+ * obstacle's inflated circle (circumscribed radius + robot.radius + robot.safety, summed as the planner
+ * sums it) must lie within the coordinate range +-VP_COORD_MAX, as must robot.radius + robot.safety:
+ *     maps/a.json: robot.safety: robot.radius + robot.safety = 30000.25 m is out of range (max 30000 m, ...)
+ * Every string of the document, field names included, must be well-formed UTF-8 without an escaped NUL
+ * (\u0000): JSON text is UTF-8, and a NUL would cut a C string short. Numbers in messages are written
+ * in the shortest form that reads back as the value in the file (-30000.0000001, not -30000).
  *
  * Unknown fields are not an error (the format may grow); each is reported as a warning line on the
  * stream passed to vp_scenario_load (or not at all when it is NULL), so that a typo is visible.

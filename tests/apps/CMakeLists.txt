@@ -91,6 +91,17 @@ vp_app_test(dijkstra.default.voronoi ARGS plan|tests/data/default.json|--diagram
             EXIT 0 STATUS ok COMPARE plan|tests/data/default.json|--diagram=voronoi|--dijkstra=improved)
 vp_app_test(default.output ARGS plan|tests/data/default.json EXIT 0 STATUS ok
             STDOUT "{\"status\":\"ok\",\"scenario\":\"default\",\"diagram\":\"power\",\"length\":|\"path\":[[1.5,2],|[18.5,13]],\"length_raw\":|\"path_points\":|\"generators\":12,|\"dijkstra\":{\"classical\":")
+# UTF-8 in the name (2-, 3- and 4-byte sequences), an escaped backslash before "u0000" (text, not a
+# NUL) and a \u escape: accepted, and written back as the same characters
+vp_app_test(name_utf8 ARGS plan|tests/data/name_utf8.json EXIT 0 STATUS ok NO_STDERR
+            STDOUT "\"scenario\":\"Straße ✓ 𝄞 C:\\\\u0000dir é\","
+            PATH tests/data/name_utf8.json)
+# bytes that are not UTF-8 where the scenario cannot reject them (the file name, as the default name
+# and in messages): the JSON output stays valid UTF-8, each such byte written as \ufffd
+add_test(NAME app.json_utf8_file_name
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/utf8_file_name.sh $<TARGET_FILE:vp_plan> $<TARGET_FILE:check_path>
+                 ${VP_APP_WORK} tests/data/one_obstacle.json
+         WORKING_DIRECTORY ${VP_APP_SRC})
 vp_app_test(unknown_field_warning ARGS plan|tests/data/warn_unknown_field.json EXIT 0 STATUS ok
             STDERR "tests/data/warn_unknown_field.json: warning: obstacels: unknown field, ignored"
             PATH tests/data/warn_unknown_field.json)
@@ -179,6 +190,22 @@ set(VP_INVALID_CASES
     "bad_goal_collision|goal: in collision with obstacle 1"
     "bad_start_wall|start: [0.1, 5] is closer than robot.radius 0.25 to the workspace boundary"
     "bad_start_unknown|start: in collision with unknown obstacle 9"
+    # issue 8, reproducer 4: the inflated radius (robot.radius + robot.safety + circumscribed radius)
+    # and the inflated circle's extent are checked against the coordinate range at the edge
+    "bad_safety_range|robot.safety: robot.radius + robot.safety = 30000.25 m is out of range (max 30000 m"
+    "bad_radius_inflated|obstacles[2].circle.radius: radius + robot.radius + robot.safety = 30000.25 m (the inflated circle) is out of range (max 30000 m"
+    "bad_poly_inflated|obstacles[2].polygon: circumscribed radius 29999.75 + robot.radius + robot.safety = 30000.25 m (the inflated circle) is out of range"
+    "bad_inflated_extent|obstacles[2].circle: the inflated circle (centre [29999, 5], radius 0.5 + robot.radius + robot.safety = 1.25 m) reaches x = 30000.25, beyond the planner's coordinate range of +-30000 m"
+    "bad_unknown_inflated|unknown[0].circle.radius: radius + robot.radius + robot.safety = 30000.25 m"
+    # numbers in messages read back as the value in the file
+    "bad_coord_digits|obstacles[2].circle.center[0]: beyond the planner's coordinate range of +-30000 m (got -30000.0000001)"
+    # strings: no escaped NUL (cJSON would cut the string there), only well-formed UTF-8
+    "bad_format_nul|format: the string contains an escaped NUL character (\\u0000 at line 2, column 33)"
+    "bad_name_nul|name: the string contains an escaped NUL character (\\u0000 at line 3, column 19)"
+    "bad_key_nul|robot: a field name contains an escaped NUL character (\\u0000 at line 5, column 36)"
+    "bad_name_utf8|name: the string is not valid UTF-8 (byte 0xe9 at line 3, column 15)"
+    "bad_utf8_unknown_field|obstacles[2].note[1]: the string is not valid UTF-8 (byte 0xc0 at line 12, column 40)"
+    "bad_utf8_surrogate|name: the string is not valid UTF-8 (byte 0xed at line 3, column 22)"
 )
 foreach(c IN LISTS VP_INVALID_CASES)
     string(FIND "${c}" "|" bar)
@@ -195,7 +222,7 @@ vp_app_test(invalid.directory ARGS plan|tests/data EXIT 2 STATUS invalid
 
 # ---- command line -----------------------------------------------------------------------------------
 vp_app_test(cli.help ARGS --help EXIT 0 NO_STDERR
-            STDOUT "usage: vp_plan plan SCENARIO.json|--diagram power|voronoi|--dijkstra improved|classical|--no-shortcut|--svg OUT.svg|Exit status:|capacity exceeded|\"length_raw\"|\"dijkstra\"")
+            STDOUT "usage: vp_plan plan SCENARIO.json|--diagram power|voronoi|--dijkstra improved|classical|--no-shortcut|--svg OUT.svg|Exit status:|capacity exceeded|\"length_raw\"|\"dijkstra\"|Output is valid UTF-8|written as \\ufffd")
 vp_app_test(cli.plan_help ARGS plan|--help EXIT 0 NO_STDERR STDOUT "Exit status:|no_path")
 vp_app_test(cli.no_args ARGS "" EXIT 2 STATUS invalid STDERR "usage: vp_plan")
 vp_app_test(cli.unknown_command ARGS frobnicate EXIT 2 STATUS invalid STDERR "unknown command 'frobnicate'")

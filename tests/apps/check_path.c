@@ -9,7 +9,8 @@
  *       true shape (exact segment-circle and segment-polygon distances); length equals the polyline's
  *       length; length <= length_raw (--raw: equal); counters present, improved <= classical.
  *   check_path status OUT.json STATUS
- *       one JSON object with that status; unless ok (plan) or reached (sim), an "error" string.
+ *       one JSON object, valid UTF-8, with that status; unless ok (plan) or reached (sim), an "error"
+ *       string.
  *   check_path same-length A.json B.json
  *       both ok with the same length.
  *   check_path svg FILE.svg
@@ -33,9 +34,19 @@ int check_traj(int argc, char **argv); /* check_traj.c */
 
 static int check_status(const char *out_path, const char *status)
 {
-    cJSON *j = load_json(out_path);
+    cJSON *j;
     const cJSON *st, *err;
     int rc = 0;
+    size_t len = 0, bad = 0;
+    char *text = slurp(out_path, &len);
+    /* JSON is UTF-8 (RFC 8259), and cJSON does not check it: whatever vp_plan read, it must write UTF-8 */
+    if (text != NULL && !utf8_ok(text, len, &bad)) {
+        failf("%s: not valid UTF-8 at byte %zu (0x%02x)", out_path, bad, (unsigned)(unsigned char)text[bad]);
+        free(text);
+        return 1;
+    }
+    free(text);
+    j = load_json(out_path);
     if (j == NULL) {
         return 1;
     }

@@ -57,6 +57,45 @@ char *slurp(const char *path, size_t *len)
     return buf;
 }
 
+int utf8_ok(const char *s, size_t n, size_t *bad)
+{
+    /* by code point: decode the lead byte's length, the continuation bytes, then the ranges */
+    size_t i = 0;
+    while (i < n) {
+        unsigned lead = (unsigned char)s[i];
+        unsigned long cp;
+        size_t need, k;
+        if (lead < 0x80u) {
+            i++;
+            continue;
+        }
+        if ((lead & 0xE0u) == 0xC0u) {
+            need = 1, cp = lead & 0x1Fu;
+        } else if ((lead & 0xF0u) == 0xE0u) {
+            need = 2, cp = lead & 0x0Fu;
+        } else if ((lead & 0xF8u) == 0xF0u) {
+            need = 3, cp = lead & 0x07u;
+        } else {
+            *bad = i;
+            return 0;
+        }
+        for (k = 1; k <= need; k++) {
+            if (i + k >= n || ((unsigned char)s[i + k] & 0xC0u) != 0x80u) {
+                *bad = i;
+                return 0;
+            }
+            cp = (cp << 6) | ((unsigned char)s[i + k] & 0x3Fu);
+        }
+        if ((need == 1 && cp < 0x80u) || (need == 2 && cp < 0x800u) || (need == 3 && cp < 0x10000u) ||
+            cp > 0x10FFFFu || (cp >= 0xD800u && cp < 0xE000u)) {
+            *bad = i;
+            return 0;
+        }
+        i += need + 1;
+    }
+    return 1;
+}
+
 cJSON *load_json(const char *path)
 {
     char *text = slurp(path, NULL);

@@ -43,6 +43,9 @@ int failf(const char *fmt, ...)
     ;
 
 char *slurp(const char *path, size_t *len);
+/* 1 when the n bytes at s are well-formed UTF-8 (RFC 3629); else 0 and *bad = offset of the first
+ * byte of the first ill-formed sequence. */
+int utf8_ok(const char *s, size_t n, size_t *bad);
 cJSON *load_json(const char *path); /* one JSON value, nothing after it; NULL (and a message) if not */
 int num(const cJSON *obj, const char *key, double *out);
 int pt(const cJSON *arr, pt_t *out);
