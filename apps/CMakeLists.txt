@@ -17,9 +17,40 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/vp_bench/CMakeLists.txt)
 endif()
 
 # The LCM system (lcmtypes/, vp_daemon, vp_fake_sensor), when LCM and libccd are installed
-# (tools/setup --lcm). Without them the other programs still build.
+# (tools/setup --lcm). Without them the other programs still build, and their tests are not there:
+# in CI that must not pass silently. VP_REQUIRE_ALL=ON (tools/test passes it under CI=true or
+# --require-tests; its default is ON when the environment has CI=true) turns every missing dependency
+# of a test into a configure error: here LCM, libccd and lcm-gen; lcm-logger and lcm-logplayer in
+# tests/integration; CMocka is always required (tests/).
+if("$ENV{CI}" MATCHES "^([Tt][Rr][Uu][Ee]|1|[Yy][Ee][Ss])$")
+    set(vp_require_default ON)
+else()
+    set(vp_require_default OFF)
+endif()
+option(VP_REQUIRE_ALL "Fail the configure step when a dependency of any test is missing (CI)" ${vp_require_default})
 pkg_check_modules(LCM IMPORTED_TARGET lcm)
 pkg_check_modules(CCD IMPORTED_TARGET ccd)
+if(VP_REQUIRE_ALL)
+    find_program(VP_LCM_GEN lcm-gen)
+    set(vp_missing "")
+    if(NOT LCM_FOUND)
+        list(APPEND vp_missing "lcm (pkg-config lcm: liblcm-dev)")
+    endif()
+    if(NOT CCD_FOUND)
+        list(APPEND vp_missing "libccd (pkg-config ccd: libccd-dev)")
+    endif()
+    if(NOT VP_LCM_GEN)
+        list(APPEND vp_missing "lcm-gen (liblcm-bin)")
+    endif()
+    if(NOT EXISTS ${PROJECT_SOURCE_DIR}/lcmtypes/CMakeLists.txt)
+        list(APPEND vp_missing "lcmtypes/CMakeLists.txt")
+    endif()
+    if(vp_missing)
+        string(REPLACE ";" ", " vp_missing "${vp_missing}")
+        message(FATAL_ERROR "voroplan: VP_REQUIRE_ALL is ON and ${vp_missing} not found: vp_daemon, "
+                            "vp_fake_sensor and the integration tests would be dropped (tools/setup --lcm)")
+    endif()
+endif()
 if(LCM_FOUND AND CCD_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/lcmtypes/CMakeLists.txt)
     set(VP_HAVE_LCM ON CACHE INTERNAL "LCM programs are built")
     add_subdirectory(${PROJECT_SOURCE_DIR}/lcmtypes ${CMAKE_BINARY_DIR}/lcmtypes)

@@ -4,8 +4,19 @@
 # a namespace without a multicast route LCM cannot start and every test fails fast (timeouts
 # everywhere, processes killed on every exit path).
 if(NOT VP_HAVE_LCM OR NOT TARGET vp_daemon OR NOT TARGET vp_fake_sensor)
+    if(VP_REQUIRE_ALL) # CI: no test may vanish (apps/CMakeLists.txt)
+        message(FATAL_ERROR "voroplan: VP_REQUIRE_ALL is ON but the LCM programs are not built: no integration tests")
+    endif()
     message(STATUS "voroplan: LCM programs not built: no integration tests")
     return()
+endif()
+if(VP_REQUIRE_ALL)
+    find_program(VP_LCM_LOGGER lcm-logger)
+    find_program(VP_LCM_LOGPLAYER lcm-logplayer)
+    if(NOT VP_LCM_LOGGER OR NOT VP_LCM_LOGPLAYER)
+        message(FATAL_ERROR "voroplan: VP_REQUIRE_ALL is ON and lcm-logger / lcm-logplayer (liblcm-bin) are not "
+                            "found: integration.log_replay would be dropped (tools/setup --lcm)")
+    endif()
 endif()
 if(NOT TARGET PkgConfig::CJSON)
     find_package(PkgConfig REQUIRED)

@@ -552,7 +552,8 @@ static void test_plan_keeps_map(void **state)
     (void)state;
     random_map(&g_planner, VP_DIAGRAM_POWER, 40, 20, 15, 0.8);
     memcpy(&before, &g_planner.rm, sizeof(before));
-    assert_true(random_free_point(&g_planner, &s, 0.0) && random_free_point(&g_planner, &g, 0.0));
+    assert_true(random_free_point(&g_planner, &s, 0.0));
+    assert_true(random_free_point(&g_planner, &g, 0.0));
     {
         vp_plan_opts_t opts;
         vp_err_t e1, e2;

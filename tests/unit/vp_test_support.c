@@ -1,5 +1,6 @@
 #include "vp_test_support.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -14,7 +15,16 @@ uint64_t vp_test_seed(void)
     if (!have) {
         const char *env = getenv("VP_TEST_SEED");
         if (env != NULL && *env != '\0') {
-            seed = strtoull(env, NULL, 0);
+            /* the whole value, decimal (as printed below) or 0x hex, in 64 bits: a typo must not run
+             * some other seed (strtoull alone reads "12x" as 12 and "abc" as 0) */
+            char *end = NULL;
+            errno = 0;
+            seed = strtoull(env, &end, 0);
+            if (errno != 0 || end == env || *end != '\0' || env[0] == '-') {
+                fprintf(stderr, "VP_TEST_SEED='%s' is not a seed (an unsigned 64-bit number, e.g. as printed "
+                                "by a run: VP_TEST_SEED=1234)\n", env);
+                exit(2);
+            }
         } else {
             seed = (uint64_t)time(NULL) ^ ((uint64_t)clock() << 32);
         }

@@ -10,7 +10,9 @@
 #include <cmocka.h>
 /* test files include <voroplan/voroplan.h> themselves (its configuration is theirs) */
 
-/* The seed of this run: VP_TEST_SEED from the environment, else from the clock; printed once. */
+/* The seed of this run: VP_TEST_SEED from the environment (decimal or 0x hex; anything else stops the
+ * test with exit 2), else from the clock; printed once ("# seed: VP_TEST_SEED=N"). tools/test runs
+ * each host preset with a fixed seed and the unit tests once more with a fresh one. */
 uint64_t vp_test_seed(void);
 /* A small PRNG (splitmix64) seeded from vp_test_seed() on first use; vp_test_reseed to restart. */
 void vp_test_reseed(uint64_t seed);
