@@ -4,7 +4,7 @@
 # Included from apps/CMakeLists.txt only when pkg-config finds lcm (tools/setup --lcm).
 find_program(VP_LCM_GEN lcm-gen REQUIRED)
 
-set(VP_LCM_TYPES pose_t obstacle_t map_t detection_t plan_request_t path_t roadmap_t status_t)
+set(VP_LCM_TYPES pose_t obstacle_t map_t detection_t plan_request_t path_t roadmap_t status_t forget_t move_t)
 set(VP_LCM_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set(lcm_srcs "")
 set(lcm_hdrs "")

@@ -225,13 +225,39 @@ vp_lcm_reject_t vp_lcm_decode_detection(const void *buf, size_t len, voroplan_de
     return VP_LCM_OK;
 }
 
+vp_lcm_reject_t vp_lcm_decode_forget(const void *buf, size_t len, voroplan_forget_t *out, vp_lcm_error_t *err)
+{
+    walk_t w;
+    memset(out, 0, sizeof *out);
+    w_init(&w, buf, len, "forget", err);
+    /* utime, seq, pose (fingerprint-less nested: utime, x, y, heading), obstacle_id */
+    if (!w_fingerprint(&w, __voroplan_forget_t_get_hash()) || !w_skip(&w, 8 + 4 + 32 + 4, "fields") || !w_end(&w)) {
+        return err->kind;
+    }
+    VP_LCM_DECODE(voroplan_forget_t, buf, len, out, err);
+    return VP_LCM_OK;
+}
+
+vp_lcm_reject_t vp_lcm_decode_move(const void *buf, size_t len, voroplan_move_t *out, vp_lcm_error_t *err)
+{
+    walk_t w;
+    memset(out, 0, sizeof *out);
+    w_init(&w, buf, len, "move", err);
+    if (!w_fingerprint(&w, __voroplan_move_t_get_hash()) || !w_skip(&w, 8 + 4 + 32 + 4, "header") ||
+        !w_obstacle(&w, "obstacle") || !w_end(&w)) {
+        return err->kind;
+    }
+    VP_LCM_DECODE(voroplan_move_t, buf, len, out, err);
+    return VP_LCM_OK;
+}
+
 vp_lcm_reject_t vp_lcm_decode_plan_request(const void *buf, size_t len, voroplan_plan_request_t *out,
                                            vp_lcm_error_t *err)
 {
     walk_t w;
     memset(out, 0, sizeof *out);
     w_init(&w, buf, len, "plan_request", err);
-    if (!w_fingerprint(&w, __voroplan_plan_request_t_get_hash()) || !w_skip(&w, 8 + 4 + 32 + 1, "fields") ||
+    if (!w_fingerprint(&w, __voroplan_plan_request_t_get_hash()) || !w_skip(&w, 8 + 4 + 4 + 32 + 1 + 1, "fields") ||
         !w_end(&w)) {
         return err->kind;
     }
@@ -285,7 +311,7 @@ vp_lcm_reject_t vp_lcm_decode_status(const void *buf, size_t len, voroplan_statu
     walk_t w;
     memset(out, 0, sizeof *out);
     w_init(&w, buf, len, "status", err);
-    if (!w_fingerprint(&w, __voroplan_status_t_get_hash()) || !w_skip(&w, 8 + 4 + 1 + 4 + 4 + 8 * 8 + 8, "fields") ||
+    if (!w_fingerprint(&w, __voroplan_status_t_get_hash()) || !w_skip(&w, 8 + 4 + 1 + 4 + 4 + 8 * 8 + 8 + 7 * 8, "fields") ||
         !w_string(&w, "last_error") || !w_end(&w)) {
         return err->kind;
     }
@@ -431,12 +457,40 @@ vp_lcm_reject_t vp_lcm_detection_from_msg(const voroplan_detection_t *m, vp_vec2
     return vp_lcm_obstacle_from_msg(&m->obstacle, "detection: obstacle", ob, err);
 }
 
+vp_lcm_reject_t vp_lcm_forget_from_msg(const voroplan_forget_t *m, vp_vec2_t *pos, double *heading, int32_t *id,
+                                       vp_lcm_error_t *err)
+{
+    if (vp_lcm_pose_from_msg(&m->pose, "forget: pose", pos, heading, err) != VP_LCM_OK) {
+        return err->kind;
+    }
+    *id = m->obstacle_id;
+    return VP_LCM_OK;
+}
+
+vp_lcm_reject_t vp_lcm_move_from_msg(const voroplan_move_t *m, vp_vec2_t *pos, double *heading, int32_t *old_id,
+                                     vp_obstacle_t *ob, vp_lcm_error_t *err)
+{
+    if (vp_lcm_pose_from_msg(&m->pose, "move: pose", pos, heading, err) != VP_LCM_OK) {
+        return err->kind;
+    }
+    *old_id = m->old_id;
+    return vp_lcm_obstacle_from_msg(&m->obstacle, "move: obstacle", ob, err);
+}
+
 vp_lcm_reject_t vp_lcm_plan_request_from_msg(const voroplan_plan_request_t *m, vp_vec2_t *start, vp_vec2_t *goal,
                                              vp_diagram_t *diagram, vp_lcm_error_t *err)
 {
     if (!finite2(m->start) || !finite2(m->goal)) {
         return vp_lcm_fail(err, VP_LCM_REJ_VALUE, "plan_request %ld: start, goal: not a finite number",
                            (long)m->request_id);
+    }
+    if (m->map_seq < 0 && m->map_seq != VOROPLAN_PLAN_REQUEST_T_MAP_ANY) {
+        return vp_lcm_fail(err, VP_LCM_REJ_VALUE, "plan_request %ld: map_seq: must be >= 0 or MAP_ANY (-1) (got %ld)",
+                           (long)m->request_id, (long)m->map_seq);
+    }
+    if ((m->flags & ~VOROPLAN_PLAN_REQUEST_T_FLAG_FROM_POSE) != 0) {
+        return vp_lcm_fail(err, VP_LCM_REJ_VALUE, "plan_request %ld: flags: unknown bits 0x%02x", (long)m->request_id,
+                           (unsigned)(uint8_t)m->flags);
     }
     if (m->diagram == VOROPLAN_PLAN_REQUEST_T_DIAGRAM_POWER) {
         *diagram = VP_DIAGRAM_POWER;

@@ -27,7 +27,9 @@
 
 #include "voroplan/voroplan.h"
 #include "voroplan_detection_t.h"
+#include "voroplan_forget_t.h"
 #include "voroplan_map_t.h"
+#include "voroplan_move_t.h"
 #include "voroplan_obstacle_t.h"
 #include "voroplan_path_t.h"
 #include "voroplan_plan_request_t.h"
@@ -72,6 +74,8 @@ vp_lcm_reject_t vp_lcm_fail(vp_lcm_error_t *err, vp_lcm_reject_t kind, const cha
 vp_lcm_reject_t vp_lcm_decode_map(const void *buf, size_t len, voroplan_map_t *out, vp_lcm_error_t *err);
 vp_lcm_reject_t vp_lcm_decode_detection(const void *buf, size_t len, voroplan_detection_t *out,
                                         vp_lcm_error_t *err);
+vp_lcm_reject_t vp_lcm_decode_forget(const void *buf, size_t len, voroplan_forget_t *out, vp_lcm_error_t *err);
+vp_lcm_reject_t vp_lcm_decode_move(const void *buf, size_t len, voroplan_move_t *out, vp_lcm_error_t *err);
 vp_lcm_reject_t vp_lcm_decode_plan_request(const void *buf, size_t len, voroplan_plan_request_t *out,
                                            vp_lcm_error_t *err);
 vp_lcm_reject_t vp_lcm_decode_pose(const void *buf, size_t len, voroplan_pose_t *out, vp_lcm_error_t *err);
@@ -99,7 +103,15 @@ vp_lcm_reject_t vp_lcm_pose_from_msg(const voroplan_pose_t *m, const char *field
 vp_lcm_reject_t vp_lcm_detection_from_msg(const voroplan_detection_t *m, vp_vec2_t *pos, double *heading,
                                           vp_obstacle_t *ob, vp_lcm_error_t *err);
 
-/* A plan request: finite start and goal, a known diagram. */
+/* A removal: its pose (finite) and the obstacle id (whether it is in the map is the daemon's check). */
+vp_lcm_reject_t vp_lcm_forget_from_msg(const voroplan_forget_t *m, vp_vec2_t *pos, double *heading, int32_t *id,
+                                       vp_lcm_error_t *err);
+
+/* A move: its pose, the id removed and the obstacle added. */
+vp_lcm_reject_t vp_lcm_move_from_msg(const voroplan_move_t *m, vp_vec2_t *pos, double *heading, int32_t *old_id,
+                                     vp_obstacle_t *ob, vp_lcm_error_t *err);
+
+/* A plan request: finite start and goal, a known diagram, map_seq >= 0 or MAP_ANY, known flags. */
 vp_lcm_reject_t vp_lcm_plan_request_from_msg(const voroplan_plan_request_t *m, vp_vec2_t *start, vp_vec2_t *goal,
                                              vp_diagram_t *diagram, vp_lcm_error_t *err);
 

@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L /* clock_gettime with -std=c99 */
 #include "vp_lcm_util.h"
 
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -19,6 +20,7 @@ static bool set_name(char *dst, const char *prefix, const char *name)
 bool vp_lcm_channels_default(vp_lcm_channels_t *c, const char *prefix)
 {
     return set_name(c->map, prefix, "MAP") && set_name(c->detection, prefix, "DETECTION") &&
+           set_name(c->forget, prefix, "FORGET") && set_name(c->move, prefix, "MOVE") &&
            set_name(c->plan_request, prefix, "PLAN_REQUEST") && set_name(c->pose, prefix, "POSE") &&
            set_name(c->path, prefix, "PATH") && set_name(c->roadmap, prefix, "ROADMAP") &&
            set_name(c->status, prefix, "STATUS");
@@ -26,8 +28,9 @@ bool vp_lcm_channels_default(vp_lcm_channels_t *c, const char *prefix)
 
 bool vp_lcm_channels_set(vp_lcm_channels_t *c, const char *arg, FILE *err)
 {
-    static const char *const kinds[] = {"map", "detection", "plan_request", "pose", "path", "roadmap", "status"};
-    char *slots[7];
+    static const char *const kinds[] = {"map",  "detection", "plan_request", "pose", "path",
+                                        "roadmap", "status", "forget", "move"};
+    char *slots[9];
     const char *eq = strchr(arg, '=');
     slots[0] = c->map;
     slots[1] = c->detection;
@@ -36,11 +39,13 @@ bool vp_lcm_channels_set(vp_lcm_channels_t *c, const char *arg, FILE *err)
     slots[4] = c->path;
     slots[5] = c->roadmap;
     slots[6] = c->status;
+    slots[7] = c->forget;
+    slots[8] = c->move;
     if (eq == NULL || eq[1] == '\0') {
         fprintf(err, "--channel %s: expected KIND=NAME\n", arg);
         return false;
     }
-    for (int i = 0; i < 7; i++) {
+    for (int i = 0; i < 9; i++) {
         size_t k = strlen(kinds[i]);
         if ((size_t)(eq - arg) == k && strncmp(arg, kinds[i], k) == 0) {
             if (!set_name(slots[i], "", eq + 1)) {
@@ -50,7 +55,7 @@ bool vp_lcm_channels_set(vp_lcm_channels_t *c, const char *arg, FILE *err)
             return true;
         }
     }
-    fprintf(err, "--channel %s: unknown kind (map, detection, plan_request, pose, path, roadmap, status)\n", arg);
+    fprintf(err, "--channel %s: unknown kind (map, detection, forget, move, plan_request, pose, path, roadmap, status)\n", arg);
     return false;
 }
 
@@ -59,11 +64,32 @@ void vp_lcm_channels_usage(FILE *f)
     fputs("  --lcm-url URL        LCM provider (default: $LCM_DEFAULT_URL, else LCM's default\n"
           "                       udpm://239.255.76.67:7667?ttl=0)\n"
           "  --prefix P           channel prefix (default " VP_LCM_DEFAULT_PREFIX "): channels are\n"
-          "                       P" "MAP (map_t), P" "DETECTION (detection_t), P" "PLAN_REQUEST (plan_request_t),\n"
+          "                       P" "MAP (map_t), P" "DETECTION (detection_t), P" "FORGET (forget_t),\n"
+          "                       P" "MOVE (move_t), P" "PLAN_REQUEST (plan_request_t),\n"
           "                       P" "POSE (pose_t), P" "PATH (path_t), P" "ROADMAP (roadmap_t), P" "STATUS (status_t)\n"
-          "  --channel KIND=NAME  one channel's name; KIND is map, detection, plan_request, pose,\n"
-          "                       path, roadmap or status (applied after --prefix)\n",
+          "  --channel KIND=NAME  one channel's name; KIND is map, detection, forget, move,\n"
+          "                       plan_request, pose, path, roadmap or status (applied after --prefix)\n"
+          "  --recv-buf BYTES     UDP receive buffer asked for on a udpm:// URL without recv_buf_size\n"
+          "                       (default 4194304; the kernel caps it at net.core.rmem_max)\n",
           f);
+}
+
+bool vp_lcm_url_with_recv_buf(const char *url, long bytes, char *out, size_t cap)
+{
+    const char *u = url;
+    int n;
+    if (u == NULL) {
+        u = getenv("LCM_DEFAULT_URL");
+    }
+    if (u == NULL || u[0] == '\0') {
+        u = "udpm://239.255.76.67:7667?ttl=0";
+    }
+    if (strncmp(u, "udpm://", 7) != 0 || strstr(u, "recv_buf_size=") != NULL || bytes <= 0) {
+        n = snprintf(out, cap, "%s", u);
+    } else {
+        n = snprintf(out, cap, "%s%crecv_buf_size=%ld", u, strchr(u, '?') != NULL ? '&' : '?', bytes);
+    }
+    return n >= 0 && (size_t)n < cap;
 }
 
 int64_t vp_lcm_utime_now(void)

@@ -20,6 +20,8 @@ extern "C" {
 typedef struct {
     char map[VP_LCM_CHANNEL_MAX];          /* map_t           robot / map server -> daemon */
     char detection[VP_LCM_CHANNEL_MAX];    /* detection_t     sensor -> daemon */
+    char forget[VP_LCM_CHANNEL_MAX];       /* forget_t        sensor -> daemon */
+    char move[VP_LCM_CHANNEL_MAX];         /* move_t          sensor -> daemon */
     char plan_request[VP_LCM_CHANNEL_MAX]; /* plan_request_t  robot -> daemon */
     char pose[VP_LCM_CHANNEL_MAX];         /* pose_t          robot -> daemon (and watchers) */
     char path[VP_LCM_CHANNEL_MAX];         /* path_t          daemon -> robot */
@@ -27,16 +29,27 @@ typedef struct {
     char status[VP_LCM_CHANNEL_MAX];       /* status_t        daemon -> everyone */
 } vp_lcm_channels_t;
 
-/* Fill every channel with prefix + MAP, DETECTION, PLAN_REQUEST, POSE, PATH, ROADMAP, STATUS.
+/* Fill every channel with prefix + MAP, DETECTION, FORGET, MOVE, PLAN_REQUEST, POSE, PATH, ROADMAP,
+ * STATUS.
  * Returns false when a name would be too long. */
 bool vp_lcm_channels_default(vp_lcm_channels_t *c, const char *prefix);
 
-/* Apply "--channel KIND=NAME" (KIND: map, detection, plan_request, pose, path, roadmap, status).
+/* Apply "--channel KIND=NAME" (KIND: map, detection, forget, move, plan_request, pose, path,
+ * roadmap, status).
  * Returns false (with a one-line message on err) for an unknown kind or a bad name. */
 bool vp_lcm_channels_set(vp_lcm_channels_t *c, const char *kind_eq_name, FILE *err);
 
 /* The usage lines that document the channel options and their defaults. */
 void vp_lcm_channels_usage(FILE *f);
+
+/* The receive buffer the programs ask the kernel for on a udpm:// URL (LCM's recv_buf_size): a map
+ * of 12000 obstacles is about 400 KB, the kernel's default buffer (rmem_default, often 208 KB) loses
+ * such a message. The kernel caps the value at net.core.rmem_max. */
+#define VP_LCM_RECV_BUF_DEFAULT 4194304
+
+/* The URL to give lcm_create: url (or $LCM_DEFAULT_URL, or LCM's default udpm URL) with
+ * recv_buf_size=bytes added when it is a udpm:// URL without one. Returns false if it does not fit. */
+bool vp_lcm_url_with_recv_buf(const char *url, long bytes, char *out, size_t cap);
 
 /* Wall clock in microseconds since the epoch (LCM's utime), and a monotonic clock in microseconds. */
 int64_t vp_lcm_utime_now(void);

@@ -4,6 +4,11 @@
  * replans from the detection's pose, a plan_request_t plans. After every change it publishes a path_t
  * and a roadmap_t; a status_t goes out at a steady rate. Every message is validated at the edge
  * (vp_lcm_convert.h): a bad one is rejected, counted, logged in one line, and changes nothing.
+ * A forget_t removes an obstacle, a move_t removes one and adds one as one change. A path answers the
+ * request it names on the map it names: a request waits for its map, a new map ends a request that
+ * named another one (docs/lcm-protocol.md). With --journal FILE every accepted map, detection,
+ * removal, move and request is appended to the journal (vp_journal.h) before it is acted on; at start
+ * the journal is replayed and the path it gave is published again (docs/journal.md).
  * See --help and README.md "The LCM system".
  */
 #define _POSIX_C_SOURCE 200809L /* sigaction with -std=c99 */
@@ -17,6 +22,7 @@
 #include <lcm/lcm.h>
 
 #include "voroplan/voroplan.h"
+#include "vp_journal.h"
 #include "vp_lcm_convert.h"
 #include "vp_lcm_util.h"
 
@@ -37,12 +43,26 @@ typedef struct {
     vp_diagram_t diagram;  /* of the map held (or of the next one) */
     bool have_request;
     int32_t request_id;
+    int32_t req_map_seq;   /* the map the request names, or MAP_ANY */
+    bool req_answered;     /* the request has been answered on its map (a new map then ends it) */
     vp_vec2_t goal;
     vp_vec2_t cur;         /* where the robot is: the request's start, then poses and detections */
+    bool have_pose;
 
-    int32_t last_det_seq;  /* the last detection added, -1: none */
-    int32_t last_det_id;
+    int32_t last_det_seq;  /* the last change (detection, forget, move) applied, -1: none */
+    int32_t last_det_id;   /* its obstacle id (the new one for a move) */
+    uint8_t last_det_kind; /* its VP_JREC_* type */
+    int32_t last_answer;   /* detection_seq of the last path planned (-1: a map or request) */
     int64_t handled, rejected_kind[6];
+    int64_t duplicates, maps_missed, changes_missed, requests_dropped;
+
+    /* the journal */
+    const char *journal_path;
+    vp_journal_t jn;
+    bool journal_on, replaying;
+    unsigned journal_batch;
+    uint64_t journal_max;
+    int64_t journal_replayed, journal_dropped;
     int64_t paths_published;
     int32_t path_seq, roadmap_seq, status_seq;
     double last_latency_us;
@@ -81,6 +101,15 @@ static void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user);
 static void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *user);
 static void on_plan_request(const lcm_recv_buf_t *rb, const char *channel, void *user);
 static void on_pose(const lcm_recv_buf_t *rb, const char *channel, void *user);
+static void on_forget(const lcm_recv_buf_t *rb, const char *channel, void *user);
+static void on_move(const lcm_recv_buf_t *rb, const char *channel, void *user);
+static bool request_live(const daemon_t *d);
+static bool journal_log(daemon_t *d, uint8_t type, const void *buf, size_t len, const char *channel);
+static void journal_after(daemon_t *d);
+static int journal_start(daemon_t *d, bool check_only);
+static bool same_obstacle(const vp_obstacle_t *a, const vp_obstacle_t *b);
+static bool change_is_repeat(daemon_t *d, uint8_t kind, int32_t seq, int32_t id);
+static void change_seen(daemon_t *d, uint8_t kind, int32_t seq, int32_t id);
 
 /* ---- helpers --------------------------------------------------------------------------------- */
 
@@ -92,13 +121,16 @@ static void on_signal(int sig)
 
 static void usage(FILE *f)
 {
-    fputs("usage: vp_daemon [--lcm-url URL] [--prefix P] [--channel KIND=NAME]... [--status-hz HZ]\n"
-          "                 [--diagram power|voronoi] [--no-shortcut] [--exit-after SECONDS] [--quiet]\n"
+    fputs("usage: vp_daemon [--lcm-url URL] [--recv-buf BYTES] [--prefix P] [--channel KIND=NAME]...\n"
+          "                 [--status-hz HZ] [--diagram power|voronoi] [--no-shortcut] [--exit-after SECONDS]\n"
+          "                 [--journal FILE [--journal-batch N] [--journal-max-bytes B] [--journal-check]]\n"
+          "                 [--quiet]\n"
           "\n"
           "The voroplan planner as an LCM service. It subscribes to MAP (map_t: build the map),\n"
           "DETECTION (detection_t: add the obstacle locally, replan from the detection's pose to the\n"
-          "last request's goal), PLAN_REQUEST (plan_request_t: plan; a different diagram rebuilds the\n"
-          "map in it) and POSE (pose_t: the robot's position, the start of replans after a new map).\n"
+          "last request's goal), FORGET (forget_t: remove an obstacle, replan), MOVE (move_t: remove one\n"
+          "and add one as one change, replan), PLAN_REQUEST (plan_request_t: plan on the map it names; a\n"
+          "different diagram rebuilds the map in it) and POSE (pose_t: the robot's position).\n"
           "It publishes PATH (path_t) and ROADMAP (roadmap_t) after every change and STATUS (status_t)\n"
           "at --status-hz (default 5). A message that fails validation (decoding, counts, NaN, radius,\n"
           "polygon, duplicate id, no map yet) is rejected, counted in status_t.rejected_*, logged as one\n"
@@ -110,9 +142,18 @@ static void usage(FILE *f)
           "  --diagram D          diagram of a map before any request asks for one (default power)\n"
           "  --no-shortcut        publish roadmap paths (no string pulling)\n"
           "  --exit-after S       exit after S seconds (a guard for scripts; default never)\n"
+          "  --journal FILE       append every accepted map, detection, removal, move and request to FILE\n"
+          "                       before acting on it; at start replay FILE and publish its path again\n"
+          "                       (docs/journal.md). A torn tail is dropped, a corrupt record stops the\n"
+          "                       replay there (the file is kept as FILE.bad); one warning line each\n"
+          "  --journal-batch N    fsync every N records (default 1: every record; N > 1 may lose up to\n"
+          "                       N-1 records on a power loss, never on a process crash)\n"
+          "  --journal-max-bytes B  past B bytes write a snapshot into a new journal (default 67108864)\n"
+          "  --journal-check      replay FILE, print what it holds, exit (FILE is not changed)\n"
           "  --quiet              log rejections and errors only\n"
           "\n"
-          "Exit: 0 on SIGINT/SIGTERM or --exit-after, 2 on a usage error, 1 if LCM cannot start.\n",
+          "Exit: 0 on SIGINT/SIGTERM or --exit-after, 2 on a usage error, 1 if LCM or the journal cannot\n"
+          "start.\n",
           f);
 }
 
@@ -166,6 +207,13 @@ static void publish_status(daemon_t *d)
     s.rejected_state = d->rejected_kind[VP_LCM_REJ_STATE];
     s.paths_published = d->paths_published;
     s.last_latency_us = d->last_latency_us;
+    s.duplicates = d->duplicates;
+    s.maps_missed = d->maps_missed;
+    s.changes_missed = d->changes_missed;
+    s.requests_dropped = d->requests_dropped;
+    s.journal_written = (int64_t)d->jn.written;
+    s.journal_replayed = d->journal_replayed;
+    s.journal_dropped = d->journal_dropped;
     s.last_error = d->last_error;
     if (voroplan_status_t_publish(d->lcm, d->ch.status, &s) != 0) {
         fprintf(stderr, DAEMON_NAME ": publishing %s failed\n", d->ch.status);
@@ -177,6 +225,9 @@ static void publish_roadmap(daemon_t *d)
     const vp_roadmap_t *rm = &g_planner.rm;
     voroplan_roadmap_t m;
     int32_t np = 0, ne = 0, nc = 0;
+    if (d->replaying || d->lcm == NULL) {
+        return;
+    }
     memset(&m, 0, sizeof m);
     for (vp_idx_t i = 0; i < rm->n_pts; i++) {
         g_rm_remap[i] = -1;
@@ -236,7 +287,7 @@ static void publish_path(daemon_t *d, int8_t status, const char *reason, int32_t
     m.utime = vp_lcm_utime_now();
     m.seq = ++d->path_seq;
     m.request_id = d->request_id;
-    m.map_seq = d->map_seq;
+    m.map_seq = d->map_seq; /* request_live(): the map the request names (or any map, MAP_ANY) */
     m.detection_seq = detection_seq;
     m.status = status;
     m.reason = (char *)(reason != NULL ? reason : "");
@@ -274,8 +325,17 @@ static void publish_path(daemon_t *d, int8_t status, const char *reason, int32_t
 static void plan_and_publish(daemon_t *d, int32_t detection_seq, double t0)
 {
     char reason[160];
-    vp_err_t e = vp_planner_plan(&g_planner, d->cur, d->goal, &d->opts, &g_path);
+    vp_err_t e;
     int8_t st;
+    if (!request_live(d)) {
+        return;
+    }
+    d->last_answer = detection_seq;
+    d->req_answered = true;
+    if (d->replaying || d->lcm == NULL) {
+        return; /* the path is published once, at the end of the replay */
+    }
+    e = vp_planner_plan(&g_planner, d->cur, d->goal, &d->opts, &g_path);
     if (e == VP_OK) {
         g_path.pts[0] = d->cur; /* the path starts where the robot stands, exactly */
         publish_path(d, VOROPLAN_PATH_T_STATUS_OK, "", detection_seq, t0);
@@ -327,6 +387,369 @@ static vp_err_t rebuild_as(daemon_t *d, const vp_planner_cfg_t *cfg, const vp_ob
     return e;
 }
 
+/* ---- requests and changes -------------------------------------------------------------------- */
+
+/* the request is answered on the map held: it names this map (or any map) */
+static bool request_live(const daemon_t *d)
+{
+    return d->have_request && d->have_map &&
+           (d->req_map_seq == VOROPLAN_PLAN_REQUEST_T_MAP_ANY || d->req_map_seq == d->map_seq);
+}
+
+static bool same_obstacle(const vp_obstacle_t *a, const vp_obstacle_t *b)
+{
+    if (a->id != b->id || a->shape != b->shape) {
+        return false;
+    }
+    if (a->shape == VP_SHAPE_CIRCLE) {
+        return a->circle.c.x == b->circle.c.x && a->circle.c.y == b->circle.c.y && a->circle.r == b->circle.r;
+    }
+    if (a->n_verts != b->n_verts) {
+        return false;
+    }
+    for (int i = 0; i < a->n_verts; i++) {
+        if (a->verts[i].x != b->verts[i].x || a->verts[i].y != b->verts[i].y) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* the change with this seq was the last one applied: it came again (its path was lost) */
+static bool change_is_repeat(daemon_t *d, uint8_t kind, int32_t seq, int32_t id)
+{
+    return d->last_det_seq >= 0 && seq == d->last_det_seq && kind == d->last_det_kind && id == d->last_det_id;
+}
+
+static void change_seen(daemon_t *d, uint8_t kind, int32_t seq, int32_t id)
+{
+    if (d->last_det_seq >= 0 && seq > d->last_det_seq + 1) {
+        d->changes_missed += (int64_t)seq - d->last_det_seq - 1; /* changes this daemon never heard */
+    }
+    d->last_det_seq = seq;
+    d->last_det_id = id;
+    d->last_det_kind = kind;
+}
+
+/* ---- the journal ----------------------------------------------------------------------------- */
+
+/* Append the message before it is acted on. False (the message rejected) if it cannot be written. */
+static bool journal_log(daemon_t *d, uint8_t type, const void *buf, size_t len, const char *channel)
+{
+    char msg[VP_LCM_REASON_MAX];
+    vp_lcm_error_t err;
+    if (!d->journal_on || d->replaying) {
+        return true;
+    }
+    if (vp_journal_append(&d->jn, type, buf, (uint32_t)len, msg, sizeof msg) != 0) {
+        vp_lcm_fail(&err, VP_LCM_REJ_STATE, "journal: %s: the message is not applied", msg);
+        reject(d, channel, &err);
+        return false;
+    }
+    return true;
+}
+
+static void put32(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)v;
+    p[1] = (uint8_t)(v >> 8);
+    p[2] = (uint8_t)(v >> 16);
+    p[3] = (uint8_t)(v >> 24);
+}
+
+static uint32_t get32(const uint8_t *p)
+{
+    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
+}
+
+static void put_f64(uint8_t *p, double x)
+{
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    put32(p, (uint32_t)u);
+    put32(p + 4, (uint32_t)(u >> 32));
+}
+
+static double get_f64(const uint8_t *p)
+{
+    uint64_t u = (uint64_t)get32(p) | ((uint64_t)get32(p + 4) << 32);
+    double x;
+    memcpy(&x, &u, sizeof x);
+    return x;
+}
+
+#define SNAP_FIXED 37u /* version, diagram, have_map, have_request, req_answered, cur (2 f64), 4 i32 */
+
+/* The snapshot record: the whole state in one payload (docs/journal.md):
+ *   u8 version (1), u8 diagram, u8 have_map, u8 have_request, u8 req_answered, f64 cur.x, f64 cur.y,
+ *   i32 last_det_seq, i32 last_det_id, i32 last_det_kind, i32 last_answer,
+ *   u32 n, map_t bytes [n] (the map held: its config and obstacles, seq = map_seq), u32 n,
+ *   plan_request_t bytes [n] (the request: id, map it names, start = cur, goal, diagram; n = 0 if none)
+ * Returns a malloc'ed buffer, or NULL. */
+static uint8_t *snapshot_payload(daemon_t *d, uint32_t *len)
+{
+    size_t n = g_planner.n_obst, pos;
+    vp_lcm_obstacle_buf_t *bufs = calloc(n > 0 ? n : 1u, sizeof *bufs);
+    voroplan_obstacle_t *obs = calloc(n > 0 ? n : 1u, sizeof *obs);
+    voroplan_map_t m;
+    voroplan_plan_request_t r;
+    int map_len = 0, req_len = 0;
+    uint8_t *out = NULL;
+    if (bufs == NULL || obs == NULL) {
+        goto done;
+    }
+    for (size_t i = 0; i < n; i++) {
+        vp_lcm_obstacle_to_msg(&g_planner.obst[i], &bufs[i]);
+        obs[i] = bufs[i].msg;
+        obs[i].vertices = bufs[i].rows;
+    }
+    memset(&m, 0, sizeof m);
+    m.seq = d->map_seq;
+    m.ws_min[0] = (double)g_planner.cfg.ws_min.x;
+    m.ws_min[1] = (double)g_planner.cfg.ws_min.y;
+    m.ws_max[0] = (double)g_planner.cfg.ws_max.x;
+    m.ws_max[1] = (double)g_planner.cfg.ws_max.y;
+    m.robot_radius = (double)g_planner.cfg.robot_radius;
+    m.safety = (double)g_planner.cfg.safety;
+    m.n_obstacles = (int32_t)n;
+    m.obstacles = obs;
+    memset(&r, 0, sizeof r);
+    r.request_id = d->request_id;
+    r.map_seq = d->req_map_seq;
+    r.start[0] = (double)d->cur.x;
+    r.start[1] = (double)d->cur.y;
+    r.goal[0] = (double)d->goal.x;
+    r.goal[1] = (double)d->goal.y;
+    r.diagram = d->diagram == VP_DIAGRAM_VORONOI ? VOROPLAN_PLAN_REQUEST_T_DIAGRAM_VORONOI
+                                                 : VOROPLAN_PLAN_REQUEST_T_DIAGRAM_POWER;
+    if (d->have_map) {
+        map_len = voroplan_map_t_encoded_size(&m);
+    }
+    if (d->have_request) {
+        req_len = voroplan_plan_request_t_encoded_size(&r);
+    }
+    out = malloc(SNAP_FIXED + 8u + (size_t)map_len + (size_t)req_len);
+    if (out == NULL) {
+        goto done;
+    }
+    out[0] = 1;
+    out[1] = d->diagram == VP_DIAGRAM_VORONOI ? 1 : 0;
+    out[2] = d->have_map;
+    out[3] = d->have_request;
+    out[4] = d->req_answered;
+    put_f64(out + 5, (double)d->cur.x);
+    put_f64(out + 13, (double)d->cur.y);
+    put32(out + 21, (uint32_t)d->last_det_seq);
+    put32(out + 25, (uint32_t)d->last_det_id);
+    put32(out + 29, (uint32_t)d->last_det_kind);
+    put32(out + 33, (uint32_t)d->last_answer);
+    pos = SNAP_FIXED;
+    put32(out + pos, (uint32_t)map_len);
+    pos += 4;
+    if (map_len > 0 && voroplan_map_t_encode(out + pos, 0, map_len, &m) != map_len) {
+        free(out);
+        out = NULL;
+        goto done;
+    }
+    pos += (size_t)map_len;
+    put32(out + pos, (uint32_t)req_len);
+    pos += 4;
+    if (req_len > 0 && voroplan_plan_request_t_encode(out + pos, 0, req_len, &r) != req_len) {
+        free(out);
+        out = NULL;
+        goto done;
+    }
+    pos += (size_t)req_len;
+    *len = (uint32_t)pos;
+done:
+    free(bufs);
+    free(obs);
+    return out;
+}
+
+/* Replay a snapshot payload (validated like the messages it holds). False: malformed. */
+static bool snapshot_replay(daemon_t *d, const uint8_t *p, uint32_t len)
+{
+    lcm_recv_buf_t rb;
+    uint32_t map_len, req_len;
+    int32_t det_seq, det_id, det_kind, answer;
+    double cx, cy;
+    if (len < SNAP_FIXED + 8u || p[0] != 1 || p[1] > 1 || p[2] > 1 || p[3] > 1 || p[4] > 1) {
+        return false;
+    }
+    map_len = get32(p + SNAP_FIXED);
+    if (map_len > len - SNAP_FIXED - 8u) {
+        return false;
+    }
+    req_len = get32(p + SNAP_FIXED + 4u + map_len);
+    if (req_len != len - SNAP_FIXED - 8u - map_len || (p[2] != 0) != (map_len > 0) || (p[3] != 0) != (req_len > 0)) {
+        return false;
+    }
+    cx = get_f64(p + 5);
+    cy = get_f64(p + 13);
+    det_seq = (int32_t)get32(p + 21);
+    det_id = (int32_t)get32(p + 25);
+    det_kind = (int32_t)get32(p + 29);
+    answer = (int32_t)get32(p + 33);
+    if (!isfinite(cx) || !isfinite(cy) || det_kind < 0 || det_kind > VP_JREC_LAST) {
+        return false;
+    }
+    d->diagram = p[1] == 1 ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
+    memset(&rb, 0, sizeof rb);
+    if (map_len > 0) {
+        int64_t before = rejected_total(d);
+        rb.data = (void *)(p + SNAP_FIXED + 4u);
+        rb.data_size = map_len;
+        on_map(&rb, "journal snapshot", d);
+        if (rejected_total(d) != before) {
+            return false;
+        }
+    }
+    if (req_len > 0) {
+        int64_t before = rejected_total(d);
+        rb.data = (void *)(p + SNAP_FIXED + 8u + map_len);
+        rb.data_size = req_len;
+        on_plan_request(&rb, "journal snapshot", d);
+        if (rejected_total(d) != before) {
+            return false;
+        }
+    }
+    d->cur.x = (vp_real)cx;
+    d->cur.y = (vp_real)cy;
+    d->have_pose = true;
+    d->req_answered = p[4] != 0;
+    d->last_det_seq = det_seq;
+    d->last_det_id = det_id;
+    d->last_det_kind = (uint8_t)det_kind;
+    d->last_answer = answer;
+    return true;
+}
+
+/* After a record was acted on: past the size limit, the state goes into a new journal (snapshot). */
+static void journal_after(daemon_t *d)
+{
+    char msg[VP_LCM_REASON_MAX];
+    uint32_t len = 0;
+    uint8_t *snap;
+    vp_jrec_t rec;
+    if (!d->journal_on || d->replaying || d->jn.size <= d->journal_max) {
+        return;
+    }
+    snap = snapshot_payload(d, &len);
+    if (snap == NULL) {
+        fprintf(stderr, DAEMON_NAME ": journal: out of memory for a snapshot; the journal keeps growing\n");
+        return;
+    }
+    rec.type = VP_JREC_SNAPSHOT;
+    rec.payload = snap;
+    rec.len = len;
+    if (vp_journal_replace(&d->jn, &rec, 1, msg, sizeof msg) != 0) {
+        fprintf(stderr, DAEMON_NAME ": journal: snapshot failed: %s\n", msg);
+    } else if (!d->quiet) {
+        fprintf(stderr, DAEMON_NAME ": journal: snapshot of %u bytes (%u obstacles) into a new %s\n", (unsigned)len,
+                (unsigned)(d->have_map ? g_planner.n_obst : 0), d->jn.path);
+    }
+    free(snap);
+}
+
+static bool replay_record(void *user, uint8_t type, uint32_t seq, const uint8_t *payload, uint32_t len)
+{
+    daemon_t *d = user;
+    lcm_recv_buf_t rb;
+    (void)seq;
+    memset(&rb, 0, sizeof rb);
+    rb.data = (void *)payload;
+    rb.data_size = len;
+    d->journal_replayed++;
+    switch (type) {
+    case VP_JREC_MAP: on_map(&rb, "journal map", d); break;
+    case VP_JREC_DETECTION: on_detection(&rb, "journal detection", d); break;
+    case VP_JREC_FORGET: on_forget(&rb, "journal forget", d); break;
+    case VP_JREC_MOVE: on_move(&rb, "journal move", d); break;
+    case VP_JREC_REQUEST: on_plan_request(&rb, "journal plan_request", d); break;
+    case VP_JREC_SNAPSHOT:
+        if (!snapshot_replay(d, payload, len)) {
+            fprintf(stderr, DAEMON_NAME ": journal: the snapshot (record seq %lu) is malformed: replay stops there\n",
+                    (unsigned long)seq);
+            d->journal_replayed--;
+            return false;
+        }
+        break;
+    default: break;
+    }
+    return true;
+}
+
+/* Replay the journal, then open it for appending (check_only: print and leave the file alone).
+ * Returns 0, or 1 if the journal cannot be used. */
+static int journal_start(daemon_t *d, bool check_only)
+{
+    char msg[VP_LCM_REASON_MAX];
+    uint8_t *buf = NULL;
+    size_t len = 0;
+    vp_jscan_t sc;
+    uint64_t keep;
+    bool moved = false;
+    if (vp_journal_read_file(d->journal_path, &buf, &len, msg, sizeof msg) != 0) {
+        fprintf(stderr, DAEMON_NAME ": journal: %s\n", msg);
+        return 1;
+    }
+    d->replaying = true;
+    vp_journal_scan(buf, len, replay_record, d, &sc);
+    d->replaying = false;
+    keep = sc.valid_end;
+    if (sc.status == VP_JSCAN_TORN || sc.status == VP_JSCAN_CORRUPT || sc.status == VP_JSCAN_BADHEAD ||
+        sc.status == VP_JSCAN_STOPPED) {
+        d->journal_dropped++;
+        fprintf(stderr, DAEMON_NAME ": warning: %s: %s\n", d->journal_path, sc.msg);
+    }
+    if (check_only) {
+        printf("journal %s: %zu bytes, %s, %lld records replayed (seq %lu..%lu), %lld dropped; map %s (seq %ld, %u "
+               "obstacles), request %s\n",
+               d->journal_path, len,
+               sc.status == VP_JSCAN_OK ? "ok" : sc.status == VP_JSCAN_EMPTY ? "empty" : sc.status == VP_JSCAN_TORN ? "torn tail" : "corrupt",
+               (long long)d->journal_replayed, (unsigned long)sc.first_seq, (unsigned long)sc.last_seq,
+               (long long)d->journal_dropped, d->have_map ? "built" : "none", (long)d->map_seq,
+               (unsigned)(d->have_map ? g_planner.n_obst : 0), d->have_request ? "held" : "none");
+        free(buf);
+        return 0;
+    }
+    if (sc.status == VP_JSCAN_CORRUPT || sc.status == VP_JSCAN_BADHEAD || sc.status == VP_JSCAN_STOPPED) {
+        /* keep the evidence; the valid prefix goes on in a new journal (a snapshot just below) */
+        char bad[4096 + 8];
+        snprintf(bad, sizeof bad, "%s.bad", d->journal_path);
+        if (rename(d->journal_path, bad) != 0) {
+            fprintf(stderr, DAEMON_NAME ": journal: cannot move the corrupt %s aside to %s: %s\n", d->journal_path, bad,
+                    strerror(errno));
+            free(buf);
+            return 1;
+        }
+        fprintf(stderr, DAEMON_NAME ": journal: the corrupt journal is kept as %s\n", bad);
+        keep = 0;
+        moved = true;
+    }
+    free(buf);
+    if (vp_journal_open(&d->jn, d->journal_path, keep, sc.records > 0 ? sc.last_seq + 1u : 1u, d->journal_batch, msg,
+                        sizeof msg) != 0) {
+        fprintf(stderr, DAEMON_NAME ": journal: %s\n", msg);
+        return 1;
+    }
+    d->journal_on = true;
+    d->jn.written = 0;
+    if (moved && (d->have_map || d->have_request)) {
+        uint64_t max = d->journal_max;
+        d->journal_max = 0; /* force the snapshot now */
+        journal_after(d);
+        d->journal_max = max;
+    }
+    if (!d->quiet) {
+        fprintf(stderr, DAEMON_NAME ": journal %s: %lld records replayed, %lld dropped; map %s (seq %ld, %u obstacles)\n",
+                d->journal_path, (long long)d->journal_replayed, (long long)d->journal_dropped,
+                d->have_map ? "built" : "none", (long)d->map_seq, (unsigned)(d->have_map ? g_planner.n_obst : 0));
+    }
+    return 0;
+}
+
 /* ---- handlers -------------------------------------------------------------------------------- */
 
 static void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user)
@@ -349,6 +772,10 @@ static void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user)
         reject(d, channel, &err);
         return;
     }
+    if (!journal_log(d, VP_JREC_MAP, rb->data, rb->data_size, channel)) {
+        voroplan_map_t_decode_cleanup(&m);
+        return;
+    }
     e = rebuild_as(d, &cfg, g_obst, n);
     if (e != VP_OK) {
         vp_lcm_fail(&err, kind_of(e), "map %ld: building %zu obstacles: %s; the previous map is kept", (long)m.seq, n,
@@ -363,13 +790,51 @@ static void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user)
     d->handled++;
     voroplan_map_t_decode_cleanup(&m);
     if (!d->quiet) {
-        fprintf(stderr, DAEMON_NAME ": map %ld: %zu obstacles, built (%s diagram) in %.0f us\n", (long)d->map_seq, n,
+        fprintf(stderr, DAEMON_NAME ": %smap %ld: %zu obstacles, built (%s diagram) in %.0f us\n",
+                d->replaying ? "replay: " : "", (long)d->map_seq, n,
                 d->diagram == VP_DIAGRAM_VORONOI ? "voronoi" : "power", vp_lcm_mono_us() - t0);
     }
-    publish_roadmap(d);
-    if (d->have_request) {
-        plan_and_publish(d, -1, t0);
+    if (d->have_request && !request_live(d) && d->req_answered) {
+        /* the request was answered on another map: it is over, never answered on this one */
+        d->requests_dropped++;
+        d->have_request = false;
+        if (!d->quiet) {
+            fprintf(stderr, DAEMON_NAME ": request %ld (map %ld) ended by map %ld\n", (long)d->request_id,
+                    (long)d->req_map_seq, (long)d->map_seq);
+        }
     }
+    publish_roadmap(d);
+    plan_and_publish(d, -1, t0); /* a request waiting for this map, or one for any map */
+    journal_after(d);
+}
+
+/* Shared by detection and move: add ob (the map stays built). */
+static vp_err_t add_built(const vp_obstacle_t *ob)
+{
+    vp_err_t e = vp_planner_add_obstacle(&g_planner, ob);
+    if (e == VP_OK && !g_planner.built) {
+        e = vp_planner_build(&g_planner); /* the library left it unbuilt: make it whole again */
+    }
+    return e;
+}
+
+static vp_err_t remove_built(int32_t id)
+{
+    vp_err_t e = vp_planner_remove_obstacle(&g_planner, id);
+    if (e == VP_OK && !g_planner.built) {
+        e = vp_planner_build(&g_planner);
+    }
+    return e;
+}
+
+static void answer_repeat(daemon_t *d, int32_t seq, vp_vec2_t pos, double t0)
+{
+    /* the sensor sent it again (its path was lost, or it restarted): the same replan, nothing applied */
+    d->handled++;
+    d->duplicates++;
+    d->cur = pos;
+    d->have_pose = true;
+    plan_and_publish(d, seq, t0);
 }
 
 static void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *user)
@@ -381,6 +846,7 @@ static void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *us
     vp_obstacle_t ob;
     vp_vec2_t pos;
     double heading;
+    vp_idx_t k;
     vp_err_t e;
     if (vp_lcm_decode_detection(rb->data, rb->data_size, &m, &err) != VP_LCM_OK) {
         reject(d, channel, &err);
@@ -397,19 +863,22 @@ static void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *us
         reject(d, channel, &err);
         return;
     }
-    if (m.seq == d->last_det_seq && ob.id == d->last_det_id && d->last_det_seq >= 0) {
-        /* the sensor sent it again (its path was lost): the same replan, nothing added */
-        d->handled++;
-        d->cur = pos;
-        if (d->have_request) {
-            plan_and_publish(d, m.seq, t0);
-        }
+    k = vp_planner_find_obstacle(&g_planner, ob.id);
+    if (change_is_repeat(d, VP_JREC_DETECTION, m.seq, ob.id) ||
+        (k != VP_NONE && same_obstacle(&g_planner.obst[k], &ob))) {
+        answer_repeat(d, m.seq, pos, t0); /* an obstacle known exactly so: answered, not added twice */
         return;
     }
-    e = vp_planner_add_obstacle(&g_planner, &ob);
-    if (e == VP_OK && !g_planner.built) {
-        e = vp_planner_build(&g_planner); /* the library left it unbuilt: make it whole again */
+    if (k != VP_NONE) {
+        vp_lcm_fail(&err, VP_LCM_REJ_DUPLICATE, "detection %ld: obstacle %ld: %s; map unchanged", (long)m.seq,
+                    (long)ob.id, vp_strerror(VP_ERR_DUPLICATE));
+        reject(d, channel, &err);
+        return;
     }
+    if (!journal_log(d, VP_JREC_DETECTION, rb->data, rb->data_size, channel)) {
+        return;
+    }
+    e = add_built(&ob);
     if (e != VP_OK) {
         vp_lcm_fail(&err, kind_of(e), "detection %ld: obstacle %ld: %s; map unchanged", (long)m.seq, (long)ob.id,
                     vp_strerror(e));
@@ -418,16 +887,148 @@ static void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *us
     }
     d->handled++;
     d->cur = pos;
-    d->last_det_seq = m.seq;
-    d->last_det_id = ob.id;
-    if (!d->quiet) {
+    d->have_pose = true;
+    change_seen(d, VP_JREC_DETECTION, m.seq, ob.id);
+    if (!d->quiet && !d->replaying) {
         fprintf(stderr, DAEMON_NAME ": detection %ld: obstacle %ld added at [%.3f, %.3f] (%u obstacles)\n", (long)m.seq,
                 (long)ob.id, (double)pos.x, (double)pos.y, (unsigned)g_planner.n_obst);
     }
-    if (d->have_request) {
-        plan_and_publish(d, m.seq, t0);
-    }
+    plan_and_publish(d, m.seq, t0);
     publish_roadmap(d);
+    journal_after(d);
+}
+
+static void on_forget(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    daemon_t *d = user;
+    double t0 = vp_lcm_mono_us();
+    voroplan_forget_t m;
+    vp_lcm_error_t err;
+    vp_vec2_t pos;
+    double heading;
+    int32_t id;
+    vp_err_t e;
+    if (vp_lcm_decode_forget(rb->data, rb->data_size, &m, &err) != VP_LCM_OK) {
+        reject(d, channel, &err);
+        return;
+    }
+    voroplan_forget_t_decode_cleanup(&m);
+    if (vp_lcm_forget_from_msg(&m, &pos, &heading, &id, &err) != VP_LCM_OK) {
+        reject(d, channel, &err);
+        return;
+    }
+    if (!d->have_map) {
+        vp_lcm_fail(&err, VP_LCM_REJ_STATE, "forget %ld (obstacle %ld): no map yet", (long)m.seq, (long)id);
+        reject(d, channel, &err);
+        return;
+    }
+    if (change_is_repeat(d, VP_JREC_FORGET, m.seq, id)) {
+        answer_repeat(d, m.seq, pos, t0);
+        return;
+    }
+    if (vp_planner_find_obstacle(&g_planner, id) == VP_NONE) {
+        vp_lcm_fail(&err, VP_LCM_REJ_STATE, "forget %ld: obstacle %ld is not in the map", (long)m.seq, (long)id);
+        reject(d, channel, &err);
+        return;
+    }
+    if (!journal_log(d, VP_JREC_FORGET, rb->data, rb->data_size, channel)) {
+        return;
+    }
+    e = remove_built(id);
+    if (e != VP_OK) {
+        vp_lcm_fail(&err, kind_of(e), "forget %ld: obstacle %ld: %s; map unchanged", (long)m.seq, (long)id,
+                    vp_strerror(e));
+        reject(d, channel, &err);
+        return;
+    }
+    d->handled++;
+    d->cur = pos;
+    d->have_pose = true;
+    change_seen(d, VP_JREC_FORGET, m.seq, id);
+    if (!d->quiet && !d->replaying) {
+        fprintf(stderr, DAEMON_NAME ": forget %ld: obstacle %ld removed (%u obstacles)\n", (long)m.seq, (long)id,
+                (unsigned)g_planner.n_obst);
+    }
+    plan_and_publish(d, m.seq, t0);
+    publish_roadmap(d);
+    journal_after(d);
+}
+
+static void on_move(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    daemon_t *d = user;
+    double t0 = vp_lcm_mono_us();
+    voroplan_move_t m;
+    vp_lcm_error_t err;
+    vp_obstacle_t ob, old;
+    vp_vec2_t pos;
+    double heading;
+    int32_t old_id;
+    vp_idx_t k;
+    vp_err_t e;
+    if (vp_lcm_decode_move(rb->data, rb->data_size, &m, &err) != VP_LCM_OK) {
+        reject(d, channel, &err);
+        return;
+    }
+    if (vp_lcm_move_from_msg(&m, &pos, &heading, &old_id, &ob, &err) != VP_LCM_OK) {
+        voroplan_move_t_decode_cleanup(&m);
+        reject(d, channel, &err);
+        return;
+    }
+    voroplan_move_t_decode_cleanup(&m);
+    if (!d->have_map) {
+        vp_lcm_fail(&err, VP_LCM_REJ_STATE, "move %ld (obstacle %ld): no map yet", (long)m.seq, (long)old_id);
+        reject(d, channel, &err);
+        return;
+    }
+    if (change_is_repeat(d, VP_JREC_MOVE, m.seq, ob.id)) {
+        answer_repeat(d, m.seq, pos, t0);
+        return;
+    }
+    k = vp_planner_find_obstacle(&g_planner, old_id);
+    if (k == VP_NONE) {
+        vp_lcm_fail(&err, VP_LCM_REJ_STATE, "move %ld: obstacle %ld is not in the map", (long)m.seq, (long)old_id);
+        reject(d, channel, &err);
+        return;
+    }
+    if (ob.id != old_id && vp_planner_find_obstacle(&g_planner, ob.id) != VP_NONE) {
+        vp_lcm_fail(&err, VP_LCM_REJ_DUPLICATE, "move %ld: new obstacle %ld: %s; map unchanged", (long)m.seq,
+                    (long)ob.id, vp_strerror(VP_ERR_DUPLICATE));
+        reject(d, channel, &err);
+        return;
+    }
+    if (!journal_log(d, VP_JREC_MOVE, rb->data, rb->data_size, channel)) {
+        return;
+    }
+    old = g_planner.obst[k];
+    e = remove_built(old_id);
+    if (e == VP_OK) {
+        e = add_built(&ob);
+        if (e != VP_OK && add_built(&old) != VP_OK) { /* put the old one back: the map unchanged */
+            fprintf(stderr, DAEMON_NAME ": move %ld: obstacle %ld could not be put back: rebuilding\n", (long)m.seq,
+                    (long)old_id);
+            if (vp_planner_build(&g_planner) != VP_OK) {
+                d->have_map = false;
+            }
+        }
+    }
+    if (e != VP_OK) {
+        vp_lcm_fail(&err, kind_of(e), "move %ld: obstacle %ld -> %ld: %s; map unchanged", (long)m.seq, (long)old_id,
+                    (long)ob.id, vp_strerror(e));
+        reject(d, channel, &err);
+        return;
+    }
+    d->handled++;
+    d->cur = pos;
+    d->have_pose = true;
+    change_seen(d, VP_JREC_MOVE, m.seq, ob.id);
+    if (!d->quiet && !d->replaying) {
+        fprintf(stderr, DAEMON_NAME ": move %ld: obstacle %ld -> %ld (%u obstacles)\n", (long)m.seq, (long)old_id,
+                (long)ob.id, (unsigned)g_planner.n_obst);
+    }
+    plan_and_publish(d, m.seq, t0);
+    publish_roadmap(d);
+    journal_after(d);
 }
 
 static void on_plan_request(const lcm_recv_buf_t *rb, const char *channel, void *user)
@@ -438,19 +1039,43 @@ static void on_plan_request(const lcm_recv_buf_t *rb, const char *channel, void 
     vp_lcm_error_t err;
     vp_vec2_t start, goal;
     vp_diagram_t diagram;
+    uint8_t buf[128];
+    int n;
     if (vp_lcm_decode_plan_request(rb->data, rb->data_size, &m, &err) != VP_LCM_OK ||
         vp_lcm_plan_request_from_msg(&m, &start, &goal, &diagram, &err) != VP_LCM_OK) {
         reject(d, channel, &err);
         return;
     }
     voroplan_plan_request_t_decode_cleanup(&m);
+    if ((m.flags & VOROPLAN_PLAN_REQUEST_T_FLAG_FROM_POSE) != 0) {
+        if (!d->have_pose) {
+            vp_lcm_fail(&err, VP_LCM_REJ_STATE, "plan_request %ld: FLAG_FROM_POSE: no pose known yet",
+                        (long)m.request_id);
+            reject(d, channel, &err);
+            return;
+        }
+        start = d->cur;
+    }
+    /* journaled as resolved: the start it plans from, no flags (the replay needs no pose_t) */
+    m.start[0] = (double)start.x;
+    m.start[1] = (double)start.y;
+    m.flags = 0;
+    n = voroplan_plan_request_t_encode(buf, 0, (int)sizeof buf, &m);
+    if (n < 0 || !journal_log(d, VP_JREC_REQUEST, buf, (size_t)n, channel)) {
+        if (n < 0) {
+            vp_lcm_fail(&err, VP_LCM_REJ_STATE, "plan_request %ld: cannot encode it for the journal",
+                        (long)m.request_id);
+            reject(d, channel, &err);
+        }
+        return;
+    }
     if (d->have_map && diagram != d->diagram) {
         vp_planner_cfg_t cfg = g_planner.cfg;
-        size_t n = g_planner.n_obst;
+        size_t nob = g_planner.n_obst;
         vp_err_t e;
-        memcpy(g_obst, g_planner.obst, n * sizeof g_obst[0]);
+        memcpy(g_obst, g_planner.obst, nob * sizeof g_obst[0]);
         cfg.diagram = diagram;
-        e = rebuild_as(d, &cfg, g_obst, n);
+        e = rebuild_as(d, &cfg, g_obst, nob);
         if (e != VP_OK) {
             vp_lcm_fail(&err, kind_of(e), "plan_request %ld: rebuilding the map in the %s diagram: %s",
                         (long)m.request_id, diagram == VP_DIAGRAM_VORONOI ? "voronoi" : "power", vp_strerror(e));
@@ -460,19 +1085,30 @@ static void on_plan_request(const lcm_recv_buf_t *rb, const char *channel, void 
         d->diagram = diagram;
         publish_roadmap(d);
     }
+    if (!d->have_request || m.request_id != d->request_id) {
+        d->last_det_seq = -1; /* another client run: its change numbers start again */
+        d->req_answered = false;
+    }
     d->diagram = diagram;
     d->have_request = true;
     d->request_id = m.request_id;
+    d->req_map_seq = m.map_seq;
     d->goal = goal;
     d->cur = start;
+    d->have_pose = true;
     d->handled++;
-    if (!d->have_map) {
+    if (!request_live(d)) {
+        if (d->have_map) {
+            d->maps_missed++; /* the map it names was lost, or is late: it waits for it */
+        }
         if (!d->quiet) {
-            fprintf(stderr, DAEMON_NAME ": plan_request %ld kept: no map yet\n", (long)m.request_id);
+            fprintf(stderr, DAEMON_NAME ": plan_request %ld waits for map %ld (held: %s %ld)\n", (long)m.request_id,
+                    (long)m.map_seq, d->have_map ? "map" : "none", (long)d->map_seq);
         }
         return;
     }
     plan_and_publish(d, -1, t0);
+    journal_after(d);
 }
 
 static void on_pose(const lcm_recv_buf_t *rb, const char *channel, void *user)
@@ -489,6 +1125,7 @@ static void on_pose(const lcm_recv_buf_t *rb, const char *channel, void *user)
     }
     voroplan_pose_t_decode_cleanup(&m);
     d->cur = pos;
+    d->have_pose = true;
     d->handled++;
 }
 
@@ -502,12 +1139,19 @@ int main(int argc, char **argv)
     int n_chan = 0;
     double hz = 5.0, exit_after = 0.0, t_start, next_status;
     struct sigaction sa;
-    lcm_subscription_t *subs[4];
+    lcm_subscription_t *subs[6];
+    long recv_buf = VP_LCM_RECV_BUF_DEFAULT;
+    bool check_only = false;
+    char url_buf[1024];
 
     memset(&d, 0, sizeof d);
     vp_plan_opts_default(&d.opts);
     d.diagram = VP_DIAGRAM_POWER;
     d.last_det_seq = -1;
+    d.last_answer = -1;
+    d.journal_batch = 1;
+    d.journal_max = 64u * 1024u * 1024u;
+    d.jn.fd = -1;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -518,13 +1162,37 @@ int main(int argc, char **argv)
             d.quiet = true;
         } else if (strcmp(a, "--no-shortcut") == 0) {
             d.opts.shortcut = false;
+        } else if (strcmp(a, "--journal-check") == 0) {
+            check_only = true;
         } else if (v == NULL && (strcmp(a, "--lcm-url") == 0 || strcmp(a, "--prefix") == 0 ||
                                  strcmp(a, "--channel") == 0 || strcmp(a, "--status-hz") == 0 ||
-                                 strcmp(a, "--diagram") == 0 || strcmp(a, "--exit-after") == 0)) {
+                                 strcmp(a, "--diagram") == 0 || strcmp(a, "--exit-after") == 0 ||
+                                 strcmp(a, "--journal") == 0 || strcmp(a, "--journal-batch") == 0 ||
+                                 strcmp(a, "--journal-max-bytes") == 0 || strcmp(a, "--recv-buf") == 0)) {
             fprintf(stderr, DAEMON_NAME ": %s needs a value (see --help)\n", a);
             return 2;
         } else if (strcmp(a, "--lcm-url") == 0) {
             url = argv[++i];
+        } else if (strcmp(a, "--journal") == 0) {
+            d.journal_path = argv[++i];
+        } else if (strcmp(a, "--journal-batch") == 0 || strcmp(a, "--journal-max-bytes") == 0 ||
+                   strcmp(a, "--recv-buf") == 0) {
+            char *end;
+            unsigned long long x;
+            errno = 0;
+            x = strtoull(argv[++i], &end, 10);
+            if (*end != '\0' || errno != 0 || argv[i][0] == '-' || x == 0 || x > (1ull << 40) ||
+                (a[9] == 'b' && x > 1000000ull) || (a[2] == 'r' && x > 1ull << 30)) {
+                fprintf(stderr, DAEMON_NAME ": %s: must be a whole number > 0 (got '%s')\n", a, argv[i]);
+                return 2;
+            }
+            if (a[2] == 'r') {
+                recv_buf = (long)x;
+            } else if (a[9] == 'b') {
+                d.journal_batch = (unsigned)x;
+            } else {
+                d.journal_max = (uint64_t)x;
+            }
         } else if (strcmp(a, "--prefix") == 0) {
             prefix = argv[++i];
         } else if (strcmp(a, "--channel") == 0) {
@@ -571,6 +1239,17 @@ int main(int argc, char **argv)
     }
     d.status_period_us = 1e6 / hz;
     d.exit_after_us = exit_after * 1e6;
+    if (check_only) {
+        if (d.journal_path == NULL) {
+            fprintf(stderr, DAEMON_NAME ": --journal-check needs --journal FILE\n");
+            return 2;
+        }
+        return journal_start(&d, true);
+    }
+    if (!vp_lcm_url_with_recv_buf(url, recv_buf, url_buf, sizeof url_buf)) {
+        fprintf(stderr, DAEMON_NAME ": --lcm-url: too long\n");
+        return 2;
+    }
 
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
@@ -579,17 +1258,22 @@ int main(int argc, char **argv)
     sigaction(SIGTERM, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
 
-    d.lcm = lcm_create(url);
+    if (d.journal_path != NULL && journal_start(&d, false) != 0) {
+        return 1;
+    }
+    d.lcm = lcm_create(url_buf);
     if (d.lcm == NULL) {
-        fprintf(stderr, DAEMON_NAME ": cannot start LCM on %s (is there a multicast route? see README.md)\n",
-                url != NULL ? url : "the default URL");
+        fprintf(stderr, DAEMON_NAME ": cannot start LCM on %s (is there a multicast route? see README.md)\n", url_buf);
+        vp_journal_close(&d.jn);
         return 1;
     }
     subs[0] = lcm_subscribe(d.lcm, d.ch.map, on_map, &d);
     subs[1] = lcm_subscribe(d.lcm, d.ch.detection, on_detection, &d);
     subs[2] = lcm_subscribe(d.lcm, d.ch.plan_request, on_plan_request, &d);
     subs[3] = lcm_subscribe(d.lcm, d.ch.pose, on_pose, &d);
-    for (int i = 0; i < 4; i++) {
+    subs[4] = lcm_subscribe(d.lcm, d.ch.forget, on_forget, &d);
+    subs[5] = lcm_subscribe(d.lcm, d.ch.move, on_move, &d);
+    for (int i = 0; i < 6; i++) {
         if (subs[i] == NULL) {
             fprintf(stderr, DAEMON_NAME ": subscribing failed\n");
             lcm_destroy(d.lcm);
@@ -598,8 +1282,14 @@ int main(int argc, char **argv)
         lcm_subscription_set_queue_capacity(subs[i], 4096);
     }
     if (!d.quiet) {
-        fprintf(stderr, DAEMON_NAME ": listening on %s, %s, %s, %s; publishing %s, %s, %s\n", d.ch.map,
-                d.ch.detection, d.ch.plan_request, d.ch.pose, d.ch.path, d.ch.roadmap, d.ch.status);
+        fprintf(stderr, DAEMON_NAME ": listening on %s (%s, %s, %s, %s, %s, %s); publishing %s, %s, %s\n", url_buf,
+                d.ch.map, d.ch.detection, d.ch.forget, d.ch.move, d.ch.plan_request, d.ch.pose, d.ch.path,
+                d.ch.roadmap, d.ch.status);
+    }
+    if (d.have_map) { /* what the replayed journal gave: the roadmap and the path it would have published */
+        double t0 = vp_lcm_mono_us();
+        publish_roadmap(&d);
+        plan_and_publish(&d, d.last_answer, t0);
     }
     t_start = vp_lcm_mono_us();
     next_status = t_start;
@@ -621,13 +1311,23 @@ int main(int argc, char **argv)
         if (wait_ms > 100) {
             wait_ms = 100;
         }
-        if (lcm_handle_timeout(d.lcm, wait_ms) < 0 && errno != EINTR && !g_stop) {
-            fprintf(stderr, DAEMON_NAME ": lcm_handle_timeout failed\n");
-            break;
+        {
+            int got = lcm_handle_timeout(d.lcm, wait_ms);
+            if (got < 0 && errno != EINTR && !g_stop) {
+                fprintf(stderr, DAEMON_NAME ": lcm_handle_timeout failed\n");
+                break;
+            }
+            if (got == 0 && d.journal_on && d.jn.unsynced > 0) { /* --journal-batch: idle, so sync now */
+                char msg[VP_LCM_REASON_MAX];
+                if (vp_journal_sync(&d.jn, msg, sizeof msg) != 0) {
+                    fprintf(stderr, DAEMON_NAME ": journal: %s\n", msg);
+                }
+            }
         }
     }
     publish_status(&d);
-    for (int i = 0; i < 4; i++) {
+    vp_journal_close(&d.jn);
+    for (int i = 0; i < 6; i++) {
         lcm_unsubscribe(d.lcm, subs[i]);
     }
     lcm_destroy(d.lcm);

@@ -7,6 +7,10 @@
  * waits for the new path. It ends at the goal or when the daemon reports no path, writes the
  * trajectory JSON (the fields of `vp_plan sim`, through vp_sim_write_json) and checks its own
  * trajectory against the true obstacles with libccd (the robot disc swept along each segment).
+ * Each run numbers its map and its request with a run nonce and takes only a path that names both
+ * (a path planned for another client's request or map is never followed). --resume: a restarted
+ * sensor asks the daemon for the current path from the robot's last known pose and goes on.
+ * --drop P: drops that share of its own LCM traffic (a packet-loss test where netem is missing).
  * See --help.
  */
 #define _POSIX_C_SOURCE 200809L /* nanosleep, sigaction with -std=c99 */
@@ -18,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <lcm/lcm.h>
 
@@ -45,6 +50,13 @@ typedef struct {
     double speedup;      /* simulated seconds per wall second; 0: as fast as possible */
     int pose_every;      /* publish a pose every N steps */
     bool progress;
+
+    bool resume;         /* do not publish the map: ask for the path from the daemon's last pose */
+    double drop;         /* share of published and received messages dropped (tests) */
+    unsigned drop_seed;
+    int64_t dropped;
+    int32_t nonce;       /* this run's request id and map seq */
+    int32_t map_seq;     /* the map this run's request names */
 
     /* what the daemon said */
     bool have_status;
@@ -85,6 +97,7 @@ static int detect(fs_t *s, size_t i);
 static int drive(fs_t *s);
 static size_t check_collisions(const fs_t *s);
 static int fail(fs_t *s, vp_sim_status_t st, int code, const char *fmt, ...);
+static bool drop_now(fs_t *s);
 
 /* ---- helpers --------------------------------------------------------------------------------- */
 
@@ -99,6 +112,7 @@ static void usage(FILE *f)
     fputs("usage: vp_fake_sensor SCENARIO.json [--lcm-url URL] [--prefix P] [--channel KIND=NAME]...\n"
           "                      [--diagram power|voronoi] [--dt SECONDS] [--timeout SECONDS]\n"
           "                      [--speedup F] [--pose-every N] [--json OUT.json] [--svg OUT.svg] [--progress]\n"
+          "                      [--resume] [--drop P] [--drop-seed N] [--recv-buf BYTES]\n"
           "\n"
           "The robot and its sensor for vp_daemon, from a scenario file (voroplan-scenario/1). It waits\n"
           "for the daemon's STATUS, publishes MAP (the known obstacles) and PLAN_REQUEST (start, goal),\n"
@@ -120,6 +134,10 @@ static void usage(FILE *f)
           "  --json FILE          write the trajectory JSON there instead of stdout\n"
           "  --svg FILE           draw the run (paper Figures 3-5) from the map and the detections\n"
           "  --progress           one line per detection, new path and every 10 simulated seconds\n"
+          "  --resume             a restarted robot: publish no map, ask for the path from the daemon's last\n"
+          "                       pose on the map it holds (plan_request_t.FLAG_FROM_POSE), go on from there\n"
+          "  --drop P             drop a share P (0..1) of the map, request and detection messages it sends\n"
+          "                       and of the paths it receives (a packet-loss test); --drop-seed N (default 1)\n"
           "\n"
           "Exit: 0 goal reached without collision, 3 no path, 4 timeout (no daemon, no path), 5 collision,\n"
           "2 usage or invalid scenario, 1 other errors.\n",
@@ -172,6 +190,20 @@ static bool push_path(fs_t *s, vp_vec2_t from)
     return true;
 }
 
+/* --drop: true for that share of the messages (a fixed-seed generator of its own: repeatable) */
+static bool drop_now(fs_t *s)
+{
+    if (!(s->drop > 0.0)) {
+        return false;
+    }
+    s->drop_seed = s->drop_seed * 1103515245u + 12345u;
+    if ((double)((s->drop_seed >> 8) & 0xFFFFu) / 65536.0 < s->drop) {
+        s->dropped++;
+        return true;
+    }
+    return false;
+}
+
 static int fail(fs_t *s, vp_sim_status_t st, int code, const char *fmt, ...)
 {
     va_list ap;
@@ -197,7 +229,9 @@ static void on_path(const lcm_recv_buf_t *rb, const char *channel, void *user)
     if (vp_lcm_path_check(&m, &err) != VP_LCM_OK) {
         s->bad_messages++;
         fprintf(stderr, PROG ": rejected %s (%s): %s\n", channel, vp_lcm_reject_name(err.kind), err.msg);
-    } else if (!s->path_ready && m.request_id == s->want_request && m.detection_seq == s->want_detection) {
+    } else if (!s->path_ready && m.request_id == s->want_request && m.map_seq == s->map_seq &&
+               m.detection_seq == s->want_detection && !drop_now(s)) {
+        /* only the path that answers this run's request, on this run's map, for this change */
         free(s->path_pts);
         s->path_pts = malloc((m.n_points > 0 ? (size_t)m.n_points : 1u) * sizeof *s->path_pts);
         if (s->path_pts != NULL) {
@@ -256,13 +290,17 @@ static int wait_path(fs_t *s, int32_t request, int32_t detection, bool republish
             return EXIT_TIMEOUT;
         }
         if (republish && now >= next) {
-            publish_map(s);
+            if (!s->resume) {
+                publish_map(s);
+            }
             publish_request(s);
             next = now + 1e6;
         }
         if (det != NULL && now >= next) {
             fprintf(stderr, PROG ": no path yet for detection %ld: sending it again\n", (long)det->seq);
-            voroplan_detection_t_publish(s->lcm, s->ch.detection, det);
+            if (!drop_now(s)) {
+                voroplan_detection_t_publish(s->lcm, s->ch.detection, det);
+            }
             next = now + 5e5;
         }
         lcm_handle_timeout(s->lcm, 20);
@@ -288,7 +326,7 @@ static void publish_map(fs_t *s)
     }
     memset(&m, 0, sizeof m);
     m.utime = vp_lcm_utime_now();
-    m.seq = 1;
+    m.seq = s->map_seq;
     m.ws_min[0] = (double)scn->ws_min.x;
     m.ws_min[1] = (double)scn->ws_min.y;
     m.ws_max[0] = (double)scn->ws_max.x;
@@ -297,7 +335,7 @@ static void publish_map(fs_t *s)
     m.safety = (double)scn->safety;
     m.n_obstacles = (int32_t)scn->n_obst;
     m.obstacles = obs;
-    if (voroplan_map_t_publish(s->lcm, s->ch.map, &m) != 0) {
+    if (!drop_now(s) && voroplan_map_t_publish(s->lcm, s->ch.map, &m) != 0) {
         fprintf(stderr, PROG ": publishing %s failed\n", s->ch.map);
     }
     free(obs);
@@ -309,14 +347,16 @@ static void publish_request(fs_t *s)
     voroplan_plan_request_t m;
     memset(&m, 0, sizeof m);
     m.utime = vp_lcm_utime_now();
-    m.request_id = 1;
+    m.request_id = s->nonce;
+    m.map_seq = s->map_seq;
+    m.flags = s->resume ? VOROPLAN_PLAN_REQUEST_T_FLAG_FROM_POSE : 0;
     m.start[0] = (double)s->scn.start.x;
     m.start[1] = (double)s->scn.start.y;
     m.goal[0] = (double)s->scn.goal.x;
     m.goal[1] = (double)s->scn.goal.y;
     m.diagram = s->o.diagram == VP_DIAGRAM_VORONOI ? VOROPLAN_PLAN_REQUEST_T_DIAGRAM_VORONOI
                                                    : VOROPLAN_PLAN_REQUEST_T_DIAGRAM_POWER;
-    if (voroplan_plan_request_t_publish(s->lcm, s->ch.plan_request, &m) != 0) {
+    if (!drop_now(s) && voroplan_plan_request_t_publish(s->lcm, s->ch.plan_request, &m) != 0) {
         fprintf(stderr, PROG ": publishing %s failed\n", s->ch.plan_request);
     }
 }
@@ -385,10 +425,10 @@ static int detect(fs_t *s, size_t i)
     m.pose.heading = s->robot.heading;
     m.obstacle = ob.msg;
     s->path_ready = false;
-    s->want_request = 1;
+    s->want_request = s->nonce;
     s->want_detection = m.seq;
     t0 = vp_lcm_mono_us();
-    if (voroplan_detection_t_publish(s->lcm, s->ch.detection, &m) != 0) {
+    if (!drop_now(s) && voroplan_detection_t_publish(s->lcm, s->ch.detection, &m) != 0) {
         return fail(s, VP_SIM_ERROR, EXIT_ERROR, "%s: publishing %s failed", s->file, s->ch.detection);
     }
     if (s->progress) {
@@ -396,7 +436,7 @@ static int detect(fs_t *s, size_t i)
                 r->t, (long)ev->id, (double)at.x, (double)at.y, ev->heading * 180.0 / 3.14159265358979323846,
                 (long)m.seq);
     }
-    rc = wait_path(s, 1, m.seq, false, &m);
+    rc = wait_path(s, s->nonce, m.seq, false, &m);
     lat = vp_lcm_mono_us() - t0;
     r->replans++;
     if (rc != 0) {
@@ -551,23 +591,31 @@ int main(int argc, char **argv)
     lcm_subscription_t *sub_path, *sub_status;
     size_t hits;
     FILE *out;
+    long recv_buf = VP_LCM_RECV_BUF_DEFAULT;
+    char url_buf[1024];
 
     memset(&s, 0, sizeof s);
     vp_sim_opts_default(&s.o);
     s.timeout_s = 10.0;
     s.pose_every = 10;
+    s.drop_seed = 1;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         bool takes = strcmp(a, "--lcm-url") == 0 || strcmp(a, "--prefix") == 0 || strcmp(a, "--channel") == 0 ||
                      strcmp(a, "--diagram") == 0 || strcmp(a, "--dt") == 0 || strcmp(a, "--timeout") == 0 ||
                      strcmp(a, "--speedup") == 0 || strcmp(a, "--pose-every") == 0 || strcmp(a, "--json") == 0 ||
-                     strcmp(a, "--svg") == 0;
+                     strcmp(a, "--svg") == 0 || strcmp(a, "--drop") == 0 || strcmp(a, "--drop-seed") == 0 ||
+                     strcmp(a, "--recv-buf") == 0;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(stdout);
             return 0;
         }
         if (strcmp(a, "--progress") == 0) {
             s.progress = true;
+            continue;
+        }
+        if (strcmp(a, "--resume") == 0) {
+            s.resume = true;
             continue;
         }
         if (!takes) {
@@ -609,6 +657,22 @@ int main(int argc, char **argv)
                 } else {
                     fprintf(stderr, PROG ": --diagram: power or voronoi (got '%s')\n", v);
                     return EXIT_USAGE;
+                }
+            } else if (strcmp(a, "--drop") == 0) {
+                if (!num_ok || x < 0.0 || x >= 1.0) {
+                    fprintf(stderr, PROG ": --drop: must be a number in [0, 1) (got '%s')\n", v);
+                    return EXIT_USAGE;
+                }
+                s.drop = x;
+            } else if (strcmp(a, "--drop-seed") == 0 || strcmp(a, "--recv-buf") == 0) {
+                if (!num_ok || x < 0.0 || x != floor(x) || x > 1e9) {
+                    fprintf(stderr, PROG ": %s: must be a whole number >= 0 (got '%s')\n", a, v);
+                    return EXIT_USAGE;
+                }
+                if (a[2] == 'd') {
+                    s.drop_seed = (unsigned)x;
+                } else {
+                    recv_buf = (long)x;
                 }
             } else if (strcmp(a, "--speedup") == 0) {
                 if (!num_ok || x < 0.0) {
@@ -656,10 +720,25 @@ int main(int argc, char **argv)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
 
-    s.lcm = lcm_create(url);
+    {
+        /* the run nonce: request ids and the map seq unique per run (positive, below 2^30) */
+        struct timespec ts;
+        clock_gettime(CLOCK_REALTIME, &ts);
+        s.nonce = (int32_t)((((uint32_t)ts.tv_nsec ^ ((uint32_t)ts.tv_sec << 20)) * 2654435761u ^ (uint32_t)getpid()) &
+                            0x3FFFFFFFu);
+        if (s.nonce == 0) {
+            s.nonce = 1;
+        }
+        s.map_seq = s.nonce;
+    }
+    if (!vp_lcm_url_with_recv_buf(url, recv_buf, url_buf, sizeof url_buf)) {
+        fprintf(stderr, PROG ": --lcm-url: too long\n");
+        vp_scenario_free(&s.scn);
+        return EXIT_USAGE;
+    }
+    s.lcm = lcm_create(url_buf);
     if (s.lcm == NULL) {
-        fprintf(stderr, PROG ": cannot start LCM on %s (is there a multicast route? see README.md)\n",
-                url != NULL ? url : "the default URL");
+        fprintf(stderr, PROG ": cannot start LCM on %s (is there a multicast route? see README.md)\n", url_buf);
         vp_scenario_free(&s.scn);
         return EXIT_ERROR;
     }
@@ -682,14 +761,25 @@ int main(int argc, char **argv)
                   "a multicast route?)", s.file, s.ch.status, s.timeout_s);
         goto done;
     }
-    publish_map(&s);
+    if (s.resume) {
+        if (s.status.state != VOROPLAN_STATUS_T_STATE_BUILT) {
+            rc = fail(&s, VP_SIM_ERROR, EXIT_ERROR, "%s: --resume: the daemon holds no map", s.file);
+            goto done;
+        }
+        s.map_seq = s.status.map_seq; /* go on on the map the daemon holds (this robot's, learned so far) */
+    } else {
+        publish_map(&s);
+    }
     publish_request(&s);
-    if ((rc = wait_path(&s, 1, -1, true, NULL)) != 0) {
+    if ((rc = wait_path(&s, s.nonce, -1, true, NULL)) != 0) {
         rc = fail(&s, VP_SIM_ERROR, rc, "%s: no path for the plan request within %.1f s on %s", s.file, s.timeout_s,
                   s.ch.path);
         goto done;
     }
     s.r.plan_us = s.path_plan_us;
+    if (s.resume && s.path_status == VOROPLAN_PATH_T_STATUS_OK && s.path_n > 0) {
+        s.scn.start = s.path_pts[0]; /* where the daemon last knew the robot to be: it goes on from there */
+    }
     if (!push_point(&s.r, s.scn.start)) {
         rc = fail(&s, VP_SIM_ERROR, EXIT_ERROR, "%s: out of memory", s.file);
         goto done;
@@ -705,7 +795,9 @@ int main(int argc, char **argv)
         goto done;
     }
     if (s.progress) {
-        fprintf(stderr, PROG ": t=%6.2f s  first path: %zu points, %.2f m\n", 0.0, s.r.paths[0].n, s.r.paths[0].length);
+        fprintf(stderr, PROG ": t=%6.2f s  first path: %zu points, %.2f m (request %ld, map %ld%s)\n", 0.0,
+                s.r.paths[0].n, s.r.paths[0].length, (long)s.nonce, (long)s.map_seq,
+                s.resume ? ", resumed from the daemon's last pose" : "");
     }
     vp_sim_robot_follow(&s.robot, s.r.paths[0].pts, s.r.paths[0].n, 0.0);
     publish_pose(&s);
@@ -772,7 +864,11 @@ done:
     if (s.r.replans > 0 && s.lat_max > 0.0) {
         fprintf(stderr, ", detection -> path mean %.0f us, max %.0f us", s.lat_sum / (double)s.r.replans, s.lat_max);
     }
-    fprintf(stderr, ", %zu collision(s)\n", hits);
+    fprintf(stderr, ", %zu collision(s)", hits);
+    if (s.drop > 0.0) {
+        fprintf(stderr, ", %lld message(s) dropped (--drop %.2f)", (long long)s.dropped, s.drop);
+    }
+    fputc('\n', stderr);
     if (s.r.status != VP_SIM_REACHED && s.r.msg[0] != '\0') {
         fprintf(stderr, PROG ": %s\n", s.r.msg);
     }

@@ -149,6 +149,7 @@ static void make_request(voroplan_plan_request_t *m, int32_t id)
 {
     memset(m, 0, sizeof *m);
     m->request_id = id;
+    m->map_seq = VOROPLAN_PLAN_REQUEST_T_MAP_ANY;
     m->start[0] = (double)g_scn.start.x;
     m->start[1] = (double)g_scn.start.y;
     m->goal[0] = (double)g_scn.goal.x;
