@@ -85,3 +85,21 @@ if(VP_LCM_LOGGER AND VP_LCM_LOGPLAYER)
 else()
     message(STATUS "voroplan: lcm-logger / lcm-logplayer not found (liblcm-bin): no integration.log_replay")
 endif()
+
+# regress_stale_request_new_map (issue 8, reproducer 5): corridor.json then default.json against one
+# daemon; the second run's first path answers its own request on its own map.
+vp_int_url(url)
+add_test(NAME integration.regress_stale_request_new_map
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_two_runs.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                 $<TARGET_FILE:vp_plan> $<TARGET_FILE:lcm_compare> ${VP_INT_WORK} ${url}
+                 tests/data/corridor.json tests/data/default.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.regress_stale_request_new_map PROPERTIES TIMEOUT 90)
+
+# The journal on its own (CMocka): CRC-32 vectors, truncation at every byte, every bit flipped.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+add_executable(test_vp_journal test_vp_journal.c)
+target_compile_options(test_vp_journal PRIVATE ${VP_APP_FLAGS})
+target_link_libraries(test_vp_journal PRIVATE vp_journal PkgConfig::CMOCKA)
+add_test(NAME unit.vp_journal COMMAND test_vp_journal)
