@@ -103,3 +103,16 @@ add_executable(test_vp_journal test_vp_journal.c)
 target_compile_options(test_vp_journal PRIVATE ${VP_APP_FLAGS})
 target_link_libraries(test_vp_journal PRIVATE vp_journal PkgConfig::CMOCKA)
 add_test(NAME unit.vp_journal COMMAND test_vp_journal)
+
+# Fault tests (issue 13): the daemon killed with SIGKILL 50 times during an LCM run, restarted on
+# its journal (map and paths checked against the library's own plan), then 100 truncated or
+# bit-flipped copies of the journal replayed (no crash, exactly the valid prefix).
+add_executable(lcm_faults lcm_faults.c)
+target_compile_options(lcm_faults PRIVATE ${VP_LIGHT_FLAGS})
+target_link_libraries(lcm_faults PRIVATE vp_lcm_common)
+vp_int_url(url)
+add_test(NAME integration.faults.kill_and_corrupt
+         COMMAND $<TARGET_FILE:lcm_faults> $<TARGET_FILE:vp_daemon> ${url} tests/data/default.json ${VP_INT_WORK}
+                 50 100 1
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.faults.kill_and_corrupt PROPERTIES TIMEOUT 180)

@@ -1,0 +1,696 @@
+/* lcm_faults: vp_daemon --journal under kill -9, and its journal under truncation and bit flips.
+ * Usage: lcm_faults DAEMON URL SCENARIO.json WORKDIR KILLS CORRUPTIONS SEED
+ *
+ * Phase 1 (kills): one client (a map, one request, then detections, removals and moves, each from the
+ * scenario's start pose) against a daemon with a journal (small --journal-max-bytes, so that
+ * snapshots and new journal files happen during the run). KILLS times: a few changes are sent and
+ * answered, one more is sent and the daemon is killed with SIGKILL after a random 0-15 ms (cubed: most short); it is
+ * restarted on the same journal. After each restart:
+ *   - the path the daemon publishes from the replayed journal answers the last change it had
+ *     answered, or the one in flight (never an earlier one), and is bit-identical to the library's
+ *     own plan (this process, a fresh build) on the map of every change up to that one;
+ *   - the change in flight is sent again (as a sensor does): its path is again the library's plan,
+ *     whether the daemon had journaled it (answered as a repeat) or not (applied now).
+ * Every answered path along the way is compared the same way.
+ * Phase 2 (corruptions): the journal left by phase 1, CORRUPTIONS times truncated at a random byte or
+ * with 1-3 random bits flipped, replayed with `DAEMON --journal COPY --journal-check`: it must exit 0
+ * (no crash), and replay exactly the records before the first damaged byte (the record boundaries
+ * come from this program's own walk of the file).
+ * Exit 0 on success, 1 with one line per failure; every wait has a timeout. Prints times and counts. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <lcm/lcm.h>
+
+#include "voroplan/voroplan.h"
+#include "vp_lcm_convert.h"
+#include "vp_lcm_util.h"
+#include "vp_scenario.h"
+
+#define REQ 4242
+#define MAX_MODEL 2048
+#define MAX_PATHS 4096
+
+typedef struct {
+    int32_t req, det, map_seq, n;
+    int8_t status;
+    double (*pts)[2];
+} got_path_t;
+
+typedef struct change_s change_t;
+
+static lcm_t *g_lcm;
+static vp_lcm_channels_t g_ch;
+static bool g_have_st;
+static voroplan_status_t g_st;
+static got_path_t g_paths[MAX_PATHS];
+static int g_npaths;
+static int g_fail;
+static vp_scenario_t g_scn;
+static vp_planner_t g_ref;
+static vp_path_t g_refpath;
+static vp_obstacle_t g_model[MAX_MODEL];
+static size_t g_nmodel;
+static const char *g_daemon, *g_url, *g_work;
+static char g_journal[1024];
+static unsigned g_seed;
+
+static void fail(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static void fail(const char *fmt, ...)
+{
+    va_list ap;
+    printf("lcm_faults: FAIL: ");
+    va_start(ap, fmt);
+    vprintf(fmt, ap);
+    va_end(ap);
+    printf("\n");
+    g_fail++;
+}
+
+static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *u)
+{
+    vp_lcm_error_t e;
+    voroplan_status_t m;
+    (void)ch;
+    (void)u;
+    if (vp_lcm_decode_status(rb->data, rb->data_size, &m, &e) == VP_LCM_OK) {
+        g_st = m;
+        g_st.last_error = NULL;
+        g_have_st = true;
+        voroplan_status_t_decode_cleanup(&m);
+    }
+}
+
+static void on_path(const lcm_recv_buf_t *rb, const char *ch, void *u)
+{
+    vp_lcm_error_t e;
+    voroplan_path_t m;
+    (void)ch;
+    (void)u;
+    if (g_npaths < MAX_PATHS && vp_lcm_decode_path(rb->data, rb->data_size, &m, &e) == VP_LCM_OK) {
+        got_path_t *p = &g_paths[g_npaths++];
+        p->req = m.request_id;
+        p->det = m.detection_seq;
+        p->map_seq = m.map_seq;
+        p->status = m.status;
+        p->n = m.n_points;
+        p->pts = malloc((size_t)(m.n_points > 0 ? m.n_points : 1) * sizeof *p->pts);
+        for (int32_t i = 0; i < m.n_points; i++) {
+            p->pts[i][0] = m.points[i][0];
+            p->pts[i][1] = m.points[i][1];
+        }
+        voroplan_path_t_decode_cleanup(&m);
+    }
+}
+
+static double now_s(void)
+{
+    return vp_lcm_mono_us() / 1e6;
+}
+
+/* the first path from index *from on for (req, det): its index, or -1 after timeout_s */
+static int wait_path(int *from, int32_t req, int32_t det, double timeout_s)
+{
+    double end = now_s() + timeout_s;
+    for (;;) {
+        for (; *from < g_npaths; (*from)++) {
+            if (g_paths[*from].req == req && (det == -2 || g_paths[*from].det == det)) {
+                return (*from)++;
+            }
+        }
+        if (now_s() > end) {
+            return -1;
+        }
+        lcm_handle_timeout(g_lcm, 5);
+    }
+}
+
+static void send_change(const change_t *c);
+
+/* wait for the path of change c, sending it again every 0.5 s (as a sensor does: UDP may drop it) */
+static int wait_change(int *from, const change_t *c, int32_t seq, double timeout_s)
+{
+    double end = now_s() + timeout_s;
+    int k = -1;
+    while (k < 0 && now_s() < end) {
+        k = wait_path(from, REQ, seq, 0.5);
+        if (k < 0) {
+            send_change(c);
+        }
+    }
+    return k;
+}
+
+/* take what is still on the wire from a killed daemon (a late status or path), so that none of it is
+ * taken for the new daemon's */
+static void drain(void)
+{
+    int n = g_npaths;
+    double quiet_until = now_s() + 0.05;
+    while (now_s() < quiet_until) {
+        lcm_handle_timeout(g_lcm, 5);
+        if (g_npaths != n) {
+            n = g_npaths;
+            quiet_until = now_s() + 0.05;
+        }
+    }
+    g_have_st = false;
+}
+
+/* ---- the daemon ------------------------------------------------------------------------------ */
+
+static pid_t spawn_daemon(void)
+{
+    char log[1100];
+    pid_t pid;
+    snprintf(log, sizeof log, "%s/faults_daemon.log", g_work);
+    pid = fork();
+    if (pid == 0) {
+        int fd = open(log, O_WRONLY | O_CREAT | O_APPEND, 0644);
+        if (fd >= 0) {
+            dup2(fd, 2);
+            close(fd);
+        }
+        execl(g_daemon, g_daemon, "--lcm-url", g_url, "--journal", g_journal, "--journal-max-bytes", "6000",
+              "--status-hz", "50", "--exit-after", "300", (char *)NULL);
+        _exit(127);
+    }
+    return pid;
+}
+
+static bool wait_status(double timeout_s)
+{
+    double end = now_s() + timeout_s;
+    g_have_st = false;
+    while (!g_have_st && now_s() < end) {
+        lcm_handle_timeout(g_lcm, 5);
+    }
+    return g_have_st;
+}
+
+/* ---- the reference: the library here, a fresh build of the model ------------------------------ */
+
+static vp_err_t reference(const vp_obstacle_t *extra, int32_t remove_id)
+{
+    vp_planner_cfg_t cfg;
+    vp_plan_opts_t opts;
+    vp_err_t e;
+    vp_planner_cfg_default(&cfg);
+    cfg.ws_min = g_scn.ws_min;
+    cfg.ws_max = g_scn.ws_max;
+    cfg.robot_radius = g_scn.robot_radius;
+    cfg.safety = g_scn.safety;
+    e = vp_planner_init(&g_ref, &cfg);
+    for (size_t i = 0; i < g_nmodel && e == VP_OK; i++) {
+        if (g_model[i].id != remove_id) {
+            e = vp_planner_add_obstacle(&g_ref, &g_model[i]);
+        }
+    }
+    if (e == VP_OK && extra != NULL) {
+        e = vp_planner_add_obstacle(&g_ref, extra);
+    }
+    if (e == VP_OK) {
+        e = vp_planner_build(&g_ref);
+    }
+    if (e != VP_OK) {
+        return e;
+    }
+    vp_plan_opts_default(&opts);
+    e = vp_planner_plan(&g_ref, g_scn.start, g_scn.goal, &opts, &g_refpath);
+    if (e == VP_OK) {
+        g_refpath.pts[0] = g_scn.start;
+    }
+    return e;
+}
+
+/* the daemon's path equals the reference (status and every point, bit for bit) */
+static bool same_path(const got_path_t *p, vp_err_t ref_e)
+{
+    if (ref_e != VP_OK) {
+        return p->status != VOROPLAN_PATH_T_STATUS_OK;
+    }
+    if (p->status != VOROPLAN_PATH_T_STATUS_OK || p->n != (int32_t)g_refpath.n) {
+        return false;
+    }
+    for (int32_t i = 0; i < p->n; i++) {
+        if (p->pts[i][0] != (double)g_refpath.pts[i].x || p->pts[i][1] != (double)g_refpath.pts[i].y) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* ---- changes --------------------------------------------------------------------------------- */
+
+struct change_s {
+    int kind; /* 0 detection, 1 forget, 2 move */
+    int32_t seq;
+    int32_t id;     /* detection/move: the (new) obstacle id; forget: the id removed */
+    vp_obstacle_t ob;
+};
+
+static double urand(void)
+{
+    return (double)rand_r(&g_seed) / ((double)RAND_MAX + 1.0);
+}
+
+static bool free_of_ends(double x, double y, double r)
+{
+    return hypot(x - (double)g_scn.start.x, y - (double)g_scn.start.y) > r + 1.2 &&
+           hypot(x - (double)g_scn.goal.x, y - (double)g_scn.goal.y) > r + 1.2;
+}
+
+static void random_circle(vp_obstacle_t *ob, int32_t id)
+{
+    double x, y, r;
+    do {
+        x = (double)g_scn.ws_min.x + 0.8 + urand() * ((double)(g_scn.ws_max.x - g_scn.ws_min.x) - 1.6);
+        y = (double)g_scn.ws_min.y + 0.8 + urand() * ((double)(g_scn.ws_max.y - g_scn.ws_min.y) - 1.6);
+        r = 0.05 + 0.2 * urand();
+    } while (!free_of_ends(x, y, r));
+    memset(ob, 0, sizeof *ob);
+    ob->id = id;
+    ob->shape = VP_SHAPE_CIRCLE;
+    ob->circle.c.x = (vp_real)x;
+    ob->circle.c.y = (vp_real)y;
+    ob->circle.r = (vp_real)r;
+}
+
+static int32_t g_next_id = 20000;
+
+static void make_change(change_t *c, int32_t seq)
+{
+    size_t n_learned = g_nmodel - g_scn.n_obst; /* the model: known obstacles first, then learned ones */
+    double u = urand();
+    memset(c, 0, sizeof *c);
+    c->seq = seq;
+    if (n_learned == 0 || u < 0.6) {
+        c->kind = 0;
+        c->id = g_next_id++;
+        random_circle(&c->ob, c->id);
+    } else {
+        size_t k = g_scn.n_obst + (size_t)(urand() * (double)n_learned);
+        c->kind = u < 0.8 ? 1 : 2;
+        c->id = g_model[k].id;
+        if (c->kind == 2) {
+            random_circle(&c->ob, c->id);
+        }
+    }
+}
+
+static vp_err_t change_reference(const change_t *c)
+{
+    return reference(c->kind == 1 ? NULL : &c->ob, c->kind == 0 ? INT32_MIN : c->id);
+}
+
+static void apply_change(const change_t *c)
+{
+    if (c->kind != 0) {
+        for (size_t i = 0; i < g_nmodel; i++) {
+            if (g_model[i].id == c->id) {
+                memmove(&g_model[i], &g_model[i + 1], (g_nmodel - i - 1) * sizeof g_model[0]);
+                g_nmodel--;
+                break;
+            }
+        }
+    }
+    if (c->kind != 1 && g_nmodel < MAX_MODEL) {
+        g_model[g_nmodel++] = c->ob;
+    }
+}
+
+static void send_change(const change_t *c)
+{
+    vp_lcm_obstacle_buf_t b;
+    voroplan_pose_t pose;
+    memset(&pose, 0, sizeof pose);
+    pose.x = (double)g_scn.start.x;
+    pose.y = (double)g_scn.start.y;
+    if (c->kind == 0) {
+        voroplan_detection_t m;
+        memset(&m, 0, sizeof m);
+        vp_lcm_obstacle_to_msg(&c->ob, &b);
+        m.seq = c->seq;
+        m.pose = pose;
+        m.obstacle = b.msg;
+        voroplan_detection_t_publish(g_lcm, g_ch.detection, &m);
+    } else if (c->kind == 1) {
+        voroplan_forget_t m;
+        memset(&m, 0, sizeof m);
+        m.seq = c->seq;
+        m.pose = pose;
+        m.obstacle_id = c->id;
+        voroplan_forget_t_publish(g_lcm, g_ch.forget, &m);
+    } else {
+        voroplan_move_t m;
+        memset(&m, 0, sizeof m);
+        vp_lcm_obstacle_to_msg(&c->ob, &b);
+        m.seq = c->seq;
+        m.pose = pose;
+        m.old_id = c->id;
+        m.obstacle = b.msg;
+        voroplan_move_t_publish(g_lcm, g_ch.move, &m);
+    }
+}
+
+static void send_map_and_request(void)
+{
+    static vp_lcm_obstacle_buf_t ob[256];
+    static voroplan_obstacle_t obm[256];
+    voroplan_map_t m;
+    voroplan_plan_request_t r;
+    memset(&m, 0, sizeof m);
+    m.seq = 1;
+    m.ws_min[0] = (double)g_scn.ws_min.x;
+    m.ws_min[1] = (double)g_scn.ws_min.y;
+    m.ws_max[0] = (double)g_scn.ws_max.x;
+    m.ws_max[1] = (double)g_scn.ws_max.y;
+    m.robot_radius = (double)g_scn.robot_radius;
+    m.safety = (double)g_scn.safety;
+    for (size_t i = 0; i < g_scn.n_obst && i < 256; i++) {
+        vp_lcm_obstacle_to_msg(&g_scn.obst[i], &ob[i]);
+        obm[i] = ob[i].msg;
+    }
+    m.n_obstacles = (int32_t)(g_scn.n_obst < 256 ? g_scn.n_obst : 256);
+    m.obstacles = obm;
+    voroplan_map_t_publish(g_lcm, g_ch.map, &m);
+    memset(&r, 0, sizeof r);
+    r.request_id = REQ;
+    r.map_seq = 1;
+    r.start[0] = (double)g_scn.start.x;
+    r.start[1] = (double)g_scn.start.y;
+    r.goal[0] = (double)g_scn.goal.x;
+    r.goal[1] = (double)g_scn.goal.y;
+    voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &r);
+}
+
+static void sleep_ms(double ms)
+{
+    struct timespec ts;
+    ts.tv_sec = (time_t)(ms / 1000.0);
+    ts.tv_nsec = (long)((ms - (double)ts.tv_sec * 1000.0) * 1e6);
+    nanosleep(&ts, NULL);
+}
+
+/* ---- phase 1 --------------------------------------------------------------------------------- */
+
+static int phase_kills(int kills)
+{
+    int from = 0, replay_inflight = 0, replay_answered = 0, done_cycles = 0;
+    int32_t seq = 0, answered = -1;
+    change_t inflight;
+    bool have_inflight = false;
+    double t0 = now_s(), restart_sum = 0.0, restart_max = 0.0;
+    pid_t pid = -1;
+    for (size_t i = 0; i < g_scn.n_obst && i < MAX_MODEL; i++) {
+        g_model[g_nmodel++] = g_scn.obst[i];
+    }
+    for (int cycle = 0; cycle <= kills && g_fail == 0; cycle++) {
+        double ts;
+        int k;
+        drain();
+        ts = now_s();
+        from = g_npaths;
+        pid = spawn_daemon();
+        if (pid < 0 || !wait_status(5.0)) {
+            fail("cycle %d: the daemon gave no status within 5 s", cycle);
+            break;
+        }
+        done_cycles = cycle;
+        if (cycle == 0) {
+            send_map_and_request();
+            k = wait_path(&from, REQ, -1, 5.0);
+            if (k < 0 || !same_path(&g_paths[k], reference(NULL, INT32_MIN))) {
+                fail("cycle 0: the first path is missing or differs from the library's plan");
+                break;
+            }
+        } else {
+            /* the path from the replayed journal */
+            double dt;
+            k = wait_path(&from, REQ, -2, 5.0);
+            dt = now_s() - ts;
+            restart_sum += dt;
+            restart_max = dt > restart_max ? dt : restart_max;
+            if (k < 0) {
+                fail("cycle %d: no path after the restart (replay)", cycle);
+                break;
+            }
+            if (have_inflight && g_paths[k].det == inflight.seq) {
+                replay_inflight++;
+                if (!same_path(&g_paths[k], change_reference(&inflight))) {
+                    fail("cycle %d: the replayed path (change %ld in flight) differs from the library's plan", cycle,
+                         (long)inflight.seq);
+                }
+            } else if (g_paths[k].det == answered) {
+                replay_answered++;
+                if (!same_path(&g_paths[k], reference(NULL, INT32_MIN))) {
+                    fail("cycle %d: the replayed path (change %ld, answered) differs from the library's plan", cycle,
+                         (long)answered);
+                }
+            } else {
+                fail("cycle %d: the replayed path answers change %ld; the last answered was %ld, in flight %ld", cycle,
+                     (long)g_paths[k].det, (long)answered, have_inflight ? (long)inflight.seq : -1L);
+            }
+            if (have_inflight) { /* the sensor sends it again */
+                vp_err_t re = change_reference(&inflight);
+                send_change(&inflight);
+                k = wait_change(&from, &inflight, inflight.seq, 5.0);
+                if (k < 0 || !same_path(&g_paths[k], re)) {
+                    fail("cycle %d: change %ld sent again: %s", cycle, (long)inflight.seq,
+                         k < 0 ? "no path" : "path differs from the library's plan");
+                    break;
+                }
+                apply_change(&inflight);
+                answered = inflight.seq;
+                have_inflight = false;
+            }
+        }
+        if (cycle == kills) {
+            kill(pid, SIGTERM);
+            waitpid(pid, NULL, 0);
+            break;
+        }
+        /* a few answered changes, then one in flight and the kill */
+        {
+            int n = 1 + (int)(urand() * 4.0);
+            for (int i = 0; i < n && g_fail == 0; i++) {
+                change_t c;
+                vp_err_t re;
+                make_change(&c, ++seq);
+                re = change_reference(&c);
+                send_change(&c);
+                if (i == n - 1) {
+                    inflight = c;
+                    have_inflight = true;
+                    { /* 0-15 ms, most of them short: killed before, while and after handling it */
+                        double u = urand();
+                        sleep_ms(15.0 * u * u * u);
+                    }
+                    break;
+                }
+                k = wait_change(&from, &c, c.seq, 5.0);
+                if (k < 0 || !same_path(&g_paths[k], re)) {
+                    fail("cycle %d: change %ld (kind %d): %s", cycle, (long)c.seq, c.kind,
+                         k < 0 ? "no path" : "path differs from the library's plan");
+                    break;
+                }
+                apply_change(&c);
+                answered = c.seq;
+            }
+        }
+        if (g_fail != 0) {
+            break;
+        }
+        kill(pid, SIGKILL);
+        waitpid(pid, NULL, 0);
+        pid = -1;
+    }
+    if (pid > 0 && g_fail != 0) {
+        kill(pid, SIGKILL);
+        waitpid(pid, NULL, 0);
+    }
+    printf("lcm_faults: %d kill -9 of the daemon in %.1f s; %ld changes sent; restart -> replayed path mean %.0f ms, "
+           "max %.0f ms; the replayed path answered the last answered change %d times, the change in flight %d "
+           "times; map at the end: %zu obstacles\n",
+           done_cycles, now_s() - t0, (long)seq, done_cycles > 0 ? restart_sum / done_cycles * 1e3 : 0.0,
+           restart_max * 1e3,
+           replay_answered, replay_inflight, g_nmodel);
+    return g_fail;
+}
+
+/* ---- phase 2 --------------------------------------------------------------------------------- */
+
+static uint8_t *read_all(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    uint8_t *b;
+    long n;
+    if (f == NULL) {
+        return NULL;
+    }
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    b = malloc((size_t)n + 1u);
+    if (b != NULL && fread(b, 1, (size_t)n, f) != (size_t)n) {
+        free(b);
+        b = NULL;
+    }
+    fclose(f);
+    *len = (size_t)n;
+    return b;
+}
+
+/* replay path with --journal-check: 0 and the replayed count, or -1 (crash, timeout, bad output) */
+static long check_replay(const char *path, int *status)
+{
+    char cmd[3000], line[1024];
+    FILE *p;
+    long n = -1;
+    snprintf(cmd, sizeof cmd, "timeout 10 '%s' --journal '%s' --journal-check 2>/dev/null", g_daemon, path);
+    p = popen(cmd, "r");
+    if (p == NULL) {
+        return -1;
+    }
+    while (fgets(line, sizeof line, p) != NULL) {
+        char *r = strstr(line, " records replayed");
+        if (r != NULL) {
+            char *s = r;
+            while (s > line && s[-1] >= '0' && s[-1] <= '9') {
+                s--;
+            }
+            n = strtol(s, NULL, 10);
+        }
+    }
+    *status = pclose(p);
+    return n;
+}
+
+static int phase_corrupt(int count)
+{
+    size_t len, nb = 0;
+    uint8_t *orig = read_all(g_journal, &len);
+    size_t bound[4096]; /* record ends, this program's own walk: u32 length at each record start */
+    char copy[1100];
+    double t0 = now_s();
+    int truncs = 0, flips = 0;
+    if (orig == NULL || len < 8) {
+        fail("phase 2: cannot read the journal %s", g_journal);
+        return 1;
+    }
+    for (size_t pos = 8; pos + 9 <= len && nb < 4096;) {
+        uint32_t l = (uint32_t)orig[pos] | ((uint32_t)orig[pos + 1] << 8) | ((uint32_t)orig[pos + 2] << 16) |
+                     ((uint32_t)orig[pos + 3] << 24);
+        pos += 9u + l + 4u;
+        if (pos > len) {
+            break;
+        }
+        bound[nb++] = pos;
+    }
+    snprintf(copy, sizeof copy, "%s/corrupt.jnl", g_work);
+    for (int it = 0; it < count && g_fail < 5; it++) {
+        uint8_t *b = malloc(len);
+        size_t n = len, first_bad = len;
+        long want = 0, got;
+        int st = 0;
+        FILE *f;
+        memcpy(b, orig, len);
+        if (it % 2 == 0) {
+            n = (size_t)(urand() * (double)(len + 1u));
+            if (n > len) {
+                n = len;
+            }
+            first_bad = n;
+            truncs++;
+        } else {
+            int k = 1 + (int)(urand() * 3.0);
+            for (int i = 0; i < k; i++) {
+                size_t at = (size_t)(urand() * (double)len);
+                if (at >= len) {
+                    at = len - 1;
+                }
+                b[at] ^= (uint8_t)(1u << (int)(urand() * 8.0));
+                first_bad = at < first_bad ? at : first_bad;
+            }
+            flips++;
+        }
+        /* the records wholly before the first bad byte (a flipped bit is never inside a valid record) */
+        if (first_bad >= 8) {
+            while ((size_t)want < nb && bound[want] <= first_bad) {
+                want++;
+            }
+        }
+        f = fopen(copy, "wb");
+        if (f == NULL || fwrite(b, 1, n, f) != n || fclose(f) != 0) {
+            fail("phase 2: cannot write %s", copy);
+            free(b);
+            break;
+        }
+        free(b);
+        got = check_replay(copy, &st);
+        if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+            fail("phase 2: iteration %d (%s): the replay did not exit 0 (status 0x%x)", it,
+                 it % 2 == 0 ? "truncation" : "bit flips", (unsigned)st);
+        } else if (got != want) {
+            fail("phase 2: iteration %d (%s, first damaged byte %zu of %zu): %ld records replayed, expected %ld", it,
+                 it % 2 == 0 ? "truncation" : "bit flips", first_bad, len, got, want);
+        }
+    }
+    printf("lcm_faults: %d corrupted journals (%d truncations, %d with 1-3 bit flips) of %zu bytes / %zu records "
+           "replayed with --journal-check in %.1f s: every replay exited 0 and kept exactly the valid prefix\n",
+           truncs + flips, truncs, flips, len, nb, now_s() - t0);
+    free(orig);
+    return g_fail;
+}
+
+int main(int argc, char **argv)
+{
+    vp_scn_error_t serr;
+    int kills, corruptions;
+    if (argc != 8) {
+        fprintf(stderr, "usage: lcm_faults DAEMON URL SCENARIO.json WORKDIR KILLS CORRUPTIONS SEED\n");
+        return 2;
+    }
+    g_daemon = argv[1];
+    g_url = argv[2];
+    g_work = argv[4];
+    kills = atoi(argv[5]);
+    corruptions = atoi(argv[6]);
+    g_seed = (unsigned)strtoul(argv[7], NULL, 10);
+    printf("lcm_faults: seed %u\n", g_seed);
+    if (vp_scenario_load(argv[3], &g_scn, &serr, NULL) != VP_SCN_OK) {
+        fprintf(stderr, "%s\n", serr.msg);
+        return 2;
+    }
+    snprintf(g_journal, sizeof g_journal, "%s/faults.jnl", g_work);
+    unlink(g_journal);
+    g_lcm = lcm_create(g_url);
+    if (g_lcm == NULL) {
+        fprintf(stderr, "lcm_faults: cannot start LCM on %s\n", g_url);
+        return 1;
+    }
+    vp_lcm_channels_default(&g_ch, VP_LCM_DEFAULT_PREFIX);
+    lcm_subscribe(g_lcm, g_ch.status, on_status, NULL);
+    lcm_subscribe(g_lcm, g_ch.path, on_path, NULL);
+    signal(SIGPIPE, SIG_IGN);
+    if (phase_kills(kills) == 0) {
+        phase_corrupt(corruptions);
+    }
+    for (int i = 0; i < g_npaths; i++) {
+        free(g_paths[i].pts);
+    }
+    lcm_destroy(g_lcm);
+    vp_scenario_free(&g_scn);
+    printf("lcm_faults: %s\n", g_fail == 0 ? "PASS" : "FAIL");
+    return g_fail == 0 ? 0 : 1;
+}
