@@ -116,3 +116,15 @@ add_test(NAME integration.faults.kill_and_corrupt
                  50 100 1
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.faults.kill_and_corrupt PROPERTIES TIMEOUT 180)
+
+# A 12000-obstacle map (about 400 KB): published once per round, it must arrive and be applied
+# (recv_buf_size on the daemon's URL); a request for a map never sent is counted (maps_missed).
+add_executable(lcm_bigmap lcm_bigmap.c)
+target_compile_options(lcm_bigmap PRIVATE ${VP_LIGHT_FLAGS})
+target_link_libraries(lcm_bigmap PRIVATE vp_lcm_common)
+vp_int_url(url)
+add_test(NAME integration.big_map
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_bigmap.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:lcm_bigmap>
+                 ${VP_INT_WORK} ${url} 3
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.big_map PROPERTIES TIMEOUT 180)

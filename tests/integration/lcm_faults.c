@@ -667,6 +667,7 @@ int main(int argc, char **argv)
     kills = atoi(argv[5]);
     corruptions = atoi(argv[6]);
     g_seed = (unsigned)strtoul(argv[7], NULL, 10);
+    setvbuf(stdout, NULL, _IOLBF, 0);
     printf("lcm_faults: seed %u\n", g_seed);
     if (vp_scenario_load(argv[3], &g_scn, &serr, NULL) != VP_SCN_OK) {
         fprintf(stderr, "%s\n", serr.msg);

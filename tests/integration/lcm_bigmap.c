@@ -1,0 +1,209 @@
+/* lcm_bigmap: a map of 12000 obstacles (about 400 KB on the wire) against a running vp_daemon.
+ * Usage: lcm_bigmap URL ROUNDS
+ * Each round publishes the map twice back to back (new seqs: the second arrives while the daemon
+ * builds the first) and a request naming the second; the daemon must apply it
+ * (status: map_seq and 12000 obstacles) and answer the request on it with the library's own plan
+ * (this process, the same map). LCM's default receive buffer lost such a map in one of two runs;
+ * the daemon asks for recv_buf_size (vp_lcm_util.h). Then a request naming a map that was never
+ * sent must be counted in status_t.maps_missed and get no path. Exit 0 on success. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <lcm/lcm.h>
+
+#include "voroplan/voroplan.h"
+#include "vp_lcm_convert.h"
+#include "vp_lcm_util.h"
+
+#define N_OBST 12000
+#define GRID 110 /* 110 x 110 > 12000 cells of 5 m */
+
+static lcm_t *g_lcm;
+static vp_lcm_channels_t g_ch;
+static voroplan_status_t g_st;
+static bool g_have_st;
+static int32_t g_req = -1, g_map = -1, g_n;
+static int8_t g_status;
+static double (*g_pts)[2];
+static vp_planner_t g_ref;
+static vp_path_t g_refpath;
+static vp_obstacle_t g_obst[N_OBST];
+static vp_lcm_obstacle_buf_t g_buf[N_OBST];
+static voroplan_obstacle_t g_msg[N_OBST];
+
+static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *u)
+{
+    vp_lcm_error_t e;
+    voroplan_status_t m;
+    (void)ch;
+    (void)u;
+    if (vp_lcm_decode_status(rb->data, rb->data_size, &m, &e) == VP_LCM_OK) {
+        g_st = m;
+        g_st.last_error = NULL;
+        g_have_st = true;
+        voroplan_status_t_decode_cleanup(&m);
+    }
+}
+
+static void on_path(const lcm_recv_buf_t *rb, const char *ch, void *u)
+{
+    vp_lcm_error_t e;
+    voroplan_path_t m;
+    (void)ch;
+    (void)u;
+    if (vp_lcm_decode_path(rb->data, rb->data_size, &m, &e) == VP_LCM_OK) {
+        g_req = m.request_id;
+        g_map = m.map_seq;
+        g_status = m.status;
+        g_n = m.n_points;
+        free(g_pts);
+        g_pts = malloc((size_t)(m.n_points > 0 ? m.n_points : 1) * sizeof *g_pts);
+        for (int32_t i = 0; i < m.n_points; i++) {
+            g_pts[i][0] = m.points[i][0];
+            g_pts[i][1] = m.points[i][1];
+        }
+        voroplan_path_t_decode_cleanup(&m);
+    }
+}
+
+static void pump(double s)
+{
+    double end = vp_lcm_mono_us() + s * 1e6;
+    while (vp_lcm_mono_us() < end) {
+        lcm_handle_timeout(g_lcm, 10);
+    }
+}
+
+int main(int argc, char **argv)
+{
+    vp_planner_cfg_t cfg;
+    vp_plan_opts_t opts;
+    vp_vec2_t start = {1.0, 1.0}, goal = {548.0, 548.0};
+    voroplan_map_t map;
+    voroplan_plan_request_t req;
+    int rounds, fails = 0;
+    unsigned seed = 7;
+    if (argc != 3) {
+        fprintf(stderr, "usage: lcm_bigmap URL ROUNDS\n");
+        return 2;
+    }
+    setvbuf(stdout, NULL, _IOLBF, 0);
+    rounds = atoi(argv[2]);
+    vp_planner_cfg_default(&cfg);
+    cfg.ws_max.x = 550.0;
+    cfg.ws_max.y = 550.0;
+    cfg.robot_radius = 0.25;
+    for (int i = 0; i < N_OBST; i++) { /* one small circle in each 5 m cell, jittered */
+        int cx = i % GRID, cy = i / GRID;
+        memset(&g_obst[i], 0, sizeof g_obst[i]);
+        g_obst[i].id = i + 1;
+        g_obst[i].shape = VP_SHAPE_CIRCLE;
+        g_obst[i].circle.c.x = (vp_real)(5.0 * cx + 2.5 + (rand_r(&seed) % 1000) / 1000.0);
+        g_obst[i].circle.c.y = (vp_real)(5.0 * cy + 2.5 + (rand_r(&seed) % 1000) / 1000.0);
+        g_obst[i].circle.r = (vp_real)(0.3 + (rand_r(&seed) % 1000) / 2000.0);
+        vp_lcm_obstacle_to_msg(&g_obst[i], &g_buf[i]);
+        g_msg[i] = g_buf[i].msg;
+        g_msg[i].vertices = g_buf[i].rows;
+    }
+    /* the reference */
+    vp_plan_opts_default(&opts);
+    {
+        vp_err_t e = vp_planner_init(&g_ref, &cfg);
+        for (int i = 0; i < N_OBST && e == VP_OK; i++) {
+            e = vp_planner_add_obstacle(&g_ref, &g_obst[i]);
+        }
+        if (e == VP_OK) {
+            e = vp_planner_build(&g_ref);
+        }
+        if (e == VP_OK) {
+            e = vp_planner_plan(&g_ref, start, goal, &opts, &g_refpath);
+        }
+        if (e != VP_OK) {
+            fprintf(stderr, "lcm_bigmap: the reference plan failed: %s\n", vp_strerror(e));
+            return 2;
+        }
+        g_refpath.pts[0] = start;
+    }
+    g_lcm = lcm_create(argv[1]);
+    if (g_lcm == NULL) {
+        fprintf(stderr, "lcm_bigmap: cannot start LCM on %s\n", argv[1]);
+        return 1;
+    }
+    vp_lcm_channels_default(&g_ch, VP_LCM_DEFAULT_PREFIX);
+    lcm_subscribe(g_lcm, g_ch.status, on_status, NULL);
+    lcm_subscribe(g_lcm, g_ch.path, on_path, NULL);
+    pump(0.0);
+    {
+        double end = vp_lcm_mono_us() + 5e6;
+        while (!g_have_st && vp_lcm_mono_us() < end) {
+            lcm_handle_timeout(g_lcm, 20);
+        }
+    }
+    if (!g_have_st) {
+        printf("lcm_bigmap: FAIL: no status from the daemon within 5 s\n");
+        return 1;
+    }
+    memset(&map, 0, sizeof map);
+    map.ws_min[0] = (double)cfg.ws_min.x;
+    map.ws_min[1] = (double)cfg.ws_min.y;
+    map.ws_max[0] = (double)cfg.ws_max.x;
+    map.ws_max[1] = (double)cfg.ws_max.y;
+    map.robot_radius = (double)cfg.robot_radius;
+    map.n_obstacles = N_OBST;
+    map.obstacles = g_msg;
+    memset(&req, 0, sizeof req);
+    req.start[0] = (double)start.x;
+    req.start[1] = (double)start.y;
+    req.goal[0] = (double)goal.x;
+    req.goal[1] = (double)goal.y;
+    printf("lcm_bigmap: map of %d obstacles: %d bytes encoded\n", N_OBST, voroplan_map_t_encoded_size(&map));
+    for (int r = 0; r < rounds; r++) {
+        double t0 = vp_lcm_mono_us(), end = t0 + 30e6;
+        bool ok = false;
+        /* two maps back to back: the second arrives while the daemon builds the first, and must wait
+         * in the receive buffer (the kernel's default buffer does not hold it) */
+        map.seq = 100 + 2 * r;
+        voroplan_map_t_publish(g_lcm, g_ch.map, &map);
+        map.seq = 101 + 2 * r;
+        req.request_id = 500 + r;
+        req.map_seq = map.seq;
+        voroplan_map_t_publish(g_lcm, g_ch.map, &map); /* once: it must arrive */
+        voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &req);
+        while (vp_lcm_mono_us() < end && !(g_req == req.request_id && g_map == map.seq)) {
+            lcm_handle_timeout(g_lcm, 20);
+        }
+        pump(0.3);
+        if (g_req == req.request_id && g_map == map.seq && g_status == VOROPLAN_PATH_T_STATUS_OK &&
+            g_n == (int32_t)g_refpath.n) {
+            ok = true;
+            for (int32_t i = 0; i < g_n; i++) {
+                ok = ok && g_pts[i][0] == (double)g_refpath.pts[i].x && g_pts[i][1] == (double)g_refpath.pts[i].y;
+            }
+        }
+        ok = ok && g_st.map_seq == map.seq && g_st.n_obstacles == N_OBST;
+        printf("lcm_bigmap: round %d: map %ld %s (status: map %ld, %ld obstacles, maps_missed %lld), path %s, %.2f s\n",
+               r, (long)map.seq, g_st.map_seq == map.seq ? "applied" : "NOT applied", (long)g_st.map_seq,
+               (long)g_st.n_obstacles, (long long)g_st.maps_missed,
+               ok ? "= the library's plan" : "missing or different", (vp_lcm_mono_us() - t0) / 1e6);
+        fails += ok ? 0 : 1;
+    }
+    { /* a request for a map never sent: counted, not answered */
+        int64_t before = g_st.maps_missed;
+        req.request_id = 900;
+        req.map_seq = 77777;
+        voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &req);
+        pump(0.5);
+        printf("lcm_bigmap: request for map 77777 (never sent): maps_missed %lld -> %lld, answered: %s\n",
+               (long long)before, (long long)g_st.maps_missed, g_req == 900 ? "yes (wrong)" : "no");
+        if (g_st.maps_missed != before + 1 || g_req == 900) {
+            fails++;
+        }
+    }
+    printf("lcm_bigmap: %s\n", fails == 0 ? "PASS" : "FAIL");
+    free(g_pts);
+    lcm_destroy(g_lcm);
+    return fails == 0 ? 0 : 1;
+}

@@ -1,0 +1,17 @@
+#!/bin/sh
+# lcm_bigmap.sh DAEMON BIGMAP WORK URL ROUNDS: a daemon (default receive buffer option), then
+# lcm_bigmap against it. The daemon is killed on every exit path.
+set -u
+daemon=$1 bigmap=$2 work=$3 url=$4 rounds=$5
+mkdir -p "$work" || exit 1
+dpid=""
+cleanup() { if [ -n "$dpid" ]; then kill "$dpid" 2>/dev/null; wait "$dpid" 2>/dev/null; fi; }
+trap cleanup EXIT
+trap 'exit 1' INT TERM HUP
+timeout -k 2 170 "$daemon" --lcm-url "$url" --exit-after 165 --status-hz 20 2>"$work/bigmap_daemon.log" &
+dpid=$!
+rc=0
+timeout -k 2 160 "$bigmap" "$url" "$rounds" || rc=$?
+grep -E "listening|map [0-9]+:" "$work/bigmap_daemon.log" | head -n 4
+if ! kill -0 "$dpid" 2>/dev/null; then echo "FAIL: vp_daemon died"; exit 1; fi
+exit "$rc"
