@@ -1331,7 +1331,10 @@ int main(int argc, char **argv)
         lcm_unsubscribe(d.lcm, subs[i]);
     }
     lcm_destroy(d.lcm);
-    fprintf(stderr, DAEMON_NAME ": exit: %lld handled, %lld rejected, %lld paths published\n", (long long)d.handled,
-            (long long)rejected_total(&d), (long long)d.paths_published);
+    fprintf(stderr,
+            DAEMON_NAME ": exit: %lld handled, %lld rejected, %lld paths published, %lld duplicates answered, "
+                        "%lld maps missed, %lld journal records written\n",
+            (long long)d.handled, (long long)rejected_total(&d), (long long)d.paths_published,
+            (long long)d.duplicates, (long long)d.maps_missed, (long long)d.jn.written);
     return 0;
 }

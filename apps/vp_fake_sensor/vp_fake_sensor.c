@@ -53,7 +53,7 @@ typedef struct {
 
     bool resume;         /* do not publish the map: ask for the path from the daemon's last pose */
     double drop;         /* share of published and received messages dropped (tests) */
-    unsigned drop_seed;
+    uint32_t drop_seed;
     int64_t dropped;
     int32_t nonce;       /* this run's request id and map seq */
     int32_t map_seq;     /* the map this run's request names */
@@ -196,8 +196,12 @@ static bool drop_now(fs_t *s)
     if (!(s->drop > 0.0)) {
         return false;
     }
-    s->drop_seed = s->drop_seed * 1103515245u + 12345u;
-    if ((double)((s->drop_seed >> 8) & 0xFFFFu) / 65536.0 < s->drop) {
+    uint32_t x = s->drop_seed; /* xorshift32 (the state is never 0: seeded through a mix in main) */
+    x ^= x << 13;
+    x ^= x >> 17;
+    x ^= x << 5;
+    s->drop_seed = x;
+    if ((double)(x >> 8) / 16777216.0 < s->drop) {
         s->dropped++;
         return true;
     }
@@ -670,7 +674,7 @@ int main(int argc, char **argv)
                     return EXIT_USAGE;
                 }
                 if (a[2] == 'd') {
-                    s.drop_seed = (unsigned)x;
+                    s.drop_seed = (uint32_t)x;
                 } else {
                     recv_buf = (long)x;
                 }
@@ -699,6 +703,10 @@ int main(int argc, char **argv)
     if (s.file == NULL) {
         usage(stderr);
         return EXIT_USAGE;
+    }
+    s.drop_seed = (s.drop_seed + 1u) * 2654435761u ^ 0x9E3779B9u; /* spread small seeds; never 0 */
+    if (s.drop_seed == 0) {
+        s.drop_seed = 1;
     }
     if (!vp_lcm_channels_default(&s.ch, prefix)) {
         fprintf(stderr, PROG ": --prefix: too long\n");

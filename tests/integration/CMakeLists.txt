@@ -128,3 +128,19 @@ add_test(NAME integration.big_map
                  ${VP_INT_WORK} ${url} 3
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.big_map PROPERTIES TIMEOUT 180)
+
+# Packet loss (netem in the test's own namespace, else the fake sensor's --drop) and a fake sensor
+# killed mid-run and resumed.
+vp_int_url(url)
+add_test(NAME integration.faults.packet_loss
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_loss.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                 $<TARGET_FILE:vp_plan> $<TARGET_FILE:lcm_compare> ${VP_INT_WORK} ${url}
+                 tests/data/default.json tests/data/sim_two.json tests/data/sim_block.json tests/data/corridor.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.faults.packet_loss PROPERTIES TIMEOUT 200)
+vp_int_url(url)
+add_test(NAME integration.faults.sensor_restart
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_resume.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                 ${VP_INT_WORK} ${url} tests/data/default.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.faults.sensor_restart PROPERTIES TIMEOUT 90)
