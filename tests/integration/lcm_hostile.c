@@ -199,6 +199,48 @@ static void put_i32(uint8_t *p, int32_t v)
     p[3] = (uint8_t)u;
 }
 
+/* the library's plan on the scenario's map without obstacle skip_id and with extra (if not NULL) */
+static vp_planner_t g_p2;
+static vp_path_t g_ref2;
+static bool reference2(int32_t skip_id, const vp_obstacle_t *extra)
+{
+    vp_scn_error_t serr;
+    vp_plan_opts_t opts;
+    vp_scenario_t sc = g_scn;
+    vp_obstacle_t *kept = malloc((g_scn.n_obst + 1u) * sizeof *kept);
+    size_t n = 0;
+    bool ok;
+    for (size_t i = 0; i < g_scn.n_obst; i++) {
+        if (g_scn.obst[i].id != skip_id) {
+            kept[n++] = g_scn.obst[i];
+        }
+    }
+    if (extra != NULL) {
+        kept[n++] = *extra;
+    }
+    sc.obst = kept;
+    sc.n_obst = n;
+    vp_plan_opts_default(&opts);
+    ok = vp_scenario_setup_planner("reference", &sc, VP_DIAGRAM_POWER, &g_p2, &serr) == VP_SCN_OK &&
+         vp_planner_build(&g_p2) == VP_OK && vp_planner_plan(&g_p2, g_scn.start, g_scn.goal, &opts, &g_ref2) == VP_OK;
+    g_ref2.pts[0] = g_scn.start;
+    free(kept);
+    return ok;
+}
+
+static bool same_as(const vp_path_t *ref)
+{
+    if (g_path_status != VOROPLAN_PATH_T_STATUS_OK || g_path_n != (int32_t)ref->n) {
+        return false;
+    }
+    for (int32_t i = 0; i < g_path_n; i++) {
+        if (g_path_pts[i][0] != (double)ref->pts[i].x || g_path_pts[i][1] != (double)ref->pts[i].y) {
+            return false;
+        }
+    }
+    return true;
+}
+
 static bool same_as_reference(void)
 {
     if (g_path_status != VOROPLAN_PATH_T_STATUS_OK || g_path_n != (int32_t)g_ref.n) {
@@ -223,6 +265,7 @@ int main(int argc, char **argv)
     int n;
     unsigned seed = 12345;
     double t0, t1;
+    int64_t rejected_before_2b = 0;
 
     if (argc != 3) {
         fprintf(stderr, "usage: lcm_hostile URL SCENARIO.json\n");
@@ -270,12 +313,12 @@ int main(int argc, char **argv)
 
     /* 2. the hostile messages */
     for (int k = 0; k < 40; k++) { /* garbage on every input channel */
-        const char *chs[4] = {g_ch.map, g_ch.detection, g_ch.plan_request, g_ch.pose};
+        const char *chs[6] = {g_ch.map, g_ch.detection, g_ch.plan_request, g_ch.pose, g_ch.forget, g_ch.move};
         size_t len = (size_t)(rand_r(&seed) % 300);
         for (size_t i = 0; i < len; i++) {
             g_buf[i] = (uint8_t)rand_r(&seed);
         }
-        send_raw(chs[k % 4], g_buf, len, VP_LCM_REJ_DECODE);
+        send_raw(chs[k % 6], g_buf, len, VP_LCM_REJ_DECODE);
     }
     n = ENCODE(voroplan_map_t, &map);
     for (int cut = 0; cut < 20; cut++) { /* truncated maps */
@@ -373,6 +416,68 @@ int main(int argc, char **argv)
     make_detection(&det, 107, g_scn.n_obst > 0 ? g_scn.obst[0].id : 1, 10.0, 14.0, 0.2); /* a known id */
     n = ENCODE(voroplan_detection_t, &det);
     send_raw(g_ch.detection, g_buf, (size_t)n, VP_LCM_REJ_DUPLICATE);
+    { /* removals and moves: every kind of bad one */
+        voroplan_forget_t fg;
+        voroplan_move_t mv;
+        int32_t known = g_scn.n_obst > 0 ? g_scn.obst[0].id : 1;
+        int32_t known2 = g_scn.n_obst > 1 ? g_scn.obst[1].id : known;
+        memset(&fg, 0, sizeof fg);
+        fg.seq = 300;
+        fg.pose.x = (double)g_scn.start.x;
+        fg.pose.y = (double)g_scn.start.y;
+        fg.obstacle_id = 999999; /* not in the map */
+        n = ENCODE(voroplan_forget_t, &fg);
+        send_raw(g_ch.forget, g_buf, (size_t)n, VP_LCM_REJ_STATE);
+        for (int cut = 0; cut < 4; cut++) { /* truncated */
+            send_raw(g_ch.forget, g_buf, (size_t)(n * cut / 4), VP_LCM_REJ_DECODE);
+        }
+        g_buf[n] = 7; /* a trailing byte */
+        send_raw(g_ch.forget, g_buf, (size_t)n + 1u, VP_LCM_REJ_DECODE);
+        g_buf[0] ^= 1; /* another type */
+        send_raw(g_ch.forget, g_buf, (size_t)n, VP_LCM_REJ_DECODE);
+        fg.pose.y = NAN;
+        n = ENCODE(voroplan_forget_t, &fg);
+        send_raw(g_ch.forget, g_buf, (size_t)n, VP_LCM_REJ_VALUE);
+        n = ENCODE(voroplan_detection_t, &det); /* a detection on the forget channel */
+        send_raw(g_ch.forget, g_buf, (size_t)n, VP_LCM_REJ_DECODE);
+        make_detection(&det, 301, 7001, 10.0, 14.0, 0.2);
+        memset(&mv, 0, sizeof mv);
+        mv.seq = 301;
+        mv.pose = det.pose;
+        mv.old_id = 999999; /* not in the map */
+        mv.obstacle = det.obstacle;
+        n = ENCODE(voroplan_move_t, &mv);
+        send_raw(g_ch.move, g_buf, (size_t)n, VP_LCM_REJ_STATE);
+        put_i32(g_buf + 85, -3); /* obstacle.n_vertices negative, huge */
+        send_raw(g_ch.move, g_buf, (size_t)n, VP_LCM_REJ_COUNT);
+        put_i32(g_buf + 85, 0x40000000);
+        send_raw(g_ch.move, g_buf, (size_t)n, VP_LCM_REJ_COUNT);
+        send_raw(g_ch.move, g_buf, (size_t)n - 3u, VP_LCM_REJ_DECODE);
+        mv.old_id = known;
+        mv.obstacle.id = known2; /* onto another obstacle's id */
+        n = ENCODE(voroplan_move_t, &mv);
+        if (known2 != known) {
+            send_raw(g_ch.move, g_buf, (size_t)n, VP_LCM_REJ_DUPLICATE);
+        }
+        mv.obstacle.id = known;
+        mv.obstacle.radius = -2.0;
+        n = ENCODE(voroplan_move_t, &mv);
+        send_raw(g_ch.move, g_buf, (size_t)n, VP_LCM_REJ_VALUE);
+        mv.obstacle.radius = 0.2;
+        mv.pose.heading = INFINITY;
+        n = ENCODE(voroplan_move_t, &mv);
+        send_raw(g_ch.move, g_buf, (size_t)n, VP_LCM_REJ_VALUE);
+    }
+    { /* plan requests: a negative map seq other than MAP_ANY, unknown flags */
+        make_request(&req, 13);
+        req.map_seq = -7;
+        n = ENCODE(voroplan_plan_request_t, &req);
+        send_raw(g_ch.plan_request, g_buf, (size_t)n, VP_LCM_REJ_VALUE);
+        make_request(&req, 14);
+        req.flags = 0x40;
+        n = ENCODE(voroplan_plan_request_t, &req);
+        send_raw(g_ch.plan_request, g_buf, (size_t)n, VP_LCM_REJ_VALUE);
+    }
     {
         int64_t total = 0;
         for (int k = 1; k < 6; k++) {
@@ -380,19 +485,63 @@ int main(int argc, char **argv)
         }
         check(wait_rejected(total, 10.0), "the daemon did not count every hostile message in 10 s");
         printf("lcm_hostile: sent %lld bad messages; daemon: rejected %lld (decode %lld, count %lld, value %lld, "
-               "duplicate %lld, state %lld), expected decode %lld, count %lld, value %lld, duplicate %lld\n",
+               "duplicate %lld, state %lld), expected decode %lld, count %lld, value %lld, duplicate %lld, state %lld\n",
                (long long)total, (long long)g_st.rejected, (long long)g_st.rejected_decode,
                (long long)g_st.rejected_count, (long long)g_st.rejected_value, (long long)g_st.rejected_duplicate,
                (long long)g_st.rejected_state, (long long)g_expect[1], (long long)g_expect[2],
-               (long long)g_expect[3], (long long)g_expect[4]);
+               (long long)g_expect[3], (long long)g_expect[4], (long long)g_expect[5]);
         check(g_st.rejected == total && g_st.rejected_decode == g_expect[1] && g_st.rejected_count == g_expect[2] &&
-                  g_st.rejected_value == g_expect[3] && g_st.rejected_duplicate == g_expect[4],
+                  g_st.rejected_value == g_expect[3] && g_st.rejected_duplicate == g_expect[4] &&
+                  g_st.rejected_state == g_expect[5],
               "status counters differ from what was sent");
         check(g_st.n_obstacles == (int32_t)g_scn.n_obst && g_st.map_seq == 1, "the map changed");
     }
     make_request(&req, 2);
     voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &req);
     check(wait_path(2, -1, 5.0) && same_as_reference(), "after the hostile messages: path differs");
+    rejected_before_2b = g_st.rejected;
+
+    /* 2b. a valid move, removal and detection of a known obstacle: one path each, the library's plan */
+    if (g_scn.n_obst > 0) {
+        vp_obstacle_t moved = g_scn.obst[0], orig = g_scn.obst[0];
+        vp_lcm_obstacle_buf_t b;
+        voroplan_move_t mv;
+        voroplan_forget_t fg;
+        memset(&moved, 0, sizeof moved);
+        moved.id = orig.id;
+        moved.shape = VP_SHAPE_CIRCLE;
+        moved.circle.c.x = g_scn.ws_max.x - (vp_real)0.6;
+        moved.circle.c.y = g_scn.ws_min.y + (vp_real)0.6;
+        moved.circle.r = (vp_real)0.2;
+        memset(&mv, 0, sizeof mv);
+        mv.seq = 400;
+        mv.pose.x = (double)g_scn.start.x;
+        mv.pose.y = (double)g_scn.start.y;
+        mv.old_id = orig.id;
+        vp_lcm_obstacle_to_msg(&moved, &b);
+        mv.obstacle = b.msg;
+        voroplan_move_t_publish(g_lcm, g_ch.move, &mv);
+        check(wait_path(2, 400, 5.0) && reference2(orig.id, &moved) && same_as(&g_ref2),
+              "move: no path, or not the library's plan on the moved map");
+        memset(&fg, 0, sizeof fg);
+        fg.seq = 401;
+        fg.pose = mv.pose;
+        fg.obstacle_id = orig.id;
+        voroplan_forget_t_publish(g_lcm, g_ch.forget, &fg);
+        check(wait_path(2, 401, 5.0) && reference2(orig.id, NULL) && same_as(&g_ref2),
+              "forget: no path, or not the library's plan without the obstacle");
+        voroplan_forget_t_publish(g_lcm, g_ch.forget, &fg); /* sent again: answered, not applied twice */
+        check(wait_path(2, 401, 5.0) && same_as(&g_ref2), "forget sent again: no path or another one");
+        make_detection(&det, 402, orig.id, 0, 0, 1);
+        vp_lcm_obstacle_to_msg(&orig, &g_dob);
+        det.obstacle = g_dob.msg;
+        voroplan_detection_t_publish(g_lcm, g_ch.detection, &det);
+        check(wait_path(2, 402, 5.0) && same_as_reference(), "the obstacle back: path differs from the first one");
+        pump_ms(150);
+        check(g_st.rejected == rejected_before_2b && g_st.n_obstacles == (int32_t)g_scn.n_obst,
+              "move / forget / detection: something was rejected or the map differs");
+        printf("lcm_hostile: move, forget (twice) and detection back: each answered by the library's plan\n");
+    }
 
     /* 3. a flood of duplicate detections */
     t0 = vp_lcm_mono_us();
