@@ -83,7 +83,7 @@ timeout -k 2 30 lcm-logger -q -f --flush-interval=50 --lcm-url="$url_rep" "$rep"
 l2=$!
 pids="$pids $l2"
 ready "$rep" "$d2" "$l2"
-timeout -k 2 20 lcm-logplayer -s 4 -e '^VOROPLAN_(MAP|PLAN_REQUEST|DETECTION|POSE)$' --lcm-url="$url_rep" "$rec" \
+timeout -k 2 20 lcm-logplayer -s 4 -e '^VOROPLAN_(MAP|PLAN_REQUEST|DETECTION|FORGET|MOVE|POSE)$' --lcm-url="$url_rep" "$rec" \
     >"$dir/logplayer.log" 2>&1 || fail "lcm-logplayer failed"
 i=0
 while [ "$(count "$rep" VOROPLAN_REPLAY_PATH)" -lt "$n_rec" ]; do
