@@ -407,6 +407,7 @@ static void sleep_ms(double ms)
 static int phase_kills(int kills)
 {
     int from = 0, replay_inflight = 0, replay_answered = 0, done_cycles = 0;
+    long long replayed_sum = 0;
     int32_t seq = 0, answered = -1;
     change_t inflight;
     bool have_inflight = false;
@@ -474,6 +475,15 @@ static int phase_kills(int kills)
                 answered = inflight.seq;
                 have_inflight = false;
             }
+            /* the daemon's own account: the obstacles of the model, the journal replayed at start */
+            if (!wait_status(2.0) || g_st.n_obstacles != (int32_t)g_nmodel || g_st.journal_replayed < 1 ||
+                g_st.rejected != 0) {
+                fail("cycle %d: status after the restart: %ld obstacles (model %zu), %lld journal records replayed, "
+                     "%lld rejected", cycle, (long)g_st.n_obstacles, g_nmodel, (long long)g_st.journal_replayed,
+                     (long long)g_st.rejected);
+                break;
+            }
+            replayed_sum += g_st.journal_replayed;
         }
         if (cycle == kills) {
             kill(pid, SIGTERM);
@@ -521,10 +531,10 @@ static int phase_kills(int kills)
     }
     printf("lcm_faults: %d kill -9 of the daemon in %.1f s; %ld changes sent; restart -> replayed path mean %.0f ms, "
            "max %.0f ms; the replayed path answered the last answered change %d times, the change in flight %d "
-           "times; map at the end: %zu obstacles\n",
+           "times; %lld journal records replayed in all (status_t.journal_replayed); map at the end: %zu obstacles\n",
            done_cycles, now_s() - t0, (long)seq, done_cycles > 0 ? restart_sum / done_cycles * 1e3 : 0.0,
            restart_max * 1e3,
-           replay_answered, replay_inflight, g_nmodel);
+           replay_answered, replay_inflight, replayed_sum, g_nmodel);
     return g_fail;
 }
 
