@@ -16,6 +16,9 @@
  * with 1-3 random bits flipped, replayed with `DAEMON --journal COPY --journal-check`: it must exit 0
  * (no crash), and replay exactly the records before the first damaged byte (the record boundaries
  * come from this program's own walk of the file).
+ * Phase 3: the daemon itself started on a journal with a torn tail (one warning line naming the
+ * offset, the file cut back to its valid prefix) and on one with a corrupt first record (stopped at
+ * offset 8, the file kept as FILE.bad, a new valid journal).
  * Exit 0 on success, 1 with one line per failure; every wait has a timeout. Prints times and counts. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
@@ -663,6 +666,93 @@ static int phase_corrupt(int count)
     return g_fail;
 }
 
+/* ---- phase 3: the daemon itself on a torn and on a corrupt journal ----------------------------- */
+
+/* run the daemon on path for a moment (no LCM client needed); its stderr into log */
+static int run_daemon_on(const char *path, const char *log)
+{
+    char cmd[3000];
+    snprintf(cmd, sizeof cmd, "timeout 10 '%s' --lcm-url '%s' --journal '%s' --exit-after 0.3 2>'%s'", g_daemon, g_url,
+             path, log);
+    return system(cmd);
+}
+
+static int count_lines(const char *log, const char *needle)
+{
+    char line[1024];
+    int n = 0;
+    FILE *f = fopen(log, "r");
+    if (f == NULL) {
+        return -1;
+    }
+    while (fgets(line, sizeof line, f) != NULL) {
+        n += strstr(line, needle) != NULL;
+    }
+    fclose(f);
+    return n;
+}
+
+static void phase_recovery(void)
+{
+    size_t len, l2;
+    uint8_t *orig = read_all(g_journal, &len), *b;
+    char path[1100], bad[1200], log[1100];
+    int st;
+    long got;
+    FILE *f;
+    if (orig == NULL || len < 200) {
+        fail("phase 3: cannot read the journal");
+        free(orig);
+        return;
+    }
+    snprintf(path, sizeof path, "%s/recover.jnl", g_work);
+    snprintf(bad, sizeof bad, "%s.bad", path);
+    snprintf(log, sizeof log, "%s/recover.log", g_work);
+    /* a torn tail: 5 bytes cut off the last record */
+    f = fopen(path, "wb");
+    fwrite(orig, 1, len - 5, f);
+    fclose(f);
+    unlink(bad);
+    if (run_daemon_on(path, log) != 0 || count_lines(log, "warning") != 1 || count_lines(log, "torn tail at offset") != 1) {
+        fail("phase 3: torn tail: the daemon did not exit 0 with exactly one warning line naming the offset (%s)", log);
+    }
+    b = read_all(path, &l2);
+    if (b == NULL || l2 >= len - 5 || memcmp(b, orig, l2) != 0 || access(bad, F_OK) == 0) {
+        fail("phase 3: torn tail: the journal was not cut back to its valid prefix (%zu of %zu bytes)", l2, len);
+    }
+    free(b);
+    got = check_replay(path, &st);
+    if (!WIFEXITED(st) || WEXITSTATUS(st) != 0 || got < 1) {
+        fail("phase 3: torn tail: the cut journal does not replay");
+    }
+    /* a corrupt record in the middle: one bit flipped in the first record's payload */
+    b = malloc(len);
+    memcpy(b, orig, len);
+    b[8 + 9 + 2] ^= 0x10;
+    f = fopen(path, "wb");
+    fwrite(b, 1, len, f);
+    fclose(f);
+    free(b);
+    unlink(bad);
+    if (run_daemon_on(path, log) != 0 || count_lines(log, "corrupt record at offset 8") != 1 ||
+        count_lines(log, "kept as") != 1) {
+        fail("phase 3: corrupt middle: the daemon did not report the corrupt record at offset 8 and keep the file (%s)",
+             log);
+    }
+    b = read_all(bad, &l2);
+    if (b == NULL || l2 != len) {
+        fail("phase 3: corrupt middle: %s is not the corrupt journal", bad);
+    }
+    free(b);
+    got = check_replay(path, &st);
+    if (!WIFEXITED(st) || WEXITSTATUS(st) != 0 || got != 0) {
+        fail("phase 3: corrupt middle: the new journal is not a valid empty prefix (%ld records)", got);
+    }
+    printf("lcm_faults: the daemon on a torn journal: one warning line, cut back to its valid prefix; on a corrupt "
+           "one: stopped at offset 8, kept as .bad, a new journal%s\n", g_fail == 0 ? "" : " (FAILED)");
+    free(orig);
+}
+
 int main(int argc, char **argv)
 {
     vp_scn_error_t serr;
@@ -694,8 +784,8 @@ int main(int argc, char **argv)
     lcm_subscribe(g_lcm, g_ch.status, on_status, NULL);
     lcm_subscribe(g_lcm, g_ch.path, on_path, NULL);
     signal(SIGPIPE, SIG_IGN);
-    if (phase_kills(kills) == 0) {
-        phase_corrupt(corruptions);
+    if (phase_kills(kills) == 0 && phase_corrupt(corruptions) == 0) {
+        phase_recovery();
     }
     for (int i = 0; i < g_npaths; i++) {
         free(g_paths[i].pts);
