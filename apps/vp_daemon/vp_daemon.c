@@ -1179,16 +1179,18 @@ int main(int argc, char **argv)
                    strcmp(a, "--recv-buf") == 0) {
             char *end;
             unsigned long long x;
+            bool is_batch = strcmp(a, "--journal-batch") == 0, is_recv = strcmp(a, "--recv-buf") == 0;
             errno = 0;
             x = strtoull(argv[++i], &end, 10);
             if (*end != '\0' || errno != 0 || argv[i][0] == '-' || x == 0 || x > (1ull << 40) ||
-                (a[9] == 'b' && x > 1000000ull) || (a[2] == 'r' && x > 1ull << 30)) {
-                fprintf(stderr, DAEMON_NAME ": %s: must be a whole number > 0 (got '%s')\n", a, argv[i]);
+                (is_batch && x > 1000000ull) || (is_recv && x > 1ull << 30)) {
+                fprintf(stderr, DAEMON_NAME ": %s: must be a whole number in 1..%llu (got '%s')\n", a,
+                        is_batch ? 1000000ull : is_recv ? 1ull << 30 : 1ull << 40, argv[i]);
                 return 2;
             }
-            if (a[2] == 'r') {
+            if (is_recv) {
                 recv_buf = (long)x;
-            } else if (a[9] == 'b') {
+            } else if (is_batch) {
                 d.journal_batch = (unsigned)x;
             } else {
                 d.journal_max = (uint64_t)x;

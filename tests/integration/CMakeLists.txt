@@ -144,3 +144,10 @@ add_test(NAME integration.faults.sensor_restart
                  ${VP_INT_WORK} ${url} tests/data/default.json
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.faults.sensor_restart PROPERTIES TIMEOUT 90)
+# the same with --journal-batch 8 (fsync every 8 records): a process kill still loses nothing
+vp_int_url(url)
+add_test(NAME integration.faults.kill_batch
+         COMMAND $<TARGET_FILE:lcm_faults> $<TARGET_FILE:vp_daemon> ${url} tests/data/default.json ${VP_INT_WORK}
+                 15 20 2 8
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.faults.kill_batch PROPERTIES TIMEOUT 120)

@@ -1,5 +1,6 @@
 /* lcm_faults: vp_daemon --journal under kill -9, and its journal under truncation and bit flips.
- * Usage: lcm_faults DAEMON URL SCENARIO.json WORKDIR KILLS CORRUPTIONS SEED
+ * Usage: lcm_faults DAEMON URL SCENARIO.json WORKDIR KILLS CORRUPTIONS SEED [BATCH]
+ * (BATCH: the daemon's --journal-batch, default 1; a process kill loses nothing with any batch)
  *
  * Phase 1 (kills): one client (a map, one request, then detections, removals and moves, each from the
  * scenario's start pose) against a daemon with a journal (small --journal-max-bytes, so that
@@ -67,6 +68,7 @@ static size_t g_nmodel;
 static const char *g_daemon, *g_url, *g_work;
 static char g_journal[1024];
 static unsigned g_seed;
+static const char *g_batch = "1";
 
 static void fail(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 static void fail(const char *fmt, ...)
@@ -176,7 +178,7 @@ static pid_t spawn_daemon(void)
 {
     char log[1100];
     pid_t pid;
-    snprintf(log, sizeof log, "%s/faults_daemon.log", g_work);
+    snprintf(log, sizeof log, "%s/faults_daemon%s.log", g_work, g_batch);
     pid = fork();
     if (pid == 0) {
         int fd = open(log, O_WRONLY | O_CREAT | O_APPEND, 0644);
@@ -185,7 +187,7 @@ static pid_t spawn_daemon(void)
             close(fd);
         }
         execl(g_daemon, g_daemon, "--lcm-url", g_url, "--journal", g_journal, "--journal-max-bytes", "6000",
-              "--status-hz", "50", "--exit-after", "300", (char *)NULL);
+              "--journal-batch", g_batch, "--status-hz", "50", "--exit-after", "300", (char *)NULL);
         _exit(127);
     }
     return pid;
@@ -610,7 +612,7 @@ static int phase_corrupt(int count)
         }
         bound[nb++] = pos;
     }
-    snprintf(copy, sizeof copy, "%s/corrupt.jnl", g_work);
+    snprintf(copy, sizeof copy, "%s/corrupt%s.jnl", g_work, g_batch);
     for (int it = 0; it < count && g_fail < 5; it++) {
         uint8_t *b = malloc(len);
         size_t n = len, first_bad = len;
@@ -705,9 +707,9 @@ static void phase_recovery(void)
         free(orig);
         return;
     }
-    snprintf(path, sizeof path, "%s/recover.jnl", g_work);
+    snprintf(path, sizeof path, "%s/recover%s.jnl", g_work, g_batch);
     snprintf(bad, sizeof bad, "%s.bad", path);
-    snprintf(log, sizeof log, "%s/recover.log", g_work);
+    snprintf(log, sizeof log, "%s/recover%s.log", g_work, g_batch);
     /* a torn tail: 5 bytes cut off the last record */
     f = fopen(path, "wb");
     fwrite(orig, 1, len - 5, f);
@@ -757,8 +759,8 @@ int main(int argc, char **argv)
 {
     vp_scn_error_t serr;
     int kills, corruptions;
-    if (argc != 8) {
-        fprintf(stderr, "usage: lcm_faults DAEMON URL SCENARIO.json WORKDIR KILLS CORRUPTIONS SEED\n");
+    if (argc != 8 && argc != 9) {
+        fprintf(stderr, "usage: lcm_faults DAEMON URL SCENARIO.json WORKDIR KILLS CORRUPTIONS SEED [BATCH]\n");
         return 2;
     }
     g_daemon = argv[1];
@@ -767,13 +769,16 @@ int main(int argc, char **argv)
     kills = atoi(argv[5]);
     corruptions = atoi(argv[6]);
     g_seed = (unsigned)strtoul(argv[7], NULL, 10);
+    if (argc == 9) {
+        g_batch = argv[8];
+    }
     setvbuf(stdout, NULL, _IOLBF, 0);
-    printf("lcm_faults: seed %u\n", g_seed);
+    printf("lcm_faults: seed %u, daemon --journal-batch %s\n", g_seed, g_batch);
     if (vp_scenario_load(argv[3], &g_scn, &serr, NULL) != VP_SCN_OK) {
         fprintf(stderr, "%s\n", serr.msg);
         return 2;
     }
-    snprintf(g_journal, sizeof g_journal, "%s/faults.jnl", g_work);
+    snprintf(g_journal, sizeof g_journal, "%s/faults%s.jnl", g_work, g_batch);
     unlink(g_journal);
     g_lcm = lcm_create(g_url);
     if (g_lcm == NULL) {
