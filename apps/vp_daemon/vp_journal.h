@@ -42,7 +42,7 @@ enum {
     VP_JREC_FORGET = 3,    /* forget_t bytes */
     VP_JREC_MOVE = 4,      /* move_t bytes */
     VP_JREC_REQUEST = 5,   /* plan_request_t bytes */
-    VP_JREC_SNAPSHOT = 6,  /* the whole state: see vp_daemon.c snapshot_payload() and docs/journal.md */
+    VP_JREC_SNAPSHOT = 6,  /* the whole state: vp_daemon_journal.c snapshot_payload(), docs/journal.md */
     VP_JREC_LAST = 6
 };
 

@@ -1,0 +1,81 @@
+/*
+ * vp_daemon.h — what the daemon's two files share: its state (daemon_t), the planner, the message
+ * handlers (vp_daemon.c) and the journal glue (vp_daemon_journal.c: journaling, snapshot, replay).
+ * Internal to apps/vp_daemon.
+ */
+#ifndef VP_DAEMON_H
+#define VP_DAEMON_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include <lcm/lcm.h>
+
+#include "voroplan/voroplan.h"
+#include "vp_journal.h"
+#include "vp_lcm_convert.h"
+#include "vp_lcm_util.h"
+
+#define DAEMON_NAME "vp_daemon"
+
+typedef struct {
+    lcm_t *lcm;
+    vp_lcm_channels_t ch;
+    double status_period_us;
+    double exit_after_us;  /* 0: never */
+    bool quiet;
+    vp_plan_opts_t opts;
+
+    bool have_map;
+    int32_t map_seq;
+    vp_diagram_t diagram;  /* of the map held (or of the next one) */
+    bool have_request;
+    int32_t request_id;
+    int32_t req_map_seq;   /* the map the request names, or MAP_ANY */
+    bool req_answered;     /* the request has been answered on its map (a new map then ends it) */
+    vp_vec2_t goal;
+    vp_vec2_t cur;         /* where the robot is: the request's start, then poses and detections */
+    bool have_pose;
+
+    int32_t last_det_seq;  /* the last change (detection, forget, move) applied, -1: none */
+    int32_t last_det_id;   /* its obstacle id (the new one for a move) */
+    uint8_t last_det_kind; /* its VP_JREC_* type */
+    int32_t last_answer;   /* detection_seq of the last path planned (-1: a map or request) */
+    int64_t handled, rejected_kind[6];
+    int64_t duplicates, maps_missed, changes_missed, requests_dropped;
+
+    /* the journal */
+    const char *journal_path;
+    vp_journal_t jn;
+    bool journal_on, replaying;
+    unsigned journal_batch;
+    uint64_t journal_max;
+    int64_t journal_replayed, journal_dropped;
+    int64_t paths_published;
+    int32_t path_seq, roadmap_seq, status_seq;
+    double last_latency_us;
+    char last_error[VP_LCM_REASON_MAX + 64];
+} daemon_t;
+
+/* the planner (host capacities: large, static) */
+extern vp_planner_t g_planner;
+
+/* vp_daemon.c */
+int64_t rejected_total(const daemon_t *d);
+void reject(daemon_t *d, const char *channel, const vp_lcm_error_t *err);
+void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user);
+void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *user);
+void on_plan_request(const lcm_recv_buf_t *rb, const char *channel, void *user);
+void on_forget(const lcm_recv_buf_t *rb, const char *channel, void *user);
+void on_move(const lcm_recv_buf_t *rb, const char *channel, void *user);
+
+/* vp_daemon_journal.c */
+/* Append the message before it is acted on; false (the message rejected, counted) if it cannot be
+ * written. True without a journal and during the replay. */
+bool journal_log(daemon_t *d, uint8_t type, const void *buf, size_t len, const char *channel);
+/* After a record was acted on: past --journal-max-bytes, a snapshot into a new journal. */
+void journal_after(daemon_t *d);
+/* Replay --journal FILE, then open it for appending (check_only: print and leave it). 0, or 1. */
+int journal_start(daemon_t *d, bool check_only);
+
+#endif /* VP_DAEMON_H */
