@@ -4,6 +4,11 @@
  * replans from the detection's pose, a plan_request_t plans. After every change it publishes a path_t
  * and a roadmap_t; a status_t goes out at a steady rate. Every message is validated at the edge
  * (vp_lcm_convert.h): a bad one is rejected, counted, logged in one line, and changes nothing.
+ * A forget_t removes an obstacle, a move_t removes one and adds one as one change. A path answers the
+ * request it names on the map it names: a request waits for its map, a new map ends a request that
+ * named another one (docs/lcm-protocol.md). With --journal FILE every accepted map, detection,
+ * removal, move and request is appended to the journal (vp_journal.h) before it is acted on; at start
+ * the journal is replayed and the path it gave is published again (docs/journal.md).
  * See --help and README.md "The LCM system".
  */
 #define _POSIX_C_SOURCE 200809L /* sigaction with -std=c99 */
@@ -17,42 +22,17 @@
 #include <lcm/lcm.h>
 
 #include "voroplan/voroplan.h"
+#include "vp_daemon.h"
+#include "vp_journal.h"
 #include "vp_lcm_convert.h"
 #include "vp_lcm_util.h"
 
-/* ---- declarations ---------------------------------------------------------------------------- */
-
-#define DAEMON_NAME "vp_daemon"
-
-typedef struct {
-    lcm_t *lcm;
-    vp_lcm_channels_t ch;
-    double status_period_us;
-    double exit_after_us;  /* 0: never */
-    bool quiet;
-    vp_plan_opts_t opts;
-
-    bool have_map;
-    int32_t map_seq;
-    vp_diagram_t diagram;  /* of the map held (or of the next one) */
-    bool have_request;
-    int32_t request_id;
-    vp_vec2_t goal;
-    vp_vec2_t cur;         /* where the robot is: the request's start, then poses and detections */
-
-    int32_t last_det_seq;  /* the last detection added, -1: none */
-    int32_t last_det_id;
-    int64_t handled, rejected_kind[6];
-    int64_t paths_published;
-    int32_t path_seq, roadmap_seq, status_seq;
-    double last_latency_us;
-    char last_error[VP_LCM_REASON_MAX + 64];
-} daemon_t;
+/* ---- declarations (daemon_t: vp_daemon.h) ----------------------------------------------------- */
 
 static volatile sig_atomic_t g_stop;
 
 /* all memory of the planner and of the messages it publishes (host capacities: large, static) */
-static vp_planner_t g_planner;
+vp_planner_t g_planner;
 static vp_path_t g_path;
 static vp_obstacle_t g_obst[VP_MAX_OBSTACLES];     /* an incoming map */
 static vp_obstacle_t g_old[VP_MAX_OBSTACLES];      /* the map held, while it is replaced */
@@ -68,8 +48,8 @@ static double *g_rm_crows[VP_MAX_GENERATORS];
 
 static void on_signal(int sig);
 static void usage(FILE *f);
-static int64_t rejected_total(const daemon_t *d);
-static void reject(daemon_t *d, const char *channel, const vp_lcm_error_t *err);
+int64_t rejected_total(const daemon_t *d);
+void reject(daemon_t *d, const char *channel, const vp_lcm_error_t *err);
 static void publish_status(daemon_t *d);
 static void publish_roadmap(daemon_t *d);
 static void publish_path(daemon_t *d, int8_t status, const char *reason, int32_t detection_seq, double t0);
@@ -77,10 +57,16 @@ static void plan_and_publish(daemon_t *d, int32_t detection_seq, double t0);
 static vp_err_t load_map(vp_planner_cfg_t cfg, const vp_obstacle_t *obst, size_t n);
 static vp_err_t rebuild_as(daemon_t *d, const vp_planner_cfg_t *cfg, const vp_obstacle_t *obst, size_t n);
 static vp_lcm_reject_t kind_of(vp_err_t e);
-static void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user);
-static void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *user);
-static void on_plan_request(const lcm_recv_buf_t *rb, const char *channel, void *user);
+void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user);
+void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *user);
+void on_plan_request(const lcm_recv_buf_t *rb, const char *channel, void *user);
 static void on_pose(const lcm_recv_buf_t *rb, const char *channel, void *user);
+void on_forget(const lcm_recv_buf_t *rb, const char *channel, void *user);
+void on_move(const lcm_recv_buf_t *rb, const char *channel, void *user);
+static bool request_live(const daemon_t *d);
+static bool same_obstacle(const vp_obstacle_t *a, const vp_obstacle_t *b);
+static bool change_is_repeat(daemon_t *d, uint8_t kind, int32_t seq, int32_t id);
+static void change_seen(daemon_t *d, uint8_t kind, int32_t seq, int32_t id);
 
 /* ---- helpers --------------------------------------------------------------------------------- */
 
@@ -92,13 +78,16 @@ static void on_signal(int sig)
 
 static void usage(FILE *f)
 {
-    fputs("usage: vp_daemon [--lcm-url URL] [--prefix P] [--channel KIND=NAME]... [--status-hz HZ]\n"
-          "                 [--diagram power|voronoi] [--no-shortcut] [--exit-after SECONDS] [--quiet]\n"
+    fputs("usage: vp_daemon [--lcm-url URL] [--recv-buf BYTES] [--prefix P] [--channel KIND=NAME]...\n"
+          "                 [--status-hz HZ] [--diagram power|voronoi] [--no-shortcut] [--exit-after SECONDS]\n"
+          "                 [--journal FILE [--journal-batch N] [--journal-max-bytes B] [--journal-check]]\n"
+          "                 [--quiet]\n"
           "\n"
           "The voroplan planner as an LCM service. It subscribes to MAP (map_t: build the map),\n"
           "DETECTION (detection_t: add the obstacle locally, replan from the detection's pose to the\n"
-          "last request's goal), PLAN_REQUEST (plan_request_t: plan; a different diagram rebuilds the\n"
-          "map in it) and POSE (pose_t: the robot's position, the start of replans after a new map).\n"
+          "last request's goal), FORGET (forget_t: remove an obstacle, replan), MOVE (move_t: remove one\n"
+          "and add one as one change, replan), PLAN_REQUEST (plan_request_t: plan on the map it names; a\n"
+          "different diagram rebuilds the map in it) and POSE (pose_t: the robot's position).\n"
           "It publishes PATH (path_t) and ROADMAP (roadmap_t) after every change and STATUS (status_t)\n"
           "at --status-hz (default 5). A message that fails validation (decoding, counts, NaN, radius,\n"
           "polygon, duplicate id, no map yet) is rejected, counted in status_t.rejected_*, logged as one\n"
@@ -110,13 +99,22 @@ static void usage(FILE *f)
           "  --diagram D          diagram of a map before any request asks for one (default power)\n"
           "  --no-shortcut        publish roadmap paths (no string pulling)\n"
           "  --exit-after S       exit after S seconds (a guard for scripts; default never)\n"
+          "  --journal FILE       append every accepted map, detection, removal, move and request to FILE\n"
+          "                       before acting on it; at start replay FILE and publish its path again\n"
+          "                       (docs/journal.md). A torn tail is dropped, a corrupt record stops the\n"
+          "                       replay there (the file is kept as FILE.bad); one warning line each\n"
+          "  --journal-batch N    fsync every N records (default 1: every record; N > 1 may lose up to\n"
+          "                       N-1 records on a power loss, never on a process crash)\n"
+          "  --journal-max-bytes B  past B bytes write a snapshot into a new journal (default 67108864)\n"
+          "  --journal-check      replay FILE, print what it holds, exit (FILE is not changed)\n"
           "  --quiet              log rejections and errors only\n"
           "\n"
-          "Exit: 0 on SIGINT/SIGTERM or --exit-after, 2 on a usage error, 1 if LCM cannot start.\n",
+          "Exit: 0 on SIGINT/SIGTERM or --exit-after, 2 on a usage error, 1 if LCM or the journal cannot\n"
+          "start.\n",
           f);
 }
 
-static int64_t rejected_total(const daemon_t *d)
+int64_t rejected_total(const daemon_t *d)
 {
     int64_t s = 0;
     for (int i = 1; i < 6; i++) {
@@ -125,7 +123,7 @@ static int64_t rejected_total(const daemon_t *d)
     return s;
 }
 
-static void reject(daemon_t *d, const char *channel, const vp_lcm_error_t *err)
+void reject(daemon_t *d, const char *channel, const vp_lcm_error_t *err)
 {
     int k = (int)err->kind;
     if (k < 1 || k > 5) {
@@ -166,6 +164,13 @@ static void publish_status(daemon_t *d)
     s.rejected_state = d->rejected_kind[VP_LCM_REJ_STATE];
     s.paths_published = d->paths_published;
     s.last_latency_us = d->last_latency_us;
+    s.duplicates = d->duplicates;
+    s.maps_missed = d->maps_missed;
+    s.changes_missed = d->changes_missed;
+    s.requests_dropped = d->requests_dropped;
+    s.journal_written = (int64_t)d->jn.written;
+    s.journal_replayed = d->journal_replayed;
+    s.journal_dropped = d->journal_dropped;
     s.last_error = d->last_error;
     if (voroplan_status_t_publish(d->lcm, d->ch.status, &s) != 0) {
         fprintf(stderr, DAEMON_NAME ": publishing %s failed\n", d->ch.status);
@@ -177,6 +182,9 @@ static void publish_roadmap(daemon_t *d)
     const vp_roadmap_t *rm = &g_planner.rm;
     voroplan_roadmap_t m;
     int32_t np = 0, ne = 0, nc = 0;
+    if (d->replaying || d->lcm == NULL) {
+        return;
+    }
     memset(&m, 0, sizeof m);
     for (vp_idx_t i = 0; i < rm->n_pts; i++) {
         g_rm_remap[i] = -1;
@@ -236,7 +244,7 @@ static void publish_path(daemon_t *d, int8_t status, const char *reason, int32_t
     m.utime = vp_lcm_utime_now();
     m.seq = ++d->path_seq;
     m.request_id = d->request_id;
-    m.map_seq = d->map_seq;
+    m.map_seq = d->map_seq; /* request_live(): the map the request names (or any map, MAP_ANY) */
     m.detection_seq = detection_seq;
     m.status = status;
     m.reason = (char *)(reason != NULL ? reason : "");
@@ -274,8 +282,17 @@ static void publish_path(daemon_t *d, int8_t status, const char *reason, int32_t
 static void plan_and_publish(daemon_t *d, int32_t detection_seq, double t0)
 {
     char reason[160];
-    vp_err_t e = vp_planner_plan(&g_planner, d->cur, d->goal, &d->opts, &g_path);
+    vp_err_t e;
     int8_t st;
+    if (!request_live(d)) {
+        return;
+    }
+    d->last_answer = detection_seq;
+    d->req_answered = true;
+    if (d->replaying || d->lcm == NULL) {
+        return; /* the path is published once, at the end of the replay */
+    }
+    e = vp_planner_plan(&g_planner, d->cur, d->goal, &d->opts, &g_path);
     if (e == VP_OK) {
         g_path.pts[0] = d->cur; /* the path starts where the robot stands, exactly */
         publish_path(d, VOROPLAN_PATH_T_STATUS_OK, "", detection_seq, t0);
@@ -327,9 +344,53 @@ static vp_err_t rebuild_as(daemon_t *d, const vp_planner_cfg_t *cfg, const vp_ob
     return e;
 }
 
+/* ---- requests and changes -------------------------------------------------------------------- */
+
+/* the request is answered on the map held: it names this map (or any map) */
+static bool request_live(const daemon_t *d)
+{
+    return d->have_request && d->have_map &&
+           (d->req_map_seq == VOROPLAN_PLAN_REQUEST_T_MAP_ANY || d->req_map_seq == d->map_seq);
+}
+
+static bool same_obstacle(const vp_obstacle_t *a, const vp_obstacle_t *b)
+{
+    if (a->id != b->id || a->shape != b->shape) {
+        return false;
+    }
+    if (a->shape == VP_SHAPE_CIRCLE) {
+        return a->circle.c.x == b->circle.c.x && a->circle.c.y == b->circle.c.y && a->circle.r == b->circle.r;
+    }
+    if (a->n_verts != b->n_verts) {
+        return false;
+    }
+    for (int i = 0; i < a->n_verts; i++) {
+        if (a->verts[i].x != b->verts[i].x || a->verts[i].y != b->verts[i].y) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* the change with this seq was the last one applied: it came again (its path was lost) */
+static bool change_is_repeat(daemon_t *d, uint8_t kind, int32_t seq, int32_t id)
+{
+    return d->last_det_seq >= 0 && seq == d->last_det_seq && kind == d->last_det_kind && id == d->last_det_id;
+}
+
+static void change_seen(daemon_t *d, uint8_t kind, int32_t seq, int32_t id)
+{
+    if (d->last_det_seq >= 0 && seq > d->last_det_seq + 1) {
+        d->changes_missed += (int64_t)seq - d->last_det_seq - 1; /* changes this daemon never heard */
+    }
+    d->last_det_seq = seq;
+    d->last_det_id = id;
+    d->last_det_kind = kind;
+}
+
 /* ---- handlers -------------------------------------------------------------------------------- */
 
-static void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user)
+void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user)
 {
     daemon_t *d = user;
     double t0 = vp_lcm_mono_us();
@@ -349,6 +410,10 @@ static void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user)
         reject(d, channel, &err);
         return;
     }
+    if (!journal_log(d, VP_JREC_MAP, rb->data, rb->data_size, channel)) {
+        voroplan_map_t_decode_cleanup(&m);
+        return;
+    }
     e = rebuild_as(d, &cfg, g_obst, n);
     if (e != VP_OK) {
         vp_lcm_fail(&err, kind_of(e), "map %ld: building %zu obstacles: %s; the previous map is kept", (long)m.seq, n,
@@ -363,16 +428,54 @@ static void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user)
     d->handled++;
     voroplan_map_t_decode_cleanup(&m);
     if (!d->quiet) {
-        fprintf(stderr, DAEMON_NAME ": map %ld: %zu obstacles, built (%s diagram) in %.0f us\n", (long)d->map_seq, n,
+        fprintf(stderr, DAEMON_NAME ": %smap %ld: %zu obstacles, built (%s diagram) in %.0f us\n",
+                d->replaying ? "replay: " : "", (long)d->map_seq, n,
                 d->diagram == VP_DIAGRAM_VORONOI ? "voronoi" : "power", vp_lcm_mono_us() - t0);
     }
-    publish_roadmap(d);
-    if (d->have_request) {
-        plan_and_publish(d, -1, t0);
+    if (d->have_request && !request_live(d) && d->req_answered) {
+        /* the request was answered on another map: it is over, never answered on this one */
+        d->requests_dropped++;
+        d->have_request = false;
+        if (!d->quiet) {
+            fprintf(stderr, DAEMON_NAME ": request %ld (map %ld) ended by map %ld\n", (long)d->request_id,
+                    (long)d->req_map_seq, (long)d->map_seq);
+        }
     }
+    publish_roadmap(d);
+    plan_and_publish(d, -1, t0); /* a request waiting for this map, or one for any map */
+    journal_after(d);
 }
 
-static void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *user)
+/* Shared by detection and move: add ob (the map stays built). */
+static vp_err_t add_built(const vp_obstacle_t *ob)
+{
+    vp_err_t e = vp_planner_add_obstacle(&g_planner, ob);
+    if (e == VP_OK && !g_planner.built) {
+        e = vp_planner_build(&g_planner); /* the library left it unbuilt: make it whole again */
+    }
+    return e;
+}
+
+static vp_err_t remove_built(int32_t id)
+{
+    vp_err_t e = vp_planner_remove_obstacle(&g_planner, id);
+    if (e == VP_OK && !g_planner.built) {
+        e = vp_planner_build(&g_planner);
+    }
+    return e;
+}
+
+static void answer_repeat(daemon_t *d, int32_t seq, vp_vec2_t pos, double t0)
+{
+    /* the sensor sent it again (its path was lost, or it restarted): the same replan, nothing applied */
+    d->handled++;
+    d->duplicates++;
+    d->cur = pos;
+    d->have_pose = true;
+    plan_and_publish(d, seq, t0);
+}
+
+void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *user)
 {
     daemon_t *d = user;
     double t0 = vp_lcm_mono_us();
@@ -381,6 +484,7 @@ static void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *us
     vp_obstacle_t ob;
     vp_vec2_t pos;
     double heading;
+    vp_idx_t k;
     vp_err_t e;
     if (vp_lcm_decode_detection(rb->data, rb->data_size, &m, &err) != VP_LCM_OK) {
         reject(d, channel, &err);
@@ -397,19 +501,22 @@ static void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *us
         reject(d, channel, &err);
         return;
     }
-    if (m.seq == d->last_det_seq && ob.id == d->last_det_id && d->last_det_seq >= 0) {
-        /* the sensor sent it again (its path was lost): the same replan, nothing added */
-        d->handled++;
-        d->cur = pos;
-        if (d->have_request) {
-            plan_and_publish(d, m.seq, t0);
-        }
+    k = vp_planner_find_obstacle(&g_planner, ob.id);
+    if (change_is_repeat(d, VP_JREC_DETECTION, m.seq, ob.id) ||
+        (k != VP_NONE && same_obstacle(&g_planner.obst[k], &ob))) {
+        answer_repeat(d, m.seq, pos, t0); /* an obstacle known exactly so: answered, not added twice */
         return;
     }
-    e = vp_planner_add_obstacle(&g_planner, &ob);
-    if (e == VP_OK && !g_planner.built) {
-        e = vp_planner_build(&g_planner); /* the library left it unbuilt: make it whole again */
+    if (k != VP_NONE) {
+        vp_lcm_fail(&err, VP_LCM_REJ_DUPLICATE, "detection %ld: obstacle %ld: %s; map unchanged", (long)m.seq,
+                    (long)ob.id, vp_strerror(VP_ERR_DUPLICATE));
+        reject(d, channel, &err);
+        return;
     }
+    if (!journal_log(d, VP_JREC_DETECTION, rb->data, rb->data_size, channel)) {
+        return;
+    }
+    e = add_built(&ob);
     if (e != VP_OK) {
         vp_lcm_fail(&err, kind_of(e), "detection %ld: obstacle %ld: %s; map unchanged", (long)m.seq, (long)ob.id,
                     vp_strerror(e));
@@ -418,19 +525,151 @@ static void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *us
     }
     d->handled++;
     d->cur = pos;
-    d->last_det_seq = m.seq;
-    d->last_det_id = ob.id;
-    if (!d->quiet) {
+    d->have_pose = true;
+    change_seen(d, VP_JREC_DETECTION, m.seq, ob.id);
+    if (!d->quiet && !d->replaying) {
         fprintf(stderr, DAEMON_NAME ": detection %ld: obstacle %ld added at [%.3f, %.3f] (%u obstacles)\n", (long)m.seq,
                 (long)ob.id, (double)pos.x, (double)pos.y, (unsigned)g_planner.n_obst);
     }
-    if (d->have_request) {
-        plan_and_publish(d, m.seq, t0);
-    }
+    plan_and_publish(d, m.seq, t0);
     publish_roadmap(d);
+    journal_after(d);
 }
 
-static void on_plan_request(const lcm_recv_buf_t *rb, const char *channel, void *user)
+void on_forget(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    daemon_t *d = user;
+    double t0 = vp_lcm_mono_us();
+    voroplan_forget_t m;
+    vp_lcm_error_t err;
+    vp_vec2_t pos;
+    double heading;
+    int32_t id;
+    vp_err_t e;
+    if (vp_lcm_decode_forget(rb->data, rb->data_size, &m, &err) != VP_LCM_OK) {
+        reject(d, channel, &err);
+        return;
+    }
+    voroplan_forget_t_decode_cleanup(&m);
+    if (vp_lcm_forget_from_msg(&m, &pos, &heading, &id, &err) != VP_LCM_OK) {
+        reject(d, channel, &err);
+        return;
+    }
+    if (!d->have_map) {
+        vp_lcm_fail(&err, VP_LCM_REJ_STATE, "forget %ld (obstacle %ld): no map yet", (long)m.seq, (long)id);
+        reject(d, channel, &err);
+        return;
+    }
+    if (change_is_repeat(d, VP_JREC_FORGET, m.seq, id)) {
+        answer_repeat(d, m.seq, pos, t0);
+        return;
+    }
+    if (vp_planner_find_obstacle(&g_planner, id) == VP_NONE) {
+        vp_lcm_fail(&err, VP_LCM_REJ_STATE, "forget %ld: obstacle %ld is not in the map", (long)m.seq, (long)id);
+        reject(d, channel, &err);
+        return;
+    }
+    if (!journal_log(d, VP_JREC_FORGET, rb->data, rb->data_size, channel)) {
+        return;
+    }
+    e = remove_built(id);
+    if (e != VP_OK) {
+        vp_lcm_fail(&err, kind_of(e), "forget %ld: obstacle %ld: %s; map unchanged", (long)m.seq, (long)id,
+                    vp_strerror(e));
+        reject(d, channel, &err);
+        return;
+    }
+    d->handled++;
+    d->cur = pos;
+    d->have_pose = true;
+    change_seen(d, VP_JREC_FORGET, m.seq, id);
+    if (!d->quiet && !d->replaying) {
+        fprintf(stderr, DAEMON_NAME ": forget %ld: obstacle %ld removed (%u obstacles)\n", (long)m.seq, (long)id,
+                (unsigned)g_planner.n_obst);
+    }
+    plan_and_publish(d, m.seq, t0);
+    publish_roadmap(d);
+    journal_after(d);
+}
+
+void on_move(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    daemon_t *d = user;
+    double t0 = vp_lcm_mono_us();
+    voroplan_move_t m;
+    vp_lcm_error_t err;
+    vp_obstacle_t ob, old;
+    vp_vec2_t pos;
+    double heading;
+    int32_t old_id;
+    vp_idx_t k;
+    vp_err_t e;
+    if (vp_lcm_decode_move(rb->data, rb->data_size, &m, &err) != VP_LCM_OK) {
+        reject(d, channel, &err);
+        return;
+    }
+    if (vp_lcm_move_from_msg(&m, &pos, &heading, &old_id, &ob, &err) != VP_LCM_OK) {
+        voroplan_move_t_decode_cleanup(&m);
+        reject(d, channel, &err);
+        return;
+    }
+    voroplan_move_t_decode_cleanup(&m);
+    if (!d->have_map) {
+        vp_lcm_fail(&err, VP_LCM_REJ_STATE, "move %ld (obstacle %ld): no map yet", (long)m.seq, (long)old_id);
+        reject(d, channel, &err);
+        return;
+    }
+    if (change_is_repeat(d, VP_JREC_MOVE, m.seq, ob.id)) {
+        answer_repeat(d, m.seq, pos, t0);
+        return;
+    }
+    k = vp_planner_find_obstacle(&g_planner, old_id);
+    if (k == VP_NONE) {
+        vp_lcm_fail(&err, VP_LCM_REJ_STATE, "move %ld: obstacle %ld is not in the map", (long)m.seq, (long)old_id);
+        reject(d, channel, &err);
+        return;
+    }
+    if (ob.id != old_id && vp_planner_find_obstacle(&g_planner, ob.id) != VP_NONE) {
+        vp_lcm_fail(&err, VP_LCM_REJ_DUPLICATE, "move %ld: new obstacle %ld: %s; map unchanged", (long)m.seq,
+                    (long)ob.id, vp_strerror(VP_ERR_DUPLICATE));
+        reject(d, channel, &err);
+        return;
+    }
+    if (!journal_log(d, VP_JREC_MOVE, rb->data, rb->data_size, channel)) {
+        return;
+    }
+    old = g_planner.obst[k];
+    e = remove_built(old_id);
+    if (e == VP_OK) {
+        e = add_built(&ob);
+        if (e != VP_OK && add_built(&old) != VP_OK) { /* put the old one back: the map unchanged */
+            fprintf(stderr, DAEMON_NAME ": move %ld: obstacle %ld could not be put back: rebuilding\n", (long)m.seq,
+                    (long)old_id);
+            if (vp_planner_build(&g_planner) != VP_OK) {
+                d->have_map = false;
+            }
+        }
+    }
+    if (e != VP_OK) {
+        vp_lcm_fail(&err, kind_of(e), "move %ld: obstacle %ld -> %ld: %s; map unchanged", (long)m.seq, (long)old_id,
+                    (long)ob.id, vp_strerror(e));
+        reject(d, channel, &err);
+        return;
+    }
+    d->handled++;
+    d->cur = pos;
+    d->have_pose = true;
+    change_seen(d, VP_JREC_MOVE, m.seq, ob.id);
+    if (!d->quiet && !d->replaying) {
+        fprintf(stderr, DAEMON_NAME ": move %ld: obstacle %ld -> %ld (%u obstacles)\n", (long)m.seq, (long)old_id,
+                (long)ob.id, (unsigned)g_planner.n_obst);
+    }
+    plan_and_publish(d, m.seq, t0);
+    publish_roadmap(d);
+    journal_after(d);
+}
+
+void on_plan_request(const lcm_recv_buf_t *rb, const char *channel, void *user)
 {
     daemon_t *d = user;
     double t0 = vp_lcm_mono_us();
@@ -438,19 +677,43 @@ static void on_plan_request(const lcm_recv_buf_t *rb, const char *channel, void 
     vp_lcm_error_t err;
     vp_vec2_t start, goal;
     vp_diagram_t diagram;
+    uint8_t buf[128];
+    int n;
     if (vp_lcm_decode_plan_request(rb->data, rb->data_size, &m, &err) != VP_LCM_OK ||
         vp_lcm_plan_request_from_msg(&m, &start, &goal, &diagram, &err) != VP_LCM_OK) {
         reject(d, channel, &err);
         return;
     }
     voroplan_plan_request_t_decode_cleanup(&m);
+    if ((m.flags & VOROPLAN_PLAN_REQUEST_T_FLAG_FROM_POSE) != 0) {
+        if (!d->have_pose) {
+            vp_lcm_fail(&err, VP_LCM_REJ_STATE, "plan_request %ld: FLAG_FROM_POSE: no pose known yet",
+                        (long)m.request_id);
+            reject(d, channel, &err);
+            return;
+        }
+        start = d->cur;
+    }
+    /* journaled as resolved: the start it plans from, no flags (the replay needs no pose_t) */
+    m.start[0] = (double)start.x;
+    m.start[1] = (double)start.y;
+    m.flags = 0;
+    n = voroplan_plan_request_t_encode(buf, 0, (int)sizeof buf, &m);
+    if (n < 0 || !journal_log(d, VP_JREC_REQUEST, buf, (size_t)n, channel)) {
+        if (n < 0) {
+            vp_lcm_fail(&err, VP_LCM_REJ_STATE, "plan_request %ld: cannot encode it for the journal",
+                        (long)m.request_id);
+            reject(d, channel, &err);
+        }
+        return;
+    }
     if (d->have_map && diagram != d->diagram) {
         vp_planner_cfg_t cfg = g_planner.cfg;
-        size_t n = g_planner.n_obst;
+        size_t nob = g_planner.n_obst;
         vp_err_t e;
-        memcpy(g_obst, g_planner.obst, n * sizeof g_obst[0]);
+        memcpy(g_obst, g_planner.obst, nob * sizeof g_obst[0]);
         cfg.diagram = diagram;
-        e = rebuild_as(d, &cfg, g_obst, n);
+        e = rebuild_as(d, &cfg, g_obst, nob);
         if (e != VP_OK) {
             vp_lcm_fail(&err, kind_of(e), "plan_request %ld: rebuilding the map in the %s diagram: %s",
                         (long)m.request_id, diagram == VP_DIAGRAM_VORONOI ? "voronoi" : "power", vp_strerror(e));
@@ -460,19 +723,30 @@ static void on_plan_request(const lcm_recv_buf_t *rb, const char *channel, void 
         d->diagram = diagram;
         publish_roadmap(d);
     }
+    if (!d->have_request || m.request_id != d->request_id) {
+        d->last_det_seq = -1; /* another client run: its change numbers start again */
+        d->req_answered = false;
+    }
     d->diagram = diagram;
     d->have_request = true;
     d->request_id = m.request_id;
+    d->req_map_seq = m.map_seq;
     d->goal = goal;
     d->cur = start;
+    d->have_pose = true;
     d->handled++;
-    if (!d->have_map) {
+    if (!request_live(d)) {
+        if (d->have_map) {
+            d->maps_missed++; /* the map it names was lost, or is late: it waits for it */
+        }
         if (!d->quiet) {
-            fprintf(stderr, DAEMON_NAME ": plan_request %ld kept: no map yet\n", (long)m.request_id);
+            fprintf(stderr, DAEMON_NAME ": plan_request %ld waits for map %ld (held: %s %ld)\n", (long)m.request_id,
+                    (long)m.map_seq, d->have_map ? "map" : "none", (long)d->map_seq);
         }
         return;
     }
     plan_and_publish(d, -1, t0);
+    journal_after(d);
 }
 
 static void on_pose(const lcm_recv_buf_t *rb, const char *channel, void *user)
@@ -489,6 +763,7 @@ static void on_pose(const lcm_recv_buf_t *rb, const char *channel, void *user)
     }
     voroplan_pose_t_decode_cleanup(&m);
     d->cur = pos;
+    d->have_pose = true;
     d->handled++;
 }
 
@@ -502,12 +777,19 @@ int main(int argc, char **argv)
     int n_chan = 0;
     double hz = 5.0, exit_after = 0.0, t_start, next_status;
     struct sigaction sa;
-    lcm_subscription_t *subs[4];
+    lcm_subscription_t *subs[6];
+    long recv_buf = VP_LCM_RECV_BUF_DEFAULT;
+    bool check_only = false;
+    char url_buf[1024];
 
     memset(&d, 0, sizeof d);
     vp_plan_opts_default(&d.opts);
     d.diagram = VP_DIAGRAM_POWER;
     d.last_det_seq = -1;
+    d.last_answer = -1;
+    d.journal_batch = 1;
+    d.journal_max = 64u * 1024u * 1024u;
+    d.jn.fd = -1;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -518,13 +800,39 @@ int main(int argc, char **argv)
             d.quiet = true;
         } else if (strcmp(a, "--no-shortcut") == 0) {
             d.opts.shortcut = false;
+        } else if (strcmp(a, "--journal-check") == 0) {
+            check_only = true;
         } else if (v == NULL && (strcmp(a, "--lcm-url") == 0 || strcmp(a, "--prefix") == 0 ||
                                  strcmp(a, "--channel") == 0 || strcmp(a, "--status-hz") == 0 ||
-                                 strcmp(a, "--diagram") == 0 || strcmp(a, "--exit-after") == 0)) {
+                                 strcmp(a, "--diagram") == 0 || strcmp(a, "--exit-after") == 0 ||
+                                 strcmp(a, "--journal") == 0 || strcmp(a, "--journal-batch") == 0 ||
+                                 strcmp(a, "--journal-max-bytes") == 0 || strcmp(a, "--recv-buf") == 0)) {
             fprintf(stderr, DAEMON_NAME ": %s needs a value (see --help)\n", a);
             return 2;
         } else if (strcmp(a, "--lcm-url") == 0) {
             url = argv[++i];
+        } else if (strcmp(a, "--journal") == 0) {
+            d.journal_path = argv[++i];
+        } else if (strcmp(a, "--journal-batch") == 0 || strcmp(a, "--journal-max-bytes") == 0 ||
+                   strcmp(a, "--recv-buf") == 0) {
+            char *end;
+            unsigned long long x;
+            bool is_batch = strcmp(a, "--journal-batch") == 0, is_recv = strcmp(a, "--recv-buf") == 0;
+            errno = 0;
+            x = strtoull(argv[++i], &end, 10);
+            if (*end != '\0' || errno != 0 || argv[i][0] == '-' || x == 0 || x > (1ull << 40) ||
+                (is_batch && x > 1000000ull) || (is_recv && x > 1ull << 30)) {
+                fprintf(stderr, DAEMON_NAME ": %s: must be a whole number in 1..%llu (got '%s')\n", a,
+                        is_batch ? 1000000ull : is_recv ? 1ull << 30 : 1ull << 40, argv[i]);
+                return 2;
+            }
+            if (is_recv) {
+                recv_buf = (long)x;
+            } else if (is_batch) {
+                d.journal_batch = (unsigned)x;
+            } else {
+                d.journal_max = (uint64_t)x;
+            }
         } else if (strcmp(a, "--prefix") == 0) {
             prefix = argv[++i];
         } else if (strcmp(a, "--channel") == 0) {
@@ -571,6 +879,17 @@ int main(int argc, char **argv)
     }
     d.status_period_us = 1e6 / hz;
     d.exit_after_us = exit_after * 1e6;
+    if (check_only) {
+        if (d.journal_path == NULL) {
+            fprintf(stderr, DAEMON_NAME ": --journal-check needs --journal FILE\n");
+            return 2;
+        }
+        return journal_start(&d, true);
+    }
+    if (!vp_lcm_url_with_recv_buf(url, recv_buf, url_buf, sizeof url_buf)) {
+        fprintf(stderr, DAEMON_NAME ": --lcm-url: too long\n");
+        return 2;
+    }
 
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
@@ -579,17 +898,22 @@ int main(int argc, char **argv)
     sigaction(SIGTERM, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
 
-    d.lcm = lcm_create(url);
+    if (d.journal_path != NULL && journal_start(&d, false) != 0) {
+        return 1;
+    }
+    d.lcm = lcm_create(url_buf);
     if (d.lcm == NULL) {
-        fprintf(stderr, DAEMON_NAME ": cannot start LCM on %s (is there a multicast route? see README.md)\n",
-                url != NULL ? url : "the default URL");
+        fprintf(stderr, DAEMON_NAME ": cannot start LCM on %s (is there a multicast route? see README.md)\n", url_buf);
+        vp_journal_close(&d.jn);
         return 1;
     }
     subs[0] = lcm_subscribe(d.lcm, d.ch.map, on_map, &d);
     subs[1] = lcm_subscribe(d.lcm, d.ch.detection, on_detection, &d);
     subs[2] = lcm_subscribe(d.lcm, d.ch.plan_request, on_plan_request, &d);
     subs[3] = lcm_subscribe(d.lcm, d.ch.pose, on_pose, &d);
-    for (int i = 0; i < 4; i++) {
+    subs[4] = lcm_subscribe(d.lcm, d.ch.forget, on_forget, &d);
+    subs[5] = lcm_subscribe(d.lcm, d.ch.move, on_move, &d);
+    for (int i = 0; i < 6; i++) {
         if (subs[i] == NULL) {
             fprintf(stderr, DAEMON_NAME ": subscribing failed\n");
             lcm_destroy(d.lcm);
@@ -598,8 +922,14 @@ int main(int argc, char **argv)
         lcm_subscription_set_queue_capacity(subs[i], 4096);
     }
     if (!d.quiet) {
-        fprintf(stderr, DAEMON_NAME ": listening on %s, %s, %s, %s; publishing %s, %s, %s\n", d.ch.map,
-                d.ch.detection, d.ch.plan_request, d.ch.pose, d.ch.path, d.ch.roadmap, d.ch.status);
+        fprintf(stderr, DAEMON_NAME ": listening on %s (%s, %s, %s, %s, %s, %s); publishing %s, %s, %s\n", url_buf,
+                d.ch.map, d.ch.detection, d.ch.forget, d.ch.move, d.ch.plan_request, d.ch.pose, d.ch.path,
+                d.ch.roadmap, d.ch.status);
+    }
+    if (d.have_map) { /* what the replayed journal gave: the roadmap and the path it would have published */
+        double t0 = vp_lcm_mono_us();
+        publish_roadmap(&d);
+        plan_and_publish(&d, d.last_answer, t0);
     }
     t_start = vp_lcm_mono_us();
     next_status = t_start;
@@ -621,17 +951,30 @@ int main(int argc, char **argv)
         if (wait_ms > 100) {
             wait_ms = 100;
         }
-        if (lcm_handle_timeout(d.lcm, wait_ms) < 0 && errno != EINTR && !g_stop) {
-            fprintf(stderr, DAEMON_NAME ": lcm_handle_timeout failed\n");
-            break;
+        {
+            int got = lcm_handle_timeout(d.lcm, wait_ms);
+            if (got < 0 && errno != EINTR && !g_stop) {
+                fprintf(stderr, DAEMON_NAME ": lcm_handle_timeout failed\n");
+                break;
+            }
+            if (got == 0 && d.journal_on && d.jn.unsynced > 0) { /* --journal-batch: idle, so sync now */
+                char msg[VP_LCM_REASON_MAX];
+                if (vp_journal_sync(&d.jn, msg, sizeof msg) != 0) {
+                    fprintf(stderr, DAEMON_NAME ": journal: %s\n", msg);
+                }
+            }
         }
     }
     publish_status(&d);
-    for (int i = 0; i < 4; i++) {
+    vp_journal_close(&d.jn);
+    for (int i = 0; i < 6; i++) {
         lcm_unsubscribe(d.lcm, subs[i]);
     }
     lcm_destroy(d.lcm);
-    fprintf(stderr, DAEMON_NAME ": exit: %lld handled, %lld rejected, %lld paths published\n", (long long)d.handled,
-            (long long)rejected_total(&d), (long long)d.paths_published);
+    fprintf(stderr,
+            DAEMON_NAME ": exit: %lld handled, %lld rejected, %lld paths published, %lld duplicates answered, "
+                        "%lld maps missed, %lld journal records written\n",
+            (long long)d.handled, (long long)rejected_total(&d), (long long)d.paths_published,
+            (long long)d.duplicates, (long long)d.maps_missed, (long long)d.jn.written);
     return 0;
 }

@@ -96,3 +96,69 @@ if(VP_LCM_LOGGER AND VP_LCM_LOGPLAYER)
 else()
     message(STATUS "voroplan: lcm-logger / lcm-logplayer not found (liblcm-bin): no integration.log_replay")
 endif()
+
+# regress_stale_request_new_map (issue 8, reproducer 5): corridor.json then default.json against one
+# daemon; the second run's first path answers its own request on its own map.
+vp_int_url(url)
+add_test(NAME integration.regress_stale_request_new_map
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_two_runs.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                 $<TARGET_FILE:vp_plan> $<TARGET_FILE:lcm_compare> ${VP_INT_WORK} ${url}
+                 tests/data/corridor.json tests/data/default.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.regress_stale_request_new_map PROPERTIES TIMEOUT 90)
+
+# The journal on its own (CMocka): CRC-32 vectors, truncation at every byte, every bit flipped.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+add_executable(test_vp_journal test_vp_journal.c)
+target_compile_options(test_vp_journal PRIVATE ${VP_APP_FLAGS})
+target_link_libraries(test_vp_journal PRIVATE vp_journal PkgConfig::CMOCKA)
+add_test(NAME unit.vp_journal COMMAND test_vp_journal)
+
+# Fault tests (issue 13): the daemon killed with SIGKILL 50 times during an LCM run, restarted on
+# its journal (map and paths checked against the library's own plan), then 100 truncated or
+# bit-flipped copies of the journal replayed (no crash, exactly the valid prefix).
+add_executable(lcm_faults lcm_faults.c)
+target_compile_options(lcm_faults PRIVATE ${VP_LIGHT_FLAGS})
+target_link_libraries(lcm_faults PRIVATE vp_lcm_common)
+vp_int_url(url)
+add_test(NAME integration.faults.kill_and_corrupt
+         COMMAND $<TARGET_FILE:lcm_faults> $<TARGET_FILE:vp_daemon> ${url} tests/data/default.json ${VP_INT_WORK}
+                 50 100 1
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.faults.kill_and_corrupt PROPERTIES TIMEOUT 180)
+
+# A 12000-obstacle map (about 400 KB): published once per round, it must arrive and be applied
+# (recv_buf_size on the daemon's URL); a request for a map never sent is counted (maps_missed).
+add_executable(lcm_bigmap lcm_bigmap.c)
+target_compile_options(lcm_bigmap PRIVATE ${VP_LIGHT_FLAGS})
+target_link_libraries(lcm_bigmap PRIVATE vp_lcm_common)
+vp_int_url(url)
+add_test(NAME integration.big_map
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_bigmap.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:lcm_bigmap>
+                 ${VP_INT_WORK} ${url} 3
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.big_map PROPERTIES TIMEOUT 180)
+
+# Packet loss (netem in the test's own namespace, else the fake sensor's --drop) and a fake sensor
+# killed mid-run and resumed.
+vp_int_url(url)
+add_test(NAME integration.faults.packet_loss
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_loss.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                 $<TARGET_FILE:vp_plan> $<TARGET_FILE:lcm_compare> ${VP_INT_WORK} ${url}
+                 tests/data/default.json tests/data/sim_two.json tests/data/sim_block.json tests/data/corridor.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.faults.packet_loss PROPERTIES TIMEOUT 200)
+vp_int_url(url)
+add_test(NAME integration.faults.sensor_restart
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_resume.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                 ${VP_INT_WORK} ${url} tests/data/default.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.faults.sensor_restart PROPERTIES TIMEOUT 90)
+# the same with --journal-batch 8 (fsync every 8 records): a process kill still loses nothing
+vp_int_url(url)
+add_test(NAME integration.faults.kill_batch
+         COMMAND $<TARGET_FILE:lcm_faults> $<TARGET_FILE:vp_daemon> ${url} tests/data/default.json ${VP_INT_WORK}
+                 15 20 2 8
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.faults.kill_batch PROPERTIES TIMEOUT 120)
