@@ -1,8 +1,14 @@
-cmake_minimum_required(VERSION 3.20)
+# 3.21: PROJECT_IS_TOP_LEVEL (Debian 12 has 3.25).
+cmake_minimum_required(VERSION 3.21)
+# The one version source: vp_version.h (VP_VERSION_*), vp_plan --version, voroplan.pc, the package
+# config file and the Debian package all take it from here.
 project(voroplan VERSION 0.1.0 LANGUAGES C)
 
-option(VP_BUILD_APPS "Build the host programs (vp_plan ...)" ON)
-option(VP_BUILD_TESTS "Build the CMocka unit tests and the app tests" ON)
+# Programs and tests only when voroplan is the project being built: add_subdirectory() and
+# FetchContent users get the library targets (and vp_add_library) only.
+option(VP_BUILD_APPS "Build the host programs (vp_plan ...)" ${PROJECT_IS_TOP_LEVEL})
+option(VP_BUILD_TESTS "Build the CMocka unit tests and the app tests" ${PROJECT_IS_TOP_LEVEL})
+option(VP_INSTALL "Install rules and the package (cmake --install, CPack)" ${PROJECT_IS_TOP_LEVEL})
 
 if(CMAKE_CROSSCOMPILING)
     set(VP_BUILD_APPS OFF CACHE BOOL "" FORCE)
@@ -14,6 +20,11 @@ set(VP_STRICT_FLAGS -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wmi
     -Wdouble-promotion -Werror -ffp-contract=off)
 set(VP_LIGHT_FLAGS -Wall -Wextra -Wno-unused-parameter -ffp-contract=off)
 
+include(GNUInstallDirs)
+# vp_version.h, generated into the build tree, included as <voroplan/vp_version.h>
+set(VP_VERSION_INCLUDE ${PROJECT_BINARY_DIR}/include)
+configure_file(cmake/vp_version.h.in ${VP_VERSION_INCLUDE}/voroplan/vp_version.h @ONLY)
+set(VP_ADD_LIBRARY_INSTALL_INCLUDE ${CMAKE_INSTALL_INCLUDEDIR})
 include(lib/voroplan.cmake)
 
 # The library at its default (firmware) capacities, vp_real = double on the host, float on targets
@@ -29,7 +40,9 @@ add_library(voroplan::voroplan ALIAS voroplan)
 
 if(NOT CMAKE_CROSSCOMPILING)
     # Host capacities (10,000+ obstacles) for the programs, in double and float.
-    vp_add_library(voroplan_host CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/apps/common/vp_host_config.h)
+    vp_add_library(voroplan_host CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/apps/common/vp_host_config.h
+                   INSTALL_CONFIG_FILE voroplan/vp_host_config.h)
+    add_library(voroplan::voroplan_host ALIAS voroplan_host)
     vp_add_library(voroplan_host_f FLOAT CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/apps/common/vp_host_config.h)
 endif()
 
@@ -58,4 +71,8 @@ endif()
 if(VP_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+endif()
+
+if(VP_INSTALL)
+    include(cmake/vp_install.cmake)
 endif()

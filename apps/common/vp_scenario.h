@@ -1,8 +1,8 @@
 /*
- * vp_scenario.h — load a `voroplan-scenario/1` file (/work/shared/SCENARIO.md) into a plain struct.
+ * vp_scenario.h — load a `voroplan-scenario/1` file (docs/scenario.md) into a plain struct.
  *
  * Host code: the obstacle arrays are allocated with malloc, sized by the file, and released by
- * vp_scenario_free. Every rule of SCENARIO.md is checked here, once, at the edge; a rejected file
+ * vp_scenario_free. Every rule of docs/scenario.md is checked here, once, at the edge; a rejected file
  * produces one line naming the file and the field, e.g.
  *     maps/a.json: obstacles[1].circle.radius: must be > 0 (got -1)
  * Shapes are checked with the library's vp_obstacle_check (the geometry lives in lib/ only).
@@ -23,7 +23,7 @@ extern "C" {
 
 #define VP_SCENARIO_FORMAT "voroplan-scenario/1"
 
-/* Defaults of the optional fields (SCENARIO.md). */
+/* Defaults of the optional fields (docs/scenario.md). */
 #define VP_SCENARIO_DEFAULT_SAFETY 0.0
 #define VP_SCENARIO_DEFAULT_SPEED 0.5
 #define VP_SCENARIO_DEFAULT_RANGE 2.0

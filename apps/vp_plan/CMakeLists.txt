@@ -1,3 +1,6 @@
 add_executable(vp_plan vp_plan.c)
 target_compile_options(vp_plan PRIVATE ${VP_APP_FLAGS})
 target_link_libraries(vp_plan PRIVATE vp_app_common)
+if(VP_INSTALL)
+    install(TARGETS vp_plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "voroplan/voroplan.h"
+#include "voroplan/vp_version.h"
 #include "vp_json_out.h"
 #include "vp_scenario.h"
 #include "vp_sim.h"
@@ -51,7 +52,7 @@ static const char help_text[] =
     "  --svg OUT.svg             also draw the map, inflated circles, roadmap, path points, the path, the\n"
     "                            raw roadmap path and start B / goal E (also written when there is no path)\n"
     "  -h, --help                this text\n"
-    "Options may also be written --opt=value. The scenario format is SCENARIO.md (voroplan-scenario/1);\n"
+    "Options may also be written --opt=value. The scenario format (voroplan-scenario/1) is docs/scenario.md;\n"
     "unknown fields are reported as warnings on stderr and ignored; unknown obstacles are drawn but not\n"
     "planned around (they are what a simulation's sensor discovers).\n"
     "\n"
@@ -517,7 +518,7 @@ int main(int argc, char **argv)
         return 0;
     }
     if (strcmp(argv[1], "--version") == 0) {
-        printf(PROG " (voroplan) 0.1.0\n");
+        printf(PROG " (voroplan) " VP_VERSION_STRING "\n");
         return 0;
     }
     if (strcmp(argv[1], "plan") == 0 || strcmp(argv[1], "sim") == 0) {
