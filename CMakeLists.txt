@@ -43,7 +43,13 @@ if(NOT CMAKE_CROSSCOMPILING)
     vp_add_library(voroplan_host CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/apps/common/vp_host_config.h
                    INSTALL_CONFIG_FILE voroplan/vp_host_config.h)
     add_library(voroplan::voroplan_host ALIAS voroplan_host)
-    vp_add_library(voroplan_host_f FLOAT CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/apps/common/vp_host_config.h)
+    if(VP_BUILD_APPS OR VP_BUILD_TESTS)
+        vp_add_library(voroplan_host_f FLOAT CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/apps/common/vp_host_config.h)
+    endif()
+    if(NOT PROJECT_IS_TOP_LEVEL)
+        # a project that takes voroplan in builds the host configuration only when it links it
+        set_target_properties(voroplan_host PROPERTIES EXCLUDE_FROM_ALL ON)
+    endif()
 endif()
 
 # Firmware builds (toolchain files in tools/toolchains): the bare-metal example and, in the *-tests
@@ -75,4 +81,8 @@ endif()
 
 if(VP_INSTALL)
     include(cmake/vp_install.cmake)
+    # the install, package and consumer tests (host builds)
+    if(VP_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING AND EXISTS ${PROJECT_SOURCE_DIR}/tests/install/CMakeLists.txt)
+        add_subdirectory(tests/install)
+    endif()
 endif()

@@ -62,7 +62,7 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/voroplanConfig.cmake.i
     PATH_VARS CMAKE_INSTALL_INCLUDEDIR VP_INSTALL_DATADIR)
 # 0.x: a minor version may break the API
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/voroplanConfigVersion.cmake
-    COMPATIBILITY SameMinorVersion)
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT) # the config file checks the target itself
 install(FILES ${PROJECT_BINARY_DIR}/voroplanConfig.cmake ${PROJECT_BINARY_DIR}/voroplanConfigVersion.cmake
     DESTINATION ${VP_INSTALL_CMAKEDIR})
 

@@ -1,0 +1,43 @@
+# Install, package and consumer tests (install.*), host builds: cmake --install into a prefix in the
+# build tree (fixture install.prefix), then projects outside voroplan built against it
+# (find_package, pkg-config, Cortex-M4F cross build), an add_subdirectory consumer, and the Debian
+# package. They run the build tree's install, so they test what was built, after `cmake --build`.
+set(VP_INSTALL_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(VP_INSTALL_SH ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh)
+set(args ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${VP_INSTALL_WORK} ${PROJECT_VERSION})
+
+add_test(NAME install.prefix COMMAND sh ${VP_INSTALL_SH} prefix ${args})
+set_tests_properties(install.prefix PROPERTIES FIXTURES_SETUP vp_installed TIMEOUT 60)
+foreach(m find_package pkg_config)
+    add_test(NAME install.${m} COMMAND sh ${VP_INSTALL_SH} ${m} ${args})
+    set_tests_properties(install.${m} PROPERTIES FIXTURES_REQUIRED vp_installed TIMEOUT 120)
+endforeach()
+find_program(VP_ARM_GCC arm-none-eabi-gcc)
+if(VP_ARM_GCC)
+    add_test(NAME install.m4f COMMAND sh ${VP_INSTALL_SH} m4f ${args})
+    set_tests_properties(install.m4f PROPERTIES FIXTURES_REQUIRED vp_installed TIMEOUT 120)
+else()
+    message(STATUS "voroplan: arm-none-eabi-gcc not found (tools/setup --firmware): no install.m4f")
+endif()
+add_test(NAME install.subdir COMMAND sh ${VP_INSTALL_SH} subdir ${args})
+set_tests_properties(install.subdir PROPERTIES TIMEOUT 120)
+
+find_program(VP_DPKG_DEB dpkg-deb)
+if(VP_DPKG_DEB)
+    set(deb_env "")
+    if(VP_HAVE_LCM)
+        list(APPEND deb_env VP_EXPECT_LCM=1)
+        if(VP_LCM_TYPES_JAR)
+            list(APPEND deb_env VP_EXPECT_JAR=1)
+        endif()
+    endif()
+    add_test(NAME install.deb COMMAND ${CMAKE_COMMAND} -E env ${deb_env} sh ${VP_INSTALL_SH} deb ${args})
+    set_tests_properties(install.deb PROPERTIES TIMEOUT 120)
+endif()
+
+# vp_plan --version prints the project version
+if(TARGET vp_plan)
+    add_test(NAME install.version COMMAND vp_plan --version)
+    string(REPLACE "." "\\." vre "${PROJECT_VERSION}")
+    set_tests_properties(install.version PROPERTIES PASS_REGULAR_EXPRESSION "^vp_plan \\(voroplan\\) ${vre}\n$")
+endif()

@@ -1,0 +1,137 @@
+#!/bin/sh
+# install_test.sh MODE BUILD SOURCE WORK VERSION — tests/install (install.*):
+#   prefix        cmake --install BUILD into WORK/prefix (the fixture of the others)
+#   find_package  tests/install/consumer configured against WORK/prefix, built, run (three libraries)
+#   pkg_config    consumer.c compiled with `cc $(pkg-config --cflags --libs voroplan)`, run
+#   m4f           tests/install/consumer cross-compiled for the Cortex-M4F (vp_add_library from the
+#                 installed sources), the ELF checked: ARM, hard-float, the planner linked in
+#   subdir        tests/install/subdir (add_subdirectory of SOURCE): only the library is built
+#   deb           cpack -G DEB: voroplan_VERSION_ARCH.deb, its listing checked, unpacked into a
+#                 clean root (dpkg -x), vp_plan from there run, the Python classes imported
+# Every step prints what it runs; the first failure exits 1.
+set -eu
+mode=$1 build=$2 src=$3 work=$4 version=$5
+gen="-G Unix Makefiles"
+fail() { echo "FAIL: $*"; exit 1; }
+run() { echo "+ $*"; "$@" || fail "$* (exit $?)"; }
+prefix=$work/prefix
+
+case "$mode" in
+prefix)
+    rm -rf "$prefix"
+    run cmake --install "$build" --prefix "$prefix"
+    ;;
+find_package)
+    b=$work/find_package
+    rm -rf "$b"
+    run cmake -S "$src/tests/install/consumer" -B "$b" -DCMAKE_PREFIX_PATH="$prefix" \
+        -DVP_EXPECT_VERSION="$version" -DCMAKE_BUILD_TYPE=Release
+    run cmake --build "$b"
+    for v in default host small; do
+        out=$("$b/consumer_$v") || fail "consumer_$v: $out"
+        echo "$out"
+        case "$v" in
+        default) echo "$out" | grep -q "VP_MAX_OBSTACLES 64, sizeof(vp_real) 8" || fail "consumer_default: not the default configuration" ;;
+        host) echo "$out" | grep -q "VP_MAX_OBSTACLES 12000, sizeof(vp_real) 8" || fail "consumer_host: not the host configuration" ;;
+        small) echo "$out" | grep -q "VP_MAX_OBSTACLES 8, sizeof(vp_real) 4" || fail "consumer_small: not its own configuration" ;;
+        esac
+    done
+    ;;
+pkg_config)
+    b=$work/pkg_config
+    rm -rf "$b"; mkdir -p "$b"
+    export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
+    pcv=$(pkg-config --modversion voroplan) || fail "pkg-config finds no voroplan in $PKG_CONFIG_PATH"
+    [ "$pcv" = "$version" ] || fail "voroplan.pc says $pcv, the build $version"
+    # shellcheck disable=SC2046
+    run cc -std=c99 -Wall -Wextra -Werror -DVP_EXPECT_VERSION="$version" -o "$b/consumer" \
+        "$src/tests/install/consumer/consumer.c" $(pkg-config --cflags --libs voroplan)
+    out=$("$b/consumer") || fail "consumer: $out"
+    echo "$out"
+    echo "$out" | grep -q "consumer: OK" || fail "no OK"
+    ;;
+m4f)
+    b=$work/m4f
+    rm -rf "$b"
+    command -v arm-none-eabi-gcc >/dev/null || fail "arm-none-eabi-gcc not installed (tools/setup --firmware)"
+    run cmake -S "$src/tests/install/consumer" -B "$b" \
+        -DCMAKE_TOOLCHAIN_FILE="$src/tools/toolchains/arm-none-eabi-m4f.cmake" \
+        -Dvoroplan_DIR="$prefix/lib/cmake/voroplan" -DVP_EXPECT_VERSION="$version" -DCMAKE_BUILD_TYPE=MinSizeRel
+    run cmake --build "$b"
+    elf=$b/consumer_fw.elf
+    arm-none-eabi-readelf -h "$elf" | grep -q "Machine:.*ARM" || fail "$elf is not an ARM ELF"
+    arm-none-eabi-readelf -A "$elf" | grep -q "Tag_ABI_VFP_args: VFP registers" || fail "$elf is not hard-float"
+    for s in vp_planner_init vp_planner_build vp_planner_plan; do
+        arm-none-eabi-nm "$elf" | grep -q " T $s\$" || fail "$s not linked into $elf"
+    done
+    arm-none-eabi-size "$elf"
+    if grep -E '^ \.text\.(malloc|free|_malloc_r|_free_r|_sbrk|_sbrk_r)([[:space:]]|$)' "$b/consumer_fw.map"; then fail "heap in the firmware consumer"; fi
+    echo "m4f consumer: $elf links the installed sources for the Cortex-M4F"
+    ;;
+subdir)
+    b=$work/subdir
+    rm -rf "$b"
+    run cmake -S "$src/tests/install/subdir" -B "$b" -DVOROPLAN_SOURCE_DIR="$src" \
+        -DVP_EXPECT_VERSION="$version" -DCMAKE_BUILD_TYPE=Release
+    run cmake --build "$b"
+    out=$("$b/consumer") || fail "consumer: $out"
+    echo "$out"
+    extra=$(find "$b" -type f -perm -u+x \( -name 'vp_*' -o -name 'test_*' -o -name 'check_*' \) | head -n 5)
+    [ -z "$extra" ] || fail "add_subdirectory built voroplan's programs or tests: $extra"
+    [ ! -d "$b/voroplan/apps" ] && [ ! -d "$b/voroplan/tests" ] || fail "apps/ or tests/ configured"
+    n=$(cd "$b" && ctest -N | sed -n 's/^Total Tests: //p')
+    [ "$n" = 0 ] || fail "$n voroplan tests registered in the consumer"
+    echo "subdir: only the library was built"
+    ;;
+deb)
+    b=$work/deb
+    rm -rf "$b"; mkdir -p "$b/root"
+    command -v dpkg-deb >/dev/null || fail "dpkg-deb not installed"
+    run cpack -G DEB --config "$build/CPackConfig.cmake" -B "$b"
+    arch=$(dpkg --print-architecture)
+    deb=$b/voroplan_${version}_${arch}.deb
+    [ -f "$deb" ] || fail "no $deb (cpack wrote: $(ls "$b"))"
+    [ "$(dpkg-deb -f "$deb" Package)" = voroplan ] || fail "Package field"
+    [ "$(dpkg-deb -f "$deb" Version)" = "$version" ] || fail "Version field: $(dpkg-deb -f "$deb" Version)"
+    [ "$(dpkg-deb -f "$deb" Architecture)" = "$arch" ] || fail "Architecture field"
+    dpkg-deb -f "$deb" Depends
+    dpkg-deb -c "$deb" | awk '{print $6}' | sed 's|^\./|/|' > "$b/list"
+    echo "$(wc -l < "$b/list") entries in $deb"
+    expect="/usr/bin/vp_plan /usr/bin/vp_bench
+/usr/include/voroplan/voroplan.h /usr/include/voroplan/vp_config.h /usr/include/voroplan/vp_version.h
+/usr/include/voroplan/vp_host_config.h
+/usr/lib/libvoroplan.a /usr/lib/libvoroplan_host.a /usr/lib/pkgconfig/voroplan.pc
+/usr/lib/cmake/voroplan/voroplanConfig.cmake /usr/lib/cmake/voroplan/voroplanConfigVersion.cmake
+/usr/lib/cmake/voroplan/voroplanTargets.cmake
+/usr/share/voroplan/voroplan.cmake /usr/share/voroplan/src/vp_planner.c
+/usr/share/doc/voroplan/README.md"
+    for f in "$src"/lcmtypes/*.lcm; do expect="$expect /usr/share/voroplan/lcmtypes/$(basename "$f")"; done
+    if [ -n "${VP_EXPECT_LCM:-}" ]; then
+        expect="$expect /usr/bin/vp_daemon /usr/bin/vp_fake_sensor /usr/lib/python3/dist-packages/voroplan/__init__.py"
+        for f in "$src"/lcmtypes/*.lcm; do
+            expect="$expect /usr/lib/python3/dist-packages/voroplan/$(basename "$f" .lcm).py"
+        done
+        [ -z "${VP_EXPECT_JAR:-}" ] || expect="$expect /usr/share/java/voroplan_lcmtypes.jar"
+        [ ! -f "$src/apps/vp_daemon/vp_daemon.service" ] || expect="$expect /usr/lib/systemd/system/vp_daemon.service"
+    fi
+    [ ! -d "$src/docs" ] || for f in "$src"/docs/*.md; do expect="$expect /usr/share/doc/voroplan/$(basename "$f")"; done
+    missing=0
+    for f in $expect; do
+        grep -qx "$f" "$b/list" || { echo "missing from the package: $f"; missing=1; }
+    done
+    # nothing outside /usr, nothing from the build tree
+    if grep -v '^/usr' "$b/list" | grep -v '^/$'; then fail "files outside /usr"; fi
+    if grep -E 'CMakeFiles|\.o$|/build/' "$b/list"; then fail "build-tree files in the package"; fi
+    [ "$missing" = 0 ] || fail "the package lacks what a user expects"
+    run dpkg -x "$deb" "$b/root"
+    out=$("$b/root/usr/bin/vp_plan" --version) || fail "vp_plan --version from the package"
+    [ "$out" = "vp_plan (voroplan) $version" ] || fail "packaged vp_plan --version: $out"
+    echo "$out"
+    if [ -n "${VP_EXPECT_LCM:-}" ]; then
+        run env PYTHONPATH="$b/root/usr/lib/python3/dist-packages" python3 -c \
+            'import voroplan; m = voroplan.plan_request_t(); m.request_id = 7; d = voroplan.plan_request_t.decode(m.encode()); assert d.request_id == 7; print("python: voroplan.plan_request_t round trip ok")'
+    fi
+    echo "deb: $deb ok"
+    ;;
+*) echo "install_test.sh: unknown mode $mode" >&2; exit 2 ;;
+esac
