@@ -78,4 +78,10 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/docs)
 endif()
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
+
+# The example Python client of vp_daemon (apps/python/vp_client.py)
+if(EXISTS ${PROJECT_SOURCE_DIR}/apps/python/vp_client.py)
+    install(PROGRAMS ${PROJECT_SOURCE_DIR}/apps/python/vp_client.py DESTINATION ${VP_INSTALL_DATADIR}/examples)
+endif()
+
 include(${PROJECT_SOURCE_DIR}/cmake/vp_cpack.cmake)

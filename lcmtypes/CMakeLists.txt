@@ -33,7 +33,7 @@ target_link_libraries(voroplan_lcmtypes PUBLIC PkgConfig::LCM)
 # (target voroplan_lcmtypes_py) and installed into the Debian python3 path (override with
 # VP_PYTHON_INSTALL_DIR). They need only the Python standard library to encode and decode; the
 # transport is the user's (apps/python/vp_client.py brings a small UDP-multicast one).
-set(VP_LCM_PY_DIR ${CMAKE_CURRENT_BINARY_DIR}/python)
+set(VP_LCM_PY_DIR ${CMAKE_CURRENT_BINARY_DIR}/python CACHE INTERNAL "the generated Python package's parent")
 set(lcm_py ${VP_LCM_PY_DIR}/voroplan/__init__.py)
 foreach(t IN LISTS VP_LCM_TYPES)
     list(APPEND lcm_py ${VP_LCM_PY_DIR}/voroplan/${t}.py)

@@ -41,3 +41,14 @@ if(TARGET vp_plan)
     string(REPLACE "." "\\." vre "${PROJECT_VERSION}")
     set_tests_properties(install.version PROPERTIES PASS_REGULAR_EXPRESSION "^vp_plan \\(voroplan\\) ${vre}\n$")
 endif()
+
+# The example Python client against a running vp_daemon (apps/python/vp_client.py), over LCM in
+# the private network namespace like tests/integration (its own multicast port, above theirs).
+find_program(VP_PYTHON3 python3)
+if(VP_HAVE_LCM AND TARGET vp_daemon AND TARGET vp_plan AND VP_PYTHON3 AND TARGET voroplan_lcmtypes_py)
+    add_test(NAME integration.python_client
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python_client.sh $<TARGET_FILE:vp_daemon>
+                     $<TARGET_FILE:vp_plan> ${VP_LCM_PY_DIR} ${PROJECT_SOURCE_DIR} ${VP_INSTALL_WORK}
+                     "udpm://239.255.76.81:17951?ttl=0")
+    set_tests_properties(integration.python_client PROPERTIES TIMEOUT 90)
+endif()

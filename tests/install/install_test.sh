@@ -103,7 +103,7 @@ deb)
 /usr/lib/libvoroplan.a /usr/lib/libvoroplan_host.a /usr/lib/pkgconfig/voroplan.pc
 /usr/lib/cmake/voroplan/voroplanConfig.cmake /usr/lib/cmake/voroplan/voroplanConfigVersion.cmake
 /usr/lib/cmake/voroplan/voroplanTargets.cmake
-/usr/share/voroplan/voroplan.cmake /usr/share/voroplan/src/vp_planner.c
+/usr/share/voroplan/voroplan.cmake /usr/share/voroplan/src/vp_planner.c /usr/share/voroplan/examples/vp_client.py
 /usr/share/doc/voroplan/README.md"
     for f in "$src"/lcmtypes/*.lcm; do expect="$expect /usr/share/voroplan/lcmtypes/$(basename "$f")"; done
     if [ -n "${VP_EXPECT_LCM:-}" ]; then
