@@ -52,3 +52,11 @@ if(VP_HAVE_LCM AND TARGET vp_daemon AND TARGET vp_plan AND VP_PYTHON3 AND TARGET
                      "udpm://239.255.76.81:17951?ttl=0")
     set_tests_properties(integration.python_client PROPERTIES TIMEOUT 90)
 endif()
+
+# tools/lcm-spy: the type jar of this build on lcm-spy's class path, every message type discovered
+find_program(VP_JAVA java)
+if(VP_LCM_TYPES_JAR AND VP_JAVA AND EXISTS /usr/share/java/jchart2d.jar)
+    add_test(NAME tools.lcm_spy COMMAND ${CMAKE_COMMAND} -E env VP_LCM_TYPES_JAR=${VP_LCM_TYPES_JAR}
+             sh ${PROJECT_SOURCE_DIR}/tools/lcm-spy --check)
+    set_tests_properties(tools.lcm_spy PROPERTIES TIMEOUT 60)
+endif()
