@@ -82,7 +82,10 @@ endif()
 if(VP_INSTALL)
     include(cmake/vp_install.cmake)
     # the install, package and consumer tests (host builds)
-    if(VP_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING AND EXISTS ${PROJECT_SOURCE_DIR}/tests/install/CMakeLists.txt)
+    # (not in sanitizer builds: their flags do not reach the consumer projects, and the host preset
+    # runs these tests already)
+    if(VP_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING AND NOT CMAKE_C_FLAGS MATCHES "-fsanitize"
+       AND EXISTS ${PROJECT_SOURCE_DIR}/tests/install/CMakeLists.txt)
         add_subdirectory(tests/install)
     endif()
 endif()

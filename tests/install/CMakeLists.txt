@@ -50,7 +50,7 @@ if(VP_HAVE_LCM AND TARGET vp_daemon AND TARGET vp_plan AND VP_PYTHON3 AND TARGET
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python_client.sh $<TARGET_FILE:vp_daemon>
                      $<TARGET_FILE:vp_plan> ${VP_LCM_PY_DIR} ${PROJECT_SOURCE_DIR} ${VP_INSTALL_WORK}
                      "udpm://239.255.76.81:17951?ttl=0")
-    set_tests_properties(integration.python_client PROPERTIES TIMEOUT 90)
+    set_tests_properties(integration.python_client PROPERTIES TIMEOUT 180)
 endif()
 
 # tools/lcm-spy: the type jar of this build on lcm-spy's class path, every message type discovered

@@ -25,7 +25,7 @@ find_package)
     b=$work/find_package
     rm -rf "$b"
     run cmake -S "$src/tests/install/consumer" -B "$b" -DCMAKE_PREFIX_PATH="$prefix" \
-        -DVP_EXPECT_VERSION="$version" -DCMAKE_BUILD_TYPE=Release
+        -DVP_EXPECT_VERSION="$version" -DCMAKE_BUILD_TYPE=
     run cmake --build "$b"
     for v in default host small; do
         out=$("$b/consumer_$v") || fail "consumer_$v: $out"
@@ -72,7 +72,7 @@ subdir)
     b=$work/subdir
     rm -rf "$b"
     run cmake -S "$src/tests/install/subdir" -B "$b" -DVOROPLAN_SOURCE_DIR="$src" \
-        -DVP_EXPECT_VERSION="$version" -DCMAKE_BUILD_TYPE=Release
+        -DVP_EXPECT_VERSION="$version" -DCMAKE_BUILD_TYPE=
     run cmake --build "$b"
     out=$("$b/consumer") || fail "consumer: $out"
     echo "$out"

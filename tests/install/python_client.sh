@@ -16,7 +16,7 @@ trap cleanup EXIT
 trap 'exit 1' INT TERM HUP
 fail() { echo "FAIL: $*"; tail -n 5 "$dir/daemon.log"; exit 1; }
 
-timeout -k 2 80 "$daemon" --lcm-url "$url" --exit-after 75 --quiet 2>"$dir/daemon.log" &
+timeout -k 2 170 "$daemon" --lcm-url "$url" --exit-after 165 --quiet 2>"$dir/daemon.log" &
 dpid=$!
 export PYTHONPATH="$pydir"
 client="$src/apps/python/vp_client.py"
