@@ -53,7 +53,7 @@ static const char help_text[] =
     "                            raw roadmap path and start B / goal E (also written when there is no path)\n"
     "  -h, --help                this text\n"
     "Options may also be written --opt=value. The scenario format, voroplan-scenario/1, is described in\n"
-    "docs/scenario.md (installed: share/doc/voroplan/scenario.md); unknown fields are reported as\n"
+    "docs/scenario.md (installed: share/doc/voroplan/docs/scenario.md); unknown fields are reported as\n"
     "warnings on stderr and ignored; unknown obstacles are drawn but not planned around (they are what\n"
     "a simulation's sensor discovers).\n"
     "\n"

@@ -114,7 +114,7 @@ deb)
         [ -z "${VP_EXPECT_JAR:-}" ] || expect="$expect /usr/share/java/voroplan_lcmtypes.jar"
         [ ! -f "$src/apps/vp_daemon/vp_daemon.service" ] || expect="$expect /usr/lib/systemd/system/vp_daemon.service"
     fi
-    [ ! -d "$src/docs" ] || for f in "$src"/docs/*.md; do expect="$expect /usr/share/doc/voroplan/$(basename "$f")"; done
+    [ ! -d "$src/docs" ] || for f in "$src"/docs/*.md; do expect="$expect /usr/share/doc/voroplan/docs/$(basename "$f")"; done
     missing=0
     for f in $expect; do
         grep -qx "$f" "$b/list" || { echo "missing from the package: $f"; missing=1; }
@@ -124,6 +124,11 @@ deb)
     if grep -E 'CMakeFiles|\.o$|/build/' "$b/list"; then fail "build-tree files in the package"; fi
     [ "$missing" = 0 ] || fail "the package lacks what a user expects"
     run dpkg -x "$deb" "$b/root"
+    # regression (docs/README.md once overwrote the top-level README.md in the doc directory)
+    cmp -s "$b/root/usr/share/doc/voroplan/README.md" "$src/README.md" || fail "the packaged README.md is not the top-level one"
+    for f in "$src"/docs/*.md; do
+        cmp -s "$b/root/usr/share/doc/voroplan/docs/$(basename "$f")" "$f" || fail "packaged docs/$(basename "$f") differs"
+    done
     out=$("$b/root/usr/bin/vp_plan" --version) || fail "vp_plan --version from the package"
     [ "$out" = "vp_plan (voroplan) $version" ] || fail "packaged vp_plan --version: $out"
     echo "$out"
