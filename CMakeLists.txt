@@ -15,7 +15,7 @@ if(CMAKE_CROSSCOMPILING)
     set(VP_BUILD_TESTS OFF CACHE BOOL "" FORCE)
 endif()
 
-# The strict flag set of lib/ (STYLE.md 15). Generated and test code get lighter flags.
+# The strict flag set of lib/. Generated and test code get lighter flags.
 set(VP_STRICT_FLAGS -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wmissing-prototypes
     -Wdouble-promotion -Werror -ffp-contract=off)
 set(VP_LIGHT_FLAGS -Wall -Wextra -Wno-unused-parameter -ffp-contract=off)

@@ -12,13 +12,13 @@ endif()
 if(NOT DEFINED VP_LIB_INCLUDE)
     set(VP_LIB_INCLUDE ${CMAKE_CURRENT_LIST_DIR}/include)
 endif()
-# The library's warning set (STYLE.md 15). The voroplan build itself sets it first, with -Werror; a
+# The library's warning set. The voroplan build itself sets it first, with -Werror; a
 # project building a custom configuration from the installed tree gets it without -Werror (its
 # compiler may be newer than the ones the library was checked with).
 if(NOT DEFINED VP_STRICT_FLAGS)
     if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-        set(VP_STRICT_FLAGS -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion
-            -ffp-contract=off)
+        set(VP_STRICT_FLAGS -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wmissing-prototypes
+            -Wdouble-promotion -ffp-contract=off)
     else()
         set(VP_STRICT_FLAGS "")
     endif()
@@ -34,14 +34,25 @@ set(VP_LIB_SOURCES
 
 # VP_ADD_LIBRARY_INSTALL_INCLUDE (set by the voroplan build): the include directory of the installed
 # tree, recorded in the exported targets. VP_VERSION_INCLUDE: where vp_version.h was generated.
+# The function reads them from global properties: a project that took voroplan in with
+# add_subdirectory() calls it from its own directory, where voroplan's variables are not visible.
+set_property(GLOBAL PROPERTY VP_LIB_SOURCES ${VP_LIB_SOURCES})
+set_property(GLOBAL PROPERTY VP_LIB_INCLUDE ${VP_LIB_INCLUDE})
+set_property(GLOBAL PROPERTY VP_STRICT_FLAGS ${VP_STRICT_FLAGS})
+set_property(GLOBAL PROPERTY VP_VERSION_INCLUDE ${VP_VERSION_INCLUDE})
+set_property(GLOBAL PROPERTY VP_ADD_LIBRARY_INSTALL_INCLUDE ${VP_ADD_LIBRARY_INSTALL_INCLUDE})
+
 function(vp_add_library name)
     cmake_parse_arguments(ARG "FLOAT;NO_ASSERT" "CONFIG_FILE;INSTALL_CONFIG_FILE" "" ${ARGN})
+    foreach(v VP_LIB_SOURCES VP_LIB_INCLUDE VP_STRICT_FLAGS VP_VERSION_INCLUDE VP_ADD_LIBRARY_INSTALL_INCLUDE)
+        get_property(${v} GLOBAL PROPERTY ${v})
+    endforeach()
     add_library(${name} STATIC ${VP_LIB_SOURCES})
     target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${VP_LIB_INCLUDE}>)
-    if(DEFINED VP_VERSION_INCLUDE)
+    if(VP_VERSION_INCLUDE)
         target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${VP_VERSION_INCLUDE}>)
     endif()
-    if(DEFINED VP_ADD_LIBRARY_INSTALL_INCLUDE)
+    if(VP_ADD_LIBRARY_INSTALL_INCLUDE)
         target_include_directories(${name} PUBLIC $<INSTALL_INTERFACE:${VP_ADD_LIBRARY_INSTALL_INCLUDE}>)
     endif()
     target_compile_options(${name} PRIVATE ${VP_STRICT_FLAGS})

@@ -76,6 +76,10 @@ subdir)
     run cmake --build "$b"
     out=$("$b/consumer") || fail "consumer: $out"
     echo "$out"
+    echo "$out" | grep -q "VP_MAX_OBSTACLES 64, sizeof(vp_real) 8" || fail "consumer: not the default configuration"
+    out=$("$b/consumer_small") || fail "consumer_small: $out"
+    echo "$out"
+    echo "$out" | grep -q "VP_MAX_OBSTACLES 8, sizeof(vp_real) 4" || fail "consumer_small: not its own configuration"
     extra=$(find "$b" -type f -perm -u+x \( -name 'vp_*' -o -name 'test_*' -o -name 'check_*' \) | head -n 5)
     [ -z "$extra" ] || fail "add_subdirectory built voroplan's programs or tests: $extra"
     [ ! -d "$b/voroplan/apps" ] && [ ! -d "$b/voroplan/tests" ] || fail "apps/ or tests/ configured"
