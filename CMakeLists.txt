@@ -46,8 +46,9 @@ if(NOT CMAKE_CROSSCOMPILING)
     if(VP_BUILD_APPS OR VP_BUILD_TESTS)
         vp_add_library(voroplan_host_f FLOAT CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/apps/common/vp_host_config.h)
     endif()
-    if(NOT PROJECT_IS_TOP_LEVEL)
-        # a project that takes voroplan in builds the host configuration only when it links it
+    if(NOT PROJECT_IS_TOP_LEVEL AND NOT VP_INSTALL)
+        # a project that takes voroplan in builds the host configuration only when it links it (or
+        # when it installs voroplan with it, VP_INSTALL)
         set_target_properties(voroplan_host PROPERTIES EXCLUDE_FROM_ALL ON)
     endif()
 endif()

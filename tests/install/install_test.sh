@@ -11,7 +11,6 @@
 # Every step prints what it runs; the first failure exits 1.
 set -eu
 mode=$1 build=$2 src=$3 work=$4 version=$5
-gen="-G Unix Makefiles"
 fail() { echo "FAIL: $*"; exit 1; }
 run() { echo "+ $*"; "$@" || fail "$* (exit $?)"; }
 prefix=$work/prefix
