@@ -24,6 +24,7 @@ import math
 import os
 import select
 import socket
+import random
 import struct
 import sys
 import time
@@ -287,7 +288,8 @@ def main(argv):
 
     m = voroplan.map_t()
     m.utime = int(time.time() * 1e6)
-    m.seq = int(time.time()) & 0x7FFFFFFF
+    # a fresh map number per run: the daemon answers a request only on the map it names
+    m.seq = random.SystemRandom().randrange(1, 2**31)
     m.ws_min, m.ws_max = sc["ws_min"], sc["ws_max"]
     m.robot_radius, m.safety = sc["robot_radius"], sc["safety"]
     m.obstacles = sc["obstacles"]
@@ -297,6 +299,8 @@ def main(argv):
     r = voroplan.plan_request_t()
     r.utime = int(time.time() * 1e6)
     r.request_id = a.request_id
+    r.map_seq = m.seq
+    r.flags = 0
     r.start, r.goal = sc["start"], sc["goal"]
     r.diagram = (voroplan.plan_request_t.DIAGRAM_VORONOI if a.diagram == "voronoi"
                  else voroplan.plan_request_t.DIAGRAM_POWER)
