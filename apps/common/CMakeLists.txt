@@ -3,6 +3,7 @@
 # replanning loop). Built against the host capacities (voroplan_host).
 add_library(vp_app_common STATIC
     vp_scenario.c
+    vp_gridmap.c
     vp_json_out.c
     vp_svg.c
     vp_sim.c

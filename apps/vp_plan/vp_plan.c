@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "voroplan/voroplan.h"
+#include "vp_gridmap.h"
 #include "vp_json_out.h"
 #include "vp_scenario.h"
 #include "vp_sim.h"
@@ -28,6 +29,7 @@ typedef struct {
     vp_search_kind_t search;
     bool shortcut;
     double dt;         /* sim: seconds per step */
+    vp_gridmap_args_t map; /* plan --map: an occupancy-grid map instead of a scenario */
 } args_t;
 
 static const char usage_text[] =
@@ -35,6 +37,10 @@ static const char usage_text[] =
     "                     [--no-shortcut] [--svg OUT.svg]\n"
     "       " PROG " sim SCENARIO.json [--diagram power|voronoi] [--svg OUT.svg] [--dt SECONDS]\n"
     "                     [--dijkstra improved|classical] [--no-shortcut]\n"
+    "       " PROG " plan --map MAP.yaml --start X,Y --goal X,Y --robot-radius R [--safety S]\n"
+    "                     [--tolerance T] [--unknown-free] [plan options]\n"
+    "       " PROG " map2scenario MAP.yaml --start X,Y --goal X,Y --robot-radius R [--safety S]\n"
+    "                     [--tolerance T] [--unknown-free] > SCENARIO.json\n"
     "       " PROG " --help | plan --help | sim --help | --version\n";
 
 static const char help_text[] =
@@ -54,6 +60,11 @@ static const char help_text[] =
     "Options may also be written --opt=value. The scenario format is SCENARIO.md (voroplan-scenario/1);\n"
     "unknown fields are reported as warnings on stderr and ignored; unknown obstacles are drawn but not\n"
     "planned around (they are what a simulation's sensor discovers).\n"
+    "--map MAP.yaml plans on a ROS map_server occupancy grid (YAML + PGM, docs/gridmap.md) instead: the\n"
+    "workspace is the map's extent; --start, --goal, --robot-radius are required, --safety (default 0);\n"
+    "the blocked cells' boundary becomes rectangles whose circumscribed circle is within --tolerance\n"
+    "(default 0.05 m) of them; unknown cells are occupied unless --unknown-free. map2scenario writes\n"
+    "that map as a scenario file on stdout (a summary on stderr; the same exit codes).\n"
     "\n"
     "Output (stdout, one line of JSON):\n"
     "  {\"status\":\"ok\",\"scenario\":NAME,\"diagram\":\"power\"|\"voronoi\",\"length\":L,\n"
@@ -216,8 +227,10 @@ static int parse_args(int argc, char **argv, bool sim, args_t *a, char *msg)
     a->search = VP_SEARCH_IMPROVED;
     a->shortcut = true;
     a->dt = VP_SIM_DEFAULT_DT;
+    vp_gridmap_args_init(&a->map);
     for (int i = 2; i < argc; i++) {
         const char *arg = argv[i], *v;
+        int gm;
         if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
             print_help();
             return 1;
@@ -266,6 +279,10 @@ static int parse_args(int argc, char **argv, bool sim, args_t *a, char *msg)
                 return -1;
             }
             a->svg = v;
+        } else if (!sim && (gm = vp_gridmap_option(argc, argv, &i, true, &a->map, msg, MSG_MAX)) != 0) {
+            if (gm < 0) {
+                return -1;
+            }
         } else if (arg[0] == '-' && arg[1] != '\0') {
             snprintf(msg, MSG_MAX, PROG ": unknown option '%.64s' (see " PROG " --help)", arg);
             return -1;
@@ -275,6 +292,17 @@ static int parse_args(int argc, char **argv, bool sim, args_t *a, char *msg)
         } else {
             a->file = arg;
         }
+    }
+    if (a->map.yaml != NULL && a->file != NULL) {
+        snprintf(msg, MSG_MAX, PROG ": plan: a scenario file '%.64s' and --map: give one of them", a->file);
+        return -1;
+    }
+    if (a->map.yaml == NULL && (a->map.has_start || a->map.has_goal || a->map.has_radius)) {
+        snprintf(msg, MSG_MAX, PROG ": plan: --start, --goal, --robot-radius go with --map (a scenario has them)");
+        return -1;
+    }
+    if (a->map.yaml != NULL) {
+        a->file = a->map.yaml;
     }
     if (a->file == NULL) {
         snprintf(msg, MSG_MAX, PROG ": %s: missing the scenario file (see " PROG " --help)", sim ? "sim" : "plan");
@@ -327,7 +355,8 @@ static int run_plan(const args_t *a)
     char msg[MSG_MAX];
     int rc = EXIT_INTERNAL;
 
-    switch (vp_scenario_load(a->file, &scn, &err, stderr)) {
+    switch (a->map.yaml != NULL ? vp_gridmap_scenario(&a->map, &scn, NULL, &err)
+                                : vp_scenario_load(a->file, &scn, &err, stderr)) {
     case VP_SCN_OK: break;
     case VP_SCN_CAPACITY: print_error("capacity", err.msg); return EXIT_CAPACITY;
     case VP_SCN_NOMEM: print_error("error", err.msg); return EXIT_INTERNAL;
@@ -503,6 +532,53 @@ done:
     return rc;
 }
 
+/* ---- map2scenario ---------------------------------------------------------------------------- */
+
+static int run_map2scenario(int argc, char **argv)
+{
+    vp_gridmap_args_t g;
+    vp_gridmap_stats_t s;
+    vp_scenario_t scn;
+    vp_scn_error_t err;
+    char msg[MSG_MAX];
+    vp_gridmap_args_init(&g);
+    for (int i = 2; i < argc; i++) {
+        int gm = vp_gridmap_option(argc, argv, &i, false, &g, msg, MSG_MAX);
+        if (gm < 0) {
+            fprintf(stderr, "%s\n", msg);
+            return EXIT_INVALID;
+        }
+        if (gm > 0) {
+            continue;
+        }
+        if ((argv[i][0] == '-' && argv[i][1] != '\0') || g.yaml != NULL) {
+            fprintf(stderr, PROG ": map2scenario: unexpected argument '%.64s' (see " PROG " --help)\n", argv[i]);
+            return EXIT_INVALID;
+        }
+        g.yaml = argv[i];
+    }
+    if (g.yaml == NULL) {
+        fprintf(stderr, PROG ": map2scenario: missing the map file (see " PROG " --help)\n");
+        return EXIT_INVALID;
+    }
+    switch (vp_gridmap_scenario(&g, &scn, &s, &err)) {
+    case VP_SCN_OK: break;
+    case VP_SCN_CAPACITY: fprintf(stderr, "%s\n", err.msg); return EXIT_CAPACITY;
+    case VP_SCN_NOMEM: fprintf(stderr, "%s\n", err.msg); return EXIT_INTERNAL;
+    default: fprintf(stderr, "%s\n", err.msg); return EXIT_INVALID;
+    }
+    fprintf(stderr, "%s: %zu cells, %zu occupied, %zu unknown (%s), %zu boundary cells -> %zu obstacles (tolerance %g m)\n",
+            g.yaml, s.cells, s.occupied, s.unknown, g.unknown_free ? "free" : "occupied", s.boundary, s.pieces,
+            g.tolerance);
+    if (vp_gridmap_write_scenario(stdout, &scn) != 0 || fflush(stdout) != 0) {
+        fprintf(stderr, PROG ": write error on stdout\n");
+        vp_scenario_free(&scn);
+        return EXIT_INTERNAL;
+    }
+    vp_scenario_free(&scn);
+    return EXIT_PATH;
+}
+
 int main(int argc, char **argv)
 {
     char msg[MSG_MAX];
@@ -527,6 +603,9 @@ int main(int argc, char **argv)
         case 1: return 0;
         default: print_error("invalid", msg); return EXIT_INVALID;
         }
+    }
+    if (strcmp(argv[1], "map2scenario") == 0) {
+        return run_map2scenario(argc, argv);
     }
     snprintf(msg, sizeof msg, PROG ": unknown command '%.64s' (see " PROG " --help)", argv[1]);
     print_error("invalid", msg);

@@ -289,3 +289,167 @@ endforeach()
 vp_app_test(cli.sim_dt_no_value ARGS sim|tests/data/default.json|--dt EXIT 2 STATUS invalid STDERR "--dt: needs a value")
 vp_app_test(cli.plan_no_dt ARGS plan|tests/data/default.json|--dt|0.1 EXIT 2 STATUS invalid
             STDERR "unknown option '--dt'")
+
+# ---- occupancy-grid maps (ROS map_server YAML + PGM): vp_plan plan --map, vp_plan map2scenario ---------
+# The maps are generated (gen_gridmap.c) except the tiny hand-written P2 example tests/data/grid_tiny.*;
+# paths are checked by check_gridpath.c against the map's CELLS (its own YAML/PGM reading, exact
+# segment-to-square distances), not against the obstacles the import made.
+add_executable(gen_gridmap gen_gridmap.c)
+target_compile_options(gen_gridmap PRIVATE -std=c99 -Wall -Wextra -Werror)
+add_executable(check_gridpath check_gridpath.c)
+target_compile_options(check_gridpath PRIVATE -std=c99 -Wall -Wextra -Werror)
+target_link_libraries(check_gridpath PRIVATE PkgConfig::CJSON m)
+set(VP_GRID_WORK ${VP_APP_WORK}/grid)
+file(MAKE_DIRECTORY ${VP_GRID_WORK})
+add_test(NAME app.grid.gen.cases COMMAND gen_gridmap cases ${VP_GRID_WORK})
+add_test(NAME app.grid.gen.office COMMAND gen_gridmap office ${VP_GRID_WORK})
+add_test(NAME app.grid.gen.office_closed COMMAND gen_gridmap office ${VP_GRID_WORK} --closed)
+set_tests_properties(app.grid.gen.cases PROPERTIES FIXTURES_SETUP grid_cases)
+set_tests_properties(app.grid.gen.office PROPERTIES FIXTURES_SETUP grid_office)
+set_tests_properties(app.grid.gen.office_closed PROPERTIES FIXTURES_SETUP grid_office_closed)
+
+# vp_grid_test(NAME ARGS a|b [EXIT n] [STATUS s] [STDERR a|b] [STDOUT a|b] [PATH map.yaml] [PATH_ARGS a|b]
+#              [FIXTURE f]): run_case.cmake with check_gridpath as the checker
+function(vp_grid_test name)
+    cmake_parse_arguments(T "" "ARGS;EXIT;STATUS;STDERR;STDOUT;PATH;PATH_ARGS;FIXTURE" "" ${ARGN})
+    set(defs -DVP_PLAN=$<TARGET_FILE:vp_plan> -DCHECK=$<TARGET_FILE:check_gridpath> -DWORK=${VP_APP_WORK}
+        -DNAME=grid.${name} "-DARGS=${T_ARGS}" -DEXPECT_EXIT=${T_EXIT})
+    foreach(k STATUS STDERR STDOUT)
+        if(DEFINED T_${k})
+            list(APPEND defs "-DEXPECT_${k}=${T_${k}}")
+        endif()
+    endforeach()
+    if(DEFINED T_PATH)
+        list(APPEND defs -DPATH_CHECK=1 -DSCENARIO=${T_PATH} "-DPATH_CHECK_ARGS=${T_PATH_ARGS}")
+    endif()
+    add_test(NAME app.grid.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake
+             WORKING_DIRECTORY ${VP_APP_SRC})
+    if(DEFINED T_FIXTURE)
+        set_tests_properties(app.grid.${name} PROPERTIES FIXTURES_REQUIRED ${T_FIXTURE})
+    endif()
+endfunction()
+
+# the office: 2000 x 2000 cells, through two doors and three corridors; the goal room's door closed: no path
+set(VP_OFFICE_TASK --start|8,86.4|--goal|85,18.65|--robot-radius|0.25|--safety|0.05)
+string(REPLACE ";" "|" VP_OFFICE_TASK "${VP_OFFICE_TASK}")
+vp_grid_test(office ARGS plan|--map|${VP_GRID_WORK}/office.yaml|${VP_OFFICE_TASK} EXIT 0 STATUS ok
+             STDOUT "\"scenario\":\"office\""
+             PATH ${VP_GRID_WORK}/office.yaml PATH_ARGS --clearance|0.3|--start|8,86.4|--goal|85,18.65
+             FIXTURE grid_office)
+vp_grid_test(office_closed ARGS plan|--map|${VP_GRID_WORK}/office_closed.yaml|${VP_OFFICE_TASK} EXIT 3
+             STATUS no_path STDERR "office_closed.yaml: no path from start to goal" FIXTURE grid_office_closed)
+# the converter, then the scenario planned like any other (check_path against its polygons)
+vp_grid_test(office_m2s ARGS map2scenario|${VP_GRID_WORK}/office.yaml|${VP_OFFICE_TASK} EXIT 0
+             STDOUT "\"format\": \"voroplan-scenario/1\"|\"polygon\": [[" STDERR "occupied" FIXTURE grid_office)
+set_tests_properties(app.grid.office_m2s PROPERTIES FIXTURES_SETUP grid_office_scn)
+vp_app_test(grid.office_scenario ARGS plan|${VP_APP_WORK}/grid.office_m2s.out.json EXIT 0 STATUS ok
+            PATH ${VP_APP_WORK}/grid.office_m2s.out.json FIXTURE grid_office_scn)
+
+# the small maps: P5, P2, 16-bit, negate, thresholds, unknown cells
+set(VP_SMALL_TASK --start|2,4|--goal|6.5,4.5|--robot-radius|0.2|--safety|0.05)
+string(REPLACE ";" "|" VP_SMALL_TASK "${VP_SMALL_TASK}")
+set(VP_SMALL_CHECK --clearance|0.25|--start|2,4|--goal|6.5,4.5)
+string(REPLACE ";" "|" VP_SMALL_CHECK "${VP_SMALL_CHECK}")
+foreach(map small_p5 small_p2 small_16 small_p2_16 small_neg gray_free)
+    foreach(diagram power voronoi)
+        vp_grid_test(${map}.${diagram} ARGS plan|--map|${VP_GRID_WORK}/${map}.yaml|${VP_SMALL_TASK}|--diagram|${diagram}
+                     EXIT 0 STATUS ok PATH ${VP_GRID_WORK}/${map}.yaml PATH_ARGS ${VP_SMALL_CHECK} FIXTURE grid_cases)
+    endforeach()
+endforeach()
+# gray 128 in the door: unknown at the default thresholds, so occupied unless --unknown-free
+vp_grid_test(gray_unknown ARGS plan|--map|${VP_GRID_WORK}/gray_default.yaml|${VP_SMALL_TASK} EXIT 3 STATUS no_path
+             FIXTURE grid_cases)
+vp_grid_test(gray_unknown_free ARGS plan|--map|${VP_GRID_WORK}/gray_default.yaml|${VP_SMALL_TASK}|--unknown-free
+             EXIT 0 STATUS ok PATH ${VP_GRID_WORK}/gray_default.yaml PATH_ARGS ${VP_SMALL_CHECK}|--unknown-free
+             FIXTURE grid_cases)
+# occupied_thresh 0.4: the gray is occupied, --unknown-free does not open it
+vp_grid_test(gray_occupied ARGS plan|--map|${VP_GRID_WORK}/gray_occ.yaml|${VP_SMALL_TASK}|--unknown-free EXIT 3
+             STATUS no_path FIXTURE grid_cases)
+vp_grid_test(closed ARGS plan|--map|${VP_GRID_WORK}/closed.yaml|${VP_SMALL_TASK} EXIT 3 STATUS no_path FIXTURE grid_cases)
+vp_grid_test(negate_missing ARGS plan|--map|${VP_GRID_WORK}/small_neg_wrong.yaml|${VP_SMALL_TASK} EXIT 2
+             STATUS invalid STDERR "small_neg_wrong.yaml: start: [2, 4] is closer than robot.radius 0.2 to the occupied cell"
+             FIXTURE grid_cases)
+# the unknown block (x 5.5..6.1, y 5..5.5) is an obstacle by default: a goal inside it is rejected
+vp_grid_test(goal_in_unknown ARGS plan|--map|${VP_GRID_WORK}/small_p5.yaml|--start|2,4|--goal|5.8,5.2|--robot-radius|0.2
+             EXIT 2 STATUS invalid STDERR "small_p5.yaml: goal: [5.8, 5.2] is closer than robot.radius 0.2 to the unknown (treated as occupied) cell"
+             FIXTURE grid_cases)
+# a goal inside a solid block (no boundary piece near it) is rejected by the cell check
+vp_grid_test(start_in_block ARGS plan|--map|${VP_GRID_WORK}/small_p5.yaml|--start|4,2.7|--goal|6.5,4.5|--robot-radius|0.01
+             EXIT 2 STATUS invalid STDERR "start: [4, 2.7] is closer than robot.radius 0.01 to the occupied cell"
+             FIXTURE grid_cases)
+# the tiny hand-written P2 example (comments in the header, maxval 15)
+vp_grid_test(tiny ARGS plan|--map|tests/data/grid_tiny.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|0.1
+             EXIT 0 STATUS ok STDOUT "\"scenario\":\"grid_tiny\""
+             PATH tests/data/grid_tiny.yaml PATH_ARGS --clearance|0.1|--start|0.2,0.6|--goal|1.0,0.6)
+vp_grid_test(tiny_m2s ARGS map2scenario|tests/data/grid_tiny.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|0.1
+             EXIT 0 STDERR "tests/data/grid_tiny.yaml: 96 cells, "
+             STDOUT "\"workspace\": {\"min\": [0, 0], \"max\": [1.2, 0.8]}|\"robot\": {\"radius\": 0.1, \"safety\": 0}")
+
+# bad images: exit 2, the message names the file and the problem
+set(VP_GRID_BAD_IMAGES
+    "truncated|bad_truncated.pgm: truncated image data: 60 x 40 samples of 1 byte(s) need 2400 bytes, got 2300"
+    "extra|bad_extra.pgm: wrong size: more data after the 60 x 40 image"
+    "magic|bad_magic.pgm: bad magic (not a PGM image: expected P5 or P2)"
+    "absurd|bad_absurd.pgm: header: image is 100000 x 100000 cells (each side must be 1..16384)"
+    "maxval0|bad_maxval0.pgm: header: maxval 0 (must be 1..65535)"
+    "maxval_big|bad_maxval_big.pgm: header: maxval 70000 (must be 1..65535)"
+    "p2_over|bad_p2_over.pgm: sample 2 (column 0, row 1): not a number in 0..maxval 255"
+    "p2_short|bad_p2_short.pgm: truncated image data: 2 x 2 = 4 samples expected, got 3"
+    "p2_word|bad_p2_word.pgm: sample 1 (column 1, row 0): not a number in 0..maxval 255"
+    "header_eof|bad_header_eof.pgm: truncated header: missing height"
+)
+foreach(c IN LISTS VP_GRID_BAD_IMAGES)
+    string(FIND "${c}" "|" bar)
+    string(SUBSTRING "${c}" 0 ${bar} file)
+    math(EXPR from "${bar} + 1")
+    string(SUBSTRING "${c}" ${from} -1 text)
+    vp_grid_test(bad_image.${file} ARGS plan|--map|${VP_GRID_WORK}/bad_${file}.yaml|${VP_SMALL_TASK} EXIT 2
+                 STATUS invalid STDERR "${text}" FIXTURE grid_cases)
+endforeach()
+# bad YAML files (hand-written, tests/data/grid_bad_*.yaml): the message names the file, line and key
+set(VP_GRID_BAD_YAML
+    "nan|:3: resolution: must be a finite number (got 'nan')"
+    "missing|: resolution: missing (required)"
+    "yaw|:4: origin: yaw 0.5 is not supported (only 0; rotate the image instead)"
+    "key|:5: colour: unknown key (map_server keys:"
+    "indent|:4: indented line: nested structure is not supported"
+    "dup|:6: resolution: given twice (first on line 3)"
+    "origin|:4: origin: must be a list [x, y, yaw] of 3 numbers (got 2)"
+    "thresh|:6: free_thresh: must be < occupied_thresh (got 0.7 >= 0.65)"
+    "negative|:3: resolution: must be > 0 (got -0.05)"
+    "mode|:8: mode: 'raw' is not supported (trinary or scale)"
+    "image|:2: image: cannot open 'tests/data/no_such.pgm': No such file or directory"
+    "syntax|:2: expected 'key: value' (got 'image grid_tiny.pgm')"
+)
+foreach(c IN LISTS VP_GRID_BAD_YAML)
+    string(FIND "${c}" "|" bar)
+    string(SUBSTRING "${c}" 0 ${bar} file)
+    math(EXPR from "${bar} + 1")
+    string(SUBSTRING "${c}" ${from} -1 text)
+    vp_grid_test(bad_yaml.${file} ARGS plan|--map|tests/data/grid_bad_${file}.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|0.1
+                 EXIT 2 STATUS invalid STDERR "tests/data/grid_bad_${file}.yaml${text}")
+endforeach()
+vp_grid_test(missing_file ARGS plan|--map|tests/data/grid_none.yaml|--start|1,1|--goal|2,2|--robot-radius|0.2 EXIT 2
+             STATUS invalid STDERR "tests/data/grid_none.yaml: cannot open: No such file or directory")
+# command line
+vp_grid_test(cli.no_start ARGS plan|--map|tests/data/grid_tiny.yaml|--goal|3.25,0.75|--robot-radius|0.2 EXIT 2
+             STATUS invalid STDERR "tests/data/grid_tiny.yaml: --start: missing (required with a map)")
+vp_grid_test(cli.bad_xy ARGS plan|--map|tests/data/grid_tiny.yaml|--start|1|--goal|3.25,0.75|--robot-radius|0.2 EXIT 2
+             STATUS invalid STDERR "--start: must be X,Y in metres (got '1')")
+vp_grid_test(cli.nan_xy ARGS plan|--map|tests/data/grid_tiny.yaml|--start|nan,1|--goal|3.25,0.75|--robot-radius|0.2 EXIT 2
+             STATUS invalid STDERR "--start: must be X,Y in metres, finite numbers (got 'nan,1')")
+vp_grid_test(cli.bad_tolerance ARGS plan|--map|tests/data/grid_tiny.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|0.1|--tolerance|0
+             EXIT 2 STATUS invalid STDERR "--tolerance: must be a number of metres > 0 (got '0')")
+vp_grid_test(cli.tolerance_below_cell ARGS plan|--map|tests/data/grid_tiny.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|0.1|--tolerance|0.01
+             EXIT 2 STATUS invalid STDERR "tests/data/grid_tiny.yaml: --tolerance 0.01 m: smaller than what one cell's circumscribed circle exceeds the cell by (0.0207106781 m at resolution 0.1 m)")
+vp_grid_test(cli.both ARGS plan|tests/data/default.json|--map|tests/data/grid_tiny.yaml EXIT 2 STATUS invalid
+             STDERR "a scenario file 'tests/data/default.json' and --map: give one of them")
+vp_grid_test(cli.start_without_map ARGS plan|tests/data/default.json|--start|1,1 EXIT 2 STATUS invalid
+             STDERR "--start, --goal, --robot-radius go with --map")
+vp_grid_test(cli.m2s_no_file ARGS map2scenario EXIT 2 STDERR "map2scenario: missing the map file")
+vp_grid_test(cli.m2s_bad_yaml ARGS map2scenario|tests/data/grid_bad_nan.yaml|--start|1,1|--goal|2,2|--robot-radius|0.2
+             EXIT 2 STDERR "tests/data/grid_bad_nan.yaml:3: resolution: must be a finite number (got 'nan')")
+# more obstacles than the capacity: a tolerance so small that only 1 x 1 pieces fit -> exit 4
+vp_grid_test(capacity ARGS plan|--map|${VP_GRID_WORK}/office.yaml|${VP_OFFICE_TASK}|--tolerance|0.011 EXIT 4
+             STATUS capacity STDERR "office.yaml: the boundary of the|obstacles at tolerance 0.011 m, more than the planner's capacity VP_MAX_OBSTACLES"
+             FIXTURE grid_office)

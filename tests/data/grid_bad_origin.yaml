@@ -1,0 +1,6 @@
+# origin without yaw
+image: grid_tiny.pgm
+resolution: 0.1
+origin: [0.0, 0.0]
+occupied_thresh: 0.65
+free_thresh: 0.196

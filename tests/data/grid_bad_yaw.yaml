@@ -1,0 +1,6 @@
+# a rotated map
+image: grid_tiny.pgm
+resolution: 0.1
+origin: [0.0, 0.0, 0.5]
+occupied_thresh: 0.65
+free_thresh: 0.196
