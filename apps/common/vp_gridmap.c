@@ -177,7 +177,7 @@ static vp_scn_status_t yaml_value(yaml_t *y, int key, int ln, char *v)
         }
         if (y->origin[2] != 0.0) {
             return gfail(y->err, VP_SCN_INVALID,
-                         "%s:%d: origin: yaw %.9g is not supported (only 0; rotate the image instead)", y->path, ln,
+                         "%s:%d: origin: yaw %.9g is not supported (only 0: rotate the image instead)", y->path, ln,
                          y->origin[2]);
         }
         return VP_SCN_OK;
@@ -785,7 +785,7 @@ vp_scn_status_t vp_gridmap_scenario(const vp_gridmap_args_t *g, vp_scenario_t *s
     memset(scn, 0, sizeof *scn);
     memset(&s, 0, sizeof s);
     if ((st = vp_gridmap_load(path, &m, err)) != VP_SCN_OK) {
-        return st == VP_SCN_IO ? gfail(err, VP_SCN_INVALID, "%s", err->msg) : st;
+        return st;
     }
     if (!g->has_start || !g->has_goal || !g->has_radius) {
         st = gfail(err, VP_SCN_INVALID, "%s: %s: missing (required with a map)", path,

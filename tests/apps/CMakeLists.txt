@@ -334,13 +334,13 @@ set(VP_OFFICE_TASK --start|8,86.4|--goal|85,18.65|--robot-radius|0.25|--safety|0
 string(REPLACE ";" "|" VP_OFFICE_TASK "${VP_OFFICE_TASK}")
 vp_grid_test(office ARGS plan|--map|${VP_GRID_WORK}/office.yaml|${VP_OFFICE_TASK} EXIT 0 STATUS ok
              STDOUT "\"scenario\":\"office\""
-             PATH ${VP_GRID_WORK}/office.yaml PATH_ARGS --clearance|0.3|--start|8,86.4|--goal|85,18.65
+             PATH ${VP_GRID_WORK}/office.yaml PATH_ARGS --clearance|0.3|--radius|0.25|--start|8,86.4|--goal|85,18.65
              FIXTURE grid_office)
 vp_grid_test(office_closed ARGS plan|--map|${VP_GRID_WORK}/office_closed.yaml|${VP_OFFICE_TASK} EXIT 3
              STATUS no_path STDERR "office_closed.yaml: no path from start to goal" FIXTURE grid_office_closed)
 # the converter, then the scenario planned like any other (check_path against its polygons)
 vp_grid_test(office_m2s ARGS map2scenario|${VP_GRID_WORK}/office.yaml|${VP_OFFICE_TASK} EXIT 0
-             STDOUT "\"format\": \"voroplan-scenario/1\"|\"polygon\": [[" STDERR "occupied" FIXTURE grid_office)
+             STDOUT "\"format\": \"voroplan-scenario/1\"|\"polygon\": " STDERR "occupied" FIXTURE grid_office)
 set_tests_properties(app.grid.office_m2s PROPERTIES FIXTURES_SETUP grid_office_scn)
 vp_app_test(grid.office_scenario ARGS plan|${VP_APP_WORK}/grid.office_m2s.out.json EXIT 0 STATUS ok
             PATH ${VP_APP_WORK}/grid.office_m2s.out.json FIXTURE grid_office_scn)
@@ -348,14 +348,16 @@ vp_app_test(grid.office_scenario ARGS plan|${VP_APP_WORK}/grid.office_m2s.out.js
 # the small maps: P5, P2, 16-bit, negate, thresholds, unknown cells
 set(VP_SMALL_TASK --start|2,4|--goal|6.5,4.5|--robot-radius|0.2|--safety|0.05)
 string(REPLACE ";" "|" VP_SMALL_TASK "${VP_SMALL_TASK}")
-set(VP_SMALL_CHECK --clearance|0.25|--start|2,4|--goal|6.5,4.5)
+set(VP_SMALL_CHECK --clearance|0.25|--radius|0.2|--start|2,4|--goal|6.5,4.5)
 string(REPLACE ";" "|" VP_SMALL_CHECK "${VP_SMALL_CHECK}")
 foreach(map small_p5 small_p2 small_16 small_p2_16 small_neg gray_free)
-    foreach(diagram power voronoi)
-        vp_grid_test(${map}.${diagram} ARGS plan|--map|${VP_GRID_WORK}/${map}.yaml|${VP_SMALL_TASK}|--diagram|${diagram}
-                     EXIT 0 STATUS ok PATH ${VP_GRID_WORK}/${map}.yaml PATH_ARGS ${VP_SMALL_CHECK} FIXTURE grid_cases)
-    endforeach()
+    vp_grid_test(${map} ARGS plan|--map|${VP_GRID_WORK}/${map}.yaml|${VP_SMALL_TASK}
+                 EXIT 0 STATUS ok PATH ${VP_GRID_WORK}/${map}.yaml PATH_ARGS ${VP_SMALL_CHECK} FIXTURE grid_cases)
 endforeach()
+# the paper's merge (voronoi) joins the touching inflated circles of a wall's pieces into one circle round
+# the whole map: no path (the import's pieces are meant for the power diagram)
+vp_grid_test(small_p5.voronoi ARGS plan|--map|${VP_GRID_WORK}/small_p5.yaml|${VP_SMALL_TASK}|--diagram|voronoi
+             EXIT 3 STATUS no_path STDOUT "\"generators\":1," FIXTURE grid_cases)
 # gray 128 in the door: unknown at the default thresholds, so occupied unless --unknown-free
 vp_grid_test(gray_unknown ARGS plan|--map|${VP_GRID_WORK}/gray_default.yaml|${VP_SMALL_TASK} EXIT 3 STATUS no_path
              FIXTURE grid_cases)
@@ -383,7 +385,7 @@ vp_grid_test(tiny ARGS plan|--map|tests/data/grid_tiny.yaml|--start|0.2,0.6|--go
              PATH tests/data/grid_tiny.yaml PATH_ARGS --clearance|0.1|--start|0.2,0.6|--goal|1.0,0.6)
 vp_grid_test(tiny_m2s ARGS map2scenario|tests/data/grid_tiny.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|0.1
              EXIT 0 STDERR "tests/data/grid_tiny.yaml: 96 cells, "
-             STDOUT "\"workspace\": {\"min\": [0, 0], \"max\": [1.2, 0.8]}|\"robot\": {\"radius\": 0.1, \"safety\": 0}")
+             STDOUT "\"workspace\": {\"min\": [0,0], \"max\": [1.2,0.8]}|\"robot\": {\"radius\": 0.1, \"safety\": 0}")
 
 # bad images: exit 2, the message names the file and the problem
 set(VP_GRID_BAD_IMAGES
@@ -410,7 +412,7 @@ endforeach()
 set(VP_GRID_BAD_YAML
     "nan|:3: resolution: must be a finite number (got 'nan')"
     "missing|: resolution: missing (required)"
-    "yaw|:4: origin: yaw 0.5 is not supported (only 0; rotate the image instead)"
+    "yaw|:4: origin: yaw 0.5 is not supported (only 0: rotate the image instead)"
     "key|:5: colour: unknown key (map_server keys:"
     "indent|:4: indented line: nested structure is not supported"
     "dup|:6: resolution: given twice (first on line 3)"

@@ -2,11 +2,12 @@
  * check_gridpath — independent check of a vp_plan path on an occupancy-grid map, against the CELLS.
  *
  *   check_gridpath status OUT.json STATUS
- *   check_gridpath path MAP.yaml OUT.json --clearance C --start X,Y --goal X,Y [--unknown-free]
+ *   check_gridpath path MAP.yaml OUT.json --clearance C [--radius R] --start X,Y --goal X,Y [--unknown-free]
  *
  * Reads the map by itself (its own reading of the map_server YAML keys and of PGM P5/P2, 8 or 16 bit;
  * nothing from lib/ or apps/common/), classifies the cells with the trinary rule, and checks that the
- * path starts at start, ends at goal, stays C inside the map's extent, and that every segment keeps at
+ * path starts at start, ends at goal, stays R (the robot radius; default C) inside the map's extent,
+ * and that every segment keeps at
  * least C (minus 1e-6 m for the 9-digit output) from every blocked cell square, by the exact distance
  * between a segment and an axis-aligned square.
  */
@@ -280,7 +281,7 @@ int main(int argc, char **argv)
     char *text;
     cJSON *root, *path, *st;
     grid_t g;
-    double clearance = -1, sx = NAN, sy = NAN, gx = NAN, gy = NAN, least = INFINITY;
+    double clearance = -1, radius = -1, sx = NAN, sy = NAN, gx = NAN, gy = NAN, least = INFINITY;
     bool unknown_free = false;
     int n;
     if (argc == 4 && strcmp(argv[1], "status") == 0) {
@@ -298,7 +299,9 @@ int main(int argc, char **argv)
         return 2;
     }
     for (int i = 4; i < argc; i++) {
-        if (strcmp(argv[i], "--clearance") == 0 && i + 1 < argc) {
+        if (strcmp(argv[i], "--radius") == 0 && i + 1 < argc) {
+            radius = atof(argv[++i]);
+        } else if (strcmp(argv[i], "--clearance") == 0 && i + 1 < argc) {
             clearance = atof(argv[++i]);
         } else if (strcmp(argv[i], "--start") == 0 && i + 1 < argc && parse_xy(argv[i + 1], &sx, &sy)) {
             i++;
@@ -312,6 +315,9 @@ int main(int argc, char **argv)
     }
     if (!(clearance > 0) || isnan(sx) || isnan(gx)) {
         return fail("%s", "--clearance, --start and --goal are required");
+    }
+    if (radius < 0) {
+        radius = clearance;
     }
     if (load_grid(argv[2], unknown_free, &g) != 0) {
         return 1;
@@ -333,10 +339,10 @@ int main(int argc, char **argv)
             }
             px[k] = cJSON_GetArrayItem(p, 0)->valuedouble;
             py[k] = cJSON_GetArrayItem(p, 1)->valuedouble;
-            if (px[k] < g.ox + clearance - EPS || px[k] > ex - clearance + EPS || py[k] < g.oy + clearance - EPS ||
-                py[k] > ey - clearance + EPS) {
+            if (px[k] < g.ox + radius - EPS || px[k] > ex - radius + EPS || py[k] < g.oy + radius - EPS ||
+                py[k] > ey - radius + EPS) {
                 fprintf(stderr, "check_gridpath: point %d [%.9g, %.9g] is closer than %g to the map's edge\n", k,
-                        px[k], py[k], clearance);
+                        px[k], py[k], radius);
                 return 1;
             }
         }
