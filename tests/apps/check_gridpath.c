@@ -361,7 +361,11 @@ int main(int argc, char **argv)
                 return 1;
             }
         }
-        printf("check_gridpath: %d points, least distance to a blocked cell %.6g (needs %g)\n", n, least, clearance);
+        if (isinf(least)) {
+            printf("check_gridpath: %d points, no blocked cell within %g of the path\n", n, clearance);
+        } else {
+            printf("check_gridpath: %d points, least distance to a blocked cell %.6g (needs %g)\n", n, least, clearance);
+        }
     }
     return 0;
 }
