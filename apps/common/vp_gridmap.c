@@ -856,49 +856,53 @@ vp_scn_status_t vp_gridmap_scenario(const vp_gridmap_args_t *g, vp_scenario_t *s
         goto done;
     }
     cap = VP_MAX_OBSTACLES;
-    /* greedy cover of the boundary cells in scan order: every boundary cell before the seed is covered
-     * already, so the seed is in the piece's top row; the piece (only blocked cells) that covers the most
-     * uncovered boundary cells wins, the larger on a tie */
+    /* greedy cover of the boundary cells in scan order: of the pieces (only blocked cells, any allowed
+     * shape) that contain the first uncovered boundary cell, the one covering the most uncovered boundary
+     * cells wins, the larger on a tie. Cells may be covered twice (pieces may overlap). */
     for (uint32_t y = 0; y < H; y++) {
         for (uint32_t x = 0; x < W; x++) {
-            uint32_t bx = x, bw = 1, bh = 1, bscore = 0, barea = 0;
+            uint32_t bx = x, by = y, bw = 1, bh = 1, bscore = 0, barea = 0;
             if ((fl[(size_t)y * W + x] & (F_BOUNDARY | F_COVERED)) != F_BOUNDARY) {
                 continue;
             }
             for (size_t k = 0; k < n_shapes; k++) {
                 uint32_t w = shapes[k].w, h = shapes[k].h;
-                if (y + h > H) {
-                    continue;
-                }
-                for (uint32_t off = 0; off < w && off <= x; off++) {
-                    uint32_t x0 = x - off, sc;
-                    if (x0 + w > W || !rect_blocked(right, W, x0, y, w, h)) {
+                for (uint32_t offy = 0; offy < h && offy <= y; offy++) {
+                    uint32_t y0 = y - offy;
+                    if (y0 + h > H) {
                         continue;
                     }
-                    sc = rect_boundary(fl, W, x0, y, w, h);
-                    if (sc > bscore || (sc == bscore && w * h > barea)) {
-                        bscore = sc;
-                        barea = w * h;
-                        bx = x0;
-                        bw = w;
-                        bh = h;
+                    for (uint32_t off = 0; off < w && off <= x; off++) {
+                        uint32_t x0 = x - off, sc;
+                        if (x0 + w > W || !rect_blocked(right, W, x0, y0, w, h)) {
+                            continue;
+                        }
+                        sc = rect_boundary(fl, W, x0, y0, w, h);
+                        if (sc > bscore || (sc == bscore && w * h > barea)) {
+                            bscore = sc;
+                            barea = w * h;
+                            bx = x0;
+                            by = y0;
+                            bw = w;
+                            bh = h;
+                        }
                     }
                 }
             }
             for (uint32_t k = 0; k < bh; k++) {
                 for (uint32_t j = 0; j < bw; j++) {
-                    fl[(size_t)(y + k) * W + bx + j] |= F_COVERED;
+                    fl[(size_t)(by + k) * W + bx + j] |= F_COVERED;
                 }
             }
             if (s.pieces < cap) {
                 vp_obstacle_t *ob = &scn->obst[s.pieces];
-                piece_polygon(&m, bx, y, bw, bh, ob);
+                piece_polygon(&m, bx, by, bw, bh, ob);
                 ob->id = (int32_t)(s.pieces + 1);
                 if (vp_obstacle_check(ob) != VP_OK) {
                     st = gfail(err, VP_SCN_INVALID,
                                "%s: origin, resolution: the cell at column %lu, row %lu is not a valid polygon for "
                                "the planner (coordinates out of range?)",
-                               path, (unsigned long)bx, (unsigned long)y);
+                               path, (unsigned long)bx, (unsigned long)by);
                     goto done;
                 }
             }

@@ -342,6 +342,9 @@ vp_grid_test(office_closed ARGS plan|--map|${VP_GRID_WORK}/office_closed.yaml|${
 vp_grid_test(office_m2s ARGS map2scenario|${VP_GRID_WORK}/office.yaml|${VP_OFFICE_TASK} EXIT 0
              STDOUT "\"format\": \"voroplan-scenario/1\"|\"polygon\": " STDERR "occupied" FIXTURE grid_office)
 set_tests_properties(app.grid.office_m2s PROPERTIES FIXTURES_SETUP grid_office_scn)
+add_test(NAME app.grid.office_pieces COMMAND check_gridpath pieces ${VP_GRID_WORK}/office.yaml
+         ${VP_APP_WORK}/grid.office_m2s.out.json 0.05)
+set_tests_properties(app.grid.office_pieces PROPERTIES FIXTURES_REQUIRED grid_office_scn)
 vp_app_test(grid.office_scenario ARGS plan|${VP_APP_WORK}/grid.office_m2s.out.json EXIT 0 STATUS ok
             PATH ${VP_APP_WORK}/grid.office_m2s.out.json FIXTURE grid_office_scn)
 
@@ -384,8 +387,27 @@ vp_grid_test(tiny ARGS plan|--map|tests/data/grid_tiny.yaml|--start|0.2,0.6|--go
              EXIT 0 STATUS ok STDOUT "\"scenario\":\"grid_tiny\""
              PATH tests/data/grid_tiny.yaml PATH_ARGS --clearance|0.1|--start|0.2,0.6|--goal|1.0,0.6)
 vp_grid_test(tiny_m2s ARGS map2scenario|tests/data/grid_tiny.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|0.1
-             EXIT 0 STDERR "tests/data/grid_tiny.yaml: 96 cells, "
+             EXIT 0 STDERR "tests/data/grid_tiny.yaml: 96 cells, 8 occupied, 1 unknown (occupied), 9 boundary cells -> 3 obstacles"
              STDOUT "\"workspace\": {\"min\": [0,0], \"max\": [1.2,0.8]}|\"robot\": {\"radius\": 0.1, \"safety\": 0}")
+
+# boundary only, counted by hand: the wall (4 x 40 cells less the 4 x 8 gap: 128 cells) has 68 boundary cells
+# (its two long sides and the gap's faces; not the map's edge), the 6 x 5 block 18 of 30, the 5 x 6 unknown
+# block 18 of 30 (occupied by default, free with --unknown-free)
+vp_grid_test(boundary_counts ARGS map2scenario|${VP_GRID_WORK}/small_p5.yaml|${VP_SMALL_TASK} EXIT 0
+             STDERR "small_p5.yaml: 2400 cells, 158 occupied, 30 unknown (occupied), 104 boundary cells -> " FIXTURE grid_cases)
+vp_grid_test(boundary_counts_unknown_free ARGS map2scenario|${VP_GRID_WORK}/small_p5.yaml|${VP_SMALL_TASK}|--unknown-free
+             EXIT 0 STDERR "small_p5.yaml: 2400 cells, 158 occupied, 30 unknown (free), 86 boundary cells -> " FIXTURE grid_cases)
+
+foreach(t boundary_counts boundary_counts_unknown_free)
+    set(uf "")
+    if(t MATCHES "unknown_free")
+        set(uf --unknown-free)
+    endif()
+    set_tests_properties(app.grid.${t} PROPERTIES FIXTURES_SETUP grid_${t})
+    add_test(NAME app.grid.${t}.pieces COMMAND check_gridpath pieces ${VP_GRID_WORK}/small_p5.yaml
+             ${VP_APP_WORK}/grid.${t}.out.json 0.05 ${uf})
+    set_tests_properties(app.grid.${t}.pieces PROPERTIES FIXTURES_REQUIRED grid_${t})
+endforeach()
 
 # bad images: exit 2, the message names the file and the problem
 set(VP_GRID_BAD_IMAGES

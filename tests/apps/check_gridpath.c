@@ -3,6 +3,7 @@
  *
  *   check_gridpath status OUT.json STATUS
  *   check_gridpath path MAP.yaml OUT.json --clearance C [--radius R] --start X,Y --goal X,Y [--unknown-free]
+ *   check_gridpath pieces MAP.yaml SCENARIO.json TOLERANCE [--unknown-free]
  *
  * Reads the map by itself (its own reading of the map_server YAML keys and of PGM P5/P2, 8 or 16 bit;
  * nothing from lib/ or apps/common/), classifies the cells with the trinary rule, and checks that the
@@ -10,6 +11,9 @@
  * and that every segment keeps at
  * least C (minus 1e-6 m for the 9-digit output) from every blocked cell square, by the exact distance
  * between a segment and an axis-aligned square.
+ * `pieces` checks a map2scenario output: every obstacle is an axis-aligned rectangle on the cell grid,
+ * made only of blocked cells, whose circumscribed circle exceeds it by at most TOLERANCE; and every
+ * blocked cell with a free 4-neighbour is in one of them.
  */
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -270,6 +274,98 @@ static double seg_clearance(const grid_t *g, double ax, double ay, double bx, do
     return best;
 }
 
+static int check_pieces(const char *yaml, const char *scenario, double tol, bool unknown_free)
+{
+    grid_t g;
+    size_t len;
+    char *text;
+    cJSON *root, *obst, *ob;
+    unsigned char *cov;
+    double top;
+    long n = 0, boundary = 0;
+    if (load_grid(yaml, unknown_free, &g) != 0) {
+        return 1;
+    }
+    top = g.oy + g.h * g.res;
+    cov = calloc((size_t)g.w * g.h, 1);
+    text = slurp(scenario, &len);
+    root = text ? cJSON_Parse(text) : NULL;
+    obst = root ? cJSON_GetObjectItemCaseSensitive(root, "obstacles") : NULL;
+    if (cov == NULL || !cJSON_IsArray(obst)) {
+        return fail("no obstacles in %s", scenario);
+    }
+    cJSON_ArrayForEach(ob, obst)
+    {
+        cJSON *poly = cJSON_GetObjectItemCaseSensitive(ob, "polygon"), *v;
+        double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, w, h, c[4];
+        long k[4];
+        if (!cJSON_IsArray(poly) || cJSON_GetArraySize(poly) != 4) {
+            return fail("obstacle %s is not a 4-vertex polygon", cJSON_PrintUnformatted(ob));
+        }
+        cJSON_ArrayForEach(v, poly)
+        {
+            double x = cJSON_GetArrayItem(v, 0)->valuedouble, y = cJSON_GetArrayItem(v, 1)->valuedouble;
+            x0 = fmin(x0, x);
+            x1 = fmax(x1, x);
+            y0 = fmin(y0, y);
+            y1 = fmax(y1, y);
+        }
+        cJSON_ArrayForEach(v, poly)
+        {
+            double x = cJSON_GetArrayItem(v, 0)->valuedouble, y = cJSON_GetArrayItem(v, 1)->valuedouble;
+            if ((x != x0 && x != x1) || (y != y0 && y != y1)) {
+                return fail("obstacle %s is not an axis-aligned rectangle", cJSON_PrintUnformatted(ob));
+            }
+        }
+        w = x1 - x0;
+        h = y1 - y0;
+        if (0.5 * hypot(w, h) - 0.5 * fmin(w, h) > tol * (1 + 1e-6)) {
+            return fail("obstacle %s: its circumscribed circle exceeds it by more than the tolerance",
+                        cJSON_PrintUnformatted(ob));
+        }
+        c[0] = (x0 - g.ox) / g.res;
+        c[1] = (x1 - g.ox) / g.res;
+        c[2] = (top - y1) / g.res;
+        c[3] = (top - y0) / g.res;
+        for (int i = 0; i < 4; i++) {
+            k[i] = lround(c[i]);
+            if (fabs(c[i] - (double)k[i]) > 1e-6) {
+                return fail("obstacle %s is not on the cell grid", cJSON_PrintUnformatted(ob));
+            }
+        }
+        if (k[0] < 0 || k[1] > g.w || k[2] < 0 || k[3] > g.h || k[0] >= k[1] || k[2] >= k[3]) {
+            return fail("obstacle %s is outside the map", cJSON_PrintUnformatted(ob));
+        }
+        for (long r = k[2]; r < k[3]; r++) {
+            for (long col = k[0]; col < k[1]; col++) {
+                if (!g.blocked[r * g.w + col]) {
+                    return fail("obstacle %s covers a free cell", cJSON_PrintUnformatted(ob));
+                }
+                cov[r * g.w + col] = 1;
+            }
+        }
+        n++;
+    }
+    for (int r = 0; r < g.h; r++) {
+        for (int col = 0; col < g.w; col++) {
+            size_t i = (size_t)r * g.w + col;
+            bool b = g.blocked[i] && ((col > 0 && !g.blocked[i - 1]) || (col + 1 < g.w && !g.blocked[i + 1]) ||
+                                      (r > 0 && !g.blocked[i - g.w]) || (r + 1 < g.h && !g.blocked[i + g.w]));
+            if (b) {
+                boundary++;
+                if (!cov[i]) {
+                    fprintf(stderr, "check_gridpath: the boundary cell at column %d, row %d is in no obstacle\n", col,
+                            r);
+                    return 1;
+                }
+            }
+        }
+    }
+    printf("check_gridpath: %ld rectangles cover all %ld boundary cells, only blocked cells, within tolerance %g\n",
+           n, boundary, tol);
+    return 0;
+}
+
 static bool parse_xy(const char *s, double *x, double *y)
 {
     return sscanf(s, "%lf,%lf", x, y) == 2;
@@ -292,6 +388,9 @@ int main(int argc, char **argv)
             return fail("stdout is not one JSON line with status %s", argv[3]);
         }
         return 0;
+    }
+    if ((argc == 5 || argc == 6) && strcmp(argv[1], "pieces") == 0) {
+        return check_pieces(argv[2], argv[3], atof(argv[4]), argc == 6 && strcmp(argv[5], "--unknown-free") == 0);
     }
     if (argc < 4 || strcmp(argv[1], "path") != 0) {
         fprintf(stderr, "usage: check_gridpath status OUT S | path MAP.yaml OUT.json --clearance C --start X,Y "
