@@ -309,9 +309,9 @@ set_tests_properties(app.grid.gen.office PROPERTIES FIXTURES_SETUP grid_office)
 set_tests_properties(app.grid.gen.office_closed PROPERTIES FIXTURES_SETUP grid_office_closed)
 
 # vp_grid_test(NAME ARGS a|b [EXIT n] [STATUS s] [STDERR a|b] [STDOUT a|b] [PATH map.yaml] [PATH_ARGS a|b]
-#              [FIXTURE f]): run_case.cmake with check_gridpath as the checker
+#              [FIXTURE f] [SVG file]): run_case.cmake with check_gridpath as the checker
 function(vp_grid_test name)
-    cmake_parse_arguments(T "" "ARGS;EXIT;STATUS;STDERR;STDOUT;PATH;PATH_ARGS;FIXTURE" "" ${ARGN})
+    cmake_parse_arguments(T "" "ARGS;EXIT;STATUS;STDERR;STDOUT;PATH;PATH_ARGS;FIXTURE;SVG" "" ${ARGN})
     set(defs -DVP_PLAN=$<TARGET_FILE:vp_plan> -DCHECK=$<TARGET_FILE:check_gridpath> -DWORK=${VP_APP_WORK}
         -DNAME=grid.${name} "-DARGS=${T_ARGS}" -DEXPECT_EXIT=${T_EXIT})
     foreach(k STATUS STDERR STDOUT)
@@ -321,6 +321,9 @@ function(vp_grid_test name)
     endforeach()
     if(DEFINED T_PATH)
         list(APPEND defs -DPATH_CHECK=1 -DSCENARIO=${T_PATH} "-DPATH_CHECK_ARGS=${T_PATH_ARGS}")
+    endif()
+    if(DEFINED T_SVG)
+        list(APPEND defs -DSVG=${T_SVG} -DXMLLINT=${VP_XMLLINT})
     endif()
     add_test(NAME app.grid.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake
              WORKING_DIRECTORY ${VP_APP_SRC})
@@ -386,6 +389,10 @@ vp_grid_test(start_in_block ARGS plan|--map|${VP_GRID_WORK}/small_p5.yaml|--star
 vp_grid_test(tiny ARGS plan|--map|tests/data/grid_tiny.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|0.1
              EXIT 0 STATUS ok STDOUT "\"scenario\":\"grid_tiny\""
              PATH tests/data/grid_tiny.yaml PATH_ARGS --clearance|0.1|--start|0.2,0.6|--goal|1.0,0.6)
+vp_grid_test(small_svg ARGS plan|--map|${VP_GRID_WORK}/small_p5.yaml|${VP_SMALL_TASK}|--svg|${VP_GRID_WORK}/small_p5.svg
+             EXIT 0 STATUS ok SVG ${VP_GRID_WORK}/small_p5.svg FIXTURE grid_cases)
+vp_grid_test(closed_svg ARGS plan|--map|${VP_GRID_WORK}/closed.yaml|${VP_SMALL_TASK}|--svg|${VP_GRID_WORK}/closed.svg
+             EXIT 3 STATUS no_path SVG ${VP_GRID_WORK}/closed.svg FIXTURE grid_cases)
 vp_grid_test(tiny_m2s ARGS map2scenario|tests/data/grid_tiny.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|0.1
              EXIT 0 STDERR "tests/data/grid_tiny.yaml: 96 cells, 8 occupied, 1 unknown (occupied), 9 boundary cells -> 3 obstacles"
              STDOUT "\"workspace\": {\"min\": [0,0], \"max\": [1.2,0.8]}|\"robot\": {\"radius\": 0.1, \"safety\": 0}")
