@@ -4,6 +4,6 @@ add_library(vp_journal STATIC vp_journal.c)
 target_include_directories(vp_journal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(vp_journal PRIVATE ${VP_APP_FLAGS})
 
-add_executable(vp_daemon vp_daemon.c vp_daemon_journal.c)
+add_executable(vp_daemon vp_daemon.c vp_daemon_journal.c vp_daemon_fleet.c)
 target_compile_options(vp_daemon PRIVATE ${VP_APP_FLAGS})
 target_link_libraries(vp_daemon PRIVATE vp_lcm_common vp_journal)

@@ -51,9 +51,7 @@ static void usage(FILE *f);
 int64_t rejected_total(const daemon_t *d);
 void reject(daemon_t *d, const char *channel, const vp_lcm_error_t *err);
 static void publish_status(daemon_t *d);
-static void publish_roadmap(daemon_t *d);
 static void publish_path(daemon_t *d, int8_t status, const char *reason, int32_t detection_seq, double t0);
-static void plan_and_publish(daemon_t *d, int32_t detection_seq, double t0);
 static vp_err_t load_map(vp_planner_cfg_t cfg, const vp_obstacle_t *obst, size_t n);
 static vp_err_t rebuild_as(daemon_t *d, const vp_planner_cfg_t *cfg, const vp_obstacle_t *obst, size_t n);
 static vp_lcm_reject_t kind_of(vp_err_t e);
@@ -64,7 +62,6 @@ static void on_pose(const lcm_recv_buf_t *rb, const char *channel, void *user);
 void on_forget(const lcm_recv_buf_t *rb, const char *channel, void *user);
 void on_move(const lcm_recv_buf_t *rb, const char *channel, void *user);
 static bool request_live(const daemon_t *d);
-static bool same_obstacle(const vp_obstacle_t *a, const vp_obstacle_t *b);
 static bool change_is_repeat(daemon_t *d, uint8_t kind, int32_t seq, int32_t id);
 static void change_seen(daemon_t *d, uint8_t kind, int32_t seq, int32_t id);
 
@@ -81,7 +78,7 @@ static void usage(FILE *f)
     fputs("usage: vp_daemon [--lcm-url URL] [--recv-buf BYTES] [--prefix P] [--channel KIND=NAME]...\n"
           "                 [--status-hz HZ] [--diagram power|voronoi] [--no-shortcut] [--exit-after SECONDS]\n"
           "                 [--journal FILE [--journal-batch N] [--journal-max-bytes B] [--journal-check]]\n"
-          "                 [--quiet]\n"
+          "                 [--fleet K [--fleet-base B] [--fleet-margin M] [--fleet-timeout S]] [--quiet]\n"
           "\n"
           "The voroplan planner as an LCM service. It subscribes to MAP (map_t: build the map),\n"
           "DETECTION (detection_t: add the obstacle locally, replan from the detection's pose to the\n"
@@ -107,6 +104,12 @@ static void usage(FILE *f)
           "                       N-1 records on a power loss, never on a process crash)\n"
           "  --journal-max-bytes B  past B bytes write a snapshot into a new journal (default 67108864)\n"
           "  --journal-check      replay FILE, print what it holds, exit (FILE is not changed)\n"
+          "  --fleet K            robot K (1..99) of a fleet: own channels <base>K_<KIND> (unless --prefix);\n"
+          "                       also takes the other robots' DETECTION, FORGET, MOVE (into this map)\n"
+          "                       and POSE (each robot a moving disc); docs/lcm-protocol.md \"The fleet\"\n"
+          "  --fleet-base B       the fleet's channel base (default VOROPLAN_R)\n"
+          "  --fleet-margin M     another robot's disc: the robot radius + M metres (default 0.25)\n"
+          "  --fleet-timeout S    drop a robot's disc S seconds after its last pose (default 1)\n"
           "  --quiet              log rejections and errors only\n"
           "\n"
           "Exit: 0 on SIGINT/SIGTERM or --exit-after, 2 on a usage error, 1 if LCM or the journal cannot\n"
@@ -171,13 +174,24 @@ static void publish_status(daemon_t *d)
     s.journal_written = (int64_t)d->jn.written;
     s.journal_replayed = d->journal_replayed;
     s.journal_dropped = d->journal_dropped;
+    s.fleet_robot = d->fleet.id;
+    for (int k = 1; k <= FLEET_MAX_ROBOTS; k++) {
+        s.fleet_discs += d->fleet.robots[k].live ? 1 : 0;
+    }
+    s.fleet_shared = d->fleet.n_applied;
+    s.fleet_known = d->fleet.n_known;
+    s.fleet_clashes = d->fleet.n_clashes;
+    s.fleet_poses = d->fleet.n_poses;
+    s.fleet_pose_us_mean = d->fleet.n_poses > 0 ? d->fleet.pose_us_sum / (double)d->fleet.n_poses : 0.0;
+    s.fleet_pose_us_max = d->fleet.pose_us_max;
+    s.fleet_timeouts = d->fleet.n_timeouts;
     s.last_error = d->last_error;
     if (voroplan_status_t_publish(d->lcm, d->ch.status, &s) != 0) {
         fprintf(stderr, DAEMON_NAME ": publishing %s failed\n", d->ch.status);
     }
 }
 
-static void publish_roadmap(daemon_t *d)
+void publish_roadmap(daemon_t *d)
 {
     const vp_roadmap_t *rm = &g_planner.rm;
     voroplan_roadmap_t m;
@@ -279,7 +293,7 @@ static void publish_path(daemon_t *d, int8_t status, const char *reason, int32_t
     }
 }
 
-static void plan_and_publish(daemon_t *d, int32_t detection_seq, double t0)
+void plan_and_publish(daemon_t *d, int32_t detection_seq, double t0)
 {
     char reason[160];
     vp_err_t e;
@@ -292,6 +306,7 @@ static void plan_and_publish(daemon_t *d, int32_t detection_seq, double t0)
     if (d->replaying || d->lcm == NULL) {
         return; /* the path is published once, at the end of the replay */
     }
+    fleet_fit_discs(d);
     e = vp_planner_plan(&g_planner, d->cur, d->goal, &d->opts, &g_path);
     if (e == VP_OK) {
         g_path.pts[0] = d->cur; /* the path starts where the robot stands, exactly */
@@ -353,7 +368,7 @@ static bool request_live(const daemon_t *d)
            (d->req_map_seq == VOROPLAN_PLAN_REQUEST_T_MAP_ANY || d->req_map_seq == d->map_seq);
 }
 
-static bool same_obstacle(const vp_obstacle_t *a, const vp_obstacle_t *b)
+bool same_obstacle(const vp_obstacle_t *a, const vp_obstacle_t *b)
 {
     if (a->id != b->id || a->shape != b->shape) {
         return false;
@@ -410,6 +425,15 @@ void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user)
         reject(d, channel, &err);
         return;
     }
+    for (size_t i = 0; i < n; i++) {
+        if (fleet_id_reserved(d, g_obst[i].id)) {
+            vp_lcm_fail(&err, VP_LCM_REJ_VALUE, "map %ld: obstacle %ld: ids from %ld on are the fleet's robot discs",
+                        (long)m.seq, (long)g_obst[i].id, (long)FLEET_DISC_ID_BASE);
+            voroplan_map_t_decode_cleanup(&m);
+            reject(d, channel, &err);
+            return;
+        }
+    }
     if (!journal_log(d, VP_JREC_MAP, rb->data, rb->data_size, channel)) {
         voroplan_map_t_decode_cleanup(&m);
         return;
@@ -425,6 +449,7 @@ void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user)
     d->have_map = true;
     d->map_seq = m.seq;
     d->last_det_seq = -1;
+    fleet_after_map(d);
     d->handled++;
     voroplan_map_t_decode_cleanup(&m);
     if (!d->quiet) {
@@ -447,7 +472,7 @@ void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user)
 }
 
 /* Shared by detection and move: add ob (the map stays built). */
-static vp_err_t add_built(const vp_obstacle_t *ob)
+vp_err_t add_built(const vp_obstacle_t *ob)
 {
     vp_err_t e = vp_planner_add_obstacle(&g_planner, ob);
     if (e == VP_OK && !g_planner.built) {
@@ -456,7 +481,7 @@ static vp_err_t add_built(const vp_obstacle_t *ob)
     return e;
 }
 
-static vp_err_t remove_built(int32_t id)
+vp_err_t remove_built(int32_t id)
 {
     vp_err_t e = vp_planner_remove_obstacle(&g_planner, id);
     if (e == VP_OK && !g_planner.built) {
@@ -496,6 +521,12 @@ void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *user)
         return;
     }
     voroplan_detection_t_decode_cleanup(&m);
+    if (fleet_id_reserved(d, ob.id)) {
+        vp_lcm_fail(&err, VP_LCM_REJ_VALUE, "detection %ld: obstacle %ld: ids from %ld on are the fleet's robot discs",
+                    (long)m.seq, (long)ob.id, (long)FLEET_DISC_ID_BASE);
+        reject(d, channel, &err);
+        return;
+    }
     if (!d->have_map) {
         vp_lcm_fail(&err, VP_LCM_REJ_STATE, "detection %ld (obstacle %ld): no map yet", (long)m.seq, (long)ob.id);
         reject(d, channel, &err);
@@ -552,6 +583,12 @@ void on_forget(const lcm_recv_buf_t *rb, const char *channel, void *user)
     }
     voroplan_forget_t_decode_cleanup(&m);
     if (vp_lcm_forget_from_msg(&m, &pos, &heading, &id, &err) != VP_LCM_OK) {
+        reject(d, channel, &err);
+        return;
+    }
+    if (fleet_id_reserved(d, id)) {
+        vp_lcm_fail(&err, VP_LCM_REJ_VALUE, "forget %ld: obstacle %ld: ids from %ld on are the fleet's robot discs",
+                    (long)m.seq, (long)id, (long)FLEET_DISC_ID_BASE);
         reject(d, channel, &err);
         return;
     }
@@ -614,6 +651,12 @@ void on_move(const lcm_recv_buf_t *rb, const char *channel, void *user)
         return;
     }
     voroplan_move_t_decode_cleanup(&m);
+    if (fleet_id_reserved(d, ob.id) || fleet_id_reserved(d, old_id)) {
+        vp_lcm_fail(&err, VP_LCM_REJ_VALUE, "move %ld: obstacle %ld -> %ld: ids from %ld on are the fleet's robot discs",
+                    (long)m.seq, (long)old_id, (long)ob.id, (long)FLEET_DISC_ID_BASE);
+        reject(d, channel, &err);
+        return;
+    }
     if (!d->have_map) {
         vp_lcm_fail(&err, VP_LCM_REJ_STATE, "move %ld (obstacle %ld): no map yet", (long)m.seq, (long)old_id);
         reject(d, channel, &err);
@@ -779,7 +822,8 @@ int main(int argc, char **argv)
     struct sigaction sa;
     lcm_subscription_t *subs[6];
     long recv_buf = VP_LCM_RECV_BUF_DEFAULT;
-    bool check_only = false;
+    bool check_only = false, prefix_given = false;
+    char fleet_prefix[FLEET_BASE_MAX + 16];
     char url_buf[1024];
 
     memset(&d, 0, sizeof d);
@@ -790,12 +834,53 @@ int main(int argc, char **argv)
     d.journal_batch = 1;
     d.journal_max = 64u * 1024u * 1024u;
     d.jn.fd = -1;
+    snprintf(d.fleet.base, sizeof d.fleet.base, "VOROPLAN_R");
+    d.fleet.margin = 0.25;
+    d.fleet.timeout_us = 1e6;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(stdout);
             return 0;
+        } else if (strcmp(a, "--fleet") == 0 || strcmp(a, "--fleet-base") == 0 || strcmp(a, "--fleet-margin") == 0 ||
+                   strcmp(a, "--fleet-timeout") == 0) {
+            char *end;
+            double x;
+            if (v == NULL) {
+                fprintf(stderr, DAEMON_NAME ": %s needs a value (see --help)\n", a);
+                return 2;
+            }
+            i++;
+            if (strcmp(a, "--fleet-base") == 0) {
+                size_t len = strlen(v);
+                bool ok = len > 0 && len < FLEET_BASE_MAX;
+                for (size_t j = 0; ok && j < len; j++) {
+                    ok = (v[j] >= 'A' && v[j] <= 'Z') || (v[j] >= 'a' && v[j] <= 'z') || (v[j] >= '0' && v[j] <= '9') ||
+                         v[j] == '_';
+                }
+                if (!ok) {
+                    fprintf(stderr, DAEMON_NAME ": --fleet-base: 1..%d of A-Z a-z 0-9 _ (got '%s')\n",
+                            FLEET_BASE_MAX - 1, v);
+                    return 2;
+                }
+                snprintf(d.fleet.base, sizeof d.fleet.base, "%s", v);
+                continue;
+            }
+            x = strtod(v, &end);
+            if (*end != '\0' || !isfinite(x) || x < 0.0 || (strcmp(a, "--fleet") == 0 && (x < 1.0 || x > FLEET_MAX_ROBOTS || x != floor(x))) ||
+                (strcmp(a, "--fleet-timeout") == 0 && !(x > 0.0)) || x > 1e6) {
+                fprintf(stderr, DAEMON_NAME ": %s: %s (got '%s')\n", a,
+                        strcmp(a, "--fleet") == 0 ? "a robot id 1..99" : strcmp(a, "--fleet-margin") == 0 ? "metres >= 0" : "seconds > 0", v);
+                return 2;
+            }
+            if (strcmp(a, "--fleet") == 0) {
+                d.fleet.id = (int)x;
+            } else if (strcmp(a, "--fleet-margin") == 0) {
+                d.fleet.margin = x;
+            } else {
+                d.fleet.timeout_us = x * 1e6;
+            }
         } else if (strcmp(a, "--quiet") == 0) {
             d.quiet = true;
         } else if (strcmp(a, "--no-shortcut") == 0) {
@@ -835,6 +920,7 @@ int main(int argc, char **argv)
             }
         } else if (strcmp(a, "--prefix") == 0) {
             prefix = argv[++i];
+            prefix_given = true;
         } else if (strcmp(a, "--channel") == 0) {
             if (n_chan == 16) {
                 fprintf(stderr, DAEMON_NAME ": too many --channel options\n");
@@ -867,6 +953,10 @@ int main(int argc, char **argv)
             fprintf(stderr, DAEMON_NAME ": unknown argument '%s' (see --help)\n", a);
             return 2;
         }
+    }
+    if (d.fleet.id > 0 && !prefix_given) {
+        snprintf(fleet_prefix, sizeof fleet_prefix, "%s%d_", d.fleet.base, d.fleet.id);
+        prefix = fleet_prefix; /* robot k's own channels: <base><k>_<KIND> */
     }
     if (!vp_lcm_channels_default(&d.ch, prefix)) {
         fprintf(stderr, DAEMON_NAME ": --prefix: too long\n");
@@ -921,6 +1011,10 @@ int main(int argc, char **argv)
         }
         lcm_subscription_set_queue_capacity(subs[i], 4096);
     }
+    if (d.fleet.id > 0 && fleet_subscribe(&d) != 0) {
+        lcm_destroy(d.lcm);
+        return 1;
+    }
     if (!d.quiet) {
         fprintf(stderr, DAEMON_NAME ": listening on %s (%s, %s, %s, %s, %s, %s); publishing %s, %s, %s\n", url_buf,
                 d.ch.map, d.ch.detection, d.ch.forget, d.ch.move, d.ch.plan_request, d.ch.pose, d.ch.path,
@@ -943,6 +1037,7 @@ int main(int argc, char **argv)
                 next_status = now + d.status_period_us;
             }
         }
+        fleet_tick(&d, now);
         if (d.exit_after_us > 0.0 && now - t_start >= d.exit_after_us) {
             fprintf(stderr, DAEMON_NAME ": --exit-after reached\n");
             break;
@@ -973,8 +1068,12 @@ int main(int argc, char **argv)
     lcm_destroy(d.lcm);
     fprintf(stderr,
             DAEMON_NAME ": exit: %lld handled, %lld rejected, %lld paths published, %lld duplicates answered, "
-                        "%lld maps missed, %lld journal records written\n",
+                        "%lld maps missed, %lld journal records written; fleet: %lld shared applied, %lld known, %lld clashes, "
+                        "%lld poses (update+replan mean %.0f us, max %.0f us), %lld timeouts\n",
             (long long)d.handled, (long long)rejected_total(&d), (long long)d.paths_published,
-            (long long)d.duplicates, (long long)d.maps_missed, (long long)d.jn.written);
+            (long long)d.duplicates, (long long)d.maps_missed, (long long)d.jn.written, (long long)d.fleet.n_applied,
+            (long long)d.fleet.n_known, (long long)d.fleet.n_clashes, (long long)d.fleet.n_poses,
+            d.fleet.n_poses > 0 ? d.fleet.pose_us_sum / (double)d.fleet.n_poses : 0.0, d.fleet.pose_us_max,
+            (long long)d.fleet.n_timeouts);
     return 0;
 }

@@ -18,6 +18,32 @@
 
 #define DAEMON_NAME "vp_daemon"
 
+/* the fleet (vp_daemon_fleet.c, docs/lcm-protocol.md "The fleet") */
+#define FLEET_MAX_ROBOTS 99            /* robot ids 1..99 */
+#define FLEET_DISC_ID_BASE 2000000000  /* robot k's disc is obstacle FLEET_DISC_ID_BASE + k; ids from
+                                          FLEET_DISC_ID_BASE on are reserved (rejected) in fleet mode */
+#define FLEET_MAX_SHARED 4096          /* obstacles learned from other robots, kept across new maps */
+#define FLEET_BASE_MAX 48
+
+typedef struct {
+    bool live;           /* its disc is in the map (or waits for one) */
+    double last_us;      /* monotonic time of its last pose */
+    vp_vec2_t pos;
+    vp_real r;           /* the disc's radius in the planner now (shrunk off our own position if need be) */
+} fleet_robot_t;
+
+typedef struct {
+    int id;                          /* this robot, 1..99; 0: not in a fleet */
+    char base[FLEET_BASE_MAX];       /* channels of robot k: <base><k>_<KIND> */
+    double margin;                   /* disc radius = robot radius + margin */
+    double timeout_us;               /* a disc is dropped after this long without a pose */
+    fleet_robot_t robots[FLEET_MAX_ROBOTS + 1];
+    vp_obstacle_t shared[FLEET_MAX_SHARED]; /* learned from other robots (re-added after a new map) */
+    size_t n_shared;
+    int64_t n_applied, n_known, n_clashes, n_poses, n_timeouts;
+    double pose_us_sum, pose_us_max;
+} fleet_t;
+
 typedef struct {
     lcm_t *lcm;
     vp_lcm_channels_t ch;
@@ -55,6 +81,7 @@ typedef struct {
     int32_t path_seq, roadmap_seq, status_seq;
     double last_latency_us;
     char last_error[VP_LCM_REASON_MAX + 64];
+    fleet_t fleet;
 } daemon_t;
 
 /* the planner (host capacities: large, static) */
@@ -68,6 +95,24 @@ void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *user);
 void on_plan_request(const lcm_recv_buf_t *rb, const char *channel, void *user);
 void on_forget(const lcm_recv_buf_t *rb, const char *channel, void *user);
 void on_move(const lcm_recv_buf_t *rb, const char *channel, void *user);
+
+vp_err_t add_built(const vp_obstacle_t *ob);
+vp_err_t remove_built(int32_t id);
+bool same_obstacle(const vp_obstacle_t *a, const vp_obstacle_t *b);
+void plan_and_publish(daemon_t *d, int32_t detection_seq, double t0);
+void publish_roadmap(daemon_t *d);
+
+/* vp_daemon_fleet.c */
+/* --fleet K: subscribe to the other robots' DETECTION, FORGET, MOVE and POSE. 0, or 1 (LCM). */
+int fleet_subscribe(daemon_t *d);
+/* an obstacle id of a robot disc (not accepted from any message in fleet mode) */
+bool fleet_id_reserved(const daemon_t *d, int32_t id);
+/* after a new map was built: the shared obstacles and the live discs go back in */
+void fleet_after_map(daemon_t *d);
+/* before a plan: a disc that covers our own position is shrunk off it (never below the robot) */
+void fleet_fit_discs(daemon_t *d);
+/* drop the discs of robots whose poses stopped (the main loop, every turn) */
+void fleet_tick(daemon_t *d, double now_us);
 
 /* vp_daemon_journal.c */
 /* Append the message before it is acted on; false (the message rejected, counted) if it cannot be

@@ -77,6 +77,19 @@ typedef struct {
     double t_wall0;
     double lat_sum, lat_max;
     size_t ccd_disagree;
+
+    /* --fleet K: robot K of a fleet (docs/lcm-protocol.md "The fleet") */
+    int fleet_id;
+    const char *fleet_base;
+    int32_t *fleet_known;      /* obstacle ids the other robots reported (and did not forget) */
+    size_t n_fleet_known, cap_fleet_known;
+    int32_t req_n;             /* replan requests of this run: request_id nonce + req_n */
+    bool holding;              /* no path now (another robot in the way): the robot waits */
+    double hold_since_us;
+    int64_t shared_skipped;    /* obstacles seen that another robot had reported: not detected again */
+    int64_t fleet_replans, fleet_holds;
+    double linger_s;
+    FILE *track;               /* --track FILE */
 } fs_t;
 
 static volatile sig_atomic_t g_stop;
@@ -98,6 +111,10 @@ static int drive(fs_t *s);
 static size_t check_collisions(const fs_t *s);
 static int fail(fs_t *s, vp_sim_status_t st, int code, const char *fmt, ...);
 static bool drop_now(fs_t *s);
+static void track(fs_t *s, const char *what, double a, double b);
+static void on_fleet_change(const lcm_recv_buf_t *rb, const char *channel, void *user);
+static bool fleet_knows(const fs_t *s, int32_t id);
+static int fleet_replan(fs_t *s);
 
 /* ---- helpers --------------------------------------------------------------------------------- */
 
@@ -113,6 +130,7 @@ static void usage(FILE *f)
           "                      [--diagram power|voronoi] [--dt SECONDS] [--timeout SECONDS]\n"
           "                      [--speedup F] [--pose-every N] [--json OUT.json] [--svg OUT.svg] [--progress]\n"
           "                      [--resume] [--drop P] [--drop-seed N] [--recv-buf BYTES]\n"
+          "                      [--fleet K [--fleet-base B]] [--track FILE] [--linger S]\n"
           "\n"
           "The robot and its sensor for vp_daemon, from a scenario file (voroplan-scenario/1). It waits\n"
           "for the daemon's STATUS, publishes MAP (the known obstacles) and PLAN_REQUEST (start, goal),\n"
@@ -136,6 +154,14 @@ static void usage(FILE *f)
           "  --progress           one line per detection, new path and every 10 simulated seconds\n"
           "  --resume             a restarted robot: publish no map, ask for the path from the daemon's last\n"
           "                       pose on the map it holds (plan_request_t.FLAG_FROM_POSE), go on from there\n"
+          "  --fleet K            robot K (1..99) of a fleet: own channels <base>K_<KIND> (unless --prefix); an\n"
+          "                       obstacle another robot reported is not detected again (the daemon holds it);\n"
+          "                       the robot replans from where it stands at every pose (the other robots'\n"
+          "                       discs move) and holds its position while there is no path\n"
+          "  --fleet-base B       the fleet's channel base (default VOROPLAN_R)\n"
+          "  --track FILE         one line per step and event: 'P|D|S|W|G monotonic_us a b' (P position x y,\n"
+          "                       D detected id, S seen but reported by another robot id, W holding x y, G goal)\n"
+          "  --linger S           after the goal, go on publishing the pose (10 Hz) for S seconds (a parked robot)\n"
           "  --drop P             drop a share P (0..1) of the map, request and detection messages it sends\n"
           "                       and of the paths it receives (a packet-loss test); --drop-seed N (default 1)\n"
           "\n"
@@ -346,16 +372,16 @@ static void publish_map(fs_t *s)
     free(bufs);
 }
 
-static void publish_request(fs_t *s)
+static void publish_request_at(fs_t *s, int32_t id, vp_vec2_t start, int8_t flags)
 {
     voroplan_plan_request_t m;
     memset(&m, 0, sizeof m);
     m.utime = vp_lcm_utime_now();
-    m.request_id = s->nonce;
+    m.request_id = id;
     m.map_seq = s->map_seq;
-    m.flags = s->resume ? VOROPLAN_PLAN_REQUEST_T_FLAG_FROM_POSE : 0;
-    m.start[0] = (double)s->scn.start.x;
-    m.start[1] = (double)s->scn.start.y;
+    m.flags = flags;
+    m.start[0] = (double)start.x;
+    m.start[1] = (double)start.y;
     m.goal[0] = (double)s->scn.goal.x;
     m.goal[1] = (double)s->scn.goal.y;
     m.diagram = s->o.diagram == VP_DIAGRAM_VORONOI ? VOROPLAN_PLAN_REQUEST_T_DIAGRAM_VORONOI
@@ -363,6 +389,178 @@ static void publish_request(fs_t *s)
     if (!drop_now(s) && voroplan_plan_request_t_publish(s->lcm, s->ch.plan_request, &m) != 0) {
         fprintf(stderr, PROG ": publishing %s failed\n", s->ch.plan_request);
     }
+}
+
+static void publish_request(fs_t *s)
+{
+    publish_request_at(s, s->nonce, s->scn.start, s->resume ? VOROPLAN_PLAN_REQUEST_T_FLAG_FROM_POSE : 0);
+}
+
+/* ---- the fleet ------------------------------------------------------------------------------- */
+
+/* --track FILE: one line per event, monotonic microseconds first (tests/integration/fleet_check.c) */
+static void track(fs_t *s, const char *what, double a, double b)
+{
+    if (s->track != NULL) {
+        fprintf(s->track, "%s %.0f %.9g %.9g\n", what, vp_lcm_mono_us(), a, b);
+    }
+}
+
+static bool fleet_knows(const fs_t *s, int32_t id)
+{
+    for (size_t i = 0; i < s->n_fleet_known; i++) {
+        if (s->fleet_known[i] == id) {
+            return true;
+        }
+    }
+    return false;
+}
+
+static void fleet_know(fs_t *s, int32_t id, bool known)
+{
+    for (size_t i = 0; i < s->n_fleet_known; i++) {
+        if (s->fleet_known[i] == id) {
+            if (!known) {
+                s->fleet_known[i] = s->fleet_known[--s->n_fleet_known];
+            }
+            return;
+        }
+    }
+    if (known) {
+        if (s->n_fleet_known == s->cap_fleet_known) {
+            size_t cap = s->cap_fleet_known == 0 ? 64 : 2 * s->cap_fleet_known;
+            int32_t *t = cap <= 65536 ? realloc(s->fleet_known, cap * sizeof *t) : NULL;
+            if (t == NULL) {
+                return; /* not known: at worst detected again (counted by fleet_check) */
+            }
+            s->fleet_known = t;
+            s->cap_fleet_known = cap;
+        }
+        s->fleet_known[s->n_fleet_known++] = id;
+    }
+}
+
+/* Another robot's DETECTION, FORGET or MOVE (validated as the daemon does): the ids known to the fleet. */
+static void on_fleet_change(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    fs_t *s = user;
+    size_t nb = strlen(s->fleet_base);
+    const char *p = channel + nb, *kind;
+    vp_lcm_error_t err;
+    vp_vec2_t pos;
+    double heading;
+    long k = 0;
+    if (strncmp(channel, s->fleet_base, nb) != 0) {
+        return;
+    }
+    while (*p >= '0' && *p <= '9' && k < 1000) {
+        k = k * 10 + (*p++ - '0');
+    }
+    if (*p != '_' || k < 1 || k > 99 || k == s->fleet_id) {
+        return; /* our own (the daemon holds it), or not a robot's channel */
+    }
+    kind = p + 1;
+    if (strcmp(kind, "DETECTION") == 0) {
+        voroplan_detection_t m;
+        vp_obstacle_t ob;
+        if (vp_lcm_decode_detection(rb->data, rb->data_size, &m, &err) != VP_LCM_OK) {
+            s->bad_messages++;
+            return;
+        }
+        if (vp_lcm_detection_from_msg(&m, &pos, &heading, &ob, &err) == VP_LCM_OK) {
+            fleet_know(s, ob.id, true);
+        } else {
+            s->bad_messages++;
+        }
+        voroplan_detection_t_decode_cleanup(&m);
+    } else if (strcmp(kind, "FORGET") == 0) {
+        voroplan_forget_t m;
+        int32_t id;
+        if (vp_lcm_decode_forget(rb->data, rb->data_size, &m, &err) != VP_LCM_OK) {
+            s->bad_messages++;
+            return;
+        }
+        if (vp_lcm_forget_from_msg(&m, &pos, &heading, &id, &err) == VP_LCM_OK) {
+            fleet_know(s, id, false);
+        } else {
+            s->bad_messages++;
+        }
+        voroplan_forget_t_decode_cleanup(&m);
+    } else if (strcmp(kind, "MOVE") == 0) {
+        voroplan_move_t m;
+        vp_obstacle_t ob;
+        int32_t old_id;
+        if (vp_lcm_decode_move(rb->data, rb->data_size, &m, &err) != VP_LCM_OK) {
+            s->bad_messages++;
+            return;
+        }
+        if (vp_lcm_move_from_msg(&m, &pos, &heading, &old_id, &ob, &err) == VP_LCM_OK) {
+            fleet_know(s, old_id, false);
+            fleet_know(s, ob.id, true);
+        } else {
+            s->bad_messages++;
+        }
+        voroplan_move_t_decode_cleanup(&m);
+    }
+}
+
+/* In a fleet the robot replans from where it stands at every pose (the daemon holds the other
+ * robots' discs as they were at their last poses): a new request, its path followed. No path (a
+ * robot in the way): the robot holds its position and asks again at the next pose; --timeout seconds
+ * of holding end the run (no path). */
+static int fleet_replan(fs_t *s)
+{
+    vp_sim_result_t *r = &s->r;
+    vp_vec2_t at = s->robot.pos;
+    int32_t id;
+    double t0 = vp_lcm_mono_us(), next = t0 + 5e5, t_end = t0 + s->timeout_s * 1e6;
+    s->req_n++;
+    if (s->req_n >= 0x3FFFFFFF) {
+        return fail(s, VP_SIM_ERROR, EXIT_ERROR, "%s: too many replans", s->file);
+    }
+    id = (int32_t)(((uint32_t)s->nonce + (uint32_t)s->req_n) & 0x7FFFFFFFu);
+    s->path_ready = false;
+    s->want_request = id;
+    s->want_detection = -1;
+    publish_request_at(s, id, at, 0);
+    while (!s->path_ready && !g_stop) {
+        double now = vp_lcm_mono_us();
+        if (now >= t_end) {
+            return fail(s, VP_SIM_ERROR, EXIT_TIMEOUT, "%s: no path for replan request %ld within %.1f s on %s",
+                        s->file, (long)id, s->timeout_s, s->ch.path);
+        }
+        if (now >= next) {
+            publish_request_at(s, id, at, 0); /* lost: again */
+            next = now + 5e5;
+        }
+        lcm_handle_timeout(s->lcm, 20);
+    }
+    if (g_stop) {
+        return fail(s, VP_SIM_ERROR, EXIT_ERROR, "%s: interrupted", s->file);
+    }
+    s->fleet_replans++;
+    if (s->path_status != VOROPLAN_PATH_T_STATUS_OK) {
+        if (!s->holding) {
+            s->holding = true;
+            s->hold_since_us = t0;
+            s->fleet_holds++;
+            track(s, "W", (double)at.x, (double)at.y);
+            if (s->progress) {
+                fprintf(stderr, PROG ": t=%6.2f s  no path from [%.2f, %.2f] now (%s): holding\n", r->t,
+                        (double)at.x, (double)at.y, s->path_reason);
+            }
+        } else if (t0 - s->hold_since_us > s->timeout_s * 1e6) {
+            return fail(s, VP_SIM_NO_PATH, EXIT_NO_PATH, "%s: no path for %.1f s from [%.3f, %.3f]: %s", s->file,
+                        s->timeout_s, (double)at.x, (double)at.y, s->path_reason);
+        }
+        return 0;
+    }
+    s->holding = false;
+    if (!push_point(r, at) || !push_path(s, at)) { /* the trajectory turns here onto the new path */
+        return fail(s, VP_SIM_ERROR, EXIT_ERROR, "%s: out of memory", s->file);
+    }
+    vp_sim_robot_follow(&s->robot, r->paths[r->n_paths - 1u].pts, r->paths[r->n_paths - 1u].n, s->robot.heading);
+    return 0;
 }
 
 static void publish_pose(fs_t *s)
@@ -499,7 +697,23 @@ static int drive(fs_t *s)
                 if (ccd != exact) {
                     s->ccd_disagree++;
                 }
+                if (ccd && s->fleet_id > 0 && fleet_knows(s, scn->unknown[i].id)) {
+                    /* another robot reported it: the daemon holds it, no detection; replan now */
+                    r->detected[i] = true;
+                    s->shared_skipped++;
+                    track(s, "S", (double)scn->unknown[i].id, 0.0);
+                    if (s->progress) {
+                        fprintf(stderr, PROG ": t=%6.2f s  obstacle %ld seen: reported by another robot already\n",
+                                r->t, (long)scn->unknown[i].id);
+                    }
+                    if ((rc = fleet_replan(s)) != 0) {
+                        return rc;
+                    }
+                    seen = !s->holding;
+                    break;
+                }
                 if (ccd) {
+                    track(s, "D", (double)scn->unknown[i].id, 0.0);
                     if ((rc = detect(s, i)) != 0) {
                         return rc;
                     }
@@ -527,7 +741,7 @@ static int drive(fs_t *s)
         if (r->steps >= VP_SIM_MAX_STEPS) {
             return fail(s, VP_SIM_ERROR, EXIT_ERROR, "%s: more than %ld steps", s->file, VP_SIM_MAX_STEPS);
         }
-        while (d > 0.0 && !vp_sim_robot_at_end(&s->robot)) {
+        while (d > 0.0 && !s->holding && !vp_sim_robot_at_end(&s->robot)) {
             bool corner;
             d -= vp_sim_robot_move(&s->robot, d, &corner);
             if (corner && !push_point(r, s->robot.pos)) {
@@ -536,8 +750,12 @@ static int drive(fs_t *s)
         }
         r->steps++;
         r->t = (double)r->steps * s->o.dt;
+        track(s, "P", (double)s->robot.pos.x, (double)s->robot.pos.y);
         if (r->steps % s->pose_every == 0) {
             publish_pose(s);
+            if (s->fleet_id > 0 && (rc = fleet_replan(s)) != 0) {
+                return rc;
+            }
         }
         lcm_handle_timeout(s->lcm, 0); /* take the daemon's status while driving */
         if (s->speedup > 0.0) {
@@ -596,9 +814,12 @@ int main(int argc, char **argv)
     size_t hits;
     FILE *out;
     long recv_buf = VP_LCM_RECV_BUF_DEFAULT;
-    char url_buf[1024];
+    char url_buf[1024], fleet_prefix[64];
+    const char *track_file = NULL;
+    bool prefix_given = false, fleet_sub_failed = false;
 
     memset(&s, 0, sizeof s);
+    s.fleet_base = "VOROPLAN_R";
     vp_sim_opts_default(&s.o);
     s.timeout_s = 10.0;
     s.pose_every = 10;
@@ -609,7 +830,8 @@ int main(int argc, char **argv)
                      strcmp(a, "--diagram") == 0 || strcmp(a, "--dt") == 0 || strcmp(a, "--timeout") == 0 ||
                      strcmp(a, "--speedup") == 0 || strcmp(a, "--pose-every") == 0 || strcmp(a, "--json") == 0 ||
                      strcmp(a, "--svg") == 0 || strcmp(a, "--drop") == 0 || strcmp(a, "--drop-seed") == 0 ||
-                     strcmp(a, "--recv-buf") == 0;
+                     strcmp(a, "--recv-buf") == 0 || strcmp(a, "--fleet") == 0 || strcmp(a, "--fleet-base") == 0 ||
+                     strcmp(a, "--track") == 0 || strcmp(a, "--linger") == 0;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(stdout);
             return 0;
@@ -641,8 +863,35 @@ int main(int argc, char **argv)
             bool num_ok = *end != '\0' ? false : isfinite(x);
             if (strcmp(a, "--lcm-url") == 0) {
                 url = v;
+            } else if (strcmp(a, "--fleet") == 0) {
+                if (!num_ok || x < 1.0 || x > 99.0 || x != floor(x)) {
+                    fprintf(stderr, PROG ": --fleet: a robot id 1..99 (got '%s')\n", v);
+                    return EXIT_USAGE;
+                }
+                s.fleet_id = (int)x;
+            } else if (strcmp(a, "--fleet-base") == 0) {
+                size_t len = strlen(v);
+                bool ok = len > 0 && len < 48;
+                for (size_t j = 0; ok && j < len; j++) {
+                    ok = (v[j] >= 'A' && v[j] <= 'Z') || (v[j] >= 'a' && v[j] <= 'z') || (v[j] >= '0' && v[j] <= '9') ||
+                         v[j] == '_';
+                }
+                if (!ok) {
+                    fprintf(stderr, PROG ": --fleet-base: 1..47 of A-Z a-z 0-9 _ (got '%s')\n", v);
+                    return EXIT_USAGE;
+                }
+                s.fleet_base = v;
+            } else if (strcmp(a, "--track") == 0) {
+                track_file = v;
+            } else if (strcmp(a, "--linger") == 0) {
+                if (!num_ok || x < 0.0 || x > 3600.0) {
+                    fprintf(stderr, PROG ": --linger: seconds in 0..3600 (got '%s')\n", v);
+                    return EXIT_USAGE;
+                }
+                s.linger_s = x;
             } else if (strcmp(a, "--prefix") == 0) {
                 prefix = v;
+                prefix_given = true;
             } else if (strcmp(a, "--channel") == 0) {
                 if (n_chan == 16) {
                     fprintf(stderr, PROG ": too many --channel options\n");
@@ -708,6 +957,14 @@ int main(int argc, char **argv)
     if (s.drop_seed == 0) {
         s.drop_seed = 1;
     }
+    if (s.fleet_id > 0 && !prefix_given) {
+        snprintf(fleet_prefix, sizeof fleet_prefix, "%s%d_", s.fleet_base, s.fleet_id);
+        prefix = fleet_prefix;
+    }
+    if (track_file != NULL && (s.track = fopen(track_file, "w")) == NULL) {
+        fprintf(stderr, PROG ": --track %s: cannot write\n", track_file);
+        return EXIT_USAGE;
+    }
     if (!vp_lcm_channels_default(&s.ch, prefix)) {
         fprintf(stderr, PROG ": --prefix: too long\n");
         return EXIT_USAGE;
@@ -755,7 +1012,17 @@ int main(int argc, char **argv)
     s.r.status = VP_SIM_ERROR;
     s.r.n_unknown = s.scn.n_unknown;
     s.r.detected = calloc(s.scn.n_unknown > 0 ? s.scn.n_unknown : 1u, sizeof *s.r.detected);
-    if (sub_path == NULL || sub_status == NULL || s.r.detected == NULL) {
+    if (s.fleet_id > 0) {
+        static const char *kinds[3] = {"DETECTION", "FORGET", "MOVE"};
+        for (int k = 0; k < 3; k++) {
+            char re[128];
+            snprintf(re, sizeof re, "%s[0-9]+_%s", s.fleet_base, kinds[k]);
+            if (lcm_subscribe(s.lcm, re, on_fleet_change, &s) == NULL) {
+                fleet_sub_failed = true;
+            }
+        }
+    }
+    if (fleet_sub_failed || sub_path == NULL || sub_status == NULL || s.r.detected == NULL) {
         fprintf(stderr, PROG ": LCM subscription or memory failed\n");
         rc = EXIT_ERROR;
         goto done;
@@ -808,10 +1075,24 @@ int main(int argc, char **argv)
                 s.resume ? ", resumed from the daemon's last pose" : "");
     }
     vp_sim_robot_follow(&s.robot, s.r.paths[0].pts, s.r.paths[0].n, 0.0);
+    track(&s, "P", (double)s.robot.pos.x, (double)s.robot.pos.y);
     publish_pose(&s);
     rc = drive(&s);
     if (rc == 0) {
         s.r.status = VP_SIM_REACHED;
+        track(&s, "G", (double)s.robot.pos.x, (double)s.robot.pos.y);
+        if (s.linger_s > 0.0) {
+            /* parked at the goal, still a robot: its pose goes on (10 Hz) so that the others keep its disc */
+            double now = vp_lcm_mono_us(), t_end = now + s.linger_s * 1e6, next = now;
+            while (!g_stop && (now = vp_lcm_mono_us()) < t_end) {
+                if (now >= next) {
+                    publish_pose(&s);
+                    track(&s, "P", (double)s.robot.pos.x, (double)s.robot.pos.y);
+                    next += 1e5;
+                }
+                lcm_handle_timeout(s.lcm, (int)((next - now) / 1000.0) + 1); /* drains what comes meanwhile */
+            }
+        }
     }
 
 done:
@@ -873,6 +1154,10 @@ done:
         fprintf(stderr, ", detection -> path mean %.0f us, max %.0f us", s.lat_sum / (double)s.r.replans, s.lat_max);
     }
     fprintf(stderr, ", %zu collision(s)", hits);
+    if (s.fleet_id > 0) {
+        fprintf(stderr, ", fleet robot %d: %lld replans, %lld holds, %lld obstacle(s) seen that another robot had reported",
+                s.fleet_id, (long long)s.fleet_replans, (long long)s.fleet_holds, (long long)s.shared_skipped);
+    }
     if (s.drop > 0.0) {
         fprintf(stderr, ", %lld message(s) dropped (--drop %.2f)", (long long)s.dropped, s.drop);
     }
@@ -887,6 +1172,11 @@ done:
         lcm_unsubscribe(s.lcm, sub_status);
     }
     lcm_destroy(s.lcm);
+    if (s.track != NULL && fclose(s.track) != 0) {
+        fprintf(stderr, PROG ": %s: write error\n", track_file);
+        rc = rc == 0 ? EXIT_ERROR : rc;
+    }
+    free(s.fleet_known);
     free(s.path_pts);
     vp_sim_result_free(&s.r);
     vp_scenario_free(&s.scn);
