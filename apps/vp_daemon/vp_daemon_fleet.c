@@ -302,6 +302,97 @@ static void on_fleet_move(const lcm_recv_buf_t *rb, const char *channel, void *u
     }
 }
 
+/* ---- the snapshot for a robot that joins (late) -------------------------------------------------- */
+
+static vp_lcm_obstacle_buf_t g_snap_bufs[VP_MAX_OBSTACLES];
+static voroplan_obstacle_t g_snap_obs[VP_MAX_OBSTACLES];
+static vp_obstacle_t g_snap_in[VP_MAX_OBSTACLES];
+
+/* Every obstacle this daemon holds (the robot discs excepted) as a map_t on <base><own>_SHARED:
+ * published when another robot appears (its first pose, or the first after a timeout). */
+static void publish_snapshot(daemon_t *d)
+{
+    static int32_t seq;
+    voroplan_map_t m;
+    char ch[FLEET_BASE_MAX + 16];
+    int32_t n = 0;
+    if (!d->have_map || d->lcm == NULL) {
+        return;
+    }
+    for (vp_idx_t i = 0; i < g_planner.n_obst; i++) {
+        if (g_planner.obst[i].id >= FLEET_DISC_ID_BASE) {
+            continue;
+        }
+        vp_lcm_obstacle_to_msg(&g_planner.obst[i], &g_snap_bufs[n]);
+        g_snap_obs[n] = g_snap_bufs[n].msg;
+        n++;
+    }
+    memset(&m, 0, sizeof m);
+    m.utime = vp_lcm_utime_now();
+    m.seq = ++seq;
+    m.ws_min[0] = (double)g_planner.cfg.ws_min.x;
+    m.ws_min[1] = (double)g_planner.cfg.ws_min.y;
+    m.ws_max[0] = (double)g_planner.cfg.ws_max.x;
+    m.ws_max[1] = (double)g_planner.cfg.ws_max.y;
+    m.robot_radius = (double)g_planner.cfg.robot_radius;
+    m.safety = (double)g_planner.cfg.safety;
+    m.n_obstacles = n;
+    m.obstacles = g_snap_obs;
+    snprintf(ch, sizeof ch, "%s%d_SHARED", d->fleet.base, d->fleet.id);
+    if (voroplan_map_t_publish(d->lcm, ch, &m) != 0) {
+        fprintf(stderr, DAEMON_NAME ": publishing %s failed\n", ch);
+    }
+    d->fleet.n_snapshots++;
+}
+
+/* Another robot's snapshot: each obstacle not held yet is added (as its detection would be), one
+ * held with the same shape is known, one with another shape is a clash (rejected, counted); an id
+ * of a robot disc rejects the whole snapshot. */
+static void on_fleet_snapshot(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    daemon_t *d = user;
+    double t0 = vp_lcm_mono_us();
+    int k = robot_of(d, channel, "SHARED");
+    voroplan_map_t m;
+    vp_lcm_error_t err;
+    vp_planner_cfg_t cfg;
+    size_t n = 0;
+    bool changed = false;
+    char what[64];
+    if (k == 0 || k == d->fleet.id) {
+        return;
+    }
+    if (vp_lcm_decode_map(rb->data, rb->data_size, &m, &err) != VP_LCM_OK) {
+        reject(d, channel, &err);
+        return;
+    }
+    vp_planner_cfg_default(&cfg);
+    if (vp_lcm_map_from_msg(&m, &cfg, g_snap_in, VP_MAX_OBSTACLES, &n, &err) != VP_LCM_OK) {
+        voroplan_map_t_decode_cleanup(&m);
+        reject(d, channel, &err);
+        return;
+    }
+    voroplan_map_t_decode_cleanup(&m);
+    snprintf(what, sizeof what, "robot %d snapshot %ld", k, (long)m.seq);
+    for (size_t i = 0; i < n; i++) {
+        if (fleet_id_reserved(d, g_snap_in[i].id)) {
+            vp_lcm_fail(&err, VP_LCM_REJ_VALUE, "%s: obstacle %ld: ids from %ld on are the fleet's robot discs", what,
+                        (long)g_snap_in[i].id, (long)FLEET_DISC_ID_BASE);
+            reject(d, channel, &err);
+            return;
+        }
+    }
+    for (size_t i = 0; i < n; i++) {
+        int64_t handled = d->handled;
+        changed = shared_add(d, channel, what, &g_snap_in[i]) || changed;
+        d->handled = handled; /* one message */
+    }
+    d->handled++;
+    if (changed) {
+        after_change(d, t0);
+    }
+}
+
 /* ---- other robots as discs --------------------------------------------------------------------- */
 
 static void on_fleet_pose(const lcm_recv_buf_t *rb, const char *channel, void *user)
@@ -327,6 +418,9 @@ static void on_fleet_pose(const lcm_recv_buf_t *rb, const char *channel, void *u
     r = &d->fleet.robots[k];
     r->pos = pos;
     r->last_us = t0;
+    if (!r->live) {
+        publish_snapshot(d); /* a robot appears: what this one knows, for it to start from */
+    }
     r->live = true;
     d->handled++;
     if (!d->have_map) {
@@ -446,9 +540,9 @@ void fleet_fit_discs(daemon_t *d)
 
 int fleet_subscribe(daemon_t *d)
 {
-    static const char *kinds[4] = {"DETECTION", "FORGET", "MOVE", "POSE"};
-    lcm_msg_handler_t fns[4] = {on_fleet_detection, on_fleet_forget, on_fleet_move, on_fleet_pose};
-    for (int i = 0; i < 4; i++) {
+    static const char *kinds[5] = {"DETECTION", "FORGET", "MOVE", "POSE", "SHARED"};
+    lcm_msg_handler_t fns[5] = {on_fleet_detection, on_fleet_forget, on_fleet_move, on_fleet_pose, on_fleet_snapshot};
+    for (int i = 0; i < 5; i++) {
         char re[FLEET_BASE_MAX + 32];
         lcm_subscription_t *s;
         snprintf(re, sizeof re, "%s[0-9]+_%s", d->fleet.base, kinds[i]); /* base: A-Z a-z 0-9 _ only */
@@ -460,7 +554,7 @@ int fleet_subscribe(daemon_t *d)
         lcm_subscription_set_queue_capacity(s, 4096);
     }
     if (!d->quiet) {
-        fprintf(stderr, DAEMON_NAME ": fleet robot %d: also listening on %s<k>_{DETECTION,FORGET,MOVE,POSE}\n",
+        fprintf(stderr, DAEMON_NAME ": fleet robot %d: also listening on %s<k>_{DETECTION,FORGET,MOVE,POSE,SHARED}\n",
                 d->fleet.id, d->fleet.base);
     }
     return 0;

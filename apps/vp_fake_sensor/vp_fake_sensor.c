@@ -84,10 +84,12 @@ typedef struct {
     int32_t *fleet_known;      /* obstacle ids the other robots reported (and did not forget) */
     size_t n_fleet_known, cap_fleet_known;
     int32_t req_n;             /* replan requests of this run: request_id nonce + req_n */
+    int32_t cur_request;       /* the request the daemon holds: nonce, then the last replan's */
     bool holding;              /* no path now (another robot in the way): the robot waits */
     double hold_since_us;
     int64_t shared_skipped;    /* obstacles seen that another robot had reported: not detected again */
     int64_t fleet_replans, fleet_holds;
+    double fleet_lat_sum, fleet_lat_max;  /* replan request -> its path, wall clock */
     double linger_s;
     FILE *track;               /* --track FILE */
 } fs_t;
@@ -486,6 +488,20 @@ static void on_fleet_change(const lcm_recv_buf_t *rb, const char *channel, void 
             s->bad_messages++;
         }
         voroplan_forget_t_decode_cleanup(&m);
+    } else if (strcmp(kind, "SHARED") == 0) {
+        /* another daemon's snapshot (published when this robot appeared): all it holds is known */
+        voroplan_map_t m;
+        if (vp_lcm_decode_map(rb->data, rb->data_size, &m, &err) != VP_LCM_OK) {
+            s->bad_messages++;
+            return;
+        }
+        for (int32_t i = 0; i < m.n_obstacles; i++) {
+            vp_obstacle_t ob;
+            if (vp_lcm_obstacle_from_msg(&m.obstacles[i], "obstacle", &ob, &err) == VP_LCM_OK) {
+                fleet_know(s, ob.id, true);
+            }
+        }
+        voroplan_map_t_decode_cleanup(&m);
     } else if (strcmp(kind, "MOVE") == 0) {
         voroplan_move_t m;
         vp_obstacle_t ob;
@@ -522,6 +538,7 @@ static int fleet_replan(fs_t *s)
     s->path_ready = false;
     s->want_request = id;
     s->want_detection = -1;
+    s->cur_request = id;
     publish_request_at(s, id, at, 0);
     while (!s->path_ready && !g_stop) {
         double now = vp_lcm_mono_us();
@@ -539,6 +556,11 @@ static int fleet_replan(fs_t *s)
         return fail(s, VP_SIM_ERROR, EXIT_ERROR, "%s: interrupted", s->file);
     }
     s->fleet_replans++;
+    {
+        double lat = vp_lcm_mono_us() - t0;
+        s->fleet_lat_sum += lat;
+        s->fleet_lat_max = lat > s->fleet_lat_max ? lat : s->fleet_lat_max;
+    }
     if (s->path_status != VOROPLAN_PATH_T_STATUS_OK) {
         if (!s->holding) {
             s->holding = true;
@@ -627,7 +649,7 @@ static int detect(fs_t *s, size_t i)
     m.pose.heading = s->robot.heading;
     m.obstacle = ob.msg;
     s->path_ready = false;
-    s->want_request = s->nonce;
+    s->want_request = s->cur_request;
     s->want_detection = m.seq;
     t0 = vp_lcm_mono_us();
     if (!drop_now(s) && voroplan_detection_t_publish(s->lcm, s->ch.detection, &m) != 0) {
@@ -638,7 +660,7 @@ static int detect(fs_t *s, size_t i)
                 r->t, (long)ev->id, (double)at.x, (double)at.y, ev->heading * 180.0 / 3.14159265358979323846,
                 (long)m.seq);
     }
-    rc = wait_path(s, s->nonce, m.seq, false, &m);
+    rc = wait_path(s, s->cur_request, m.seq, false, &m);
     lat = vp_lcm_mono_us() - t0;
     r->replans++;
     if (rc != 0) {
@@ -995,6 +1017,7 @@ int main(int argc, char **argv)
             s.nonce = 1;
         }
         s.map_seq = s.nonce;
+        s.cur_request = s.nonce;
     }
     if (!vp_lcm_url_with_recv_buf(url, recv_buf, url_buf, sizeof url_buf)) {
         fprintf(stderr, PROG ": --lcm-url: too long\n");
@@ -1013,8 +1036,8 @@ int main(int argc, char **argv)
     s.r.n_unknown = s.scn.n_unknown;
     s.r.detected = calloc(s.scn.n_unknown > 0 ? s.scn.n_unknown : 1u, sizeof *s.r.detected);
     if (s.fleet_id > 0) {
-        static const char *kinds[3] = {"DETECTION", "FORGET", "MOVE"};
-        for (int k = 0; k < 3; k++) {
+        static const char *kinds[4] = {"DETECTION", "FORGET", "MOVE", "SHARED"};
+        for (int k = 0; k < 4; k++) {
             char re[128];
             snprintf(re, sizeof re, "%s[0-9]+_%s", s.fleet_base, kinds[k]);
             if (lcm_subscribe(s.lcm, re, on_fleet_change, &s) == NULL) {
@@ -1155,8 +1178,11 @@ done:
     }
     fprintf(stderr, ", %zu collision(s)", hits);
     if (s.fleet_id > 0) {
-        fprintf(stderr, ", fleet robot %d: %lld replans, %lld holds, %lld obstacle(s) seen that another robot had reported",
-                s.fleet_id, (long long)s.fleet_replans, (long long)s.fleet_holds, (long long)s.shared_skipped);
+        fprintf(stderr, ", fleet robot %d: %lld replans (request -> path mean %.0f us, max %.0f us), %lld holds, %lld "
+                "obstacle(s) seen that another robot had reported",
+                s.fleet_id, (long long)s.fleet_replans,
+                s.fleet_replans > 0 ? s.fleet_lat_sum / (double)s.fleet_replans : 0.0, s.fleet_lat_max,
+                (long long)s.fleet_holds, (long long)s.shared_skipped);
     }
     if (s.drop > 0.0) {
         fprintf(stderr, ", %lld message(s) dropped (--drop %.2f)", (long long)s.dropped, s.drop);

@@ -151,3 +151,26 @@ add_test(NAME integration.faults.kill_batch
                  15 20 2 8
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.faults.kill_batch PROPERTIES TIMEOUT 120)
+
+# The fleet (issue 14): robots sharing detections and avoiding each other's discs. fleet_check is
+# the independent checker of the tracks (no two discs overlap, no rediscovery, all reached).
+add_executable(fleet_check fleet_check.c)
+target_compile_options(fleet_check PRIVATE ${VP_LIGHT_FLAGS})
+target_link_libraries(fleet_check PRIVATE m)
+# name mode scenarios...: "hosts": one network namespace per robot on a bridge; "one": one namespace
+set(fleet_cases
+    "corridor hosts fleet_corridor_r1 fleet_corridor_r2 fleet_corridor_r3"
+    "crossing hosts fleet_crossing_r1 fleet_crossing_r2 fleet_crossing_r3 fleet_crossing_r4")
+foreach(c IN LISTS fleet_cases)
+    separate_arguments(f UNIX_COMMAND "${c}")
+    list(POP_FRONT f fname fmode)
+    set(files "")
+    foreach(s IN LISTS f)
+        list(APPEND files tests/data/${s}.json)
+    endforeach()
+    add_test(NAME integration.fleet.${fname}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                     $<TARGET_FILE:fleet_check> ${VP_INT_WORK} ${fname} ${fmode} ${files}
+             WORKING_DIRECTORY ${VP_INT_SRC})
+    set_tests_properties(integration.fleet.${fname} PROPERTIES TIMEOUT 120)
+endforeach()

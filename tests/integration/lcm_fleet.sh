@@ -1,0 +1,151 @@
+#!/bin/sh
+# lcm_fleet.sh DAEMON FAKE_SENSOR FLEET_CHECK WORK NAME MODE SCENARIO...: a fleet run, one robot per
+# scenario file (robot k = the k-th file, vp_daemon --fleet k and vp_fake_sensor --fleet k).
+#
+# MODE hosts: every robot is a "host" of its own: a network namespace (a nested `unshare -n`) with
+# its own vp_daemon and vp_fake_sensor, joined by a veth pair to a bridge in the test's namespace
+# (itself an `unshare -n`), addresses 10.77.0.k/24, multicast routed into the veth (224.0.0.0/4 dev
+# eK), LCM URL udpm://239.255.77.1:PORT?ttl=1 (ttl=1: the bridge is one hop, nothing is routed).
+# No `ip netns add` (that would write /run/netns outside the test): the veth ends are moved into
+# the hosts by pid. All traffic stays inside these namespaces.
+# MODE one: all robots in the test's one namespace, on lo (the soak: RSS and backlog).
+#
+# Then: every sensor exited 0 (goal reached, no collision with an obstacle), fleet_check on the
+# tracks (no two discs overlap, no rediscovery, sharing exercised), no daemon rejected anything,
+# every daemon applied other robots' poses (its update + replan cost per pose printed), and in
+# MODE one the daemons' VmRSS at start and end (flat: grows by less than 512 kB).
+set -u
+if [ "${VP_FLEET_INNER:-}" = host ]; then
+    # ---- inside one host: wait for our veth end, configure it, run the robot ----
+    k=$1 daemon=$2 fake=$3 dir=$4 url=$5 scn=$6 speedup=$7
+    touch "$dir/ns$k" # in our own namespace now: the bridge side may move the veth end in
+    i=0
+    while ! ip link show "e$k" >/dev/null 2>&1; do
+        i=$((i + 1)); [ $i -gt 100 ] && { echo "host $k: no veth e$k" >"$dir/host$k.err"; exit 1; }
+        sleep 0.05
+    done
+    ip link set lo up && ip link set "e$k" up && ip addr add "10.77.0.$k/24" dev "e$k" &&
+        ip route add 224.0.0.0/4 dev "e$k" || { echo "host $k: ip setup failed" >"$dir/host$k.err"; exit 1; }
+    # wait until every host is up (a file per host), so that no robot starts before the others listen
+    touch "$dir/up$k"
+    i=0
+    while [ "$(ls "$dir"/up* 2>/dev/null | wc -l)" -lt "$VP_FLEET_N" ]; do
+        i=$((i + 1)); [ $i -gt 200 ] && break
+        sleep 0.05
+    done
+    ip -o addr show dev "e$k" | awk '{print $4}' >"$dir/addr$k"
+    timeout -k 2 100 "$daemon" --fleet "$k" --lcm-url "$url" --quiet --exit-after 95 2>"$dir/d$k.log" &
+    dp=$!
+    sleep 0.5
+    rc=0
+    timeout -k 2 90 "$fake" "$scn" --fleet "$k" --lcm-url "$url" --speedup "$speedup" --pose-every 2 --timeout 10 \
+        --linger 1.5 --track "$dir/t$k.txt" --json "$dir/j$k.json" 2>"$dir/s$k.log" || rc=$?
+    echo $rc >"$dir/rc$k"
+    sleep 0.3
+    kill "$dp" 2>/dev/null; wait "$dp" 2>/dev/null
+    exit 0
+fi
+if [ "${VP_FLEET_INNER:-}" != bridge ]; then
+    VP_FLEET_INNER=bridge exec unshare -n sh "$0" "$@"
+fi
+
+# ---- the test's namespace (the bridge) ----
+daemon=$1 fake=$2 check=$3 work=$4 name=$5 mode=$6
+shift 6
+dir=$work/fleet.$name
+rm -rf "$dir" && mkdir -p "$dir" || exit 1
+n=$#
+export VP_FLEET_N=$n
+port=$((17900 + $(printf '%s' "$name" | cksum | cut -c1-2)))
+url="udpm://239.255.77.1:$port?ttl=1"
+speedup=4
+pids=""
+cleanup() { for p in $pids; do kill "$p" 2>/dev/null; done; wait 2>/dev/null; }
+trap cleanup EXIT
+trap 'exit 1' INT TERM HUP
+ip link set lo up || exit 1
+t0=$(date +%s.%N)
+if [ "$mode" = hosts ]; then
+    if ! ip link add br0 type bridge 2>"$dir/ip.err"; then
+        echo "FAIL: no bridge here: $(cat "$dir/ip.err")"; exit 1
+    fi
+    ip link set br0 type bridge mcast_snooping 0 2>/dev/null
+    ip link set br0 up
+    k=0
+    for scn in "$@"; do
+        k=$((k + 1))
+        VP_FLEET_INNER=host unshare -n sh "$0" "$k" "$daemon" "$fake" "$dir" "$url" "$scn" "$speedup" &
+        hp=$!
+        pids="$pids $hp"
+        i=0
+        while [ ! -f "$dir/ns$k" ]; do
+            i=$((i + 1)); [ $i -gt 200 ] && { echo "FAIL: host $k did not start"; exit 1; }
+            sleep 0.02
+        done
+        ip link add "v$k" type veth peer name "e$k" && ip link set "e$k" netns "$hp" &&
+            ip link set "v$k" master br0 && ip link set "v$k" up ||
+            { echo "FAIL: veth for host $k"; exit 1; }
+    done
+    wait
+    pids=""
+    for k in $(seq 1 $n); do
+        [ -f "$dir/host$k.err" ] && { cat "$dir/host$k.err"; echo "FAIL: host $k"; exit 1; }
+    done
+    echo "$n hosts (network namespaces) on a bridge: $(cat "$dir"/addr* | tr '\n' ' ')"
+else
+    ip route add 224.0.0.0/4 dev lo || exit 1
+    url="udpm://239.255.77.1:$port?ttl=0"
+    k=0
+    dps=""
+    for scn in "$@"; do
+        k=$((k + 1))
+        timeout -k 2 170 "$daemon" --fleet "$k" --lcm-url "$url" --quiet --exit-after 165 2>"$dir/d$k.log" &
+        dps="$dps $!"
+    done
+    pids=$dps
+    sleep 1
+    k=0
+    for p in $dps; do k=$((k + 1)); awk '/VmRSS/ {print $2}' "/proc/$p/status" >"$dir/rss0.$k"; done
+    k=0
+    fps=""
+    for scn in "$@"; do
+        k=$((k + 1))
+        ( rc=0; timeout -k 2 150 "$fake" "$scn" --fleet "$k" --lcm-url "$url" --speedup "$speedup" --pose-every 2 \
+              --timeout 20 --linger 1.5 --track "$dir/t$k.txt" --json "$dir/j$k.json" 2>"$dir/s$k.log" || rc=$?
+          echo $rc >"$dir/rc$k" ) &
+        fps="$fps $!"
+    done
+    for p in $fps; do wait "$p"; done
+    k=0
+    for p in $dps; do k=$((k + 1)); awk '/VmRSS/ {print $2}' "/proc/$p/status" >"$dir/rss1.$k"; done
+    for p in $dps; do kill "$p" 2>/dev/null; done
+    for p in $dps; do wait "$p" 2>/dev/null; done
+    pids=""
+fi
+t1=$(date +%s.%N)
+fail=0
+tracks=""
+for k in $(seq 1 $n); do
+    tail -n 2 "$dir/s$k.log" | grep -v '^$'
+    rc=$(cat "$dir/rc$k" 2>/dev/null || echo none)
+    [ "$rc" = 0 ] || { echo "FAIL: robot $k: vp_fake_sensor exited $rc"; tail -n 5 "$dir/s$k.log"; fail=1; }
+    grep -q COLLISION "$dir/s$k.log" && { echo "FAIL: robot $k: collision with an obstacle"; fail=1; }
+    line=$(grep 'exit:' "$dir/d$k.log")
+    echo "robot $k daemon: ${line#*exit: }"
+    rej=$(echo "$line" | sed -n 's/.*exit: [0-9]* handled, \([0-9]*\) rejected.*/\1/p')
+    [ "$rej" = 0 ] || { grep -v exit: "$dir/d$k.log" | head -n 5; echo "FAIL: robot $k: its daemon rejected ${rej:-?}"; fail=1; }
+    poses=$(echo "$line" | sed -n 's/.* \([0-9]*\) poses (update.*/\1/p')
+    [ "${poses:-0}" -gt 0 ] || { echo "FAIL: robot $k: its daemon applied no other robot's pose"; fail=1; }
+    tracks="$tracks $dir/t$k.txt"
+done
+"$check" --radius 0.25 --min-shared "${VP_FLEET_MIN_SHARED:-1}" $tracks || fail=1
+if [ "$mode" = one ]; then
+    for k in $(seq 1 $n); do
+        a=$(cat "$dir/rss0.$k") b=$(cat "$dir/rss1.$k")
+        echo "robot $k daemon VmRSS: $a kB at start, $b kB at the end"
+        [ $((b - a)) -lt 512 ] || { echo "FAIL: robot $k: the daemon's RSS grew by $((b - a)) kB"; fail=1; }
+    done
+fi
+echo "fleet $name: $n robots ($mode), $(echo "$t1 - $t0" | bc) s wall"
+[ $fail = 0 ] && echo "PASS" || echo "FAIL"
+exit $fail
