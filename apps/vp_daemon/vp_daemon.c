@@ -1069,11 +1069,11 @@ int main(int argc, char **argv)
     fprintf(stderr,
             DAEMON_NAME ": exit: %lld handled, %lld rejected, %lld paths published, %lld duplicates answered, "
                         "%lld maps missed, %lld journal records written; fleet: %lld shared applied, %lld known, %lld clashes, "
-                        "%lld poses (update+replan mean %.0f us, max %.0f us), %lld timeouts\n",
+                        "%lld poses (update+replan mean %.0f us, max %.0f us), %lld timeouts, %lld poses received, %lld snapshots sent\n",
             (long long)d.handled, (long long)rejected_total(&d), (long long)d.paths_published,
             (long long)d.duplicates, (long long)d.maps_missed, (long long)d.jn.written, (long long)d.fleet.n_applied,
             (long long)d.fleet.n_known, (long long)d.fleet.n_clashes, (long long)d.fleet.n_poses,
             d.fleet.n_poses > 0 ? d.fleet.pose_us_sum / (double)d.fleet.n_poses : 0.0, d.fleet.pose_us_max,
-            (long long)d.fleet.n_timeouts);
+            (long long)d.fleet.n_timeouts, (long long)d.fleet.n_pose_msgs, (long long)d.fleet.n_snapshots);
     return 0;
 }

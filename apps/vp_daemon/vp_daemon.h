@@ -40,7 +40,7 @@ typedef struct {
     fleet_robot_t robots[FLEET_MAX_ROBOTS + 1];
     vp_obstacle_t shared[FLEET_MAX_SHARED]; /* learned from other robots (re-added after a new map) */
     size_t n_shared;
-    int64_t n_applied, n_known, n_clashes, n_poses, n_timeouts, n_snapshots;
+    int64_t n_applied, n_known, n_clashes, n_poses, n_timeouts, n_snapshots, n_pose_msgs;
     double pose_us_sum, pose_us_max;
 } fleet_t;
 

@@ -415,6 +415,7 @@ static void on_fleet_pose(const lcm_recv_buf_t *rb, const char *channel, void *u
         return;
     }
     voroplan_pose_t_decode_cleanup(&m);
+    d->fleet.n_pose_msgs++;
     r = &d->fleet.robots[k];
     r->pos = pos;
     r->last_us = t0;

@@ -91,6 +91,7 @@ typedef struct {
     int64_t fleet_replans, fleet_holds;
     double fleet_lat_sum, fleet_lat_max;  /* replan request -> its path, wall clock */
     double linger_s;
+    int64_t poses_published;
     FILE *track;               /* --track FILE */
 } fs_t;
 
@@ -592,6 +593,7 @@ static void publish_pose(fs_t *s)
     m.x = (double)s->robot.pos.x;
     m.y = (double)s->robot.pos.y;
     m.heading = s->robot.heading;
+    s->poses_published++;
     if (voroplan_pose_t_publish(s->lcm, s->ch.pose, &m) != 0) {
         fprintf(stderr, PROG ": publishing %s failed\n", s->ch.pose);
     }
@@ -1179,10 +1181,10 @@ done:
     fprintf(stderr, ", %zu collision(s)", hits);
     if (s.fleet_id > 0) {
         fprintf(stderr, ", fleet robot %d: %lld replans (request -> path mean %.0f us, max %.0f us), %lld holds, %lld "
-                "obstacle(s) seen that another robot had reported",
+                "obstacle(s) seen that another robot had reported, %lld poses published",
                 s.fleet_id, (long long)s.fleet_replans,
                 s.fleet_replans > 0 ? s.fleet_lat_sum / (double)s.fleet_replans : 0.0, s.fleet_lat_max,
-                (long long)s.fleet_holds, (long long)s.shared_skipped);
+                (long long)s.fleet_holds, (long long)s.shared_skipped, (long long)s.poses_published);
     }
     if (s.drop > 0.0) {
         fprintf(stderr, ", %lld message(s) dropped (--drop %.2f)", (long long)s.dropped, s.drop);

@@ -174,3 +174,15 @@ foreach(c IN LISTS fleet_cases)
              WORKING_DIRECTORY ${VP_INT_SRC})
     set_tests_properties(integration.fleet.${fname} PROPERTIES TIMEOUT 120)
 endforeach()
+# The soak: ten robots in one namespace (lo), five lanes with two robots head-on in each, for the
+# fixed trips of their scenarios (about 30 simulated seconds, at 2x: 16 s): all reached, no overlap,
+# every pose received by every other daemon (no loss, no backlog), the daemons' VmRSS flat.
+set(files "")
+foreach(i RANGE 1 10)
+    list(APPEND files tests/data/fleet_soak_r${i}.json)
+endforeach()
+add_test(NAME integration.fleet.soak
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                 $<TARGET_FILE:fleet_check> ${VP_INT_WORK} soak one ${files}
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.fleet.soak PROPERTIES TIMEOUT 180 ENVIRONMENT "VP_FLEET_SPEEDUP=2")

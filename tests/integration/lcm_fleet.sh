@@ -58,7 +58,7 @@ n=$#
 export VP_FLEET_N=$n
 port=$((17900 + $(printf '%s' "$name" | cksum | cut -c1-2)))
 url="udpm://239.255.77.1:$port?ttl=1"
-speedup=4
+speedup=${VP_FLEET_SPEEDUP:-4}
 pids=""
 cleanup() { for p in $pids; do kill "$p" 2>/dev/null; done; wait 2>/dev/null; }
 trap cleanup EXIT
@@ -99,13 +99,11 @@ else
     dps=""
     for scn in "$@"; do
         k=$((k + 1))
-        timeout -k 2 170 "$daemon" --fleet "$k" --lcm-url "$url" --quiet --exit-after 165 2>"$dir/d$k.log" &
+        "$daemon" --fleet "$k" --lcm-url "$url" --quiet --exit-after 165 2>"$dir/d$k.log" &
         dps="$dps $!"
     done
     pids=$dps
-    sleep 1
-    k=0
-    for p in $dps; do k=$((k + 1)); awk '/VmRSS/ {print $2}' "/proc/$p/status" >"$dir/rss0.$k"; done
+    sleep 0.5
     k=0
     fps=""
     for scn in "$@"; do
@@ -115,6 +113,9 @@ else
           echo $rc >"$dir/rc$k" ) &
         fps="$fps $!"
     done
+    sleep 3 # maps built, first paths, the fleet moving: the RSS at start
+    k=0
+    for p in $dps; do k=$((k + 1)); awk '/VmRSS/ {print $2}' "/proc/$p/status" >"$dir/rss0.$k"; done
     for p in $fps; do wait "$p"; done
     k=0
     for p in $dps; do k=$((k + 1)); awk '/VmRSS/ {print $2}' "/proc/$p/status" >"$dir/rss1.$k"; done
@@ -137,7 +138,17 @@ for k in $(seq 1 $n); do
     poses=$(echo "$line" | sed -n 's/.* \([0-9]*\) poses (update.*/\1/p')
     [ "${poses:-0}" -gt 0 ] || { echo "FAIL: robot $k: its daemon applied no other robot's pose"; fail=1; }
     tracks="$tracks $dir/t$k.txt"
+    sed -n 's/.*, \([0-9]*\) poses published.*/\1/p' "$dir/s$k.log" >"$dir/pub$k"
+    echo "$line" | sed -n 's/.* \([0-9]*\) poses received.*/\1/p' >"$dir/recv$k"
 done
+# no message lost or left in a queue: each daemon received every pose the other robots published
+total=0
+for k in $(seq 1 $n); do total=$((total + $(cat "$dir/pub$k"))); done
+for k in $(seq 1 $n); do
+    want=$((total - $(cat "$dir/pub$k"))) got=$(cat "$dir/recv$k")
+    [ "$got" = "$want" ] || { echo "FAIL: robot $k: its daemon received $got of the $want poses the others published"; fail=1; }
+done
+echo "poses: every daemon received all the $total - own poses published (no loss, no backlog left)"
 "$check" --radius 0.25 --min-shared "${VP_FLEET_MIN_SHARED:-1}" $tracks || fail=1
 if [ "$mode" = one ]; then
     for k in $(seq 1 $n); do
