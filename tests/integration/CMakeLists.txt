@@ -186,3 +186,13 @@ add_test(NAME integration.fleet.soak
                  $<TARGET_FILE:fleet_check> ${VP_INT_WORK} soak one ${files}
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.fleet.soak PROPERTIES TIMEOUT 180 ENVIRONMENT "VP_FLEET_SPEEDUP=2")
+# Bad and good messages on the fleet channels, the daemon's counters checked exactly.
+add_executable(lcm_fleet_hostile lcm_fleet_hostile.c)
+target_compile_options(lcm_fleet_hostile PRIVATE ${VP_LIGHT_FLAGS})
+target_link_libraries(lcm_fleet_hostile PRIVATE vp_lcm_common)
+vp_int_url(url)
+add_test(NAME integration.fleet.hostile
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_hostile.sh $<TARGET_FILE:vp_daemon>
+                 $<TARGET_FILE:lcm_fleet_hostile> ${VP_INT_WORK} ${url}
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.fleet.hostile PROPERTIES TIMEOUT 60)

@@ -141,14 +141,20 @@ for k in $(seq 1 $n); do
     sed -n 's/.*, \([0-9]*\) poses published.*/\1/p' "$dir/s$k.log" >"$dir/pub$k"
     echo "$line" | sed -n 's/.* \([0-9]*\) poses received.*/\1/p' >"$dir/recv$k"
 done
-# no message lost or left in a queue: each daemon received every pose the other robots published
+# MODE one (all daemons up before the first robot moves, stopped after the last one): no message lost
+# or left in a queue, each daemon received every pose the other robots published. MODE hosts: each
+# host's daemon lives only as long as its own robot, so only the share is printed.
 total=0
 for k in $(seq 1 $n); do total=$((total + $(cat "$dir/pub$k"))); done
 for k in $(seq 1 $n); do
     want=$((total - $(cat "$dir/pub$k"))) got=$(cat "$dir/recv$k")
-    [ "$got" = "$want" ] || { echo "FAIL: robot $k: its daemon received $got of the $want poses the others published"; fail=1; }
+    if [ "$mode" = one ]; then
+        [ "$got" = "$want" ] || { echo "FAIL: robot $k: its daemon received $got of the $want poses the others published"; fail=1; }
+    else
+        echo "robot $k daemon: received $got of the $want poses the others published (its own lifetime only)"
+    fi
 done
-echo "poses: every daemon received all the $total - own poses published (no loss, no backlog left)"
+[ "$mode" = one ] && echo "poses: every daemon received every pose the others published ($total in all: no loss, no backlog left)"
 "$check" --radius 0.25 --min-shared "${VP_FLEET_MIN_SHARED:-1}" $tracks || fail=1
 if [ "$mode" = one ]; then
     for k in $(seq 1 $n); do
