@@ -196,3 +196,11 @@ add_test(NAME integration.fleet.hostile
                  $<TARGET_FILE:lcm_fleet_hostile> ${VP_INT_WORK} ${url}
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.fleet.hostile PROPERTIES TIMEOUT 60)
+# The control: the same corridor with the fleet cut; fleet_check must find overlaps and rediscoveries.
+vp_int_url(url)
+add_test(NAME integration.fleet.isolated_control
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_isolated.sh $<TARGET_FILE:vp_daemon>
+                 $<TARGET_FILE:vp_fake_sensor> $<TARGET_FILE:fleet_check> ${VP_INT_WORK} ${url}
+                 tests/data/fleet_corridor_r1.json tests/data/fleet_corridor_r2.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.fleet.isolated_control PROPERTIES TIMEOUT 60)
