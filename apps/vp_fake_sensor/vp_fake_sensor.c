@@ -985,10 +985,6 @@ int main(int argc, char **argv)
         snprintf(fleet_prefix, sizeof fleet_prefix, "%s%d_", s.fleet_base, s.fleet_id);
         prefix = fleet_prefix;
     }
-    if (track_file != NULL && (s.track = fopen(track_file, "w")) == NULL) {
-        fprintf(stderr, PROG ": --track %s: cannot write\n", track_file);
-        return EXIT_USAGE;
-    }
     if (!vp_lcm_channels_default(&s.ch, prefix)) {
         fprintf(stderr, PROG ": --prefix: too long\n");
         return EXIT_USAGE;
@@ -1050,6 +1046,12 @@ int main(int argc, char **argv)
     if (fleet_sub_failed || sub_path == NULL || sub_status == NULL || s.r.detected == NULL) {
         fprintf(stderr, PROG ": LCM subscription or memory failed\n");
         rc = EXIT_ERROR;
+        goto done;
+    }
+
+    if (track_file != NULL && (s.track = fopen(track_file, "w")) == NULL) {
+        fprintf(stderr, PROG ": --track %s: cannot write\n", track_file);
+        rc = EXIT_USAGE;
         goto done;
     }
 

@@ -204,3 +204,11 @@ add_test(NAME integration.fleet.isolated_control
                  tests/data/fleet_corridor_r1.json tests/data/fleet_corridor_r2.json
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.fleet.isolated_control PROPERTIES TIMEOUT 60)
+# A robot that joins late gets the fleet's obstacles from a snapshot (no rediscovery).
+vp_int_url(url)
+add_test(NAME integration.fleet.late_join
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_late.sh $<TARGET_FILE:vp_daemon>
+                 $<TARGET_FILE:vp_fake_sensor> $<TARGET_FILE:fleet_check> ${VP_INT_WORK} ${url}
+                 tests/data/fleet_corridor_r1.json tests/data/fleet_corridor_r3.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.fleet.late_join PROPERTIES TIMEOUT 90)

@@ -26,7 +26,26 @@
 typedef struct {
     bool have;
     voroplan_status_t st;
+    int snapshots;          /* robot 1's snapshots heard on VOROPLAN_R1_SHARED */
+    int32_t snap_ids[8];    /* the ids of the last one */
+    int32_t snap_n;
 } ctx_t;
+
+static void on_shared(const lcm_recv_buf_t *rb, const char *ch, void *user)
+{
+    ctx_t *c = user;
+    voroplan_map_t m;
+    vp_lcm_error_t err;
+    (void)ch;
+    if (vp_lcm_decode_map(rb->data, rb->data_size, &m, &err) == VP_LCM_OK) {
+        c->snapshots++;
+        c->snap_n = m.n_obstacles;
+        for (int32_t i = 0; i < m.n_obstacles && i < 8; i++) {
+            c->snap_ids[i] = m.obstacles[i].id;
+        }
+        voroplan_map_t_decode_cleanup(&m);
+    }
+}
 
 static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *user)
 {
@@ -127,6 +146,7 @@ int main(int argc, char **argv)
     }
     memset(&c, 0, sizeof c);
     lcm_subscribe(lcm, "VOROPLAN_R1_STATUS", on_status, &c);
+    lcm_subscribe(lcm, "VOROPLAN_R1_SHARED", on_shared, &c);
     if (!fresh_status(lcm, &c)) {
         fprintf(stderr, "FAIL: no status from the daemon on VOROPLAN_R1_STATUS\n");
         return 1;
@@ -186,6 +206,18 @@ int main(int argc, char **argv)
     EXPECT(fleet_discs, 1);
     EXPECT(fleet_poses, 1);
     EXPECT(n_obstacles, 4);
+    /* robot 2 appeared: robot 1's daemon published what it holds (obstacles 1, 2, 50; not the disc) */
+    {
+        int seen = 0;
+        for (int32_t i = 0; i < c.snap_n && i < 8; i++) {
+            seen += c.snap_ids[i] == 1 || c.snap_ids[i] == 2 || c.snap_ids[i] == 50;
+        }
+        if (c.snapshots != 1 || c.snap_n != 3 || seen != 3) {
+            fprintf(stderr, "FAIL: %s: %d snapshot(s) on VOROPLAN_R1_SHARED, the last with %ld obstacles (%d of 1, 2, 50); "
+                    "expected one with exactly 1, 2, 50\n", step, c.snapshots, (long)c.snap_n, seen);
+            fails++;
+        }
+    }
 
     step = "channels of no robot (R0, R100, R2_X): ignored";
     detection(lcm, "VOROPLAN_R0_DETECTION", 1, circle(70, 5.0, 5.0, 0.3));
