@@ -1054,6 +1054,9 @@ int main(int argc, char **argv)
         rc = EXIT_USAGE;
         goto done;
     }
+    if (s.track != NULL) {
+        setvbuf(s.track, NULL, _IOLBF, 0); /* line by line: a watcher sees the goal when it is reached */
+    }
 
     /* Steps 1-2 through the daemon: the known map, the first path. */
     s.t_wall0 = vp_lcm_mono_us();
