@@ -157,11 +157,18 @@ done
 [ "$mode" = one ] && echo "poses: every daemon received every pose the others published ($total in all: no loss, no backlog left)"
 "$check" --radius 0.25 --min-shared "${VP_FLEET_MIN_SHARED:-1}" $tracks || fail=1
 if [ "$mode" = one ]; then
+    # Under AddressSanitizer (the asan preset) the RSS is the sanitizer's allocator (its quarantine
+    # keeps every freed LCM message buffer for a while): printed, not checked; LeakSanitizer checks leaks.
+    asan=0
+    grep -q -a __asan_init "$daemon" && asan=1
     for k in $(seq 1 $n); do
         a=$(cat "$dir/rss0.$k") b=$(cat "$dir/rss1.$k")
         echo "robot $k daemon VmRSS: $a kB at start, $b kB at the end"
-        [ $((b - a)) -lt 512 ] || { echo "FAIL: robot $k: the daemon's RSS grew by $((b - a)) kB"; fail=1; }
+        if [ $asan = 0 ]; then
+            [ $((b - a)) -lt 512 ] || { echo "FAIL: robot $k: the daemon's RSS grew by $((b - a)) kB"; fail=1; }
+        fi
     done
+    [ $asan = 1 ] && echo "note: an AddressSanitizer build: the RSS is printed, not checked"
 fi
 echo "fleet $name: $n robots ($mode), $(echo "$t1 - $t0" | bc) s wall"
 [ $fail = 0 ] && echo "PASS" || echo "FAIL"
