@@ -170,6 +170,6 @@ if [ "$mode" = one ]; then
     done
     [ $asan = 1 ] && echo "note: an AddressSanitizer build: the RSS is printed, not checked"
 fi
-echo "fleet $name: $n robots ($mode), $(echo "$t1 - $t0" | bc) s wall"
+echo "fleet $name: $n robots ($mode), $(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }') s wall"
 [ $fail = 0 ] && echo "PASS" || echo "FAIL"
 exit $fail
