@@ -162,3 +162,64 @@ add_test(NAME integration.faults.kill_batch
                  15 20 2 8
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.faults.kill_batch PROPERTIES TIMEOUT 120)
+
+# The fleet (issue 14): robots sharing detections and avoiding each other's discs. fleet_check is
+# the independent checker of the tracks (no two discs overlap, no rediscovery, all reached).
+add_executable(fleet_check fleet_check.c)
+target_compile_options(fleet_check PRIVATE ${VP_LIGHT_FLAGS})
+target_link_libraries(fleet_check PRIVATE m)
+# name mode scenarios...: "hosts": one network namespace per robot on a bridge; "one": one namespace
+set(fleet_cases
+    "corridor hosts fleet_corridor_r1 fleet_corridor_r2 fleet_corridor_r3"
+    "crossing hosts fleet_crossing_r1 fleet_crossing_r2 fleet_crossing_r3 fleet_crossing_r4")
+foreach(c IN LISTS fleet_cases)
+    separate_arguments(f UNIX_COMMAND "${c}")
+    list(POP_FRONT f fname fmode)
+    set(files "")
+    foreach(s IN LISTS f)
+        list(APPEND files tests/data/${s}.json)
+    endforeach()
+    add_test(NAME integration.fleet.${fname}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                     $<TARGET_FILE:fleet_check> ${VP_INT_WORK} ${fname} ${fmode} ${files}
+             WORKING_DIRECTORY ${VP_INT_SRC})
+    set_tests_properties(integration.fleet.${fname} PROPERTIES TIMEOUT 120)
+endforeach()
+# The soak: ten robots in one namespace (lo), five lanes with two robots head-on in each, for the
+# fixed trips of their scenarios (about 30 simulated seconds, at 2x: 16 s): all reached, no overlap,
+# every pose received by every other daemon (no loss, no backlog), the daemons' VmRSS flat.
+set(files "")
+foreach(i RANGE 1 10)
+    list(APPEND files tests/data/fleet_soak_r${i}.json)
+endforeach()
+add_test(NAME integration.fleet.soak
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                 $<TARGET_FILE:fleet_check> ${VP_INT_WORK} soak one ${files}
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.fleet.soak PROPERTIES TIMEOUT 180 ENVIRONMENT "VP_FLEET_SPEEDUP=2")
+# Bad and good messages on the fleet channels, the daemon's counters checked exactly.
+add_executable(lcm_fleet_hostile lcm_fleet_hostile.c)
+target_compile_options(lcm_fleet_hostile PRIVATE ${VP_LIGHT_FLAGS})
+target_link_libraries(lcm_fleet_hostile PRIVATE vp_lcm_common)
+vp_int_url(url)
+add_test(NAME integration.fleet.hostile
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_hostile.sh $<TARGET_FILE:vp_daemon>
+                 $<TARGET_FILE:lcm_fleet_hostile> ${VP_INT_WORK} ${url}
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.fleet.hostile PROPERTIES TIMEOUT 60)
+# The control: the same corridor with the fleet cut; fleet_check must find overlaps and rediscoveries.
+vp_int_url(url)
+add_test(NAME integration.fleet.isolated_control
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_isolated.sh $<TARGET_FILE:vp_daemon>
+                 $<TARGET_FILE:vp_fake_sensor> $<TARGET_FILE:fleet_check> ${VP_INT_WORK} ${url}
+                 tests/data/fleet_corridor_r1.json tests/data/fleet_corridor_r2.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.fleet.isolated_control PROPERTIES TIMEOUT 60)
+# A robot that joins late gets the fleet's obstacles from a snapshot (no rediscovery).
+vp_int_url(url)
+add_test(NAME integration.fleet.late_join
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_late.sh $<TARGET_FILE:vp_daemon>
+                 $<TARGET_FILE:vp_fake_sensor> $<TARGET_FILE:fleet_check> ${VP_INT_WORK} ${url}
+                 tests/data/fleet_corridor_r1.json tests/data/fleet_corridor_r3.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.fleet.late_join PROPERTIES TIMEOUT 90)
