@@ -1162,8 +1162,11 @@ vp_err_t vp_planner_build(vp_planner_t *p)
     for (i = 0; i < p->n_gen && err == VP_OK; ++i) {
         err = gen_set(p, i, p->merged[i]);
         if (err == VP_OK) {
-            err = vp_tri_insert(&p->tri, i, p->gen[i].g, p->gen[i].w);
+            err = vp_tri_stage(&p->tri, i, p->gen[i].g, p->gen[i].w);
         }
+    }
+    if (err == VP_OK) {
+        err = vp_tri_insert_all(&p->tri, (vp_idx_t)p->n_gen);
     }
     p->rmax = VP_REAL(0.0);
     for (i = 0; i < p->n_gen; ++i) {

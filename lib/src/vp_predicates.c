@@ -28,6 +28,22 @@
 
 /* ---- declarations ---------------------------------------------------------------------------- */
 
+/* The filter's number type, its scale factors and its error-bound factor 32 u (u = 2^-53 for double,
+ * 2^-24 for float): see the proof in the filter section below and in docs/performance.md. */
+#if VP_PRED_FILTER == 1
+typedef double vp_ft;
+#define VP_FT_S1 0x1p-16
+#define VP_FT_S2 0x1p-32
+#define VP_FT_BOUND 0x1p-48
+#elif VP_PRED_FILTER == 2
+typedef float vp_ft;
+#define VP_FT_S1 0x1p-16f
+#define VP_FT_S2 0x1p-32f
+#define VP_FT_BOUND 0x1p-19f
+#elif VP_PRED_FILTER != 0
+#error "VP_PRED_FILTER must be 0, 1 or 2"
+#endif
+
 #define VP_WIDE_LIMBS 6 /* the accumulator: 6 x 32 = 192 bits */
 #define VP_FACTOR_LIMBS 3 /* a factor (lifted term, minor, parameter difference): 96 bits */
 
@@ -61,12 +77,18 @@ static int vp_power_sign(const vp_ipoint_t *const pts[4], const int64_t w[4]);
 static int vp_power1d_sign(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb,
                            const vp_ipoint_t *d, int64_t wd);
 static vp_err_t vp_grid_round(vp_real v, int32_t *out);
+#if VP_PRED_FILTER
+static vp_ft vp_ft_diff(int32_t a, int32_t b);
+static vp_ft vp_ft_weight(int64_t wp, int64_t wd);
+static int vp_ft_power(const vp_ipoint_t *const pts[4], const vp_ft lw[3]);
+#endif
 
 /* The grid must hold every accepted coordinate: VP_COORD_MAX * 2^VP_GRID_BITS <= INT32_MAX. */
 VP_STATIC_ASSERT(VP_GRID_BITS >= 0 && VP_GRID_BITS <= 30, grid_bits_in_range);
 VP_STATIC_ASSERT((int64_t)VP_COORD_MAX * ((int64_t)1 << VP_GRID_BITS) <= (int64_t)INT32_MAX,
                  grid_fits_int32);
 
+#define VP_W62 ((uint64_t)1 << 62) /* weights of the contract are below this */
 #define VP_GRID_SCALE ((vp_real)((int32_t)1 << VP_GRID_BITS))
 
 /* ---- wide integers ----------------------------------------------------------------------------- */
@@ -271,6 +293,73 @@ static int vp_power1d_sign(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *
     return (tb > ta) ? s : -s;
 }
 
+/* ---- floating-point filter --------------------------------------------------------------------- */
+/* Semi-static filter in the style of Shewchuk's and CGAL's: the power determinant
+ *     det = L_a m(b, c) + L_b m(c, a) + L_c m(a, b),  L_p = |p - d|^2 - (w_p - w_d),  m = 2x2 minor,
+ * is evaluated in vp_ft from the coordinate differences (scaled by 2^-16) and the weight differences
+ * (scaled by 2^-32), together with its permanent P (the same expression over the absolute values of
+ * every product), and its sign is returned only when |det~| > 32 u P~ (~: computed). Why that is safe:
+ *   - model: every +, -, * returns the exact result of its operands times (1 + d), |d| <= u (IEEE
+ *     round to nearest; a fused multiply-add only removes a rounding). Integer-to-vp_ft conversions
+ *     may round either way (C99 6.3.1.4): |d| < 2u. Scaling by a power of two is exact: every value is
+ *     a multiple of 2^-64 (so never subnormal) and below 2^74 (never overflows; float holds 2^127);
+ *   - det~ expands into the monomials of det (in the exact differences) each times a product of at most
+ *     4 conversion factors (one per leaf of the monomial) and 8 operation factors (3 in L, 2 in m, the
+ *     product, 2 in the sum), so |det~ - det| <= ((1 + 2u)^4 (1 + u)^8 - 1) P <= 16.1 u P, where P is
+ *     the exact sum of the monomials' magnitudes;
+ *   - P~ is computed by the same tree over magnitudes: P~ >= (1 - 2u)^4 (1 - u)^8 P, so
+ *     P <= (1 + 16.1 u) P~ and |det~ - det| < 16.2 u P~ < 32 u P~ = bound (a product by a power of
+ *     two: exact). If |det~| > bound, det has the sign of det~. Otherwise the exact path decides.
+ * A difference beyond int32 (only near |coordinates| = VP_COORD_MAX) is converted from int64 (a call
+ * on Cortex-M, rare); a weight outside [0, 2^62) sends the test to the exact path. */
+#if VP_PRED_FILTER
+/* (a - b) * 2^-16, one rounding at most (none in double: |a - b| < 2^33) */
+static vp_ft vp_ft_diff(int32_t a, int32_t b)
+{
+    int64_t d = (int64_t)a - b;
+    if (d >= INT32_MIN && d <= INT32_MAX) {
+        return (vp_ft)(int32_t)d * VP_FT_S1; /* int32 -> float: one instruction on an FPU */
+    }
+    return (vp_ft)d * VP_FT_S1;
+}
+
+/* (wp - wd) * 2^-32 for weights in [0, 2^62) (the difference is exact in int64) */
+static vp_ft vp_ft_weight(int64_t wp, int64_t wd)
+{
+    int64_t d = wp - wd;
+    if (d >= INT32_MIN && d <= INT32_MAX) {
+        return (vp_ft)(int32_t)d * VP_FT_S2;
+    }
+    return (vp_ft)d * VP_FT_S2;
+}
+
+/* The filtered sign of the power determinant, lw[i] the scaled w_i - w_d; 0 when uncertain. */
+static int vp_ft_power(const vp_ipoint_t *const pts[4], const vp_ft lw[3])
+{
+    const vp_ipoint_t *d = pts[3];
+    vp_ft ax = vp_ft_diff(pts[0]->x, d->x), ay = vp_ft_diff(pts[0]->y, d->y);
+    vp_ft bx = vp_ft_diff(pts[1]->x, d->x), by = vp_ft_diff(pts[1]->y, d->y);
+    vp_ft cx = vp_ft_diff(pts[2]->x, d->x), cy = vp_ft_diff(pts[2]->y, d->y);
+    vp_ft p1 = bx * cy, p2 = by * cx, p3 = cx * ay, p4 = cy * ax, p5 = ax * by, p6 = ay * bx;
+    vp_ft sa = ax * ax + ay * ay, sb = bx * bx + by * by, sc = cx * cx + cy * cy;
+    vp_ft det = (sa - lw[0]) * (p1 - p2) + (sb - lw[1]) * (p3 - p4) + (sc - lw[2]) * (p5 - p6);
+    vp_ft perm;
+#define VP_FT_ABS(x) (((x) < (vp_ft)0) ? -(x) : (x))
+    perm = (sa + VP_FT_ABS(lw[0])) * (VP_FT_ABS(p1) + VP_FT_ABS(p2)) +
+           (sb + VP_FT_ABS(lw[1])) * (VP_FT_ABS(p3) + VP_FT_ABS(p4)) +
+           (sc + VP_FT_ABS(lw[2])) * (VP_FT_ABS(p5) + VP_FT_ABS(p6));
+#undef VP_FT_ABS
+    perm *= VP_FT_BOUND;
+    if (det > perm) {
+        return 1;
+    }
+    if (det < -perm) {
+        return -1;
+    }
+    return 0;
+}
+#endif
+
 /* ---- grid ------------------------------------------------------------------------------------ */
 
 /* round-half-up(v * 2^VP_GRID_BITS) of a finite |v| <= VP_COORD_MAX, exactly. floor(x + 0.5) is not
@@ -336,19 +425,65 @@ int vp_dot_sign(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
     return vp_cmp_products(b.x, a.x, c.x, a.x, a.y, b.y, c.y, a.y);
 }
 
-int vp_incircle(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c, vp_ipoint_t d)
+int vp_incircle_exact(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c, vp_ipoint_t d)
 {
     static const int64_t zero[4] = {0, 0, 0, 0};
     const vp_ipoint_t *const pts[4] = {&a, &b, &c, &d};
     return vp_power_sign(pts, zero);
 }
 
-int vp_power_test(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t c, int64_t wc,
-                  vp_ipoint_t d, int64_t wd)
+int vp_power_test_exact(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t c, int64_t wc,
+                        vp_ipoint_t d, int64_t wd)
 {
     const vp_ipoint_t *const pts[4] = {&a, &b, &c, &d};
     const int64_t w[4] = {wa, wb, wc, wd};
     return vp_power_sign(pts, w);
+}
+
+#if VP_PRED_FILTER
+int vp_incircle_filter(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c, vp_ipoint_t d)
+{
+    const vp_ipoint_t *const pts[4] = {&a, &b, &c, &d};
+    static const vp_ft zero[3] = {0, 0, 0};
+    return vp_ft_power(pts, zero);
+}
+
+int vp_power_test_filter(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t c, int64_t wc,
+                         vp_ipoint_t d, int64_t wd)
+{
+    const vp_ipoint_t *const pts[4] = {&a, &b, &c, &d};
+    vp_ft lw[3];
+    if ((uint64_t)wa >= VP_W62 || (uint64_t)wb >= VP_W62 || (uint64_t)wc >= VP_W62 || (uint64_t)wd >= VP_W62) {
+        return 0; /* outside the contract: the exact path takes any int64 */
+    }
+    lw[0] = vp_ft_weight(wa, wd);
+    lw[1] = vp_ft_weight(wb, wd);
+    lw[2] = vp_ft_weight(wc, wd);
+    return vp_ft_power(pts, lw);
+}
+#endif
+
+int vp_incircle(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c, vp_ipoint_t d)
+{
+#if VP_PRED_FILTER
+    int s = vp_incircle_filter(a, b, c, d);
+    if (s != 0) {
+        return s;
+    }
+#endif
+    return vp_incircle_exact(a, b, c, d);
+}
+
+int vp_power_test(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t c, int64_t wc,
+                  vp_ipoint_t d, int64_t wd)
+{
+#if VP_PRED_FILTER
+    int s = vp_power_test_filter(a, wa, b, wb, c, wc, d, wd);
+    if (s != 0) {
+        return s;
+    }
+#endif
+    return vp_power_test_exact(a, wa, b, wb, c, wc, d, wd);
 }
 
 int vp_power_test1d(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t d, int64_t wd)

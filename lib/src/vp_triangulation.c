@@ -93,6 +93,16 @@ static vp_idx_t vp_hole_commit(vp_triangulation_t *t, vp_idx_t v, uint32_t d);
 static vp_err_t vp_remove_rebuild(vp_triangulation_t *t, vp_idx_t v, uint32_t d, uint32_t hidden);
 static vp_err_t vp_remove_2d(vp_triangulation_t *t, vp_idx_t v);
 
+static int vp_hs_cmp(const vp_triangulation_t *t, vp_idx_t a, vp_idx_t b, uint32_t axis, bool down);
+static void vp_hs_sift(const vp_triangulation_t *t, vp_idx_t *o, uint32_t root, uint32_t n, uint32_t axis,
+                       bool down);
+static void vp_hs_heapsort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t n, uint32_t axis, bool down);
+static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, uint32_t hi, uint32_t axis,
+                            bool down);
+static void vp_hs_sort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, uint32_t hi);
+static void vp_brio_order(vp_triangulation_t *t, vp_idx_t *o, uint32_t n);
+static void vp_dup_canonical(vp_triangulation_t *t, vp_idx_t n);
+
 static bool vp_ring_walk(const vp_triangulation_t *t, vp_idx_t v, vp_idx_t start, vp_idx_t *out, uint32_t cap,
                          uint32_t *count, vp_idx_t *after_inf);
 static bool vp_check_slots(const vp_triangulation_t *t);
@@ -892,6 +902,239 @@ static vp_err_t vp_insert_2d(vp_triangulation_t *t, vp_idx_t v)
     }
     vp_cavity_fill(t, v, nc, nb, nk);
     return VP_OK;
+}
+
+/* ---- bulk insertion: BRIO rounds in Hilbert order ------------------------------------------- */
+/* The order array is t->hole (scratch of a removal, unused while inserting): no extra RAM. A
+ * deterministic shuffle (the walk's LCG from a fixed seed), then rounds as in Amenta, Choi and Rote's
+ * BRIO: the last 3/4 of the array is one round, the 3/4 of the rest before it the round before, and so
+ * on; each round is put in Hilbert order by median splits (Hilbert curve of the point set's own
+ * quadrants, as CGAL's median policy), without keys and without recursion (an explicit stack of ranges,
+ * VP_HS_STACK frames). Each split is a quickselect that falls back to heapsort after too many rounds,
+ * so a level costs O(n) expected and O(n log n) at worst: the sort is O(n log n) expected. */
+
+/* 3 pending frames per level and at most log4(n) + 2 levels. */
+#if VP_MAX_GENERATORS <= 1024
+#define VP_HS_STACK 24u
+#else
+#define VP_HS_STACK 64u
+#endif
+#define VP_HS_LEAF 2u /* ranges this short are left as they are */
+
+typedef struct {
+    uint32_t lo, hi; /* the range [lo, hi) of the order array */
+    uint8_t axis;    /* 0: split by x first, then y; 1: the other way */
+    uint8_t up0, up1; /* descending along the first / second axis */
+} vp_hs_frame_t;
+
+/* Order of vertices a and b along axis (0 = x, 1 = y), descending if down; ties by the other axis, then
+ * by index, so the order is total and the result does not depend on the partition's details. */
+static int vp_hs_cmp(const vp_triangulation_t *t, vp_idx_t a, vp_idx_t b, uint32_t axis, bool down)
+{
+    const vp_ipoint_t *pa = &t->vert[a].p, *pb = &t->vert[b].p;
+    int32_t ka = (axis == 0u) ? pa->x : pa->y, kb = (axis == 0u) ? pb->x : pb->y;
+    int r;
+    if (ka == kb) {
+        ka = (axis == 0u) ? pa->y : pa->x;
+        kb = (axis == 0u) ? pb->y : pb->x;
+    }
+    if (ka == kb) {
+        r = (a > b) - (a < b);
+    } else {
+        r = (ka > kb) ? 1 : -1;
+    }
+    return down ? -r : r;
+}
+
+static void vp_hs_sift(const vp_triangulation_t *t, vp_idx_t *o, uint32_t root, uint32_t n, uint32_t axis,
+                       bool down)
+{
+    uint32_t guard;
+    for (guard = 0; guard < 32u; ++guard) {
+        uint32_t c = 2u * root + 1u;
+        vp_idx_t tmp;
+        if (c >= n) {
+            return;
+        }
+        if (c + 1u < n && vp_hs_cmp(t, o[c], o[c + 1u], axis, down) < 0) {
+            ++c;
+        }
+        if (vp_hs_cmp(t, o[root], o[c], axis, down) >= 0) {
+            return;
+        }
+        tmp = o[root];
+        o[root] = o[c];
+        o[c] = tmp;
+        root = c;
+    }
+}
+
+/* Sort o[0..n) (the fallback of a quickselect that takes too many rounds). */
+static void vp_hs_heapsort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t n, uint32_t axis, bool down)
+{
+    uint32_t i;
+    for (i = n / 2u; i > 0u; --i) {
+        vp_hs_sift(t, o, i - 1u, n, axis, down);
+    }
+    for (i = n; i > 1u; --i) {
+        vp_idx_t tmp = o[0];
+        o[0] = o[i - 1u];
+        o[i - 1u] = tmp;
+        vp_hs_sift(t, o, 0u, i - 1u, axis, down);
+    }
+}
+
+/* Put the median of o[lo..hi) at m = lo + (hi - lo) / 2 with nothing greater before it and nothing
+ * smaller after it; returns m. Quickselect (median of three, Hoare partition), at most 64 rounds. */
+static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, uint32_t hi, uint32_t axis,
+                            bool down)
+{
+    uint32_t m = lo + (hi - lo) / 2u, l = lo, r = hi - 1u, round;
+    for (round = 0; round < 64u && r > l; ++round) {
+        uint32_t mid = l + (r - l) / 2u, i = l, j = r;
+        vp_idx_t piv, tmp;
+        /* median of three to o[mid] */
+        if (vp_hs_cmp(t, o[mid], o[l], axis, down) < 0) {
+            tmp = o[mid]; o[mid] = o[l]; o[l] = tmp;
+        }
+        if (vp_hs_cmp(t, o[r], o[mid], axis, down) < 0) {
+            tmp = o[r]; o[r] = o[mid]; o[mid] = tmp;
+            if (vp_hs_cmp(t, o[mid], o[l], axis, down) < 0) {
+                tmp = o[mid]; o[mid] = o[l]; o[l] = tmp;
+            }
+        }
+        piv = o[mid];
+        /* Hoare: afterwards [l, j] <= piv <= [i, r], i > j; the total order keeps both scans in range */
+        while (i <= j) {
+            while (vp_hs_cmp(t, o[i], piv, axis, down) < 0) {
+                ++i;
+            }
+            while (vp_hs_cmp(t, o[j], piv, axis, down) > 0) {
+                --j;
+            }
+            if (i <= j) {
+                tmp = o[i]; o[i] = o[j]; o[j] = tmp;
+                ++i;
+                if (j == 0u) {
+                    break;
+                }
+                --j;
+            }
+        }
+        if (m <= j) {
+            r = j;
+        } else if (m >= i) {
+            l = i;
+        } else {
+            return m; /* j < m < i: o[m] equals the pivot and sits between the two parts */
+        }
+    }
+    if (r > l) {
+        vp_hs_heapsort(t, &o[l], r - l + 1u, axis, down);
+    }
+    return m;
+}
+
+/* Hilbert order of o[lo..hi) by median splits: split by the first axis, each half by the second, and
+ * visit the quadrants in the curve's order with the sub-curves turned (the frame's axis and senses). */
+static void vp_hs_sort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, uint32_t hi)
+{
+    vp_hs_frame_t st[VP_HS_STACK];
+    uint32_t n = 0;
+    st[n].lo = lo;
+    st[n].hi = hi;
+    st[n].axis = 0u;
+    st[n].up0 = 0u;
+    st[n].up1 = 0u;
+    ++n;
+    while (n > 0u) {
+        vp_hs_frame_t f = st[--n];
+        uint32_t a = f.axis, b = 1u - f.axis, m1, m2, m3;
+        if (f.hi - f.lo <= VP_HS_LEAF) {
+            continue;
+        }
+        m2 = vp_hs_split(t, o, f.lo, f.hi, a, f.up0 != 0u);
+        m1 = vp_hs_split(t, o, f.lo, m2, b, f.up1 != 0u);
+        m3 = vp_hs_split(t, o, m2, f.hi, b, f.up1 == 0u);
+        if (n + 4u > VP_HS_STACK) {
+            continue; /* cannot happen (depth <= log4(n) + 2); the order stays valid, only less local */
+        }
+        /* pushed in reverse: [m3, hi) last visited, [lo, m1) first */
+        st[n].lo = m3; st[n].hi = f.hi; st[n].axis = (uint8_t)b;
+        st[n].up0 = (uint8_t)(f.up1 == 0u); st[n].up1 = (uint8_t)(f.up0 == 0u); ++n;
+        st[n].lo = m2; st[n].hi = m3; st[n].axis = (uint8_t)a; st[n].up0 = f.up0; st[n].up1 = f.up1; ++n;
+        st[n].lo = m1; st[n].hi = m2; st[n].axis = (uint8_t)a; st[n].up0 = f.up0; st[n].up1 = f.up1; ++n;
+        st[n].lo = f.lo; st[n].hi = m1; st[n].axis = (uint8_t)b; st[n].up0 = f.up1; st[n].up1 = f.up0; ++n;
+    }
+}
+
+/* o[0..n) = the vertices 0..n-1 in BRIO order (see the banner). */
+static void vp_brio_order(vp_triangulation_t *t, vp_idx_t *o, uint32_t n)
+{
+    uint32_t i, hi = n, rng = VP_RNG_SEED;
+    for (i = 0; i < n; ++i) {
+        o[i] = (vp_idx_t)i;
+    }
+    for (i = n; i > 1u; --i) { /* Fisher-Yates, deterministic */
+        uint32_t j;
+        vp_idx_t tmp;
+        rng = rng * 1664525u + 1013904223u;
+        j = (uint32_t)(((uint64_t)(rng >> 8) * i) >> 24);
+        tmp = o[i - 1u];
+        o[i - 1u] = o[j];
+        o[j] = tmp;
+    }
+    while (hi > 64u) {
+        uint32_t lo = hi / 4u;
+        vp_hs_sort(t, o, lo, hi);
+        hi = lo;
+    }
+    vp_hs_sort(t, o, 0u, hi);
+}
+
+/* Among exact duplicates (same point, and same weight when weighted) the lowest index is the active
+ * one, as when they are inserted in index order: a hidden duplicate of lower index than the active
+ * vertex at its point takes that vertex's place (its triangles, its hidden-list entry). dim 2 only. */
+static void vp_dup_canonical(vp_triangulation_t *t, vp_idx_t n)
+{
+    vp_idx_t h;
+    for (h = 0; h < n; ++h) {
+        vp_idx_t s = t->hid_tri[h], a = VP_NONE, cur, start;
+        const vp_tri_t *tr;
+        uint32_t k, guard;
+        if (t->vert[h].state != (uint8_t)VP_TV_HIDDEN || s == VP_NONE || !vp_slot_live(t, s)) {
+            continue;
+        }
+        tr = &t->tri[s];
+        for (k = 0; k < 3u; ++k) {
+            vp_idx_t x = tr->v[k];
+            if (x != VP_VINF && vp_same_point(t->vert[x].p, t->vert[h].p)) {
+                a = x;
+            }
+        }
+        if (a == VP_NONE || a < h || t->vert[a].w != t->vert[h].w) {
+            continue;
+        }
+        start = t->vert[a].tri;
+        cur = start;
+        for (guard = 0; guard < (uint32_t)VP_MAX_TRIANGLES; ++guard) {
+            vp_tri_t *q = &t->tri[cur];
+            uint32_t i = vp_index_in(q, a);
+            if (i == 3u) {
+                break; /* cannot happen: vert[a].tri is in a's star */
+            }
+            q->v[i] = h;
+            cur = q->n[vp_next3[i]];
+            if (cur == start) {
+                break;
+            }
+        }
+        vp_hid_detach(t, h);
+        t->vert[h].state = (uint8_t)VP_TV_ACTIVE;
+        t->vert[h].tri = start;
+        vp_hide(t, a);
+        vp_hid_attach(t, a, s);
+    }
 }
 
 /* ---- removal --------------------------------------------------------------------------------- */
@@ -1753,6 +1996,56 @@ vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t
     if (err != VP_OK) {
         t->vert[v] = saved;
         t->rng = rng;
+    }
+    return err;
+}
+
+vp_err_t vp_tri_stage(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t w)
+{
+    VP_ASSERT(t != NULL);
+    VP_ASSERT(v < VP_MAX_GENERATORS && t->vert[v].state == (uint8_t)VP_TV_UNUSED);
+    if (v >= VP_MAX_GENERATORS || t->vert[v].state != (uint8_t)VP_TV_UNUSED) {
+        return VP_ERR_INVALID;
+    }
+    if (t->weighted && (w < 0 || w >= VP_WEIGHT_LIMIT)) {
+        return VP_ERR_INVALID;
+    }
+    t->vert[v].p = p;
+    t->vert[v].w = t->weighted ? w : 0;
+    t->vert[v].tri = VP_NONE;
+    t->vert[v].state = (uint8_t)VP_TV_STAGED;
+    return VP_OK;
+}
+
+vp_err_t vp_tri_insert_all(vp_triangulation_t *t, vp_idx_t n)
+{
+    vp_idx_t *o;
+    uint32_t i;
+    vp_err_t err = VP_OK;
+    VP_ASSERT(t != NULL);
+    if (n > VP_MAX_GENERATORS || t->dim != -1) {
+        return VP_ERR_INVALID;
+    }
+    for (i = 0; i < n; ++i) {
+        if (t->vert[i].state != (uint8_t)VP_TV_STAGED) {
+            return VP_ERR_INVALID;
+        }
+    }
+    o = t->hole;
+    vp_brio_order(t, o, n);
+    for (i = 0; i < n && err == VP_OK; ++i) {
+        vp_idx_t v = o[i];
+        t->vert[v].state = (uint8_t)VP_TV_UNUSED;
+        err = vp_tri_insert(t, v, t->vert[v].p, t->vert[v].w);
+        if (err != VP_OK) {
+            t->vert[v].state = (uint8_t)VP_TV_STAGED;
+        }
+    }
+    for (i = 0; i < n; ++i) {
+        o[i] = VP_NONE;
+    }
+    if (err == VP_OK && t->dim == 2) {
+        vp_dup_canonical(t, n);
     }
     return err;
 }

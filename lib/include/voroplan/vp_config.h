@@ -56,6 +56,29 @@ typedef double vp_real;
 #define VP_COORD_MAX 30000
 #endif
 
+/* Floating-point filter in front of the exact in-circle / power tests (docs/performance.md has the
+ * proof of its error bound): 0 = exact integer path only, 1 = double filter, 2 = float filter. The
+ * filter decides the sign only when |det| exceeds a proven bound on its rounding error, otherwise the
+ * exact path runs, so every setting gives the same results. Default: double where the FPU has double
+ * precision (64-bit hosts), float on a single-precision FPU (Cortex-M4F), none without an FPU
+ * (Cortex-M0+: soft-float would cost more than the exact path). Off under -ffast-math or when
+ * FLT_EVAL_METHOD is not 0 (x87), where the rounding model of the proof does not hold. No RAM. */
+#ifndef VP_PRED_FILTER
+#if defined(__FAST_MATH__) || !defined(__FLT_EVAL_METHOD__) || (__FLT_EVAL_METHOD__ != 0)
+#define VP_PRED_FILTER 0
+#elif defined(__ARM_ARCH) && !defined(__aarch64__)
+#if defined(__ARM_FP) && ((__ARM_FP) & 8)
+#define VP_PRED_FILTER 1
+#elif defined(__ARM_FP) && ((__ARM_FP) & 4)
+#define VP_PRED_FILTER 2
+#else
+#define VP_PRED_FILTER 0
+#endif
+#else
+#define VP_PRED_FILTER 1
+#endif
+#endif
+
 /* ---- capacities ------------------------------------------------------------------------------ */
 /* Obstacles known to the planner (shape, circle, id table, merge scratch).
  * RAM: VP_MAX_OBSTACLES * (8 + R*(9 + 2*VP_MAX_POLY_VERTS) + 8*I) */

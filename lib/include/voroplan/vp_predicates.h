@@ -4,7 +4,9 @@
  * Coordinates are signed 32-bit grid values (2^-VP_GRID_BITS m, see vp_config.h), weights are
  * non-negative 64-bit values below 2^62 (squared grid radii). Every predicate returns the exact sign of
  * its determinant (+1, 0, -1): intermediate values are held in fixed-width integers of 192 bits, so no
- * rounding, no epsilon and no overflow can occur for any input in range. Cost: a few dozen integer
+ * rounding, no epsilon and no overflow can occur for any input in range. The in-circle and power tests
+ * first try a floating-point filter with a proven error bound (VP_PRED_FILTER) and run the integer
+ * path only when it cannot decide; the results are the same. Cost of the integer path: a few dozen integer
  * multiplications, no division, no floating point; stack at -Os: power test 264 B on Cortex-M4F,
  * 328 B on Cortex-M0+ (orientation under 100 B).
  */
@@ -46,6 +48,22 @@ int vp_incircle(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c, vp_ipoint_t d);
  * The determinant is | a-d, |a-d|^2 - (wa-wd) ; b-d, ... ; c-d, ... |. */
 int vp_power_test(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t c, int64_t wc,
                   vp_ipoint_t d, int64_t wd);
+
+/* The exact integer evaluations of the two tests above, without the floating-point filter (the
+ * oracle the filter is tested against; same contract and results). */
+int vp_incircle_exact(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c, vp_ipoint_t d);
+int vp_power_test_exact(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t c, int64_t wc,
+                        vp_ipoint_t d, int64_t wd);
+
+#if VP_PRED_FILTER
+/* The floating-point filter alone (VP_PRED_FILTER, vp_config.h): the sign of the determinant (+1 or
+ * -1) when its rounding error provably cannot change it, 0 when uncertain (then vp_incircle /
+ * vp_power_test run the exact path). Never wrong; 0 for every exactly degenerate input. The power
+ * filter returns 0 for weights outside [0, 2^62). Cost: about 30 floating-point operations. */
+int vp_incircle_filter(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c, vp_ipoint_t d);
+int vp_power_test_filter(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t c, int64_t wc,
+                         vp_ipoint_t d, int64_t wd);
+#endif
 
 /* The same test in one dimension, for collinear a, b, d with a != b: +1 if (d, wd) is in conflict with
  * the segment ab (its lifted value lies strictly below the line through the lifted a and b, evaluated

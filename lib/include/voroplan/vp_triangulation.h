@@ -39,7 +39,7 @@ typedef struct {
     vp_idx_t n[3];
 } vp_tri_t;
 
-enum { VP_TV_UNUSED = 0, VP_TV_ACTIVE = 1, VP_TV_HIDDEN = 2 };
+enum { VP_TV_UNUSED = 0, VP_TV_ACTIVE = 1, VP_TV_HIDDEN = 2, VP_TV_STAGED = 3 /* vp_tri_stage */ };
 
 typedef struct {
     vp_ipoint_t p;
@@ -105,6 +105,25 @@ void vp_tri_init(vp_triangulation_t *t, bool weighted);
  * fan of the 2 * n_line triangles at once (and scans the vertices for hidden ones). Stack (-Os,
  * predicates included, from -fcallgraph-info): 568 bytes on Cortex-M4F, 632 on Cortex-M0+. */
 vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t w) VP_CHECK_RESULT;
+
+/* Bulk build, step 1: record point p and weight w of vertex v (v < VP_MAX_GENERATORS, state UNUSED)
+ * for vp_tri_insert_all; vert[v].state becomes STAGED, the triangulation does not change. Returns VP_OK,
+ * VP_ERR_INVALID as vp_tri_insert (v out of range or not UNUSED: also an assert; weight out of range). */
+vp_err_t vp_tri_stage(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t w) VP_CHECK_RESULT;
+
+/* Bulk build, step 2: insert the staged vertices 0..n-1 into the empty triangulation t (fresh from
+ * vp_tri_init) in a spatial order: a deterministic shuffle, BRIO rounds (each the last 3/4 of what is
+ * left), each round in Hilbert order by median splits, in place (the order lives in the removal scratch
+ * hole[], no extra RAM), no recursion. The result is the triangulation vp_tri_insert gives for the
+ * vertices in index order 0..n-1: the same triangles (up to ties: cocircular / coplanar lifted points,
+ * where no triangulation is canonical; slot numbers differ) and the same ACTIVE / HIDDEN states: among
+ * exact duplicates (equal point and weight) the lowest index is the active one.
+ * Returns VP_OK; VP_ERR_INVALID (t not empty, n > VP_MAX_GENERATORS, or a vertex below n not STAGED;
+ * nothing changed); otherwise the error of the vp_tri_insert that failed (VP_ERR_CAPACITY,
+ * VP_ERR_INTERNAL), with the vertices inserted before it in place and the others still STAGED.
+ * Cost: O(n log n) expected for the sort, then insertions whose walks are short (Hilbert neighbours).
+ * Stack: vp_tri_insert's plus 24 range frames of 12 bytes (64 above 1024 generators). */
+vp_err_t vp_tri_insert_all(vp_triangulation_t *t, vp_idx_t n) VP_CHECK_RESULT;
 
 /* Remove vertex v (ACTIVE or HIDDEN): afterwards the triangulation is that of the remaining vertices, the
  * one a fresh insertion of them gives (up to ties, where it is not unique: cocircular / coplanar lifted
