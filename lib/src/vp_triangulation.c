@@ -39,6 +39,7 @@ static const uint8_t vp_prev3[3] = {2u, 0u, 1u};
 
 /* ---- helpers: declarations ------------------------------------------------------------------- */
 static bool vp_same_point(vp_ipoint_t a, vp_ipoint_t b);
+static uint32_t vp_l1(int32_t a, int32_t b);
 static uint32_t vp_link_index(vp_idx_t v);
 static uint32_t vp_index_in(const vp_tri_t *tr, vp_idx_t v);
 static uint32_t vp_inf_index(const vp_tri_t *tr);
@@ -73,6 +74,7 @@ static vp_err_t vp_insert_any(vp_triangulation_t *t, vp_idx_t v);
 
 static vp_err_t vp_scan(const vp_triangulation_t *t, vp_ipoint_t p, vp_idx_t *out);
 static vp_err_t vp_walk(vp_triangulation_t *t, vp_ipoint_t p, vp_idx_t *out);
+static void vp_jump(vp_triangulation_t *t, vp_ipoint_t p);
 
 static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t p, int64_t w, uint32_t *nc,
                                uint32_t *nb);
@@ -117,6 +119,13 @@ static bool vp_check_2d(const vp_triangulation_t *t);
 
 /* ---- small helpers --------------------------------------------------------------------------- */
 static bool vp_same_point(vp_ipoint_t a, vp_ipoint_t b) { return a.x == b.x && a.y == b.y; }
+
+/* |a - b| of two grid coordinates (below 2^32) */
+static uint32_t vp_l1(int32_t a, int32_t b)
+{
+    int64_t d = (int64_t)a - b;
+    return (uint32_t)((d < 0) ? -d : d);
+}
 
 /* Index into link[] of a vertex (VP_VINF maps to the extra last entry). */
 static uint32_t vp_link_index(vp_idx_t v) { return (v == VP_VINF) ? VP_LINK_INF : (uint32_t)v; }
@@ -555,6 +564,48 @@ static vp_err_t vp_scan(const vp_triangulation_t *t, vp_ipoint_t p, vp_idx_t *ou
         }
     }
     return VP_ERR_INTERNAL;
+}
+
+/* Jump-and-walk (Devroye, Mucke and Zhu): before a walk for a point not near the last one, start from
+ * the nearest (L1 distance on the grid, exact in 64 bits) of about n^(1/3) vertices drawn with the walk's
+ * coin among [0, v_end) and the vertex of the hint, so that the walk is O(n^(1/3)) expected instead of
+ * O(sqrt n). dim 2. Sets t->hint to a live triangle of the chosen vertex. */
+static void vp_jump(vp_triangulation_t *t, vp_ipoint_t p)
+{
+    uint32_t m = 1, i;
+    uint64_t best = UINT64_MAX;
+    vp_idx_t pick = VP_NONE;
+    if (vp_slot_live(t, t->hint)) {
+        const vp_tri_t *tr = &t->tri[t->hint];
+        for (i = 0; i < 3u; ++i) {
+            if (tr->v[i] != VP_VINF) {
+                pick = tr->v[i];
+            }
+        }
+    }
+    if (pick != VP_NONE) {
+        const vp_ipoint_t *q = &t->vert[pick].p;
+        best = (uint64_t)vp_l1(q->x, p.x) + vp_l1(q->y, p.y);
+    }
+    while (m < 1024u && (m + 1u) * (m + 1u) * (m + 1u) <= (uint32_t)t->n_active) {
+        ++m;
+    }
+    for (i = 0; i < m && t->v_end > 0u; ++i) {
+        vp_idx_t v;
+        t->rng = t->rng * 1664525u + 1013904223u;
+        v = (vp_idx_t)(((uint64_t)t->rng * t->v_end) >> 32);
+        if (t->vert[v].state == (uint8_t)VP_TV_ACTIVE && vp_slot_live(t, t->vert[v].tri)) {
+            const vp_ipoint_t *q = &t->vert[v].p;
+            uint64_t dd = (uint64_t)vp_l1(q->x, p.x) + vp_l1(q->y, p.y);
+            if (dd < best) {
+                best = dd;
+                pick = v;
+            }
+        }
+    }
+    if (pick != VP_NONE && vp_slot_live(t, t->vert[pick].tri)) {
+        t->hint = t->vert[pick].tri;
+    }
 }
 
 /* Stochastic visibility walk from the hint: cross an edge that has p strictly on its far side, trying the
@@ -1972,6 +2023,7 @@ vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t
     vp_tvert_t saved;
     vp_err_t err;
     uint32_t rng;
+    vp_idx_t hint;
     VP_ASSERT(t != NULL);
     VP_ASSERT(v < VP_MAX_GENERATORS && t->vert[v].state == (uint8_t)VP_TV_UNUSED);
     if (v >= VP_MAX_GENERATORS || t->vert[v].state != (uint8_t)VP_TV_UNUSED) {
@@ -1982,10 +2034,14 @@ vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t
     }
     saved = t->vert[v];
     rng = t->rng;
+    hint = t->hint;
     t->vert[v].p = p;
     t->vert[v].w = t->weighted ? w : 0;
     t->vert[v].tri = VP_NONE;
     if (t->dim == 2) {
+        if (!t->bulk) {
+            vp_jump(t, p);
+        }
         err = vp_insert_2d(t, v);
     } else if (t->dim == 1 &&
                vp_orient(t->vert[t->line[0]].p, t->vert[t->line[t->n_line - 1u]].p, p) != 0) {
@@ -1996,6 +2052,9 @@ vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t
     if (err != VP_OK) {
         t->vert[v] = saved;
         t->rng = rng;
+        t->hint = hint;
+    } else if ((uint32_t)v >= (uint32_t)t->v_end) {
+        t->v_end = (vp_idx_t)(v + 1u);
     }
     return err;
 }
@@ -2033,6 +2092,7 @@ vp_err_t vp_tri_insert_all(vp_triangulation_t *t, vp_idx_t n)
     }
     o = t->hole;
     vp_brio_order(t, o, n);
+    t->bulk = true; /* Hilbert neighbours: the walk from the last insertion is short, no jump */
     for (i = 0; i < n && err == VP_OK; ++i) {
         vp_idx_t v = o[i];
         t->vert[v].state = (uint8_t)VP_TV_UNUSED;
@@ -2041,6 +2101,7 @@ vp_err_t vp_tri_insert_all(vp_triangulation_t *t, vp_idx_t n)
             t->vert[v].state = (uint8_t)VP_TV_STAGED;
         }
     }
+    t->bulk = false;
     for (i = 0; i < n; ++i) {
         o[i] = VP_NONE;
     }
@@ -2077,6 +2138,7 @@ vp_err_t vp_tri_locate(vp_triangulation_t *t, vp_ipoint_t p, vp_idx_t *tri)
     if (t->dim < 2) {
         return VP_ERR_STATE;
     }
+    vp_jump(t, p);
     return vp_walk(t, p, tri);
 }
 

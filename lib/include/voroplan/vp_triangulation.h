@@ -64,6 +64,8 @@ typedef struct {
     vp_idx_t n_line;
     vp_idx_t hint;      /* where the next point location starts (dim == 2: always a live triangle) */
     uint32_t rng;       /* state of the walk's coin (deterministic) */
+    vp_idx_t v_end;     /* one past the highest vertex index ever inserted (the jump's sample range) */
+    bool bulk;          /* inside vp_tri_insert_all: walks start at the last insertion, no jump */
     /* dim == 2: every hidden vertex sits in the list of one live finite triangle that contains it (its
      * closure), so that a removal finds the hidden vertices it may uncover without a scan.
      * RAM: VP_MAX_TRIANGLES * I + 2 * VP_MAX_GENERATORS * I */
@@ -100,7 +102,8 @@ void vp_tri_init(vp_triangulation_t *t, bool weighted);
  * when weighted and w is outside [0, 2^62), or v is out of range or not UNUSED (that is also an
  * assert; nothing changed). "Nothing changed" excludes the scratch arrays cavity..hole_blk.
  * A vertex that ends up hidden joins the hidden list of a triangle containing it (dim 2).
- * Cost: a walk from the last insertion plus the size of the cavity, plus (hidden vertices of the cavity)
+ * Cost: a jump-and-walk (the nearest of about n^(1/3) sampled vertices and the last insertion's, then a
+ * walk: O(n^(1/3)) expected, independent of where the last insertion was) plus the size of the cavity, plus (hidden vertices of the cavity)
  * x (its boundary) orientations to give them their new triangles; the first point off a line builds the
  * fan of the 2 * n_line triangles at once (and scans the vertices for hidden ones). Stack (-Os,
  * predicates included, from -fcallgraph-info): 568 bytes on Cortex-M4F, 632 on Cortex-M0+. */
@@ -160,7 +163,8 @@ void vp_tri_log_reset(vp_triangulation_t *t);
 
 /* Find a live triangle containing grid point p (on its boundary counts; for points outside the hull a
  * ghost triangle whose hull edge sees p). dim must be 2. Returns VP_OK or VP_ERR_STATE (dim < 2);
- * VP_ERR_INTERNAL only for a corrupted structure. Advances t->rng (the walk's coin). */
+ * VP_ERR_INTERNAL only for a corrupted structure. Advances t->rng (the walk's coin) and moves the hint.
+ * Cost: jump-and-walk as in vp_tri_insert, O(n^(1/3)) expected orientation tests. */
 vp_err_t vp_tri_locate(vp_triangulation_t *t, vp_ipoint_t p, vp_idx_t *tri) VP_CHECK_RESULT;
 
 /* The neighbours of active vertex v in counter-clockwise order (VP_VINF included when v is on the
