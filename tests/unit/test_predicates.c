@@ -678,6 +678,174 @@ static void test_incircle_beats_naive_double(void **state)
 
 /* ---- 1-D power test --------------------------------------------------------------------------- */
 
+/* ---- the floating-point filter (VP_PRED_FILTER) ----------------------------------------------- */
+/* The filter alone must never give a wrong sign (0 = uncertain is always allowed), must be uncertain on
+ * every exactly degenerate input, and the filtered predicate must equal the exact one (the oracle kept
+ * callable as vp_power_test_exact) and the independent big-integer / __int128 oracles. */
+#if VP_PRED_FILTER
+typedef struct {
+    int n, fell_back;
+} filt_count_t;
+
+/* checks one input; counts the fallbacks (filter uncertain) */
+static void check_filter(const vp_ipoint_t p[4], const int64_t w[4], filt_count_t *c)
+{
+    int exact = vp_power_test_exact(p[0], w[0], p[1], w[1], p[2], w[2], p[3], w[3]);
+    int f = vp_power_test_filter(p[0], w[0], p[1], w[1], p[2], w[2], p[3], w[3]);
+    int fi = vp_incircle_filter(p[0], p[1], p[2], p[3]);
+    int ei = vp_incircle_exact(p[0], p[1], p[2], p[3]);
+    static const int64_t zero[4] = {0, 0, 0, 0};
+    assert_int_equal(exact, oracle_power_big(p, w));
+    assert_int_equal(ei, oracle_power_big(p, zero));
+    if (f != 0) {
+        assert_int_equal(f, exact); /* never wrong */
+    }
+    if (fi != 0) {
+        assert_int_equal(fi, ei);
+    }
+    if (exact == 0) {
+        assert_int_equal(f, 0); /* a zero determinant cannot be certified nonzero */
+    }
+    if (ei == 0) {
+        assert_int_equal(fi, 0);
+    }
+    assert_int_equal(lib_power(p, w), exact);
+    assert_int_equal(vp_incircle(p[0], p[1], p[2], p[3]), ei);
+    c->n += 2;
+    c->fell_back += (f == 0) + (fi == 0);
+}
+
+/* Random points of a 10 m map (grid units of 2^-16 m), radii up to 1 m: almost never uncertain. */
+static void test_filter_random_rarely_falls_back(void **state)
+{
+    (void)state;
+    int n = vp_test_iters(20000);
+    filt_count_t c = {0, 0};
+    for (int it = 0; it < n; it++) {
+        vp_ipoint_t p[4];
+        int64_t w[4];
+        for (int k = 0; k < 4; k++) {
+            p[k] = P(vp_test_randint(0, 10 << 16), vp_test_randint(0, 10 << 16));
+            int64_t r = vp_test_randint(0, 1 << 16);
+            w[k] = r * r;
+        }
+        if (vp_orient(p[0], p[1], p[2]) < 0) {
+            vp_ipoint_t t = p[1];
+            p[1] = p[2];
+            p[2] = t;
+        }
+        check_filter(p, w, &c);
+    }
+    printf("# filter on random 10 m inputs: %d of %d tests fell back to the exact path\n", c.fell_back, c.n);
+    assert_true(c.fell_back * 100 <= c.n); /* at most 1 %: the filter does decide */
+    /* the same at full range */
+    c.n = c.fell_back = 0;
+    for (int it = 0; it < n; it++) {
+        vp_ipoint_t p[4];
+        int64_t w[4];
+        rand_full(p, w, it % 2);
+        check_filter(p, w, &c);
+    }
+    printf("# filter on random full-range inputs: %d of %d fell back\n", c.fell_back, c.n);
+    assert_true(c.fell_back * 100 <= c.n);
+}
+
+/* Adversarial: cocircular lattice points (exact zeros, and one grid step off the circle), near-collinear
+ * triples, a map near 1000 m and points near +-VP_COORD_MAX: the filter must fall back where the sign
+ * is too close to call, and every answer must still be exact. */
+static void test_filter_adversarial(void **state)
+{
+    (void)state;
+    filt_count_t c = {0, 0};
+    int zeros = 0;
+    const int64_t gmax = (int64_t)VP_COORD_MAX << VP_GRID_BITS;
+    const int64_t origins[4][2] = {{0, 0}, {1000LL << 16, 1000LL << 16}, {gmax - 200, gmax - 200},
+                                   {-gmax + 200, gmax - 200}};
+    /* integer points on x^2 + y^2 = 5^2 * 13^2 = 4225 (many lattice points) */
+    static const int64_t circ[][2] = {{65, 0}, {63, 16}, {60, 25}, {56, 33}, {52, 39}, {39, 52}, {33, 56},
+                                      {25, 60}, {16, 63}, {0, 65}, {-16, 63}, {-25, 60}, {-33, 56}, {-39, 52},
+                                      {-52, 39}, {-56, 33}, {-60, 25}, {-63, 16}, {-65, 0}, {-63, -16},
+                                      {-60, -25}, {-56, -33}, {-52, -39}, {-39, -52}, {-33, -56}, {-25, -60},
+                                      {-16, -63}, {0, -65}, {16, -63}, {25, -60}, {33, -56}, {39, -52},
+                                      {52, -39}, {56, -33}, {60, -25}, {63, -16}};
+    const int nc = (int)(sizeof circ / sizeof circ[0]);
+    for (int o = 0; o < 4; o++) {
+        int64_t ox = origins[o][0], oy = origins[o][1];
+        {
+            for (int it = 0; it < 400; it++) {
+                int i0 = (int)vp_test_randint(0, nc - 1), i1 = (int)vp_test_randint(0, nc - 1),
+                    i2 = (int)vp_test_randint(0, nc - 1), i3 = (int)vp_test_randint(0, nc - 1);
+                vp_ipoint_t p[4] = {P(ox + circ[i0][0], oy + circ[i0][1]), P(ox + circ[i1][0], oy + circ[i1][1]),
+                                    P(ox + circ[i2][0], oy + circ[i2][1]), P(ox + circ[i3][0], oy + circ[i3][1])};
+                int64_t w[4] = {0, 0, 0, 0};
+                if (it % 3 == 1) {
+                    p[3].x += (int32_t)vp_test_randint(-1, 1); /* one grid step off the circle */
+                    p[3].y += (int32_t)vp_test_randint(-1, 1);
+                }
+                if (it % 3 == 2) { /* equal weights: the same circle, radical centre unchanged */
+                    w[0] = w[1] = w[2] = w[3] = vp_test_randint(0, W62 - 1);
+                }
+                if (vp_orient(p[0], p[1], p[2]) < 0) {
+                    vp_ipoint_t t = p[1];
+                    p[1] = p[2];
+                    p[2] = t;
+                }
+                check_filter(p, w, &c);
+                zeros += vp_power_test_exact(p[0], w[0], p[1], w[1], p[2], w[2], p[3], w[3]) == 0;
+            }
+        }
+        /* near-collinear: a, b far apart, c and d within a grid step of the line ab */
+        for (int it = 0; it < 400; it++) {
+            int64_t dx = vp_test_randint(1, 4000), dy = vp_test_randint(-4000, 4000), k = vp_test_randint(2, 50);
+            int64_t span = (o >= 2) ? 1 : 1000;
+            vp_ipoint_t p[4] = {P(ox, oy), P(ox + dx * span, oy + dy * span),
+                                P(ox + dx * k, oy + dy * k + vp_test_randint(-1, 1)),
+                                P(ox + dx * (k + 1), oy + dy * (k + 1) + vp_test_randint(-1, 1))};
+            int64_t w[4] = {vp_test_randint(0, 1 << 20), vp_test_randint(0, 1 << 20), vp_test_randint(0, 1 << 20),
+                            vp_test_randint(0, 1 << 20)};
+            if (o >= 2 && (p[1].x > gmax || p[2].x > gmax || p[3].x > gmax)) {
+                continue;
+            }
+            if (vp_orient(p[0], p[1], p[2]) < 0) {
+                vp_ipoint_t t = p[1];
+                p[1] = p[2];
+                p[2] = t;
+            }
+            check_filter(p, w, &c);
+        }
+    }
+    /* whole-range extremes (differences beyond int32, the int64 conversion of the filter) */
+    for (int it = 0; it < 2000; it++) {
+        vp_ipoint_t p[4];
+        int64_t w[4];
+        rand_extreme(p, w);
+        check_filter(p, w, &c);
+    }
+    printf("# filter on adversarial inputs: %d of %d fell back, %d exact zeros\n", c.fell_back, c.n, zeros);
+    assert_true(zeros > 100);             /* the cocircular cases are there */
+    assert_true(c.fell_back >= 2 * zeros); /* and each of them went to the exact path */
+}
+
+/* Every d of a lattice window around the circle through three lattice points near 1000 m (where the
+ * naive double determinant is often wrong, test_incircle_beats_naive_double): exact zeros, near misses. */
+static void test_filter_lattice_scan(void **state)
+{
+    (void)state;
+    filt_count_t c = {0, 0};
+    /* every d of a 9x9 lattice window around the circle through three lattice points, at 1000 m */
+    int64_t o = 1000LL << 16;
+    vp_ipoint_t a = P(o, o), b = P(o + 7, o + 1), cc = P(o + 2, o + 9);
+    for (int64_t x = -2; x <= 11; x++) {
+        for (int64_t y = -3; y <= 12; y++) {
+            vp_ipoint_t p[4] = {a, b, cc, P(o + x, o + y)};
+            int64_t w[4] = {0, 0, 0, 0};
+            check_filter(p, w, &c);
+        }
+    }
+    assert_true(c.n > 0);
+}
+#endif
+
 static void test_power1d_random(void **state)
 {
     (void)state;
@@ -919,6 +1087,11 @@ int main(void)
         cmocka_unit_test(test_incircle_cocircular),
         cmocka_unit_test(test_power_cases),
         cmocka_unit_test(test_incircle_beats_naive_double),
+#if VP_PRED_FILTER
+        cmocka_unit_test(test_filter_random_rarely_falls_back),
+        cmocka_unit_test(test_filter_adversarial),
+        cmocka_unit_test(test_filter_lattice_scan),
+#endif
         cmocka_unit_test(test_power1d_random),
         cmocka_unit_test(test_power1d_cases),
         cmocka_unit_test(test_grid_from_real_cases),

@@ -1738,6 +1738,154 @@ static int pick(const vp_triangulation_t *t, int used)
 }
 
 /* ---- tests: removal ----------------------------------------------------------------------------- */
+/* ---- bulk build (vp_tri_stage + vp_tri_insert_all, BRIO / Hilbert order) ----------------------- */
+static vp_triangulation_t g_seq;
+
+static void build_bulk(vp_triangulation_t *t, int weighted, int n)
+{
+    int i;
+    vp_tri_init(t, weighted != 0);
+    for (i = 0; i < n; ++i) {
+        assert_int_equal(vp_tri_stage(t, (vp_idx_t)i, g_pts[i].p, g_pts[i].w), VP_OK);
+        assert_int_equal(t->vert[i].state, VP_TV_STAGED);
+    }
+    assert_int_equal(vp_tri_insert_all(t, (vp_idx_t)n), VP_OK);
+}
+
+static void build_in_index_order(vp_triangulation_t *t, int weighted, int n)
+{
+    int i;
+    vp_tri_init(t, weighted != 0);
+    for (i = 0; i < n; ++i) {
+        assert_int_equal(vp_tri_insert(t, (vp_idx_t)i, g_pts[i].p, g_pts[i].w), VP_OK);
+    }
+}
+
+/* The bulk build equals the insertion in index order: structure valid, every vertex (by index) in the
+ * same state, and, where the input has no ties (general position), the same triangles. On inputs
+ * with ties (lattices, cocircular and collinear sets) the triangles may differ but both are valid. */
+static void test_insert_all_equals_sequential(void **state)
+{
+    (void)state;
+    int iters = vp_test_iters(60), it, d, weighted, compared = 0;
+    for (it = 0; it < iters; ++it) {
+        for (d = 0; d < 6; ++d) {
+            for (weighted = 0; weighted < 2; ++weighted) {
+                int n = (int)vp_test_randint(0, NMAX), i;
+                /* random over wide ranges: ties unlikely (d 5 puts points in the corners: square ties) */
+                int general = d == 0 || d == 2;
+                make_points(d, weighted, n);
+                build_bulk(&g_t, weighted, n);
+                check_structure(&g_t, 1);
+                build_in_index_order(&g_seq, weighted, n);
+                if (!weighted || general) { /* weighted ties (coplanar lifted points) may hide either one */
+                    for (i = 0; i < n; ++i) {
+                        assert_int_equal(g_t.vert[i].state, g_seq.vert[i].state);
+                    }
+                }
+                if (general && n > 0) {
+                    assert_same(&g_t, &g_seq);
+                    ++compared;
+                }
+            }
+        }
+    }
+    printf("# bulk build: %d general-position builds compared triangle by triangle\n", compared);
+    assert_true(compared > 0);
+}
+
+/* Regression guard of the canonical duplicate rule: many vertices on few points, equal weights per point:
+ * the lowest index of each group is the active one, whatever the BRIO order put first. */
+static void test_insert_all_duplicates_lowest_index(void **state)
+{
+    (void)state;
+    int iters = vp_test_iters(40), it, weighted;
+    for (it = 0; it < iters; ++it) {
+        for (weighted = 0; weighted < 2; ++weighted) {
+            int n = NMAX, groups = (int)vp_test_randint(3, 9), i, j;
+            pt_t base[9];
+            for (j = 0; j < groups; ++j) {
+                base[j].p = P(vp_test_randint(-1000, 1000), vp_test_randint(-1000, 1000));
+                base[j].w = weighted ? vp_test_randint(0, 5000) : 0;
+            }
+            for (i = 0; i < n; ++i) {
+                g_pts[i] = base[vp_test_randint(0, groups - 1)];
+            }
+            build_bulk(&g_t, weighted, n);
+            check_structure(&g_t, 1);
+            for (i = 0; i < n; ++i) {
+                int first = 1;
+                for (j = 0; j < i; ++j) {
+                    if (g_pts[j].p.x == g_pts[i].p.x && g_pts[j].p.y == g_pts[i].p.y) {
+                        first = 0;
+                    }
+                }
+                if (!first) {
+                    assert_int_equal(g_t.vert[i].state, VP_TV_HIDDEN);
+                } else if (g_t.dim == 2 && !weighted) {
+                    assert_int_equal(g_t.vert[i].state, VP_TV_ACTIVE);
+                }
+            }
+            build_in_index_order(&g_seq, weighted, n);
+            if (g_t.dim == 2) {
+                for (i = 0; i < n; ++i) {
+                    assert_int_equal(g_t.vert[i].state, g_seq.vert[i].state);
+                }
+            }
+        }
+    }
+}
+
+static void test_insert_all_invalid(void **state)
+{
+    (void)state;
+    vp_tri_init(&g_t, false);
+    assert_int_equal(vp_tri_insert_all(&g_t, 0), VP_OK); /* nothing to do */
+    assert_int_equal(g_t.dim, -1);
+    assert_int_equal(vp_tri_insert_all(&g_t, 1), VP_ERR_INVALID); /* vertex 0 not staged */
+    assert_int_equal(vp_tri_stage(&g_t, 0, P(0, 0), 0), VP_OK);
+    assert_int_equal(vp_tri_insert_all(&g_t, 2), VP_ERR_INVALID); /* vertex 1 not staged */
+    assert_int_equal(vp_tri_insert_all(&g_t, (vp_idx_t)(NMAX + 1)), VP_ERR_INVALID);
+    assert_int_equal(g_t.vert[0].state, VP_TV_STAGED);
+    assert_int_equal(vp_tri_insert_all(&g_t, 1), VP_OK);
+    assert_int_equal(g_t.vert[0].state, VP_TV_ACTIVE);
+    assert_int_equal(vp_tri_stage(&g_t, 1, P(5, 0), 0), VP_OK);
+    assert_int_equal(vp_tri_insert_all(&g_t, 2), VP_ERR_INVALID); /* not empty any more */
+    vp_tri_init(&g_t, true);
+    assert_int_equal(vp_tri_stage(&g_t, 0, P(0, 0), -1), VP_ERR_INVALID);
+    assert_int_equal(vp_tri_stage(&g_t, 0, P(0, 0), W62), VP_ERR_INVALID);
+    assert_int_equal(g_t.vert[0].state, VP_TV_UNUSED);
+}
+
+/* Location after a bulk build: every query point, inside or outside the hull, far from the previous
+ * one (the jump), lands in a triangle that contains it (or a ghost that sees it). */
+static void test_locate_jump(void **state)
+{
+    (void)state;
+    int iters = vp_test_iters(200), it, k;
+    make_points(0, 0, NMAX);
+    build_bulk(&g_t, 0, NMAX);
+    for (it = 0; it < iters; ++it) {
+        vp_idx_t s = VP_NONE;
+        vp_ipoint_t q = P(vp_test_randint(INT32_MIN + 1, INT32_MAX), vp_test_randint(INT32_MIN + 1, INT32_MAX));
+        const vp_tri_t *tr;
+        assert_int_equal(vp_tri_locate(&g_t, q, &s), VP_OK);
+        tr = &g_t.tri[s];
+        assert_true(vp_tri_live(tr));
+        for (k = 0; k < 3; ++k) {
+            vp_idx_t a = tr->v[(k + 1) % 3], b = tr->v[(k + 2) % 3];
+            if (vp_tri_ghost(tr)) {
+                if (tr->v[k] == VP_VINF) {
+                    assert_true(o_orient(g_t.vert[a].p, g_t.vert[b].p, q) >= 0);
+                }
+            } else {
+                assert_true(o_orient(g_t.vert[a].p, g_t.vert[b].p, q) >= 0);
+            }
+        }
+    }
+    check_structure(&g_t, 1);
+}
+
 static void test_remove_invalid(void **state)
 {
     int weighted;
@@ -2272,6 +2420,10 @@ int main(void)
         cmocka_unit_test(test_far),
         cmocka_unit_test(test_full_range),
         cmocka_unit_test(test_random_property),
+        cmocka_unit_test(test_insert_all_equals_sequential),
+        cmocka_unit_test(test_insert_all_duplicates_lowest_index),
+        cmocka_unit_test(test_insert_all_invalid),
+        cmocka_unit_test(test_locate_jump),
         cmocka_unit_test(test_orders),
         cmocka_unit_test(test_oracle_delaunay),
         cmocka_unit_test(test_oracle_regular),
