@@ -44,6 +44,12 @@ typedef float vp_ft;
 #error "VP_PRED_FILTER must be 0, 1 or 2"
 #endif
 
+#if defined(__GNUC__) || defined(__clang__)
+#define VP_NOINLINE __attribute__((noinline))
+#else
+#define VP_NOINLINE
+#endif
+
 #define VP_WIDE_LIMBS 6 /* the accumulator: 6 x 32 = 192 bits */
 #define VP_FACTOR_LIMBS 3 /* a factor (lifted term, minor, parameter difference): 96 bits */
 
@@ -81,6 +87,7 @@ static vp_err_t vp_grid_round(vp_real v, int32_t *out);
 static vp_ft vp_ft_diff(int32_t a, int32_t b);
 static vp_ft vp_ft_weight(int64_t wp, int64_t wd);
 static int vp_ft_power(const vp_ipoint_t *const pts[4], const vp_ft lw[3]);
+static int vp_ft_filter(const vp_ipoint_t *const pts[4], const int64_t w[4]);
 #endif
 
 /* The grid must hold every accepted coordinate: VP_COORD_MAX * 2^VP_GRID_BITS <= INT32_MAX. */
@@ -358,6 +365,23 @@ static int vp_ft_power(const vp_ipoint_t *const pts[4], const vp_ft lw[3])
     }
     return 0;
 }
+
+/* The filter for weights w[0..3]: never inlined into the public tests, so that its frame and the exact
+ * path's are not on the stack together. */
+static VP_NOINLINE int vp_ft_filter(const vp_ipoint_t *const pts[4], const int64_t w[4])
+{
+    vp_ft lw[3];
+    int i;
+    for (i = 0; i < 4; ++i) {
+        if ((uint64_t)w[i] >= VP_W62) {
+            return 0; /* outside the contract: the exact path takes any int64 */
+        }
+    }
+    for (i = 0; i < 3; ++i) {
+        lw[i] = (w[i] == w[3]) ? (vp_ft)0 : vp_ft_weight(w[i], w[3]);
+    }
+    return vp_ft_power(pts, lw);
+}
 #endif
 
 /* ---- grid ------------------------------------------------------------------------------------ */
@@ -443,47 +467,45 @@ int vp_power_test_exact(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp
 #if VP_PRED_FILTER
 int vp_incircle_filter(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c, vp_ipoint_t d)
 {
+    static const int64_t zero[4] = {0, 0, 0, 0};
     const vp_ipoint_t *const pts[4] = {&a, &b, &c, &d};
-    static const vp_ft zero[3] = {0, 0, 0};
-    return vp_ft_power(pts, zero);
+    return vp_ft_filter(pts, zero);
 }
 
 int vp_power_test_filter(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t c, int64_t wc,
                          vp_ipoint_t d, int64_t wd)
 {
     const vp_ipoint_t *const pts[4] = {&a, &b, &c, &d};
-    vp_ft lw[3];
-    if ((uint64_t)wa >= VP_W62 || (uint64_t)wb >= VP_W62 || (uint64_t)wc >= VP_W62 || (uint64_t)wd >= VP_W62) {
-        return 0; /* outside the contract: the exact path takes any int64 */
-    }
-    lw[0] = vp_ft_weight(wa, wd);
-    lw[1] = vp_ft_weight(wb, wd);
-    lw[2] = vp_ft_weight(wc, wd);
-    return vp_ft_power(pts, lw);
+    const int64_t w[4] = {wa, wb, wc, wd};
+    return vp_ft_filter(pts, w);
 }
 #endif
 
 int vp_incircle(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c, vp_ipoint_t d)
 {
+    static const int64_t zero[4] = {0, 0, 0, 0};
+    const vp_ipoint_t *const pts[4] = {&a, &b, &c, &d};
 #if VP_PRED_FILTER
-    int s = vp_incircle_filter(a, b, c, d);
+    int s = vp_ft_filter(pts, zero);
     if (s != 0) {
         return s;
     }
 #endif
-    return vp_incircle_exact(a, b, c, d);
+    return vp_power_sign(pts, zero);
 }
 
 int vp_power_test(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t c, int64_t wc,
                   vp_ipoint_t d, int64_t wd)
 {
+    const vp_ipoint_t *const pts[4] = {&a, &b, &c, &d};
+    const int64_t w[4] = {wa, wb, wc, wd};
 #if VP_PRED_FILTER
-    int s = vp_power_test_filter(a, wa, b, wb, c, wc, d, wd);
+    int s = vp_ft_filter(pts, w);
     if (s != 0) {
         return s;
     }
 #endif
-    return vp_power_test_exact(a, wa, b, wb, c, wc, d, wd);
+    return vp_power_sign(pts, w);
 }
 
 int vp_power_test1d(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t d, int64_t wd)

@@ -970,7 +970,7 @@ static vp_err_t vp_insert_2d(vp_triangulation_t *t, vp_idx_t v)
 #else
 #define VP_HS_STACK 64u
 #endif
-#define VP_HS_LEAF 2u /* ranges this short are left as they are */
+#define VP_HS_LEAF 6u /* ranges this short are left as they are (a few neighbours: the walk is short) */
 
 typedef struct {
     uint32_t lo, hi; /* the range [lo, hi) of the order array */
