@@ -978,22 +978,13 @@ typedef struct {
     uint8_t up0, up1; /* descending along the first / second axis */
 } vp_hs_frame_t;
 
-/* Order of vertices a and b along axis (0 = x, 1 = y), descending if down; ties by the other axis, then
- * by index, so the order is total and the result does not depend on the partition's details. */
+/* Order of vertices a and b along axis (0 = x, 1 = y), descending if down: -1, 0, +1. Equal
+ * coordinates compare equal; the quickselect is deterministic all the same (same input, same steps). */
 static int vp_hs_cmp(const vp_triangulation_t *t, vp_idx_t a, vp_idx_t b, uint32_t axis, bool down)
 {
-    const vp_ipoint_t *pa = &t->vert[a].p, *pb = &t->vert[b].p;
-    int32_t ka = (axis == 0u) ? pa->x : pa->y, kb = (axis == 0u) ? pb->x : pb->y;
-    int r;
-    if (ka == kb) {
-        ka = (axis == 0u) ? pa->y : pa->x;
-        kb = (axis == 0u) ? pb->y : pb->x;
-    }
-    if (ka == kb) {
-        r = (a > b) - (a < b);
-    } else {
-        r = (ka > kb) ? 1 : -1;
-    }
+    int32_t ka = (axis == 0u) ? t->vert[a].p.x : t->vert[a].p.y;
+    int32_t kb = (axis == 0u) ? t->vert[b].p.x : t->vert[b].p.y;
+    int r = (ka > kb) - (ka < kb);
     return down ? -r : r;
 }
 
@@ -1055,7 +1046,7 @@ static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_idx_t *o, uint32_t l
             }
         }
         piv = o[mid];
-        /* Hoare: afterwards [l, j] <= piv <= [i, r], i > j; the total order keeps both scans in range */
+        /* Hoare: afterwards [l, j] <= piv <= [i, r], i > j; o[l] <= piv <= o[r] keep both scans in range */
         while (i <= j) {
             while (vp_hs_cmp(t, o[i], piv, axis, down) < 0) {
                 ++i;
