@@ -39,7 +39,7 @@ typedef struct {
     vp_idx_t n[3];
 } vp_tri_t;
 
-enum { VP_TV_UNUSED = 0, VP_TV_ACTIVE = 1, VP_TV_HIDDEN = 2 };
+enum { VP_TV_UNUSED = 0, VP_TV_ACTIVE = 1, VP_TV_HIDDEN = 2, VP_TV_STAGED = 3 /* vp_tri_stage */ };
 
 typedef struct {
     vp_ipoint_t p;
@@ -64,6 +64,8 @@ typedef struct {
     vp_idx_t n_line;
     vp_idx_t hint;      /* where the next point location starts (dim == 2: always a live triangle) */
     uint32_t rng;       /* state of the walk's coin (deterministic) */
+    vp_idx_t v_end;     /* one past the highest vertex index ever inserted (the jump's sample range) */
+    bool bulk;          /* inside vp_tri_insert_all: walks start at the last insertion, no jump */
     /* dim == 2: every hidden vertex sits in the list of one live finite triangle that contains it (its
      * closure), so that a removal finds the hidden vertices it may uncover without a scan.
      * RAM: VP_MAX_TRIANGLES * I + 2 * VP_MAX_GENERATORS * I */
@@ -100,11 +102,31 @@ void vp_tri_init(vp_triangulation_t *t, bool weighted);
  * when weighted and w is outside [0, 2^62), or v is out of range or not UNUSED (that is also an
  * assert; nothing changed). "Nothing changed" excludes the scratch arrays cavity..hole_blk.
  * A vertex that ends up hidden joins the hidden list of a triangle containing it (dim 2).
- * Cost: a walk from the last insertion plus the size of the cavity, plus (hidden vertices of the cavity)
+ * Cost: a jump-and-walk (the nearest of about n^(1/3) sampled vertices and the last insertion's, then a
+ * walk: O(n^(1/3)) expected, independent of where the last insertion was) plus the size of the cavity, plus (hidden vertices of the cavity)
  * x (its boundary) orientations to give them their new triangles; the first point off a line builds the
  * fan of the 2 * n_line triangles at once (and scans the vertices for hidden ones). Stack (-Os,
  * predicates included, from -fcallgraph-info): 568 bytes on Cortex-M4F, 632 on Cortex-M0+. */
 vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t w) VP_CHECK_RESULT;
+
+/* Bulk build, step 1: record point p and weight w of vertex v (v < VP_MAX_GENERATORS, state UNUSED)
+ * for vp_tri_insert_all; vert[v].state becomes STAGED, the triangulation does not change. Returns VP_OK,
+ * VP_ERR_INVALID as vp_tri_insert (v out of range or not UNUSED: also an assert; weight out of range). */
+vp_err_t vp_tri_stage(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t w) VP_CHECK_RESULT;
+
+/* Bulk build, step 2: insert the staged vertices 0..n-1 into the empty triangulation t (fresh from
+ * vp_tri_init) in a spatial order: a deterministic shuffle, BRIO rounds (each the last 3/4 of what is
+ * left), each round in Hilbert order by median splits, in place (the order lives in the removal scratch
+ * hole[], no extra RAM), no recursion. The result is the triangulation vp_tri_insert gives for the
+ * vertices in index order 0..n-1: the same triangles (up to ties: cocircular / coplanar lifted points,
+ * where no triangulation is canonical; slot numbers differ) and the same ACTIVE / HIDDEN states: among
+ * exact duplicates (equal point and weight) the lowest index is the active one.
+ * Returns VP_OK; VP_ERR_INVALID (t not empty, n > VP_MAX_GENERATORS, or a vertex below n not STAGED;
+ * nothing changed); otherwise the error of the vp_tri_insert that failed (VP_ERR_CAPACITY,
+ * VP_ERR_INTERNAL), with the vertices inserted before it in place and the others still STAGED.
+ * Cost: O(n log n) expected for the sort, then insertions whose walks are short (Hilbert neighbours).
+ * Stack: vp_tri_insert's plus 24 range frames of 12 bytes (64 above 1024 generators). */
+vp_err_t vp_tri_insert_all(vp_triangulation_t *t, vp_idx_t n) VP_CHECK_RESULT;
 
 /* Remove vertex v (ACTIVE or HIDDEN): afterwards the triangulation is that of the remaining vertices, the
  * one a fresh insertion of them gives (up to ties, where it is not unique: cocircular / coplanar lifted
@@ -141,7 +163,8 @@ void vp_tri_log_reset(vp_triangulation_t *t);
 
 /* Find a live triangle containing grid point p (on its boundary counts; for points outside the hull a
  * ghost triangle whose hull edge sees p). dim must be 2. Returns VP_OK or VP_ERR_STATE (dim < 2);
- * VP_ERR_INTERNAL only for a corrupted structure. Advances t->rng (the walk's coin). */
+ * VP_ERR_INTERNAL only for a corrupted structure. Advances t->rng (the walk's coin) and moves the hint.
+ * Cost: jump-and-walk as in vp_tri_insert, O(n^(1/3)) expected orientation tests. */
 vp_err_t vp_tri_locate(vp_triangulation_t *t, vp_ipoint_t p, vp_idx_t *tri) VP_CHECK_RESULT;
 
 /* The neighbours of active vertex v in counter-clockwise order (VP_VINF included when v is on the
