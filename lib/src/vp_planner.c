@@ -244,7 +244,10 @@ static void restore_map(vp_planner_t *p, const vp_idx_t *split, vp_idx_t n_split
         vp_roadmap_free_point(rm, p->tmp_pts[--p->n_tmp_pts]);
     }
     for (i = 0; i < n_split; ++i) {
-        vp_adj_set(&rm->adj, rm->edge[split[i]].a, rm->edge[split[i]].b);
+        /* cannot fail: split_edge cleared this entry, and freeing the temporaries freed theirs */
+        vp_err_t err = vp_adj_set(&rm->adj, rm->edge[split[i]].a, rm->edge[split[i]].b);
+        VP_ASSERT(err == VP_OK);
+        (void)err;
     }
 }
 
@@ -658,6 +661,7 @@ vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg)
         p->id_slot[i] = VP_NONE;
     }
     vp_planner_cfg_default(&p->cfg);
+    vp_search_init(&p->search);
     vp_tri_init(&p->tri, true);
     if (!finite2(cfg->ws_min) || !finite2(cfg->ws_max) || !VP_ISFINITE(cfg->robot_radius) ||
         !VP_ISFINITE(cfg->safety)) {
@@ -1269,8 +1273,7 @@ vp_err_t vp_planner_plan(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, const
         out->path_points = rm->n_pts;
         if (opts->count_both) {
             /* the other search first, on the same matrix; its path must be the same */
-            err = other == VP_SEARCH_CLASSICAL ? vp_dijkstra_classical(&rm->adj, rm->pt, s_pt, g_pt, &p->search)
-                                               : vp_dijkstra_improved(&rm->adj, rm->pt, s_pt, g_pt, &p->search);
+            err = vp_search_run(other, &rm->adj, rm->pt, s_pt, g_pt, &p->search);
             if (err == VP_OK || err == VP_ERR_NO_PATH) {
                 if (other == VP_SEARCH_CLASSICAL) {
                     out->evals_classical = p->search.evaluations;
@@ -1289,8 +1292,7 @@ vp_err_t vp_planner_plan(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, const
     }
     if (err == VP_OK) {
         vp_idx_t n_first = n_route;
-        err = opts->search == VP_SEARCH_CLASSICAL ? vp_dijkstra_classical(&rm->adj, rm->pt, s_pt, g_pt, &p->search)
-                                                  : vp_dijkstra_improved(&rm->adj, rm->pt, s_pt, g_pt, &p->search);
+        err = vp_search_run(opts->search, &rm->adj, rm->pt, s_pt, g_pt, &p->search);
         if (opts->search == VP_SEARCH_CLASSICAL) {
             out->evals_classical = p->search.evaluations;
         } else {

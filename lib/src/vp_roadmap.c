@@ -1072,13 +1072,14 @@ vp_err_t vp_roadmap_add_edge(vp_roadmap_t *rm, vp_idx_t a, vp_idx_t b, vp_idx_t 
     if (a == b) {
         return VP_ERR_INVALID;
     }
+    /* the matrix entry first (it fails only when full): then taking the slot cannot fail */
+    if ((rm->edge_free == VP_NONE && rm->n_edges >= VP_MAX_EDGES) || vp_adj_set(&rm->adj, a, b) != VP_OK) {
+        return VP_ERR_CAPACITY;
+    }
     if (rm->edge_free != VP_NONE) {
         e = rm->edge_free;
         rm->edge_free = rm->enext[e];
     } else {
-        if (rm->n_edges >= VP_MAX_EDGES) {
-            return VP_ERR_CAPACITY;
-        }
         e = rm->n_edges++;
     }
     rm->edge[e].a = a;
@@ -1087,7 +1088,6 @@ vp_err_t vp_roadmap_add_edge(vp_roadmap_t *rm, vp_idx_t a, vp_idx_t b, vp_idx_t 
     rm->edge[e].g1 = g1;
     rm->enext[e] = VP_NONE;
     rm->n_live_edges++;
-    vp_adj_set(&rm->adj, a, b);
     if (idx != NULL) {
         *idx = e;
     }

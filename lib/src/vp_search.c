@@ -1,34 +1,36 @@
 /* vp_search.c: see include/voroplan/vp_search.h
  *
- * The bit matrix keeps one invariant that every function here relies on: in a row r < m->n, no bit at a
- * column >= m->n is set (reset clears whole rows, grow clears the new columns, set/clear stay below n).
- * The searches mask the last word anyway, so a column >= n is never read as an edge.
+ * The sparse matrix: entry k (a pair of finite entries (i, j) and (j, i)) is the two half-entries 2k and
+ * 2k + 1; col[h] is the column of half-entry h and col[h ^ 1] its row. Row i is the list head[i] ->
+ * next[] -> ... of its half-entries. A row never holds a column twice (vp_adj_set looks first), and only
+ * rows [0, n) hold entries, all with columns in [0, n): reset empties rows [0, n), grow empties the new
+ * rows, set stays below n, and a row leaves the range only after vp_adj_isolate.
  *
  * Both searches compute a relaxation as vp_relax_value(d(t), W(t, v)) through the same function, so the
  * classical and the improved search see bit-identical tentative distances, label the same points in the
- * same order (least distance, then least index) and leave the same dist/prev. */
+ * same order (least distance, then least index) and leave the same dist/prev. The order of the entries in
+ * a row does not change that: a point's distance only ever goes down to the least relaxation, and the
+ * heap orders by (distance, index), a total order. */
 #include "voroplan/voroplan.h"
 
-#include <limits.h>
-
-/* The index type holds every point index and VP_NONE is never one. */
-VP_STATIC_ASSERT(VP_MAX_POINTS < VP_NONE, search_points_fit_index);
+/* The index type holds every point index, VP_SEARCH_LABELED and VP_NONE are never one. */
+VP_STATIC_ASSERT(VP_MAX_POINTS < VP_SEARCH_LABELED, search_points_fit_index);
+/* Half-entry indices fit the index type too. */
+VP_STATIC_ASSERT((unsigned long long)VP_MAX_ADJ * 2ull < (unsigned long long)VP_NONE, search_entries_fit_index);
+VP_STATIC_ASSERT(VP_MAX_ADJ >= 1, search_entries_positive);
 /* The classical counter reaches n(n-1)/2: it must fit uint32_t. */
 VP_STATIC_ASSERT((unsigned long long)VP_MAX_POINTS * (unsigned long long)(VP_MAX_POINTS - 1) / 2ull <=
                      0xFFFFFFFFull,
                  search_evaluations_fit_counter);
 
 /* ---- static helpers ------------------------------------------------------------------------------ */
-static uint32_t vp_words_used(vp_idx_t n);
-static uint32_t vp_last_word_mask(vp_idx_t n);
-static uint32_t *vp_row(vp_adjmat_t *m, vp_idx_t i);
-static const uint32_t *vp_row_const(const vp_adjmat_t *m, vp_idx_t i);
-static uint32_t vp_bit(uint32_t j);
-static uint32_t vp_ctz32(uint32_t x);
-static uint32_t vp_popcount32(uint32_t x);
+static vp_idx_t vp_adj_find(const vp_adjmat_t *m, vp_idx_t i, vp_idx_t j, vp_idx_t *before);
+static void vp_adj_unlink(vp_adjmat_t *m, vp_idx_t row, vp_idx_t h, vp_idx_t before);
+static void vp_adj_free_entry(vp_adjmat_t *m, vp_idx_t k);
 
 static vp_real vp_weight(const vp_vec2_t *pts, vp_idx_t a, vp_idx_t b);
 static vp_real vp_relax_value(vp_real dt, vp_real w);
+static void vp_touch(vp_search_t *s, vp_idx_t v);
 static bool vp_is_labeled(const vp_search_t *s, vp_idx_t v);
 static void vp_label(vp_search_t *s, vp_idx_t v);
 static void vp_search_start(vp_search_t *s, vp_idx_t n, vp_idx_t src);
@@ -42,71 +44,46 @@ static vp_idx_t vp_heap_pop(vp_search_t *s);
 
 static vp_idx_t vp_classical_select(const vp_search_t *s, vp_idx_t n);
 
-/* ---- bits ---------------------------------------------------------------------------------------- */
-static uint32_t vp_words_used(vp_idx_t n)
+/* ---- rows ---------------------------------------------------------------------------------------- */
+/* The half-entry of row i with column j, VP_NONE if (i, j) is infinite; *before its predecessor in the
+ * row (VP_NONE: it is the head). A row holds each column at most once: at most n rounds. */
+static vp_idx_t vp_adj_find(const vp_adjmat_t *m, vp_idx_t i, vp_idx_t j, vp_idx_t *before)
 {
-    return ((uint32_t)n + 31u) / 32u;
-}
-
-/* Mask of the columns [0, n) in the last used word (all ones when n is a multiple of 32). */
-static uint32_t vp_last_word_mask(vp_idx_t n)
-{
-    uint32_t r = (uint32_t)n & 31u;
-    return r == 0u ? 0xFFFFFFFFu : (vp_bit(r) - 1u);
-}
-
-static uint32_t *vp_row(vp_adjmat_t *m, vp_idx_t i)
-{
-    return &m->bits[(size_t)i * (size_t)VP_ROW_WORDS];
-}
-
-static const uint32_t *vp_row_const(const vp_adjmat_t *m, vp_idx_t i)
-{
-    return &m->bits[(size_t)i * (size_t)VP_ROW_WORDS];
-}
-
-static uint32_t vp_bit(uint32_t j)
-{
-    return (uint32_t)1u << (j & 31u);
-}
-
-/* Index of the lowest set bit; x != 0. */
-static uint32_t vp_ctz32(uint32_t x)
-{
-#if (defined(__GNUC__) || defined(__clang__)) && (UINT_MAX >= 0xFFFFFFFFu)
-    return (uint32_t)__builtin_ctz((unsigned int)x);
-#elif (defined(__GNUC__) || defined(__clang__))
-    return (uint32_t)__builtin_ctzl((unsigned long)x);
-#else
-    uint32_t k;
-    for (k = 0u; k < 31u; ++k) {
-        if ((x & vp_bit(k)) != 0u) {
+    vp_idx_t h = m->head[i];
+    vp_idx_t prev = VP_NONE;
+    uint32_t guard;
+    for (guard = 0u; h != VP_NONE && guard < (uint32_t)m->n; ++guard) {
+        if (m->col[h] == j) {
             break;
         }
+        prev = h;
+        h = m->next[h];
     }
-    return k;
-#endif
+    if (h != VP_NONE && m->col[h] != j) {
+        h = VP_NONE; /* a row longer than n: cannot happen (see the invariant above) */
+    }
+    *before = prev;
+    return h;
 }
 
-static uint32_t vp_popcount32(uint32_t x)
+static void vp_adj_unlink(vp_adjmat_t *m, vp_idx_t row, vp_idx_t h, vp_idx_t before)
 {
-#if (defined(__GNUC__) || defined(__clang__)) && (UINT_MAX >= 0xFFFFFFFFu)
-    return (uint32_t)__builtin_popcount((unsigned int)x);
-#elif (defined(__GNUC__) || defined(__clang__))
-    return (uint32_t)__builtin_popcountl((unsigned long)x);
-#else
-    uint32_t c = 0u;
-    uint32_t k;
-    for (k = 0u; k < 32u && x != 0u; ++k) {
-        x &= x - 1u;
-        ++c;
+    if (before == VP_NONE) {
+        m->head[row] = m->next[h];
+    } else {
+        m->next[before] = m->next[h];
     }
-    return c;
-#endif
+}
+
+static void vp_adj_free_entry(vp_adjmat_t *m, vp_idx_t k)
+{
+    m->next[2u * (uint32_t)k] = m->free_head;
+    m->free_head = k;
+    m->n_entries--;
 }
 
 /* ---- search state -------------------------------------------------------------------------------- */
-/* W(a, b) = |p_a - p_b|, only ever computed for a set entry. */
+/* W(a, b) = |p_a - p_b|, only ever computed for a stored entry. */
 static vp_real vp_weight(const vp_vec2_t *pts, vp_idx_t a, vp_idx_t b)
 {
     vp_real dx = pts[b].x - pts[a].x;
@@ -121,39 +98,58 @@ static vp_real vp_relax_value(vp_real dt, vp_real w)
     return d;
 }
 
-static bool vp_is_labeled(const vp_search_t *s, vp_idx_t v)
+/* Give v this search's initial values the first time the search reaches it. */
+static void vp_touch(vp_search_t *s, vp_idx_t v)
 {
-    return (s->labeled[(uint32_t)v / 32u] & vp_bit(v)) != 0u;
-}
-
-static void vp_label(vp_search_t *s, vp_idx_t v)
-{
-    s->labeled[(uint32_t)v / 32u] |= vp_bit(v);
-    s->labeled_count++;
-}
-
-/* Everything infinite and unlabeled over [0, n), src at distance 0, heap empty. */
-static void vp_search_start(vp_search_t *s, vp_idx_t n, vp_idx_t src)
-{
-    uint32_t w;
-    uint32_t v;
-    for (v = 0u; v < n; ++v) {
+    if (s->mark[v] != s->gen) {
+        s->mark[v] = s->gen;
         s->dist[v] = VP_REAL_INF;
         s->prev[v] = VP_NONE;
         s->heap_pos[v] = VP_NONE;
     }
-    for (w = 0u; w < vp_words_used(n); ++w) {
-        s->labeled[w] = 0u;
+}
+
+static bool vp_is_labeled(const vp_search_t *s, vp_idx_t v)
+{
+    return s->mark[v] == s->gen && s->heap_pos[v] == VP_SEARCH_LABELED;
+}
+
+/* v is touched and not in the heap. */
+static void vp_label(vp_search_t *s, vp_idx_t v)
+{
+    s->heap_pos[v] = VP_SEARCH_LABELED;
+    s->labeled_count++;
+}
+
+/* A new generation: every point unreached, src at distance 0, heap empty. The marks of rows new since
+ * the last search are cleared once (they may hold anything); when gen wraps, the marks in use are. */
+static void vp_search_start(vp_search_t *s, vp_idx_t n, vp_idx_t src)
+{
+    uint32_t v;
+    s->gen++;
+    if (s->gen == 0u) {
+        for (v = 0u; v < s->n_marked; ++v) {
+            s->mark[v] = 0u;
+        }
+        s->gen = 1u;
     }
+    for (v = s->n_marked; v < n; ++v) {
+        s->mark[v] = 0u;
+    }
+    if (n > s->n_marked) {
+        s->n_marked = n;
+    }
+    s->n = n;
     s->n_heap = 0;
     s->evaluations = 0u;
     s->labeled_count = 0u;
+    vp_touch(s, src);
     s->dist[src] = VP_REAL(0.0);
 }
 
 /* ---- indexed binary heap ------------------------------------------------------------------------- */
 /* Order (dist, index) lexicographically: the classical search's choice, ties to the lowest index. Only
- * points of finite distance enter the heap. */
+ * touched points of finite distance enter the heap. */
 static bool vp_heap_less(const vp_search_t *s, vp_idx_t a, vp_idx_t b)
 {
     if (s->dist[a] < s->dist[b]) {
@@ -210,7 +206,7 @@ static void vp_heap_sift_down(vp_search_t *s, vp_idx_t pos)
     vp_heap_place(s, pos, v);
 }
 
-/* v's distance just went down (or v just got a finite one): insert it or move it up. */
+/* v (touched) just got a lower distance: insert it or move it up. */
 static void vp_heap_decrease(vp_search_t *s, vp_idx_t v)
 {
     vp_idx_t pos = s->heap_pos[v];
@@ -237,14 +233,15 @@ static vp_idx_t vp_heap_pop(vp_search_t *s)
 }
 
 /* ---- classical selection ------------------------------------------------------------------------- */
-/* The unlabeled point of least distance, the lowest index on ties; VP_NONE if every one is infinite. */
+/* The unlabeled point of least distance, the lowest index on ties; VP_NONE if every one is infinite.
+ * The classical search touches every point when it starts. */
 static vp_idx_t vp_classical_select(const vp_search_t *s, vp_idx_t n)
 {
     vp_idx_t best = VP_NONE;
     vp_real best_d = VP_REAL_INF;
     uint32_t v;
     for (v = 0u; v < n; ++v) {
-        if (!vp_is_labeled(s, (vp_idx_t)v) && s->dist[v] < best_d) {
+        if (s->heap_pos[v] != VP_SEARCH_LABELED && s->dist[v] < best_d) {
             best_d = s->dist[v];
             best = (vp_idx_t)v;
         }
@@ -255,111 +252,153 @@ static vp_idx_t vp_classical_select(const vp_search_t *s, vp_idx_t n)
 /* ---- public: adjacency matrix -------------------------------------------------------------------- */
 void vp_adj_reset(vp_adjmat_t *m, vp_idx_t n)
 {
-    size_t k;
+    uint32_t i;
     VP_ASSERT(m != NULL);
     VP_ASSERT(n <= VP_MAX_POINTS);
-    for (k = 0u; k < (size_t)n * (size_t)VP_ROW_WORDS; ++k) {
-        m->bits[k] = 0u;
+    for (i = 0u; i < n; ++i) {
+        m->head[i] = VP_NONE;
     }
     m->n = n;
+    m->n_slots = 0;
+    m->free_head = VP_NONE;
+    m->n_entries = 0;
 }
 
 void vp_adj_grow(vp_adjmat_t *m, vp_idx_t n)
 {
     uint32_t r;
-    uint32_t w;
     VP_ASSERT(m != NULL);
     VP_ASSERT(n >= m->n && n <= VP_MAX_POINTS);
-    /* Only the new rows are cleared: entries outside [0, m->n)^2 are zero by invariant (a row is
-     * cleared whole when it enters use, entries are set only inside the range, and vp_adj_isolate
-     * clears a row together with its column), so the old rows' new columns are already empty.
-     * Clearing them here too would make growing point by point O(n^2). */
-    /* new rows, whole */
+    /* only the new rows' heads: no row holds a column >= m->n (see the invariant above) */
     for (r = m->n; r < n; ++r) {
-        uint32_t *row = vp_row(m, (vp_idx_t)r);
-        for (w = 0u; w < (uint32_t)VP_ROW_WORDS; ++w) {
-            row[w] = 0u;
-        }
+        m->head[r] = VP_NONE;
     }
     m->n = n;
 }
 
-void vp_adj_set(vp_adjmat_t *m, vp_idx_t i, vp_idx_t j)
+vp_err_t vp_adj_set(vp_adjmat_t *m, vp_idx_t i, vp_idx_t j)
 {
+    vp_idx_t before;
+    vp_idx_t k;
+    uint32_t h;
     VP_ASSERT(m != NULL);
     VP_ASSERT(i < m->n && j < m->n && i != j);
-    vp_row(m, i)[(uint32_t)j / 32u] |= vp_bit(j);
-    vp_row(m, j)[(uint32_t)i / 32u] |= vp_bit(i);
+    if (vp_adj_find(m, i, j, &before) != VP_NONE) {
+        return VP_OK;
+    }
+    if (m->free_head != VP_NONE) {
+        k = m->free_head;
+        m->free_head = m->next[2u * (uint32_t)k];
+    } else if (m->n_slots < VP_MAX_ADJ) {
+        k = m->n_slots++;
+    } else {
+        return VP_ERR_CAPACITY;
+    }
+    h = 2u * (uint32_t)k;
+    m->col[h] = j;
+    m->next[h] = m->head[i];
+    m->head[i] = (vp_idx_t)h;
+    m->col[h + 1u] = i;
+    m->next[h + 1u] = m->head[j];
+    m->head[j] = (vp_idx_t)(h + 1u);
+    m->n_entries++;
+    return VP_OK;
 }
 
 void vp_adj_clear(vp_adjmat_t *m, vp_idx_t i, vp_idx_t j)
 {
+    vp_idx_t before;
+    vp_idx_t h;
+    vp_idx_t mate;
     VP_ASSERT(m != NULL);
     VP_ASSERT(i < m->n && j < m->n && i != j);
-    vp_row(m, i)[(uint32_t)j / 32u] &= ~vp_bit(j);
-    vp_row(m, j)[(uint32_t)i / 32u] &= ~vp_bit(i);
+    h = vp_adj_find(m, i, j, &before);
+    if (h == VP_NONE) {
+        return;
+    }
+    vp_adj_unlink(m, i, h, before);
+    mate = vp_adj_find(m, j, i, &before);
+    VP_ASSERT(mate == (vp_idx_t)(h ^ 1u));
+    if (mate != VP_NONE) {
+        vp_adj_unlink(m, j, mate, before);
+    }
+    vp_adj_free_entry(m, (vp_idx_t)(h / 2u));
 }
 
 void vp_adj_isolate(vp_adjmat_t *m, vp_idx_t i)
 {
-    uint32_t *row;
-    uint32_t w;
+    vp_idx_t h;
+    uint32_t guard;
     VP_ASSERT(m != NULL);
     VP_ASSERT(i < m->n);
-    row = vp_row(m, i);
-    for (w = 0u; w < vp_words_used(m->n); ++w) {
-        uint32_t bits = row[w];
-        uint32_t k;
-        /* one round per set bit: at most 32 */
-        for (k = 0u; k < 32u && bits != 0u; ++k) {
-            uint32_t j = w * 32u + vp_ctz32(bits);
-            bits &= bits - 1u;
-            vp_row(m, (vp_idx_t)j)[(uint32_t)i / 32u] &= ~vp_bit(i);
+    h = m->head[i];
+    /* one round per entry of row i: at most n */
+    for (guard = 0u; h != VP_NONE && guard < (uint32_t)m->n; ++guard) {
+        vp_idx_t nx = m->next[h];
+        vp_idx_t j = m->col[h];
+        vp_idx_t before;
+        vp_idx_t mate = vp_adj_find(m, j, i, &before);
+        VP_ASSERT(mate == (vp_idx_t)(h ^ 1u));
+        if (mate != VP_NONE) {
+            vp_adj_unlink(m, j, mate, before);
         }
-        row[w] = 0u;
+        vp_adj_free_entry(m, (vp_idx_t)(h / 2u));
+        h = nx;
     }
+    m->head[i] = VP_NONE;
 }
 
 bool vp_adj_get(const vp_adjmat_t *m, vp_idx_t i, vp_idx_t j)
 {
+    vp_idx_t before;
     VP_ASSERT(m != NULL);
     VP_ASSERT(i < m->n && j < m->n);
-    return (vp_row_const(m, i)[(uint32_t)j / 32u] & vp_bit(j)) != 0u;
+    return vp_adj_find(m, i, j, &before) != VP_NONE;
 }
 
 vp_idx_t vp_adj_degree(const vp_adjmat_t *m, vp_idx_t i)
 {
-    const uint32_t *row;
-    uint32_t words;
-    uint32_t w;
+    vp_idx_t h;
     uint32_t c = 0u;
     VP_ASSERT(m != NULL);
     VP_ASSERT(i < m->n);
-    row = vp_row_const(m, i);
-    words = vp_words_used(m->n);
-    for (w = 0u; w < words; ++w) {
-        uint32_t bits = row[w];
-        if (w + 1u == words) {
-            bits &= vp_last_word_mask(m->n);
-        }
-        c += vp_popcount32(bits);
+    for (h = m->head[i]; h != VP_NONE && c < (uint32_t)m->n; h = m->next[h]) {
+        c++;
     }
     return (vp_idx_t)c;
 }
 
 /* ---- public: searches ---------------------------------------------------------------------------- */
+void vp_search_init(vp_search_t *s)
+{
+    VP_ASSERT(s != NULL);
+    s->gen = 0u;
+    s->n = 0;
+    s->n_marked = 0;
+    s->n_heap = 0;
+    s->evaluations = 0u;
+    s->labeled_count = 0u;
+}
+
 vp_err_t vp_dijkstra_classical(const vp_adjmat_t *m, const vp_vec2_t *pts, vp_idx_t src, vp_idx_t dst,
                                vp_search_t *s)
 {
     uint32_t round;
+    uint32_t v;
     VP_ASSERT(m != NULL && pts != NULL && s != NULL);
     VP_ASSERT(src < m->n && dst < m->n);
     vp_search_start(s, m->n, src);
+    /* the classical search is O(n^2): it touches every point, and heap[] marks the columns of the row
+     * being expanded (heap[v] == t: entry (t, v) is stored); t is labeled once, so the mark is new */
+    for (v = 0u; v < m->n; ++v) {
+        vp_touch(s, (vp_idx_t)v);
+        s->heap[v] = VP_NONE;
+    }
     /* every round labels one point: at most n rounds */
     for (round = 0u; round < m->n; ++round) {
-        const uint32_t *row;
         vp_real dt;
-        uint32_t v;
+        vp_idx_t h;
+        uint32_t guard;
         vp_idx_t t = vp_classical_select(s, m->n);
         if (t == VP_NONE) {
             break;
@@ -368,15 +407,17 @@ vp_err_t vp_dijkstra_classical(const vp_adjmat_t *m, const vp_vec2_t *pts, vp_id
         if (t == dst) {
             return VP_OK;
         }
-        row = vp_row_const(m, t);
+        for (h = m->head[t], guard = 0u; h != VP_NONE && guard < (uint32_t)m->n; h = m->next[h], ++guard) {
+            s->heap[m->col[h]] = t;
+        }
         dt = s->dist[t];
         for (v = 0u; v < m->n; ++v) {
-            if (vp_is_labeled(s, (vp_idx_t)v)) {
+            if (s->heap_pos[v] == VP_SEARCH_LABELED) {
                 continue;
             }
             s->evaluations++;
-            /* an unset entry is W = infinity: d(t) + inf < d(v) never holds */
-            if ((row[v / 32u] & vp_bit(v)) != 0u) {
+            /* an entry not stored is W = infinity: d(t) + inf < d(v) never holds */
+            if (s->heap[v] == t) {
                 vp_real d = vp_relax_value(dt, vp_weight(pts, t, (vp_idx_t)v));
                 if (d < s->dist[v]) {
                     s->dist[v] = d;
@@ -391,49 +432,68 @@ vp_err_t vp_dijkstra_classical(const vp_adjmat_t *m, const vp_vec2_t *pts, vp_id
 vp_err_t vp_dijkstra_improved(const vp_adjmat_t *m, const vp_vec2_t *pts, vp_idx_t src, vp_idx_t dst,
                               vp_search_t *s)
 {
-    uint32_t words;
-    uint32_t last_mask;
     uint32_t round;
     VP_ASSERT(m != NULL && pts != NULL && s != NULL);
     VP_ASSERT(src < m->n && dst < m->n);
     vp_search_start(s, m->n, src);
-    words = vp_words_used(m->n);
-    last_mask = vp_last_word_mask(m->n);
     vp_heap_decrease(s, src);
     /* every round labels one point: at most n rounds */
     for (round = 0u; round < m->n && s->n_heap > 0u; ++round) {
-        const uint32_t *row;
         vp_real dt;
-        uint32_t w;
+        vp_idx_t h;
+        uint32_t guard;
         vp_idx_t t = vp_heap_pop(s);
         vp_label(s, t);
         if (t == dst) {
             return VP_OK;
         }
-        row = vp_row_const(m, t);
         dt = s->dist[t];
-        for (w = 0u; w < words; ++w) {
-            uint32_t bits = row[w] & ~s->labeled[w];
-            uint32_t k;
-            if (w + 1u == words) {
-                bits &= last_mask;
+        /* one round per stored entry of row t: at most n */
+        for (h = m->head[t], guard = 0u; h != VP_NONE && guard < (uint32_t)m->n; h = m->next[h], ++guard) {
+            vp_idx_t v = m->col[h];
+            vp_real d;
+            vp_touch(s, v);
+            if (s->heap_pos[v] == VP_SEARCH_LABELED) {
+                continue;
             }
-            /* one round per finite unlabeled entry: at most 32 */
-            for (k = 0u; k < 32u && bits != 0u; ++k) {
-                vp_idx_t v = (vp_idx_t)(w * 32u + vp_ctz32(bits));
-                vp_real d;
-                bits &= bits - 1u;
-                s->evaluations++;
-                d = vp_relax_value(dt, vp_weight(pts, t, v));
-                if (d < s->dist[v]) {
-                    s->dist[v] = d;
-                    s->prev[v] = t;
-                    vp_heap_decrease(s, v);
-                }
+            s->evaluations++;
+            d = vp_relax_value(dt, vp_weight(pts, t, v));
+            if (d < s->dist[v]) {
+                s->dist[v] = d;
+                s->prev[v] = t;
+                vp_heap_decrease(s, v);
             }
         }
     }
     return VP_ERR_NO_PATH;
+}
+
+vp_err_t vp_search_run(vp_search_kind_t kind, const vp_adjmat_t *m, const vp_vec2_t *pts, vp_idx_t src,
+                       vp_idx_t dst, vp_search_t *s)
+{
+    if (kind == VP_SEARCH_CLASSICAL) {
+        return vp_dijkstra_classical(m, pts, src, dst, s);
+    }
+    VP_ASSERT(kind == VP_SEARCH_IMPROVED);
+    return vp_dijkstra_improved(m, pts, src, dst, s);
+}
+
+bool vp_search_labeled(const vp_search_t *s, vp_idx_t v)
+{
+    VP_ASSERT(s != NULL && v < s->n);
+    return vp_is_labeled(s, v);
+}
+
+vp_real vp_search_dist(const vp_search_t *s, vp_idx_t v)
+{
+    VP_ASSERT(s != NULL && v < s->n);
+    return s->mark[v] == s->gen ? s->dist[v] : VP_REAL_INF;
+}
+
+vp_idx_t vp_search_prev(const vp_search_t *s, vp_idx_t v)
+{
+    VP_ASSERT(s != NULL && v < s->n);
+    return s->mark[v] == s->gen ? s->prev[v] : VP_NONE;
 }
 
 vp_err_t vp_search_path(const vp_search_t *s, vp_idx_t src, vp_idx_t dst, vp_idx_t *out, vp_idx_t cap,
@@ -446,10 +506,10 @@ vp_err_t vp_search_path(const vp_search_t *s, vp_idx_t src, vp_idx_t dst, vp_idx
     VP_ASSERT(out != NULL || cap == 0u);
     VP_ASSERT(src < VP_MAX_POINTS && dst < VP_MAX_POINTS);
     *count = 0;
-    if (!vp_is_labeled(s, dst)) {
+    if (dst >= s->n || !vp_is_labeled(s, dst)) {
         return VP_ERR_NO_PATH;
     }
-    /* walk back to src: a path has at most VP_MAX_POINTS points */
+    /* walk back to src over labeled points (their prev is this search's): at most VP_MAX_POINTS */
     while (v != src) {
         v = s->prev[v];
         if (v == VP_NONE || len >= VP_MAX_POINTS) {

@@ -568,9 +568,12 @@ static void test_plan_keeps_map(void **state)
     assert_int_equal(before.n_pts, g_planner.rm.n_pts);
     assert_int_equal(before.n_edges, g_planner.rm.n_edges);
     assert_memory_equal(before.edge, g_planner.rm.edge, sizeof(vp_redge_t) * before.n_edges);
+    assert_int_equal(before.adj.n_entries, g_planner.rm.adj.n_entries);
     for (i = 0; i < before.n_pts; ++i) {
-        assert_memory_equal(&before.adj.bits[(size_t)i * VP_ROW_WORDS], &g_planner.rm.adj.bits[(size_t)i * VP_ROW_WORDS],
-                            sizeof(uint32_t) * VP_ROW_WORDS);
+        vp_idx_t j;
+        for (j = 0; j < before.n_pts; ++j) {
+            assert_int_equal(vp_adj_get(&before.adj, i, j), vp_adj_get(&g_planner.rm.adj, i, j));
+        }
     }
 }
 

@@ -1,6 +1,7 @@
-/* test_search.c — the bit adjacency matrix and the two Dijkstra searches (lib/src/vp_search.c).
+/* test_search.c — the sparse adjacency matrix and the two Dijkstra searches (lib/src/vp_search.c).
  *
- * The matrix is checked against a byte-per-entry model; the searches against Bellman-Ford in double over
+ * The matrix (incidence lists over a pool of VP_MAX_ADJ entries) is checked against a byte-per-entry
+ * model; the searches against Bellman-Ford in double over
  * the test's own edge list, on random graphs up to VP_MAX_POINTS points. The classical and the improved
  * search must agree bit for bit (dist, prev, labeled set, path) and their counters must follow exactly
  * from the labeled set: classical = sum of (n - k) over the expanded rounds, improved = edges touching an
@@ -58,7 +59,21 @@ static int close_to(double got, double want)
 
 static int labeled(const vp_search_t *s, int v)
 {
-    return (int)((s->labeled[v / 32] >> (v % 32)) & 1u);
+    return (int)vp_search_labeled(s, (vp_idx_t)v);
+}
+
+/* Edges a random graph may have: the matrix holds VP_MAX_ADJ entries. */
+static size_t edge_room(void)
+{
+    return (size_t)VP_MAX_ADJ < MAX_EDGES ? (size_t)VP_MAX_ADJ : MAX_EDGES;
+}
+
+/* An edge probability of at most p that keeps the expected edges of n points well inside the room. */
+static double fit_probability(double p, int n)
+{
+    double pairs = 0.5 * (double)n * (double)(n - 1);
+    double lim = pairs > 0.0 ? 0.8 * (double)edge_room() / pairs : 1.0;
+    return p < lim ? p : lim;
 }
 
 /* Start a graph of n points and no edges, in the matrix and in the model. */
@@ -73,14 +88,14 @@ static void graph_begin(int n)
 
 static void graph_add(int a, int b)
 {
-    if (a == b || g_model[a][b]) {
+    if (a == b || g_model[a][b] || g_n_edges >= edge_room()) {
         return;
     }
     g_model[a][b] = g_model[b][a] = 1;
     g_edges[g_n_edges].a = (vp_idx_t)a;
     g_edges[g_n_edges].b = (vp_idx_t)b;
     g_n_edges++;
-    vp_adj_set(&g_m, (vp_idx_t)a, (vp_idx_t)b);
+    assert_int_equal(vp_adj_set(&g_m, (vp_idx_t)a, (vp_idx_t)b), VP_OK);
 }
 
 static void random_points(int n, double size)
@@ -150,9 +165,12 @@ static run_t check_search(int src, int dst)
     r.err = ec;
 
     /* the same labeling, bit for bit */
-    assert_memory_equal(g_sc.dist, g_si.dist, (size_t)n * sizeof(vp_real));
-    assert_memory_equal(g_sc.prev, g_si.prev, (size_t)n * sizeof(vp_idx_t));
-    assert_memory_equal(g_sc.labeled, g_si.labeled, (size_t)((n + 31) / 32) * sizeof(uint32_t));
+    for (int v = 0; v < n; v++) {
+        vp_real dc = vp_search_dist(&g_sc, (vp_idx_t)v), di = vp_search_dist(&g_si, (vp_idx_t)v);
+        assert_memory_equal(&dc, &di, sizeof(vp_real));
+        assert_int_equal(vp_search_prev(&g_sc, (vp_idx_t)v), vp_search_prev(&g_si, (vp_idx_t)v));
+        assert_int_equal(labeled(&g_sc, v), labeled(&g_si, v));
+    }
     assert_int_equal(g_sc.labeled_count, g_si.labeled_count);
     assert_true(g_si.evaluations <= g_sc.evaluations);
     r.classical = g_sc.evaluations;
@@ -200,14 +218,16 @@ static run_t check_search(int src, int dst)
 
     assert_int_equal(ec, VP_OK);
     assert_int_equal(pc, VP_OK);
-    assert_true(close_to((double)g_sc.dist[dst], g_ref[dst]));
+    vp_real d_dst = vp_search_dist(&g_sc, (vp_idx_t)dst);
+    assert_true(close_to((double)d_dst, g_ref[dst]));
     /* Dijkstra's invariant: labeled points are final and no nearer than dst's label */
     for (int v = 0; v < n; v++) {
+        vp_real dv = vp_search_dist(&g_sc, (vp_idx_t)v);
         if (labeled(&g_sc, v)) {
-            assert_true(g_sc.dist[v] <= g_sc.dist[dst]);
-            assert_true(close_to((double)g_sc.dist[v], g_ref[v]));
+            assert_true(dv <= d_dst);
+            assert_true(close_to((double)dv, g_ref[v]));
         } else {
-            assert_true(!(g_sc.dist[v] < g_sc.dist[dst]));
+            assert_true(!(dv < d_dst));
         }
     }
     /* the path: src..dst, simple, along set entries, as long as the shortest distance */
@@ -244,7 +264,7 @@ static int random_graph(int kind, int n)
     case G_SPARSE: { /* few random edges: usually several components */
         random_points(n, 100.0);
         graph_begin(n);
-        int e = rand_int(0, 2 * n);
+        int e = rand_int(0, 2 * n < (int)edge_room() ? 2 * n : (int)edge_room());
         for (int k = 0; k < e; k++) {
             graph_add(rand_int(0, n - 1), rand_int(0, n - 1));
         }
@@ -257,7 +277,7 @@ static int random_graph(int kind, int n)
             g_pts[rand_int(0, n - 1)] = g_pts[rand_int(0, n - 1)];
         }
         graph_begin(n);
-        double p = vp_test_uniform(0.05, 0.9);
+        double p = fit_probability(vp_test_uniform(0.05, 0.9), n);
         for (int a = 0; a < n; a++) {
             for (int b = a + 1; b < n; b++) {
                 if (vp_test_uniform(0.0, 1.0) < p) {
@@ -284,6 +304,11 @@ static int random_graph(int kind, int n)
         random_points(n, 100.0);
         graph_begin(n);
         double r = vp_test_uniform(0.8, 2.5) * 100.0 / sqrt((double)n);
+        /* about pi r^2 / 100^2 of the pairs are joined: keep them inside the room */
+        double rmax = 100.0 * sqrt(fit_probability(1.0, n) / 3.3);
+        if (r > rmax) {
+            r = rmax;
+        }
         for (int a = 0; a < n; a++) {
             for (int b = a + 1; b < n; b++) {
                 if (pdist(a, b) < r) {
@@ -306,6 +331,9 @@ static int random_graph(int kind, int n)
         }
         graph_begin(n);
         double keep = vp_test_uniform(0.6, 1.0);
+        if (2.0 * n * keep > 0.9 * (double)edge_room()) {
+            keep = 0.9 * (double)edge_room() / (2.0 * n);
+        }
         for (int k = 0; k < n; k++) {
             if (k % side + 1 < side && vp_test_uniform(0.0, 1.0) < keep) {
                 graph_add(g_perm[k], g_perm[k + 1]);
@@ -413,9 +441,14 @@ static void test_counters_complete_graph(void **state)
 {
     (void)state;
     reseed(3);
-    static const int sizes[] = {2, 3, 31, 32, 33, 100};
+    int sizes[] = {2, 3, 31, 32, 33, 100};
+    /* the largest complete graph the matrix holds, if smaller than 100 points */
+    int n_full = 2;
+    while ((size_t)(n_full + 1) * (size_t)n_full / 2u <= edge_room() && n_full < N_MAX) {
+        n_full++;
+    }
     for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
-        int n = sizes[k];
+        int n = sizes[k] < n_full ? sizes[k] : n_full;
         /* points on a line: the last one is farthest from the first */
         for (int v = 0; v < n; v++) {
             g_pts[v].x = (vp_real)v;
@@ -428,6 +461,7 @@ static void test_counters_complete_graph(void **state)
             }
         }
         reference(n, 0);
+        assert_int_equal(g_n_edges, (size_t)(n * (n - 1) / 2));
         run_t r = check_search(0, n - 1);
         uint32_t full = (uint32_t)(n * (n - 1) / 2);
         assert_int_equal(r.classical, full);
@@ -571,9 +605,11 @@ static void test_unreachable(void **state)
 static void test_src_equals_dst(void **state)
 {
     (void)state;
-    /* stale state from an earlier search must not matter */
+    /* stale state must not matter: arrays full of garbage, only vp_search_init called */
     memset(&g_sc, 0xA5, sizeof g_sc);
     memset(&g_si, 0x5A, sizeof g_si);
+    vp_search_init(&g_sc);
+    vp_search_init(&g_si);
     static const double p[5][2] = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {0, 1}};
     for (int v = 0; v < 5; v++) {
         g_pts[v].x = (vp_real)p[v][0];
@@ -592,7 +628,7 @@ static void test_src_equals_dst(void **state)
     assert_int_equal(r.labeled, 1);
     assert_int_equal(r.path_n, 1);
     assert_int_equal(g_path_c[0], 2);
-    assert_true(g_sc.dist[2] == VP_REAL(0.0));
+    assert_true(vp_search_dist(&g_sc, 2) == VP_REAL(0.0));
 
     vp_idx_t cnt = 9;
     assert_int_equal(vp_search_path(&g_sc, 2, 2, g_path_c, 0, &cnt), VP_ERR_CAPACITY);
@@ -692,7 +728,7 @@ static void test_path_tentative_point(void **state)
     run_t r = check_search(0, 1);
     assert_int_equal(r.err, VP_OK);
     assert_int_equal(r.labeled, 2);
-    assert_true(g_sc.dist[2] == VP_REAL(5.0)); /* relaxed from 0, never labeled */
+    assert_true(vp_search_dist(&g_sc, 2) == VP_REAL(5.0)); /* relaxed from 0, never labeled */
     vp_idx_t cnt = 4;
     assert_int_equal(vp_search_path(&g_sc, 0, 2, g_path_c, VP_MAX_POINTS, &cnt), VP_ERR_NO_PATH);
     assert_int_equal(vp_search_path(&g_si, 0, 2, g_path_i, VP_MAX_POINTS, &cnt), VP_ERR_NO_PATH);
@@ -754,6 +790,7 @@ static void test_path_capacity(void **state)
 static void check_matrix(void)
 {
     int n = g_m.n;
+    size_t entries = 0;
     for (int i = 0; i < n; i++) {
         int deg = 0;
         for (int j = 0; j < n; j++) {
@@ -761,7 +798,9 @@ static void check_matrix(void)
             deg += g_model[i][j];
         }
         assert_int_equal(vp_adj_degree(&g_m, (vp_idx_t)i), deg);
+        entries += (size_t)deg;
     }
+    assert_int_equal(g_m.n_entries, entries / 2u);
 }
 
 static void model_clear(int n)
@@ -771,13 +810,20 @@ static void model_clear(int n)
     }
 }
 
+static void set_both(int i, int j)
+{
+    assert_int_equal(vp_adj_set(&g_m, (vp_idx_t)i, (vp_idx_t)j), VP_OK);
+    g_model[i][j] = g_model[j][i] = 1;
+}
+
 static void test_adj_capacity_0(void **state)
 {
     (void)state;
     memset(&g_m, 0xFF, sizeof g_m);
     vp_adj_reset(&g_m, 0);
     assert_int_equal(g_m.n, 0);
-    assert_int_equal(g_m.bits[0], 0xFFFFFFFFu); /* rows not in use are not touched */
+    assert_int_equal(g_m.n_entries, 0);
+    assert_int_equal(g_m.head[0], VP_NONE); /* 0xFF.. is VP_NONE anyway: see reset_rows_in_use */
     vp_adj_grow(&g_m, 0);
     assert_int_equal(g_m.n, 0);
     vp_adj_grow(&g_m, 1);
@@ -789,46 +835,62 @@ static void test_adj_capacity_0(void **state)
 static void test_adj_capacity_1(void **state)
 {
     (void)state;
-    memset(&g_m, 0xFF, sizeof g_m);
+    memset(&g_m, 0x5A, sizeof g_m);
     vp_adj_reset(&g_m, 1);
     assert_int_equal(g_m.n, 1);
     assert_false(vp_adj_get(&g_m, 0, 0));
     assert_int_equal(vp_adj_degree(&g_m, 0), 0);
     vp_adj_isolate(&g_m, 0);
     assert_int_equal(vp_adj_degree(&g_m, 0), 0);
-    assert_int_equal(g_m.bits[VP_ROW_WORDS], 0xFFFFFFFFu); /* row 1 untouched */
+    assert_int_equal(g_m.head[1], (vp_idx_t)0x5A5A5A5Au); /* row 1 untouched */
     vp_adj_grow(&g_m, 2);
     assert_false(vp_adj_get(&g_m, 0, 1));
     assert_false(vp_adj_get(&g_m, 1, 0));
-    vp_adj_set(&g_m, 1, 0);
+    assert_int_equal(vp_adj_set(&g_m, 1, 0), VP_OK);
     assert_true(vp_adj_get(&g_m, 0, 1));
     assert_int_equal(vp_adj_degree(&g_m, 0), 1);
     assert_int_equal(vp_adj_degree(&g_m, 1), 1);
     vp_adj_clear(&g_m, 0, 1);
     assert_false(vp_adj_get(&g_m, 1, 0));
     assert_int_equal(vp_adj_degree(&g_m, 1), 0);
+    assert_int_equal(g_m.n_entries, 0);
 }
 
+/* Work sized by use: reset and grow write the heads of the rows in use and nothing else (no row is
+ * cleared across its width, the entry pool is not touched). */
 static void test_adj_reset_rows_in_use(void **state)
 {
     (void)state;
-    memset(&g_m, 0xFF, sizeof g_m);
+    memset(&g_m, 0x5A, sizeof g_m);
     vp_adj_reset(&g_m, 40);
-    for (size_t k = 0; k < (size_t)40 * VP_ROW_WORDS; k++) {
-        assert_int_equal(g_m.bits[k], 0u);
+    for (int k = 0; k < 40; k++) {
+        assert_int_equal(g_m.head[k], VP_NONE);
     }
-    for (size_t k = (size_t)40 * VP_ROW_WORDS; k < (size_t)41 * VP_ROW_WORDS; k++) {
-        assert_int_equal(g_m.bits[k], 0xFFFFFFFFu);
+    for (int k = 40; k < N_MAX; k++) {
+        assert_int_equal(g_m.head[k], (vp_idx_t)0x5A5A5A5Au);
+    }
+    for (size_t k = 0; k < 2u * (size_t)VP_MAX_ADJ; k++) {
+        assert_int_equal(g_m.col[k], (vp_idx_t)0x5A5A5A5Au);
+        assert_int_equal(g_m.next[k], (vp_idx_t)0x5A5A5A5Au);
     }
     model_clear(40);
     check_matrix();
-    vp_adj_reset(&g_m, VP_MAX_POINTS);
-    for (size_t k = 0; k < sizeof g_m.bits / sizeof g_m.bits[0]; k++) {
-        assert_int_equal(g_m.bits[k], 0u);
+    vp_adj_grow(&g_m, 41);
+    assert_int_equal(g_m.head[40], VP_NONE);
+    if (N_MAX > 41) {
+        assert_int_equal(g_m.head[41], (vp_idx_t)0x5A5A5A5Au);
     }
+    set_both(40, 3);
+    /* entry 0 of the pool, nothing beyond it */
+    assert_int_equal(g_m.col[2], (vp_idx_t)0x5A5A5A5Au);
+    vp_adj_reset(&g_m, VP_MAX_POINTS);
+    for (int k = 0; k < N_MAX; k++) {
+        assert_int_equal(g_m.head[k], VP_NONE);
+    }
+    assert_int_equal(g_m.n_entries, 0);
 }
 
-/* Entries at the word boundaries and in the last row and column of a full matrix. */
+/* Entries in the first and last rows and columns of a full-size matrix, set twice, cleared, isolated. */
 static void test_adj_word_boundaries_at_max(void **state)
 {
     (void)state;
@@ -842,17 +904,18 @@ static void test_adj_word_boundaries_at_max(void **state)
     vp_adj_reset(&g_m, VP_MAX_POINTS);
     model_clear(N_MAX);
     for (size_t k = 0; k < n_pairs; k++) {
-        vp_adj_set(&g_m, (vp_idx_t)pairs[k][0], (vp_idx_t)pairs[k][1]);
-        g_model[pairs[k][0]][pairs[k][1]] = g_model[pairs[k][1]][pairs[k][0]] = 1;
+        set_both(pairs[k][0], pairs[k][1]);
     }
-    vp_adj_set(&g_m, 0, 32); /* setting twice changes nothing */
+    assert_int_equal(vp_adj_set(&g_m, 0, 32), VP_OK); /* setting twice changes nothing */
+    assert_int_equal(vp_adj_set(&g_m, 32, 0), VP_OK);
+    assert_int_equal(g_m.n_entries, n_pairs);
     check_matrix();
     assert_int_equal(vp_adj_degree(&g_m, (vp_idx_t)L), 6);
     assert_int_equal(vp_adj_degree(&g_m, 32), 5);
 
     vp_adj_clear(&g_m, 33, 0);
     vp_adj_clear(&g_m, (vp_idx_t)L, (vp_idx_t)(L - 31));
-    vp_adj_clear(&g_m, 5, 6); /* clearing an unset entry changes nothing */
+    vp_adj_clear(&g_m, 5, 6); /* clearing an infinite entry changes nothing */
     g_model[0][33] = g_model[33][0] = 0;
     g_model[L][L - 31] = g_model[L - 31][L] = 0;
     check_matrix();
@@ -870,35 +933,68 @@ static void test_adj_word_boundaries_at_max(void **state)
 static void test_adj_grow(void **state)
 {
     (void)state;
-    memset(&g_m, 0xFF, sizeof g_m);
+    memset(&g_m, 0x11, sizeof g_m);
     vp_adj_reset(&g_m, 10);
     model_clear(N_MAX);
-    vp_adj_set(&g_m, 0, 9);
-    vp_adj_set(&g_m, 3, 4);
-    g_model[0][9] = g_model[9][0] = g_model[3][4] = g_model[4][3] = 1;
-    vp_adj_grow(&g_m, 33); /* rows 10..32 were 0xFF */
+    set_both(0, 9);
+    set_both(3, 4);
+    vp_adj_grow(&g_m, 33); /* rows 10..32 were garbage */
     assert_int_equal(g_m.n, 33);
     check_matrix();
-    vp_adj_set(&g_m, 32, 0);
-    vp_adj_set(&g_m, 9, 31);
-    g_model[32][0] = g_model[0][32] = g_model[9][31] = g_model[31][9] = 1;
+    set_both(32, 0);
+    set_both(9, 31);
     vp_adj_grow(&g_m, 33); /* same size: nothing changes */
     check_matrix();
     vp_adj_grow(&g_m, 64);
     check_matrix();
     vp_adj_grow(&g_m, VP_MAX_POINTS);
     check_matrix();
-    vp_adj_set(&g_m, (vp_idx_t)(N_MAX - 1), 32);
-    g_model[N_MAX - 1][32] = g_model[32][N_MAX - 1] = 1;
+    set_both(N_MAX - 1, 32);
     check_matrix();
 }
 
-/* Random operations against the model, at sizes small and full. */
+/* The pool full: set refuses a new entry and changes nothing; an existing one is still "set"; a
+ * cleared or isolated entry's slot is taken again. */
+static void test_adj_pool_full(void **state)
+{
+    (void)state;
+    memset(&g_m, 0x77, sizeof g_m);
+    vp_adj_reset(&g_m, VP_MAX_POINTS);
+    model_clear(N_MAX);
+    size_t k = 0;
+    for (int a = 0; a < N_MAX && k < (size_t)VP_MAX_ADJ; a++) {
+        for (int b = a + 1; b < N_MAX && k < (size_t)VP_MAX_ADJ; b++) {
+            set_both(a, b);
+            k++;
+        }
+    }
+    assert_int_equal(k, (size_t)VP_MAX_ADJ); /* the points have more pairs than the pool entries */
+    assert_int_equal(g_m.n_entries, VP_MAX_ADJ);
+    int x = N_MAX - 2, y = N_MAX - 1; /* not set: the pairs above start from the low indices */
+    assert_false(vp_adj_get(&g_m, (vp_idx_t)x, (vp_idx_t)y));
+    assert_int_equal(vp_adj_set(&g_m, (vp_idx_t)x, (vp_idx_t)y), VP_ERR_CAPACITY);
+    assert_false(vp_adj_get(&g_m, (vp_idx_t)x, (vp_idx_t)y));
+    assert_int_equal(vp_adj_set(&g_m, 0, 1), VP_OK); /* already set: no entry needed */
+    check_matrix();
+    vp_adj_clear(&g_m, 1, 0);
+    g_model[0][1] = g_model[1][0] = 0;
+    set_both(x, y);
+    assert_int_equal(vp_adj_set(&g_m, 0, 1), VP_ERR_CAPACITY);
+    vp_adj_isolate(&g_m, 0);
+    for (int j = 0; j < N_MAX; j++) {
+        g_model[0][j] = g_model[j][0] = 0;
+    }
+    set_both(0, 1);
+    check_matrix();
+}
+
+/* Random operations against the model, at sizes small and full, the pool filling up at times. */
 static void test_adj_random_model(void **state)
 {
     (void)state;
     reseed(5);
     int iters = vp_test_iters(40);
+    int refused = 0;
     for (int it = 0; it < iters; it++) {
         int n = (it % 8 == 3) ? rand_int(N_MAX - 40, N_MAX) : rand_int(0, 100);
         memset(&g_m, (it & 1) ? 0xFF : 0x00, sizeof g_m);
@@ -927,8 +1023,15 @@ static void test_adj_random_model(void **state)
             } else if (i == j) {
                 assert_false(vp_adj_get(&g_m, (vp_idx_t)i, (vp_idx_t)j));
             } else if (op < 70) {
-                vp_adj_set(&g_m, (vp_idx_t)i, (vp_idx_t)j);
-                g_model[i][j] = g_model[j][i] = 1;
+                vp_err_t e = vp_adj_set(&g_m, (vp_idx_t)i, (vp_idx_t)j);
+                if (e == VP_OK) {
+                    g_model[i][j] = g_model[j][i] = 1;
+                } else {
+                    assert_int_equal(e, VP_ERR_CAPACITY);
+                    assert_int_equal(g_m.n_entries, VP_MAX_ADJ);
+                    assert_false(g_model[i][j]);
+                    refused++;
+                }
             } else if (op < 90) {
                 vp_adj_clear(&g_m, (vp_idx_t)i, (vp_idx_t)j);
                 g_model[i][j] = g_model[j][i] = 0;
@@ -943,6 +1046,80 @@ static void test_adj_random_model(void **state)
         }
         check_matrix();
     }
+    print_message("# %d sets refused on a full pool\n", refused);
+}
+
+/* ---- search state sized by use ------------------------------------------------------------------- */
+
+/* The improved search writes only the points it reaches: on a big matrix, a search inside a small
+ * component leaves every other point's state as it was (here: garbage). */
+static void test_search_touches_only_reached(void **state)
+{
+    (void)state;
+    reseed(7);
+    random_points(N_MAX, 100.0);
+    graph_begin(N_MAX);
+    graph_add(3, 4);
+    graph_add(4, 5);
+    graph_add(5, 3);
+    graph_add(N_MAX - 1, N_MAX - 2);
+    memset(&g_si, 0x6B, sizeof g_si);
+    vp_search_init(&g_si);
+    reference(N_MAX, 3);
+    assert_int_equal(vp_dijkstra_improved(&g_m, g_pts, 3, (vp_idx_t)(N_MAX - 1), &g_si), VP_ERR_NO_PATH);
+    assert_int_equal(g_si.labeled_count, 3);
+    assert_int_equal(g_si.evaluations, 3);
+    /* the second search: the marks are valid now, so it writes only the reached points' marks */
+    memset(g_si.dist, 0x6B, sizeof g_si.dist);
+    memset(g_si.mark, 0x00, sizeof g_si.mark[0] * 3u); /* 0..2: older generations */
+    uint16_t gen_before = g_si.gen;
+    assert_int_equal(vp_dijkstra_improved(&g_m, g_pts, 5, 4, &g_si), VP_OK);
+    assert_int_equal(g_si.gen, (uint16_t)(gen_before + 1u));
+    int touched = 0;
+    unsigned char garbage[sizeof(vp_real)];
+    memset(garbage, 0x6B, sizeof garbage);
+    for (int v = 0; v < N_MAX; v++) {
+        if (g_si.mark[v] == g_si.gen) {
+            touched++;
+            assert_true(v == 3 || v == 4 || v == 5);
+        } else {
+            assert_memory_equal(&g_si.dist[v], garbage, sizeof garbage);
+            assert_true(isinf((double)vp_search_dist(&g_si, (vp_idx_t)v)));
+            assert_int_equal(vp_search_prev(&g_si, (vp_idx_t)v), VP_NONE);
+            assert_false(vp_search_labeled(&g_si, (vp_idx_t)v));
+        }
+    }
+    assert_int_equal(touched, 3);
+    assert_true(vp_search_labeled(&g_si, 4) && vp_search_labeled(&g_si, 5));
+    assert_int_equal(vp_search_prev(&g_si, 4), 5);
+}
+
+/* The generation counter wraps after 65535 searches: the marks are cleared then, so a point marked
+ * long ago with the generation that comes round again is not taken for a reached one. */
+static void test_search_generation_wrap(void **state)
+{
+    (void)state;
+    reseed(8);
+    int n = random_graph(G_TREE_PLUS, 200);
+    vp_search_init(&g_sc);
+    vp_search_init(&g_si);
+    reference(n, 0);
+    (void)check_search(0, n - 1);
+    /* as if 65534 searches had run since then: every mark still says generation 1 */
+    g_si.gen = 0xFFFFu;
+    for (int v = 0; v < n; v++) {
+        g_si.mark[v] = 1u;
+        g_si.dist[v] = VP_REAL(0.0); /* would be taken for distance 0 */
+        g_si.heap_pos[v] = VP_SEARCH_LABELED;
+    }
+    int src = rand_int(0, n - 1), dst = rand_int(0, n - 1);
+    reference(n, src);
+    run_t r = check_search(src, dst); /* g_si: generation 0xFFFF -> wraps to 1 */
+    assert_int_equal(g_si.gen, 1u);
+    assert_int_equal(r.err, VP_OK);
+    reference(n, dst);
+    r = check_search(dst, src); /* and once more after the wrap */
+    assert_int_equal(g_si.gen, 2u);
 }
 
 int main(void)
@@ -953,6 +1130,7 @@ int main(void)
         cmocka_unit_test(test_adj_reset_rows_in_use),
         cmocka_unit_test(test_adj_word_boundaries_at_max),
         cmocka_unit_test(test_adj_grow),
+        cmocka_unit_test(test_adj_pool_full),
         cmocka_unit_test(test_adj_random_model),
         cmocka_unit_test(test_src_equals_dst),
         cmocka_unit_test(test_ties_square),
@@ -963,7 +1141,11 @@ int main(void)
         cmocka_unit_test(test_counters_complete_graph),
         cmocka_unit_test(test_counters_full_exploration),
         cmocka_unit_test(test_random_graphs_vs_bellman_ford),
+        cmocka_unit_test(test_search_touches_only_reached),
+        cmocka_unit_test(test_search_generation_wrap),
     };
     (void)vp_test_seed();
+    vp_search_init(&g_sc);
+    vp_search_init(&g_si);
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -54,10 +54,7 @@ typedef enum {
     VP_DIAGRAM_VORONOI = 1 /* the paper: Voronoi diagram of the centres of merged inflated circles */
 } vp_diagram_t;
 
-typedef enum {
-    VP_SEARCH_IMPROVED = 0, /* the paper's improved Dijkstra: infinite entries never evaluated */
-    VP_SEARCH_CLASSICAL = 1 /* the classical Dijkstra: every unlabeled entry evaluated each round */
-} vp_search_kind_t;
+/* vp_search_kind_t (which Dijkstra) is in vp_search.h. */
 
 typedef struct {
     vp_vec2_t ws_min, ws_max; /* workspace rectangle, ws_min < ws_max on both axes */

@@ -79,14 +79,20 @@ typedef double vp_real;
 #define VP_MAX_TRIANGLES (2 * VP_MAX_GENERATORS + 2)
 #endif
 /* Roadmap path points (Voronoi vertices, cut and boundary points, start, goal, midpoints).
- * RAM: VP_MAX_POINTS * (3*R + 1 + 5*I) + VP_MAX_POINTS * 4*ceil(VP_MAX_POINTS/32)
- *      (point, kind, free list, search state, route; then the bit matrix) */
+ * RAM: VP_MAX_POINTS * (3*R + 3 + 6*I)
+ *      (point, kind, free list, search state with its 2-byte generation mark, route, matrix row head) */
 #ifndef VP_MAX_POINTS
 #define VP_MAX_POINTS (7 * VP_MAX_GENERATORS / 2 + 24)
 #endif
 /* Roadmap edges (pieces of Voronoi edges and of the workspace boundary). RAM: VP_MAX_EDGES * 5*I */
 #ifndef VP_MAX_EDGES
 #define VP_MAX_EDGES (4 * VP_MAX_GENERATORS + 32)
+#endif
+/* Finite entries of the adjacency matrix (vp_search.h): each is a pair of half-entries in the incidence
+ * lists of its two points. The roadmap sets one entry per live edge slot at most, so VP_MAX_EDGES is
+ * enough. RAM: VP_MAX_ADJ * 4*I */
+#ifndef VP_MAX_ADJ
+#define VP_MAX_ADJ VP_MAX_EDGES
 #endif
 /* Points of one returned path. RAM: VP_MAX_PATH * 2*R (inside vp_path_t, owned by the caller) */
 #ifndef VP_MAX_PATH
@@ -106,8 +112,8 @@ typedef double vp_real;
 
 /* ---- index type ------------------------------------------------------------------------------ */
 /* vp_idx_t follows the largest capacity; VP_NONE is its largest value and never a valid index. */
-#if (VP_MAX_POINTS < 65535) && (VP_MAX_TRIANGLES < 65535) && (VP_MAX_EDGES < 65535) && \
-    (VP_MAX_OBSTACLES < 65535) && (VP_MAX_CUTS < 65535)
+#if (VP_MAX_POINTS < 65534) && (VP_MAX_TRIANGLES < 65535) && (VP_MAX_EDGES < 65535) && \
+    (VP_MAX_OBSTACLES < 65535) && (VP_MAX_CUTS < 65535) && (2 * VP_MAX_ADJ < 65535)
 typedef uint16_t vp_idx_t;
 #define VP_NONE ((vp_idx_t)0xFFFFu)
 #else
