@@ -15,6 +15,11 @@
  * the first adds and after removing 20 of the map's own obstacles).
  * --write-scenario writes the map of size N as a voroplan-scenario/1 file instead (used by the
  * 10,000-obstacle CLI test) and exits.
+ * cold_warm (first): on the first size and mode, before anything else in the process touches the
+ * planner, the cold build and plan (the first in the process: page faults of the static planner
+ * included) against warm ones (median of 5 builds / of the plans after the first), and the resident
+ * memory (VmRSS, VmHWM of /proc/self/status) after them. Every run also reports VmRSS/VmHWM after it.
+ * For a cold figure at another size, run --sizes N alone (one process per size).
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -161,6 +166,88 @@ static vp_vec2_t free_point(const map_t *m)
     return q;
 }
 
+/* ---- memory and cold/warm ---------------------------------------------------------------------- */
+
+/* VmRSS and VmHWM of this process in KiB (-1 where /proc/self/status does not say). */
+static void rss_kib(long *rss, long *hwm)
+{
+    FILE *f = fopen("/proc/self/status", "r");
+    char line[256];
+    *rss = *hwm = -1;
+    if (f == NULL) {
+        return;
+    }
+    while (fgets(line, sizeof line, f) != NULL) {
+        if (strncmp(line, "VmRSS:", 6) == 0) {
+            *rss = strtol(line + 6, NULL, 10);
+        } else if (strncmp(line, "VmHWM:", 6) == 0) {
+            *hwm = strtol(line + 6, NULL, 10);
+        }
+    }
+    fclose(f);
+}
+
+static void print_rss(const char *prefix)
+{
+    long rss, hwm;
+    rss_kib(&rss, &hwm);
+    printf("\"%srss_kib\":%ld,\"%shwm_kib\":%ld", prefix, rss, prefix, hwm);
+}
+
+/* The first build and plan of the process (cold) against warm ones, on map m in mode d. Must run before
+ * anything else uses g_planner. */
+static void bench_cold_warm(const map_t *m, vp_diagram_t d, int queries)
+{
+    double t0, cold_build, cold_plan = 0.0, tb[5], *tp;
+    int r, n_p = 0, q;
+    vp_err_t e;
+    long rss0, hwm0;
+    rss_kib(&rss0, &hwm0);
+    if (load(m, d) != 0) {
+        exit(1);
+    }
+    t0 = now_s();
+    e = vp_planner_build(&g_planner);
+    cold_build = now_s() - t0;
+    for (r = 0; r < 5 && e == VP_OK; ++r) {
+        t0 = now_s();
+        e = vp_planner_build(&g_planner);
+        tb[r] = now_s() - t0;
+    }
+    printf("\n    {\"obstacles\":%zu,\"diagram\":\"%s\",\"build_status\":\"%s\",\"rss_kib_before\":%ld,", m->n,
+           d == VP_DIAGRAM_POWER ? "power" : "voronoi", vp_strerror(e), rss0);
+    if (e != VP_OK) {
+        printf("\"cold_build_ms\":%.3f}", 1e3 * cold_build);
+        return;
+    }
+    tp = calloc((size_t)queries + 1, sizeof(double));
+    if (tp == NULL) {
+        exit(1);
+    }
+    g_rng = 4242 + (uint64_t)m->n;
+    for (q = 0; q <= queries; ++q) {
+        vp_vec2_t s = free_point(m), g = free_point(m);
+        vp_plan_opts_t o;
+        double t;
+        vp_plan_opts_default(&o);
+        t0 = now_s();
+        e = vp_planner_plan(&g_planner, s, g, &o, &g_path);
+        t = now_s() - t0;
+        if (q == 0) {
+            cold_plan = t; /* the first plan of the process, whatever it returned */
+        } else if (e == VP_OK || e == VP_ERR_NO_PATH) {
+            tp[n_p++] = t;
+        }
+    }
+    printf("\"cold_build_ms\":%.3f,\"warm_build_ms_median\":%.3f,\"cold_over_warm_build\":%.2f,"
+           "\"cold_plan_ms\":%.4f,\"warm_plan_ms_median\":%.4f,\"warm_plans\":%d,",
+           1e3 * cold_build, 1e3 * median(tb, 5), cold_build / median(tb, 5), 1e3 * cold_plan, 1e3 * median(tp, n_p),
+           n_p);
+    print_rss("");
+    printf("}");
+    free(tp);
+}
+
 /* ---- one size, one mode ------------------------------------------------------------------------- */
 
 static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
@@ -234,6 +321,8 @@ static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
     } else {
         printf("\"mean_path_points\":0");
     }
+    printf(",");
+    print_rss("");
     printf("}");
     free(t_imp);
     free(t_cls);
@@ -494,9 +583,17 @@ int main(int argc, char **argv)
         return rc;
     }
     printf("{\"benchmark\":\"vp_bench\",\"seed\":%llu,\"real\":\"%s\",\"sizeof_planner\":%zu,\"max_obstacles\":%u,"
-           "\"max_points\":%u,\"runs\":[",
+           "\"max_points\":%u,",
            (unsigned long long)seed, sizeof(vp_real) == 4 ? "float" : "double", sizeof(vp_planner_t),
            (unsigned)VP_MAX_OBSTACLES, (unsigned)VP_MAX_POINTS);
+    printf("\"cold_warm\":[");
+    if (n_sizes > 0) {
+        map_t m;
+        make_map(&m, sizes[0], seed);
+        bench_cold_warm(&m, (modes & 1) ? VP_DIAGRAM_POWER : VP_DIAGRAM_VORONOI, queries);
+        free(m.ob);
+    }
+    printf("\n],\"runs\":[");
     for (i = 0; i < n_sizes; ++i) {
         map_t m;
         make_map(&m, sizes[i], seed);

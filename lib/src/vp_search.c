@@ -26,7 +26,7 @@ VP_STATIC_ASSERT((unsigned long long)VP_MAX_POINTS * (unsigned long long)(VP_MAX
 /* ---- static helpers ------------------------------------------------------------------------------ */
 static vp_idx_t vp_adj_find(const vp_adjmat_t *m, vp_idx_t i, vp_idx_t j, vp_idx_t *before);
 static void vp_adj_unlink(vp_adjmat_t *m, vp_idx_t row, vp_idx_t h, vp_idx_t before);
-static void vp_adj_free_entry(vp_adjmat_t *m, vp_idx_t k);
+static void vp_adj_drop(vp_adjmat_t *m, vp_idx_t i, vp_idx_t h, vp_idx_t before);
 
 static vp_real vp_weight(const vp_vec2_t *pts, vp_idx_t a, vp_idx_t b);
 static vp_real vp_relax_value(vp_real dt, vp_real w);
@@ -75,8 +75,18 @@ static void vp_adj_unlink(vp_adjmat_t *m, vp_idx_t row, vp_idx_t h, vp_idx_t bef
     }
 }
 
-static void vp_adj_free_entry(vp_adjmat_t *m, vp_idx_t k)
+/* Remove the entry of half-entry h of row i (before: its predecessor there) from both rows and free it. */
+static void vp_adj_drop(vp_adjmat_t *m, vp_idx_t i, vp_idx_t h, vp_idx_t before)
 {
+    vp_idx_t j = m->col[h];
+    vp_idx_t mate;
+    vp_idx_t k = (vp_idx_t)(h / 2u);
+    vp_adj_unlink(m, i, h, before);
+    mate = vp_adj_find(m, j, i, &before);
+    VP_ASSERT(mate == (vp_idx_t)(h ^ 1u));
+    if (mate != VP_NONE) {
+        vp_adj_unlink(m, j, mate, before);
+    }
     m->next[2u * (uint32_t)k] = m->free_head;
     m->free_head = k;
     m->n_entries--;
@@ -309,41 +319,22 @@ void vp_adj_clear(vp_adjmat_t *m, vp_idx_t i, vp_idx_t j)
 {
     vp_idx_t before;
     vp_idx_t h;
-    vp_idx_t mate;
     VP_ASSERT(m != NULL);
     VP_ASSERT(i < m->n && j < m->n && i != j);
     h = vp_adj_find(m, i, j, &before);
-    if (h == VP_NONE) {
-        return;
+    if (h != VP_NONE) {
+        vp_adj_drop(m, i, h, before);
     }
-    vp_adj_unlink(m, i, h, before);
-    mate = vp_adj_find(m, j, i, &before);
-    VP_ASSERT(mate == (vp_idx_t)(h ^ 1u));
-    if (mate != VP_NONE) {
-        vp_adj_unlink(m, j, mate, before);
-    }
-    vp_adj_free_entry(m, (vp_idx_t)(h / 2u));
 }
 
 void vp_adj_isolate(vp_adjmat_t *m, vp_idx_t i)
 {
-    vp_idx_t h;
     uint32_t guard;
     VP_ASSERT(m != NULL);
     VP_ASSERT(i < m->n);
-    h = m->head[i];
-    /* one round per entry of row i: at most n */
-    for (guard = 0u; h != VP_NONE && guard < (uint32_t)m->n; ++guard) {
-        vp_idx_t nx = m->next[h];
-        vp_idx_t j = m->col[h];
-        vp_idx_t before;
-        vp_idx_t mate = vp_adj_find(m, j, i, &before);
-        VP_ASSERT(mate == (vp_idx_t)(h ^ 1u));
-        if (mate != VP_NONE) {
-            vp_adj_unlink(m, j, mate, before);
-        }
-        vp_adj_free_entry(m, (vp_idx_t)(h / 2u));
-        h = nx;
+    /* drop the head entry until the row is empty: one round per entry of row i, at most n */
+    for (guard = 0u; m->head[i] != VP_NONE && guard < (uint32_t)m->n; ++guard) {
+        vp_adj_drop(m, i, m->head[i], VP_NONE);
     }
     m->head[i] = VP_NONE;
 }

@@ -80,7 +80,7 @@ typedef double vp_real;
 #endif
 /* Roadmap path points (Voronoi vertices, cut and boundary points, start, goal, midpoints).
  * RAM: VP_MAX_POINTS * (3*R + 3 + 6*I)
- *      (point, kind, free list, search state with its 2-byte generation mark, route, matrix row head) */
+ *      (point, kind, free list, search state and its generation mark, route, matrix row head) */
 #ifndef VP_MAX_POINTS
 #define VP_MAX_POINTS (7 * VP_MAX_GENERATORS / 2 + 24)
 #endif
