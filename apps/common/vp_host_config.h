@@ -1,10 +1,26 @@
-/* Capacities of the host programs: scenarios of 10,000 obstacles and more.
- * sizeof(vp_planner_t) is dominated by the adjacency bit matrix, VP_MAX_POINTS^2 / 8 bytes. */
+/* Capacities of the host programs (vp_plan, vp_daemon, vp_fake_sensor, vp_bench), scaled from one
+ * number: VP_HOST_MAX_OBSTACLES, 12,000 by default (-DVP_HOST_MAX_OBSTACLES=1000000 for 10^6).
+ *
+ * Memory: sizeof(vp_planner_t) grows linearly with the capacity (about 1.37 KB per obstacle in
+ * double: 16.4 MB at 12,000, 1.37 GB at 10^6; the adjacency matrix is sparse, O(points + entries),
+ * vp_search.h). The pages of a static planner that are never written are never resident, so the
+ * memory in use can follow the map, not the capacity -- except where the library clears or hashes
+ * over a whole capacity-sized array. Measured at 10^6 (12-obstacle map, tests of issue 9):
+ * vp_planner_init 2.5 s / 178 MB resident, the first build 1.8 s / 303 MB, a warm build 78 ms: all of
+ * it vp_tri_init (a memset of the whole 172 MB triangulation, on init and on every build) and
+ * vp_roadmap_build (clearing the 108 MB Voronoi-edge hash table, tri_pt and the cut-record heads over
+ * their capacities; and the hash spreads its entries over the whole table, a page per entry), plus
+ * the 8 MB obstacle-id table of vp_planner_init. Until those touch only what is used, 10^6 is not the
+ * default.
+ */
 #ifndef VP_HOST_CONFIG_H
 #define VP_HOST_CONFIG_H
-#define VP_MAX_OBSTACLES 12000
+#ifndef VP_HOST_MAX_OBSTACLES
+#define VP_HOST_MAX_OBSTACLES 12000
+#endif
+#define VP_MAX_OBSTACLES VP_HOST_MAX_OBSTACLES
 #define VP_MAX_POLY_VERTS 16
-#define VP_MAX_POINTS 40000
-#define VP_MAX_EDGES 80000
-#define VP_MAX_CUTS 96000
+#define VP_MAX_POINTS (10 * VP_HOST_MAX_OBSTACLES / 3)
+#define VP_MAX_EDGES (20 * VP_HOST_MAX_OBSTACLES / 3)
+#define VP_MAX_CUTS (8 * VP_HOST_MAX_OBSTACLES)
 #endif

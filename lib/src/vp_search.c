@@ -18,10 +18,11 @@ VP_STATIC_ASSERT(VP_MAX_POINTS < VP_SEARCH_LABELED, search_points_fit_index);
 /* Half-entry indices fit the index type too. */
 VP_STATIC_ASSERT((unsigned long long)VP_MAX_ADJ * 2ull < (unsigned long long)VP_NONE, search_entries_fit_index);
 VP_STATIC_ASSERT(VP_MAX_ADJ >= 1, search_entries_positive);
-/* The classical counter reaches n(n-1)/2: it must fit uint32_t. */
-VP_STATIC_ASSERT((unsigned long long)VP_MAX_POINTS * (unsigned long long)(VP_MAX_POINTS - 1) / 2ull <=
-                     0xFFFFFFFFull,
-                 search_evaluations_fit_counter);
+/* The classical counter reaches n(n-1)/2, which fits uint32_t up to n = 92682 points: a capacity above
+ * that (host scale) has the classical search refuse larger matrices (VP_ERR_CAPACITY). */
+#define VP_CLASSICAL_MAX_POINTS 92682u
+VP_STATIC_ASSERT(92682ull * 92681ull / 2ull <= 0xFFFFFFFFull && 92683ull * 92682ull / 2ull > 0xFFFFFFFFull,
+                 search_classical_bound_exact);
 
 /* ---- static helpers ------------------------------------------------------------------------------ */
 static vp_idx_t vp_adj_find(const vp_adjmat_t *m, vp_idx_t i, vp_idx_t j, vp_idx_t *before);
@@ -378,6 +379,11 @@ vp_err_t vp_dijkstra_classical(const vp_adjmat_t *m, const vp_vec2_t *pts, vp_id
     uint32_t v;
     VP_ASSERT(m != NULL && pts != NULL && s != NULL);
     VP_ASSERT(src < m->n && dst < m->n);
+#if VP_MAX_POINTS > 92682
+    if ((uint32_t)m->n > VP_CLASSICAL_MAX_POINTS) {
+        return VP_ERR_CAPACITY;
+    }
+#endif
     vp_search_start(s, m->n, src);
     /* the classical search is O(n^2): it touches every point, and heap[] marks the columns of the row
      * being expanded (heap[v] == t: entry (t, v) is stored); t is labeled once, so the mark is new */
