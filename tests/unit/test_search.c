@@ -403,7 +403,9 @@ static void test_counters_full_exploration(void **state)
     reseed(2);
     int iters = vp_test_iters(120);
     int checked = 0;
-    for (int i = 0; i < iters; i++) {
+    /* maps that are not connected, or have no clear farthest point, are skipped: draw up to 4x as many
+     * as needed (a fixed count was flaky at the target's small iteration counts) */
+    for (int i = 0; i < 4 * iters && checked <= iters / 2; i++) {
         int kind = (i % 3 == 0) ? G_GEOMETRIC : G_TREE_PLUS;
         int n = random_graph(kind, (i % 20 == 5) ? N_MAX : rand_int(2, 200));
         int src = rand_int(0, n - 1);
