@@ -1,0 +1,96 @@
+/*
+ * vp_path.h — the exact shortest path among discs in a rectangle (the planning model), in static memory.
+ *
+ * The robot centre stays in the rectangle [lo, hi] (the workspace shrunk by the robot radius) and out of
+ * the open discs (the inflated circles). The shortest such path is made of straight segments tangent to
+ * the discs (start/goal to disc tangents, bitangents) and arcs along disc boundaries; vp_path_shortest
+ * finds it by A* over that tangent graph, generated lazily (see vp_path.c for the argument that the
+ * result is the global optimum). Arcs come out as polyline vertices that never enter their disc (the
+ * polyline circumscribes the arc), within a given deviation of it.
+ *
+ * Start or goal may lie inside discs (an obstacle's margin, not a collision): a segment that starts
+ * (ends) inside a disc must move straight away from (come straight towards) its centre and end (start)
+ * outside it; where a ray from the start along the boundary of the cone of allowed directions leaves
+ * the last of the start's discs, the path may bend (and the same for the goal).
+ *
+ * Memory: all in vp_path_ws_t (caller-owned, see vp_config.h: VP_MAX_PATH_NODES, VP_MAX_PATH_BLOCKS).
+ * No heap, no recursion, every loop bounded by a capacity.
+ */
+#ifndef VP_PATH_H
+#define VP_PATH_H
+
+#include "vp_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Discs one search can hold: power mode uses the generators, voronoi mode also each obstacle's own. */
+#define VP_PATH_MAX_DISCS (VP_MAX_GENERATORS + VP_MAX_OBSTACLES)
+/* Hash slots of the node table (keys of reached / refuted tangents). */
+#define VP_PATH_HASH (2 * VP_MAX_PATH_NODES)
+
+VP_STATIC_ASSERT(VP_PATH_MAX_DISCS < 0x3FFFFFFF, path_discs_fit);
+VP_STATIC_ASSERT(VP_MAX_PATH_NODES < VP_NONE, path_nodes_fit);
+
+/* One node of the search: a point where the path bends (on a disc, with its turning sense), the start,
+ * an exit or entry point of a margin, the goal; or a refuted tangent (kind dead). */
+typedef struct {
+    vp_vec2_t pt;
+    vp_real g;        /* exact length from the start (arcs included) */
+    vp_real cf;       /* f of its next candidate, VP_REAL_INF when none is left */
+    vp_real dep;      /* angle on the parent's disc where the path leaves it (when dep_o != 0) */
+    vp_real lim[2];   /* how far the free arc reaches from pt, clockwise [0] / counter-clockwise [1] */
+    uint32_t cid;     /* id of the next candidate */
+    uint32_t ksrc, kdst; /* the key: where the last segment comes from and goes to */
+    vp_idx_t disc;    /* disc the node lies on, VP_NONE for start and goal */
+    vp_idx_t parent;
+    vp_idx_t hpos;    /* position in the heap, VP_NONE if not in it */
+    vp_idx_t hnext;   /* next node in the same hash slot */
+    int8_t orient;    /* turning sense on disc: +1 counter-clockwise, -1 clockwise, 0 none */
+    int8_t dep_o;     /* turning sense of the arc on the parent's disc before the segment, 0 none */
+    uint8_t kind;
+} vp_pnode_t;
+
+/* Workspace of the shortest-path search. RAM: see VP_MAX_PATH_NODES in vp_config.h. */
+typedef struct {
+    vp_circle_t disc[VP_PATH_MAX_DISCS];
+    vp_idx_t blk_first[VP_PATH_MAX_DISCS]; /* first blocked interval of a disc, VP_NONE: not computed */
+    vp_idx_t blk_n[VP_PATH_MAX_DISCS];
+    vp_real blk_phi[VP_MAX_PATH_BLOCKS], blk_beta[VP_MAX_PATH_BLOCKS]; /* centre angle, half width */
+    vp_pnode_t node[VP_MAX_PATH_NODES];
+    vp_idx_t heap[VP_MAX_PATH_NODES];
+    vp_idx_t hash[VP_PATH_HASH];
+    vp_idx_t n_disc, n_blk, n_node, n_heap;
+    vp_vec2_t lo, hi, start, goal;
+    vp_vec2_t tgt[3];        /* the goal and the entry points of its margin */
+    vp_idx_t tgt_disc[3];
+    uint8_t n_tgt;
+    vp_vec2_t ex[2];         /* the exit points of the start's margin */
+    vp_idx_t ex_disc[2];
+    uint8_t n_ex;
+    vp_real tol, atol;       /* length and angle tolerances */
+    uint32_t expanded;       /* nodes reached (statistics) */
+} vp_path_ws_t;
+
+/* Make ws ready (once, before its first reset: clears the node table). */
+void vp_path_init(vp_path_ws_t *ws);
+/* Start a new disc set in the rectangle [lo, hi]. */
+void vp_path_reset(vp_path_ws_t *ws, vp_vec2_t lo, vp_vec2_t hi);
+/* Add one disc (copied). Returns VP_OK, VP_ERR_CAPACITY (VP_PATH_MAX_DISCS), VP_ERR_INVALID (r < 0). */
+vp_err_t vp_path_add_disc(vp_path_ws_t *ws, vp_circle_t c) VP_CHECK_RESULT;
+
+/* The shortest path from start to goal (both inside [lo, hi], neither in a disc's interior except as
+ * described above). pts[0..*n) receives the polyline (start first, goal last; arcs as vertices outside
+ * their disc within max_dev of it, max_dev > 0), *len the exact length (arcs as arcs), *len_poly the
+ * polyline's. Returns VP_OK, VP_ERR_NO_PATH, VP_ERR_CAPACITY (nodes, blocks, or more than cap points),
+ * VP_ERR_INVALID (max_dev not > 0). Cost: O(nodes reached x discs) for the search plus O(discs) per
+ * segment check; stack < 1 KiB. */
+vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_real max_dev, vp_vec2_t *pts,
+                          vp_idx_t cap, vp_idx_t *n, vp_real *len, vp_real *len_poly) VP_CHECK_RESULT;
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* VP_PATH_H */

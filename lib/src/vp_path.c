@@ -1,0 +1,926 @@
+/*
+ * vp_path.c — the exact shortest path among discs in a rectangle: lazy A* over the tangent graph.
+ *
+ * The model. The free space is the rectangle [lo, hi] minus the open discs. A shortest path in it is
+ * "taut": it consists of straight segments that are tangent to the discs where they meet them (or end at
+ * start / goal) and of arcs along disc boundaries, entered and left tangentially in one turning sense.
+ * The rectangle is convex, so its boundary is never a bend point; circle/circle and circle/wall crossings
+ * are not either (a taut path does not bend there). Arcs whose interior would touch another disc or leave
+ * the rectangle are not used (at a point where two discs touch no polyline can stay outside both).
+ * Start and goal may lie inside discs (the margin of an obstacle): a segment from inside a disc moves
+ * straight away from its centre and ends outside it (the planner's rule); the path may bend where a ray
+ * along an edge of the cone of allowed directions leaves the last of those discs (an "exit" point on
+ * that disc; "entry" points for the goal, read backwards).
+ *
+ * The graph. A node is a bend point with its state: the start, an exit point, a tangent point on disc m
+ * reached with turning sense o (the path continues along m in sense o), an entry point, the goal. The
+ * edges out of a node on disc i with sense o are: along i in sense o over a free arc, then the tangent
+ * segment (i, o) -> (m, o') for every other disc m and sense o', or the tangent to a target point, or
+ * (entry points on i) the arc alone. Out of the start and exit points: the tangents from the point to
+ * every disc in either sense, the segment to a target point, and (exit points) the arcs along their disc
+ * as above. Every edge has its exact length (arc length + segment length). The tangent segment of an
+ * edge depends only on its key (source disc and sense, or source point; target disc and sense, or target
+ * point), not on where along the source disc the path arrived; the arc part depends on that.
+ *
+ * The search. A* with h(x) = |x - goal|, which is consistent (no edge is shorter than the straight
+ * distance it covers), over edges generated lazily: every reached node keeps a cursor over its candidate
+ * edges in increasing order of f = g + cost + h(end) (recomputed by a scan of its O(discs) candidates
+ * whenever the cursor moves), and the heap holds each node's next candidate. So the heap top is always
+ * the open edge of least f — exactly the edge order of A* run on the whole graph. The arc part of an edge
+ * is checked when the candidate is scanned (against the disc's blocked angular intervals: O(1) per
+ * candidate after an O(discs) set-up per disc); the segment part, which costs O(discs), only when the
+ * edge is popped. A popped edge whose segment is not free refutes its key for good (the segment is the
+ * same for every edge with that key), otherwise its end becomes a node with g = the popped f - h: with a
+ * consistent h the first edge popped into a state carries that state's least g, so it is never reopened.
+ * The first goal edge popped ends the search with the least length over all paths in the graph, and the
+ * graph holds every taut path of the model — so the result is the global optimum, not the best path of
+ * one homotopy class. Ties are broken by candidate id, so a plan is deterministic.
+ *
+ * Output. Arcs become polyline vertices on the circumscribing polygon of the arc (the polyline is made of
+ * tangent lines of the circle, vertices at radius r / cos(theta/2), within max_dev of the arc), so no
+ * chord enters the disc; where such a polygon would cut into a neighbouring disc or leave the rectangle,
+ * the steps are halved until it does not (bounded).
+ *
+ * Cost: per reached node one scan of O(discs) candidates per cursor move; per popped edge one O(discs)
+ * segment check. Memory: vp_path_ws_t; no heap, no recursion; stack well below 1 KiB.
+ */
+#include "voroplan/vp_path.h"
+
+/* ---- declarations ------------------------------------------------------------------------------ */
+
+#define VP_PI VP_REAL(3.14159265358979323846)
+#define VP_TWO_PI VP_REAL(6.28318530717958647692)
+
+#ifdef VP_REAL_FLOAT
+#define VP_PATH_EPS VP_REAL(4e-6)
+#define VP_PATH_AEPS VP_REAL(2e-5)
+#else
+#define VP_PATH_EPS VP_REAL(1e-11)
+#define VP_PATH_AEPS VP_REAL(1e-9)
+#endif
+
+/* Halvings of the polyline step around an arc before giving up on a neighbour's clearance. */
+#define VP_PATH_REFINE 12u
+/* Most polyline steps around one arc. */
+#define VP_PATH_ARC_STEPS 4096u
+
+enum { PN_START = 0, PN_ARC = 1, PN_EXIT = 2, PN_ENTRY = 3, PN_GOAL = 4, PN_DEAD = 5 };
+
+/* One candidate edge out of a node. */
+typedef struct {
+    vp_vec2_t from, arr;
+    vp_real cost, dep;
+    uint32_t ksrc, kdst;
+    vp_idx_t disc;
+    int8_t orient, dep_o;
+    uint8_t kind;
+    bool seg;
+} vp_cand_t;
+
+static vp_real dist(vp_vec2_t a, vp_vec2_t b);
+static vp_real wrap2pi(vp_real a);
+static vp_real acos_c(vp_real c);
+static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta, vp_vec2_t *tb);
+static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol);
+static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b);
+static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p);
+static vp_err_t blocks(vp_path_ws_t *ws, vp_idx_t i);
+static vp_real arc_limit(const vp_path_ws_t *ws, vp_idx_t i, vp_real a, int o);
+static uint32_t hash_of(uint32_t ksrc, uint32_t kdst);
+static vp_idx_t lookup(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst);
+static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, vp_real g, vp_idx_t *out);
+static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c);
+static bool next_cand(vp_path_ws_t *ws, vp_idx_t x);
+static bool heap_less(const vp_path_ws_t *ws, vp_idx_t a, vp_idx_t b);
+static void heap_up(vp_path_ws_t *ws, vp_idx_t k);
+static void heap_down(vp_path_ws_t *ws, vp_idx_t k);
+static void heap_push(vp_path_ws_t *ws, vp_idx_t x);
+static void heap_remove_top(vp_path_ws_t *ws);
+static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
+static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len);
+static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_real a0, vp_real sweep, int o, vp_real max_dev,
+                         vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len);
+
+/* ---- geometry ---------------------------------------------------------------------------------- */
+
+static vp_real dist(vp_vec2_t a, vp_vec2_t b)
+{
+    vp_real dx = a.x - b.x, dy = a.y - b.y;
+    return VP_SQRT(dx * dx + dy * dy);
+}
+
+/* a reduced to [0, 2 pi) */
+static vp_real wrap2pi(vp_real a)
+{
+    if (a < VP_REAL(0.0)) {
+        a += VP_TWO_PI;
+        if (a < VP_REAL(0.0)) {
+            a = VP_REAL(0.0);
+        }
+    }
+    if (a >= VP_TWO_PI) {
+        a -= VP_TWO_PI;
+        if (a >= VP_TWO_PI || a < VP_REAL(0.0)) {
+            a = VP_REAL(0.0);
+        }
+    }
+    return a;
+}
+
+/* acos of c clamped to [-1, 1] */
+static vp_real acos_c(vp_real c)
+{
+    if (c >= VP_REAL(1.0)) {
+        return VP_REAL(0.0);
+    }
+    if (c <= -VP_REAL(1.0)) {
+        return VP_PI;
+    }
+    return VP_ATAN2(VP_SQRT(VP_REAL(1.0) - c * c), c);
+}
+
+/* The segment that leaves circle a with turning sense oa (+1: a on its left) and arrives at circle b
+ * with sense ob, tangent to both (a radius 0 is a point; its sense does not matter). With w = cb - ca,
+ * travel direction u and L = u turned left: ta = ca - oa ra L, tb = cb - ob rb L, so w.L = ob rb - oa ra
+ * = k and u = w / |w| turned clockwise by asin(k / |w|). False when the tangent does not exist. */
+static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta, vp_vec2_t *tb)
+{
+    vp_real wx = b.c.x - a.c.x, wy = b.c.y - a.c.y;
+    vp_real d = VP_SQRT(wx * wx + wy * wy);
+    vp_real k = (vp_real)ob * b.r - (vp_real)oa * a.r, s, c, ux, uy;
+    if (!(d > VP_FABS(k)) || !(d > VP_REAL(0.0))) {
+        return false;
+    }
+    wx /= d;
+    wy /= d;
+    s = k / d;
+    c = VP_SQRT(VP_REAL(1.0) - s * s);
+    ux = wx * c + wy * s;
+    uy = -wx * s + wy * c;
+    /* L = (-uy, ux) */
+    ta->x = a.c.x + (vp_real)oa * a.r * uy;
+    ta->y = a.c.y - (vp_real)oa * a.r * ux;
+    tb->x = b.c.x + (vp_real)ob * b.r * uy;
+    tb->y = b.c.y - (vp_real)ob * b.r * ux;
+    return true;
+}
+
+/* The disc rule for one segment a -> b: from inside the disc straight away from its centre, into it
+ * straight towards it, never inside at both ends, otherwise not through its interior. */
+static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol)
+{
+    vp_real r = c.r - tol, dx = b.x - a.x, dy = b.y - a.y, l2, t, px, py;
+    bool a_in = dist(a, c.c) < r;
+    bool b_in = dist(b, c.c) < r;
+    if (a_in && b_in) {
+        return false;
+    }
+    if (a_in) {
+        return dx * (a.x - c.c.x) + dy * (a.y - c.c.y) >= VP_REAL(0.0);
+    }
+    if (b_in) {
+        return -dx * (b.x - c.c.x) - dy * (b.y - c.c.y) >= VP_REAL(0.0);
+    }
+    l2 = dx * dx + dy * dy;
+    t = VP_REAL(0.0);
+    if (l2 > VP_REAL(0.0)) {
+        t = ((c.c.x - a.x) * dx + (c.c.y - a.y) * dy) / l2;
+        t = t < VP_REAL(0.0) ? VP_REAL(0.0) : (t > VP_REAL(1.0) ? VP_REAL(1.0) : t);
+    }
+    px = a.x + t * dx - c.c.x;
+    py = a.y + t * dy - c.c.y;
+    return px * px + py * py >= r * r || r <= VP_REAL(0.0);
+}
+
+static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p)
+{
+    return p.x >= ws->lo.x - ws->tol && p.x <= ws->hi.x + ws->tol && p.y >= ws->lo.y - ws->tol &&
+           p.y <= ws->hi.y + ws->tol;
+}
+
+/* Segment check: endpoints in the rectangle (convex: then all of it), every disc's rule. O(discs). */
+static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
+{
+    vp_idx_t i;
+    vp_real x0 = a.x < b.x ? a.x : b.x, x1 = a.x < b.x ? b.x : a.x;
+    vp_real y0 = a.y < b.y ? a.y : b.y, y1 = a.y < b.y ? b.y : a.y;
+    if (!in_box(ws, a) || !in_box(ws, b)) {
+        return false;
+    }
+    for (i = 0; i < ws->n_disc; ++i) {
+        const vp_circle_t *c = &ws->disc[i];
+        if (c->c.x + c->r < x0 || c->c.x - c->r > x1 || c->c.y + c->r < y0 || c->c.y - c->r > y1) {
+            continue; /* bounding boxes apart */
+        }
+        if (!disc_rule(*c, a, b, ws->tol)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* ---- blocked arcs -------------------------------------------------------------------------------- */
+
+/* The angular intervals of disc i's circle that lie in another disc or outside the rectangle (touching
+ * counts: a zero-width interval), computed once per search. O(discs). */
+static vp_err_t blocks(vp_path_ws_t *ws, vp_idx_t i)
+{
+    const vp_circle_t ci = ws->disc[i];
+    vp_idx_t j;
+    int w;
+    if (ws->blk_first[i] != VP_NONE) {
+        return VP_OK;
+    }
+    ws->blk_first[i] = ws->n_blk;
+    ws->blk_n[i] = 0;
+    if (!(ci.r > VP_REAL(0.0))) {
+        return VP_OK;
+    }
+    for (j = 0; j < ws->n_disc; ++j) {
+        const vp_circle_t cj = ws->disc[j];
+        vp_real dx = cj.c.x - ci.c.x, dy = cj.c.y - ci.c.y, d = VP_SQRT(dx * dx + dy * dy), phi, beta;
+        if (j == i || d >= ci.r + cj.r + ws->tol || d + cj.r <= ci.r + ws->tol) {
+            continue; /* apart, or inside disc i (its interior meets no point of i's circle) */
+        }
+        if (d + ci.r <= cj.r) {
+            phi = VP_REAL(0.0);
+            beta = VP_PI; /* all of i's circle is inside j */
+        } else {
+            phi = VP_ATAN2(dy, dx);
+            beta = acos_c((ci.r * ci.r + d * d - cj.r * cj.r) / (VP_REAL(2.0) * ci.r * d));
+        }
+        if (ws->n_blk >= VP_MAX_PATH_BLOCKS) {
+            return VP_ERR_CAPACITY;
+        }
+        ws->blk_phi[ws->n_blk] = phi;
+        ws->blk_beta[ws->n_blk] = beta;
+        ws->n_blk++;
+        ws->blk_n[i]++;
+    }
+    for (w = 0; w < 4; ++w) {
+        /* left, right, bottom, top: the part beyond the wall is centred at phi, half width beta */
+        vp_real off, phi, beta;
+        bool hit;
+        switch (w) {
+        case 0: off = ws->lo.x - ci.c.x; phi = VP_PI; hit = off > -ci.r - ws->tol; beta = acos_c(-off / ci.r); break;
+        case 1: off = ws->hi.x - ci.c.x; phi = VP_REAL(0.0); hit = off < ci.r + ws->tol; beta = acos_c(off / ci.r); break;
+        case 2: off = ws->lo.y - ci.c.y; phi = -VP_REAL(0.5) * VP_PI; hit = off > -ci.r - ws->tol; beta = acos_c(-off / ci.r); break;
+        default: off = ws->hi.y - ci.c.y; phi = VP_REAL(0.5) * VP_PI; hit = off < ci.r + ws->tol; beta = acos_c(off / ci.r); break;
+        }
+        if (!hit) {
+            continue;
+        }
+        if (ws->n_blk >= VP_MAX_PATH_BLOCKS) {
+            return VP_ERR_CAPACITY;
+        }
+        ws->blk_phi[ws->n_blk] = phi;
+        ws->blk_beta[ws->n_blk] = beta;
+        ws->n_blk++;
+        ws->blk_n[i]++;
+    }
+    return VP_OK;
+}
+
+/* How far (radians) the free arc reaches from angle a on disc i in sense o; 0 when a is blocked. The
+ * blocks of i must be computed. */
+static vp_real arc_limit(const vp_path_ws_t *ws, vp_idx_t i, vp_real a, int o)
+{
+    vp_real lim = VP_TWO_PI;
+    vp_idx_t k, end = (vp_idx_t)(ws->blk_first[i] + ws->blk_n[i]);
+    for (k = ws->blk_first[i]; k < end; ++k) {
+        vp_real beta = ws->blk_beta[k];
+        vp_real sc = wrap2pi((vp_real)o * (ws->blk_phi[k] - a));
+        if (beta >= VP_PI - ws->atol) {
+            return VP_REAL(0.0);
+        }
+        if (sc < beta - ws->atol || sc > VP_TWO_PI - beta + ws->atol) {
+            return VP_REAL(0.0); /* a itself is in the blocked part */
+        }
+        if (sc - beta < lim) {
+            lim = sc - beta;
+        }
+    }
+    return lim < VP_REAL(0.0) ? VP_REAL(0.0) : lim;
+}
+
+/* ---- node table --------------------------------------------------------------------------------- */
+
+static uint32_t hash_of(uint32_t ksrc, uint32_t kdst)
+{
+    uint32_t h = ksrc * 2654435761u ^ (kdst + 0x9E3779B9u) * 2246822519u;
+    h ^= h >> 15;
+    return h % (uint32_t)VP_PATH_HASH;
+}
+
+static vp_idx_t lookup(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst)
+{
+    vp_idx_t x = ws->hash[hash_of(ksrc, kdst)];
+    uint32_t guard = 0;
+    while (x != VP_NONE && guard++ < VP_MAX_PATH_NODES) {
+        if (ws->node[x].ksrc == ksrc && ws->node[x].kdst == kdst) {
+            return x;
+        }
+        x = ws->node[x].hnext;
+    }
+    return VP_NONE;
+}
+
+static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, vp_real g, vp_idx_t *out)
+{
+    vp_pnode_t *nd;
+    uint32_t h = hash_of(c->ksrc, c->kdst);
+    vp_err_t err;
+    if (ws->n_node >= VP_MAX_PATH_NODES) {
+        return VP_ERR_CAPACITY;
+    }
+    nd = &ws->node[ws->n_node];
+    nd->pt = c->arr;
+    nd->g = g;
+    nd->cf = -VP_REAL_INF;
+    nd->cid = 0;
+    nd->dep = c->dep;
+    nd->ksrc = c->ksrc;
+    nd->kdst = c->kdst;
+    nd->disc = c->disc;
+    nd->parent = parent;
+    nd->hpos = VP_NONE;
+    nd->orient = c->orient;
+    nd->dep_o = c->dep_o;
+    nd->kind = c->kind;
+    nd->lim[0] = VP_REAL(0.0);
+    nd->lim[1] = VP_REAL(0.0);
+    if (c->disc != VP_NONE && c->kind != PN_DEAD) {
+        vp_real a = VP_ATAN2(c->arr.y - ws->disc[c->disc].c.y, c->arr.x - ws->disc[c->disc].c.x);
+        err = blocks(ws, c->disc);
+        if (err != VP_OK) {
+            return err;
+        }
+        nd->lim[0] = arc_limit(ws, c->disc, a, -1);
+        nd->lim[1] = arc_limit(ws, c->disc, a, 1);
+    }
+    nd->hnext = ws->hash[h];
+    ws->hash[h] = ws->n_node;
+    *out = ws->n_node;
+    ws->n_node++;
+    return VP_OK;
+}
+
+/* ---- candidates --------------------------------------------------------------------------------- */
+
+/* Candidate ids of a node: 8 m + q for disc m (q 0, 1: tangent from the node's point arriving with
+ * sense -1 / +1; q 2..5: arc along the node's disc with sense (q - 2) >> 1 ? +1 : -1, then the bitangent
+ * arriving with sense (q - 2) & 1 ? +1 : -1); then 8 n + 8 k + q for target k (q 0: segment from the
+ * point; q 1, 2: arc with sense -1 / +1 then the tangent to the target; q 3, 4: arc with sense -1 / +1 to
+ * the target on the same disc); then 8 n + 24 + e for the start's exit point e. False when the candidate
+ * does not exist or its arc is not free. */
+static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
+{
+    const vp_pnode_t *nd = &ws->node[x];
+    const uint32_t nd8 = 8u * (uint32_t)ws->n_disc;
+    const uint32_t pcode = 2u * (uint32_t)ws->n_disc + (uint32_t)x;
+    const bool point = nd->kind == PN_START || nd->kind == PN_EXIT;
+    int o = 0;
+    vp_circle_t src;
+    c->seg = true;
+    c->dep_o = 0;
+    c->dep = VP_REAL(0.0);
+    c->from = nd->pt;
+    src.c = nd->pt;
+    src.r = VP_REAL(0.0);
+    if (nd->kind == PN_ENTRY) {
+        if (id != nd8) {
+            return false;
+        }
+    }
+    if (id < nd8) {
+        vp_idx_t m = (vp_idx_t)(id >> 3);
+        uint32_t q = id & 7u;
+        int om;
+        if (m == nd->disc || q > 5u) {
+            return false;
+        }
+        if (q < 2u) {
+            vp_vec2_t t0;
+            if (!point) {
+                return false;
+            }
+            om = q ? 1 : -1;
+            if (!tangent(src, 0, ws->disc[m], om, &t0, &c->arr)) {
+                return false;
+            }
+            c->ksrc = pcode;
+            c->cost = dist(nd->pt, c->arr);
+        } else {
+            if (nd->disc == VP_NONE) {
+                return false;
+            }
+            o = ((q - 2u) >> 1) ? 1 : -1;
+            om = ((q - 2u) & 1u) ? 1 : -1;
+            if (nd->kind == PN_ARC && o != nd->orient) {
+                return false;
+            }
+            if (!tangent(ws->disc[nd->disc], o, ws->disc[m], om, &c->from, &c->arr)) {
+                return false;
+            }
+            c->ksrc = 2u * (uint32_t)nd->disc + (o > 0 ? 1u : 0u);
+        }
+        c->kdst = 2u * (uint32_t)m + (om > 0 ? 1u : 0u);
+        c->disc = m;
+        c->orient = (int8_t)om;
+        c->kind = PN_ARC;
+    } else if (id < nd8 + 24u) {
+        uint32_t k = (id - nd8) >> 3, q = (id - nd8) & 7u;
+        if (k >= ws->n_tgt || q > 4u) {
+            return false;
+        }
+        c->arr = ws->tgt[k];
+        c->disc = ws->tgt_disc[k];
+        c->orient = 0;
+        c->kind = k == 0u ? PN_GOAL : PN_ENTRY;
+        c->kdst = 2u * (uint32_t)ws->n_disc + k;
+        if (nd->kind == PN_ENTRY && k != 0u) {
+            return false;
+        }
+        if (q == 0u) {
+            if (!point && nd->kind != PN_ENTRY) {
+                return false;
+            }
+            c->ksrc = pcode;
+            c->cost = dist(nd->pt, c->arr);
+        } else {
+            if (nd->disc == VP_NONE || nd->kind == PN_ENTRY) {
+                return false;
+            }
+            o = (q == 1u || q == 3u) ? -1 : 1;
+            if (nd->kind == PN_ARC && o != nd->orient) {
+                return false;
+            }
+            c->ksrc = 2u * (uint32_t)nd->disc + (o > 0 ? 1u : 0u);
+            if (q <= 2u) {
+                vp_circle_t t;
+                t.c = c->arr;
+                t.r = VP_REAL(0.0);
+                if (!tangent(ws->disc[nd->disc], o, t, 0, &c->from, &c->arr)) {
+                    return false;
+                }
+                c->arr = ws->tgt[k];
+            } else {
+                if (k == 0u || ws->tgt_disc[k] != nd->disc) {
+                    return false;
+                }
+                c->from = c->arr;
+                c->seg = false;
+                c->kdst += 3u;
+            }
+        }
+    } else {
+        uint32_t e = id - nd8 - 24u;
+        if (nd->kind != PN_START || e >= (uint32_t)ws->n_ex) {
+            return false;
+        }
+        c->arr = ws->ex[e];
+        c->disc = ws->ex_disc[e];
+        c->orient = 0;
+        c->kind = PN_EXIT;
+        c->ksrc = pcode;
+        c->kdst = 2u * (uint32_t)ws->n_disc + 8u + e;
+        c->cost = dist(nd->pt, c->arr);
+    }
+    if (o != 0) {
+        /* the arc along the node's disc from its point to c->from */
+        const vp_circle_t *ci = &ws->disc[nd->disc];
+        vp_real a0 = VP_ATAN2(nd->pt.y - ci->c.y, nd->pt.x - ci->c.x);
+        vp_real a1 = VP_ATAN2(c->from.y - ci->c.y, c->from.x - ci->c.x);
+        vp_real sw = wrap2pi((vp_real)o * (a1 - a0));
+        if (sw > VP_TWO_PI - ws->atol) {
+            sw = VP_REAL(0.0);
+        }
+        if (sw > nd->lim[o > 0 ? 1 : 0] + ws->atol) {
+            return false;
+        }
+        c->dep = a1;
+        c->dep_o = (int8_t)o;
+        c->cost = sw * ci->r + (c->seg ? dist(c->from, c->arr) : VP_REAL(0.0));
+    }
+    return true;
+}
+
+/* Scan node x's candidates for the least (f, id) after its cursor whose key is not taken yet; the
+ * cursor moves there (VP_REAL_INF: none left). O(discs). */
+static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
+{
+    vp_pnode_t *nd = &ws->node[x];
+    const uint32_t total = 8u * (uint32_t)ws->n_disc + 26u;
+    uint32_t id, best_id = UINT32_MAX;
+    vp_real best_f = VP_REAL_INF;
+    vp_cand_t c;
+    for (id = 0; id < total; ++id) {
+        vp_real f;
+        if (!cand(ws, x, id, &c)) {
+            continue;
+        }
+        f = nd->g + c.cost + dist(c.arr, ws->goal);
+        if (f < nd->cf || (f == nd->cf && id <= nd->cid)) {
+            continue; /* at or before the cursor: already taken */
+        }
+        if (f > best_f || (f == best_f && id > best_id)) {
+            continue;
+        }
+        if (lookup(ws, c.ksrc, c.kdst) != VP_NONE) {
+            continue;
+        }
+        best_f = f;
+        best_id = id;
+    }
+    nd->cf = best_f;
+    nd->cid = best_id;
+    return best_id != UINT32_MAX;
+}
+
+/* ---- heap of nodes by their next candidate ------------------------------------------------------ */
+
+static bool heap_less(const vp_path_ws_t *ws, vp_idx_t a, vp_idx_t b)
+{
+    const vp_pnode_t *x = &ws->node[a], *y = &ws->node[b];
+    if (x->cf != y->cf) {
+        return x->cf < y->cf;
+    }
+    if (x->cid != y->cid) {
+        return x->cid < y->cid;
+    }
+    return a < b;
+}
+
+static void heap_up(vp_path_ws_t *ws, vp_idx_t k)
+{
+    uint32_t guard = 0;
+    while (k > 0u && guard++ < 64u) {
+        vp_idx_t par = (vp_idx_t)((k - 1u) / 2u), t;
+        if (!heap_less(ws, ws->heap[k], ws->heap[par])) {
+            break;
+        }
+        t = ws->heap[k];
+        ws->heap[k] = ws->heap[par];
+        ws->heap[par] = t;
+        ws->node[ws->heap[k]].hpos = k;
+        ws->node[ws->heap[par]].hpos = par;
+        k = par;
+    }
+}
+
+static void heap_down(vp_path_ws_t *ws, vp_idx_t k)
+{
+    uint32_t guard = 0;
+    while (guard++ < 64u) {
+        uint32_t l = 2u * (uint32_t)k + 1u, r = l + 1u, m = k;
+        vp_idx_t t;
+        if (l < ws->n_heap && heap_less(ws, ws->heap[l], ws->heap[m])) {
+            m = l;
+        }
+        if (r < ws->n_heap && heap_less(ws, ws->heap[r], ws->heap[m])) {
+            m = r;
+        }
+        if (m == k) {
+            break;
+        }
+        t = ws->heap[k];
+        ws->heap[k] = ws->heap[m];
+        ws->heap[m] = t;
+        ws->node[ws->heap[k]].hpos = k;
+        ws->node[ws->heap[m]].hpos = (vp_idx_t)m;
+        k = (vp_idx_t)m;
+    }
+}
+
+static void heap_push(vp_path_ws_t *ws, vp_idx_t x)
+{
+    ws->heap[ws->n_heap] = x;
+    ws->node[x].hpos = ws->n_heap;
+    ws->n_heap++;
+    heap_up(ws, (vp_idx_t)(ws->n_heap - 1u));
+}
+
+static void heap_remove_top(vp_path_ws_t *ws)
+{
+    ws->node[ws->heap[0]].hpos = VP_NONE;
+    ws->n_heap--;
+    if (ws->n_heap > 0u) {
+        ws->heap[0] = ws->heap[ws->n_heap];
+        ws->node[ws->heap[0]].hpos = 0;
+        heap_down(ws, 0);
+    }
+}
+
+/* ---- margins -------------------------------------------------------------------------------------- */
+
+/* q inside discs: the rays along the edges of the cone of directions that move away from every centre
+ * whose disc holds q (a direction perpendicular to q - c_k that keeps away from the others), and where
+ * each leaves the last of those discs. At most 2 points, written to pt / pd (their disc). */
+static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd)
+{
+    uint8_t n = 0;
+    vp_idx_t k, i;
+    int s;
+    for (k = 0; k < ws->n_disc; ++k) {
+        const vp_circle_t ck = ws->disc[k];
+        vp_real ux = q.x - ck.c.x, uy = q.y - ck.c.y, ul = VP_SQRT(ux * ux + uy * uy);
+        if (!(ul < ck.r - ws->tol) || !(ul > VP_REAL(0.0))) {
+            continue;
+        }
+        for (s = -1; s <= 1; s += 2) {
+            vp_real rx = -(vp_real)s * uy / ul, ry = (vp_real)s * ux / ul, tbest = -VP_REAL(1.0);
+            vp_idx_t jb = VP_NONE;
+            bool ok = true, dup = false;
+            uint8_t e;
+            vp_vec2_t x;
+            for (i = 0; i < ws->n_disc && ok; ++i) {
+                const vp_circle_t ci = ws->disc[i];
+                vp_real vx = q.x - ci.c.x, vy = q.y - ci.c.y, vl = VP_SQRT(vx * vx + vy * vy);
+                if (vl < ci.r - ws->tol) {
+                    vp_real b = rx * vx + ry * vy, cc = vl * vl - ci.r * ci.r, t;
+                    if (b < -ws->tol) {
+                        ok = false; /* closer to disc i's centre */
+                    }
+                    t = -b + VP_SQRT(b * b - cc);
+                    if (t > tbest) {
+                        tbest = t;
+                        jb = i;
+                    }
+                }
+            }
+            if (!ok || jb == VP_NONE) {
+                continue;
+            }
+            x.x = q.x + tbest * rx;
+            x.y = q.y + tbest * ry;
+            for (e = 0; e < n; ++e) {
+                if (dist(pt[e], x) <= VP_REAL(16.0) * ws->tol) {
+                    dup = true;
+                }
+            }
+            if (!dup && n < 2u) {
+                pt[n] = x;
+                pd[n] = jb;
+                n++;
+            }
+        }
+    }
+    return n;
+}
+
+/* ---- output ----------------------------------------------------------------------------------------- */
+
+static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len)
+{
+    if (*n > 0u) {
+        vp_real d = dist(pts[*n - 1u], p);
+        if (d == VP_REAL(0.0)) {
+            return VP_OK;
+        }
+        *len += d;
+    }
+    if (*n >= cap) {
+        return VP_ERR_CAPACITY;
+    }
+    pts[*n] = p;
+    (*n)++;
+    return VP_OK;
+}
+
+/* The arc of disc i from angle a0 over sweep (sense o) as the vertices of its circumscribing polygon
+ * (tangent lines at a0, a0 + theta, ..., a0 + sweep; vertices at radius r / cos(theta / 2), within
+ * max_dev of the circle), then the arc's end point. The step is halved while the polygon would cut a
+ * neighbouring disc or leave the rectangle. The arc's start point is the last point already emitted. */
+static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_real a0, vp_real sweep, int o, vp_real max_dev,
+                         vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len)
+{
+    const vp_circle_t ci = ws->disc[i];
+    vp_real r = ci.r, tmax, th = VP_REAL(0.0), rr = r;
+    uint32_t k, ref, m;
+    vp_err_t err = VP_OK;
+    if (!(sweep > ws->atol) || !(r > VP_REAL(0.0)) || *n == 0u) {
+        return VP_OK;
+    }
+    tmax = VP_REAL(2.0) * acos_c(r / (r + max_dev));
+    k = tmax > VP_REAL(0.0) ? (uint32_t)(sweep / tmax) + 1u : VP_PATH_ARC_STEPS;
+    if (k > VP_PATH_ARC_STEPS) {
+        k = VP_PATH_ARC_STEPS;
+    }
+    for (ref = 0; ref <= VP_PATH_REFINE; ++ref) {
+        vp_vec2_t prev = pts[*n - 1u];
+        bool ok = true;
+        th = sweep / (vp_real)k;
+        rr = r / VP_COS(VP_REAL(0.5) * th) * (VP_REAL(1.0) + VP_REAL(4.0) * VP_PATH_EPS) + ws->tol;
+        for (m = 0; m <= k && ok; ++m) {
+            vp_vec2_t v;
+            vp_idx_t j;
+            vp_real a = m < k ? a0 + (vp_real)o * ((vp_real)m + VP_REAL(0.5)) * th : a0 + (vp_real)o * sweep;
+            vp_real rad = m < k ? rr : r;
+            v.x = ci.c.x + rad * VP_COS(a);
+            v.y = ci.c.y + rad * VP_SIN(a);
+            if (!in_box(ws, v)) {
+                ok = false;
+            }
+            for (j = 0; j < ws->n_disc && ok; ++j) {
+                const vp_circle_t *cj = &ws->disc[j];
+                if (j == i || VP_FABS(cj->c.x - ci.c.x) > cj->r + rr || VP_FABS(cj->c.y - ci.c.y) > cj->r + rr) {
+                    continue;
+                }
+                if (!disc_rule(*cj, prev, v, ws->tol)) {
+                    ok = false;
+                }
+            }
+            prev = v;
+        }
+        if (ok || 2u * k > VP_PATH_ARC_STEPS) {
+            break;
+        }
+        k *= 2u;
+    }
+    for (m = 0; m <= k && err == VP_OK; ++m) {
+        vp_vec2_t v;
+        vp_real a = m < k ? a0 + (vp_real)o * ((vp_real)m + VP_REAL(0.5)) * th : a0 + (vp_real)o * sweep;
+        vp_real rad = m < k ? rr : r;
+        v.x = ci.c.x + rad * VP_COS(a);
+        v.y = ci.c.y + rad * VP_SIN(a);
+        err = emit(pts, cap, n, v, len);
+    }
+    return err;
+}
+
+/* ---- public ------------------------------------------------------------------------------------------ */
+
+void vp_path_init(vp_path_ws_t *ws)
+{
+    uint32_t i;
+    VP_ASSERT(ws != NULL);
+    for (i = 0; i < (uint32_t)VP_PATH_HASH; ++i) {
+        ws->hash[i] = VP_NONE;
+    }
+    ws->n_disc = 0;
+    ws->n_node = 0;
+    ws->n_heap = 0;
+    ws->n_blk = 0;
+    ws->expanded = 0;
+}
+
+void vp_path_reset(vp_path_ws_t *ws, vp_vec2_t lo, vp_vec2_t hi)
+{
+    vp_real m;
+    VP_ASSERT(ws != NULL);
+    ws->n_disc = 0;
+    ws->lo = lo;
+    ws->hi = hi;
+    m = VP_FABS(lo.x);
+    if (VP_FABS(lo.y) > m) m = VP_FABS(lo.y);
+    if (VP_FABS(hi.x) > m) m = VP_FABS(hi.x);
+    if (VP_FABS(hi.y) > m) m = VP_FABS(hi.y);
+    ws->tol = VP_PATH_EPS * (m + VP_REAL(1.0));
+    ws->atol = VP_PATH_AEPS;
+}
+
+vp_err_t vp_path_add_disc(vp_path_ws_t *ws, vp_circle_t c)
+{
+    VP_ASSERT(ws != NULL);
+    if (!(c.r >= VP_REAL(0.0)) || !VP_ISFINITE(c.c.x) || !VP_ISFINITE(c.c.y) || !VP_ISFINITE(c.r)) {
+        return VP_ERR_INVALID;
+    }
+    if (ws->n_disc >= VP_PATH_MAX_DISCS) {
+        return VP_ERR_CAPACITY;
+    }
+    ws->disc[ws->n_disc] = c;
+    ws->n_disc++;
+    return VP_OK;
+}
+
+vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_real max_dev, vp_vec2_t *pts,
+                          vp_idx_t cap, vp_idx_t *n, vp_real *len, vp_real *len_poly)
+{
+    vp_cand_t c;
+    vp_idx_t i, y = VP_NONE, goal_node = VP_NONE;
+    vp_err_t err = VP_OK;
+    uint64_t guard = 0, limit;
+    VP_ASSERT(ws != NULL && pts != NULL && n != NULL && len != NULL && len_poly != NULL);
+    *n = 0;
+    *len = VP_REAL(0.0);
+    *len_poly = VP_REAL(0.0);
+    if (!(max_dev > VP_REAL(0.0))) {
+        return VP_ERR_INVALID;
+    }
+    ws->start = start;
+    ws->goal = goal;
+    ws->n_node = 0;
+    ws->n_heap = 0;
+    ws->n_blk = 0;
+    ws->expanded = 0;
+    for (i = 0; i < ws->n_disc; ++i) {
+        ws->blk_first[i] = VP_NONE;
+        ws->blk_n[i] = 0;
+    }
+    if (start.x == goal.x && start.y == goal.y) {
+        if (cap < 2u) {
+            return VP_ERR_CAPACITY;
+        }
+        pts[0] = start;
+        pts[1] = goal;
+        *n = 2;
+        return VP_OK;
+    }
+    ws->tgt[0] = goal;
+    ws->tgt_disc[0] = VP_NONE;
+    ws->n_tgt = (uint8_t)(1u + margin_points(ws, goal, &ws->tgt[1], &ws->tgt_disc[1]));
+    ws->n_ex = margin_points(ws, start, ws->ex, ws->ex_disc);
+    /* the start node */
+    c.arr = start;
+    c.from = start;
+    c.cost = VP_REAL(0.0);
+    c.dep = VP_REAL(0.0);
+    c.ksrc = UINT32_MAX;
+    c.kdst = UINT32_MAX;
+    c.disc = VP_NONE;
+    c.orient = 0;
+    c.dep_o = 0;
+    c.kind = PN_START;
+    c.seg = false;
+    err = new_node(ws, &c, VP_NONE, VP_REAL(0.0), &y);
+    if (err == VP_OK && next_cand(ws, y)) {
+        heap_push(ws, y);
+    }
+    limit = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 26u);
+    while (err == VP_OK && ws->n_heap > 0u && guard++ < limit) {
+        vp_idx_t x = ws->heap[0];
+        vp_real g;
+        if (!cand(ws, x, ws->node[x].cid, &c)) {
+            err = VP_ERR_INTERNAL;
+            break;
+        }
+        g = ws->node[x].g + c.cost;
+        if (next_cand(ws, x)) {
+            heap_down(ws, 0);
+        } else {
+            heap_remove_top(ws);
+        }
+        if (lookup(ws, c.ksrc, c.kdst) != VP_NONE) {
+            continue; /* taken since x's cursor moved there */
+        }
+        if (c.seg && !seg_free(ws, c.from, c.arr)) {
+            c.kind = PN_DEAD; /* the segment of this key is blocked, whatever the arc before it */
+            err = new_node(ws, &c, x, g, &y);
+            continue;
+        }
+        err = new_node(ws, &c, x, g, &y);
+        if (err != VP_OK) {
+            break;
+        }
+        ws->expanded++;
+        if (c.kind == PN_GOAL) {
+            goal_node = y;
+            break;
+        }
+        if (next_cand(ws, y)) {
+            heap_push(ws, y);
+        }
+    }
+    if (err == VP_OK && goal_node == VP_NONE) {
+        err = VP_ERR_NO_PATH;
+    }
+    if (err == VP_OK) {
+        /* reverse the parent links: then parent is the next node towards the goal */
+        vp_idx_t prev = VP_NONE, cur = goal_node, nxt;
+        uint32_t steps = 0;
+        while (cur != VP_NONE && steps++ < VP_MAX_PATH_NODES) {
+            nxt = ws->node[cur].parent;
+            ws->node[cur].parent = prev;
+            prev = cur;
+            cur = nxt;
+        }
+        *len = ws->node[goal_node].g;
+        cur = prev; /* the start */
+        err = emit(pts, cap, n, start, len_poly);
+        steps = 0;
+        while (err == VP_OK && cur != VP_NONE && ws->node[cur].parent != VP_NONE && steps++ < VP_MAX_PATH_NODES) {
+            const vp_pnode_t *from = &ws->node[cur];
+            const vp_pnode_t *to = &ws->node[from->parent];
+            if (to->dep_o != 0 && from->disc != VP_NONE) {
+                vp_real a0 = VP_ATAN2(from->pt.y - ws->disc[from->disc].c.y, from->pt.x - ws->disc[from->disc].c.x);
+                vp_real sw = wrap2pi((vp_real)to->dep_o * (to->dep - a0));
+                if (sw > VP_TWO_PI - ws->atol) {
+                    sw = VP_REAL(0.0);
+                }
+                err = emit_arc(ws, from->disc, a0, sw, to->dep_o, max_dev, pts, cap, n, len_poly);
+            }
+            if (err == VP_OK) {
+                err = emit(pts, cap, n, to->kind == PN_GOAL ? goal : to->pt, len_poly);
+            }
+            cur = from->parent;
+        }
+    }
+    /* leave the hash table empty for the next search */
+    for (i = 0; i < ws->n_node; ++i) {
+        ws->hash[hash_of(ws->node[i].ksrc, ws->node[i].kdst)] = VP_NONE;
+    }
+    if (err != VP_OK) {
+        *n = 0;
+    }
+    return err;
+}

@@ -1,0 +1,474 @@
+/* vp_tangent_oracle.c: see vp_tangent_oracle.h. Test code: clarity over speed, heap allowed. */
+#include "vp_tangent_oracle.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define ORC_PI 3.14159265358979323846
+
+typedef struct {
+    double x, y;
+    int disc;     /* the circle the node lies on, -1 for none (start, goal) */
+    double ang;   /* its angle on that circle */
+} onode_t;
+
+typedef struct {
+    int to;
+    double w;
+} oedge_t;
+
+typedef struct {
+    onode_t *node;
+    int n_node, cap_node;
+    int *ea, *eb;
+    double *ew;
+    int n_edge, cap_edge;
+    int fail;
+} ograph_t;
+
+static int add_node(ograph_t *g, double x, double y, int disc, double ang)
+{
+    if (g->n_node == g->cap_node) {
+        int c = g->cap_node ? 2 * g->cap_node : 256;
+        onode_t *nn = realloc(g->node, (size_t)c * sizeof *nn);
+        if (nn == NULL) {
+            g->fail = 1;
+            return -1;
+        }
+        g->node = nn;
+        g->cap_node = c;
+    }
+    g->node[g->n_node].x = x;
+    g->node[g->n_node].y = y;
+    g->node[g->n_node].disc = disc;
+    g->node[g->n_node].ang = ang;
+    return g->n_node++;
+}
+
+static void add_edge(ograph_t *g, int a, int b, double w)
+{
+    if (a < 0 || b < 0) {
+        return;
+    }
+    if (g->n_edge == g->cap_edge) {
+        int c = g->cap_edge ? 2 * g->cap_edge : 1024;
+        int *na = realloc(g->ea, (size_t)c * sizeof *na);
+        int *nb = na ? realloc(g->eb, (size_t)c * sizeof *nb) : NULL;
+        double *nw = nb ? realloc(g->ew, (size_t)c * sizeof *nw) : NULL;
+        if (na) g->ea = na;
+        if (nb) g->eb = nb;
+        if (nw == NULL) {
+            g->fail = 1;
+            return;
+        }
+        g->ew = nw;
+        g->cap_edge = c;
+    }
+    g->ea[g->n_edge] = a;
+    g->eb[g->n_edge] = b;
+    g->ew[g->n_edge] = w;
+    g->n_edge++;
+}
+
+/* ---- the model's rules ---------------------------------------------------------------------- */
+
+static double seg_dist(double ax, double ay, double bx, double by, double px, double py)
+{
+    double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy, t = 0.0;
+    if (l2 > 0.0) {
+        t = ((px - ax) * dx + (py - ay) * dy) / l2;
+        if (t < 0.0) t = 0.0;
+        if (t > 1.0) t = 1.0;
+    }
+    return hypot(ax + t * dx - px, ay + t * dy - py);
+}
+
+static int in_box(const orc_box_t *b, double x, double y, double tol)
+{
+    return x >= b->lox - tol && x <= b->hix + tol && y >= b->loy - tol && y <= b->hiy + tol;
+}
+
+/* The disc rule for one segment a -> b (see the header). */
+static int seg_ok_disc(const orc_disc_t *c, double ax, double ay, double bx, double by, double tol)
+{
+    double r = c->r - tol;
+    int a_in = hypot(ax - c->x, ay - c->y) < r;
+    int b_in = hypot(bx - c->x, by - c->y) < r;
+    if (a_in && b_in) return 0;
+    if (a_in) return (bx - ax) * (ax - c->x) + (by - ay) * (ay - c->y) >= 0.0;
+    if (b_in) return (ax - bx) * (bx - c->x) + (ay - by) * (by - c->y) >= 0.0;
+    return seg_dist(ax, ay, bx, by, c->x, c->y) >= r;
+}
+
+static int seg_ok(const orc_disc_t *d, int n, const orc_box_t *box, double ax, double ay, double bx, double by)
+{
+    int i;
+    if (!in_box(box, ax, ay, box->tol) || !in_box(box, bx, by, box->tol)) return 0;
+    for (i = 0; i < n; ++i) {
+        if (!seg_ok_disc(&d[i], ax, ay, bx, by, box->tol)) return 0;
+    }
+    return 1;
+}
+
+static int point_free(const orc_disc_t *d, int n, const orc_box_t *box, double x, double y, int skip)
+{
+    int i;
+    if (!in_box(box, x, y, box->tol)) return 0;
+    for (i = 0; i < n; ++i) {
+        if (i != skip && hypot(x - d[i].x, y - d[i].y) < d[i].r - box->tol) return 0;
+    }
+    return 1;
+}
+
+/* ---- nodes ---------------------------------------------------------------------------------- */
+
+static int add_circle_node(ograph_t *g, const orc_disc_t *d, int i, double x, double y)
+{
+    return add_node(g, x, y, i, atan2(y - d[i].y, x - d[i].x));
+}
+
+/* Tangents from point node p to every circle it lies outside of; tangent points become nodes. */
+static void point_tangents(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t *box, int p)
+{
+    int i, s;
+    for (i = 0; i < n; ++i) {
+        double px = g->node[p].x, py = g->node[p].y;
+        double dx = px - d[i].x, dy = py - d[i].y, dist = hypot(dx, dy), base, a;
+        if (i == g->node[p].disc || dist <= d[i].r) continue;
+        base = atan2(dy, dx);
+        a = acos(d[i].r / dist);
+        for (s = -1; s <= 1; s += 2) {
+            double tx = d[i].x + d[i].r * cos(base + s * a), ty = d[i].y + d[i].r * sin(base + s * a);
+            if (seg_ok(d, n, box, px, py, tx, ty)) {
+                int t = add_circle_node(g, d, i, tx, ty);
+                add_edge(g, p, t, hypot(tx - px, ty - py));
+            }
+        }
+    }
+}
+
+/* Where rays from q along the boundary of the allowed cone leave q's discs: nodes (exit points). */
+static void exit_points(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t *box, int q, int *out, int *n_out)
+{
+    double qx = g->node[q].x, qy = g->node[q].y;
+    int i, k, s;
+    *n_out = 0;
+    for (k = 0; k < n; ++k) {
+        double ux = qx - d[k].x, uy = qy - d[k].y, ul = hypot(ux, uy);
+        if (!(ul < d[k].r - box->tol) || ul == 0.0) continue;
+        for (s = -1; s <= 1; s += 2) {
+            double rx = -s * uy / ul, ry = s * ux / ul, tbest = -1.0;
+            int ok = 1, jbest = -1, dup = 0, e;
+            for (i = 0; i < n && ok; ++i) {
+                double vx = qx - d[i].x, vy = qy - d[i].y, vl = hypot(vx, vy);
+                if (vl < d[i].r - box->tol) {
+                    double b = rx * vx + ry * vy, c = vl * vl - d[i].r * d[i].r, t;
+                    if (b < -1e-12 * vl) ok = 0; /* this direction moves closer to disc i */
+                    t = -b + sqrt(b * b - c);
+                    if (t > tbest) {
+                        tbest = t;
+                        jbest = i;
+                    }
+                }
+            }
+            if (!ok || jbest < 0) continue;
+            {
+                double ex = qx + tbest * rx, ey = qy + tbest * ry;
+                for (e = 0; e < *n_out; ++e) {
+                    if (hypot(g->node[out[e]].x - ex, g->node[out[e]].y - ey) < 1e-9) dup = 1;
+                }
+                if (dup || !point_free(d, n, box, ex, ey, jbest) || !seg_ok(d, n, box, qx, qy, ex, ey)) continue;
+                out[*n_out] = add_circle_node(g, d, jbest, ex, ey);
+                add_edge(g, q, out[*n_out], tbest);
+                (*n_out)++;
+            }
+        }
+    }
+}
+
+
+/* ---- Dijkstra -------------------------------------------------------------------------------- */
+
+static double dijkstra(const ograph_t *g, int s, int t)
+{
+    int n = g->n_node, i, *first, *next, *heap, hn = 0, *pos;
+    double *dist, res = -1.0;
+    char *done;
+    first = malloc((size_t)n * sizeof *first);
+    next = malloc((size_t)(2 * g->n_edge + 1) * sizeof *next);
+    dist = malloc((size_t)n * sizeof *dist);
+    done = calloc((size_t)n, 1);
+    heap = malloc((size_t)n * sizeof *heap);
+    pos = malloc((size_t)n * sizeof *pos);
+    if (!first || !next || !dist || !done || !heap || !pos) goto out;
+    for (i = 0; i < n; ++i) {
+        first[i] = -1;
+        dist[i] = INFINITY;
+        pos[i] = -1;
+    }
+    /* adjacency: half-edge h = 2e (a->b) or 2e+1 (b->a) */
+    for (i = 0; i < g->n_edge; ++i) {
+        next[2 * i] = first[g->ea[i]];
+        first[g->ea[i]] = 2 * i;
+        next[2 * i + 1] = first[g->eb[i]];
+        first[g->eb[i]] = 2 * i + 1;
+    }
+    dist[s] = 0.0;
+    heap[hn] = s;
+    pos[s] = hn++;
+    while (hn > 0) {
+        int u = heap[0], h;
+        /* pop */
+        heap[0] = heap[--hn];
+        pos[heap[0]] = 0;
+        pos[u] = -1;
+        {
+            int k = 0;
+            for (;;) {
+                int l = 2 * k + 1, r = l + 1, m = k, tmp;
+                if (l < hn && dist[heap[l]] < dist[heap[m]]) m = l;
+                if (r < hn && dist[heap[r]] < dist[heap[m]]) m = r;
+                if (m == k) break;
+                tmp = heap[k]; heap[k] = heap[m]; heap[m] = tmp;
+                pos[heap[k]] = k; pos[heap[m]] = m;
+                k = m;
+            }
+        }
+        done[u] = 1;
+        if (u == t) {
+            res = dist[u];
+            break;
+        }
+        for (h = first[u]; h >= 0; h = next[h]) {
+            int e = h / 2, v = (h & 1) ? g->ea[e] : g->eb[e];
+            double nd = dist[u] + g->ew[e];
+            if (done[v] || nd >= dist[v]) continue;
+            dist[v] = nd;
+            if (pos[v] < 0) {
+                heap[hn] = v;
+                pos[v] = hn++;
+            }
+            {
+                int k = pos[v];
+                while (k > 0) {
+                    int par = (k - 1) / 2, tmp;
+                    if (dist[heap[par]] <= dist[heap[k]]) break;
+                    tmp = heap[k]; heap[k] = heap[par]; heap[par] = tmp;
+                    pos[heap[k]] = k; pos[heap[par]] = par;
+                    k = par;
+                }
+            }
+        }
+    }
+out:
+    free(first); free(next); free(dist); free(done); free(heap); free(pos);
+    return res;
+}
+
+/* ---- the graph -------------------------------------------------------------------------------- */
+
+typedef struct {
+    int id;
+    double ang;
+    int real; /* a graph node (1) or only a breakpoint of a crossing (0) */
+} obrk_t;
+
+static int cmp_brk(const void *a, const void *b)
+{
+    double x = ((const obrk_t *)a)->ang, y = ((const obrk_t *)b)->ang;
+    return x < y ? -1 : (x > y ? 1 : 0);
+}
+
+static void add_brk(obrk_t **v, int *nv, int *cv, int id, double ang, int real, int *fail)
+{
+    if (*nv == *cv) {
+        int c = *cv ? 2 * *cv : 32;
+        obrk_t *nn = realloc(*v, (size_t)c * sizeof *nn);
+        if (nn == NULL) {
+            *fail = 1;
+            return;
+        }
+        *v = nn;
+        *cv = c;
+    }
+    while (ang < -ORC_PI) ang += 2.0 * ORC_PI;
+    while (ang >= ORC_PI) ang -= 2.0 * ORC_PI;
+    (*v)[*nv].id = id;
+    (*v)[*nv].ang = ang;
+    (*v)[*nv].real = real;
+    (*nv)++;
+}
+
+/* Arcs along circle i: breakpoints are the circle's nodes and its crossings with other circles and
+ * the walls; a piece between consecutive breakpoints is free or not as a whole (its midpoint decides). */
+static void circle_arcs(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t *box, int i)
+{
+    obrk_t *v = NULL;
+    int nv = 0, cv = 0, k, j, fail = 0, first_real = -1;
+    double r = d[i].r;
+    for (k = 0; k < g->n_node; ++k) {
+        if (g->node[k].disc == i) add_brk(&v, &nv, &cv, k, g->node[k].ang, 1, &fail);
+    }
+    if (nv == 0) {
+        free(v);
+        return;
+    }
+    for (j = 0; j < n; ++j) {
+        double dx = d[j].x - d[i].x, dy = d[j].y - d[i].y, dist = hypot(dx, dy), c;
+        if (j == i || dist == 0.0 || dist >= r + d[j].r || dist <= fabs(r - d[j].r)) continue;
+        c = (r * r + dist * dist - d[j].r * d[j].r) / (2.0 * r * dist);
+        add_brk(&v, &nv, &cv, -1, atan2(dy, dx) + acos(c), 0, &fail);
+        add_brk(&v, &nv, &cv, -1, atan2(dy, dx) - acos(c), 0, &fail);
+    }
+    {
+        /* walls: x = lox, x = hix, y = loy, y = hiy */
+        double off[4] = {box->lox - d[i].x, box->hix - d[i].x, box->loy - d[i].y, box->hiy - d[i].y};
+        for (k = 0; k < 4; ++k) {
+            if (fabs(off[k]) < r) {
+                double a = acos(off[k] / r);
+                if (k < 2) {
+                    add_brk(&v, &nv, &cv, -1, a, 0, &fail);
+                    add_brk(&v, &nv, &cv, -1, -a, 0, &fail);
+                } else {
+                    add_brk(&v, &nv, &cv, -1, ORC_PI / 2.0 - a, 0, &fail);
+                    add_brk(&v, &nv, &cv, -1, ORC_PI / 2.0 + a, 0, &fail);
+                }
+            }
+        }
+    }
+    if (fail) {
+        g->fail = 1;
+        free(v);
+        return;
+    }
+    qsort(v, (size_t)nv, sizeof *v, cmp_brk);
+    /* walk once around: join consecutive real nodes over free pieces; a blocked piece cuts the chain */
+    for (k = 0; k < nv; ++k) {
+        if (v[k].real) {
+            first_real = k;
+            break;
+        }
+    }
+    {
+        int cur = first_real, steps;
+        double acc = 0.0;
+        int prev_id = v[cur].id, alive = 1;
+        for (steps = 1; steps <= nv; ++steps) {
+            int nx = (cur + 1) % nv;
+            double a0 = v[cur].ang, a1 = v[nx].ang, da = a1 - a0, mid, mx, my;
+            if (nx <= cur) da += 2.0 * ORC_PI;
+            mid = a0 + 0.5 * da;
+            mx = d[i].x + r * cos(mid);
+            my = d[i].y + r * sin(mid);
+            if (da > 0.0 && !point_free(d, n, box, mx, my, i)) {
+                alive = 0;
+            }
+            acc += da * r;
+            if (v[nx].real) {
+                if (alive && v[nx].id != prev_id) add_edge(g, prev_id, v[nx].id, acc);
+                prev_id = v[nx].id;
+                acc = 0.0;
+                alive = 1;
+            }
+            cur = nx;
+        }
+    }
+    free(v);
+}
+
+int orc_shortest(const orc_disc_t *d, int n, const orc_box_t *box0, double sx, double sy, double gx,
+                 double gy, double *len)
+{
+    ograph_t g;
+    orc_box_t box = *box0;
+    int s, t, i, j, ex[8], n_ex = 0, fx[8], n_fx = 0, k, l;
+    double res;
+    memset(&g, 0, sizeof g);
+    if (box.tol <= 0.0) {
+        double m = fmax(fmax(fabs(box.lox), fabs(box.hix)), fmax(fabs(box.loy), fabs(box.hiy)));
+        box.tol = 1e-9 * (m + 1.0);
+    }
+    s = add_node(&g, sx, sy, -1, 0.0);
+    t = add_node(&g, gx, gy, -1, 0.0);
+    if (sx == gx && sy == gy) {
+        *len = 0.0;
+        free(g.node);
+        return 0;
+    }
+    if (seg_ok(d, n, &box, sx, sy, gx, gy)) add_edge(&g, s, t, hypot(gx - sx, gy - sy));
+    exit_points(&g, d, n, &box, s, ex, &n_ex);
+    exit_points(&g, d, n, &box, t, fx, &n_fx);
+    point_tangents(&g, d, n, &box, s);
+    point_tangents(&g, d, n, &box, t);
+    for (k = 0; k < n_ex; ++k) {
+        point_tangents(&g, d, n, &box, ex[k]);
+        if (seg_ok(d, n, &box, g.node[ex[k]].x, g.node[ex[k]].y, gx, gy)) {
+            add_edge(&g, ex[k], t, hypot(gx - g.node[ex[k]].x, gy - g.node[ex[k]].y));
+        }
+        for (l = 0; l < n_fx; ++l) {
+            double ax = g.node[ex[k]].x, ay = g.node[ex[k]].y, bx = g.node[fx[l]].x, by = g.node[fx[l]].y;
+            if (seg_ok(d, n, &box, ax, ay, bx, by)) add_edge(&g, ex[k], fx[l], hypot(bx - ax, by - ay));
+        }
+    }
+    for (l = 0; l < n_fx; ++l) {
+        point_tangents(&g, d, n, &box, fx[l]);
+        if (seg_ok(d, n, &box, sx, sy, g.node[fx[l]].x, g.node[fx[l]].y)) {
+            add_edge(&g, s, fx[l], hypot(sx - g.node[fx[l]].x, sy - g.node[fx[l]].y));
+        }
+    }
+    /* bitangents of every pair: outer (same side) and inner (crossing) */
+    for (i = 0; i < n; ++i) {
+        for (j = i + 1; j < n; ++j) {
+            double dx = d[j].x - d[i].x, dy = d[j].y - d[i].y, dist = hypot(dx, dy), psi = atan2(dy, dx);
+            int kind, sgn;
+            for (kind = 0; kind < 2; ++kind) {
+                double c = kind == 0 ? (d[i].r - d[j].r) / dist : (d[i].r + d[j].r) / dist;
+                if (!(dist > 0.0) || !(fabs(c) < 1.0)) continue;
+                for (sgn = -1; sgn <= 1; sgn += 2) {
+                    double a = psi + sgn * acos(c), nx = cos(a), ny = sin(a);
+                    double ax = d[i].x + d[i].r * nx, ay = d[i].y + d[i].r * ny;
+                    double bx = kind == 0 ? d[j].x + d[j].r * nx : d[j].x - d[j].r * nx;
+                    double by = kind == 0 ? d[j].y + d[j].r * ny : d[j].y - d[j].r * ny;
+                    if (!point_free(d, n, &box, ax, ay, i) || !point_free(d, n, &box, bx, by, j)) continue;
+                    if (seg_ok(d, n, &box, ax, ay, bx, by)) {
+                        int na = add_circle_node(&g, d, i, ax, ay), nb = add_circle_node(&g, d, j, bx, by);
+                        add_edge(&g, na, nb, hypot(bx - ax, by - ay));
+                    }
+                }
+            }
+        }
+    }
+    for (i = 0; i < n && !g.fail; ++i) circle_arcs(&g, d, n, &box, i);
+    if (g.fail) {
+        free(g.node); free(g.ea); free(g.eb); free(g.ew);
+        return -1;
+    }
+    res = dijkstra(&g, s, t);
+    free(g.node); free(g.ea); free(g.eb); free(g.ew);
+    if (res < 0.0) return 1;
+    *len = res;
+    return 0;
+}
+
+int orc_polyline_check(const orc_disc_t *d, int n, const orc_box_t *box, const double *pts, int m,
+                       double tol, const char **why)
+{
+    int k, i;
+    *why = "ok";
+    for (k = 0; k < m; ++k) {
+        if (!in_box(box, pts[2 * k], pts[2 * k + 1], tol)) {
+            *why = "vertex outside the box";
+            return k + 1;
+        }
+    }
+    for (k = 0; k + 1 < m; ++k) {
+        for (i = 0; i < n; ++i) {
+            if (!seg_ok_disc(&d[i], pts[2 * k], pts[2 * k + 1], pts[2 * k + 2], pts[2 * k + 3], tol)) {
+                *why = "segment enters a disc";
+                return k + 1;
+            }
+        }
+    }
+    return 0;
+}
