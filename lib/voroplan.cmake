@@ -8,6 +8,7 @@ set(VP_LIB_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/src/vp_triangulation.c
     ${CMAKE_CURRENT_LIST_DIR}/src/vp_search.c
     ${CMAKE_CURRENT_LIST_DIR}/src/vp_roadmap.c
+    ${CMAKE_CURRENT_LIST_DIR}/src/vp_path.c
     ${CMAKE_CURRENT_LIST_DIR}/src/vp_planner.c
 )
 set(VP_LIB_INCLUDE ${CMAKE_CURRENT_LIST_DIR}/include)

@@ -30,8 +30,9 @@
  * is checked when the candidate is scanned (against the disc's blocked angular intervals: O(1) per
  * candidate after an O(discs) set-up per disc); the segment part, which costs O(discs), only when the
  * edge is popped. A popped edge whose segment is not free refutes its key for good (the segment is the
- * same for every edge with that key), otherwise its end becomes a node with g = the popped f - h: with a
+ * same for every edge with that key, so none of them is valid), otherwise its end becomes a node with g = the popped f - h: with a
  * consistent h the first edge popped into a state carries that state's least g, so it is never reopened.
+ * (Refuted keys are not stored: the same segment may be checked again from another node on its disc.)
  * The first goal edge popped ends the search with the least length over all paths in the graph, and the
  * graph holds every taut path of the model — so the result is the global optimum, not the best path of
  * one homotopy class. Ties are broken by candidate id, so a plan is deterministic.
@@ -64,7 +65,7 @@
 /* Most polyline steps around one arc. */
 #define VP_PATH_ARC_STEPS 4096u
 
-enum { PN_START = 0, PN_ARC = 1, PN_EXIT = 2, PN_ENTRY = 3, PN_GOAL = 4, PN_DEAD = 5 };
+enum { PN_START = 0, PN_ARC = 1, PN_EXIT = 2, PN_ENTRY = 3, PN_GOAL = 4 };
 
 /* One candidate edge out of a node. */
 typedef struct {
@@ -81,7 +82,7 @@ static vp_real dist(vp_vec2_t a, vp_vec2_t b);
 static vp_real wrap2pi(vp_real a);
 static vp_real acos_c(vp_real c);
 static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta, vp_vec2_t *tb);
-static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol);
+static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may);
 static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b);
 static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p);
 static vp_err_t blocks(vp_path_ws_t *ws, vp_idx_t i);
@@ -165,21 +166,23 @@ static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta,
     return true;
 }
 
-/* The disc rule for one segment a -> b: from inside the disc straight away from its centre, into it
- * straight towards it, never inside at both ends, otherwise not through its interior. */
-static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol)
+/* The disc rule for one segment a -> b: from inside the disc (a may be there only when a_may: the start)
+ * straight away from its centre, into it (b_may: the goal) straight towards it, never inside at both
+ * ends, otherwise not through its interior. */
+static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may)
 {
     vp_real r = c.r - tol, dx = b.x - a.x, dy = b.y - a.y, l2, t, px, py;
-    bool a_in = dist(a, c.c) < r;
-    bool b_in = dist(b, c.c) < r;
+    bool a_in = a_may && dist(a, c.c) < r;
+    bool b_in = b_may && dist(b, c.c) < r;
     if (a_in && b_in) {
         return false;
     }
+    /* a ray along an edge of the cone of allowed directions is perpendicular: within tol */
     if (a_in) {
-        return dx * (a.x - c.c.x) + dy * (a.y - c.c.y) >= VP_REAL(0.0);
+        return dx * (a.x - c.c.x) + dy * (a.y - c.c.y) >= -tol * VP_SQRT(dx * dx + dy * dy);
     }
     if (b_in) {
-        return -dx * (b.x - c.c.x) - dy * (b.y - c.c.y) >= VP_REAL(0.0);
+        return -dx * (b.x - c.c.x) - dy * (b.y - c.c.y) >= -tol * VP_SQRT(dx * dx + dy * dy);
     }
     l2 = dx * dx + dy * dy;
     t = VP_REAL(0.0);
@@ -202,6 +205,7 @@ static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p)
 static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
 {
     vp_idx_t i;
+    bool a_may = a.x == ws->start.x && a.y == ws->start.y, b_may = b.x == ws->goal.x && b.y == ws->goal.y;
     vp_real x0 = a.x < b.x ? a.x : b.x, x1 = a.x < b.x ? b.x : a.x;
     vp_real y0 = a.y < b.y ? a.y : b.y, y1 = a.y < b.y ? b.y : a.y;
     if (!in_box(ws, a) || !in_box(ws, b)) {
@@ -212,7 +216,7 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
         if (c->c.x + c->r < x0 || c->c.x - c->r > x1 || c->c.y + c->r < y0 || c->c.y - c->r > y1) {
             continue; /* bounding boxes apart */
         }
-        if (!disc_rule(*c, a, b, ws->tol)) {
+        if (!disc_rule(*c, a, b, ws->tol, a_may, b_may)) {
             return false;
         }
     }
@@ -349,7 +353,7 @@ static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, 
     nd->kind = c->kind;
     nd->lim[0] = VP_REAL(0.0);
     nd->lim[1] = VP_REAL(0.0);
-    if (c->disc != VP_NONE && c->kind != PN_DEAD) {
+    if (c->disc != VP_NONE) {
         vp_real a = VP_ATAN2(c->arr.y - ws->disc[c->disc].c.y, c->arr.x - ws->disc[c->disc].c.x);
         err = blocks(ws, c->disc);
         if (err != VP_OK) {
@@ -726,7 +730,7 @@ static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_real a0, vp_real
                 if (j == i || VP_FABS(cj->c.x - ci.c.x) > cj->r + rr || VP_FABS(cj->c.y - ci.c.y) > cj->r + rr) {
                     continue;
                 }
-                if (!disc_rule(*cj, prev, v, ws->tol)) {
+                if (!disc_rule(*cj, prev, v, ws->tol, false, false)) {
                     ok = false;
                 }
             }
@@ -813,6 +817,7 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
     ws->n_heap = 0;
     ws->n_blk = 0;
     ws->expanded = 0;
+    ws->refuted = 0;
     for (i = 0; i < ws->n_disc; ++i) {
         ws->blk_first[i] = VP_NONE;
         ws->blk_n[i] = 0;
@@ -864,8 +869,7 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
             continue; /* taken since x's cursor moved there */
         }
         if (c.seg && !seg_free(ws, c.from, c.arr)) {
-            c.kind = PN_DEAD; /* the segment of this key is blocked, whatever the arc before it */
-            err = new_node(ws, &c, x, g, &y);
+            ws->refuted++; /* blocked (the same segment may come up again from another node on the disc) */
             continue;
         }
         err = new_node(ws, &c, x, g, &y);

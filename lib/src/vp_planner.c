@@ -65,6 +65,10 @@ static void member_link(vp_planner_t *p, vp_idx_t i, vp_idx_t g);
 static vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_idx_t *n_g, vp_idx_t *n_gone);
 static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone);
 static void shortcut(const vp_planner_t *p, vp_path_t *out);
+static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, const vp_plan_opts_t *opts,
+                             bool do_shortcut, vp_path_t *out);
+static vp_err_t plan_shortest(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, vp_real extra, vp_real max_dev,
+                              vp_path_t *out);
 
 /* ---- geometry helpers -------------------------------------------------------------------------- */
 
@@ -637,6 +641,9 @@ void vp_plan_opts_default(vp_plan_opts_t *opts)
     opts->search = VP_SEARCH_IMPROVED;
     opts->shortcut = true;
     opts->count_both = false;
+    opts->path = VP_PATH_SHORTEST;
+    opts->max_dev = VP_REAL(0.01);
+    opts->clearance = VP_REAL(0.0);
 }
 
 vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg)
@@ -657,6 +664,7 @@ vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg)
     for (i = 0; i < VP_ID_SLOTS; ++i) {
         p->id_slot[i] = VP_NONE;
     }
+    vp_path_init(&p->path);
     vp_planner_cfg_default(&p->cfg);
     vp_tri_init(&p->tri, true);
     if (!finite2(cfg->ws_min) || !finite2(cfg->ws_max) || !VP_ISFINITE(cfg->robot_radius) ||
@@ -1209,8 +1217,9 @@ vp_err_t vp_planner_check_position(const vp_planner_t *p, vp_vec2_t q, int32_t *
     return VP_OK;
 }
 
-vp_err_t vp_planner_plan(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, const vp_plan_opts_t *opts,
-                         vp_path_t *out)
+/* The roadmap path (the paper's; string-pulled when do_shortcut). */
+static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, const vp_plan_opts_t *opts,
+                             bool do_shortcut, vp_path_t *out)
 {
     vp_roadmap_t *rm = &p->rm;
     vp_idx_t split[8];
@@ -1337,11 +1346,122 @@ vp_err_t vp_planner_plan(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, const
         out->n_raw = n_route;
         out->length = len;
         out->length_raw = len;
-        if (opts->shortcut) {
+        if (do_shortcut) {
             shortcut(p, out);
         }
     }
     restore_map(p, split, n_split);
+    if (err != VP_OK) {
+        out->n = 0;
+    }
+    return err;
+}
+
+/* The shortest path (vp_path.h) around the circles the planner holds, each grown by extra. Power mode:
+ * the generators, centred where the predicates saw them (the grid point), with a radius grown by the
+ * snapping distance so that it still contains the true inflated circle; voronoi mode: the merged
+ * circles and each obstacle's own inflated circle (leaving a merged circle can pass one of them). */
+static vp_err_t plan_shortest(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, vp_real extra, vp_real max_dev,
+                              vp_path_t *out)
+{
+    vp_path_ws_t *ws = &p->path;
+    vp_real infl = p->cfg.robot_radius + p->cfg.safety;
+    vp_idx_t g;
+    vp_err_t err = VP_OK;
+    vp_path_reset(ws, shrunk_lo(p), shrunk_hi(p));
+    for (g = 0; g < p->n_gen && err == VP_OK; ++g) {
+        vp_circle_t c;
+        vp_real dx, dy;
+        if (p->tri.vert[g].state == VP_TV_UNUSED) {
+            continue; /* a free generator slot */
+        }
+        c.c.x = vp_grid_to_real(p->gen[g].g.x);
+        c.c.y = vp_grid_to_real(p->gen[g].g.y);
+        dx = c.c.x - p->gen[g].c.c.x;
+        dy = c.c.y - p->gen[g].c.c.y;
+        c.r = (p->gen[g].c.r + VP_SQRT(dx * dx + dy * dy) + extra) * (VP_REAL(1.0) + VP_REAL(2.0) * VP_CLEAR_EPS);
+        err = vp_path_add_disc(ws, c);
+    }
+    if (p->cfg.diagram == VP_DIAGRAM_VORONOI) {
+        for (g = 0; g < p->n_obst && err == VP_OK; ++g) {
+            vp_circle_t c = p->ocirc[g];
+            c.r += infl + extra;
+            err = vp_path_add_disc(ws, c);
+        }
+    }
+    if (err == VP_OK) {
+        err = vp_path_shortest(ws, start, goal, max_dev, out->pts, VP_MAX_PATH, &out->n, &out->length_exact,
+                               &out->length);
+    }
+    return err;
+}
+
+vp_err_t vp_planner_plan(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, const vp_plan_opts_t *opts,
+                         vp_path_t *out)
+{
+    vp_path_kind_t kind;
+    vp_err_t err;
+    VP_ASSERT(p != NULL && opts != NULL && out != NULL);
+    kind = opts->shortcut ? opts->path : VP_PATH_ROADMAP;
+    out->kind = kind;
+    out->roadmap_run = false;
+    out->clearance_fallback = false;
+    out->length_exact = VP_REAL(0.0);
+    if (kind != VP_PATH_SHORTEST) {
+        if (kind != VP_PATH_SHORTCUT && kind != VP_PATH_ROADMAP) {
+            out->n = 0;
+            return VP_ERR_INVALID;
+        }
+        err = plan_roadmap(p, start, goal, opts, kind == VP_PATH_SHORTCUT, out);
+        out->roadmap_run = err == VP_OK || err == VP_ERR_NO_PATH;
+        out->length_exact = out->length;
+        return err;
+    }
+    if (!(opts->max_dev > VP_REAL(0.0)) || !VP_ISFINITE(opts->max_dev) || !(opts->clearance >= VP_REAL(0.0)) ||
+        !VP_ISFINITE(opts->clearance)) {
+        out->n = 0;
+        return VP_ERR_INVALID;
+    }
+    if (opts->count_both) {
+        /* the roadmap search as well, for its counters (Table 1) and the roadmap path's length */
+        err = plan_roadmap(p, start, goal, opts, false, out);
+        if (err != VP_OK && err != VP_ERR_NO_PATH) {
+            return err;
+        }
+        out->roadmap_run = true;
+    } else {
+        out->n = 0;
+        out->n_raw = 0;
+        out->length = VP_REAL(0.0);
+        out->length_raw = VP_REAL(0.0);
+        out->path_points = 0;
+        out->evals_classical = 0;
+        out->evals_improved = 0;
+        if (!p->built) {
+            return VP_ERR_STATE;
+        }
+        err = vp_planner_check_position(p, start, NULL);
+        if (err == VP_OK) {
+            err = vp_planner_check_position(p, goal, NULL);
+        }
+        if (err != VP_OK) {
+            return err;
+        }
+    }
+    err = plan_shortest(p, start, goal, opts->clearance, opts->max_dev, out);
+    if (err == VP_ERR_NO_PATH && opts->clearance > VP_REAL(0.0)) {
+        err = plan_shortest(p, start, goal, VP_REAL(0.0), opts->max_dev, out);
+        out->clearance_fallback = err == VP_OK;
+    }
+    if (err == VP_ERR_CAPACITY) {
+        /* the search ran out of nodes (VP_MAX_PATH_NODES; a map without a path exhausts them): the
+         * roadmap (complete in power mode) decides, and its string-pulled path is returned, said so by
+         * out->kind */
+        err = plan_roadmap(p, start, goal, opts, true, out);
+        out->roadmap_run = err == VP_OK || err == VP_ERR_NO_PATH;
+        out->kind = VP_PATH_SHORTCUT;
+        out->length_exact = out->length;
+    }
     if (err != VP_OK) {
         out->n = 0;
     }

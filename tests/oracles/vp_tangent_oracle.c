@@ -90,23 +90,26 @@ static int in_box(const orc_box_t *b, double x, double y, double tol)
 }
 
 /* The disc rule for one segment a -> b (see the header). */
-static int seg_ok_disc(const orc_disc_t *c, double ax, double ay, double bx, double by, double tol)
+static int seg_ok_disc(const orc_disc_t *c, double ax, double ay, double bx, double by, double tol, int a_may,
+                       int b_may)
 {
     double r = c->r - tol;
-    int a_in = hypot(ax - c->x, ay - c->y) < r;
-    int b_in = hypot(bx - c->x, by - c->y) < r;
+    int a_in = a_may && hypot(ax - c->x, ay - c->y) < r; /* only start and goal may be inside */
+    int b_in = b_may && hypot(bx - c->x, by - c->y) < r;
     if (a_in && b_in) return 0;
-    if (a_in) return (bx - ax) * (ax - c->x) + (by - ay) * (ay - c->y) >= 0.0;
-    if (b_in) return (ax - bx) * (bx - c->x) + (ay - by) * (by - c->y) >= 0.0;
+    /* straight away from the centre (a ray along the cone's edge is perpendicular: within tol) */
+    if (a_in) return (bx - ax) * (ax - c->x) + (by - ay) * (ay - c->y) >= -tol * hypot(bx - ax, by - ay);
+    if (b_in) return (ax - bx) * (bx - c->x) + (ay - by) * (by - c->y) >= -tol * hypot(bx - ax, by - ay);
     return seg_dist(ax, ay, bx, by, c->x, c->y) >= r;
 }
 
-static int seg_ok(const orc_disc_t *d, int n, const orc_box_t *box, double ax, double ay, double bx, double by)
+static int seg_ok(const orc_disc_t *d, int n, const orc_box_t *box, double ax, double ay, double bx, double by,
+                  int a_may, int b_may)
 {
     int i;
     if (!in_box(box, ax, ay, box->tol) || !in_box(box, bx, by, box->tol)) return 0;
     for (i = 0; i < n; ++i) {
-        if (!seg_ok_disc(&d[i], ax, ay, bx, by, box->tol)) return 0;
+        if (!seg_ok_disc(&d[i], ax, ay, bx, by, box->tol, a_may, b_may)) return 0;
     }
     return 1;
 }
@@ -129,7 +132,7 @@ static int add_circle_node(ograph_t *g, const orc_disc_t *d, int i, double x, do
 }
 
 /* Tangents from point node p to every circle it lies outside of; tangent points become nodes. */
-static void point_tangents(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t *box, int p)
+static void point_tangents(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t *box, int p, int p_may)
 {
     int i, s;
     for (i = 0; i < n; ++i) {
@@ -140,7 +143,7 @@ static void point_tangents(ograph_t *g, const orc_disc_t *d, int n, const orc_bo
         a = acos(d[i].r / dist);
         for (s = -1; s <= 1; s += 2) {
             double tx = d[i].x + d[i].r * cos(base + s * a), ty = d[i].y + d[i].r * sin(base + s * a);
-            if (seg_ok(d, n, box, px, py, tx, ty)) {
+            if (seg_ok(d, n, box, px, py, tx, ty, p_may, 0)) {
                 int t = add_circle_node(g, d, i, tx, ty);
                 add_edge(g, p, t, hypot(tx - px, ty - py));
             }
@@ -178,7 +181,7 @@ static void exit_points(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t
                 for (e = 0; e < *n_out; ++e) {
                     if (hypot(g->node[out[e]].x - ex, g->node[out[e]].y - ey) < 1e-9) dup = 1;
                 }
-                if (dup || !point_free(d, n, box, ex, ey, jbest) || !seg_ok(d, n, box, qx, qy, ex, ey)) continue;
+                if (dup || !point_free(d, n, box, ex, ey, jbest) || !seg_ok(d, n, box, qx, qy, ex, ey, 1, 0)) continue;
                 out[*n_out] = add_circle_node(g, d, jbest, ex, ey);
                 add_edge(g, q, out[*n_out], tbest);
                 (*n_out)++;
@@ -396,24 +399,24 @@ int orc_shortest(const orc_disc_t *d, int n, const orc_box_t *box0, double sx, d
         free(g.node);
         return 0;
     }
-    if (seg_ok(d, n, &box, sx, sy, gx, gy)) add_edge(&g, s, t, hypot(gx - sx, gy - sy));
+    if (seg_ok(d, n, &box, sx, sy, gx, gy, 1, 1)) add_edge(&g, s, t, hypot(gx - sx, gy - sy));
     exit_points(&g, d, n, &box, s, ex, &n_ex);
     exit_points(&g, d, n, &box, t, fx, &n_fx);
-    point_tangents(&g, d, n, &box, s);
-    point_tangents(&g, d, n, &box, t);
+    point_tangents(&g, d, n, &box, s, 1);
+    point_tangents(&g, d, n, &box, t, 1);
     for (k = 0; k < n_ex; ++k) {
-        point_tangents(&g, d, n, &box, ex[k]);
-        if (seg_ok(d, n, &box, g.node[ex[k]].x, g.node[ex[k]].y, gx, gy)) {
+        point_tangents(&g, d, n, &box, ex[k], 0);
+        if (seg_ok(d, n, &box, g.node[ex[k]].x, g.node[ex[k]].y, gx, gy, 0, 1)) {
             add_edge(&g, ex[k], t, hypot(gx - g.node[ex[k]].x, gy - g.node[ex[k]].y));
         }
         for (l = 0; l < n_fx; ++l) {
             double ax = g.node[ex[k]].x, ay = g.node[ex[k]].y, bx = g.node[fx[l]].x, by = g.node[fx[l]].y;
-            if (seg_ok(d, n, &box, ax, ay, bx, by)) add_edge(&g, ex[k], fx[l], hypot(bx - ax, by - ay));
+            if (seg_ok(d, n, &box, ax, ay, bx, by, 0, 0)) add_edge(&g, ex[k], fx[l], hypot(bx - ax, by - ay));
         }
     }
     for (l = 0; l < n_fx; ++l) {
-        point_tangents(&g, d, n, &box, fx[l]);
-        if (seg_ok(d, n, &box, sx, sy, g.node[fx[l]].x, g.node[fx[l]].y)) {
+        point_tangents(&g, d, n, &box, fx[l], 0);
+        if (seg_ok(d, n, &box, sx, sy, g.node[fx[l]].x, g.node[fx[l]].y, 1, 0)) {
             add_edge(&g, s, fx[l], hypot(sx - g.node[fx[l]].x, sy - g.node[fx[l]].y));
         }
     }
@@ -431,7 +434,7 @@ int orc_shortest(const orc_disc_t *d, int n, const orc_box_t *box0, double sx, d
                     double bx = kind == 0 ? d[j].x + d[j].r * nx : d[j].x - d[j].r * nx;
                     double by = kind == 0 ? d[j].y + d[j].r * ny : d[j].y - d[j].r * ny;
                     if (!point_free(d, n, &box, ax, ay, i) || !point_free(d, n, &box, bx, by, j)) continue;
-                    if (seg_ok(d, n, &box, ax, ay, bx, by)) {
+                    if (seg_ok(d, n, &box, ax, ay, bx, by, 0, 0)) {
                         int na = add_circle_node(&g, d, i, ax, ay), nb = add_circle_node(&g, d, j, bx, by);
                         add_edge(&g, na, nb, hypot(bx - ax, by - ay));
                     }
@@ -464,7 +467,8 @@ int orc_polyline_check(const orc_disc_t *d, int n, const orc_box_t *box, const d
     }
     for (k = 0; k + 1 < m; ++k) {
         for (i = 0; i < n; ++i) {
-            if (!seg_ok_disc(&d[i], pts[2 * k], pts[2 * k + 1], pts[2 * k + 2], pts[2 * k + 3], tol)) {
+            if (!seg_ok_disc(&d[i], pts[2 * k], pts[2 * k + 1], pts[2 * k + 2], pts[2 * k + 3], tol, k == 0,
+                             k + 2 == m)) {
                 *why = "segment enters a disc";
                 return k + 1;
             }

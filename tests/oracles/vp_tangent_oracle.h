@@ -11,7 +11,7 @@
  * - start or goal may lie inside discs (a margin of an obstacle, not a collision): a segment that
  *   starts inside a disc must move straight away from its centre (never closer) and end outside it;
  *   a segment that ends inside a disc (the goal) likewise, read backwards; no segment both starts and
- *   ends inside the same disc. Where a segment leaving the start along the boundary of the allowed
+ *   ends inside the same disc; no other point of the path is inside a disc. Where a segment leaving the start along the boundary of the allowed
  *   cone of directions leaves the last of the start's discs, the path may bend (the exit point on
  *   that disc), and the same for the goal.
  */

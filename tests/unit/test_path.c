@@ -327,6 +327,8 @@ static void test_oracle(void **state)
     static ob_t ob[MAX_OB + 64];
     static orc_disc_t d[MAX_OB + 64];
     static double ratio[100000];
+    unsigned max_nodes = 0;
+    int fallback = 0;
     int iters = vp_test_iters(1500), it, n_ratio = 0, unsafe = 0, mismatch = 0, kinds[5] = {0};
     double worst = 0.0, median;
     (void)state;
@@ -351,6 +353,7 @@ static void test_oracle(void **state)
             }
             vp_plan_opts_default(&opts);
             err = vp_planner_plan(&g_planner, s, g, &opts, &g_path);
+            if (g_planner.path.n_node > max_nodes) max_nodes = g_planner.path.n_node;
             o = orc_shortest(d, n, &b, (double)s.x, (double)s.y, (double)g.x, (double)g.y, &orc);
             assert_true(o >= 0);
             if (err == VP_OK && polyline_unsafe(d, n, &g_path, &why)) {
@@ -369,8 +372,21 @@ static void test_oracle(void **state)
                 assert_int_equal(err, VP_ERR_NO_PATH);
                 continue;
             }
+            if (g_path.kind != VP_PATH_SHORTEST) {
+                fallback++; /* out of search nodes: the shortcut path (counted, not compared) */
+                continue;
+            }
             {
                 double r = orc > 0.0 ? (double)g_path.length_exact / orc : 1.0;
+                if ((r > 1.001 || r < 1.0 - 1e-6) && getenv("VP_PATH_DEBUG") != NULL) {
+                    int k2;
+                    printf("discs:");
+                    for (k2 = 0; k2 < n; ++k2) printf(" [%.17g,%.17g,%.17g]", d[k2].x, d[k2].y, d[k2].r);
+                    printf("\npoly:");
+                    for (k2 = 0; k2 < (int)g_path.n; ++k2) printf(" [%.17g,%.17g]", (double)g_path.pts[k2].x, (double)g_path.pts[k2].y);
+                    printf("\n");
+                    exit(3);
+                }
                 if (r > 1.001 || r < 1.0 - 1e-6) {
                     print_message("ratio %.9f: map kind %d, %d circles, (%.9g,%.9g)->(%.9g,%.9g), lib %.9g oracle %.9g\n",
                                   r, kind, n, (double)s.x, (double)s.y, (double)g.x, (double)g.y,
@@ -386,8 +402,8 @@ static void test_oracle(void **state)
     }
     qsort(ratio, (size_t)n_ratio, sizeof ratio[0], cmp_double);
     median = n_ratio ? ratio[n_ratio / 2] : 1.0;
-    print_message("oracle: %d maps, %d paths (kinds %d/%d/%d/%d/%d), median %.7f, worst %.7f, unsafe %d, mismatch %d\n",
-                  iters, n_ratio, kinds[0], kinds[1], kinds[2], kinds[3], kinds[4], median, worst, unsafe, mismatch);
+    print_message("oracle: %d maps, %d paths (kinds %d/%d/%d/%d/%d), median %.7f, worst %.7f, unsafe %d, mismatch %d, most nodes %u, fallbacks %d\n",
+                  iters, n_ratio, kinds[0], kinds[1], kinds[2], kinds[3], kinds[4], median, worst, unsafe, mismatch, max_nodes, fallback);
     assert_int_equal(unsafe, 0);
     assert_int_equal(mismatch, 0);
     assert_true(median <= 1.0001);

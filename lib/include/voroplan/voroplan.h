@@ -38,6 +38,7 @@
 #include "vp_triangulation.h"
 #include "vp_search.h"
 #include "vp_roadmap.h"
+#include "vp_path.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -66,10 +67,21 @@ typedef struct {
     vp_diagram_t diagram;
 } vp_planner_cfg_t;
 
+typedef enum {
+    VP_PATH_SHORTEST = 0, /* the exact shortest path in the model: tangents and arcs (vp_path.h), default */
+    VP_PATH_SHORTCUT = 1, /* the roadmap path, string-pulled against the inflated circles */
+    VP_PATH_ROADMAP = 2   /* the paper's path: Dijkstra on the Voronoi roadmap, as it is */
+} vp_path_kind_t;
+
 typedef struct {
-    vp_search_kind_t search; /* which Dijkstra gives the path (both give the same one) */
-    bool shortcut;           /* string-pull the path against the inflated circles */
-    bool count_both;         /* also run the other Dijkstra on the same matrix, for its counter */
+    vp_search_kind_t search; /* which Dijkstra gives the roadmap path (both give the same one) */
+    bool shortcut;           /* false: the roadmap path whatever `path` says (the older switch) */
+    bool count_both;         /* also run the other Dijkstra on the same matrix, for its counter;
+                                with path = shortest: run the roadmap search too, for its counters */
+    vp_path_kind_t path;     /* which path (default VP_PATH_SHORTEST) */
+    vp_real max_dev;         /* shortest: largest distance of the polyline from the true arcs, > 0 (0.01 m) */
+    vp_real clearance;       /* shortest: preferred extra distance from every inflated circle, >= 0 (0):
+                                kept where the map allows it, else the path falls back to none */
 } vp_plan_opts_t;
 
 /* A planned path, owned by the caller. */
@@ -82,6 +94,10 @@ typedef struct {
     vp_idx_t path_points;     /* points in the matrix the search ran on (roadmap + start, goal, midpoints) */
     uint32_t evals_classical; /* d(t)+W(t,v) evaluations of the classical search, 0 if not run */
     uint32_t evals_improved;  /* same for the improved search, 0 if not run */
+    vp_path_kind_t kind;      /* the path pts holds */
+    vp_real length_exact;     /* shortest: the exact length, arcs as arcs (<= length); else = length */
+    bool roadmap_run;         /* the roadmap search ran (its counters, n_raw, length_raw are set) */
+    bool clearance_fallback;  /* a clearance was asked for and the map did not allow it: none kept */
 } vp_path_t;
 
 /* One planner: every byte it uses. Fields are readable (the apps draw from them); change them only
@@ -114,6 +130,7 @@ typedef struct {
     vp_triangulation_t tri;
     vp_roadmap_t rm;
     vp_search_t search;
+    vp_path_ws_t path;                     /* the shortest-path search */
     vp_idx_t route[VP_MAX_POINTS];
     vp_idx_t tmp_pts[8], tmp_edges[16]; /* temporaries of the running plan, in the order taken */
     vp_idx_t n_tmp_pts, n_tmp_edges;
@@ -123,7 +140,8 @@ typedef struct {
 
 /* Fill cfg with defaults: workspace [0,10]^2, robot radius 0.25, safety 0, power diagram. */
 void vp_planner_cfg_default(vp_planner_cfg_t *cfg);
-/* Fill opts with defaults: improved search, shortcut on, count_both off. */
+/* Fill opts with defaults: shortest path (max_dev 0.01, clearance 0), improved search, shortcut on,
+ * count_both off. */
 void vp_plan_opts_default(vp_plan_opts_t *opts);
 
 /* Start an empty planner with cfg (copied). Returns VP_OK, VP_ERR_INVALID (a value not finite, an
@@ -156,7 +174,16 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id) VP_CHECK_RESULT
  * Cost: O(n log n) expected for n obstacles (plus the voronoi-mode merge), stack < 1 KiB. */
 vp_err_t vp_planner_build(vp_planner_t *p) VP_CHECK_RESULT;
 
-/* Plan from start to goal on the built map. Start and goal join the roadmap (voronoi mode: the nearest
+/* Plan from start to goal on the built map. opts->path = VP_PATH_SHORTEST (the default): the exact
+ * shortest path in the model (vp_path.h) around the inflated circles the planner holds (power mode: the
+ * generators, centres as snapped to the predicate grid, radii grown to still contain the true inflated
+ * circle; voronoi mode: the merged circles and every obstacle's own inflated circle), inside the
+ * workspace shrunk by the robot radius; arcs as polyline vertices outside the circles within
+ * opts->max_dev; with opts->clearance > 0 the circles grow by it first, and when that leaves no path the
+ * plan falls back to none (out->clearance_fallback). With count_both the roadmap search runs as well
+ * (its counters, n_raw, length_raw). Cost: O(nodes reached x circles), no roadmap search by default.
+ * Otherwise (VP_PATH_SHORTCUT / VP_PATH_ROADMAP, or shortcut false) the roadmap path: start and goal
+ * join the roadmap (voronoi mode: the nearest
  * Voronoi vertex or edge midpoint reachable by a free segment; power mode: straight away from the
  * centre of the circle whose cell holds them, to the cell boundary, a segment that cannot collide).
  * Returns VP_OK (out filled), VP_ERR_STATE (not built), VP_ERR_INVALID (not finite), VP_ERR_OUTSIDE,

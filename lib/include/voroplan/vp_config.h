@@ -104,6 +104,19 @@ typedef double vp_real;
 #define VP_MAX_BORDER (VP_MAX_GENERATORS + 8)
 #endif
 
+/* Nodes of one shortest-path search (vp_path.h: tangent points reached or refuted; the search stops
+ * with VP_ERR_CAPACITY when they run out). RAM: VP_MAX_PATH_NODES * (7*R + 16 + 7*I)
+ * (node, heap entry, two hash slots), plus (VP_MAX_GENERATORS + VP_MAX_OBSTACLES) * (3*R + 2*I) for the
+ * discs and VP_MAX_PATH_BLOCKS * 2*R for their blocked arcs */
+#ifndef VP_MAX_PATH_NODES
+#define VP_MAX_PATH_NODES (4 * VP_MAX_GENERATORS + 64)
+#endif
+/* Blocked angular intervals of the discs a search touches (other discs and walls cutting them).
+ * RAM: in the line above */
+#ifndef VP_MAX_PATH_BLOCKS
+#define VP_MAX_PATH_BLOCKS (8 * VP_MAX_GENERATORS + 64)
+#endif
+
 /* ---- index type ------------------------------------------------------------------------------ */
 /* vp_idx_t follows the largest capacity; VP_NONE is its largest value and never a valid index. */
 #if (VP_MAX_POINTS < 65535) && (VP_MAX_TRIANGLES < 65535) && (VP_MAX_EDGES < 65535) && \

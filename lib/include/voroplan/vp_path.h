@@ -34,7 +34,7 @@ VP_STATIC_ASSERT(VP_PATH_MAX_DISCS < 0x3FFFFFFF, path_discs_fit);
 VP_STATIC_ASSERT(VP_MAX_PATH_NODES < VP_NONE, path_nodes_fit);
 
 /* One node of the search: a point where the path bends (on a disc, with its turning sense), the start,
- * an exit or entry point of a margin, the goal; or a refuted tangent (kind dead). */
+ * an exit or entry point of a margin, the goal. */
 typedef struct {
     vp_vec2_t pt;
     vp_real g;        /* exact length from the start (arcs included) */
@@ -71,6 +71,7 @@ typedef struct {
     uint8_t n_ex;
     vp_real tol, atol;       /* length and angle tolerances */
     uint32_t expanded;       /* nodes reached (statistics) */
+    uint32_t refuted;        /* popped edges whose segment was blocked (statistics) */
 } vp_path_ws_t;
 
 /* Make ws ready (once, before its first reset: clears the node table). */
