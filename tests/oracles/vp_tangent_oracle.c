@@ -73,15 +73,23 @@ static void add_edge(ograph_t *g, int a, int b, double w)
 
 /* ---- the model's rules ---------------------------------------------------------------------- */
 
-static double seg_dist(double ax, double ay, double bx, double by, double px, double py)
+/* squared distance from p to the segment [a, b] */
+static double seg_dist2(double ax, double ay, double bx, double by, double px, double py)
 {
-    double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy, t = 0.0;
+    double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy, t = 0.0, ex, ey;
     if (l2 > 0.0) {
         t = ((px - ax) * dx + (py - ay) * dy) / l2;
         if (t < 0.0) t = 0.0;
         if (t > 1.0) t = 1.0;
     }
-    return hypot(ax + t * dx - px, ay + t * dy - py);
+    ex = ax + t * dx - px;
+    ey = ay + t * dy - py;
+    return ex * ex + ey * ey;
+}
+
+static double sq(double v)
+{
+    return v * v;
 }
 
 static int in_box(const orc_box_t *b, double x, double y, double tol)
@@ -94,13 +102,15 @@ static int seg_ok_disc(const orc_disc_t *c, double ax, double ay, double bx, dou
                        int b_may)
 {
     double r = c->r - tol;
-    int a_in = a_may && hypot(ax - c->x, ay - c->y) < r; /* only start and goal may be inside */
-    int b_in = b_may && hypot(bx - c->x, by - c->y) < r;
+    int a_in = a_may && r > 0.0 && sq(ax - c->x) + sq(ay - c->y) < r * r; /* only start and goal may be inside */
+    int b_in = b_may && r > 0.0 && sq(bx - c->x) + sq(by - c->y) < r * r;
     if (a_in && b_in) return 0;
     /* straight away from the centre (a ray along the cone's edge is perpendicular: within tol) */
     if (a_in) return (bx - ax) * (ax - c->x) + (by - ay) * (ay - c->y) >= -tol * hypot(bx - ax, by - ay);
     if (b_in) return (ax - bx) * (bx - c->x) + (ay - by) * (by - c->y) >= -tol * hypot(bx - ax, by - ay);
-    return seg_dist(ax, ay, bx, by, c->x, c->y) >= r;
+    if (r <= 0.0) return 1;
+    if (fmin(ax, bx) > c->x + r || fmax(ax, bx) < c->x - r || fmin(ay, by) > c->y + r || fmax(ay, by) < c->y - r) return 1;
+    return seg_dist2(ax, ay, bx, by, c->x, c->y) >= r * r;
 }
 
 static int seg_ok(const orc_disc_t *d, int n, const orc_box_t *box, double ax, double ay, double bx, double by,
@@ -119,7 +129,8 @@ static int point_free(const orc_disc_t *d, int n, const orc_box_t *box, double x
     int i;
     if (!in_box(box, x, y, box->tol)) return 0;
     for (i = 0; i < n; ++i) {
-        if (i != skip && hypot(x - d[i].x, y - d[i].y) < d[i].r - box->tol) return 0;
+        double r = d[i].r - box->tol;
+        if (i != skip && r > 0.0 && sq(x - d[i].x) + sq(y - d[i].y) < r * r) return 0;
     }
     return 1;
 }
@@ -274,7 +285,7 @@ out:
 typedef struct {
     int id;
     double ang;
-    int real; /* a graph node (1) or only a breakpoint of a crossing (0) */
+    int real; /* a graph node (1), a breakpoint of a crossing (0), a point where a disc or wall touches (2) */
 } obrk_t;
 
 static int cmp_brk(const void *a, const void *b)
@@ -319,6 +330,11 @@ static void circle_arcs(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t
     }
     for (j = 0; j < n; ++j) {
         double dx = d[j].x - d[i].x, dy = d[j].y - d[i].y, dist = hypot(dx, dy), c;
+        if (j != i && fabs(dist - (r + d[j].r)) <= box->tol) {
+            /* touching from outside: no polyline passes there along the arc */
+            add_brk(&v, &nv, &cv, -1, atan2(dy, dx), 2, &fail);
+            continue;
+        }
         if (j == i || dist == 0.0 || dist >= r + d[j].r || dist <= fabs(r - d[j].r)) continue;
         c = (r * r + dist * dist - d[j].r * d[j].r) / (2.0 * r * dist);
         add_brk(&v, &nv, &cv, -1, atan2(dy, dx) + acos(c), 0, &fail);
@@ -327,8 +343,11 @@ static void circle_arcs(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t
     {
         /* walls: x = lox, x = hix, y = loy, y = hiy */
         double off[4] = {box->lox - d[i].x, box->hix - d[i].x, box->loy - d[i].y, box->hiy - d[i].y};
+        double touch[4] = {ORC_PI, 0.0, -ORC_PI / 2.0, ORC_PI / 2.0};
         for (k = 0; k < 4; ++k) {
-            if (fabs(off[k]) < r) {
+            if (fabs(fabs(off[k]) - r) <= box->tol && ((k % 2 == 0) == (off[k] < 0.0))) {
+                add_brk(&v, &nv, &cv, -1, touch[k], 2, &fail); /* touching the wall from inside */
+            } else if (fabs(off[k]) < r) {
                 double a = acos(off[k] / r);
                 if (k < 2) {
                     add_brk(&v, &nv, &cv, -1, a, 0, &fail);
@@ -348,7 +367,7 @@ static void circle_arcs(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t
     qsort(v, (size_t)nv, sizeof *v, cmp_brk);
     /* walk once around: join consecutive real nodes over free pieces; a blocked piece cuts the chain */
     for (k = 0; k < nv; ++k) {
-        if (v[k].real) {
+        if (v[k].real == 1) {
             first_real = k;
             break;
         }
@@ -368,7 +387,10 @@ static void circle_arcs(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t
                 alive = 0;
             }
             acc += da * r;
-            if (v[nx].real) {
+            if (v[nx].real == 2) {
+                alive = 0;
+            }
+            if (v[nx].real == 1) {
                 if (alive && v[nx].id != prev_id) add_edge(g, prev_id, v[nx].id, acc);
                 prev_id = v[nx].id;
                 acc = 0.0;
