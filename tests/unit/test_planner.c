@@ -106,7 +106,13 @@ static void check_path(const vp_planner_t *p, const vp_path_t *path, vp_vec2_t s
         }
     }
     assert_true(fabs(len - (double)path->length) <= 1e-3 * (len + 1.0));
-    assert_true((double)path->length <= (double)path->length_raw * (1.0 + 1e-5) + tol);
+    if (path->kind == VP_PATH_SHORTEST) {
+        /* the exact shortest path is no longer than the roadmap path (power mode; the voronoi-mode roadmap
+         * may pass through merged circles where start or goal lie inside them) */
+        assert_true(path->n_raw == 0 || p->cfg.diagram != VP_DIAGRAM_POWER || (double)path->length_exact <= (double)path->length_raw * (1.0 + 1e-5) + tol);
+    } else {
+        assert_true((double)path->length <= (double)path->length_raw * (1.0 + 1e-5) + tol);
+    }
     for (i = 0; i + 1 < path->n; ++i) {
         double ax = (double)path->pts[i].x, ay = (double)path->pts[i].y;
         double bx = (double)path->pts[i + 1].x, by = (double)path->pts[i + 1].y;
