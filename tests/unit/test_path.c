@@ -182,6 +182,16 @@ static int random_point(const ob_t *ob, int n, vp_vec2_t *p)
             y = vp_test_uniform(ROBOT, WS_H - ROBOT);
         }
         *p = v2(x, y);
+        {
+            /* not within 1e-4 m of an inflated circle: whether such a point is inside is a matter of
+             * each side's tolerance (float: 8e-5 m), and the models then differ */
+            int j, near = 0;
+            for (j = 0; j < n; ++j) {
+                double dd = hypot((double)p->x - ob[j].x, (double)p->y - ob[j].y) - (ob[j].r + ROBOT + SAFETY);
+                if (fabs(dd) < 1e-4) near = 1;
+            }
+            if (near) continue;
+        }
         if (vp_planner_check_position(&g_planner, *p, NULL) == VP_OK) {
             return 1;
         }
