@@ -27,14 +27,17 @@ typedef struct {
     vp_diagram_t diagram;
     vp_search_kind_t search;
     bool shortcut;
+    vp_path_kind_t path; /* --path */
+    double clearance;  /* --clearance, metres >= 0 */
     double dt;         /* sim: seconds per step */
 } args_t;
 
 static const char usage_text[] =
     "usage: " PROG " plan SCENARIO.json [--diagram power|voronoi] [--dijkstra improved|classical]\n"
-    "                     [--no-shortcut] [--svg OUT.svg]\n"
+    "                     [--path shortest|shortcut|roadmap] [--clearance C] [--no-shortcut] [--svg OUT.svg]\n"
     "       " PROG " sim SCENARIO.json [--diagram power|voronoi] [--svg OUT.svg] [--dt SECONDS]\n"
-    "                     [--dijkstra improved|classical] [--no-shortcut]\n"
+    "                     [--dijkstra improved|classical] [--path shortest|shortcut|roadmap] [--clearance C]\n"
+    "                     [--no-shortcut]\n"
     "       " PROG " --help | plan --help | sim --help | --version\n";
 
 static const char help_text[] =
@@ -47,7 +50,15 @@ static const char help_text[] =
     "  --dijkstra improved|classical\n"
     "                            which Dijkstra gives the path (default improved); both always run on\n"
     "                            the same matrix so that both evaluation counts are reported\n"
-    "  --no-shortcut             keep the roadmap path (no string-pulling against the inflated circles)\n"
+    "  --path shortest|shortcut|roadmap\n"
+    "                            shortest (default): the exact shortest path around the inflated circles\n"
+    "                            (tangent segments and arcs; arcs as points outside the circles, within\n"
+    "                            0.01 m); shortcut: the roadmap path string-pulled; roadmap: the paper's\n"
+    "                            Dijkstra path on the Voronoi roadmap as it is\n"
+    "  --clearance C             shortest: keep C metres more from every inflated circle where the map\n"
+    "                            allows it; where it does not, the path keeps the minimum and the output\n"
+    "                            says \"clearance_fallback\":true (default 0)\n"
+    "  --no-shortcut             the same as --path roadmap\n"
     "  --svg OUT.svg             also draw the map, inflated circles, roadmap, path points, the path, the\n"
     "                            raw roadmap path and start B / goal E (also written when there is no path)\n"
     "  -h, --help                this text\n"
@@ -58,13 +69,19 @@ static const char help_text[] =
     "Output (stdout, one line of JSON):\n"
     "  {\"status\":\"ok\",\"scenario\":NAME,\"diagram\":\"power\"|\"voronoi\",\"length\":L,\n"
     "   \"path\":[[x,y],...],\"length_raw\":L0,\"path_points\":n,\"generators\":g,\n"
-    "   \"dijkstra\":{\"classical\":c,\"improved\":i}}\n"
+    "   \"dijkstra\":{\"classical\":c,\"improved\":i},\"path_kind\":K,\"length_exact\":LE,\n"
+    "   \"clearance\":C,\"clearance_fallback\":B}\n"
     "    scenario     the scenario's name (its file name without .json when it has none)\n"
     "    length       metres along path; path runs from start to goal (after the shortcut pass)\n"
-    "    length_raw   metres along the roadmap path before shortcutting (>= length)\n"
+    "    length_raw   metres along the roadmap path before shortcutting (the roadmap search runs for\n"
+    "                 its counters with every --path; >= length_exact)\n"
     "    path_points  points of the matrix the search ran on (roadmap + start, goal and links)\n"
     "    generators   Voronoi generators: inflated circles after merging (voronoi) or one per obstacle\n"
-    "    dijkstra     d(t)+W(t,v) evaluations of the classical and of the improved search\n"
+    "    dijkstra     d(t)+W(t,v) evaluations of the classical and of the improved search (roadmap)\n"
+    "    path_kind    \"shortest\", \"shortcut\" or \"roadmap\": the path given (shortcut also when the\n"
+    "                 shortest-path search ran out of nodes, VP_MAX_PATH_NODES)\n"
+    "    length_exact shortest: the exact length, arcs as arcs (length is the polyline's); else = length\n"
+    "    clearance, clearance_fallback  --clearance, and whether the map did not allow it\n"
     "  Otherwise {\"status\":S,\"error\":MESSAGE,...} with the same message on stderr, S one of\n"
     "    no_path   start and goal are not connected (also scenario, diagram, generators)\n"
     "    invalid   bad scenario file or command line; the message names the file and the field\n"
@@ -165,9 +182,15 @@ static void print_path(const vp_scenario_t *scn, const args_t *a, const vp_plann
     }
     fputs("],\"length_raw\":", stdout);
     vp_json_number(stdout, (double)path->length_raw);
-    fprintf(stdout, ",\"path_points\":%lu,\"generators\":%lu,\"dijkstra\":{\"classical\":%lu,\"improved\":%lu}}\n",
+    fprintf(stdout, ",\"path_points\":%lu,\"generators\":%lu,\"dijkstra\":{\"classical\":%lu,\"improved\":%lu}",
             (unsigned long)path->path_points, (unsigned long)p->n_gen, (unsigned long)path->evals_classical,
             (unsigned long)path->evals_improved);
+    fprintf(stdout, ",\"path_kind\":\"%s\",\"length_exact\":",
+            path->kind == VP_PATH_SHORTEST ? "shortest" : (path->kind == VP_PATH_SHORTCUT ? "shortcut" : "roadmap"));
+    vp_json_number(stdout, (double)path->length_exact);
+    fputs(",\"clearance\":", stdout);
+    vp_json_number(stdout, a->clearance);
+    fprintf(stdout, ",\"clearance_fallback\":%s}\n", path->clearance_fallback ? "true" : "false");
 }
 
 static void print_no_path(const vp_scenario_t *scn, const args_t *a, const vp_planner_t *p, const char *msg)
@@ -215,6 +238,8 @@ static int parse_args(int argc, char **argv, bool sim, args_t *a, char *msg)
     a->diagram = VP_DIAGRAM_POWER;
     a->search = VP_SEARCH_IMPROVED;
     a->shortcut = true;
+    a->path = VP_PATH_SHORTEST;
+    a->clearance = 0.0;
     a->dt = VP_SIM_DEFAULT_DT;
     for (int i = 2; i < argc; i++) {
         const char *arg = argv[i], *v;
@@ -247,6 +272,30 @@ static int parse_args(int argc, char **argv, bool sim, args_t *a, char *msg)
             }
         } else if (strcmp(arg, "--no-shortcut") == 0) {
             a->shortcut = false;
+        } else if (is_option(arg, "--path")) {
+            if ((v = option_value(argc, argv, &i, "--path", msg)) == NULL) {
+                return -1;
+            }
+            if (strcmp(v, "shortest") == 0) {
+                a->path = VP_PATH_SHORTEST;
+            } else if (strcmp(v, "shortcut") == 0) {
+                a->path = VP_PATH_SHORTCUT;
+            } else if (strcmp(v, "roadmap") == 0) {
+                a->path = VP_PATH_ROADMAP;
+            } else {
+                snprintf(msg, MSG_MAX, PROG ": --path: unknown value '%.64s' (shortest, shortcut or roadmap)", v);
+                return -1;
+            }
+        } else if (is_option(arg, "--clearance")) {
+            char *end = NULL;
+            if ((v = option_value(argc, argv, &i, "--clearance", msg)) == NULL) {
+                return -1;
+            }
+            a->clearance = strtod(v, &end);
+            if (end == v || *end != '\0' || !isfinite(a->clearance) || a->clearance < 0.0 || a->clearance > 1e4) {
+                snprintf(msg, MSG_MAX, PROG ": --clearance: must be a number of metres >= 0 (got '%.64s')", v);
+                return -1;
+            }
         } else if (sim && is_option(arg, "--dt")) {
             char *end = NULL;
             if ((v = option_value(argc, argv, &i, "--dt", msg)) == NULL) {
@@ -366,6 +415,8 @@ static int run_plan(const args_t *a)
     vp_plan_opts_default(&opts);
     opts.search = a->search;
     opts.shortcut = a->shortcut;
+    opts.path = a->path;
+    opts.clearance = (vp_real)a->clearance;
     opts.count_both = true;
     e = vp_planner_plan(p, scn.start, scn.goal, &opts, path);
     switch (e) {
@@ -463,6 +514,8 @@ static int run_sim(const args_t *a)
     o.diagram = a->diagram;
     o.plan.search = a->search;
     o.plan.shortcut = a->shortcut;
+    o.plan.path = a->path;
+    o.plan.clearance = (vp_real)a->clearance;
     switch (vp_sim_run(a->file, &scn, p, &o, &r)) {
     case VP_SIM_REACHED: rc = EXIT_PATH; break;
     case VP_SIM_NO_PATH: rc = EXIT_NO_PATH; break;
