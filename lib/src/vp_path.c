@@ -375,7 +375,7 @@ static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, 
  * sense -1 / +1; q 2..5: arc along the node's disc with sense (q - 2) >> 1 ? +1 : -1, then the bitangent
  * arriving with sense (q - 2) & 1 ? +1 : -1); then 8 n + 8 k + q for target k (q 0: segment from the
  * point; q 1, 2: arc with sense -1 / +1 then the tangent to the target; q 3, 4: arc with sense -1 / +1 to
- * the target on the same disc); then 8 n + 24 + e for the start's exit point e. False when the candidate
+ * the target on the same disc); then 8 n + 8 VP_PATH_TARGETS + e for the start's exit point e. False when the candidate
  * does not exist or its arc is not free. */
 static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
 {
@@ -432,7 +432,7 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
         c->disc = m;
         c->orient = (int8_t)om;
         c->kind = PN_ARC;
-    } else if (id < nd8 + 24u) {
+    } else if (id < nd8 + 8u * VP_PATH_TARGETS) {
         uint32_t k = (id - nd8) >> 3, q = (id - nd8) & 7u;
         if (k >= ws->n_tgt || q > 4u) {
             return false;
@@ -474,11 +474,11 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
                 }
                 c->from = c->arr;
                 c->seg = false;
-                c->kdst += 3u;
+                c->kdst += 8u;
             }
         }
     } else {
-        uint32_t e = id - nd8 - 24u;
+        uint32_t e = id - nd8 - 8u * VP_PATH_TARGETS;
         if (nd->kind != PN_START || e >= (uint32_t)ws->n_ex) {
             return false;
         }
@@ -487,7 +487,7 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
         c->orient = 0;
         c->kind = PN_EXIT;
         c->ksrc = pcode;
-        c->kdst = 2u * (uint32_t)ws->n_disc + 8u + e;
+        c->kdst = 2u * (uint32_t)ws->n_disc + 16u + e;
         c->cost = dist(nd->pt, c->arr);
     }
     if (o != 0) {
@@ -514,12 +514,23 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
 static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
 {
     vp_pnode_t *nd = &ws->node[x];
-    const uint32_t total = 8u * (uint32_t)ws->n_disc + 26u;
+    const uint32_t total = 8u * (uint32_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN;
     uint32_t id, best_id = UINT32_MAX;
     vp_real best_f = VP_REAL_INF;
     vp_cand_t c;
     for (id = 0; id < total; ++id) {
         vp_real f;
+        if ((id & 7u) == 0u && id < 8u * (uint32_t)ws->n_disc && best_id != UINT32_MAX) {
+            /* a lower bound for every edge to disc m: the point's distance to the disc, then the disc's
+             * to the goal (arc and segment are at least the first, the rest at least the second) */
+            const vp_circle_t *cm = &ws->disc[id >> 3];
+            vp_real d1 = dist(nd->pt, cm->c) - cm->r, d2 = dist(cm->c, ws->goal) - cm->r;
+            vp_real lb = nd->g + (d1 > VP_REAL(0.0) ? d1 : VP_REAL(0.0)) + (d2 > VP_REAL(0.0) ? d2 : VP_REAL(0.0));
+            if (lb > best_f * (VP_REAL(1.0) + VP_REAL(4.0) * VP_PATH_EPS) + ws->tol) {
+                id += 7u;
+                continue;
+            }
+        }
         if (!cand(ws, x, id, &c)) {
             continue;
         }
@@ -619,7 +630,8 @@ static void heap_remove_top(vp_path_ws_t *ws)
 
 /* q inside discs: the rays along the edges of the cone of directions that move away from every centre
  * whose disc holds q (a direction perpendicular to q - c_k that keeps away from the others), and where
- * each leaves the last of those discs. At most 2 points, written to pt / pd (their disc). */
+ * each leaves the last of those discs. Two in exact arithmetic (the cone has two edges); rounding can
+ * accept a few more candidate edges, kept too: at most VP_PATH_MARGIN points, written to pt / pd. */
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd)
 {
     uint8_t n = 0;
@@ -662,7 +674,7 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
                     dup = true;
                 }
             }
-            if (!dup && n < 2u) {
+            if (!dup && n < VP_PATH_MARGIN) {
                 pt[n] = x;
                 pd[n] = jb;
                 n++;
@@ -851,7 +863,7 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
     if (err == VP_OK && next_cand(ws, y)) {
         heap_push(ws, y);
     }
-    limit = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 26u);
+    limit = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN);
     while (err == VP_OK && ws->n_heap > 0u && guard++ < limit) {
         vp_idx_t x = ws->heap[0];
         vp_real g;

@@ -412,7 +412,7 @@ int orc_shortest(const orc_disc_t *d, int n, const orc_box_t *box0, double sx, d
     memset(&g, 0, sizeof g);
     if (box.tol <= 0.0) {
         double m = fmax(fmax(fabs(box.lox), fabs(box.hix)), fmax(fabs(box.loy), fabs(box.hiy)));
-        box.tol = 1e-9 * (m + 1.0);
+        box.tol = 1e-11 * (m + 1.0);
     }
     s = add_node(&g, sx, sy, -1, 0.0);
     t = add_node(&g, gx, gy, -1, 0.0);

@@ -24,7 +24,7 @@ typedef struct {
 
 typedef struct {
     double lox, loy, hix, hiy; /* the rectangle the path stays in */
-    double tol;                /* absolute tolerance of "touches" (default: 1e-9 * scale) */
+    double tol;                /* absolute tolerance of "touches" (0: 1e-11 * scale, as the library in double) */
 } orc_box_t;
 
 /* The shortest path length from (sx, sy) to (gx, gy). Returns 0 and *len, or 1 (no path), or -1

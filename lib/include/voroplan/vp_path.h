@@ -27,6 +27,10 @@ extern "C" {
 
 /* Discs one search can hold: power mode uses the generators, voronoi mode also each obstacle's own. */
 #define VP_PATH_MAX_DISCS (VP_MAX_GENERATORS + VP_MAX_OBSTACLES)
+/* Exit points of the start's margin, entry points of the goal's (the edges of the cone of allowed
+ * directions: 2, and a few more that rounding cannot tell apart). */
+#define VP_PATH_MARGIN 4u
+#define VP_PATH_TARGETS (1u + VP_PATH_MARGIN)
 /* Hash slots of the node table (keys of reached / refuted tangents). */
 #define VP_PATH_HASH (2 * VP_MAX_PATH_NODES)
 
@@ -63,11 +67,11 @@ typedef struct {
     vp_idx_t hash[VP_PATH_HASH];
     vp_idx_t n_disc, n_blk, n_node, n_heap;
     vp_vec2_t lo, hi, start, goal;
-    vp_vec2_t tgt[3];        /* the goal and the entry points of its margin */
-    vp_idx_t tgt_disc[3];
+    vp_vec2_t tgt[VP_PATH_TARGETS]; /* the goal and the entry points of its margin */
+    vp_idx_t tgt_disc[VP_PATH_TARGETS];
     uint8_t n_tgt;
-    vp_vec2_t ex[2];         /* the exit points of the start's margin */
-    vp_idx_t ex_disc[2];
+    vp_vec2_t ex[VP_PATH_MARGIN]; /* the exit points of the start's margin */
+    vp_idx_t ex_disc[VP_PATH_MARGIN];
     uint8_t n_ex;
     vp_real tol, atol;       /* length and angle tolerances */
     uint32_t expanded;       /* nodes reached (statistics) */
