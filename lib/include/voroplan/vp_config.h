@@ -109,12 +109,12 @@ typedef double vp_real;
  * (node, heap entry, two hash slots), plus (VP_MAX_GENERATORS + VP_MAX_OBSTACLES) * (3*R + 2*I) for the
  * discs and VP_MAX_PATH_BLOCKS * 2*R for their blocked arcs */
 #ifndef VP_MAX_PATH_NODES
-#define VP_MAX_PATH_NODES (4 * VP_MAX_GENERATORS + 64)
+#define VP_MAX_PATH_NODES (2 * VP_MAX_GENERATORS + 32)
 #endif
 /* Blocked angular intervals of the discs a search touches (other discs and walls cutting them).
  * RAM: in the line above */
 #ifndef VP_MAX_PATH_BLOCKS
-#define VP_MAX_PATH_BLOCKS (8 * VP_MAX_GENERATORS + 64)
+#define VP_MAX_PATH_BLOCKS (4 * VP_MAX_GENERATORS + 32)
 #endif
 
 /* ---- index type ------------------------------------------------------------------------------ */
