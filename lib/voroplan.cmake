@@ -29,6 +29,7 @@ set(VP_LIB_SOURCES
     ${VP_LIB_SOURCE_DIR}/vp_triangulation.c
     ${VP_LIB_SOURCE_DIR}/vp_search.c
     ${VP_LIB_SOURCE_DIR}/vp_roadmap.c
+    ${VP_LIB_SOURCE_DIR}/vp_path.c
     ${VP_LIB_SOURCE_DIR}/vp_planner.c
 )
 
