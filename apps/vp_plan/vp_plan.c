@@ -58,10 +58,10 @@ static const char help_text[] =
     "                            which Dijkstra gives the path (default improved); both always run on\n"
     "                            the same matrix so that both evaluation counts are reported\n"
     "  --path shortest|shortcut|roadmap\n"
-    "                            shortest (default): the exact shortest path around the inflated circles\n"
-    "                            (tangent segments and arcs; arcs as points outside the circles, within\n"
-    "                            0.01 m); shortcut: the roadmap path string-pulled; roadmap: the paper's\n"
-    "                            Dijkstra path on the Voronoi roadmap as it is\n"
+    "                            shortcut (default): the roadmap path string-pulled; shortest: the exact\n"
+    "                            shortest path around the inflated circles (tangent segments and arcs;\n"
+    "                            arcs as points outside the circles, within 0.01 m; slow on maps of\n"
+    "                            thousands of obstacles); roadmap: the paper's Dijkstra path as it is\n"
     "  --clearance C             shortest: keep C metres more from every inflated circle where the map\n"
     "                            allows it; where it does not, the path keeps the minimum and the output\n"
     "                            says \"clearance_fallback\":true (default 0)\n"
@@ -78,7 +78,10 @@ static const char help_text[] =
     "the blocked cells' boundary becomes rectangles whose circumscribed circle is within --tolerance\n"
     "(default 0.05 m) of them; unknown cells are occupied unless --unknown-free. map2scenario writes\n"
     "that map as a scenario file on stdout (a summary on stderr; the same exit codes).\n"
-    "\n"
+    "\n";
+
+/* (split: C99 compilers need only support 4095 characters in one string) */
+static const char help_output_text[] =
     "Output (stdout, one line of JSON):\n"
     "  {\"status\":\"ok\",\"scenario\":NAME,\"diagram\":\"power\"|\"voronoi\",\"length\":L,\n"
     "   \"path\":[[x,y],...],\"length_raw\":L0,\"path_points\":n,\"generators\":g,\n"
@@ -157,6 +160,7 @@ static void print_help(void)
     fputs(usage_text, stdout);
     fputc('\n', stdout);
     fputs(help_text, stdout);
+    fputs(help_output_text, stdout);
     fputc('\n', stdout);
     fputs(sim_help_text, stdout);
     printf("\nCapacities of this build: %d obstacles (obstacles + unknown), %d vertices per polygon,\n"
@@ -253,7 +257,7 @@ static int parse_args(int argc, char **argv, bool sim, args_t *a, char *msg)
     a->diagram = VP_DIAGRAM_POWER;
     a->search = VP_SEARCH_IMPROVED;
     a->shortcut = true;
-    a->path = VP_PATH_SHORTEST;
+    a->path = VP_PATH_SHORTCUT;
     a->clearance = 0.0;
     a->dt = VP_SIM_DEFAULT_DT;
     vp_gridmap_args_init(&a->map);
