@@ -561,6 +561,41 @@ vp_real vp_segment_point_distance(vp_vec2_t a, vp_vec2_t b, vp_vec2_t p)
     return VP_SQRT(dist2(q, p));
 }
 
+vp_real vp_obstacle_segment_distance(const vp_obstacle_t *ob, vp_vec2_t a, vp_vec2_t b)
+{
+    size_t i, n;
+    vp_real dmin;
+    VP_ASSERT(ob != NULL);
+    if (ob->shape == (uint8_t)VP_SHAPE_CIRCLE) {
+        dmin = vp_segment_point_distance(a, b, ob->circle.c) - ob->circle.r;
+        return dmin > VP_REAL(0.0) ? dmin : VP_REAL(0.0);
+    }
+    /* a segment that starts inside the polygon, or crosses one of its sides, meets it; otherwise the
+     * distance between two disjoint segments is that of an end of one to the other */
+    if (vp_obstacle_distance(ob, a) <= VP_REAL(0.0)) {
+        return VP_REAL(0.0);
+    }
+    VP_ASSERT(ob->n_verts >= 3u && ob->n_verts <= VP_MAX_POLY_VERTS);
+    n = ob->n_verts <= VP_MAX_POLY_VERTS ? ob->n_verts : (size_t)VP_MAX_POLY_VERTS;
+    dmin = VP_REAL_INF;
+    for (i = 0; i < n; ++i) {
+        vp_vec2_t u = ob->verts[i], v = ob->verts[(i + 1u) % n];
+        vp_real s1 = cross3(a, b, u), s2 = cross3(a, b, v), s3 = cross3(u, v, a), s4 = cross3(u, v, b), d;
+        bool collinear = s1 == VP_REAL(0.0) && s2 == VP_REAL(0.0); /* then the end distances below say it */
+        if (!collinear && ((s1 <= VP_REAL(0.0) && s2 >= VP_REAL(0.0)) || (s1 >= VP_REAL(0.0) && s2 <= VP_REAL(0.0))) &&
+            ((s3 <= VP_REAL(0.0) && s4 >= VP_REAL(0.0)) || (s3 >= VP_REAL(0.0) && s4 <= VP_REAL(0.0)))) {
+            return VP_REAL(0.0); /* the segments cross or touch */
+        }
+        d = vp_segment_point_distance(a, b, u);
+        if (vp_segment_point_distance(u, v, a) < d) d = vp_segment_point_distance(u, v, a);
+        if (vp_segment_point_distance(u, v, b) < d) d = vp_segment_point_distance(u, v, b);
+        if (d < dmin) {
+            dmin = d;
+        }
+    }
+    return dmin;
+}
+
 vp_err_t vp_merge_circles(const vp_circle_t *circles, vp_idx_t n, vp_real inflate, vp_circle_t *out,
                           vp_idx_t *n_out, vp_idx_t *group, vp_idx_t *scratch)
 {

@@ -21,20 +21,26 @@
 
 #ifdef VP_REAL_FLOAT
 #define VP_CLEAR_EPS VP_REAL(4e-6)
+#define VP_REL_SLACK VP_REAL(1e-6) /* > 8 float epsilons: the roundings of an inflated radius */
 #else
 #define VP_CLEAR_EPS VP_REAL(1e-11)
+#define VP_REL_SLACK VP_REAL(2e-15) /* > 8 double epsilons */
 #endif
+
+/* One step of the predicate grid, in metres (a power of two: exact). */
+#define VP_GRID_STEP (VP_REAL(1.0) / (vp_real)((int32_t)1 << VP_GRID_BITS))
 
 static bool finite2(vp_vec2_t p);
 static vp_real dist2(vp_vec2_t a, vp_vec2_t b);
 static vp_real seg_circle_dist(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c);
-static bool circle_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol);
+static bool gen_rule(const vp_planner_t *p, vp_idx_t g, vp_vec2_t a, vp_vec2_t b, vp_real tol);
 static bool segment_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b);
 static void restore_map(vp_planner_t *p, const vp_idx_t *split, vp_idx_t n_split);
 static vp_err_t tmp_point(vp_planner_t *p, vp_vec2_t q, uint8_t kind, vp_idx_t *idx);
 static vp_err_t tmp_edge(vp_planner_t *p, vp_idx_t a, vp_idx_t b, vp_idx_t g0, vp_idx_t g1);
 static bool map_point(const vp_planner_t *p, vp_idx_t i);
 static bool map_edge(const vp_planner_t *p, vp_idx_t e);
+static bool join_edge(const vp_planner_t *p, vp_idx_t e, const vp_idx_t *split, vp_idx_t n_split);
 static vp_err_t split_edge(vp_planner_t *p, vp_idx_t e, vp_vec2_t q, uint8_t kind, vp_idx_t *pt,
                            vp_idx_t *split, vp_idx_t *n_split);
 static bool edge_dead(vp_idx_t e, const vp_idx_t *split, vp_idx_t n_split);
@@ -54,6 +60,7 @@ static uint32_t id_probe(const vp_planner_t *p, int32_t id);
 static void id_erase(vp_planner_t *p, uint32_t i);
 static vp_vec2_t shrunk_lo(const vp_planner_t *p);
 static vp_vec2_t shrunk_hi(const vp_planner_t *p);
+static vp_err_t gen_fill(const vp_planner_t *p, vp_circle_t c, vp_gen_t *gn);
 static vp_err_t gen_set(vp_planner_t *p, vp_idx_t g, vp_circle_t c);
 static vp_err_t apply_log(vp_planner_t *p);
 static vp_err_t finish_update(vp_planner_t *p, vp_idx_t g, bool insert);
@@ -104,48 +111,50 @@ static vp_real clear_tol(const vp_planner_t *p)
     return VP_CLEAR_EPS * (m + VP_REAL(1.0));
 }
 
-/* The safety rule for one segment against every inflated circle: a segment that starts (or ends)
- * inside a circle must move straight away from its centre from there (never closer to that obstacle);
- * otherwise it must not enter the circle. Cost O(generators). */
-static bool circle_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol)
+/* The safety rule of one segment against generator g's circle (which holds the inflated circles of the
+ * obstacles of g). A segment with no end inside the circle must not enter it: it keeps robot radius +
+ * safety from those obstacles. A segment with an end inside (start or goal in a margin, or a shortcut
+ * from there) must keep from the TRUE shape of each obstacle of g at least the least of: robot radius +
+ * safety and the clearances of its two ends — it never comes closer to a shape than its ends are (the
+ * distance to a convex shape is convex along a segment, so this is the same as saying its minimum is
+ * at an end) unless it stays out of the shape's margin. Both ends of every segment checked here are at
+ * least the robot radius from every shape (start and goal are checked, roadmap points lie outside every
+ * circle), so the segment is too, up to tol. Cost O(1) for a circle no end is in, else O(vertices) per
+ * obstacle of g. */
+static bool gen_rule(const vp_planner_t *p, vp_idx_t g, vp_vec2_t a, vp_vec2_t b, vp_real tol)
 {
-    vp_real r = c.r - tol;
-    bool a_in = dist2(a, c.c) < r * r;
-    bool b_in = dist2(b, c.c) < r * r;
-    if (a_in && b_in) {
-        return false;
+    vp_circle_t c = p->gen[g].c;
+    vp_real r = c.r - tol, infl = p->cfg.robot_radius + p->cfg.safety;
+    vp_idx_t o;
+    uint32_t guard = 0;
+    if (!(dist2(a, c.c) < r * r) && !(dist2(b, c.c) < r * r)) {
+        return seg_circle_dist(a, b, c.c) >= r;
     }
-    if (a_in) {
-        return ((b.x - a.x) * (a.x - c.c.x) + (b.y - a.y) * (a.y - c.c.y)) >= VP_REAL(0.0);
+    for (o = p->gen_first[g]; o != VP_NONE && guard++ < VP_MAX_OBSTACLES; o = p->obst_next[o]) {
+        const vp_obstacle_t *ob = &p->obst[o];
+        vp_real need = infl, d;
+        d = vp_obstacle_distance(ob, a);
+        if (d < need) need = d;
+        d = vp_obstacle_distance(ob, b);
+        if (d < need) need = d;
+        if (!(vp_obstacle_segment_distance(ob, a, b) >= need - tol)) {
+            return false;
+        }
     }
-    if (b_in) {
-        return ((a.x - b.x) * (b.x - c.c.x) + (a.y - b.y) * (b.y - c.c.y)) >= VP_REAL(0.0);
-    }
-    return seg_circle_dist(a, b, c.c) >= r;
+    return true;
 }
 
+/* Is segment a-b free for the robot: gen_rule against every generator. Cost O(generators). */
 static bool segment_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b)
 {
     vp_idx_t g;
     vp_real tol = clear_tol(p);
-    vp_real infl = p->cfg.robot_radius + p->cfg.safety;
     for (g = 0; g < p->n_gen; ++g) {
         if (p->tri.vert[g].state == VP_TV_UNUSED) {
             continue; /* a free generator slot */
         }
-        if (!circle_rule(p->gen[g].c, a, b, tol)) {
+        if (!gen_rule(p, g, a, b, tol)) {
             return false;
-        }
-    }
-    if (p->cfg.diagram == VP_DIAGRAM_VORONOI) {
-        /* a merged circle holds its obstacles' own circles, but leaving it straight away from its centre
-         * could still pass one of them: check each obstacle's inflated circle too */
-        for (g = 0; g < p->n_obst; ++g) {
-            vp_circle_t c = p->ocirc[g];
-            c.r += infl;
-            if (!circle_rule(c, a, b, tol)) {
-                return false;
-            }
         }
     }
     return true;
@@ -208,6 +217,21 @@ static bool map_edge(const vp_planner_t *p, vp_idx_t e)
     return ed->a != VP_NONE && map_point(p, ed->a) && map_point(p, ed->b);
 }
 
+/* Can a join end on edge e: a live piece of the roadmap as the running plan has it, i.e. an edge of
+ * the map that no join split, or a half of a split one (a temporary edge without start or goal; the
+ * joins themselves are not roadmap). Slots [0, rm->n_edges): temporaries may sit in any of them. */
+static bool join_edge(const vp_planner_t *p, vp_idx_t e, const vp_idx_t *split, vp_idx_t n_split)
+{
+    const vp_redge_t *ed = &p->rm.edge[e];
+    uint8_t ka, kb;
+    if (ed->a == VP_NONE || edge_dead(e, split, n_split)) {
+        return false;
+    }
+    ka = p->rm.kind[ed->a];
+    kb = p->rm.kind[ed->b];
+    return ka != VP_PT_START && ka != VP_PT_GOAL && kb != VP_PT_START && kb != VP_PT_GOAL;
+}
+
 /* Put point q (on edge e) into the roadmap: edge e is replaced by its two halves for this plan. */
 static vp_err_t split_edge(vp_planner_t *p, vp_idx_t e, vp_vec2_t q, uint8_t kind, vp_idx_t *pt,
                            vp_idx_t *split, vp_idx_t *n_split)
@@ -231,8 +255,9 @@ static vp_err_t split_edge(vp_planner_t *p, vp_idx_t e, vp_vec2_t q, uint8_t kin
     return err;
 }
 
-/* Give back the plan's temporaries, newest first (that restores every slot and free list exactly),
- * and the matrix entries of the edges it split. */
+/* Give back the plan's temporaries, newest first (vp_roadmap_free_*: that restores every slot and
+ * free list exactly), and the matrix entries of the map edges it split (a split half was a temporary:
+ * its slot is free again). Edges first: a point's edges must be gone before it. */
 static void restore_map(vp_planner_t *p, const vp_idx_t *split, vp_idx_t n_split)
 {
     vp_roadmap_t *rm = &p->rm;
@@ -244,7 +269,10 @@ static void restore_map(vp_planner_t *p, const vp_idx_t *split, vp_idx_t n_split
         vp_roadmap_free_point(rm, p->tmp_pts[--p->n_tmp_pts]);
     }
     for (i = 0; i < n_split; ++i) {
-        vp_adj_set(&rm->adj, rm->edge[split[i]].a, rm->edge[split[i]].b);
+        vp_idx_t e = split[i];
+        if (e < rm->n_edges && map_edge(p, e)) {
+            vp_adj_set(&rm->adj, rm->edge[e].a, rm->edge[e].b);
+        }
     }
 }
 
@@ -317,7 +345,7 @@ static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_id
     vp_real last_d = -VP_REAL(1.0);
     uint32_t last_id = 0;
     uint32_t attempt;
-    const uint32_t n_cand = (uint32_t)p->base_pts + (uint32_t)p->base_edges;
+    const uint32_t n_cand = (uint32_t)p->base_pts + (uint32_t)rm->n_edges;
     for (attempt = 0; attempt < VP_JOIN_ATTEMPTS && attempt < n_cand; ++attempt) {
         /* next candidate after (last_d, last_id) in (distance, id) order; id < base_pts: a point,
          * else base_pts + edge index: that edge's midpoint */
@@ -334,7 +362,7 @@ static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_id
                 c = rm->pt[id];
             } else {
                 vp_idx_t e = (vp_idx_t)(id - p->base_pts);
-                if (!map_edge(p, e) || edge_dead(e, split, *n_split)) {
+                if (!join_edge(p, e, split, *n_split)) {
                     continue;
                 }
                 c.x = VP_REAL(0.5) * (rm->pt[rm->edge[e].a].x + rm->pt[rm->edge[e].b].x);
@@ -443,10 +471,10 @@ static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, 
         uint32_t best_e = UINT32_MAX;
         vp_real best_d = VP_REAL_INF, best_t = VP_REAL(0.0);
         vp_vec2_t best_q = q;
-        for (e = 0; e < p->base_edges; ++e) {
+        for (e = 0; e < rm->n_edges; ++e) {
             vp_vec2_t c;
             vp_real t, d;
-            if (!map_edge(p, e) || edge_dead(e, split, *n_split)) {
+            if (!join_edge(p, e, split, *n_split)) {
                 continue;
             }
             nearest_on_edge(rm, e, q, &c, &t);
@@ -523,11 +551,11 @@ static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_
     x.x = q.x + tmax * d.x;
     x.y = q.y + tmax * d.y;
     /* the roadmap edge of that cell side nearest to the exit point */
-    for (e = 0; e < p->base_edges; ++e) {
+    for (e = 0; e < rm->n_edges; ++e) {
         const vp_redge_t *ed = &rm->edge[e];
         bool match;
         vp_real dd;
-        if (!map_edge(p, e) || edge_dead(e, split, *n_split)) {
+        if (!join_edge(p, e, split, *n_split)) {
             continue;
         }
         if (exit_g == VP_NONE) {
@@ -675,7 +703,19 @@ vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg)
           cfg->ws_max.y - cfg->ws_min.y > VP_REAL(2.0) * cfg->robot_radius)) {
         return VP_ERR_INVALID;
     }
-    p->cfg = *cfg;
+    {
+        /* the inflation must have a generator radius on the grid (that of a point obstacle) */
+        vp_gen_t probe;
+        vp_circle_t zero;
+        zero.c.x = VP_REAL(0.0);
+        zero.c.y = VP_REAL(0.0);
+        zero.r = VP_REAL(0.0);
+        p->cfg = *cfg;
+        if (gen_fill(p, zero, &probe) != VP_OK) {
+            vp_planner_cfg_default(&p->cfg);
+            return VP_ERR_RANGE;
+        }
+    }
     return VP_OK;
 }
 
@@ -745,22 +785,55 @@ static vp_vec2_t shrunk_hi(const vp_planner_t *p)
     return hi;
 }
 
-/* Generator g from a circumscribed circle: inflated, and its grid image. */
-static vp_err_t gen_set(vp_planner_t *p, vp_idx_t g, vp_circle_t c)
+/* The generator of circumscribed circle c: its centre snapped to the predicate grid, its inflated
+ * radius rounded up to a grid value r_g with weight w = r_g^2 (power mode) — exactly the values the
+ * predicates decide on — and gn->c the circle of those values in metres, which every construction
+ * (Voronoi vertices, bisectors, cuts, joins) uses. So that its clearance is never less than the true
+ * circle's, gn->c holds the true inflated circle (centre c.c, radius c.r + robot radius + safety):
+ * its radius is at least that plus the snapping distance |c.c - gn->c.c| (bounded by |dx| + |dy|, each
+ * difference exact: the two values are within a grid step) plus relative rounding slack.
+ * VP_ERR_RANGE when the inflated circle is beyond VP_COORD_MAX (then *gn is unspecified). */
+static vp_err_t gen_fill(const vp_planner_t *p, vp_circle_t c, vp_gen_t *gn)
 {
-    vp_gen_t *gn = &p->gen[g];
+    vp_real r, dx, dy;
+    int32_t rg;
     vp_err_t err;
-    gn->c.c = c.c;
-    gn->c.r = c.r + p->cfg.robot_radius + p->cfg.safety;
     gn->w = 0;
-    err = vp_grid_from_real(gn->c.c.x, &gn->g.x);
+    err = vp_grid_from_real(c.c.x, &gn->g.x);
     if (err == VP_OK) {
-        err = vp_grid_from_real(gn->c.c.y, &gn->g.y);
+        err = vp_grid_from_real(c.c.y, &gn->g.y);
     }
-    if (err == VP_OK && p->cfg.diagram == VP_DIAGRAM_POWER) {
+    if (err != VP_OK) {
+        return err;
+    }
+    gn->c.c.x = vp_grid_to_real(gn->g.x);
+    gn->c.c.y = vp_grid_to_real(gn->g.y);
+    dx = VP_FABS(c.c.x - gn->c.c.x);
+    dy = VP_FABS(c.c.y - gn->c.c.y);
+    r = c.r + p->cfg.robot_radius + p->cfg.safety;
+    r = (r + dx + dy) * (VP_REAL(1.0) + VP_REL_SLACK) + VP_GRID_STEP;
+    if (!(r <= (vp_real)VP_COORD_MAX)) {
+        return VP_ERR_RANGE;
+    }
+    err = vp_grid_from_real(r, &rg); /* to nearest: >= r - half a step, the step above covers that */
+    if (err != VP_OK) {
+        return err;
+    }
+    gn->c.r = vp_grid_to_real(rg);
+    if (gn->c.r > (vp_real)VP_COORD_MAX) {
+        return VP_ERR_RANGE;
+    }
+    if (p->cfg.diagram == VP_DIAGRAM_POWER) {
+        /* gn->c.r * 2^VP_GRID_BITS is an integer (a grid value, rounded to vp_real at most to a coarser
+         * integer), so w is exactly the square of the radius the constructions use */
         err = vp_grid_weight(gn->c.r, &gn->w);
     }
     return err;
+}
+
+static vp_err_t gen_set(vp_planner_t *p, vp_idx_t g, vp_circle_t c)
+{
+    return gen_fill(p, c, &p->gen[g]);
 }
 
 /* Bring the roadmap up to date with the triangulation's change log: locally when the log allows it,
@@ -1019,6 +1092,15 @@ vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
     err = vp_obstacle_check(ob);
     if (err != VP_OK) {
         return err;
+    }
+    {
+        /* its inflated circle must be a generator on the grid (in voronoi mode a merged circle can
+         * still be larger: the build or update then says VP_ERR_RANGE) */
+        vp_gen_t probe;
+        err = gen_fill(p, vp_obstacle_circle(ob), &probe);
+        if (err != VP_OK) {
+            return err;
+        }
     }
     slot = id_probe(p, ob->id);
     if (p->id_slot[slot] != VP_NONE) {

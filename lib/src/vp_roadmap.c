@@ -1050,14 +1050,34 @@ vp_err_t vp_roadmap_add_point(vp_roadmap_t *rm, vp_vec2_t p, uint8_t kind, vp_id
     return VP_OK;
 }
 
+/* Slot invariant of points and edges: the last slot in use is never free (n == 0 or slot n - 1 is
+ * live). Then a slot taken from the free list is never the last one, so freeing it pushes it back
+ * where it was taken from, and a slot taken at the end is given back by shrinking: freeing in the
+ * reverse order of taking restores the exact previous state. Freeing the last slot therefore also
+ * gives back the free slots before it (unlinked from the free list). Free slots hold canonical
+ * content (point (0, 0), edge with no ends and no generators). */
 void vp_roadmap_free_point(vp_roadmap_t *rm, vp_idx_t i)
 {
     VP_ASSERT(rm != NULL && i < rm->n_pts && rm->kind[i] != VP_PT_FREE);
     vp_adj_isolate(&rm->adj, i);
     rm->kind[i] = VP_PT_FREE;
+    rm->pt[i].x = VP_REAL(0.0);
+    rm->pt[i].y = VP_REAL(0.0);
     rm->n_live_pts--;
     if (i + 1u == rm->n_pts) {
         rm->n_pts--;
+        while (rm->n_pts > 0u && rm->kind[rm->n_pts - 1u] == VP_PT_FREE) {
+            vp_idx_t last = (vp_idx_t)(rm->n_pts - 1u), *link = &rm->pt_free;
+            uint32_t guard = 0;
+            while (*link != VP_NONE && *link != last && guard++ < VP_MAX_POINTS) {
+                link = &rm->pt_next[*link];
+            }
+            VP_ASSERT(*link == last);
+            if (*link == last) {
+                *link = rm->pt_next[last];
+            }
+            rm->n_pts = last;
+        }
         rm->adj.n = rm->n_pts;
     } else {
         rm->pt_next[i] = rm->pt_free;
@@ -1100,9 +1120,25 @@ void vp_roadmap_free_edge(vp_roadmap_t *rm, vp_idx_t e)
     vp_adj_clear(&rm->adj, rm->edge[e].a, rm->edge[e].b);
     rm->edge[e].a = VP_NONE;
     rm->edge[e].b = VP_NONE;
+    rm->edge[e].g0 = VP_NONE;
+    rm->edge[e].g1 = VP_NONE;
     rm->n_live_edges--;
     if (e + 1u == rm->n_edges) {
         rm->n_edges--;
+        rm->enext[e] = VP_NONE;
+        while (rm->n_edges > 0u && rm->edge[rm->n_edges - 1u].a == VP_NONE) {
+            vp_idx_t last = (vp_idx_t)(rm->n_edges - 1u), *link = &rm->edge_free;
+            uint32_t guard = 0;
+            while (*link != VP_NONE && *link != last && guard++ < VP_MAX_EDGES) {
+                link = &rm->enext[*link];
+            }
+            VP_ASSERT(*link == last);
+            if (*link == last) {
+                *link = rm->enext[last];
+            }
+            rm->enext[last] = VP_NONE;
+            rm->n_edges = last;
+        }
     } else {
         rm->enext[e] = rm->edge_free;
         rm->edge_free = e;

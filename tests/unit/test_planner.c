@@ -5,6 +5,7 @@
  */
 #include <voroplan/voroplan.h>
 #include "vp_test_support.h"
+#include "../regress/oracle.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -60,16 +61,6 @@ static vp_obstacle_t box_ob(int32_t id, double x0, double y0, double x1, double 
     return ob;
 }
 
-static double seg_point_dist(double ax, double ay, double bx, double by, double px, double py)
-{
-    double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy, t = 0.0;
-    if (l2 > 0.0) {
-        t = ((px - ax) * dx + (py - ay) * dy) / l2;
-        t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-    }
-    return hypot(ax + t * dx - px, ay + t * dy - py);
-}
-
 /* Tolerance of clearance checks, relative to the map scale. */
 static double tol_for(const vp_planner_t *p)
 {
@@ -84,14 +75,12 @@ static double tol_for(const vp_planner_t *p)
 }
 
 /* The property the user cares about: the path runs from start to goal inside the shrunk workspace, and
- * every segment keeps out of every inflated circle of the model, except that a segment leaving (or
- * reaching) a start/goal inside a circle moves straight away from (towards) that circle's centre.
- * Checked against the planner's own circles AND against each obstacle's circumscribed circle inflated. */
+ * every segment keeps from every obstacle's TRUE shape at least min(robot radius + safety, the
+ * clearances of its ends) (tests/regress/oracle.h, independent geometry); and its length is right. */
 static void check_path(const vp_planner_t *p, const vp_path_t *path, vp_vec2_t s, vp_vec2_t g)
 {
     double tol = tol_for(p), len = 0.0;
-    double infl = (double)p->cfg.robot_radius + (double)p->cfg.safety;
-    vp_idx_t i, k;
+    vp_idx_t i;
     assert_true(path->n >= 1);
     assert_true(fabs((double)path->pts[0].x - (double)s.x) <= tol && fabs((double)path->pts[0].y - (double)s.y) <= tol);
     assert_true(fabs((double)path->pts[path->n - 1].x - (double)g.x) <= tol &&
@@ -107,29 +96,11 @@ static void check_path(const vp_planner_t *p, const vp_path_t *path, vp_vec2_t s
     }
     assert_true(fabs(len - (double)path->length) <= 1e-3 * (len + 1.0));
     assert_true((double)path->length <= (double)path->length_raw * (1.0 + 1e-5) + tol);
-    for (i = 0; i + 1 < path->n; ++i) {
-        double ax = (double)path->pts[i].x, ay = (double)path->pts[i].y;
-        double bx = (double)path->pts[i + 1].x, by = (double)path->pts[i + 1].y;
-        for (k = 0; k < p->n_obst; ++k) {
-            double cx = (double)p->ocirc[k].c.x, cy = (double)p->ocirc[k].c.y;
-            double R = (double)p->ocirc[k].r + infl;
-            bool a_in = hypot(ax - cx, ay - cy) < R - tol;
-            bool b_in = hypot(bx - cx, by - cy) < R - tol;
-            if (a_in) {
-                /* only the start (first point) may be inside, and the segment must move away */
-                assert_true(i == 0);
-                assert_true((bx - ax) * (ax - cx) + (by - ay) * (ay - cy) >= -tol);
-            } else if (b_in) {
-                assert_true(i + 2 == path->n);
-                assert_true((ax - bx) * (bx - cx) + (ay - by) * (by - cy) >= -tol);
-            } else {
-                double d = seg_point_dist(ax, ay, bx, by, cx, cy);
-                if (d < R - tol) {
-                    print_error("segment %u (%g,%g)-(%g,%g) enters circle of obstacle %d: %g < %g\n", (unsigned)i, ax,
-                                ay, bx, by, (int)p->obst[k].id, d, R);
-                }
-                assert_true(d >= R - tol);
-            }
+    {
+        char msg[256];
+        if (oracle_check_path(p, path, s, g, msg, sizeof(msg)) != 0) {
+            print_error("%s\n", msg);
+            fail();
         }
     }
 }

@@ -33,6 +33,11 @@ vp_circle_t vp_circle_enclose2(vp_circle_t a, vp_circle_t b);
 /* Signed distance from point p to the obstacle's shape: > 0 outside, <= 0 inside. */
 vp_real vp_obstacle_distance(const vp_obstacle_t *ob, vp_vec2_t p);
 
+/* Distance from the segment [a, b] to the obstacle's shape: 0 if they meet, else the least distance
+ * between a point of the segment and a point of the shape (a convex set: the distance is convex along
+ * the segment). Cost O(vertices). */
+vp_real vp_obstacle_segment_distance(const vp_obstacle_t *ob, vp_vec2_t a, vp_vec2_t b);
+
 /* Distance from point p to the segment [a, b]. */
 vp_real vp_segment_point_distance(vp_vec2_t a, vp_vec2_t b, vp_vec2_t p);
 
