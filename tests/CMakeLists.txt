@@ -34,6 +34,23 @@ foreach(m predicates circles triangulation search roadmap planner)
     endif()
 endforeach()
 
+# Regression tests (tests/regress/: one CMocka test per bug, oracle.h independent geometry), in both
+# number types like the unit tests.
+foreach(m regress property)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regress/test_${m}.c)
+        foreach(variant d f)
+            add_executable(test_${m}_${variant} regress/test_${m}.c)
+            target_compile_options(test_${m}_${variant} PRIVATE ${VP_LIGHT_FLAGS})
+            target_link_libraries(test_${m}_${variant} PRIVATE voroplan_test_${variant} vp_test_support)
+            if(variant STREQUAL "d")
+                add_test(NAME regress.${m}.double COMMAND test_${m}_${variant})
+            else()
+                add_test(NAME regress.${m}.float COMMAND test_${m}_${variant})
+            endif()
+        endforeach()
+    endif()
+endforeach()
+
 # The planner tests once more with asserts compiled out.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_planner.c)
     add_executable(test_planner_na unit/test_planner.c)

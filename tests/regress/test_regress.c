@@ -1,0 +1,334 @@
+/*
+ * test_regress.c — one test per bug found (issue 8), named after its cause, kept for good. Paths are
+ * checked by tests/regress/oracle.h (independent geometry against the true shapes).
+ */
+#include <voroplan/voroplan.h>
+#include "vp_test_support.h"
+#include "oracle.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static vp_planner_t g_p;
+static vp_path_t g_path;
+static vp_roadmap_t g_before, g_after;
+
+static vp_vec2_t v2(double x, double y)
+{
+    vp_vec2_t p;
+    p.x = (vp_real)x;
+    p.y = (vp_real)y;
+    return p;
+}
+
+static void init(double x0, double y0, double x1, double y1, double r, double s, vp_diagram_t d)
+{
+    vp_planner_cfg_t cfg;
+    vp_planner_cfg_default(&cfg);
+    cfg.ws_min = v2(x0, y0);
+    cfg.ws_max = v2(x1, y1);
+    cfg.robot_radius = (vp_real)r;
+    cfg.safety = (vp_real)s;
+    cfg.diagram = d;
+    assert_int_equal(vp_planner_init(&g_p, &cfg), VP_OK);
+}
+
+static void add_circle(int32_t id, double x, double y, double r)
+{
+    vp_obstacle_t ob;
+    memset(&ob, 0, sizeof(ob));
+    ob.id = id;
+    ob.shape = VP_SHAPE_CIRCLE;
+    ob.circle.c = v2(x, y);
+    ob.circle.r = (vp_real)r;
+    assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
+}
+
+static vp_obstacle_t polygon(int32_t id, const double *xy, int n)
+{
+    vp_obstacle_t ob;
+    int i;
+    memset(&ob, 0, sizeof(ob));
+    ob.id = id;
+    ob.shape = VP_SHAPE_POLYGON;
+    ob.n_verts = (uint8_t)n;
+    for (i = 0; i < n; ++i) {
+        ob.verts[i] = v2(xy[2 * i], xy[2 * i + 1]);
+    }
+    return ob;
+}
+
+/* plan with the default options (shortcut on) and with the raw roadmap path; every path found must
+ * keep the promise. Returns the error of the default plan. */
+static vp_err_t plan_checked(vp_vec2_t s, vp_vec2_t g)
+{
+    vp_plan_opts_t opts;
+    vp_err_t err, err2;
+    char msg[256];
+    vp_plan_opts_default(&opts);
+    opts.shortcut = false;
+    err2 = vp_planner_plan(&g_p, s, g, &opts, &g_path);
+    if (err2 == VP_OK && oracle_check_path(&g_p, &g_path, s, g, msg, sizeof(msg)) != 0) {
+        print_error("(no shortcut) %s\n", msg);
+        fail();
+    }
+    vp_plan_opts_default(&opts);
+    err = vp_planner_plan(&g_p, s, g, &opts, &g_path);
+    assert_int_equal(err, err2);
+    if (err == VP_OK && oracle_check_path(&g_p, &g_path, s, g, msg, sizeof(msg)) != 0) {
+        print_error("%s\n", msg);
+        fail();
+    }
+    return err;
+}
+
+/* Issue 8, K1: with the start inside a polygon's inflated circumscribed circle, the margin rule
+ * accepted any move away from the circle's centre, which for a polygon can run into the shape. */
+static void regress_polygon_margin_escape(void **state)
+{
+    static const double quad[] = {3, 4, 9, 4, 9, 6, 7, 6};
+    int it, iters = vp_test_iters(200), found = 0, tried = 0;
+    vp_obstacle_t ob = polygon(4, quad, 4);
+    (void)state;
+    init(0, 0, 12, 10, 0.25, 0.3, VP_DIAGRAM_POWER);
+    assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    assert_int_equal(plan_checked(v2(4.35, 5), v2(9.3, 5)), VP_OK);
+    /* the fuzzer's family: random maps, the robot 0.3-1 m from a triangle */
+    for (it = 0; it < iters; ++it) {
+        double tri[6], cx = vp_test_uniform(3, 9), cy = vp_test_uniform(3, 7);
+        vp_vec2_t s, g;
+        int k, tries;
+        vp_diagram_t mode = it % 4 == 3 ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
+        for (k = 0; k < 3; ++k) {
+            double a = 2.0943951 * k + vp_test_uniform(-0.6, 0.6), r = vp_test_uniform(0.5, 2.5);
+            tri[2 * k] = cx + r * cos(a);
+            tri[2 * k + 1] = cy + r * sin(a);
+        }
+        init(0, 0, 12, 10, 0.25, vp_test_uniform(0, 0.4), mode);
+        ob = polygon(1, tri, 3);
+        if (vp_planner_add_obstacle(&g_p, &ob) != VP_OK) {
+            continue; /* too thin */
+        }
+        if (vp_test_rand() % 2) {
+            add_circle(2, vp_test_uniform(0, 12), vp_test_uniform(0, 10), vp_test_uniform(0.1, 1.0));
+        }
+        assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        for (tries = 0; tries < 100; ++tries) {
+            double d;
+            s = v2(vp_test_uniform(0.25, 11.75), vp_test_uniform(0.25, 9.75));
+            d = or_point_shape(&g_p.obst[0], or_pt(s));
+            if (d >= 0.3 && d <= 1.0 && vp_planner_check_position(&g_p, s, NULL) == VP_OK) {
+                break;
+            }
+        }
+        if (tries == 100) {
+            continue;
+        }
+        for (tries = 0; tries < 100; ++tries) {
+            g = v2(vp_test_uniform(0.25, 11.75), vp_test_uniform(0.25, 9.75));
+            if (vp_planner_check_position(&g_p, g, NULL) == VP_OK) {
+                break;
+            }
+        }
+        if (tries == 100) {
+            continue;
+        }
+        tried++;
+        found += plan_checked(s, g) == VP_OK;
+    }
+    printf("# polygon margin: %d of %d queries found a path, every one clear of the true shapes\n", found, tried);
+}
+
+/* Issue 8, K3: the triangulation decided on grid-snapped centres, while circumcentres, bisectors and
+ * cuts used the unsnapped ones; for centres almost on one line the two disagree. Now a generator's
+ * circle IS its grid values (centre g / 2^GRID_BITS, radius^2 = w) and holds the true inflated circle. */
+static void regress_near_collinear_poles(void **state)
+{
+    vp_idx_t g;
+    double step = 1.0 / (double)(1 << VP_GRID_BITS);
+    (void)state;
+    init(0, 0, 20, 110, 0.25, 0, VP_DIAGRAM_POWER);
+    add_circle(1, 19.5, 28.7, 0.2);
+    add_circle(2, 19.500004, 48.7, 0.4);
+    add_circle(3, 19.500008, 71.0, 0.2);
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    assert_int_equal(plan_checked(v2(19, 44), v2(19.45, 52)), VP_OK);
+    for (g = 0; g < g_p.n_gen; ++g) {
+        const vp_gen_t *gn = &g_p.gen[g];
+        const vp_obstacle_t *ob = &g_p.obst[g_p.gen_obst[g]];
+        double r = (double)gn->c.r;
+        /* the geometry is the predicates' values */
+        assert_true((double)gn->c.c.x == (double)gn->g.x * step && (double)gn->c.c.y == (double)gn->g.y * step);
+        assert_true(r / step == floor(r / step) && (double)gn->w == (r / step) * (r / step));
+        /* and holds the true inflated circle */
+        assert_true(hypot((double)gn->c.c.x - (double)ob->circle.c.x, (double)gn->c.c.y - (double)ob->circle.c.y) +
+                        (double)ob->circle.r + 0.25 <=
+                    r);
+    }
+    /* the same three in float-sized offsets and mirrored, in both modes */
+    {
+        int mode;
+        for (mode = 0; mode < 2; ++mode) {
+            init(0, 0, 110, 20, 0.25, 0.05, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+            add_circle(1, 28.7, 19.5, 0.2);
+            add_circle(2, 48.7, 19.500004, 0.4);
+            add_circle(3, 71.0, 19.500008, 0.2);
+            add_circle(4, 90.0, 19.499996, 0.3);
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+            (void)plan_checked(v2(44, 19), v2(52, 19.45));
+            (void)plan_checked(v2(44, 19.6), v2(80, 19.7));
+        }
+    }
+}
+
+/* Issue 8, K4: the start's extra join split the edge the goal needed, and split halves were excluded
+ * from later joins: a false no-path beside a free straight segment. */
+static void regress_join_split_edge(void **state)
+{
+    int it, iters = vp_test_iters(100), found = 0, tried = 0;
+    (void)state;
+    init(0, 0, 20, 20, 0.25, 0, VP_DIAGRAM_POWER);
+    add_circle(1, 19.15, 10, 0.33);
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    assert_int_equal(plan_checked(v2(19.4, 5.41), v2(19.64, 9.56)), VP_OK);
+    /* start and goal near the same edge, joined by a free straight segment: a path must exist */
+    for (it = 0; it < iters; ++it) {
+        double cx = vp_test_uniform(17, 19.5), cy = vp_test_uniform(2, 18), r = vp_test_uniform(0.1, 0.6);
+        vp_vec2_t s = v2(vp_test_uniform(18.5, 19.75), vp_test_uniform(0.25, 19.75));
+        vp_vec2_t g = v2(vp_test_uniform(18.5, 19.75), vp_test_uniform(0.25, 19.75));
+        vp_obstacle_t ob;
+        unsigned k;
+        bool straight = true;
+        init(0, 0, 20, 20, 0.25, 0, it % 2 ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+        add_circle(1, cx, cy, r);
+        assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        if (vp_planner_check_position(&g_p, s, NULL) != VP_OK || vp_planner_check_position(&g_p, g, NULL) != VP_OK) {
+            continue;
+        }
+        for (k = 0; k < g_p.n_obst; ++k) {
+            ob = g_p.obst[k];
+            straight = straight && or_seg_shape(&ob, or_pt(s), or_pt(g)) >= 0.25 + 1e-3;
+        }
+        tried++;
+        if (plan_checked(s, g) == VP_OK) {
+            found++;
+        } else if (straight && it % 2 == 0) {
+            print_error("power mode: no path beside the free segment (%.9g,%.9g)-(%.9g,%.9g), circle (%.9g,%.9g) r %.9g\n",
+                        (double)s.x, (double)s.y, (double)g.x, (double)g.y, cx, cy, r);
+            fail();
+        }
+    }
+    printf("# join split edge: %d of %d queries found a path\n", found, tried);
+}
+
+/* Issue 8: robot radius + safety (or an obstacle's inflated circle) beyond the grid was refused only by
+ * the build, as "coordinate out of range" from inside. Now init and add_obstacle say so, unchanged. */
+static void regress_inflation_out_of_range(void **state)
+{
+    vp_planner_cfg_t cfg;
+    vp_obstacle_t ob;
+    (void)state;
+    vp_planner_cfg_default(&cfg);
+    cfg.ws_max = v2(20, 20);
+    cfg.robot_radius = (vp_real)0.25;
+    cfg.safety = (vp_real)30000;
+    assert_int_equal(vp_planner_init(&g_p, &cfg), VP_ERR_RANGE);
+    cfg.safety = (vp_real)(VP_COORD_MAX / 2); /* large but on the grid */
+    assert_int_equal(vp_planner_init(&g_p, &cfg), VP_OK);
+    cfg.safety = (vp_real)0.1;
+    assert_int_equal(vp_planner_init(&g_p, &cfg), VP_OK);
+    add_circle(1, 5, 5, 1);
+    memset(&ob, 0, sizeof(ob));
+    ob.id = 2;
+    ob.shape = VP_SHAPE_CIRCLE;
+    ob.circle.c = v2(10, 10);
+    ob.circle.r = (vp_real)29999.9;
+    assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_ERR_RANGE);
+    assert_int_equal(g_p.n_obst, 1);
+    assert_true(vp_planner_find_obstacle(&g_p, 2) == VP_NONE);
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_ERR_RANGE); /* built: the map stays */
+    assert_true(g_p.built);
+    assert_int_equal(plan_checked(v2(1, 1), v2(19, 19)), VP_OK);
+    ob.circle.r = (vp_real)2;
+    assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
+}
+
+/* The parts of the roadmap a plan may touch, compared slot by slot over the slots in use (slots past
+ * the end hold nothing). */
+static void roadmap_equal(const vp_roadmap_t *a, const vp_roadmap_t *b)
+{
+    vp_idx_t i, j;
+    assert_int_equal(a->n_pts, b->n_pts);
+    assert_int_equal(a->pt_free, b->pt_free);
+    assert_int_equal(a->n_live_pts, b->n_live_pts);
+    assert_int_equal(a->n_edges, b->n_edges);
+    assert_int_equal(a->edge_free, b->edge_free);
+    assert_int_equal(a->n_live_edges, b->n_live_edges);
+    assert_memory_equal(a->pt, b->pt, sizeof(a->pt[0]) * a->n_pts);
+    assert_memory_equal(a->kind, b->kind, sizeof(a->kind[0]) * a->n_pts);
+    assert_memory_equal(a->pt_next, b->pt_next, sizeof(a->pt_next[0]) * a->n_pts);
+    assert_memory_equal(a->edge, b->edge, sizeof(a->edge[0]) * a->n_edges);
+    assert_memory_equal(a->enext, b->enext, sizeof(a->enext[0]) * a->n_edges);
+    for (i = 0; i < a->n_pts; ++i) {
+        for (j = 0; j < a->n_pts; ++j) {
+            if (i != j) {
+                assert_int_equal(vp_adj_get(&a->adj, i, j), vp_adj_get(&b->adj, i, j));
+            }
+        }
+    }
+    assert_memory_equal(a->vedge, b->vedge, sizeof(a->vedge));
+    assert_memory_equal(a->border, b->border, sizeof(a->border));
+    assert_memory_equal(a->tri_pt, b->tri_pt, sizeof(a->tri_pt));
+}
+
+/* Issue 8: a plan did not restore the roadmap's free-slot bookkeeping exactly: a slot taken from the
+ * free list that was the last slot in use went back by shrinking the slot count, off the free list.
+ * Local updates (removes) make free slots; plans after them must leave the roadmap as it was. */
+static void regress_plan_restores_slots(void **state)
+{
+    int it, iters = vp_test_iters(30);
+    (void)state;
+    for (it = 0; it < iters; ++it) {
+        int n = (int)vp_test_randint(2, 30), i, q;
+        init(0, 0, 20, 15, 0.2, 0.1, it % 3 == 2 ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+        for (i = 0; i < n; ++i) {
+            add_circle(i + 1, vp_test_uniform(0, 20), vp_test_uniform(0, 15), vp_test_uniform(0.1, 0.8));
+        }
+        assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        for (q = 0; q < 12; ++q) {
+            vp_plan_opts_t opts;
+            vp_err_t err;
+            vp_vec2_t s = v2(vp_test_uniform(0.2, 19.8), vp_test_uniform(0.2, 14.8));
+            vp_vec2_t g = v2(vp_test_uniform(0.2, 19.8), vp_test_uniform(0.2, 14.8));
+            if (q % 3 == 0) {
+                /* an update between plans: frees and takes slots anywhere */
+                int32_t id = (int32_t)vp_test_randint(1, n);
+                if (vp_planner_find_obstacle(&g_p, id) != VP_NONE) {
+                    err = vp_planner_remove_obstacle(&g_p, id);
+                    assert_true(err == VP_OK || err == VP_ERR_CAPACITY);
+                }
+            }
+            memcpy(&g_before, &g_p.rm, sizeof(g_before));
+            vp_plan_opts_default(&opts);
+            opts.shortcut = q % 2 == 0;
+            err = vp_planner_plan(&g_p, s, g, &opts, &g_path);
+            (void)err;
+            memcpy(&g_after, &g_p.rm, sizeof(g_after));
+            roadmap_equal(&g_before, &g_after);
+        }
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(regress_polygon_margin_escape), cmocka_unit_test(regress_near_collinear_poles),
+        cmocka_unit_test(regress_join_split_edge),       cmocka_unit_test(regress_inflation_out_of_range),
+        cmocka_unit_test(regress_plan_restores_slots),
+    };
+    (void)vp_test_seed();
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
