@@ -289,3 +289,11 @@ endforeach()
 vp_app_test(cli.sim_dt_no_value ARGS sim|tests/data/default.json|--dt EXIT 2 STATUS invalid STDERR "--dt: needs a value")
 vp_app_test(cli.plan_no_dt ARGS plan|tests/data/default.json|--dt|0.1 EXIT 2 STATUS invalid
             STDERR "unknown option '--dt'")
+
+# ---- issue 8 reproducers: a collision-free path (checked against the true shapes) in both diagrams ----
+foreach(map regress_polygon_margin_escape regress_near_collinear_poles regress_join_split_edge)
+    foreach(diagram power voronoi)
+        vp_app_test(${map}.${diagram} ARGS plan|tests/data/${map}.json|--diagram|${diagram}
+                    EXIT 0 STATUS ok PATH tests/data/${map}.json PATH_ARGS --diagram|${diagram})
+    endforeach()
+endforeach()
