@@ -488,6 +488,7 @@ static bool random_free_point(const vp_planner_t *p, vp_vec2_t *out, double marg
 static void test_random_paths(void **state)
 {
     int iters = vp_test_iters(60), it;
+    int asked[2] = {0, 0}, found[2] = {0, 0};
     (void)state;
     for (it = 0; it < iters; ++it) {
         vp_diagram_t mode = (it % 2) ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
@@ -506,10 +507,24 @@ static void test_random_paths(void **state)
             opts.shortcut = q < 3;
             err = vp_planner_plan(&g_planner, s, g, &opts, &g_path);
             assert_true(err == VP_OK || err == VP_ERR_NO_PATH);
+            asked[it % 2]++;
             if (err == VP_OK) {
+                found[it % 2]++;
                 check_path(&g_planner, &g_path, s, g);
             }
         }
+    }
+    printf("# random paths: power %d of %d queries found a path, voronoi %d of %d\n", found[0], asked[0], found[1],
+           asked[1]);
+    /* start and goal are free in the circle model, on maps of 0-60 obstacles in 300 m^2. Measured
+     * (VP_TEST_ITERS=3000, double): power 5981 of 6000 (99.7 %), voronoi 3101 of 6000 (51.7 %: the
+     * merge walls off corridors). A planner that silently says no_path too often fails here; the bounds
+     * are more than 4 standard deviations below those shares at the default 120 queries per mode. */
+    if (asked[0] >= 40) {
+        assert_true(found[0] >= (asked[0] * 90) / 100);
+    }
+    if (asked[1] >= 40) {
+        assert_true(found[1] >= (asked[1] * 30) / 100);
     }
 }
 
@@ -844,6 +859,7 @@ static void test_update_capacity_midway(void **state)
 {
     static vp_idx_t filler[VP_MAX_POINTS];
     int mode, kind, refused = 0, tries = 0, power_add_refused = 0; /* (counts fallbacks, see below) */
+    int run_tries, run_fallback, run_refused;
     (void)state;
     for (mode = 0; mode < 2; ++mode) {
         for (kind = 0; kind < 2; ++kind) {
@@ -851,6 +867,7 @@ static void test_update_capacity_midway(void **state)
             vp_vec2_t nowhere;
             int step;
             bool done = false;
+            run_tries = run_fallback = run_refused = 0;
             /* adds: a sparse map, where a new cell in the open needs new Voronoi vertices */
             random_map(&g_planner, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER, kind ? 40 : 10, 20, 15, 0.6);
             nowhere.x = (vp_real)-1e3;
@@ -873,6 +890,7 @@ static void test_update_capacity_midway(void **state)
                     n_fill++;
                 }
                 tries++;
+                run_tries++;
                 err = kind ? vp_planner_remove_obstacle(&g_planner, victim) : vp_planner_add_obstacle(&g_planner, &ob);
                 if (err != VP_OK && err != VP_ERR_CAPACITY) {
                     print_error("mode %d %s: %s\n", mode, kind ? "remove" : "add", vp_strerror(err));
@@ -885,9 +903,11 @@ static void test_update_capacity_midway(void **state)
                 }
                 if (g_planner.updates_rebuilt != rebuilt) {
                     power_add_refused += (mode == 0 && kind == 0); /* the fallback was taken */
+                    run_fallback++;
                 }
                 if (err == VP_ERR_CAPACITY) {
                     refused++;
+                    run_refused++;
                     done = true;
                     assert_int_equal(g_planner.n_obst, n_obst);
                     assert_true(g_planner.built);
@@ -899,8 +919,16 @@ static void test_update_capacity_midway(void **state)
                 }
                 (void)k;
             }
-            printf("#   %s %s: %d updates, %s\n", mode ? "voronoi" : "power", kind ? "removes" : "adds", step,
-                   done ? "refused" : "all fitted");
+            printf("#   %s %s: %d updates, %d by a whole roadmap build, %d refused\n", mode ? "voronoi" : "power",
+                   kind ? "removes" : "adds", run_tries, run_fallback, run_refused);
+            /* what was counted: each run tried updates with no point free; an add in the open needs new
+             * points, so none of them fitted locally: each fell back to a whole build or was refused
+             * (and a refusal ends the run) */
+            assert_true(run_tries > 0);
+            assert_true(run_refused <= 1 && (run_refused == 1) == done);
+            if (kind == 0) {
+                assert_int_equal(run_fallback + run_refused, run_tries);
+            }
             {
                 vp_idx_t k;
                 for (k = n_fill; k-- > 0;) {
@@ -913,6 +941,7 @@ static void test_update_capacity_midway(void **state)
     printf("# capacity midway: %d updates tried with no point free, %d power-mode adds fell back to a whole roadmap "
            "build, %d refused; the map equalled a full build after each run\n", tries, power_add_refused, refused);
     assert_true(power_add_refused > 0);
+    assert_true(tries >= 4); /* every run tried */
 }
 
 int main(void)
