@@ -511,3 +511,11 @@ vp_grid_test(cli.m2s_bad_yaml ARGS map2scenario|tests/data/grid_bad_nan.yaml|--s
 vp_grid_test(capacity ARGS plan|--map|${VP_GRID_WORK}/office.yaml|${VP_OFFICE_TASK}|--tolerance|0.011 EXIT 4
              STATUS capacity STDERR "office.yaml: the boundary of the|obstacles at tolerance 0.011 m, more than the planner's capacity VP_MAX_OBSTACLES"
              FIXTURE grid_office)
+
+# ---- issue 8 reproducers: a collision-free path (checked against the true shapes) in both diagrams ----
+foreach(map regress_polygon_margin_escape regress_near_collinear_poles regress_join_split_edge)
+    foreach(diagram power voronoi)
+        vp_app_test(${map}.${diagram} ARGS plan|tests/data/${map}.json|--diagram|${diagram}
+                    EXIT 0 STATUS ok PATH tests/data/${map}.json PATH_ARGS --diagram|${diagram})
+    endforeach()
+endforeach()

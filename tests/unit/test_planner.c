@@ -5,6 +5,7 @@
  */
 #include <voroplan/voroplan.h>
 #include "vp_test_support.h"
+#include "../regress/oracle.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -60,16 +61,6 @@ static vp_obstacle_t box_ob(int32_t id, double x0, double y0, double x1, double 
     return ob;
 }
 
-static double seg_point_dist(double ax, double ay, double bx, double by, double px, double py)
-{
-    double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy, t = 0.0;
-    if (l2 > 0.0) {
-        t = ((px - ax) * dx + (py - ay) * dy) / l2;
-        t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-    }
-    return hypot(ax + t * dx - px, ay + t * dy - py);
-}
-
 /* Tolerance of clearance checks, relative to the map scale. */
 static double tol_for(const vp_planner_t *p)
 {
@@ -84,14 +75,12 @@ static double tol_for(const vp_planner_t *p)
 }
 
 /* The property the user cares about: the path runs from start to goal inside the shrunk workspace, and
- * every segment keeps out of every inflated circle of the model, except that a segment leaving (or
- * reaching) a start/goal inside a circle moves straight away from (towards) that circle's centre.
- * Checked against the planner's own circles AND against each obstacle's circumscribed circle inflated. */
+ * every segment keeps from every obstacle's TRUE shape at least min(robot radius + safety, the
+ * clearances of its ends) (tests/regress/oracle.h, independent geometry); and its length is right. */
 static void check_path(const vp_planner_t *p, const vp_path_t *path, vp_vec2_t s, vp_vec2_t g)
 {
     double tol = tol_for(p), len = 0.0;
-    double infl = (double)p->cfg.robot_radius + (double)p->cfg.safety;
-    vp_idx_t i, k;
+    vp_idx_t i;
     assert_true(path->n >= 1);
     assert_true(fabs((double)path->pts[0].x - (double)s.x) <= tol && fabs((double)path->pts[0].y - (double)s.y) <= tol);
     assert_true(fabs((double)path->pts[path->n - 1].x - (double)g.x) <= tol &&
@@ -113,29 +102,11 @@ static void check_path(const vp_planner_t *p, const vp_path_t *path, vp_vec2_t s
     } else {
         assert_true((double)path->length <= (double)path->length_raw * (1.0 + 1e-5) + tol);
     }
-    for (i = 0; i + 1 < path->n; ++i) {
-        double ax = (double)path->pts[i].x, ay = (double)path->pts[i].y;
-        double bx = (double)path->pts[i + 1].x, by = (double)path->pts[i + 1].y;
-        for (k = 0; k < p->n_obst; ++k) {
-            double cx = (double)p->ocirc[k].c.x, cy = (double)p->ocirc[k].c.y;
-            double R = (double)p->ocirc[k].r + infl;
-            bool a_in = hypot(ax - cx, ay - cy) < R - tol;
-            bool b_in = hypot(bx - cx, by - cy) < R - tol;
-            if (a_in) {
-                /* only the start (first point) may be inside, and the segment must move away */
-                assert_true(i == 0);
-                assert_true((bx - ax) * (ax - cx) + (by - ay) * (ay - cy) >= -tol);
-            } else if (b_in) {
-                assert_true(i + 2 == path->n);
-                assert_true((ax - bx) * (bx - cx) + (ay - by) * (by - cy) >= -tol);
-            } else {
-                double d = seg_point_dist(ax, ay, bx, by, cx, cy);
-                if (d < R - tol) {
-                    print_error("segment %u (%g,%g)-(%g,%g) enters circle of obstacle %d: %g < %g\n", (unsigned)i, ax,
-                                ay, bx, by, (int)p->obst[k].id, d, R);
-                }
-                assert_true(d >= R - tol);
-            }
+    {
+        char msg[256];
+        if (oracle_check_path(p, path, s, g, msg, sizeof(msg)) != 0) {
+            print_error("%s\n", msg);
+            fail();
         }
     }
 }
@@ -523,6 +494,7 @@ static bool random_free_point(const vp_planner_t *p, vp_vec2_t *out, double marg
 static void test_random_paths(void **state)
 {
     int iters = vp_test_iters(60), it;
+    int asked[2] = {0, 0}, found[2] = {0, 0};
     (void)state;
     for (it = 0; it < iters; ++it) {
         vp_diagram_t mode = (it % 2) ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
@@ -541,10 +513,24 @@ static void test_random_paths(void **state)
             opts.shortcut = q < 3;
             err = vp_planner_plan(&g_planner, s, g, &opts, &g_path);
             assert_true(err == VP_OK || err == VP_ERR_NO_PATH);
+            asked[it % 2]++;
             if (err == VP_OK) {
+                found[it % 2]++;
                 check_path(&g_planner, &g_path, s, g);
             }
         }
+    }
+    printf("# random paths: power %d of %d queries found a path, voronoi %d of %d\n", found[0], asked[0], found[1],
+           asked[1]);
+    /* start and goal are free in the circle model, on maps of 0-60 obstacles in 300 m^2. Measured
+     * (VP_TEST_ITERS=3000, double): power 5981 of 6000 (99.7 %), voronoi 3101 of 6000 (51.7 %: the
+     * merge walls off corridors). A planner that silently says no_path too often fails here; the bounds
+     * are more than 4 standard deviations below those shares at the default 120 queries per mode. */
+    if (asked[0] >= 40) {
+        assert_true(found[0] >= (asked[0] * 90) / 100);
+    }
+    if (asked[1] >= 40) {
+        assert_true(found[1] >= (asked[1] * 30) / 100);
     }
 }
 
@@ -883,6 +869,7 @@ static void test_update_capacity_midway(void **state)
 {
     static vp_idx_t filler[VP_MAX_POINTS];
     int mode, kind, refused = 0, tries = 0, power_add_refused = 0; /* (counts fallbacks, see below) */
+    int run_tries, run_fallback, run_refused;
     (void)state;
     for (mode = 0; mode < 2; ++mode) {
         for (kind = 0; kind < 2; ++kind) {
@@ -890,6 +877,7 @@ static void test_update_capacity_midway(void **state)
             vp_vec2_t nowhere;
             int step;
             bool done = false;
+            run_tries = run_fallback = run_refused = 0;
             /* adds: a sparse map, where a new cell in the open needs new Voronoi vertices */
             random_map(&g_planner, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER, kind ? 40 : 10, 20, 15, 0.6);
             nowhere.x = (vp_real)-1e3;
@@ -912,6 +900,7 @@ static void test_update_capacity_midway(void **state)
                     n_fill++;
                 }
                 tries++;
+                run_tries++;
                 err = kind ? vp_planner_remove_obstacle(&g_planner, victim) : vp_planner_add_obstacle(&g_planner, &ob);
                 if (err != VP_OK && err != VP_ERR_CAPACITY) {
                     print_error("mode %d %s: %s\n", mode, kind ? "remove" : "add", vp_strerror(err));
@@ -924,9 +913,11 @@ static void test_update_capacity_midway(void **state)
                 }
                 if (g_planner.updates_rebuilt != rebuilt) {
                     power_add_refused += (mode == 0 && kind == 0); /* the fallback was taken */
+                    run_fallback++;
                 }
                 if (err == VP_ERR_CAPACITY) {
                     refused++;
+                    run_refused++;
                     done = true;
                     assert_int_equal(g_planner.n_obst, n_obst);
                     assert_true(g_planner.built);
@@ -938,8 +929,16 @@ static void test_update_capacity_midway(void **state)
                 }
                 (void)k;
             }
-            printf("#   %s %s: %d updates, %s\n", mode ? "voronoi" : "power", kind ? "removes" : "adds", step,
-                   done ? "refused" : "all fitted");
+            printf("#   %s %s: %d updates, %d by a whole roadmap build, %d refused\n", mode ? "voronoi" : "power",
+                   kind ? "removes" : "adds", run_tries, run_fallback, run_refused);
+            /* what was counted: each run tried updates with no point free; an add in the open needs new
+             * points, so none of them fitted locally: each fell back to a whole build or was refused
+             * (and a refusal ends the run) */
+            assert_true(run_tries > 0);
+            assert_true(run_refused <= 1 && (run_refused == 1) == done);
+            if (kind == 0) {
+                assert_int_equal(run_fallback + run_refused, run_tries);
+            }
             {
                 vp_idx_t k;
                 for (k = n_fill; k-- > 0;) {
@@ -952,6 +951,7 @@ static void test_update_capacity_midway(void **state)
     printf("# capacity midway: %d updates tried with no point free, %d power-mode adds fell back to a whole roadmap "
            "build, %d refused; the map equalled a full build after each run\n", tries, power_add_refused, refused);
     assert_true(power_add_refused > 0);
+    assert_true(tries >= 4); /* every run tried */
 }
 
 int main(void)
