@@ -1,0 +1,600 @@
+/*
+ * fuzz_api.c — libFuzzer harness: the library API as an operation sequence decoded from the bytes.
+ *
+ * Bytes: a header (workspace, robot radius, safety, diagram, plan options) and then operations until
+ * the bytes run out (at most FZ_MAX_OPS): add a circle, add a polygon, remove, build, plan, add with a
+ * used or extreme id. Values are drawn from adversarial families: near-collinear and cocircular centres
+ * (exactly cocircular: Pythagorean points on a circle of 65 grid-power units), duplicates, touching and
+ * nested circles, tiny and huge radii, coordinates near VP_COORD_MAX, start/goal in the safety margin
+ * of the last obstacle and near the workspace edge.
+ *
+ * After every operation, with the harness's own geometry (fuzz_check.c, check_util.c; nothing from
+ * lib/):
+ *   - the planner holds exactly the obstacles the harness thinks it added (count and ids);
+ *   - once built: the current query is planned; VP_OK paths start at start, end at goal, stay in the
+ *     workspace shrunk by the robot radius and keep the robot radius from every true shape (within the
+ *     tolerance of fuzz_check.h); VP_ERR_COLLISION / VP_ERR_OUTSIDE must be true of start or goal;
+ *     VP_ERR_NO_PATH in power mode is cross-checked by the straight segment and, on maps of at most
+ *     FZ_GRID_MAX_SHAPES shapes, by a conservative grid (fuzz_check.h);
+ *   - after every add/remove on a built map (local updates, refused or not): a second planner is built
+ *     from the same obstacles and must answer the same query bit for bit (error, points, lengths).
+ * Any failure prints "FINDING <kind>: ..." and aborts.
+ *
+ * Capacities: tests/fuzz/fuzz_config.h (24 obstacles); planners in static memory.
+ */
+#include "fuzz_check.h"
+#include "voroplan/voroplan.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#ifdef VP_REAL_FLOAT
+#define FZ_IS_FLOAT 1
+#else
+#define FZ_IS_FLOAT 0
+#endif
+
+#define FZ_MAX_OPS 48
+
+/* Known and not yet fixed (a temporary, explicit list: remove an entry when its fix is merged).
+ * FZ_KNOWN_RANGE_SUM — issue 8 item 4 (FINDINGS.md K5): an obstacle whose radius + robot radius + safety
+ * exceeds VP_COORD_MAX is accepted by add and refused by build with VP_ERR_RANGE. */
+#ifndef FZ_KNOWN_RANGE_SUM
+#define FZ_KNOWN_RANGE_SUM 1
+#endif
+#define FZ_GRID_MAX_SHAPES 16
+
+typedef struct {
+    const uint8_t *d;
+    size_t n, i;
+} rd_t;
+
+static vp_planner_t g_p, g_ref;
+static vp_path_t g_path, g_path_ref;
+
+/* the harness's own record of the obstacles */
+static shape_t g_shape[VP_MAX_OBSTACLES];
+static int g_n;
+static pt_t g_enc_c[VP_MAX_OBSTACLES];
+static double g_enc_r[VP_MAX_OBSTACLES];
+static fz_world_t g_w;
+static char g_what[256];
+
+static uint8_t u8(rd_t *r)
+{
+    return r->i < r->n ? r->d[r->i++] : 0;
+}
+
+static double frac(rd_t *r)
+{
+    unsigned a = u8(r);
+    a |= (unsigned)u8(r) << 8;
+    return a / 65535.0;
+}
+
+static int more(const rd_t *r)
+{
+    return r->i < r->n;
+}
+
+/* state of the decoder: workspace and the last centres for the relative families */
+typedef struct {
+    double lx, ly, hx, hy, S, rr, safety;
+    pt_t prev[2];
+    double prev_r;
+    int n_prev;
+    int32_t next_id;
+} gen_t;
+
+static const double k_tiny[8] = {0.0, 0x1p-16, 0x1p-17, 1e-6, 1e-9, 0x1p-20, 1e-4, 0x1p-30};
+
+static double tiny(rd_t *r)
+{
+    uint8_t b = u8(r);
+    double t = k_tiny[b & 7];
+    return (b & 8) ? -t : t;
+}
+
+/* Pythagorean triples with hypotenuse 65 (exactly cocircular points) */
+static const int k_py[8][2] = {{65, 0}, {63, 16}, {60, 25}, {56, 33}, {52, 39}, {39, 52}, {33, 56}, {16, 63}};
+
+static pt_t gen_point(rd_t *r, gen_t *g)
+{
+    uint8_t m = u8(r);
+    pt_t q;
+    switch (m % 10) {
+    default:
+    case 0: /* uniform */
+        q.x = g->lx + frac(r) * (g->hx - g->lx);
+        q.y = g->ly + frac(r) * (g->hy - g->ly);
+        break;
+    case 1: /* uniform, off the 2^-16 grid */
+        q.x = g->lx + frac(r) * (g->hx - g->lx) + tiny(r);
+        q.y = g->ly + frac(r) * (g->hy - g->ly) + tiny(r);
+        break;
+    case 2: { /* near a workspace edge: at the shrunk boundary, give or take a little */
+        uint8_t e = u8(r);
+        double t = frac(r), off = tiny(r) + ((e & 4) ? g->rr : 0.0) + ((e & 8) ? frac(r) * g->rr : 0.0);
+        q.x = g->lx + t * (g->hx - g->lx);
+        q.y = g->ly + t * (g->hy - g->ly);
+        switch (e & 3) {
+        case 0: q.x = g->lx + off; break;
+        case 1: q.x = g->hx - off; break;
+        case 2: q.y = g->ly + off; break;
+        default: q.y = g->hy - off; break;
+        }
+        break;
+    }
+    case 3: /* a duplicate, or almost, of the last centre */
+        q = g->n_prev > 0 ? g->prev[0] : (pt_t){g->lx, g->ly};
+        q.x += tiny(r);
+        q.y += tiny(r);
+        break;
+    case 4: /* near-collinear with the last two centres */
+        if (g->n_prev >= 2) {
+            double t = (frac(r) - 0.25) * 4.0, dx = g->prev[0].x - g->prev[1].x, dy = g->prev[0].y - g->prev[1].y;
+            double e = tiny(r);
+            q.x = g->prev[1].x + t * dx - e * dy;
+            q.y = g->prev[1].y + t * dy + e * dx;
+        } else {
+            q.x = g->lx + frac(r) * (g->hx - g->lx);
+            q.y = (g->ly + g->hy) / 2;
+        }
+        break;
+    case 5: { /* exactly cocircular about the workspace centre (or the last centre) */
+        uint8_t b = u8(r);
+        double unit = ldexp(1.0, (int)floor(log2(fmax(g->S, 1e-9) / 140.0)) - (b >> 6));
+        pt_t c = (b & 32) && g->n_prev > 0 ? g->prev[0]
+                                           : (pt_t){ldexp(floor(ldexp((g->lx + g->hx) / 2, 8)), -8),
+                                                    ldexp(floor(ldexp((g->ly + g->hy) / 2, 8)), -8)};
+        const int *t = k_py[b & 7];
+        q.x = c.x + ((b & 8) ? -1 : 1) * t[0] * unit;
+        q.y = c.y + ((b & 16) ? -1 : 1) * t[1] * unit;
+        break;
+    }
+    case 6: { /* a workspace corner, give or take a little */
+        uint8_t b = u8(r);
+        q.x = ((b & 1) ? g->hx : g->lx) + tiny(r);
+        q.y = ((b & 2) ? g->hy : g->ly) + tiny(r);
+        break;
+    }
+    case 7: { /* near VP_COORD_MAX */
+        uint8_t b = u8(r);
+        q.x = ((b & 1) ? -1 : 1) * (VP_COORD_MAX - frac(r) * ((b & 4) ? 1.0 : 100.0));
+        q.y = ((b & 2) ? -1 : 1) * (VP_COORD_MAX - frac(r) * ((b & 8) ? 1.0 : 100.0));
+        break;
+    }
+    case 8: /* at touching distance from the last circle, in a direction */
+        if (g->n_prev > 0) {
+            double a = frac(r) * 6.283185307179586, d = g->prev_r + fabs(tiny(r)) + frac(r) * g->prev_r;
+            q.x = g->prev[0].x + d * cos(a);
+            q.y = g->prev[0].y + d * sin(a);
+        } else {
+            q.x = g->lx;
+            q.y = g->hy;
+        }
+        break;
+    case 9: /* on a coarse lattice (equal coordinates, axis-aligned collinear sets) */
+        q.x = g->lx + (double)(u8(r) % 9) * (g->hx - g->lx) / 8.0;
+        q.y = g->ly + (double)(u8(r) % 9) * (g->hy - g->ly) / 8.0;
+        break;
+    }
+    return q;
+}
+
+static double gen_radius(rd_t *r, gen_t *g, pt_t c)
+{
+    uint8_t m = u8(r);
+    double v;
+    switch (m % 9) {
+    default:
+    case 0: v = 1e-3 + frac(r) * g->S / 4; break;
+    case 1: v = fabs(k_tiny[u8(r) & 7]) + 1e-9; break;                          /* tiny */
+    case 2: v = g->S * (0.5 + frac(r)); break;                                   /* huge */
+    case 3: v = g->n_prev > 0 ? dist(c, g->prev[0]) - g->prev_r + tiny(r) : 0.5; break; /* touching */
+    case 4: v = g->n_prev > 0 ? g->prev_r * frac(r) : 0.5; break;               /* nested */
+    case 5: v = g->n_prev > 0 ? g->prev_r : 0.5; break;                          /* equal */
+    case 6: v = g->rr * (0.25 + frac(r)); break;                                  /* robot-sized */
+    case 7: v = VP_COORD_MAX * frac(r) + tiny(r); break;                          /* up to the range */
+    case 8: v = 0.05 + frac(r) * 1.5; break;
+    }
+    return v;
+}
+
+static void remember(gen_t *g, pt_t c, double rad)
+{
+    g->prev[1] = g->prev[0];
+    g->prev[0] = c;
+    g->prev_r = rad;
+    if (g->n_prev < 2) {
+        g->n_prev++;
+    }
+}
+
+static int gen_polygon(rd_t *r, gen_t *g, vp_obstacle_t *ob)
+{
+    uint8_t m = u8(r);
+    pt_t c = gen_point(r, g);
+    int n = 3 + (m >> 4) % (VP_MAX_POLY_VERTS - 2);
+    ob->shape = VP_SHAPE_POLYGON;
+    switch (m % 4) {
+    default:
+    case 0:
+    case 1: { /* convex: sorted angles on a circle */
+        double R = gen_radius(r, g, c), a0 = frac(r) * 6.283185307179586;
+        for (int i = 0; i < n; i++) {
+            double a = a0 + 6.283185307179586 * (i + 0.8 * frac(r)) / n;
+            ob->verts[i].x = (vp_real)(c.x + R * cos(a));
+            ob->verts[i].y = (vp_real)(c.y + R * sin(a));
+        }
+        remember(g, c, R);
+        break;
+    }
+    case 2: { /* an axis-aligned box, perhaps with one slanted side (issue 8, K1) */
+        double w = gen_radius(r, g, c), h = gen_radius(r, g, c), s = (m & 8) ? frac(r) * w : 0.0;
+        n = 4;
+        ob->verts[0] = (vp_vec2_t){(vp_real)(c.x - w), (vp_real)(c.y - h)};
+        ob->verts[1] = (vp_vec2_t){(vp_real)(c.x + w), (vp_real)(c.y - h)};
+        ob->verts[2] = (vp_vec2_t){(vp_real)(c.x + w), (vp_real)(c.y + h)};
+        ob->verts[3] = (vp_vec2_t){(vp_real)(c.x - w + s), (vp_real)(c.y + h)};
+        remember(g, c, hypot(w, h));
+        break;
+    }
+    case 3: { /* a sliver triangle: the third vertex almost on the line of the first two */
+        pt_t b = gen_point(r, g);
+        double e = tiny(r) + (m & 8 ? frac(r) * 1e-3 : 0.0), t = frac(r);
+        n = 3;
+        ob->verts[0] = (vp_vec2_t){(vp_real)c.x, (vp_real)c.y};
+        ob->verts[1] = (vp_vec2_t){(vp_real)b.x, (vp_real)b.y};
+        ob->verts[2] = (vp_vec2_t){(vp_real)(c.x + t * (b.x - c.x) - e * (b.y - c.y)),
+                                   (vp_real)(c.y + t * (b.y - c.y) + e * (b.x - c.x))};
+        remember(g, c, dist(c, b));
+        break;
+    }
+    }
+    ob->n_verts = (uint8_t)n;
+    return n;
+}
+
+static shape_t to_shape(const vp_obstacle_t *ob)
+{
+    shape_t s;
+    memset(&s, 0, sizeof s);
+    s.id = ob->id;
+    if (ob->shape == VP_SHAPE_CIRCLE) {
+        s.is_circle = 1;
+        s.c.x = (double)ob->circle.c.x;
+        s.c.y = (double)ob->circle.c.y;
+        s.r = (double)ob->circle.r;
+    } else {
+        s.n = ob->n_verts;
+        for (int i = 0; i < s.n; i++) {
+            s.v[i].x = (double)ob->verts[i].x;
+            s.v[i].y = (double)ob->verts[i].y;
+        }
+    }
+    return s;
+}
+
+static int shadow_find(int32_t id)
+{
+    for (int i = 0; i < g_n; i++) {
+        if (g_shape[i].id == id) {
+            return i;
+        }
+    }
+    return -1;
+}
+
+static void world_update(void)
+{
+    g_w.shape = g_shape;
+    g_w.n = g_n;
+    fz_world_prepare(&g_w, FZ_IS_FLOAT, g_enc_c, g_enc_r);
+}
+
+static pt_t pt_of(vp_vec2_t v)
+{
+    pt_t q = {(double)v.x, (double)v.y};
+    return q;
+}
+
+/* the harness's own judgement of one plan result */
+static void check_result(vp_err_t e, const vp_path_t *path, vp_vec2_t s, vp_vec2_t gl)
+{
+    pt_t ps = pt_of(s), pg = pt_of(gl);
+    static pt_t pts[VP_MAX_PATH];
+    g_w.has_query = 1;
+    g_w.qs = ps;
+    g_w.qg = pg;
+    int which = -1;
+    double cs, cg;
+    switch (e) {
+    case VP_OK:
+        for (int i = 0; i < (int)path->n; i++) {
+            pts[i] = pt_of(path->pts[i]);
+        }
+        fz_check_path(&g_w, pts, (int)path->n, ps, pg);
+        break;
+    case VP_ERR_OUTSIDE:
+        if (fz_in_shrunk(&g_w, ps, -g_w.tol) && fz_in_shrunk(&g_w, pg, -g_w.tol)) {
+            fz_finding(&g_w, "false-outside", "start (%.17g, %.17g) and goal (%.17g, %.17g) are inside", ps.x, ps.y,
+                       pg.x, pg.y);
+        }
+        break;
+    case VP_ERR_COLLISION:
+        cs = fz_point_clearance(&g_w, ps, &which);
+        cg = fz_point_clearance(&g_w, pg, &which);
+        if (cs > g_w.radius + g_w.tol && cg > g_w.radius + g_w.tol) {
+            fz_finding(&g_w, "false-collision", "start clearance %.17g, goal clearance %.17g, robot radius %.17g", cs,
+                       cg, g_w.radius);
+        }
+        break;
+    case VP_ERR_NO_PATH:
+        if (g_p.cfg.diagram == VP_DIAGRAM_POWER) {
+            const char *how = "";
+            if (fz_path_exists(&g_w, ps, pg, g_n <= FZ_GRID_MAX_SHAPES, &how)) {
+                fz_finding(&g_w, "false-no-path", "power mode: no_path from (%.17g, %.17g) to (%.17g, %.17g), but %s",
+                           ps.x, ps.y, pg.x, pg.y, how);
+            }
+        }
+        break;
+    case VP_ERR_CAPACITY:
+        break;
+    default:
+        fz_finding(&g_w, "plan-error", "vp_planner_plan returned %d (%s)", (int)e, vp_strerror(e));
+    }
+}
+
+static void check_shadow(void)
+{
+    if ((int)g_p.n_obst != g_n) {
+        fz_finding(&g_w, "obstacle-count", "planner holds %u obstacles, the harness added %d", (unsigned)g_p.n_obst,
+                   g_n);
+    }
+    for (int i = 0; i < g_n; i++) {
+        if (vp_planner_find_obstacle(&g_p, (int32_t)g_shape[i].id) == VP_NONE) {
+            fz_finding(&g_w, "obstacle-lost", "obstacle id %ld not found", g_shape[i].id);
+        }
+    }
+}
+
+/* plan the query on the updated map and on a fresh build of the same obstacles: bit for bit */
+static void check_fresh(vp_vec2_t s, vp_vec2_t gl, const vp_plan_opts_t *opts)
+{
+    vp_err_t e1, e2, eb;
+    if (vp_planner_init(&g_ref, &g_p.cfg) != VP_OK) {
+        fz_finding(&g_w, "fresh-init", "the planner's own configuration is refused");
+    }
+    for (vp_idx_t i = 0; i < g_p.n_obst; i++) {
+        vp_err_t ea = vp_planner_add_obstacle(&g_ref, &g_p.obst[i]);
+        if (ea != VP_OK) {
+            fz_finding(&g_w, "fresh-add", "obstacle id %ld of the updated map refused by a fresh planner: %s",
+                       (long)g_p.obst[i].id, vp_strerror(ea));
+        }
+    }
+    eb = vp_planner_build(&g_ref);
+    if (eb == VP_ERR_CAPACITY || (FZ_KNOWN_RANGE_SUM && eb == VP_ERR_RANGE)) {
+        return; /* an update may fit where a full build does not (or the reverse: the update refused) */
+    }
+    if (eb != VP_OK) {
+        fz_finding(&g_w, "fresh-build", "fresh build of the updated map's obstacles: %s", vp_strerror(eb));
+    }
+    e1 = vp_planner_plan(&g_p, s, gl, opts, &g_path);
+    e2 = vp_planner_plan(&g_ref, s, gl, opts, &g_path_ref);
+    check_result(e1, &g_path, s, gl);
+    if (e1 != e2) {
+        fz_finding(&g_w, "local-vs-fresh", "updated map: %s, fresh build: %s", vp_strerror(e1), vp_strerror(e2));
+    }
+    if (e1 == VP_OK && (g_path.n != g_path_ref.n || memcmp(&g_path.length, &g_path_ref.length, sizeof g_path.length) ||
+                        memcmp(g_path.pts, g_path_ref.pts, g_path.n * sizeof g_path.pts[0]) != 0)) {
+        fz_finding(&g_w, "local-vs-fresh", "updated map: %u points, length %.17g; fresh build: %u points, length %.17g",
+                   (unsigned)g_path.n, (double)g_path.length, (unsigned)g_path_ref.n, (double)g_path_ref.length);
+    }
+}
+
+static const double k_rad[8] = {0.25, 0.1, 0.01, 0.5, 1.0, 1e-3, 0.3, -1};
+static const double k_saf[8] = {0.0, 0.0, 0.15, 0.3, 1e-6, 0.05, -1, 0.0};
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    rd_t r = {data, size, 0};
+    gen_t g;
+    vp_planner_cfg_t cfg;
+    vp_plan_opts_t opts;
+    vp_vec2_t s, gl;
+    uint8_t h0 = u8(&r), h1 = u8(&r);
+    int ops = 0;
+
+    memset(&g, 0, sizeof g);
+    switch (h0 & 7) {
+    default:
+    case 0: g.lx = 0; g.ly = 0; g.hx = 10; g.hy = 10; break;
+    case 1: g.lx = 0; g.ly = 0; g.hx = 20; g.hy = 15; break;
+    case 2: g.lx = 0; g.ly = 0; g.hx = 1; g.hy = 1; break;
+    case 3: g.lx = -VP_COORD_MAX; g.ly = VP_COORD_MAX - 10; g.hx = -VP_COORD_MAX + 20; g.hy = VP_COORD_MAX; break;
+    case 4: g.lx = -VP_COORD_MAX; g.ly = -VP_COORD_MAX; g.hx = VP_COORD_MAX; g.hy = VP_COORD_MAX; break;
+    case 5: g.lx = 0; g.ly = 0; g.hx = 12; g.hy = 10; break;
+    case 6:
+        g.lx = -100 + 200 * frac(&r);
+        g.ly = -100 + 200 * frac(&r);
+        g.hx = g.lx + 0.3 + 50 * frac(&r);
+        g.hy = g.ly + 0.3 + 50 * frac(&r);
+        break;
+    case 7: g.lx = 100; g.ly = 0; g.hx = 100.75; g.hy = 40; break;
+    }
+    g.S = fmax(g.hx - g.lx, g.hy - g.ly);
+    g.rr = k_rad[(h0 >> 3) & 7];
+    if (g.rr < 0) {
+        g.rr = 1e-3 + 2 * frac(&r);
+    }
+    g.safety = k_saf[(h0 >> 6) | ((h1 & 1) << 2)];
+    if (g.safety < 0) {
+        g.safety = frac(&r);
+    }
+    g.next_id = 1;
+
+    vp_planner_cfg_default(&cfg);
+    cfg.ws_min = (vp_vec2_t){(vp_real)g.lx, (vp_real)g.ly};
+    cfg.ws_max = (vp_vec2_t){(vp_real)g.hx, (vp_real)g.hy};
+    cfg.robot_radius = (vp_real)g.rr;
+    cfg.safety = (vp_real)g.safety;
+    cfg.diagram = (h1 & 2) ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
+    vp_plan_opts_default(&opts);
+    opts.shortcut = (h1 & 4) == 0;
+    opts.search = (h1 & 8) ? VP_SEARCH_CLASSICAL : VP_SEARCH_IMPROVED;
+    opts.count_both = (h1 & 16) != 0;
+
+    memset(&g_w, 0, sizeof g_w);
+    g_w.lo = (pt_t){(double)cfg.ws_min.x, (double)cfg.ws_min.y};
+    g_w.hi = (pt_t){(double)cfg.ws_max.x, (double)cfg.ws_max.y};
+    g_w.radius = (double)cfg.robot_radius;
+    g_w.safety = (double)cfg.safety;
+    g_w.what = g_what;
+    g_w.voronoi = cfg.diagram == VP_DIAGRAM_VORONOI;
+    snprintf(g_what, sizeof g_what, "api harness, %s mode, %s", cfg.diagram == VP_DIAGRAM_POWER ? "power" : "voronoi",
+             FZ_IS_FLOAT ? "float" : "double");
+    g_n = 0;
+    world_update();
+
+    if (vp_planner_init(&g_p, &cfg) != VP_OK) {
+        return 0; /* an invalid configuration: refused, nothing more to try */
+    }
+    {
+        pt_t a = gen_point(&r, &g), b = gen_point(&r, &g);
+        s = (vp_vec2_t){(vp_real)a.x, (vp_real)a.y};
+        gl = (vp_vec2_t){(vp_real)b.x, (vp_real)b.y};
+    }
+
+    while (more(&r) && ops++ < FZ_MAX_OPS) {
+        uint8_t op = u8(&r);
+        int mutated = 0;
+        switch (op % 8) {
+        case 0:
+        case 1:
+        case 2: { /* add a circle */
+            vp_obstacle_t ob;
+            pt_t c = gen_point(&r, &g);
+            double rad = gen_radius(&r, &g, c);
+            vp_err_t e;
+            memset(&ob, 0, sizeof ob);
+            ob.id = g.next_id++;
+            ob.shape = VP_SHAPE_CIRCLE;
+            ob.circle.c = (vp_vec2_t){(vp_real)c.x, (vp_real)c.y};
+            ob.circle.r = (vp_real)rad;
+            remember(&g, c, rad);
+            e = vp_planner_add_obstacle(&g_p, &ob);
+            if (e == VP_OK) {
+                g_shape[g_n++] = to_shape(&ob);
+            } else if (e == VP_ERR_DUPLICATE || e == VP_ERR_INTERNAL) {
+                fz_finding(&g_w, "add-error", "add circle id %ld: %s", (long)ob.id, vp_strerror(e));
+            }
+            mutated = 1;
+            break;
+        }
+        case 3: { /* add a polygon */
+            vp_obstacle_t ob;
+            vp_err_t e;
+            memset(&ob, 0, sizeof ob);
+            ob.id = g.next_id++;
+            gen_polygon(&r, &g, &ob);
+            e = vp_planner_add_obstacle(&g_p, &ob);
+            if (e == VP_OK) {
+                g_shape[g_n++] = to_shape(&ob);
+            } else if (e == VP_ERR_DUPLICATE || e == VP_ERR_INTERNAL) {
+                fz_finding(&g_w, "add-error", "add polygon id %ld: %s", (long)ob.id, vp_strerror(e));
+            }
+            mutated = 1;
+            break;
+        }
+        case 4: { /* remove a known obstacle, or an unknown id */
+            uint8_t b = u8(&r);
+            int32_t id = g_n > 0 && (b & 0x80) == 0 ? (int32_t)g_shape[b % g_n].id : (int32_t)(b & 0x7f) + 1000;
+            int k = shadow_find(id);
+            vp_err_t e = vp_planner_remove_obstacle(&g_p, id);
+            if (e == VP_OK) {
+                if (k < 0) {
+                    fz_finding(&g_w, "remove-unknown", "removing unknown id %ld succeeded", (long)id);
+                }
+                g_shape[k] = g_shape[--g_n];
+            } else if (e == VP_ERR_NOT_FOUND ? k >= 0 : e != VP_ERR_CAPACITY) {
+                fz_finding(&g_w, "remove-error", "remove id %ld (%s to the harness): %s", (long)id,
+                           k >= 0 ? "known" : "unknown", vp_strerror(e));
+            }
+            mutated = 1;
+            break;
+        }
+        case 5: { /* build */
+            vp_err_t e = vp_planner_build(&g_p);
+            if (e != VP_OK && e != VP_ERR_CAPACITY && !(FZ_KNOWN_RANGE_SUM && e == VP_ERR_RANGE)) {
+                fz_finding(&g_w, "build-error", "build: %s", vp_strerror(e));
+            }
+            break;
+        }
+        case 6: { /* a new query */
+            pt_t a = gen_point(&r, &g), b;
+            if (op & 0x80) { /* in the safety margin of the last shape */
+                if (g_n > 0) {
+                    const shape_t *sh = &g_shape[g_n - 1];
+                    double ang = frac(&r) * 6.283185307179586, d = g.rr + frac(&r) * g.safety + fabs(tiny(&r));
+                    pt_t base = sh->is_circle ? sh->c : sh->v[u8(&r) % sh->n];
+                    double br = sh->is_circle ? sh->r : 0.0;
+                    a.x = base.x + (br + d) * cos(ang);
+                    a.y = base.y + (br + d) * sin(ang);
+                }
+            }
+            b = gen_point(&r, &g);
+            if (op & 0x40) {
+                s = (vp_vec2_t){(vp_real)a.x, (vp_real)a.y};
+                gl = (vp_vec2_t){(vp_real)b.x, (vp_real)b.y};
+            } else {
+                gl = (vp_vec2_t){(vp_real)a.x, (vp_real)a.y};
+                s = (vp_vec2_t){(vp_real)b.x, (vp_real)b.y};
+            }
+            break;
+        }
+        case 7: { /* add with a used or extreme id */
+            static const int32_t ids[4] = {INT32_MAX, INT32_MIN, -1, 0};
+            uint8_t b = u8(&r);
+            vp_obstacle_t ob;
+            pt_t c = gen_point(&r, &g);
+            vp_err_t e;
+            memset(&ob, 0, sizeof ob);
+            ob.id = (b & 4) && g_n > 0 ? (int32_t)g_shape[(b >> 3) % g_n].id : ids[b & 3];
+            ob.shape = VP_SHAPE_CIRCLE;
+            ob.circle.c = (vp_vec2_t){(vp_real)c.x, (vp_real)c.y};
+            ob.circle.r = (vp_real)gen_radius(&r, &g, c);
+            e = vp_planner_add_obstacle(&g_p, &ob);
+            if (e == VP_OK) {
+                if (shadow_find(ob.id) >= 0) {
+                    fz_finding(&g_w, "duplicate-accepted", "id %ld added twice", (long)ob.id);
+                }
+                g_shape[g_n++] = to_shape(&ob);
+            } else if ((e == VP_ERR_DUPLICATE) != (shadow_find(ob.id) >= 0) && e != VP_ERR_INVALID &&
+                       e != VP_ERR_RANGE && e != VP_ERR_CAPACITY) {
+                fz_finding(&g_w, "add-error", "add id %ld: %s", (long)ob.id, vp_strerror(e));
+            }
+            mutated = 1;
+            break;
+        }
+        }
+        world_update();
+        check_shadow();
+        if (!g_p.built) {
+            vp_err_t e = vp_planner_plan(&g_p, s, gl, &opts, &g_path);
+            if (e != VP_ERR_STATE) {
+                fz_finding(&g_w, "plan-unbuilt", "plan on an unbuilt map: %s", vp_strerror(e));
+            }
+        } else if (mutated) {
+            check_fresh(s, gl, &opts);
+        } else {
+            vp_err_t e = vp_planner_plan(&g_p, s, gl, &opts, &g_path);
+            check_result(e, &g_path, s, gl);
+        }
+    }
+    return 0;
+}

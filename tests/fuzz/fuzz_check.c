@@ -1,0 +1,289 @@
+/* fuzz_check.c: see fuzz_check.h */
+#include "fuzz_check.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void fz_finding(const fz_world_t *w, const char *kind, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "FINDING %s: ", kind);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+    if (w != NULL) {
+        fprintf(stderr, "  world: ws [%.17g,%.17g]-[%.17g,%.17g] radius %.17g safety %.17g, %d shapes, tol %.3g (%s)\n",
+                w->lo.x, w->lo.y, w->hi.x, w->hi.y, w->radius, w->safety, w->n, w->tol,
+                w->what != NULL ? w->what : "");
+        for (int i = 0; i < w->n && i < 64; i++) {
+            const shape_t *s = &w->shape[i];
+            if (s->is_circle) {
+                fprintf(stderr, "  shape %d id %ld circle (%.17g, %.17g) r %.17g\n", i, s->id, s->c.x, s->c.y, s->r);
+            } else {
+                fprintf(stderr, "  shape %d id %ld polygon", i, s->id);
+                for (int k = 0; k < s->n; k++) {
+                    fprintf(stderr, " (%.17g, %.17g)", s->v[k].x, s->v[k].y);
+                }
+                fputc('\n', stderr);
+            }
+        }
+    }
+    if (w != NULL && w->has_query) {
+        /* a voroplan-scenario/1 reproducer: `vp_plan plan FILE.json [--diagram voronoi]` */
+        fprintf(stderr, "REPRODUCER (%s mode): {\"format\": \"voroplan-scenario/1\", \"name\": \"%s\", "
+                "\"workspace\": {\"min\": [%.17g, %.17g], \"max\": [%.17g, %.17g]}, "
+                "\"robot\": {\"radius\": %.17g, \"safety\": %.17g}, \"start\": [%.17g, %.17g], "
+                "\"goal\": [%.17g, %.17g], \"obstacles\": [",
+                w->voronoi ? "voronoi" : "power", kind, w->lo.x, w->lo.y, w->hi.x, w->hi.y, w->radius, w->safety,
+                w->qs.x, w->qs.y, w->qg.x, w->qg.y);
+        for (int i = 0; i < w->n; i++) {
+            const shape_t *s = &w->shape[i];
+            fprintf(stderr, "%s{\"id\": %ld, ", i > 0 ? ", " : "", s->id);
+            if (s->is_circle) {
+                fprintf(stderr, "\"circle\": {\"center\": [%.17g, %.17g], \"radius\": %.17g}}", s->c.x, s->c.y, s->r);
+            } else {
+                fprintf(stderr, "\"polygon\": [");
+                for (int k = 0; k < s->n; k++) {
+                    fprintf(stderr, "%s[%.17g, %.17g]", k > 0 ? ", " : "", s->v[k].x, s->v[k].y);
+                }
+                fprintf(stderr, "]}");
+            }
+        }
+        fprintf(stderr, "]}\n");
+    }
+    fflush(stderr);
+    abort();
+}
+
+static double scale_of(const fz_world_t *w)
+{
+    return fmax(fmax(fabs(w->lo.x), fabs(w->lo.y)), fmax(fabs(w->hi.x), fabs(w->hi.y)));
+}
+
+static int encloses(pt_t c, double r, const pt_t *pts, int n)
+{
+    double slack = 1e-12 * (r + fabs(c.x) + fabs(c.y) + 1.0);
+    for (int i = 0; i < n; i++) {
+        if (dist(c, pts[i]) > r + slack) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+void fz_enclosing_circle(const pt_t *pts, int n, pt_t *c, double *r)
+{
+    double best = INFINITY;
+    pt_t bc = pts[0];
+    /* the smallest enclosing circle is fixed by 2 or 3 of the points: try them all */
+    for (int i = 0; i < n; i++) {
+        for (int j = i + 1; j < n; j++) {
+            pt_t m = {(pts[i].x + pts[j].x) / 2, (pts[i].y + pts[j].y) / 2};
+            double rr = dist(pts[i], pts[j]) / 2;
+            if (rr < best && encloses(m, rr, pts, n)) {
+                best = rr;
+                bc = m;
+            }
+            for (int k = j + 1; k < n; k++) {
+                pt_t a = pts[i], b = pts[j], d = pts[k];
+                double bx = b.x - a.x, by = b.y - a.y, cx = d.x - a.x, cy = d.y - a.y;
+                double den = 2 * (bx * cy - by * cx);
+                pt_t o;
+                if (den == 0.0) {
+                    continue;
+                }
+                o.x = a.x + (cy * (bx * bx + by * by) - by * (cx * cx + cy * cy)) / den;
+                o.y = a.y + (bx * (cx * cx + cy * cy) - cx * (bx * bx + by * by)) / den;
+                rr = fmax(dist(o, a), fmax(dist(o, b), dist(o, d)));
+                if (rr < best && encloses(o, rr, pts, n)) {
+                    best = rr;
+                    bc = o;
+                }
+            }
+        }
+    }
+    if (n == 1 || best == INFINITY) { /* (a single point; or rounding: fall back to a bounding circle) */
+        pt_t m = {0, 0};
+        for (int i = 0; i < n; i++) {
+            m.x += pts[i].x / n;
+            m.y += pts[i].y / n;
+        }
+        best = 0;
+        for (int i = 0; i < n; i++) {
+            best = fmax(best, dist(m, pts[i]));
+        }
+        bc = m;
+    }
+    *c = bc;
+    *r = best;
+}
+
+void fz_world_prepare(fz_world_t *w, int is_float, pt_t *enc_c, double *enc_r)
+{
+    double s = scale_of(w);
+    w->tol = ldexp(1.0, -16) + (is_float ? 1e-5 : 1e-10) * (s + 1.0);
+    w->np_margin = 1e-4 * (s + 1.0) + 1e-3;
+    w->enc_c = enc_c;
+    w->enc_r = enc_r;
+    for (int i = 0; i < w->n; i++) {
+        const shape_t *sh = &w->shape[i];
+        if (sh->is_circle) {
+            enc_c[i] = sh->c;
+            enc_r[i] = sh->r;
+        } else {
+            fz_enclosing_circle(sh->v, sh->n, &enc_c[i], &enc_r[i]);
+        }
+    }
+}
+
+double fz_point_clearance(const fz_world_t *w, pt_t q, int *which)
+{
+    double m = INFINITY;
+    int k = -1;
+    for (int i = 0; i < w->n; i++) {
+        double d = point_shape(q, &w->shape[i]);
+        if (d < m) {
+            m = d;
+            k = i;
+        }
+    }
+    if (which != NULL) {
+        *which = k;
+    }
+    return m;
+}
+
+int fz_in_shrunk(const fz_world_t *w, pt_t q, double slack)
+{
+    double r = w->radius;
+    return q.x >= w->lo.x + r - slack && q.x <= w->hi.x - r + slack && q.y >= w->lo.y + r - slack &&
+           q.y <= w->hi.y - r + slack;
+}
+
+void fz_check_path(const fz_world_t *w, const pt_t *pts, int n, pt_t start, pt_t goal)
+{
+    if (n < 1) {
+        fz_finding(w, "empty-path", "VP_OK with %d points", n);
+    }
+    if (pts[0].x != start.x || pts[0].y != start.y) {
+        fz_finding(w, "path-start", "path starts at (%.17g, %.17g), start is (%.17g, %.17g)", pts[0].x, pts[0].y,
+                   start.x, start.y);
+    }
+    if (pts[n - 1].x != goal.x || pts[n - 1].y != goal.y) {
+        fz_finding(w, "path-goal", "path ends at (%.17g, %.17g), goal is (%.17g, %.17g)", pts[n - 1].x,
+                   pts[n - 1].y, goal.x, goal.y);
+    }
+    for (int i = 0; i < n; i++) {
+        if (!isfinite(pts[i].x) || !isfinite(pts[i].y)) {
+            fz_finding(w, "path-nonfinite", "point %d is (%g, %g)", i, pts[i].x, pts[i].y);
+        }
+        if (!fz_in_shrunk(w, pts[i], w->tol)) {
+            fz_finding(w, "path-outside", "point %d of %d (%.17g, %.17g) leaves the workspace shrunk by the robot "
+                       "radius (start (%.17g, %.17g), goal (%.17g, %.17g))", i, n, pts[i].x, pts[i].y, start.x,
+                       start.y, goal.x, goal.y);
+        }
+    }
+    for (int i = 0; i + 1 < n; i++) {
+        for (int k = 0; k < w->n; k++) {
+            double d = seg_shape(pts[i], pts[i + 1], &w->shape[k]);
+            if (d < w->radius - w->tol) {
+                fz_finding(w, w->shape[k].is_circle ? "collision-circle" : "collision-polygon",
+                           "segment %d of %d (%.17g, %.17g)-(%.17g, %.17g) is %.17g from shape %d (id %ld), robot "
+                           "radius %.17g (start (%.17g, %.17g), goal (%.17g, %.17g))",
+                           i, n - 1, pts[i].x, pts[i].y, pts[i + 1].x, pts[i + 1].y, d, k, w->shape[k].id, w->radius,
+                           start.x, start.y, goal.x, goal.y);
+            }
+        }
+    }
+}
+
+/* the closed square [q - h, q + h] keeps at least the margin from every inflated disc */
+static int square_free(const fz_world_t *w, pt_t q, double h)
+{
+    double infl = w->radius + w->safety + w->np_margin;
+    for (int i = 0; i < w->n; i++) {
+        double dx = fmax(fabs(w->enc_c[i].x - q.x) - h, 0.0), dy = fmax(fabs(w->enc_c[i].y - q.y) - h, 0.0);
+        if (hypot(dx, dy) <= w->enc_r[i] + infl) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+int fz_path_exists(const fz_world_t *w, pt_t start, pt_t goal, int use_grid, const char **how)
+{
+    double infl = w->radius + w->safety + w->np_margin;
+    int i, free_seg = 1;
+    if (!fz_in_shrunk(w, start, -w->np_margin) || !fz_in_shrunk(w, goal, -w->np_margin)) {
+        return 0;
+    }
+    for (i = 0; i < w->n && free_seg; i++) {
+        free_seg = point_seg(w->enc_c[i], start, goal) > w->enc_r[i] + infl;
+    }
+    if (free_seg) {
+        *how = "the straight start-goal segment is free";
+        return 1;
+    }
+    if (!use_grid) {
+        return 0;
+    }
+    {
+        /* cells over the shrunk workspace, pulled in by the margin */
+        static unsigned char state[FZ_GRID * FZ_GRID]; /* 0 unknown, 1 free, 2 blocked, 3 reached */
+        static int queue[FZ_GRID * FZ_GRID];
+        double x0 = w->lo.x + w->radius + w->np_margin, y0 = w->lo.y + w->radius + w->np_margin;
+        double x1 = w->hi.x - w->radius - w->np_margin, y1 = w->hi.y - w->radius - w->np_margin;
+        double cs = fmax(x1 - x0, y1 - y0) / FZ_GRID, h;
+        int nx, ny, si, sj, gi, gj, head = 0, tail = 0;
+        if (!(cs > 0.0)) {
+            return 0;
+        }
+        nx = (int)ceil((x1 - x0) / cs);
+        ny = (int)ceil((y1 - y0) / cs);
+        nx = nx < 1 ? 1 : (nx > FZ_GRID ? FZ_GRID : nx);
+        ny = ny < 1 ? 1 : (ny > FZ_GRID ? FZ_GRID : ny);
+        /* a square cell of side cs; the last row/column is clipped at x1/y1 by treating cells that stick out
+         * as blocked */
+        h = cs / 2;
+        si = (int)floor((start.x - x0) / cs);
+        sj = (int)floor((start.y - y0) / cs);
+        gi = (int)floor((goal.x - x0) / cs);
+        gj = (int)floor((goal.y - y0) / cs);
+        if (si < 0 || sj < 0 || gi < 0 || gj < 0 || si >= nx || sj >= ny || gi >= nx || gj >= ny) {
+            return 0;
+        }
+        memset(state, 0, sizeof state);
+        for (int j = 0; j < ny; j++) {
+            for (int k = 0; k < nx; k++) {
+                pt_t q = {x0 + (k + 0.5) * cs, y0 + (j + 0.5) * cs};
+                int inside = q.x + h <= x1 && q.y + h <= y1;
+                state[j * FZ_GRID + k] = (inside && square_free(w, q, h)) ? 1 : 2;
+            }
+        }
+        if (state[sj * FZ_GRID + si] != 1 || state[gj * FZ_GRID + gi] != 1) {
+            return 0;
+        }
+        queue[tail++] = sj * FZ_GRID + si;
+        state[sj * FZ_GRID + si] = 3;
+        while (head < tail) {
+            int c = queue[head++], cj = c / FZ_GRID, ci = c % FZ_GRID;
+            static const int di[4] = {1, -1, 0, 0}, dj[4] = {0, 0, 1, -1};
+            if (ci == gi && cj == gj) {
+                *how = "a conservative grid search connects them";
+                return 1;
+            }
+            for (int d = 0; d < 4; d++) {
+                int ni = ci + di[d], nj = cj + dj[d];
+                if (ni >= 0 && nj >= 0 && ni < nx && nj < ny && state[nj * FZ_GRID + ni] == 1) {
+                    state[nj * FZ_GRID + ni] = 3;
+                    queue[tail++] = nj * FZ_GRID + ni;
+                }
+            }
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,8 @@
+/* Capacities of the API fuzz harness (tests/fuzz/fuzz_api.c) and of the "small" scenario harness:
+ * small enough that a planner per input costs little (a fresh reference build after every operation),
+ * large enough to reach capacity errors and dense maps. Test-only. */
+#ifndef VP_FUZZ_CONFIG_H
+#define VP_FUZZ_CONFIG_H
+#define VP_MAX_OBSTACLES 24
+#define VP_MAX_POLY_VERTS 6
+#endif

@@ -1,0 +1,172 @@
+/*
+ * fuzz_scenario.c — libFuzzer harness: scenario bytes -> vp_scenario_parse (apps/common/vp_scenario.c,
+ * cJSON) -> in both diagram modes: vp_scenario_setup_planner, build, plan start -> goal; then each
+ * `unknown` obstacle is added to the built map (a local update) and the plan is repeated.
+ * Built four times (tests/fuzz/CMakeLists.txt): small capacities (fuzz_config.h) and the host
+ * capacities (apps/common/vp_host_config.h), vp_real double and float.
+ *
+ * Checks, with the harness's own geometry (fuzz_check.h): an accepted scenario has finite values, a
+ * proper workspace, radius > 0, safety >= 0, no more obstacles than the capacity; every VP_OK path
+ * starts at start, ends at goal, stays in the shrunk workspace and keeps the robot radius from every
+ * true shape known to the planner; a power-mode no_path is cross-checked (straight segment; the grid on
+ * maps of at most FZ_GRID_MAX_SHAPES shapes). Errors other than the documented ones are findings.
+ */
+#include "fuzz_check.h"
+#include "vp_scenario.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifdef VP_REAL_FLOAT
+#define FZ_IS_FLOAT 1
+#else
+#define FZ_IS_FLOAT 0
+#endif
+
+#define FZ_GRID_MAX_SHAPES 16
+
+static vp_planner_t g_p;
+static vp_path_t g_path;
+
+static shape_t to_shape(const vp_obstacle_t *ob)
+{
+    shape_t s;
+    memset(&s, 0, sizeof s);
+    s.id = ob->id;
+    if (ob->shape == VP_SHAPE_CIRCLE) {
+        s.is_circle = 1;
+        s.c.x = (double)ob->circle.c.x;
+        s.c.y = (double)ob->circle.c.y;
+        s.r = (double)ob->circle.r;
+    } else {
+        s.n = ob->n_verts;
+        for (int i = 0; i < s.n && i < MAX_VERTS; i++) {
+            s.v[i].x = (double)ob->verts[i].x;
+            s.v[i].y = (double)ob->verts[i].y;
+        }
+    }
+    return s;
+}
+
+static void plan_and_check(fz_world_t *w, const vp_scenario_t *scn, vp_diagram_t diagram)
+{
+    vp_plan_opts_t opts;
+    pt_t s = {(double)scn->start.x, (double)scn->start.y}, g = {(double)scn->goal.x, (double)scn->goal.y};
+    vp_err_t e;
+    vp_plan_opts_default(&opts);
+    w->has_query = 1;
+    w->qs = s;
+    w->qg = g;
+    w->voronoi = diagram == VP_DIAGRAM_VORONOI;
+    e = vp_planner_plan(&g_p, scn->start, scn->goal, &opts, &g_path);
+    switch (e) {
+    case VP_OK: {
+        static pt_t pts[VP_MAX_PATH];
+        for (int i = 0; i < (int)g_path.n; i++) {
+            pts[i].x = (double)g_path.pts[i].x;
+            pts[i].y = (double)g_path.pts[i].y;
+        }
+        fz_check_path(w, pts, (int)g_path.n, s, g);
+        break;
+    }
+    case VP_ERR_NO_PATH:
+        if (diagram == VP_DIAGRAM_POWER) {
+            const char *how = "";
+            if (fz_path_exists(w, s, g, w->n <= FZ_GRID_MAX_SHAPES, &how)) {
+                fz_finding(w, "false-no-path", "power mode: no_path from (%.17g, %.17g) to (%.17g, %.17g), but %s", s.x,
+                           s.y, g.x, g.y, how);
+            }
+        }
+        break;
+    case VP_ERR_COLLISION: /* an unknown obstacle added on top of the start or goal */
+    case VP_ERR_CAPACITY:
+        break;
+    default:
+        fz_finding(w, "plan-error", "plan: %s", vp_strerror(e));
+    }
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    static shape_t shapes[2 * VP_MAX_OBSTACLES < FZ_MAX_SHAPES ? 2 * VP_MAX_OBSTACLES : FZ_MAX_SHAPES];
+    static pt_t enc_c[sizeof shapes / sizeof shapes[0]];
+    static double enc_r[sizeof shapes / sizeof shapes[0]];
+    vp_scenario_t scn;
+    vp_scn_error_t err;
+    vp_scn_status_t st = vp_scenario_parse("fuzz.json", (const char *)data, size, &scn, &err, NULL);
+    if (st != VP_SCN_OK) {
+        if (st != VP_SCN_INVALID && st != VP_SCN_CAPACITY) {
+            fz_finding(NULL, "parse-status", "vp_scenario_parse returned %d: %s", (int)st, err.msg);
+        }
+        if (memchr(err.msg, '\0', sizeof err.msg) == NULL || strchr(err.msg, '\n') != NULL || err.msg[0] == '\0') {
+            fz_finding(NULL, "parse-message", "the error message is not one terminated line");
+        }
+        return 0;
+    }
+    /* what an accepted scenario promises */
+    if (scn.name == NULL || !(scn.ws_min.x < scn.ws_max.x) || !(scn.ws_min.y < scn.ws_max.y) ||
+        !(scn.robot_radius > 0) || !(scn.safety >= 0) || !isfinite((double)scn.robot_radius) ||
+        !isfinite((double)scn.safety) || !isfinite((double)scn.start.x) || !isfinite((double)scn.start.y) ||
+        !isfinite((double)scn.goal.x) || !isfinite((double)scn.goal.y) ||
+        scn.n_obst + scn.n_unknown > (size_t)VP_MAX_OBSTACLES) {
+        fz_finding(NULL, "parse-accepted-invalid", "an accepted scenario breaks the format's rules");
+    }
+    for (int d = 0; d < 2; d++) {
+        vp_diagram_t diagram = d == 0 ? VP_DIAGRAM_POWER : VP_DIAGRAM_VORONOI;
+        fz_world_t w;
+        char what[96];
+        vp_err_t e;
+        st = vp_scenario_setup_planner("fuzz.json", &scn, diagram, &g_p, &err);
+        if (st != VP_SCN_OK) {
+            if (st != VP_SCN_INVALID && st != VP_SCN_CAPACITY) {
+                fz_finding(NULL, "setup-status", "vp_scenario_setup_planner returned %d: %s", (int)st, err.msg);
+            }
+            break;
+        }
+        memset(&w, 0, sizeof w);
+        w.lo = (pt_t){(double)scn.ws_min.x, (double)scn.ws_min.y};
+        w.hi = (pt_t){(double)scn.ws_max.x, (double)scn.ws_max.y};
+        w.radius = (double)scn.robot_radius;
+        w.safety = (double)scn.safety;
+        w.shape = shapes;
+        w.n = 0;
+        for (size_t i = 0; i < scn.n_obst; i++) {
+            shapes[w.n++] = to_shape(&scn.obst[i]);
+        }
+        snprintf(what, sizeof what, "scenario harness, %s mode, %s, capacity %d",
+                 diagram == VP_DIAGRAM_POWER ? "power" : "voronoi", FZ_IS_FLOAT ? "float" : "double",
+                 (int)VP_MAX_OBSTACLES);
+        w.what = what;
+        fz_world_prepare(&w, FZ_IS_FLOAT, enc_c, enc_r);
+        e = vp_planner_build(&g_p);
+        if (e == VP_ERR_CAPACITY) {
+            continue;
+        }
+        if (e != VP_OK) {
+            fz_finding(&w, "build-error", "build: %s", vp_strerror(e));
+        }
+        plan_and_check(&w, &scn, diagram);
+        /* the unknown obstacles, one local update each */
+        for (size_t i = 0; i < scn.n_unknown; i++) {
+            e = vp_planner_add_obstacle(&g_p, &scn.unknown[i]);
+            if (e == VP_OK) {
+                shapes[w.n++] = to_shape(&scn.unknown[i]);
+                fz_world_prepare(&w, FZ_IS_FLOAT, enc_c, enc_r);
+            } else if (e != VP_ERR_CAPACITY) {
+                fz_finding(&w, "add-error", "adding unknown[%zu] (id %ld) to the built map: %s", i,
+                           (long)scn.unknown[i].id, vp_strerror(e));
+            }
+            if (!g_p.built) {
+                fz_finding(&w, "update-unbuilt", "the map is not built after adding unknown[%zu]", i);
+            }
+            plan_and_check(&w, &scn, diagram);
+        }
+    }
+    vp_scenario_free(&scn);
+    return 0;
+}

@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Writes the seed corpus of the API harness (tests/fuzz/corpus/api/): small operation sequences in the
+byte format fuzz_api.c decodes. Usage: gen_api_seeds.py CORPUS_DIR (tools/fuzz --regen-seeds)."""
+import os
+import sys
+
+
+def frac(f):
+    v = max(0, min(65535, round(f * 65535)))
+    return bytes([v & 255, v >> 8])
+
+
+def header(ws=0, rad=0, saf=0, voronoi=False, classical=False, no_shortcut=False):
+    h0 = ws | (rad << 3) | ((saf & 3) << 6)
+    h1 = (saf >> 2) | (2 if voronoi else 0) | (4 if no_shortcut else 0) | (8 if classical else 0)
+    return bytes([h0, h1])
+
+
+def p_uniform(x, y):
+    return bytes([0]) + frac(x) + frac(y)
+
+
+def p_cocircular(k, flip=0):
+    return bytes([5, (k & 7) | (flip << 3)])
+
+
+def p_collinear(t, eps_code):
+    return bytes([4]) + frac(t) + bytes([eps_code])
+
+
+def p_dup(eps_code=0):
+    return bytes([3, eps_code, eps_code])
+
+
+def p_edge(edge, t):
+    return bytes([2, edge]) + frac(t) + bytes([1])
+
+
+def r_frac(f):  # radius mode 8: 0.05 + f * 1.5
+    return bytes([8]) + frac(f)
+
+
+def r_touch():
+    return bytes([3, 0])
+
+
+def r_nested(f):
+    return bytes([4]) + frac(f)
+
+
+def circle(pt, rad):
+    return bytes([0]) + pt + rad
+
+
+def polygon_box(pt, w, h, slant=False):
+    return bytes([2 | (8 if slant else 0) | (1 << 4)]) + pt + w + h + (frac(0.5) if slant else b"")
+
+
+def polygon_round(n, pt, rad):
+    return bytes([0 | ((n - 3) << 4)]) + pt + rad + frac(0.1) + b"".join(frac(0.3) for _ in range(n))
+
+
+BUILD = bytes([5])
+
+
+def query(a, b):
+    return bytes([6 | 0x40]) + a + b
+
+
+def remove(k):
+    return bytes([4, k])
+
+
+seeds = {
+    "one_circle": header() + p_uniform(0.05, 0.5) + p_uniform(0.95, 0.5) + circle(p_uniform(0.5, 0.5), r_frac(0.5)) + BUILD,
+    "two_circles_update": header(ws=1) + p_uniform(0.05, 0.5) + p_uniform(0.95, 0.5)
+    + circle(p_uniform(0.3, 0.5), r_frac(0.6)) + BUILD + circle(p_uniform(0.7, 0.45), r_frac(0.6)) + remove(0)
+    + polygon_box(p_uniform(0.5, 0.5), r_frac(0.2), r_frac(0.3), slant=True),
+    "voronoi_merge": header(ws=1, voronoi=True) + p_uniform(0.05, 0.5) + p_uniform(0.95, 0.5)
+    + circle(p_uniform(0.4, 0.5), r_frac(0.6)) + circle(p_uniform(0.45, 0.55), r_frac(0.6)) + BUILD
+    + circle(p_uniform(0.5, 0.4), r_touch()) + query(p_uniform(0.1, 0.1), p_uniform(0.9, 0.9)),
+    "cocircular": header(ws=5) + p_uniform(0.02, 0.02) + p_uniform(0.98, 0.98)
+    + b"".join(circle(p_cocircular(k, k & 1), r_frac(0.05)) for k in range(8)) + BUILD,
+    "collinear": header(ws=1, saf=2) + p_uniform(0.5, 0.02) + p_uniform(0.5, 0.98)
+    + circle(p_uniform(0.2, 0.5), r_frac(0.1)) + circle(p_uniform(0.4, 0.5), r_frac(0.1))
+    + circle(p_collinear(0.75, 3), r_frac(0.1)) + circle(p_collinear(0.9, 4), r_frac(0.1)) + BUILD,
+    "nested_dup": header(ws=0, rad=1) + p_uniform(0.05, 0.05) + p_uniform(0.95, 0.95)
+    + circle(p_uniform(0.5, 0.5), r_frac(0.8)) + circle(p_dup(0), r_nested(0.5)) + circle(p_dup(1), r_nested(0.9))
+    + BUILD + remove(0) + remove(0),
+    "polygon_margin": header(ws=5, saf=3) + p_uniform(0.36, 0.5) + p_uniform(0.78, 0.5)
+    + polygon_box(p_uniform(0.5, 0.5), r_frac(0.2), r_frac(0.05), slant=True) + BUILD
+    + bytes([0xc6 | 0x40]) + p_uniform(0.5, 0.5) + frac(0.25) + frac(0.5) + bytes([0, 0]) + p_uniform(0.9, 0.5),
+    "edge_queries": header(ws=1) + p_edge(1, 0.3) + p_edge(1, 0.6) + circle(p_edge(1, 0.5), r_frac(0.1)) + BUILD
+    + query(p_edge(0, 0.1), p_edge(3, 0.9)),
+    "coord_max": header(ws=3, rad=2) + p_uniform(0.1, 0.1) + p_uniform(0.9, 0.9)
+    + circle(p_uniform(0.5, 0.5), r_frac(0.01)) + circle(bytes([7, 3]) + frac(0.01) + frac(0.01), r_frac(0.02))
+    + BUILD,
+    "polygons": header(ws=1, classical=True) + p_uniform(0.02, 0.5) + p_uniform(0.98, 0.5)
+    + polygon_round(6, p_uniform(0.3, 0.5), r_frac(0.5)) + polygon_round(3, p_uniform(0.6, 0.4), r_frac(0.3))
+    + BUILD + polygon_round(5, p_uniform(0.8, 0.6), r_frac(0.2)) + remove(1),
+    "extreme_ids": header() + p_uniform(0.05, 0.5) + p_uniform(0.95, 0.5) + circle(p_uniform(0.5, 0.5), r_frac(0.2))
+    + bytes([7, 0]) + p_uniform(0.2, 0.2) + r_frac(0.1) + bytes([7, 1]) + p_uniform(0.8, 0.2) + r_frac(0.1)
+    + bytes([7, 4]) + p_uniform(0.5, 0.8) + r_frac(0.1) + BUILD + remove(1),
+}
+
+out = sys.argv[1]
+os.makedirs(out, exist_ok=True)
+for name, data in seeds.items():
+    with open(os.path.join(out, name), "wb") as f:
+        f.write(data)
