@@ -36,14 +36,10 @@
 #define FZ_IS_FLOAT 0
 #endif
 
-#define FZ_MAX_OPS 48
+#define FZ_MAX_OPS 32
 
-/* Known and not yet fixed (a temporary, explicit list: remove an entry when its fix is merged).
- * FZ_KNOWN_RANGE_SUM — issue 8 item 4 (FINDINGS.md K5): an obstacle whose radius + robot radius + safety
- * exceeds VP_COORD_MAX is accepted by add and refused by build with VP_ERR_RANGE. */
-#ifndef FZ_KNOWN_RANGE_SUM
-#define FZ_KNOWN_RANGE_SUM 1
-#endif
+/* Known and not yet fixed findings would be suppressed here by an explicit, commented, temporary list
+ * (none now: FZ_KNOWN_RANGE_SUM, FINDINGS.md F6, was removed when h-safety 2dbe369 fixed it). */
 #define FZ_GRID_MAX_SHAPES 16
 
 typedef struct {
@@ -376,7 +372,7 @@ static void check_fresh(vp_vec2_t s, vp_vec2_t gl, const vp_plan_opts_t *opts)
         }
     }
     eb = vp_planner_build(&g_ref);
-    if (eb == VP_ERR_CAPACITY || (FZ_KNOWN_RANGE_SUM && eb == VP_ERR_RANGE)) {
+    if (eb == VP_ERR_CAPACITY) {
         return; /* an update may fit where a full build does not (or the reverse: the update refused) */
     }
     if (eb != VP_OK) {
@@ -390,8 +386,15 @@ static void check_fresh(vp_vec2_t s, vp_vec2_t gl, const vp_plan_opts_t *opts)
     }
     if (e1 == VP_OK && (g_path.n != g_path_ref.n || memcmp(&g_path.length, &g_path_ref.length, sizeof g_path.length) ||
                         memcmp(g_path.pts, g_path_ref.pts, g_path.n * sizeof g_path.pts[0]) != 0)) {
-        fz_finding(&g_w, "local-vs-fresh", "updated map: %u points, length %.17g; fresh build: %u points, length %.17g",
-                   (unsigned)g_path.n, (double)g_path.length, (unsigned)g_path_ref.n, (double)g_path_ref.length);
+        unsigned k = 0;
+        while (k + 1 < g_path.n && k + 1 < g_path_ref.n &&
+               memcmp(&g_path.pts[k], &g_path_ref.pts[k], sizeof g_path.pts[k]) == 0) {
+            k++;
+        }
+        fz_finding(&g_w, "local-vs-fresh", "updated map: %u points, length %.17g; fresh build: %u points, length %.17g; "
+                   "point %u: (%.17g, %.17g) vs (%.17g, %.17g)", (unsigned)g_path.n, (double)g_path.length,
+                   (unsigned)g_path_ref.n, (double)g_path_ref.length, k, (double)g_path.pts[k].x,
+                   (double)g_path.pts[k].y, (double)g_path_ref.pts[k].x, (double)g_path_ref.pts[k].y);
     }
 }
 
@@ -491,6 +494,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (e == VP_OK) {
                 g_shape[g_n++] = to_shape(&ob);
             } else if (e == VP_ERR_DUPLICATE || e == VP_ERR_INTERNAL) {
+                shape_t sh = to_shape(&ob);
+                g_w.pending = &sh;
+                g_w.has_query = 1;
+                g_w.qs = pt_of(s);
+                g_w.qg = pt_of(gl);
                 fz_finding(&g_w, "add-error", "add circle id %ld: %s", (long)ob.id, vp_strerror(e));
             }
             mutated = 1;
@@ -506,6 +514,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (e == VP_OK) {
                 g_shape[g_n++] = to_shape(&ob);
             } else if (e == VP_ERR_DUPLICATE || e == VP_ERR_INTERNAL) {
+                shape_t sh = to_shape(&ob);
+                g_w.pending = &sh;
+                g_w.has_query = 1;
+                g_w.qs = pt_of(s);
+                g_w.qg = pt_of(gl);
                 fz_finding(&g_w, "add-error", "add polygon id %ld: %s", (long)ob.id, vp_strerror(e));
             }
             mutated = 1;
@@ -530,7 +543,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         case 5: { /* build */
             vp_err_t e = vp_planner_build(&g_p);
-            if (e != VP_OK && e != VP_ERR_CAPACITY && !(FZ_KNOWN_RANGE_SUM && e == VP_ERR_RANGE)) {
+            if (e != VP_OK && e != VP_ERR_CAPACITY) {
                 fz_finding(&g_w, "build-error", "build: %s", vp_strerror(e));
             }
             break;

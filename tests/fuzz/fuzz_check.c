@@ -53,7 +53,22 @@ void fz_finding(const fz_world_t *w, const char *kind, const char *fmt, ...)
                 fprintf(stderr, "]}");
             }
         }
-        fprintf(stderr, "]}\n");
+        fprintf(stderr, "]");
+        if (w->pending != NULL) {
+            const shape_t *s = w->pending;
+            fprintf(stderr, ", \"unknown\": [{\"id\": %ld, ", s->id);
+            if (s->is_circle) {
+                fprintf(stderr, "\"circle\": {\"center\": [%.17g, %.17g], \"radius\": %.17g}}", s->c.x, s->c.y, s->r);
+            } else {
+                fprintf(stderr, "\"polygon\": [");
+                for (int k = 0; k < s->n; k++) {
+                    fprintf(stderr, "%s[%.17g, %.17g]", k > 0 ? ", " : "", s->v[k].x, s->v[k].y);
+                }
+                fprintf(stderr, "]}");
+            }
+            fprintf(stderr, "]");
+        }
+        fprintf(stderr, "}\n");
     }
     fflush(stderr);
     abort();

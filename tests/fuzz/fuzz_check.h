@@ -42,6 +42,7 @@ typedef struct {
     int has_query;         /* start/goal below are set: a finding prints a scenario JSON reproducer */
     pt_t qs, qg;
     int voronoi;           /* the diagram (for the reproducer's note) */
+    const shape_t *pending; /* an obstacle being added to the built map (printed as "unknown"), or NULL */
 } fz_world_t;
 
 /* print "FINDING kind: ..." (and the context) on stderr and abort */

@@ -158,6 +158,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 shapes[w.n++] = to_shape(&scn.unknown[i]);
                 fz_world_prepare(&w, FZ_IS_FLOAT, enc_c, enc_r);
             } else if (e != VP_ERR_CAPACITY) {
+                shape_t sh = to_shape(&scn.unknown[i]);
+                w.pending = &sh;
                 fz_finding(&w, "add-error", "adding unknown[%zu] (id %ld) to the built map: %s", i,
                            (long)scn.unknown[i].id, vp_strerror(e));
             }
