@@ -28,6 +28,7 @@
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #ifdef VP_REAL_FLOAT
@@ -38,8 +39,22 @@
 
 #define FZ_MAX_OPS 32
 
-/* Known and not yet fixed findings would be suppressed here by an explicit, commented, temporary list
- * (none now: FZ_KNOWN_RANGE_SUM, FINDINGS.md F6, was removed when h-safety 2dbe369 fixed it). */
+/* Known, open findings (FINDINGS.md) that a long run may suppress so that it keeps finding others: only
+ * those named in the environment variable FZ_SUPPRESS (e.g. "G1,G4"; `tools/fuzz --long --suppress
+ * G1,G4` sets it; --ci never does). A temporary list: remove an entry when its fix is merged.
+ *   G1  voronoi mode: adding an obstacle to a built map returns VP_ERR_INTERNAL
+ *   G4  voronoi mode: build returns VP_ERR_RANGE (a merged circle beyond VP_COORD_MAX)
+ * (FZ_KNOWN_RANGE_SUM, F6, was removed when h-safety 2dbe369 fixed it.) */
+static int suppressed(const char *id)
+{
+    static const char *env;
+    static int init;
+    if (!init) {
+        env = getenv("FZ_SUPPRESS");
+        init = 1;
+    }
+    return env != NULL && strstr(env, id) != NULL;
+}
 #define FZ_GRID_MAX_SHAPES 16
 
 typedef struct {
@@ -372,7 +387,7 @@ static void check_fresh(vp_vec2_t s, vp_vec2_t gl, const vp_plan_opts_t *opts)
         }
     }
     eb = vp_planner_build(&g_ref);
-    if (eb == VP_ERR_CAPACITY) {
+    if (eb == VP_ERR_CAPACITY || (eb == VP_ERR_RANGE && g_w.voronoi && suppressed("G4"))) {
         return; /* an update may fit where a full build does not (or the reverse: the update refused) */
     }
     if (eb != VP_OK) {
@@ -476,6 +491,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     while (more(&r) && ops++ < FZ_MAX_OPS) {
         uint8_t op = u8(&r);
         int mutated = 0;
+        g_w.has_query = 1; /* findings print the current query with the scenario */
+        g_w.qs = pt_of(s);
+        g_w.qg = pt_of(gl);
         switch (op % 8) {
         case 0:
         case 1:
@@ -493,7 +511,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             e = vp_planner_add_obstacle(&g_p, &ob);
             if (e == VP_OK) {
                 g_shape[g_n++] = to_shape(&ob);
-            } else if (e == VP_ERR_DUPLICATE || e == VP_ERR_INTERNAL) {
+            } else if (e == VP_ERR_DUPLICATE ||
+                       (e == VP_ERR_INTERNAL && !(g_w.voronoi && suppressed("G1")))) {
                 shape_t sh = to_shape(&ob);
                 g_w.pending = &sh;
                 g_w.has_query = 1;
@@ -513,7 +532,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             e = vp_planner_add_obstacle(&g_p, &ob);
             if (e == VP_OK) {
                 g_shape[g_n++] = to_shape(&ob);
-            } else if (e == VP_ERR_DUPLICATE || e == VP_ERR_INTERNAL) {
+            } else if (e == VP_ERR_DUPLICATE ||
+                       (e == VP_ERR_INTERNAL && !(g_w.voronoi && suppressed("G1")))) {
                 shape_t sh = to_shape(&ob);
                 g_w.pending = &sh;
                 g_w.has_query = 1;
@@ -543,7 +563,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         case 5: { /* build */
             vp_err_t e = vp_planner_build(&g_p);
-            if (e != VP_OK && e != VP_ERR_CAPACITY) {
+            if (e != VP_OK && e != VP_ERR_CAPACITY && !(e == VP_ERR_RANGE && g_w.voronoi && suppressed("G4"))) {
                 fz_finding(&g_w, "build-error", "build: %s", vp_strerror(e));
             }
             break;
