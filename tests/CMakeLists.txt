@@ -5,7 +5,7 @@ pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 # every unit test runs in both number types.
 vp_add_library(voroplan_test_d CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/unit/vp_test_config.h)
 vp_add_library(voroplan_test_f FLOAT CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/unit/vp_test_config.h)
-# and once with asserts compiled out (STYLE.md 14)
+# and once with asserts compiled out
 vp_add_library(voroplan_test_na NO_ASSERT CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/unit/vp_test_config.h)
 
 add_library(vp_test_support STATIC unit/vp_test_support.c)

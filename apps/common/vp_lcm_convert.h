@@ -1,6 +1,6 @@
 /*
  * vp_lcm_convert.h — LCM messages (lcmtypes/, package voroplan) <-> library types, with the
- * validation at the edge (STYLE.md 11, 12). Host code; nothing here enters lib/.
+ * validation at the edge. Host code; nothing here enters lib/.
  *
  * Every message from outside goes through one vp_lcm_decode_*() and then one *_from_msg():
  *   1. the raw buffer is walked before LCM decodes it: fingerprint, every count against the static
