@@ -6,4 +6,7 @@
 #define VP_MAX_POLY_VERTS 8
 /* pinned (not derived) so that a dense map of VP_MAX_OBSTACLES circles runs out of points first */
 #define VP_MAX_POINTS 800
+/* shortest-path search (vp_path.h): room for dense maps (vp_config.h's default is sized for firmware) */
+#define VP_MAX_PATH_NODES (2 * VP_MAX_OBSTACLES + 32)
+#define VP_MAX_PATH_BLOCKS (4 * VP_MAX_OBSTACLES + 32)
 #endif

@@ -137,13 +137,17 @@ typedef double vp_real;
  * with VP_ERR_CAPACITY when they run out). RAM: VP_MAX_PATH_NODES * (7*R + 16 + 7*I)
  * (node, heap entry, two hash slots), plus (VP_MAX_GENERATORS + VP_MAX_OBSTACLES) * (3*R + 2*I) for the
  * discs and VP_MAX_PATH_BLOCKS * 2*R for their blocked arcs */
+/* The default is sized for firmware RAM (the shortest path is not the default path): a search that
+ * runs out of nodes gives the shortcut path instead (vp_path_t.kind says so). A dense map of G circles
+ * may need about 2 * G + 32 nodes and 4 * G + 32 blocks; the host and unit-test configurations use
+ * those. */
 #ifndef VP_MAX_PATH_NODES
-#define VP_MAX_PATH_NODES (2 * VP_MAX_GENERATORS + 32)
+#define VP_MAX_PATH_NODES (VP_MAX_GENERATORS / 2 + 16)
 #endif
 /* Blocked angular intervals of the discs a search touches (other discs and walls cutting them).
  * RAM: in the line above */
 #ifndef VP_MAX_PATH_BLOCKS
-#define VP_MAX_PATH_BLOCKS (4 * VP_MAX_GENERATORS + 32)
+#define VP_MAX_PATH_BLOCKS (VP_MAX_GENERATORS + 16)
 #endif
 
 /* ---- index type ------------------------------------------------------------------------------ */
