@@ -97,6 +97,7 @@ static void heap_up(vp_path_ws_t *ws, vp_idx_t k);
 static void heap_down(vp_path_ws_t *ws, vp_idx_t k);
 static void heap_push(vp_path_ws_t *ws, vp_idx_t x);
 static void heap_remove_top(vp_path_ws_t *ws);
+static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t *u);
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
 static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len);
 static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_real a0, vp_real sweep, int o, vp_real max_dev,
@@ -215,6 +216,16 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
         const vp_circle_t *c = &ws->disc[i];
         if (c->c.x + c->r < x0 || c->c.x - c->r > x1 || c->c.y + c->r < y0 || c->c.y - c->r > y1) {
             continue; /* bounding boxes apart */
+        }
+        if (ws->seg_ok != NULL && ((a_may && dist(a, c->c) < c->r - ws->tol) || (b_may && dist(b, c->c) < c->r - ws->tol))) {
+            /* an end inside: the caller's rule for the true shapes decides (both ends inside: never) */
+            if ((a_may && dist(a, c->c) < c->r - ws->tol) && (b_may && dist(b, c->c) < c->r - ws->tol)) {
+                return false;
+            }
+            if (!ws->seg_ok(ws->mctx, ws->tag[i], a, b)) {
+                return false;
+            }
+            continue;
         }
         if (!disc_rule(*c, a, b, ws->tol, a_may, b_may)) {
             return false;
@@ -628,56 +639,83 @@ static void heap_remove_top(vp_path_ws_t *ws)
 
 /* ---- margins -------------------------------------------------------------------------------------- */
 
-/* q inside discs: the rays along the edges of the cone of directions that move away from every centre
- * whose disc holds q (a direction perpendicular to q - c_k that keeps away from the others), and where
- * each leaves the last of those discs. Two in exact arithmetic (the cone has two edges); rounding can
- * accept a few more candidate edges, kept too: at most VP_PATH_MARGIN points, written to pt / pd. */
+/* The directions that bound disc i's cone at q (inside it): the caller's outward normals of the true
+ * shapes (vp_path_set_margin), by default the unit vector from the centre to q (none at the centre). */
+static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t *u)
+{
+    const vp_circle_t ci = ws->disc[i];
+    vp_real vx = q.x - ci.c.x, vy = q.y - ci.c.y, vl = VP_SQRT(vx * vx + vy * vy);
+    uint8_t n;
+    if (ws->away != NULL) {
+        n = ws->away(ws->mctx, ws->tag[i], q, u, (uint8_t)VP_PATH_AWAY);
+        return n > VP_PATH_AWAY ? (uint8_t)VP_PATH_AWAY : n;
+    }
+    if (!(vl > VP_REAL(0.0))) {
+        return 0;
+    }
+    u[0].x = vx / vl;
+    u[0].y = vy / vl;
+    return 1;
+}
+
+/* q inside discs: the rays along the edges of the cone of directions v with v . u >= 0 for every
+ * direction u that bounds the cone of a disc holding q (away_dirs: a direction perpendicular to one u
+ * that keeps v . u' >= 0 for the others), and where each leaves the last of those discs. Two in exact
+ * arithmetic when the cone is a proper cone (its two edges); rounding can accept a few more candidate
+ * edges, kept too: at most VP_PATH_MARGIN points, written to pt / pd. O(discs^2 x VP_PATH_AWAY^2). */
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd)
 {
     uint8_t n = 0;
     vp_idx_t k, i;
+    vp_vec2_t uk[VP_PATH_AWAY], ui[VP_PATH_AWAY];
     int s;
     for (k = 0; k < ws->n_disc; ++k) {
         const vp_circle_t ck = ws->disc[k];
-        vp_real ux = q.x - ck.c.x, uy = q.y - ck.c.y, ul = VP_SQRT(ux * ux + uy * uy);
-        if (!(ul < ck.r - ws->tol) || !(ul > VP_REAL(0.0))) {
+        uint8_t nk, a;
+        if (!(dist(q, ck.c) < ck.r - ws->tol)) {
             continue;
         }
-        for (s = -1; s <= 1; s += 2) {
-            vp_real rx = -(vp_real)s * uy / ul, ry = (vp_real)s * ux / ul, tbest = -VP_REAL(1.0);
-            vp_idx_t jb = VP_NONE;
-            bool ok = true, dup = false;
-            uint8_t e;
-            vp_vec2_t x;
-            for (i = 0; i < ws->n_disc && ok; ++i) {
-                const vp_circle_t ci = ws->disc[i];
-                vp_real vx = q.x - ci.c.x, vy = q.y - ci.c.y, vl = VP_SQRT(vx * vx + vy * vy);
-                if (vl < ci.r - ws->tol) {
-                    vp_real b = rx * vx + ry * vy, cc = vl * vl - ci.r * ci.r, t;
-                    if (b < -ws->tol) {
-                        ok = false; /* closer to disc i's centre */
-                    }
-                    t = -b + VP_SQRT(b * b - cc);
-                    if (t > tbest) {
-                        tbest = t;
-                        jb = i;
+        nk = away_dirs(ws, k, q, uk);
+        for (a = 0; a < nk; ++a) {
+            for (s = -1; s <= 1; s += 2) {
+                vp_real rx = -(vp_real)s * uk[a].y, ry = (vp_real)s * uk[a].x, tbest = -VP_REAL(1.0);
+                vp_idx_t jb = VP_NONE;
+                bool ok = true, dup = false;
+                uint8_t e, ni, b;
+                vp_vec2_t x;
+                for (i = 0; i < ws->n_disc && ok; ++i) {
+                    const vp_circle_t ci = ws->disc[i];
+                    vp_real vx = q.x - ci.c.x, vy = q.y - ci.c.y, vl = VP_SQRT(vx * vx + vy * vy);
+                    if (vl < ci.r - ws->tol) {
+                        vp_real bb = rx * vx + ry * vy, cc = vl * vl - ci.r * ci.r, t;
+                        ni = away_dirs(ws, i, q, ui);
+                        for (b = 0; b < ni; ++b) {
+                            if (rx * ui[b].x + ry * ui[b].y < -ws->tol) {
+                                ok = false; /* closer to a shape of disc i */
+                            }
+                        }
+                        t = -bb + VP_SQRT(bb * bb - cc);
+                        if (t > tbest) {
+                            tbest = t;
+                            jb = i;
+                        }
                     }
                 }
-            }
-            if (!ok || jb == VP_NONE) {
-                continue;
-            }
-            x.x = q.x + tbest * rx;
-            x.y = q.y + tbest * ry;
-            for (e = 0; e < n; ++e) {
-                if (dist(pt[e], x) <= VP_REAL(16.0) * ws->tol) {
-                    dup = true;
+                if (!ok || jb == VP_NONE) {
+                    continue;
                 }
-            }
-            if (!dup && n < VP_PATH_MARGIN) {
-                pt[n] = x;
-                pd[n] = jb;
-                n++;
+                x.x = q.x + tbest * rx;
+                x.y = q.y + tbest * ry;
+                for (e = 0; e < n; ++e) {
+                    if (dist(pt[e], x) <= VP_REAL(16.0) * ws->tol) {
+                        dup = true;
+                    }
+                }
+                if (!dup && n < VP_PATH_MARGIN) {
+                    pt[n] = x;
+                    pd[n] = jb;
+                    n++;
+                }
             }
         }
     }
@@ -778,6 +816,9 @@ void vp_path_init(vp_path_ws_t *ws)
     ws->n_heap = 0;
     ws->n_blk = 0;
     ws->expanded = 0;
+    ws->away = NULL;
+    ws->seg_ok = NULL;
+    ws->mctx = NULL;
 }
 
 void vp_path_reset(vp_path_ws_t *ws, vp_vec2_t lo, vp_vec2_t hi)
@@ -785,6 +826,9 @@ void vp_path_reset(vp_path_ws_t *ws, vp_vec2_t lo, vp_vec2_t hi)
     vp_real m;
     VP_ASSERT(ws != NULL);
     ws->n_disc = 0;
+    ws->away = NULL;
+    ws->seg_ok = NULL;
+    ws->mctx = NULL;
     ws->lo = lo;
     ws->hi = hi;
     m = VP_FABS(lo.x);
@@ -805,8 +849,26 @@ vp_err_t vp_path_add_disc(vp_path_ws_t *ws, vp_circle_t c)
         return VP_ERR_CAPACITY;
     }
     ws->disc[ws->n_disc] = c;
+    ws->tag[ws->n_disc] = VP_NONE;
     ws->n_disc++;
     return VP_OK;
+}
+
+vp_err_t vp_path_add_disc_tag(vp_path_ws_t *ws, vp_circle_t c, vp_idx_t tag)
+{
+    vp_err_t err = vp_path_add_disc(ws, c);
+    if (err == VP_OK) {
+        ws->tag[ws->n_disc - 1u] = tag;
+    }
+    return err;
+}
+
+void vp_path_set_margin(vp_path_ws_t *ws, vp_path_away_fn away, vp_path_seg_fn seg_ok, const void *ctx)
+{
+    VP_ASSERT(ws != NULL && (away == NULL) == (seg_ok == NULL));
+    ws->away = away;
+    ws->seg_ok = seg_ok;
+    ws->mctx = ctx;
 }
 
 vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_real max_dev, vp_vec2_t *pts,

@@ -34,6 +34,11 @@ static bool finite2(vp_vec2_t p);
 static vp_real dist2(vp_vec2_t a, vp_vec2_t b);
 static vp_real seg_circle_dist(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c);
 static bool gen_rule(const vp_planner_t *p, vp_idx_t g, vp_vec2_t a, vp_vec2_t b, vp_real tol);
+static bool shape_rule(const vp_planner_t *p, const vp_obstacle_t *ob, vp_vec2_t a, vp_vec2_t b, vp_real tol);
+static uint8_t shape_away(const vp_planner_t *p, const vp_obstacle_t *ob, vp_vec2_t q, vp_vec2_t *u, uint8_t n,
+                          uint8_t cap, bool any);
+static uint8_t sp_away(const void *ctx, vp_idx_t tag, vp_vec2_t q, vp_vec2_t *u, uint8_t cap);
+static bool sp_seg(const void *ctx, vp_idx_t tag, vp_vec2_t a, vp_vec2_t b);
 static bool segment_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b);
 static void restore_map(vp_planner_t *p, const vp_idx_t *split, vp_idx_t n_split);
 static vp_err_t tmp_point(vp_planner_t *p, vp_vec2_t q, uint8_t kind, vp_idx_t *idx);
@@ -128,24 +133,30 @@ static vp_real clear_tol(const vp_planner_t *p)
 static bool gen_rule(const vp_planner_t *p, vp_idx_t g, vp_vec2_t a, vp_vec2_t b, vp_real tol)
 {
     vp_circle_t c = p->gen[g].c;
-    vp_real r = c.r - tol, infl = p->cfg.robot_radius + p->cfg.safety;
+    vp_real r = c.r - tol;
     vp_idx_t o;
     uint32_t guard = 0;
     if (!(dist2(a, c.c) < r * r) && !(dist2(b, c.c) < r * r)) {
         return seg_circle_dist(a, b, c.c) >= r;
     }
     for (o = p->gen_first[g]; o != VP_NONE && guard++ < VP_MAX_OBSTACLES; o = p->obst_next[o]) {
-        const vp_obstacle_t *ob = &p->obst[o];
-        vp_real need = infl, d;
-        d = vp_obstacle_distance(ob, a);
-        if (d < need) need = d;
-        d = vp_obstacle_distance(ob, b);
-        if (d < need) need = d;
-        if (!(vp_obstacle_segment_distance(ob, a, b) >= need - tol)) {
+        if (!shape_rule(p, &p->obst[o], a, b, tol)) {
             return false;
         }
     }
     return true;
+}
+
+/* The rule of a segment with an end in a margin against one true shape: it keeps at least the least of
+ * robot radius + safety and its ends' clearances from it (gen_rule). O(vertices). */
+static bool shape_rule(const vp_planner_t *p, const vp_obstacle_t *ob, vp_vec2_t a, vp_vec2_t b, vp_real tol)
+{
+    vp_real need = p->cfg.robot_radius + p->cfg.safety, d;
+    d = vp_obstacle_distance(ob, a);
+    if (d < need) need = d;
+    d = vp_obstacle_distance(ob, b);
+    if (d < need) need = d;
+    return vp_obstacle_segment_distance(ob, a, b) >= need - tol;
 }
 
 /* Is segment a-b free for the robot: gen_rule against every generator. Cost O(generators). */
@@ -1444,6 +1455,97 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
     return err;
 }
 
+/* Tag of the disc of obstacle o's own inflated circle (voronoi mode) in the shortest-path search: the
+ * generators' discs are tagged with their index. */
+#define VP_TAG_OBST ((vp_idx_t)VP_MAX_GENERATORS)
+VP_STATIC_ASSERT((uint32_t)VP_MAX_GENERATORS + VP_MAX_OBSTACLES < VP_NONE, sp_tags_fit);
+
+/* The outward normal of shape ob at its point nearest q, appended to u[n] (if q is within its margin,
+ * robot radius + safety, and n < cap); the new count. A move from q along v with v . u >= 0 never comes
+ * closer to the shape (the distance to a convex set is convex along a line, its derivative at q is
+ * v . u). q is outside the shape (its clearance is at least the robot radius). O(vertices). */
+static uint8_t shape_away(const vp_planner_t *p, const vp_obstacle_t *ob, vp_vec2_t q, vp_vec2_t *u, uint8_t n,
+                          uint8_t cap, bool any)
+{
+    vp_real tol = clear_tol(p), best = VP_REAL_INF, l;
+    vp_vec2_t nq = q;
+    uint8_t k;
+    if (n >= cap || (!any && !(vp_obstacle_distance(ob, q) < p->cfg.robot_radius + p->cfg.safety + tol))) {
+        return n;
+    }
+    if (ob->shape == VP_SHAPE_CIRCLE) {
+        nq = ob->circle.c;
+        best = VP_REAL(0.0);
+    }
+    for (k = 0; ob->shape != VP_SHAPE_CIRCLE && k < ob->n_verts && k < VP_MAX_POLY_VERTS; ++k) {
+        vp_vec2_t a = ob->verts[k], b = ob->verts[k + 1u < ob->n_verts ? k + 1u : 0u], m;
+        vp_real dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy, t = VP_REAL(0.0);
+        if (l2 > VP_REAL(0.0)) {
+            t = ((q.x - a.x) * dx + (q.y - a.y) * dy) / l2;
+            t = t < VP_REAL(0.0) ? VP_REAL(0.0) : (t > VP_REAL(1.0) ? VP_REAL(1.0) : t);
+        }
+        m.x = a.x + t * dx;
+        m.y = a.y + t * dy;
+        if (dist2(m, q) < best) {
+            best = dist2(m, q);
+            nq = m;
+        }
+    }
+    l = VP_SQRT(dist2(q, nq));
+    if (!(l > VP_REAL(0.0)) || !(best < VP_REAL_INF)) {
+        return n;
+    }
+    u[n].x = (q.x - nq.x) / l;
+    u[n].y = (q.y - nq.y) / l;
+    return (uint8_t)(n + 1u);
+}
+
+/* vp_path's margin rule (vp_path_set_margin): the cone and the rule of the true shapes a disc stands for
+ * (a generator's obstacles, or one obstacle in voronoi mode). */
+static uint8_t sp_away(const void *ctx, vp_idx_t tag, vp_vec2_t q, vp_vec2_t *u, uint8_t cap)
+{
+    const vp_planner_t *p = (const vp_planner_t *)ctx;
+    uint8_t n = 0;
+    vp_idx_t o;
+    uint32_t guard = 0;
+    vp_idx_t near = VP_NONE;
+    vp_real dn = VP_REAL_INF, d;
+    if (tag >= VP_TAG_OBST) {
+        return tag - VP_TAG_OBST < p->n_obst ? shape_away(p, &p->obst[tag - VP_TAG_OBST], q, u, 0, cap, true) : 0u;
+    }
+    for (o = p->gen_first[tag]; o != VP_NONE && guard++ < VP_MAX_OBSTACLES; o = p->obst_next[o]) {
+        n = shape_away(p, &p->obst[o], q, u, n, cap, false);
+        d = vp_obstacle_distance(&p->obst[o], q);
+        if (d < dn) {
+            dn = d;
+            near = o;
+        }
+    }
+    if (n == 0u && near != VP_NONE) {
+        /* q is in the circle but beyond every shape's margin: the nearest shape's cone (narrower than
+         * the rule needs, but its edges are moves that keep the clearance q has) */
+        n = shape_away(p, &p->obst[near], q, u, 0, cap, true);
+    }
+    return n;
+}
+
+static bool sp_seg(const void *ctx, vp_idx_t tag, vp_vec2_t a, vp_vec2_t b)
+{
+    const vp_planner_t *p = (const vp_planner_t *)ctx;
+    vp_real tol = clear_tol(p);
+    vp_idx_t o;
+    uint32_t guard = 0;
+    if (tag >= VP_TAG_OBST) {
+        return tag - VP_TAG_OBST < p->n_obst && shape_rule(p, &p->obst[tag - VP_TAG_OBST], a, b, tol);
+    }
+    for (o = p->gen_first[tag]; o != VP_NONE && guard++ < VP_MAX_OBSTACLES; o = p->obst_next[o]) {
+        if (!shape_rule(p, &p->obst[o], a, b, tol)) {
+            return false;
+        }
+    }
+    return true;
+}
+
 /* The shortest path (vp_path.h) around the circles the planner holds, each grown by extra. Power mode:
  * the generators, centred where the predicates saw them (the grid point), with a radius grown by the
  * snapping distance so that it still contains the true inflated circle; voronoi mode: the merged
@@ -1456,6 +1558,7 @@ static vp_err_t plan_shortest(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, 
     vp_idx_t g;
     vp_err_t err = VP_OK;
     vp_path_reset(ws, shrunk_lo(p), shrunk_hi(p));
+    vp_path_set_margin(ws, sp_away, sp_seg, p);
     for (g = 0; g < p->n_gen && err == VP_OK; ++g) {
         vp_circle_t c;
         vp_real dx, dy;
@@ -1467,13 +1570,13 @@ static vp_err_t plan_shortest(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, 
         dx = c.c.x - p->gen[g].c.c.x;
         dy = c.c.y - p->gen[g].c.c.y;
         c.r = (p->gen[g].c.r + VP_SQRT(dx * dx + dy * dy) + extra) * (VP_REAL(1.0) + VP_REAL(2.0) * VP_CLEAR_EPS);
-        err = vp_path_add_disc(ws, c);
+        err = vp_path_add_disc_tag(ws, c, g);
     }
     if (p->cfg.diagram == VP_DIAGRAM_VORONOI) {
         for (g = 0; g < p->n_obst && err == VP_OK; ++g) {
             vp_circle_t c = p->ocirc[g];
             c.r += infl + extra;
-            err = vp_path_add_disc(ws, c);
+            err = vp_path_add_disc_tag(ws, c, (vp_idx_t)(VP_TAG_OBST + g));
         }
     }
     if (err == VP_OK) {

@@ -141,6 +141,103 @@ static void regress_polygon_margin_escape(void **state)
     printf("# polygon margin: %d of %d queries found a path, every one clear of the true shapes\n", found, tried);
 }
 
+/* The shortest path (opts.path = VP_PATH_SHORTEST) for s -> g and g -> s, checked by the oracle; its
+ * error must be the roadmap's (a false no-path is a failure too). Returns the error of s -> g. */
+static vp_err_t plan_shortest_checked(vp_vec2_t s, vp_vec2_t g, int *no_path_mismatch)
+{
+    vp_plan_opts_t opts;
+    vp_err_t err = VP_OK, err_rm;
+    char msg[256];
+    int dir;
+    for (dir = 0; dir < 2; ++dir) {
+        vp_vec2_t a = dir ? g : s, b = dir ? s : g;
+        vp_err_t e;
+        vp_plan_opts_default(&opts);
+        err_rm = vp_planner_plan(&g_p, a, b, &opts, &g_path);
+        opts.path = VP_PATH_SHORTEST;
+        e = vp_planner_plan(&g_p, a, b, &opts, &g_path);
+        if (e == VP_OK && oracle_check_path(&g_p, &g_path, a, b, msg, sizeof(msg)) != 0) {
+            print_error("(shortest, %s) %s\n", dir ? "goal in margin" : "start in margin", msg);
+            fail();
+        }
+        if (e != err_rm) {
+            print_error("shortest: error %d, roadmap %d for (%g, %g) -> (%g, %g)\n", (int)e, (int)err_rm, (double)a.x,
+                        (double)a.y, (double)b.x, (double)b.y);
+            ++*no_path_mismatch;
+        }
+        if (dir == 0) {
+            err = e;
+        }
+    }
+    return err;
+}
+
+/* The shortest-path search (vp_path.c) kept the old margin rule after the roadmap's was fixed: from a
+ * start inside a disc it left straight away from the disc's centre (issue 8's K1 again: through the
+ * polygon). Now vp_path asks the planner for the true shapes' cone and rule. Both diagrams, start and
+ * goal in the margin, and the random triangle maps of regress_polygon_margin_escape. */
+static void regress_shortest_margin_escape(void **state)
+{
+    static const double quad[] = {3, 4, 9, 4, 9, 6, 7, 6};
+    int it, iters = vp_test_iters(200), found = 0, tried = 0, mismatch = 0, m;
+    vp_obstacle_t ob = polygon(4, quad, 4);
+    (void)state;
+    for (m = 0; m < 2; ++m) {
+        init(0, 0, 12, 10, 0.25, 0.3, m ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+        assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
+        assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        assert_int_equal(plan_shortest_checked(v2(4.35, 5), v2(9.3, 5), &mismatch), VP_OK);
+    }
+    assert_int_equal(mismatch, 0);
+    for (it = 0; it < iters; ++it) {
+        double tri[6], cx = vp_test_uniform(3, 9), cy = vp_test_uniform(3, 7);
+        vp_vec2_t s, g;
+        int k, tries;
+        vp_diagram_t mode = it % 4 == 3 ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
+        for (k = 0; k < 3; ++k) {
+            double a = 2.0943951 * k + vp_test_uniform(-0.6, 0.6), r = vp_test_uniform(0.5, 2.5);
+            tri[2 * k] = cx + r * cos(a);
+            tri[2 * k + 1] = cy + r * sin(a);
+        }
+        init(0, 0, 12, 10, 0.25, vp_test_uniform(0, 0.4), mode);
+        ob = polygon(1, tri, 3);
+        if (vp_planner_add_obstacle(&g_p, &ob) != VP_OK) {
+            continue; /* too thin */
+        }
+        if (vp_test_rand() % 2) {
+            add_circle(2, vp_test_uniform(0, 12), vp_test_uniform(0, 10), vp_test_uniform(0.1, 1.0));
+        }
+        assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        for (tries = 0; tries < 100; ++tries) {
+            double d;
+            s = v2(vp_test_uniform(0.25, 11.75), vp_test_uniform(0.25, 9.75));
+            d = or_point_shape(&g_p.obst[0], or_pt(s));
+            if (d >= 0.3 && d <= 1.0 && vp_planner_check_position(&g_p, s, NULL) == VP_OK) {
+                break;
+            }
+        }
+        if (tries == 100) {
+            continue;
+        }
+        for (tries = 0; tries < 100; ++tries) {
+            g = v2(vp_test_uniform(0.25, 11.75), vp_test_uniform(0.25, 9.75));
+            if (vp_planner_check_position(&g_p, g, NULL) == VP_OK) {
+                break;
+            }
+        }
+        if (tries == 100) {
+            continue;
+        }
+        tried++;
+        found += plan_shortest_checked(s, g, &mismatch) == VP_OK;
+    }
+    printf("# shortest, margin: %d of %d queries found a path (and its reverse), every one clear of the true "
+           "shapes; %d answers differ from the roadmap's\n",
+           found, tried, mismatch);
+    assert_true(tried >= iters / 2);
+    assert_int_equal(mismatch, 0);
+}
+
 /* Issue 8, K3: the triangulation decided on grid-snapped centres, while circumcentres, bisectors and
  * cuts used the unsnapped ones; for centres almost on one line the two disagree. Now a generator's
  * circle IS its grid values (centre g / 2^GRID_BITS, radius^2 = w) and holds the true inflated circle. */
@@ -327,7 +424,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(regress_polygon_margin_escape), cmocka_unit_test(regress_near_collinear_poles),
         cmocka_unit_test(regress_join_split_edge),       cmocka_unit_test(regress_inflation_out_of_range),
-        cmocka_unit_test(regress_plan_restores_slots),
+        cmocka_unit_test(regress_plan_restores_slots),   cmocka_unit_test(regress_shortest_margin_escape),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -247,6 +247,7 @@ static void test_one_circle(void **state)
     (void)state;
     build(VP_DIAGRAM_POWER, &ob, 1);
     vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTEST; /* the default is the shortcut path */
     assert_int_equal(vp_planner_plan(&g_planner, v2(5, 7.5), v2(15, 7.5), &opts, &g_path), VP_OK);
     /* two tangents of length sqrt(D^2 - R^2) and the arc between the tangent points */
     expect = 2.0 * sqrt(D * D - R * R) + R * (3.14159265358979323846 - 2.0 * acos(R / D));
@@ -281,6 +282,7 @@ static void test_margin(void **state)
     (void)state;
     build(VP_DIAGRAM_POWER, &ob, 1);
     vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTEST; /* the default is the shortcut path */
     assert_int_equal(vp_planner_plan(&g_planner, v2(8.7, 7.5), v2(15, 7.5), &opts, &g_path), VP_OK);
     assert_int_equal(orc_shortest(&d, 1, &b, 8.7, 7.5, 15, 7.5, &orc), 0);
     assert_true(fabs((double)g_path.length_exact - orc) < 1e-4 * orc);
@@ -339,6 +341,7 @@ static void test_clearance(void **state)
     (void)state;
     build(VP_DIAGRAM_POWER, ob, 2);
     vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTEST; /* the default is the shortcut path */
     opts.clearance = (vp_real)0.5; /* 1.3 - 2 * 0.5 > 0: through the gap, 0.5 m more from both */
     assert_int_equal(vp_planner_plan(&g_planner, v2(1, 7.5), v2(19, 7.5), &opts, &g_path), VP_OK);
     assert_false(g_path.clearance_fallback);
@@ -383,6 +386,7 @@ static void test_oracle(void **state)
                 continue;
             }
             vp_plan_opts_default(&opts);
+            opts.path = VP_PATH_SHORTEST; /* the default is the shortcut path */
             err = vp_planner_plan(&g_planner, s, g, &opts, &g_path);
             if (g_planner.path.n_node > max_nodes) max_nodes = g_planner.path.n_node;
             o = orc_shortest(d, n, &b, (double)s.x, (double)s.y, (double)g.x, (double)g.y, &orc);

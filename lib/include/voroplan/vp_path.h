@@ -9,9 +9,11 @@
  * polyline circumscribes the arc), within a given deviation of it.
  *
  * Start or goal may lie inside discs (an obstacle's margin, not a collision): a segment that starts
- * (ends) inside a disc must move straight away from (come straight towards) its centre and end (start)
- * outside it; where a ray from the start along the boundary of the cone of allowed directions leaves
- * the last of the start's discs, the path may bend (and the same for the goal).
+ * (ends) inside a disc must obey the disc's margin rule — by default move straight away from (come
+ * straight towards) its centre; with vp_path_set_margin the caller's rule for the true shapes the disc
+ * stands for (never closer to a shape than the segment's ends, the cone of allowed directions given by
+ * the shapes' outward normals) — and end (start) outside it; where a ray from the start along an edge
+ * of that cone leaves the last of the start's discs, the path may bend (and the same for the goal).
  *
  * Memory: all in vp_path_ws_t (caller-owned, see vp_config.h: VP_MAX_PATH_NODES, VP_MAX_PATH_BLOCKS).
  * No heap, no recursion, every loop bounded by a capacity.
@@ -31,11 +33,23 @@ extern "C" {
  * directions: 2, and a few more that rounding cannot tell apart). */
 #define VP_PATH_MARGIN 4u
 #define VP_PATH_TARGETS (1u + VP_PATH_MARGIN)
+/* Directions one disc's margin rule may give at a point (vp_path_away_fn). */
+#define VP_PATH_AWAY 4u
 /* Hash slots of the node table (keys of reached / refuted tangents). */
 #define VP_PATH_HASH (2 * VP_MAX_PATH_NODES)
 
 VP_STATIC_ASSERT(VP_PATH_MAX_DISCS < 0x3FFFFFFF, path_discs_fit);
 VP_STATIC_ASSERT(VP_MAX_PATH_NODES < VP_NONE, path_nodes_fit);
+
+/* The margin rule of the caller's model (optional: vp_path_set_margin; without it a disc is its own
+ * shape: "away" is straight away from its centre). tag is the value given to vp_path_add_disc_tag.
+ * away: at q inside the disc, up to cap unit vectors u (written to u, count returned) such that a move
+ * from q in a direction v with v . u >= 0 for all of them never comes closer to the shapes the disc
+ * stands for (the outward normals at the nearest points of those shapes that q is within the margin
+ * of); 0: no constraint. seg: is the segment a-b, which has an end inside the disc, allowed by the
+ * rule of the shapes the disc stands for (the caller's exact rule, the final word on such segments). */
+typedef uint8_t (*vp_path_away_fn)(const void *ctx, vp_idx_t tag, vp_vec2_t q, vp_vec2_t *u, uint8_t cap);
+typedef bool (*vp_path_seg_fn)(const void *ctx, vp_idx_t tag, vp_vec2_t a, vp_vec2_t b);
 
 /* One node of the search: a point where the path bends (on a disc, with its turning sense), the start,
  * an exit or entry point of a margin, the goal. */
@@ -59,6 +73,10 @@ typedef struct {
 /* Workspace of the shortest-path search. RAM: see VP_MAX_PATH_NODES in vp_config.h. */
 typedef struct {
     vp_circle_t disc[VP_PATH_MAX_DISCS];
+    vp_idx_t tag[VP_PATH_MAX_DISCS];       /* the caller's tag of a disc (vp_path_add_disc_tag) */
+    vp_path_away_fn away;                  /* margin rule, NULL: the disc is its own shape */
+    vp_path_seg_fn seg_ok;
+    const void *mctx;
     vp_idx_t blk_first[VP_PATH_MAX_DISCS]; /* first blocked interval of a disc, VP_NONE: not computed */
     vp_idx_t blk_n[VP_PATH_MAX_DISCS];
     vp_real blk_phi[VP_MAX_PATH_BLOCKS], blk_beta[VP_MAX_PATH_BLOCKS]; /* centre angle, half width */
@@ -84,6 +102,11 @@ void vp_path_init(vp_path_ws_t *ws);
 void vp_path_reset(vp_path_ws_t *ws, vp_vec2_t lo, vp_vec2_t hi);
 /* Add one disc (copied). Returns VP_OK, VP_ERR_CAPACITY (VP_PATH_MAX_DISCS), VP_ERR_INVALID (r < 0). */
 vp_err_t vp_path_add_disc(vp_path_ws_t *ws, vp_circle_t c) VP_CHECK_RESULT;
+/* The same, with a tag handed to the margin rule's callbacks. */
+vp_err_t vp_path_add_disc_tag(vp_path_ws_t *ws, vp_circle_t c, vp_idx_t tag) VP_CHECK_RESULT;
+/* Install the margin rule of the caller's model (after vp_path_reset, which removes it): both callbacks
+ * or none (NULL). */
+void vp_path_set_margin(vp_path_ws_t *ws, vp_path_away_fn away, vp_path_seg_fn seg_ok, const void *ctx);
 
 /* The shortest path from start to goal (both inside [lo, hi], neither in a disc's interior except as
  * described above). pts[0..*n) receives the polyline (start first, goal last; arcs as vertices outside
