@@ -517,5 +517,8 @@ foreach(map regress_polygon_margin_escape regress_near_collinear_poles regress_j
     foreach(diagram power voronoi)
         vp_app_test(${map}.${diagram} ARGS plan|tests/data/${map}.json|--diagram|${diagram}
                     EXIT 0 STATUS ok PATH tests/data/${map}.json PATH_ARGS --diagram|${diagram})
+        # the shortest-path search obeys the same margin rule (regress_shortest_margin_escape)
+        vp_app_test(${map}.${diagram}.shortest ARGS plan|tests/data/${map}.json|--diagram|${diagram}|--path|shortest
+                    EXIT 0 STATUS ok PATH tests/data/${map}.json PATH_ARGS --diagram|${diagram})
     endforeach()
 endforeach()
