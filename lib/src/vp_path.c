@@ -7,10 +7,27 @@
  * The rectangle is convex, so its boundary is never a bend point; circle/circle and circle/wall crossings
  * are not either (a taut path does not bend there). Arcs whose interior would touch another disc or leave
  * the rectangle are not used (at a point where two discs touch no polyline can stay outside both).
- * Start and goal may lie inside discs (the margin of an obstacle): a segment from inside a disc moves
- * straight away from its centre and ends outside it (the planner's rule); the path may bend where a ray
- * along an edge of the cone of allowed directions leaves the last of those discs (an "exit" point on
- * that disc; "entry" points for the goal, read backwards).
+ * Start and goal may lie inside discs (the margin of an obstacle): a segment with an end inside a disc
+ * obeys the disc's margin rule and ends (starts) outside it. Without vp_path_set_margin the disc is its
+ * own shape: the segment moves straight away from its centre. With it (the planner), the disc stands
+ * for true shapes (a generator's obstacles, or one obstacle): the caller gives the cone of directions
+ * that never come closer to a shape q is within the margin of (outward normals at the shapes' nearest
+ * points; q beyond every margin: the nearest shape's), and such a segment must lie in that cone (its
+ * edges within tol) and pass the caller's rule (it never comes closer to a shape than its ends are, up
+ * to the planner's tolerance, unless it stays out of the shape's margin: gen_rule in vp_planner.c). The path may bend where a ray along an edge of that cone leaves the
+ * last of those discs (an "exit" point on that disc; "entry" points for the goal, read backwards).
+ * What is optimal, then: the search is exact over its graph, and the graph holds every taut path whose
+ * part inside the start's (goal's) discs is one straight segment that goes straight to a tangent point
+ * or the other end or bends only where a cone edge leaves the discs. With the disc as its own shape
+ * that is every taut path of the model. With true shapes it is every taut path of the model "cone and
+ * rule", but not of the planner's rule alone: that rule also allows segments outside the cone (from a
+ * point beyond a shape's margin, whose cone is the nearest shape's, narrower than the rule; segments
+ * that come closer to a shape by less than the tolerance), and bends inside a disc around a shape are
+ * not in the graph. So the path is the shortest of those the graph holds, every segment allowed by the
+ * caller's rule (safe), but it may be longer than the shortest path the planner's rule allows, and
+ * where the margin leaves no exit the search can report no path that the roadmap finds (rare:
+ * regress_shortest_margin_escape counts them, 2 of 400 directed queries with VP_TEST_SEED=24311312267910
+ * in float; vp_planner_plan then lets the roadmap decide).
  *
  * The graph. A node is a bend point with its state: the start, an exit point, a tangent point on disc m
  * reached with turning sense o (the path continues along m in sense o), an entry point, the goal. The
@@ -34,8 +51,9 @@
  * consistent h the first edge popped into a state carries that state's least g, so it is never reopened.
  * (Refuted keys are not stored: the same segment may be checked again from another node on its disc.)
  * The first goal edge popped ends the search with the least length over all paths in the graph, and the
- * graph holds every taut path of the model — so the result is the global optimum, not the best path of
- * one homotopy class. Ties are broken by candidate id, so a plan is deterministic.
+ * graph holds every taut path of the model (start and goal outside every disc, or the discs their own
+ * shapes; see above for true-shape margins) — so the result is then the global optimum, not the best
+ * path of one homotopy class. Ties are broken by candidate id, so a plan is deterministic.
  *
  * Output. Arcs become polyline vertices on the circumscribing polygon of the arc (the polyline is made of
  * tangent lines of the circle, vertices at radius r / cos(theta/2), within max_dev of the arc), so no
@@ -218,9 +236,21 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
             continue; /* bounding boxes apart */
         }
         if (ws->seg_ok != NULL && ((a_may && dist(a, c->c) < c->r - ws->tol) || (b_may && dist(b, c->c) < c->r - ws->tol))) {
-            /* an end inside: the caller's rule for the true shapes decides (both ends inside: never) */
-            if ((a_may && dist(a, c->c) < c->r - ws->tol) && (b_may && dist(b, c->c) < c->r - ws->tol)) {
+            /* an end inside (the start or the goal): the other end outside (the model: no bend point
+             * in a disc), the segment in the cone, and the caller's rule for the true shapes */
+            vp_vec2_t u[VP_PATH_AWAY], q = a_may && dist(a, c->c) < c->r - ws->tol ? a : b;
+            vp_vec2_t o = q.x == a.x && q.y == a.y ? b : a;
+            vp_real vx = o.x - q.x, vy = o.y - q.y, vl = VP_SQRT(vx * vx + vy * vy);
+            uint8_t nu, k;
+            if (dist(a, c->c) < c->r - ws->tol && dist(b, c->c) < c->r - ws->tol) {
                 return false;
+            }
+            /* in the cone the caller gives (edges: within tol), as the exit and entry rays are */
+            nu = away_dirs(ws, i, q, u);
+            for (k = 0; k < nu; ++k) {
+                if (vx * u[k].x + vy * u[k].y < -ws->tol * vl) {
+                    return false;
+                }
             }
             if (!ws->seg_ok(ws->mctx, ws->tag[i], a, b)) {
                 return false;

@@ -1643,10 +1643,11 @@ vp_err_t vp_planner_plan(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, const
         err = plan_shortest(p, start, goal, VP_REAL(0.0), opts->max_dev, out);
         out->clearance_fallback = err == VP_OK;
     }
-    if (err == VP_ERR_CAPACITY) {
-        /* the search ran out of nodes (VP_MAX_PATH_NODES; a map without a path exhausts them): the
-         * roadmap (complete in power mode) decides, and its string-pulled path is returned, said so by
-         * out->kind */
+    if (err == VP_ERR_CAPACITY || err == VP_ERR_NO_PATH) {
+        /* the search ran out of nodes (VP_MAX_PATH_NODES; a map without a path exhausts them), or found
+         * none (its graph is not complete when start or goal lies in a margin ruled by true shapes, see
+         * vp_path.c): the roadmap (complete in power mode) decides, and its string-pulled path is
+         * returned, said so by out->kind */
         err = plan_roadmap(p, start, goal, opts, true, out);
         out->roadmap_run = err == VP_OK || err == VP_ERR_NO_PATH;
         out->kind = VP_PATH_SHORTCUT;

@@ -395,6 +395,14 @@ static void test_oracle(void **state)
                 unsafe++;
                 print_message("unsafe (%s): map kind %d, %d circles, (%.9g,%.9g)->(%.9g,%.9g)\n", why, kind, n,
                               (double)s.x, (double)s.y, (double)g.x, (double)g.y);
+                if (getenv("VP_PATH_DEBUG") != NULL) {
+                    int k2;
+                    printf("circles:");
+                    for (k2 = 0; k2 < n; ++k2) printf(" [%.9g,%.9g,%.9g]", ob[k2].x, ob[k2].y, ob[k2].r);
+                    printf("\npoly:");
+                    for (k2 = 0; k2 < (int)g_path.n; ++k2) printf(" [%.9g,%.9g]", (double)g_path.pts[k2].x, (double)g_path.pts[k2].y);
+                    printf("\n");
+                }
             }
             if (g_touching) {
                 touching++; /* safety only (checked above) */

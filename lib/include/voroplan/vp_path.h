@@ -5,7 +5,8 @@
  * the open discs (the inflated circles). The shortest such path is made of straight segments tangent to
  * the discs (start/goal to disc tangents, bitangents) and arcs along disc boundaries; vp_path_shortest
  * finds it by A* over that tangent graph, generated lazily (see vp_path.c for the argument that the
- * result is the global optimum). Arcs come out as polyline vertices that never enter their disc (the
+ * result is the global optimum, and for what is not optimal when start or goal lies in a margin ruled
+ * by true shapes, vp_path_set_margin). Arcs come out as polyline vertices that never enter their disc (the
  * polyline circumscribes the arc), within a given deviation of it.
  *
  * Start or goal may lie inside discs (an obstacle's margin, not a collision): a segment that starts
