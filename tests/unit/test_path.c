@@ -467,11 +467,67 @@ static void test_oracle(void **state)
     assert_true(over * 1000 <= n_ratio);
 }
 
+/* vp_path_set_margin: the caller's margin rule decides segments with an end inside a disc. The disc
+ * (centre (10, 7.5), r 2) stands for a flat shape below y = 7 (outward normal (0, 1)); the start (11,
+ * 7.6) lies inside. Straight to the goal (13, 2) moves away from the centre (the default rule allows
+ * it) but down, towards the shape: with the rule installed the path must leave level or upwards. */
+static int g_seg_calls;
+static uint8_t flat_away(const void *ctx, vp_idx_t tag, vp_vec2_t q, vp_vec2_t *u, uint8_t cap)
+{
+    (void)ctx;
+    (void)q;
+    assert_int_equal(tag, 7);
+    if (cap < 1u) return 0;
+    u[0] = v2(0, 1);
+    return 1;
+}
+static bool flat_seg(const void *ctx, vp_idx_t tag, vp_vec2_t a, vp_vec2_t b)
+{
+    double lo = (double)(a.y < b.y ? a.y : b.y), need = fmin(fmin((double)a.y, (double)b.y), 7.5);
+    (void)ctx;
+    assert_int_equal(tag, 7);
+    g_seg_calls++;
+    return lo >= need - 1e-6; /* a segment's lowest point is an end: never closer to y = 7 than its ends */
+}
+static void test_margin_rule(void **state)
+{
+    static vp_path_ws_t ws;
+    vp_circle_t c;
+    vp_vec2_t pts[64];
+    vp_idx_t n;
+    vp_real len, lp;
+    double straight = hypot(2.0, 5.6);
+    (void)state;
+    c.c = v2(10, 7.5);
+    c.r = 2;
+    vp_path_init(&ws);
+    /* default: the disc is its own shape, the straight segment moves away from its centre */
+    vp_path_reset(&ws, v2(0, 0), v2(20, 15));
+    assert_int_equal(vp_path_add_disc_tag(&ws, c, 7), VP_OK);
+    assert_int_equal(vp_path_shortest(&ws, v2(11, 7.6), v2(13, 2), (vp_real)0.01, pts, 64, &n, &len, &lp), VP_OK);
+    assert_int_equal(n, 2);
+    assert_true(fabs((double)len - straight) < 1e-4);
+    /* the caller's rule: leave level (the cone's edge) or upwards, then round the disc */
+    vp_path_reset(&ws, v2(0, 0), v2(20, 15));
+    vp_path_set_margin(&ws, flat_away, flat_seg, NULL);
+    assert_int_equal(vp_path_add_disc_tag(&ws, c, 7), VP_OK);
+    g_seg_calls = 0;
+    assert_int_equal(vp_path_shortest(&ws, v2(11, 7.6), v2(13, 2), (vp_real)0.01, pts, 64, &n, &len, &lp), VP_OK);
+    assert_true(g_seg_calls > 0);
+    assert_true(n > 2u);
+    assert_true((double)pts[1].y >= 7.6 - 1e-4);
+    assert_true(hypot((double)pts[1].x - 10.0, (double)pts[1].y - 7.5) >= 2.0 - 1e-4);
+    assert_true((double)len > straight + 0.1);
+    /* reset removes the rule */
+    vp_path_reset(&ws, v2(0, 0), v2(20, 15));
+    assert_true(ws.away == NULL && ws.seg_ok == NULL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_one_circle), cmocka_unit_test(test_margin), cmocka_unit_test(test_kinds),
-        cmocka_unit_test(test_clearance), cmocka_unit_test(test_oracle),
+        cmocka_unit_test(test_clearance), cmocka_unit_test(test_oracle), cmocka_unit_test(test_margin_rule),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
