@@ -7,10 +7,27 @@
  * The rectangle is convex, so its boundary is never a bend point; circle/circle and circle/wall crossings
  * are not either (a taut path does not bend there). Arcs whose interior would touch another disc or leave
  * the rectangle are not used (at a point where two discs touch no polyline can stay outside both).
- * Start and goal may lie inside discs (the margin of an obstacle): a segment from inside a disc moves
- * straight away from its centre and ends outside it (the planner's rule); the path may bend where a ray
- * along an edge of the cone of allowed directions leaves the last of those discs (an "exit" point on
- * that disc; "entry" points for the goal, read backwards).
+ * Start and goal may lie inside discs (the margin of an obstacle): a segment with an end inside a disc
+ * obeys the disc's margin rule and ends (starts) outside it. Without vp_path_set_margin the disc is its
+ * own shape: the segment moves straight away from its centre. With it (the planner), the disc stands
+ * for true shapes (a generator's obstacles, or one obstacle): the caller gives the cone of directions
+ * that never come closer to a shape q is within the margin of (outward normals at the shapes' nearest
+ * points; q beyond every margin: the nearest shape's), and such a segment must lie in that cone (its
+ * edges within tol) and pass the caller's rule (it never comes closer to a shape than its ends are, up
+ * to the planner's tolerance, unless it stays out of the shape's margin: gen_rule in vp_planner.c). The path may bend where a ray along an edge of that cone leaves the
+ * last of those discs (an "exit" point on that disc; "entry" points for the goal, read backwards).
+ * What is optimal, then: the search is exact over its graph, and the graph holds every taut path whose
+ * part inside the start's (goal's) discs is one straight segment that goes straight to a tangent point
+ * or the other end or bends only where a cone edge leaves the discs. With the disc as its own shape
+ * that is every taut path of the model. With true shapes it is every taut path of the model "cone and
+ * rule", but not of the planner's rule alone: that rule also allows segments outside the cone (from a
+ * point beyond a shape's margin, whose cone is the nearest shape's, narrower than the rule; segments
+ * that come closer to a shape by less than the tolerance), and bends inside a disc around a shape are
+ * not in the graph. So the path is the shortest of those the graph holds, every segment allowed by the
+ * caller's rule (safe), but it may be longer than the shortest path the planner's rule allows, and
+ * where the margin leaves no exit the search can report no path that the roadmap finds (rare:
+ * regress_shortest_margin_escape counts them, 2 of 400 directed queries with VP_TEST_SEED=24311312267910
+ * in float; vp_planner_plan then lets the roadmap decide).
  *
  * The graph. A node is a bend point with its state: the start, an exit point, a tangent point on disc m
  * reached with turning sense o (the path continues along m in sense o), an entry point, the goal. The
@@ -34,8 +51,9 @@
  * consistent h the first edge popped into a state carries that state's least g, so it is never reopened.
  * (Refuted keys are not stored: the same segment may be checked again from another node on its disc.)
  * The first goal edge popped ends the search with the least length over all paths in the graph, and the
- * graph holds every taut path of the model — so the result is the global optimum, not the best path of
- * one homotopy class. Ties are broken by candidate id, so a plan is deterministic.
+ * graph holds every taut path of the model (start and goal outside every disc, or the discs their own
+ * shapes; see above for true-shape margins) — so the result is then the global optimum, not the best
+ * path of one homotopy class. Ties are broken by candidate id, so a plan is deterministic.
  *
  * Output. Arcs become polyline vertices on the circumscribing polygon of the arc (the polyline is made of
  * tangent lines of the circle, vertices at radius r / cos(theta/2), within max_dev of the arc), so no
@@ -97,6 +115,7 @@ static void heap_up(vp_path_ws_t *ws, vp_idx_t k);
 static void heap_down(vp_path_ws_t *ws, vp_idx_t k);
 static void heap_push(vp_path_ws_t *ws, vp_idx_t x);
 static void heap_remove_top(vp_path_ws_t *ws);
+static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t *u);
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
 static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len);
 static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_real a0, vp_real sweep, int o, vp_real max_dev,
@@ -215,6 +234,28 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
         const vp_circle_t *c = &ws->disc[i];
         if (c->c.x + c->r < x0 || c->c.x - c->r > x1 || c->c.y + c->r < y0 || c->c.y - c->r > y1) {
             continue; /* bounding boxes apart */
+        }
+        if (ws->seg_ok != NULL && ((a_may && dist(a, c->c) < c->r - ws->tol) || (b_may && dist(b, c->c) < c->r - ws->tol))) {
+            /* an end inside (the start or the goal): the other end outside (the model: no bend point
+             * in a disc), the segment in the cone, and the caller's rule for the true shapes */
+            vp_vec2_t u[VP_PATH_AWAY], q = a_may && dist(a, c->c) < c->r - ws->tol ? a : b;
+            vp_vec2_t o = q.x == a.x && q.y == a.y ? b : a;
+            vp_real vx = o.x - q.x, vy = o.y - q.y, vl = VP_SQRT(vx * vx + vy * vy);
+            uint8_t nu, k;
+            if (dist(a, c->c) < c->r - ws->tol && dist(b, c->c) < c->r - ws->tol) {
+                return false;
+            }
+            /* in the cone the caller gives (edges: within tol), as the exit and entry rays are */
+            nu = away_dirs(ws, i, q, u);
+            for (k = 0; k < nu; ++k) {
+                if (vx * u[k].x + vy * u[k].y < -ws->tol * vl) {
+                    return false;
+                }
+            }
+            if (!ws->seg_ok(ws->mctx, ws->tag[i], a, b)) {
+                return false;
+            }
+            continue;
         }
         if (!disc_rule(*c, a, b, ws->tol, a_may, b_may)) {
             return false;
@@ -628,56 +669,83 @@ static void heap_remove_top(vp_path_ws_t *ws)
 
 /* ---- margins -------------------------------------------------------------------------------------- */
 
-/* q inside discs: the rays along the edges of the cone of directions that move away from every centre
- * whose disc holds q (a direction perpendicular to q - c_k that keeps away from the others), and where
- * each leaves the last of those discs. Two in exact arithmetic (the cone has two edges); rounding can
- * accept a few more candidate edges, kept too: at most VP_PATH_MARGIN points, written to pt / pd. */
+/* The directions that bound disc i's cone at q (inside it): the caller's outward normals of the true
+ * shapes (vp_path_set_margin), by default the unit vector from the centre to q (none at the centre). */
+static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t *u)
+{
+    const vp_circle_t ci = ws->disc[i];
+    vp_real vx = q.x - ci.c.x, vy = q.y - ci.c.y, vl = VP_SQRT(vx * vx + vy * vy);
+    uint8_t n;
+    if (ws->away != NULL) {
+        n = ws->away(ws->mctx, ws->tag[i], q, u, (uint8_t)VP_PATH_AWAY);
+        return n > VP_PATH_AWAY ? (uint8_t)VP_PATH_AWAY : n;
+    }
+    if (!(vl > VP_REAL(0.0))) {
+        return 0;
+    }
+    u[0].x = vx / vl;
+    u[0].y = vy / vl;
+    return 1;
+}
+
+/* q inside discs: the rays along the edges of the cone of directions v with v . u >= 0 for every
+ * direction u that bounds the cone of a disc holding q (away_dirs: a direction perpendicular to one u
+ * that keeps v . u' >= 0 for the others), and where each leaves the last of those discs. Two in exact
+ * arithmetic when the cone is a proper cone (its two edges); rounding can accept a few more candidate
+ * edges, kept too: at most VP_PATH_MARGIN points, written to pt / pd. O(discs^2 x VP_PATH_AWAY^2). */
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd)
 {
     uint8_t n = 0;
     vp_idx_t k, i;
+    vp_vec2_t uk[VP_PATH_AWAY], ui[VP_PATH_AWAY];
     int s;
     for (k = 0; k < ws->n_disc; ++k) {
         const vp_circle_t ck = ws->disc[k];
-        vp_real ux = q.x - ck.c.x, uy = q.y - ck.c.y, ul = VP_SQRT(ux * ux + uy * uy);
-        if (!(ul < ck.r - ws->tol) || !(ul > VP_REAL(0.0))) {
+        uint8_t nk, a;
+        if (!(dist(q, ck.c) < ck.r - ws->tol)) {
             continue;
         }
-        for (s = -1; s <= 1; s += 2) {
-            vp_real rx = -(vp_real)s * uy / ul, ry = (vp_real)s * ux / ul, tbest = -VP_REAL(1.0);
-            vp_idx_t jb = VP_NONE;
-            bool ok = true, dup = false;
-            uint8_t e;
-            vp_vec2_t x;
-            for (i = 0; i < ws->n_disc && ok; ++i) {
-                const vp_circle_t ci = ws->disc[i];
-                vp_real vx = q.x - ci.c.x, vy = q.y - ci.c.y, vl = VP_SQRT(vx * vx + vy * vy);
-                if (vl < ci.r - ws->tol) {
-                    vp_real b = rx * vx + ry * vy, cc = vl * vl - ci.r * ci.r, t;
-                    if (b < -ws->tol) {
-                        ok = false; /* closer to disc i's centre */
-                    }
-                    t = -b + VP_SQRT(b * b - cc);
-                    if (t > tbest) {
-                        tbest = t;
-                        jb = i;
+        nk = away_dirs(ws, k, q, uk);
+        for (a = 0; a < nk; ++a) {
+            for (s = -1; s <= 1; s += 2) {
+                vp_real rx = -(vp_real)s * uk[a].y, ry = (vp_real)s * uk[a].x, tbest = -VP_REAL(1.0);
+                vp_idx_t jb = VP_NONE;
+                bool ok = true, dup = false;
+                uint8_t e, ni, b;
+                vp_vec2_t x;
+                for (i = 0; i < ws->n_disc && ok; ++i) {
+                    const vp_circle_t ci = ws->disc[i];
+                    vp_real vx = q.x - ci.c.x, vy = q.y - ci.c.y, vl = VP_SQRT(vx * vx + vy * vy);
+                    if (vl < ci.r - ws->tol) {
+                        vp_real bb = rx * vx + ry * vy, cc = vl * vl - ci.r * ci.r, t;
+                        ni = away_dirs(ws, i, q, ui);
+                        for (b = 0; b < ni; ++b) {
+                            if (rx * ui[b].x + ry * ui[b].y < -ws->tol) {
+                                ok = false; /* closer to a shape of disc i */
+                            }
+                        }
+                        t = -bb + VP_SQRT(bb * bb - cc);
+                        if (t > tbest) {
+                            tbest = t;
+                            jb = i;
+                        }
                     }
                 }
-            }
-            if (!ok || jb == VP_NONE) {
-                continue;
-            }
-            x.x = q.x + tbest * rx;
-            x.y = q.y + tbest * ry;
-            for (e = 0; e < n; ++e) {
-                if (dist(pt[e], x) <= VP_REAL(16.0) * ws->tol) {
-                    dup = true;
+                if (!ok || jb == VP_NONE) {
+                    continue;
                 }
-            }
-            if (!dup && n < VP_PATH_MARGIN) {
-                pt[n] = x;
-                pd[n] = jb;
-                n++;
+                x.x = q.x + tbest * rx;
+                x.y = q.y + tbest * ry;
+                for (e = 0; e < n; ++e) {
+                    if (dist(pt[e], x) <= VP_REAL(16.0) * ws->tol) {
+                        dup = true;
+                    }
+                }
+                if (!dup && n < VP_PATH_MARGIN) {
+                    pt[n] = x;
+                    pd[n] = jb;
+                    n++;
+                }
             }
         }
     }
@@ -778,6 +846,9 @@ void vp_path_init(vp_path_ws_t *ws)
     ws->n_heap = 0;
     ws->n_blk = 0;
     ws->expanded = 0;
+    ws->away = NULL;
+    ws->seg_ok = NULL;
+    ws->mctx = NULL;
 }
 
 void vp_path_reset(vp_path_ws_t *ws, vp_vec2_t lo, vp_vec2_t hi)
@@ -785,6 +856,9 @@ void vp_path_reset(vp_path_ws_t *ws, vp_vec2_t lo, vp_vec2_t hi)
     vp_real m;
     VP_ASSERT(ws != NULL);
     ws->n_disc = 0;
+    ws->away = NULL;
+    ws->seg_ok = NULL;
+    ws->mctx = NULL;
     ws->lo = lo;
     ws->hi = hi;
     m = VP_FABS(lo.x);
@@ -805,8 +879,26 @@ vp_err_t vp_path_add_disc(vp_path_ws_t *ws, vp_circle_t c)
         return VP_ERR_CAPACITY;
     }
     ws->disc[ws->n_disc] = c;
+    ws->tag[ws->n_disc] = VP_NONE;
     ws->n_disc++;
     return VP_OK;
+}
+
+vp_err_t vp_path_add_disc_tag(vp_path_ws_t *ws, vp_circle_t c, vp_idx_t tag)
+{
+    vp_err_t err = vp_path_add_disc(ws, c);
+    if (err == VP_OK) {
+        ws->tag[ws->n_disc - 1u] = tag;
+    }
+    return err;
+}
+
+void vp_path_set_margin(vp_path_ws_t *ws, vp_path_away_fn away, vp_path_seg_fn seg_ok, const void *ctx)
+{
+    VP_ASSERT(ws != NULL && (away == NULL) == (seg_ok == NULL));
+    ws->away = away;
+    ws->seg_ok = seg_ok;
+    ws->mctx = ctx;
 }
 
 vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_real max_dev, vp_vec2_t *pts,
