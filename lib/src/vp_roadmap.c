@@ -68,6 +68,10 @@ static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end
 static void free_pieces(vp_roadmap_t *rm, vp_idx_t *head);
 static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t ga, vp_idx_t gb, vp_idx_t *idx);
 static void border_remove(vp_roadmap_t *rm, vp_idx_t b);
+static void border_group(const vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *lo, vp_idx_t *hi);
+static vp_idx_t border_group_pt(const vp_roadmap_t *rm, vp_idx_t b, bool others);
+static vp_err_t border_point(vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *pt);
+static void border_drop_pt(vp_roadmap_t *rm, vp_idx_t b);
 static vp_idx_t border_at(const vp_roadmap_t *rm, vp_idx_t pos);
 static void border_dirty_prev(vp_roadmap_t *rm, vp_idx_t pos);
 static vp_err_t make_end(vp_roadmap_t *rm, int side, vp_real x, vp_real y, vp_idx_t a, vp_idx_t b, vp_idx_t tri,
@@ -207,7 +211,10 @@ static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt)
         kind = VP_PT_VERTEX;
     } else {
         slot = &rm->border[e->ref].pt;
-        kind = (rm->border[e->ref].ga == VP_NONE) ? (uint8_t)VP_PT_CORNER : (uint8_t)VP_PT_BOUNDARY;
+        if (*slot == VP_NONE) {
+            return border_point(rm, e->ref, pt);
+        }
+        kind = VP_PT_BOUNDARY;
     }
     if (*slot == VP_NONE) {
         vp_err_t err = vp_roadmap_add_point(rm, e->p, kind, slot);
@@ -377,6 +384,20 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
     case 2: p.y = rm->hi.y; s = w + h + (rm->hi.x - p.x); break;
     default: p.x = rm->lo.x; s = w + h + w + (rm->hi.y - p.y); break;
     }
+    /* entries at one position share one path point (border_point): a position that rounds to a
+     * corner's is that corner, exactly, and the end of the left side is the start of the bottom */
+    if (!(s < VP_REAL(2.0) * (w + h)) || s == VP_REAL(0.0)) {
+        s = VP_REAL(0.0);
+        p = rm->lo;
+    } else if (s == w) {
+        p.x = rm->hi.x;
+        p.y = rm->lo.y;
+    } else if (s == w + h) {
+        p = rm->hi;
+    } else if (s == w + h + w) {
+        p.x = rm->lo.x;
+        p.y = rm->hi.y;
+    }
     if (rm->border_free != VP_NONE) {
         b = rm->border_free;
         rm->border_free = rm->border[b].gap;
@@ -415,6 +436,81 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
     return VP_OK;
 }
 
+/* Border entries at one perimeter position (equal s: adjacent in order, never across the wrap, see
+ * border_insert) are one place: the gap between two of them has length 0 and no piece, so they share
+ * one path point, or a Voronoi edge that leaves the workspace exactly at a corner (or two that leave
+ * at one point) would not be connected to the boundary (issue: mirror circles, false no_path).
+ * The point of b's group: the first entry's (others: other than b) that has one, else VP_NONE. */
+static void border_group(const vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *lo, vp_idx_t *hi)
+{
+    const vp_real s = rm->border[b].s;
+    vp_idx_t pos = rm->border[b].pos;
+    *lo = pos;
+    *hi = pos;
+    while (*lo > 0u && rm->border[rm->order[*lo - 1u]].s == s) {
+        --*lo;
+    }
+    while (*hi + 1u < rm->n_border && rm->border[rm->order[*hi + 1u]].s == s) {
+        ++*hi;
+    }
+}
+
+static vp_idx_t border_group_pt(const vp_roadmap_t *rm, vp_idx_t b, bool others)
+{
+    vp_idx_t lo, hi, i;
+    border_group(rm, b, &lo, &hi);
+    for (i = lo; i <= hi; ++i) {
+        vp_idx_t c = rm->order[i];
+        if ((!others || c != b) && rm->border[c].pt != VP_NONE) {
+            return rm->border[c].pt;
+        }
+    }
+    return VP_NONE;
+}
+
+/* The path point of border entry b: its group's, else a new one (a corner's kind if a corner is
+ * at that position: corners exist from the build on, so the kind does not depend on the order of
+ * creation). */
+static vp_err_t border_point(vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *pt)
+{
+    vp_border_t *bd = &rm->border[b];
+    vp_idx_t shared = border_group_pt(rm, b, false);
+    if (shared == VP_NONE) {
+        uint8_t kind = VP_PT_BOUNDARY;
+        vp_idx_t lo, hi, i;
+        border_group(rm, b, &lo, &hi);
+        for (i = lo; i <= hi; ++i) {
+            if (rm->border[rm->order[i]].ga == VP_NONE) {
+                kind = VP_PT_CORNER;
+            }
+        }
+        {
+            vp_err_t err = vp_roadmap_add_point(rm, bd->p, kind, &shared);
+            if (err != VP_OK) {
+                return err;
+            }
+        }
+    }
+    bd->pt = shared;
+    *pt = shared;
+    return VP_OK;
+}
+
+/* Free the path point of b (no piece reaches it) and forget it in every entry that shares it. */
+static void border_drop_pt(vp_roadmap_t *rm, vp_idx_t b)
+{
+    const vp_idx_t pt = rm->border[b].pt;
+    vp_idx_t lo, hi, i;
+    vp_roadmap_free_point(rm, pt);
+    border_group(rm, b, &lo, &hi);
+    for (i = lo; i <= hi; ++i) {
+        vp_border_t *c = &rm->border[rm->order[i]];
+        if (c->pt == pt) {
+            c->pt = VP_NONE;
+        }
+    }
+}
+
 /* Remove border entry b with its gap and its point (the pieces ending at the point must be gone). */
 static void border_remove(vp_roadmap_t *rm, vp_idx_t b)
 {
@@ -422,8 +518,8 @@ static void border_remove(vp_roadmap_t *rm, vp_idx_t b)
     vp_idx_t i, pos = bd->pos;
     border_dirty_prev(rm, pos);
     free_pieces(rm, &bd->gap);
-    if (bd->pt != VP_NONE) {
-        vp_roadmap_free_point(rm, bd->pt);
+    if (bd->pt != VP_NONE && border_group_pt(rm, b, true) == VP_NONE) {
+        vp_roadmap_free_point(rm, bd->pt); /* no other entry at this position shares it */
     }
     for (i = pos; i + 1u < rm->n_border; ++i) {
         rm->order[i] = rm->order[i + 1u];
@@ -1015,8 +1111,7 @@ static vp_err_t redo_gaps(vp_roadmap_t *rm, const vp_triangulation_t *t, const v
             for (k = 0; k < 2; ++k) {
                 vp_border_t *bd = &rm->border[ends[k]];
                 if (bd->pt != VP_NONE && vp_adj_degree(&rm->adj, bd->pt) == 0u) {
-                    vp_roadmap_free_point(rm, bd->pt);
-                    bd->pt = VP_NONE;
+                    border_drop_pt(rm, ends[k]);
                 }
             }
         }

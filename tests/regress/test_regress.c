@@ -322,12 +322,51 @@ static void regress_plan_restores_slots(void **state)
     }
 }
 
+/* ---- h-local: fuzz findings G3 (the boundary) ------------------------------------------------- */
+
+/* Fuzz finding G3: two equal circles mirrored about x = y put their power bisector (y = x) through two
+ * corners of the shrunk workspace exactly. The crossing's border entry and the corner's were two path
+ * points at one place with a zero-length gap and no piece between them, so the bisector was not joined
+ * to the boundary: no_path with a free straight segment from start to goal. Entries at one perimeter
+ * position now share one path point. Built at once and by local updates, in both number types. */
+static void regress_border_corner_crossing_no_path(void **state)
+{
+    int local;
+    (void)state;
+    for (local = 0; local < 2; ++local) {
+        vp_idx_t i;
+        init(0, 0, 10, 10, 0.10000000149011612, 0, VP_DIAGRAM_POWER);
+        add_circle(1, 1.9607843160629272, 0.16388189792633057, 0.5);
+        if (local) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        add_circle(2, 0.16388189792633057, 1.9607843160629272, 0.5);
+        if (!local) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        assert_int_equal(plan_checked(v2(1.75, 7.4375), v2(4.875, 4.5078125)), VP_OK);
+        /* and the corners where the bisector leaves are single points of the roadmap */
+        for (i = 0; i < g_p.rm.n_pts; ++i) {
+            vp_idx_t j;
+            if (g_p.rm.kind[i] == VP_PT_FREE) {
+                continue;
+            }
+            for (j = (vp_idx_t)(i + 1u); j < g_p.rm.n_pts; ++j) {
+                assert_false(g_p.rm.kind[j] != VP_PT_FREE && g_p.rm.pt[i].x == g_p.rm.pt[j].x &&
+                             g_p.rm.pt[i].y == g_p.rm.pt[j].y);
+            }
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(regress_polygon_margin_escape), cmocka_unit_test(regress_near_collinear_poles),
         cmocka_unit_test(regress_join_split_edge),       cmocka_unit_test(regress_inflation_out_of_range),
         cmocka_unit_test(regress_plan_restores_slots),
+        /* h-local */
+        cmocka_unit_test(regress_border_corner_crossing_no_path),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
