@@ -48,7 +48,7 @@ target_link_libraries(fz_check PUBLIC PkgConfig::CJSON m)
 
 foreach(v small_d small_f host_d host_f)
     # the scenario parser, compiled against this library variant (its capacity check and vp_real)
-    add_library(fz_scn_${v} STATIC ${VP_ROOT}/apps/common/vp_scenario.c)
+    add_library(fz_scn_${v} STATIC ${VP_ROOT}/apps/common/vp_scenario.c ${VP_ROOT}/apps/common/vp_json_out.c)
     target_include_directories(fz_scn_${v} PUBLIC ${VP_ROOT}/apps/common)
     target_compile_options(fz_scn_${v} PRIVATE ${FZ_FLAGS})
     target_link_libraries(fz_scn_${v} PUBLIC fz_vp_${v} PkgConfig::CJSON m)
