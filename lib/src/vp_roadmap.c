@@ -662,7 +662,23 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
     tlo = lo_inf ? -VP_REAL_INF : (lo_v.x - px) * ux + (lo_v.y - py) * uy;
     thi = hi_inf ? VP_REAL_INF : (hi_v.x - px) * ux + (hi_v.y - py) * uy;
     if (!(tlo < thi)) {
-        return VP_OK; /* zero length (or reversed by rounding in a near-degenerate case) */
+        /* zero length, or reversed by rounding: the two vertices were computed apart (far from the
+         * centres, with large weights, by up to centimetres), but the exact triangulation says the
+         * edge is there, so it is kept as the link between them, as a cocircular pair's is (the map
+         * would fall apart there: fuzz G6, false no_path). Only inside the shrunk workspace. */
+        if (!lo_inf && !hi_inf && lo_v.x >= rm->lo.x && lo_v.x <= rm->hi.x && lo_v.y >= rm->lo.y &&
+            lo_v.y <= rm->hi.y && hi_v.x >= rm->lo.x && hi_v.x <= rm->hi.x && hi_v.y >= rm->lo.y &&
+            hi_v.y <= rm->hi.y) {
+            e0.type = VP_END_TRI;
+            e0.ref = lo_tri;
+            e0.p = lo_v;
+            e1.type = VP_END_TRI;
+            e1.ref = hi_tri;
+            e1.p = hi_v;
+            set_discs(rm, &ds, a, b);
+            return emit_segment(rm, gen, &e0, &e1, &ds, a, b, &ve->head);
+        }
+        return VP_OK;
     }
     for (axis = 0; axis < 2; ++axis) {
         vp_real uc = axis == 0 ? ux : uy;

@@ -359,6 +359,28 @@ static void regress_border_corner_crossing_no_path(void **state)
     }
 }
 
+/* Fuzz finding G6: on the 60 km workspace, three circles whose centres differ by one grid step and a
+ * circle in the corner give two power vertices that float rounding puts centimetres apart in the
+ * reverse order along their common Voronoi edge; the edge was dropped as "zero length", the two
+ * vertices were no longer connected and a free straight start-goal segment got no_path. The edge is
+ * now kept as the link between the two vertices. */
+static void regress_reversed_vertex_edge_no_path(void **state)
+{
+    static const double c[5][3] = {{-29999.999161754266, -29999.99940860645, 0.08814793621728848},
+                                   {-17339.894728007705, 20206.454551003517, 1.4205882352941177},
+                                   {-17339.894743266494, 20206.454535744728, 1.4205882352941177},
+                                   {-17339.894758525283, 20206.45452048594, 1.4205882352941177},
+                                   {-30000, 24610.208285648892, 1.4205882352941177}};
+    int i;
+    (void)state;
+    init(-30000, -30000, 30000, 30000, 0.1, 0.3, VP_DIAGRAM_POWER);
+    for (i = 0; i < 5; ++i) {
+        add_circle(i + 1, c[i][0], c[i][1], c[i][2]);
+    }
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    assert_int_equal(plan_checked(v2(-16640, 0), v2(15000, 15000)), VP_OK);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -367,6 +389,7 @@ int main(void)
         cmocka_unit_test(regress_plan_restores_slots),
         /* h-local */
         cmocka_unit_test(regress_border_corner_crossing_no_path),
+        cmocka_unit_test(regress_reversed_vertex_edge_no_path),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
