@@ -2218,8 +2218,12 @@ static void test_remove_high_degree(void **state)
         /* and a hull vertex of high degree: the apex of a fan over a 100-point chord */
         vp_tri_init(&g_t, weighted != 0);
         for (i = 0; i < n; ++i) {
-            ins_checked(&g_t, i, P(i * 1000 + vp_test_randint(-9, 9), (int64_t)(i - 50) * (i - 50)),
-                        weighted ? vp_test_randint(0, 100) : 0); /* jittered: no isosceles trapezoids */
+            /* jittered in x AND y: with y = (i - 50)^2 exact, the pairs i, 100 - i share a y, and two pairs
+             * whose x jitters have the same sum form an isosceles trapezoid (four cocircular points: the
+             * triangulation is not unique, and a removal may rightly differ from a fresh build) */
+            ins_checked(&g_t, i,
+                        P(i * 1000 + vp_test_randint(-9, 9), (int64_t)(i - 50) * (i - 50) * 16 + vp_test_randint(-9, 9)),
+                        weighted ? vp_test_randint(0, 100) : 0);
         }
         ins_checked(&g_t, n, P(50000, -1000000), 0);
         rem(&g_t, n);
