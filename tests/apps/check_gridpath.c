@@ -24,6 +24,38 @@
 
 #define EPS 1e-6
 
+/* Every block the checker allocates lives until the process ends; they are released at exit (so that
+ * LeakSanitizer, in the asan preset, sees no leak whichever early return a check takes). */
+static void *g_blocks[16];
+static cJSON *g_docs[4];
+static int g_nblocks, g_ndocs;
+
+static void release_all(void)
+{
+    while (g_nblocks > 0) {
+        free(g_blocks[--g_nblocks]);
+    }
+    while (g_ndocs > 0) {
+        cJSON_Delete(g_docs[--g_ndocs]);
+    }
+}
+
+static void *keep(void *b)
+{
+    if (b != NULL && g_nblocks < (int)(sizeof g_blocks / sizeof g_blocks[0])) {
+        g_blocks[g_nblocks++] = b;
+    }
+    return b;
+}
+
+static cJSON *keep_doc(cJSON *d)
+{
+    if (d != NULL && g_ndocs < (int)(sizeof g_docs / sizeof g_docs[0])) {
+        g_docs[g_ndocs++] = d;
+    }
+    return d;
+}
+
 static int fail(const char *fmt, const char *a)
 {
     fprintf(stderr, "check_gridpath: ");
@@ -43,11 +75,10 @@ static char *slurp(const char *path, size_t *len)
         }
         return NULL;
     }
-    buf = malloc((size_t)n + 1);
+    buf = keep(malloc((size_t)n + 1));
     if (buf == NULL || fread(buf, 1, (size_t)n, f) != (size_t)n) {
         fclose(f);
-        free(buf);
-        return NULL;
+        return NULL; /* buf (if any) is released at exit */
     }
     fclose(f);
     buf[n] = '\0';
@@ -147,7 +178,7 @@ static int load_grid(const char *yaml, bool unknown_free, grid_t *g)
     i++; /* one blank after maxval */
     g->w = (int)w;
     g->h = (int)h;
-    g->blocked = malloc((size_t)(w * h));
+    g->blocked = keep(malloc((size_t)(w * h)));
     for (long k = 0; k < w * h; k++) {
         long v;
         double p;
@@ -165,7 +196,7 @@ static int load_grid(const char *yaml, bool unknown_free, grid_t *g)
         p = negate ? (double)v / maxval : (double)(maxval - v) / maxval;
         g->blocked[k] = p > occ || (!(p < fr) && !unknown_free);
     }
-    free(pgm);
+    /* pgm is released at exit with the other blocks */
     /* y is not freed: image points into it (a test program) */
     return 0;
 }
@@ -287,9 +318,9 @@ static int check_pieces(const char *yaml, const char *scenario, double tol, bool
         return 1;
     }
     top = g.oy + g.h * g.res;
-    cov = calloc((size_t)g.w * g.h, 1);
+    cov = keep(calloc((size_t)g.w * g.h, 1));
     text = slurp(scenario, &len);
-    root = text ? cJSON_Parse(text) : NULL;
+    root = text ? keep_doc(cJSON_Parse(text)) : NULL;
     obst = root ? cJSON_GetObjectItemCaseSensitive(root, "obstacles") : NULL;
     if (cov == NULL || !cJSON_IsArray(obst)) {
         return fail("no obstacles in %s", scenario);
@@ -380,9 +411,10 @@ int main(int argc, char **argv)
     double clearance = -1, radius = -1, sx = NAN, sy = NAN, gx = NAN, gy = NAN, least = INFINITY;
     bool unknown_free = false;
     int n;
+    atexit(release_all);
     if (argc == 4 && strcmp(argv[1], "status") == 0) {
         text = slurp(argv[2], &len);
-        root = text ? cJSON_Parse(text) : NULL;
+        root = text ? keep_doc(cJSON_Parse(text)) : NULL;
         st = root ? cJSON_GetObjectItemCaseSensitive(root, "status") : NULL;
         if (!cJSON_IsString(st) || strcmp(st->valuestring, argv[3]) != 0 || strchr(text, '\n') != text + len - 1) {
             return fail("stdout is not one JSON line with status %s", argv[3]);
@@ -422,13 +454,13 @@ int main(int argc, char **argv)
         return 1;
     }
     text = slurp(argv[3], &len);
-    root = text ? cJSON_Parse(text) : NULL;
+    root = text ? keep_doc(cJSON_Parse(text)) : NULL;
     path = root ? cJSON_GetObjectItemCaseSensitive(root, "path") : NULL;
     if (!cJSON_IsArray(path) || (n = cJSON_GetArraySize(path)) < 1) {
         return fail("no path in %s", argv[3]);
     }
     {
-        double *px = malloc(sizeof(double) * (size_t)n), *py = malloc(sizeof(double) * (size_t)n);
+        double *px = keep(malloc(sizeof(double) * (size_t)n)), *py = keep(malloc(sizeof(double) * (size_t)n));
         double ex = g.ox + g.w * g.res, ey = g.oy + g.h * g.res;
         for (int k = 0; k < n; k++) {
             cJSON *p = cJSON_GetArrayItem(path, k);
