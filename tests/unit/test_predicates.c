@@ -682,7 +682,8 @@ static void test_incircle_beats_naive_double(void **state)
 /* The filter alone must never give a wrong sign (0 = uncertain is always allowed), must be uncertain on
  * every exactly degenerate input, and the filtered predicate must equal the exact one (the oracle kept
  * callable as vp_power_test_exact) and the independent big-integer / __int128 oracles. */
-#if VP_PRED_FILTER
+/* Without a filter (VP_PRED_FILTER 0, e.g. the Cortex-M0+ build) the same inputs check that the public
+ * predicates are the exact ones and that every test goes to the exact path. */
 typedef struct {
     int n, fell_back;
 } filt_count_t;
@@ -691,8 +692,12 @@ typedef struct {
 static void check_filter(const vp_ipoint_t p[4], const int64_t w[4], filt_count_t *c)
 {
     int exact = vp_power_test_exact(p[0], w[0], p[1], w[1], p[2], w[2], p[3], w[3]);
+#if VP_PRED_FILTER
     int f = vp_power_test_filter(p[0], w[0], p[1], w[1], p[2], w[2], p[3], w[3]);
     int fi = vp_incircle_filter(p[0], p[1], p[2], p[3]);
+#else
+    int f = 0, fi = 0; /* no filter in this build: always the exact path */
+#endif
     int ei = vp_incircle_exact(p[0], p[1], p[2], p[3]);
     static const int64_t zero[4] = {0, 0, 0, 0};
     assert_int_equal(exact, oracle_power_big(p, w));
@@ -737,7 +742,11 @@ static void test_filter_random_rarely_falls_back(void **state)
         check_filter(p, w, &c);
     }
     printf("# filter on random 10 m inputs: %d of %d tests fell back to the exact path\n", c.fell_back, c.n);
+#if VP_PRED_FILTER
     assert_true(c.fell_back * 100 <= c.n); /* at most 1 %: the filter does decide */
+#else
+    assert_int_equal(c.fell_back, c.n);
+#endif
     /* the same at full range */
     c.n = c.fell_back = 0;
     for (int it = 0; it < n; it++) {
@@ -747,7 +756,11 @@ static void test_filter_random_rarely_falls_back(void **state)
         check_filter(p, w, &c);
     }
     printf("# filter on random full-range inputs: %d of %d fell back\n", c.fell_back, c.n);
+#if VP_PRED_FILTER
     assert_true(c.fell_back * 100 <= c.n);
+#else
+    assert_int_equal(c.fell_back, c.n);
+#endif
 }
 
 /* Adversarial: cocircular lattice points (exact zeros, and one grid step off the circle), near-collinear
@@ -844,7 +857,6 @@ static void test_filter_lattice_scan(void **state)
     }
     assert_true(c.n > 0);
 }
-#endif
 
 static void test_power1d_random(void **state)
 {
@@ -1087,11 +1099,9 @@ int main(void)
         cmocka_unit_test(test_incircle_cocircular),
         cmocka_unit_test(test_power_cases),
         cmocka_unit_test(test_incircle_beats_naive_double),
-#if VP_PRED_FILTER
         cmocka_unit_test(test_filter_random_rarely_falls_back),
         cmocka_unit_test(test_filter_adversarial),
         cmocka_unit_test(test_filter_lattice_scan),
-#endif
         cmocka_unit_test(test_power1d_random),
         cmocka_unit_test(test_power1d_cases),
         cmocka_unit_test(test_grid_from_real_cases),
