@@ -32,6 +32,7 @@
 
 static bool finite2(vp_vec2_t p);
 static vp_real dist2(vp_vec2_t a, vp_vec2_t b);
+static vp_vec2_t seg_closest(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c, vp_real *t_from_a);
 static vp_real seg_circle_dist(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c);
 static bool gen_rule(const vp_planner_t *p, vp_idx_t g, vp_vec2_t a, vp_vec2_t b, vp_real tol);
 static bool shape_rule(const vp_planner_t *p, const vp_obstacle_t *ob, vp_vec2_t a, vp_vec2_t b, vp_real tol);
@@ -53,10 +54,17 @@ static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_id
 static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
 static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
 static vp_idx_t power_cell(vp_planner_t *p, vp_vec2_t q);
-static bool order_next(vp_real d, uint32_t id, vp_real last_d, uint32_t last_id, vp_real best_d, uint32_t best_id);
+typedef struct {
+    vp_real d;   /* squared distance from the point to join */
+    vp_vec2_t c; /* where the join would end */
+    uint32_t id; /* a point or edge slot: the last resort only */
+} vp_cand_t;
+static bool cand_less(const vp_cand_t *a, const vp_cand_t *b);
+static bool order_next(const vp_cand_t *k, const vp_cand_t *last, const vp_cand_t *best);
 static void nearest_on_edge(const vp_roadmap_t *rm, vp_idx_t e, vp_vec2_t q, vp_vec2_t *c, vp_real *t);
 static vp_err_t link_at(vp_planner_t *p, vp_idx_t s, vp_idx_t e, vp_vec2_t c, vp_real t, uint8_t kind,
                         vp_idx_t *split, vp_idx_t *n_split);
+static bool gen_before(const vp_planner_t *p, vp_idx_t a, vp_idx_t b);
 static void bisector_exit(const vp_planner_t *p, vp_idx_t g, vp_idx_t h, vp_vec2_t q, vp_vec2_t d, vp_real *tmax,
                           vp_idx_t *exit_g);
 static vp_real clear_tol(const vp_planner_t *p);
@@ -95,19 +103,32 @@ static vp_real dist2(vp_vec2_t a, vp_vec2_t b)
     return dx * dx + dy * dy;
 }
 
+/* The point of segment ab nearest to c, and its parameter from a in [0, 1]. Computed from the end that
+ * comes first in (x, y) order, so that the result does not depend on which way round the segment is
+ * stored: a locally updated roadmap may hold an edge the other way round from a fresh build, and the
+ * two must plan alike to the bit. */
+static vp_vec2_t seg_closest(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c, vp_real *t_from_a)
+{
+    bool swap = b.x < a.x || (b.x == a.x && b.y < a.y);
+    vp_vec2_t o = swap ? b : a, f = swap ? a : b, q;
+    vp_real dx = f.x - o.x, dy = f.y - o.y;
+    vp_real l2 = dx * dx + dy * dy;
+    vp_real t = VP_REAL(0.0);
+    if (l2 > VP_REAL(0.0)) {
+        t = ((c.x - o.x) * dx + (c.y - o.y) * dy) / l2;
+        t = t < VP_REAL(0.0) ? VP_REAL(0.0) : (t > VP_REAL(1.0) ? VP_REAL(1.0) : t);
+    }
+    q.x = o.x + t * dx;
+    q.y = o.y + t * dy;
+    *t_from_a = swap ? VP_REAL(1.0) - t : t;
+    return q;
+}
+
 /* Distance from c to the segment [a, b]. */
 static vp_real seg_circle_dist(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c)
 {
-    vp_real dx = b.x - a.x, dy = b.y - a.y;
-    vp_real l2 = dx * dx + dy * dy;
-    vp_real t = VP_REAL(0.0);
-    vp_vec2_t q;
-    if (l2 > VP_REAL(0.0)) {
-        t = ((c.x - a.x) * dx + (c.y - a.y) * dy) / l2;
-        t = t < VP_REAL(0.0) ? VP_REAL(0.0) : (t > VP_REAL(1.0) ? VP_REAL(1.0) : t);
-    }
-    q.x = a.x + t * dx;
-    q.y = a.y + t * dy;
+    vp_real t;
+    vp_vec2_t q = seg_closest(a, b, c, &t);
     return VP_SQRT(dist2(q, c));
 }
 
@@ -294,22 +315,35 @@ static void restore_map(vp_planner_t *p, const vp_idx_t *split, vp_idx_t n_split
     }
 }
 
-/* Is (d, id) the best candidate so far after (last_d, last_id), in (distance, id) order? */
-static bool order_next(vp_real d, uint32_t id, vp_real last_d, uint32_t last_id, vp_real best_d, uint32_t best_id)
+/* Join candidates in (distance, end point x, end point y, slot) order. Slots are the last resort:
+ * a locally updated roadmap holds its edges in other slots than a fresh build, and distances tie in
+ * floating point (a join end on a split edge's half and the foot of the perpendicular on the other
+ * half, 1.4e-4 m apart, at the same float distance), so a tie broken by slot made the two maps join
+ * differently (regress_join_tie_by_slot). */
+static bool cand_less(const vp_cand_t *a, const vp_cand_t *b)
 {
-    return (d > last_d || (d == last_d && id > last_id)) && (d < best_d || (d == best_d && id < best_id));
+    if (a->d != b->d) {
+        return a->d < b->d;
+    }
+    if (a->c.x != b->c.x) {
+        return a->c.x < b->c.x;
+    }
+    if (a->c.y != b->c.y) {
+        return a->c.y < b->c.y;
+    }
+    return a->id < b->id;
+}
+
+/* Is k after last and before the best so far? */
+static bool order_next(const vp_cand_t *k, const vp_cand_t *last, const vp_cand_t *best)
+{
+    return cand_less(last, k) && cand_less(k, best);
 }
 
 /* The point of roadmap edge e nearest to q: *c, at parameter *t in [0, 1] from its end a. */
 static void nearest_on_edge(const vp_roadmap_t *rm, vp_idx_t e, vp_vec2_t q, vp_vec2_t *c, vp_real *t)
 {
-    vp_vec2_t a = rm->pt[rm->edge[e].a], b = rm->pt[rm->edge[e].b];
-    vp_real dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy, u;
-    u = l2 > VP_REAL(0.0) ? ((q.x - a.x) * dx + (q.y - a.y) * dy) / l2 : VP_REAL(0.0);
-    u = u < VP_REAL(0.0) ? VP_REAL(0.0) : (u > VP_REAL(1.0) ? VP_REAL(1.0) : u);
-    c->x = a.x + u * dx;
-    c->y = a.y + u * dy;
-    *t = u;
+    *c = seg_closest(rm->pt[rm->edge[e].a], rm->pt[rm->edge[e].b], q, t);
 }
 
 /* Join point s to roadmap edge e at c (parameter t): to an end when c is one, else through a new
@@ -333,6 +367,19 @@ static vp_err_t link_at(vp_planner_t *p, vp_idx_t s, vp_idx_t e, vp_vec2_t c, vp
     return tmp_edge(p, s, m, VP_NONE, VP_NONE);
 }
 
+/* Is generator a before b in (centre x, centre y, radius) order? */
+static bool gen_before(const vp_planner_t *p, vp_idx_t a, vp_idx_t b)
+{
+    const vp_circle_t *ca = &p->gen[a].c, *cb = &p->gen[b].c;
+    if (ca->c.x != cb->c.x) {
+        return ca->c.x < cb->c.x;
+    }
+    if (ca->c.y != cb->c.y) {
+        return ca->c.y < cb->c.y;
+    }
+    return ca->r < cb->r;
+}
+
 /* Power mode: lower *tmax to where the ray q + t d leaves the half-plane of g's cell against h
  * (pow_g(x) <= pow_h(x), i.e. 2 (x - c_g).n <= |n|^2 - (w_h - w_g) with n = c_h - c_g). */
 static void bisector_exit(const vp_planner_t *p, vp_idx_t g, vp_idx_t h, vp_vec2_t q, vp_vec2_t d, vp_real *tmax,
@@ -344,7 +391,10 @@ static void bisector_exit(const vp_planner_t *p, vp_idx_t g, vp_idx_t h, vp_vec2
     if (nd > VP_REAL(0.0)) {
         vp_real rhs = nx * nx + ny * ny - (p->gen[h].c.r * p->gen[h].c.r - p->gen[g].c.r * p->gen[g].c.r);
         vp_real tq = (VP_REAL(0.5) * rhs - ((q.x - cg.x) * nx + (q.y - cg.y) * ny)) / nd;
-        if (tq < *tmax) {
+        /* a ray through a Voronoi vertex leaves by two sides at once: the side against the circle
+         * first in (x, y, r) order, not the one the triangulation happens to list first */
+        bool tie = tq == *tmax && *exit_g != VP_NONE && gen_before(p, h, *exit_g);
+        if (tq < *tmax || tie) {
             *tmax = tq;
             *exit_g = h;
         }
@@ -360,51 +410,49 @@ static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_id
 {
     vp_roadmap_t *rm = &p->rm;
     vp_vec2_t q = rm->pt[s];
-    vp_real last_d = -VP_REAL(1.0);
-    uint32_t last_id = 0;
+    vp_cand_t last;
     uint32_t attempt;
     const uint32_t n_cand = (uint32_t)p->base_pts + (uint32_t)rm->n_edges;
+    last.d = -VP_REAL(1.0);
+    last.c = q;
+    last.id = 0;
     for (attempt = 0; attempt < VP_JOIN_ATTEMPTS && attempt < n_cand; ++attempt) {
-        /* next candidate after (last_d, last_id) in (distance, id) order; id < base_pts: a point,
-         * else base_pts + edge index: that edge's midpoint */
-        vp_real best_d = VP_REAL_INF;
-        uint32_t best_id = UINT32_MAX, id;
-        vp_vec2_t cand;
-        for (id = 0; id < n_cand; ++id) {
-            vp_vec2_t c;
-            vp_real d;
-            if (id < p->base_pts) {
-                if (!map_point(p, (vp_idx_t)id)) {
+        /* next candidate after last in cand_less order; id < base_pts: a point, else base_pts + edge
+         * index: that edge's midpoint */
+        vp_cand_t best, k;
+        best.d = VP_REAL_INF;
+        best.c = q;
+        best.id = UINT32_MAX;
+        for (k.id = 0; k.id < n_cand; ++k.id) {
+            if (k.id < p->base_pts) {
+                if (!map_point(p, (vp_idx_t)k.id)) {
                     continue;
                 }
-                c = rm->pt[id];
+                k.c = rm->pt[k.id];
             } else {
-                vp_idx_t e = (vp_idx_t)(id - p->base_pts);
+                vp_idx_t e = (vp_idx_t)(k.id - p->base_pts);
                 if (!join_edge(p, e, split, *n_split)) {
                     continue;
                 }
-                c.x = VP_REAL(0.5) * (rm->pt[rm->edge[e].a].x + rm->pt[rm->edge[e].b].x);
-                c.y = VP_REAL(0.5) * (rm->pt[rm->edge[e].a].y + rm->pt[rm->edge[e].b].y);
+                k.c.x = VP_REAL(0.5) * (rm->pt[rm->edge[e].a].x + rm->pt[rm->edge[e].b].x);
+                k.c.y = VP_REAL(0.5) * (rm->pt[rm->edge[e].a].y + rm->pt[rm->edge[e].b].y);
             }
-            d = dist2(q, c);
-            if (order_next(d, id, last_d, last_id, best_d, best_id)) {
-                best_d = d;
-                best_id = id;
-                cand = c;
+            k.d = dist2(q, k.c);
+            if (order_next(&k, &last, &best)) {
+                best = k;
             }
         }
-        if (best_id == UINT32_MAX) {
+        if (best.id == UINT32_MAX) {
             break;
         }
-        last_d = best_d;
-        last_id = best_id;
-        if (!segment_free(p, q, cand)) {
+        last = best;
+        if (!segment_free(p, q, best.c)) {
             continue;
         }
-        if (best_id < p->base_pts) {
-            return tmp_edge(p, s, (vp_idx_t)best_id, VP_NONE, VP_NONE);
+        if (best.id < p->base_pts) {
+            return tmp_edge(p, s, (vp_idx_t)best.id, VP_NONE, VP_NONE);
         }
-        return link_at(p, s, (vp_idx_t)(best_id - p->base_pts), cand, VP_REAL(0.5), VP_PT_MIDPOINT, split, n_split);
+        return link_at(p, s, (vp_idx_t)(best.id - p->base_pts), best.c, VP_REAL(0.5), VP_PT_MIDPOINT, split, n_split);
     }
     return VP_ERR_NO_PATH;
 }
@@ -425,7 +473,7 @@ static vp_idx_t power_cell(vp_planner_t *p, vp_vec2_t q)
         for (i = 0; i < t->n_line; ++i) {
             vp_idx_t k = t->line[i];
             vp_real pw = dist2(q, p->gen[k].c.c) - p->gen[k].c.r * p->gen[k].c.r;
-            if (pw < best) {
+            if (pw < best || (pw == best && g != VP_NONE && gen_before(p, k, g))) {
                 best = pw;
                 g = k;
             }
@@ -460,7 +508,7 @@ static vp_idx_t power_cell(vp_planner_t *p, vp_vec2_t q)
             vp_idx_t x = tr->v[(j + 1) % 3];
             if (x != VP_VINF) {
                 vp_real pw = dist2(q, p->gen[x].c.c) - p->gen[x].c.r * p->gen[x].c.r;
-                if (pw < best) {
+                if (pw < best || (pw == best && gen_before(p, x, next == VP_NONE ? g : next))) {
                     best = pw;
                     next = x;
                 }
@@ -481,36 +529,35 @@ static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, 
 {
     vp_roadmap_t *rm = &p->rm;
     vp_vec2_t q = rm->pt[s];
-    vp_real last_d = -VP_REAL(1.0);
-    uint32_t last_e = 0;
+    vp_cand_t last;
     uint32_t attempt;
+    last.d = -VP_REAL(1.0);
+    last.c = q;
+    last.id = 0;
     for (attempt = 0; attempt < VP_JOIN_ATTEMPTS; ++attempt) {
-        vp_idx_t e;
-        uint32_t best_e = UINT32_MAX;
-        vp_real best_d = VP_REAL_INF, best_t = VP_REAL(0.0);
-        vp_vec2_t best_q = q;
-        for (e = 0; e < rm->n_edges; ++e) {
-            vp_vec2_t c;
-            vp_real t, d;
-            if (!join_edge(p, e, split, *n_split)) {
+        vp_cand_t best, k;
+        vp_real best_t = VP_REAL(0.0);
+        best.d = VP_REAL_INF;
+        best.c = q;
+        best.id = UINT32_MAX;
+        for (k.id = 0; k.id < rm->n_edges; ++k.id) {
+            vp_real t;
+            if (!join_edge(p, (vp_idx_t)k.id, split, *n_split)) {
                 continue;
             }
-            nearest_on_edge(rm, e, q, &c, &t);
-            d = dist2(q, c);
-            if (order_next(d, e, last_d, last_e, best_d, best_e)) {
-                best_d = d;
-                best_e = e;
-                best_q = c;
+            nearest_on_edge(rm, (vp_idx_t)k.id, q, &k.c, &t);
+            k.d = dist2(q, k.c);
+            if (order_next(&k, &last, &best)) {
+                best = k;
                 best_t = t;
             }
         }
-        if (best_e == UINT32_MAX) {
+        if (best.id == UINT32_MAX) {
             break;
         }
-        last_d = best_d;
-        last_e = best_e;
-        if (segment_free(p, q, best_q)) {
-            return link_at(p, s, (vp_idx_t)best_e, best_q, best_t, VP_PT_LINK, split, n_split);
+        last = best;
+        if (segment_free(p, q, best.c)) {
+            return link_at(p, s, (vp_idx_t)best.id, best.c, best_t, VP_PT_LINK, split, n_split);
         }
     }
     return VP_ERR_NO_PATH;
@@ -525,8 +572,9 @@ static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_
     vp_roadmap_t *rm = &p->rm;
     const vp_triangulation_t *t = &p->tri;
     vp_vec2_t q = rm->pt[s], d, x;
-    vp_idx_t g = power_cell(p, q), exit_g = VP_NONE, e, best_e = VP_NONE;
-    vp_real tmax = VP_REAL_INF, len, best = VP_REAL_INF;
+    vp_idx_t g = power_cell(p, q), exit_g = VP_NONE, e;
+    vp_real tmax = VP_REAL_INF, len, best_t = VP_REAL(0.0), tol;
+    vp_cand_t best, k;
     if (g == VP_NONE) {
         return join_nearest_free(p, s, split, n_split);
     }
@@ -569,10 +617,13 @@ static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_
     x.x = q.x + tmax * d.x;
     x.y = q.y + tmax * d.y;
     /* the roadmap edge of that cell side nearest to the exit point */
+    best.d = VP_REAL_INF;
+    best.c = x;
+    best.id = UINT32_MAX;
     for (e = 0; e < rm->n_edges; ++e) {
         const vp_redge_t *ed = &rm->edge[e];
         bool match;
-        vp_real dd;
+        vp_real u;
         if (!join_edge(p, e, split, *n_split)) {
             continue;
         }
@@ -584,19 +635,17 @@ static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_
         if (!match) {
             continue;
         }
-        dd = seg_circle_dist(rm->pt[ed->a], rm->pt[ed->b], x);
-        if (dd < best) {
-            best = dd;
-            best_e = e;
+        k.id = e;
+        nearest_on_edge(rm, e, x, &k.c, &u);
+        k.d = dist2(k.c, x);
+        if (cand_less(&k, &best)) {
+            best = k;
+            best_t = u;
         }
     }
-    if (best_e != VP_NONE && best <= VP_REAL(16.0) * clear_tol(p) + VP_REAL(1e-3) * p->cfg.robot_radius) {
-        vp_vec2_t c;
-        vp_real tt;
-        nearest_on_edge(rm, best_e, x, &c, &tt);
-        if (segment_free(p, q, c)) {
-            return link_at(p, s, best_e, c, tt, VP_PT_LINK, split, n_split);
-        }
+    tol = VP_REAL(16.0) * clear_tol(p) + VP_REAL(1e-3) * p->cfg.robot_radius;
+    if (best.id != UINT32_MAX && VP_SQRT(best.d) <= tol && segment_free(p, q, best.c)) {
+        return link_at(p, s, (vp_idx_t)best.id, best.c, best_t, VP_PT_LINK, split, n_split);
     }
     /* q inside overlapping circles, or a rounding corner case: the general join */
     return join_nearest_free(p, s, split, n_split);

@@ -833,6 +833,98 @@ static void test_local_updates_equal_rebuild(void **state)
     assert_true(local > 0); /* the local path ran (the share of rebuilds depends on the random maps) */
 }
 
+/* regress_join_tie_by_slot (VP_TEST_SEED=15795455333299925669, float): after these local updates the
+ * start's two joins end 1.4e-4 m apart on the two halves of one border edge at the same float
+ * distance; the join chose by edge slot, which differs between the updated map and a fresh build, so
+ * the two planned different roadmap paths (16.5129547 m against 16.5128155 m). Joins now choose by
+ * distance, then by where they end (vp_planner.c cand_less). */
+static void regress_join_tie_by_slot(void **state)
+{
+    vp_planner_cfg_t cfg;
+    vp_obstacle_t ob;
+    vp_vec2_t s, g;
+    int k;
+    (void)state;
+    cfg_make(&cfg, 0, 0, 0x1.4p+4, 0x1.ep+3, 0.2, 0x1.2eb06p-5, VP_DIAGRAM_POWER);
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+    ob = circle_ob(1, 0x1.201942p+4, 0x1.daf408p+3, 0x1.36517cp-1);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = box_ob(2, 0x1.a094f2p+2, 0x1.741c1ep+3, 0x1.05d4b8p+3, 0x1.84018p+3);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(3, 0x1.564a2p+3, 0x1.55374cp+3, 0x1.e663a2p-2);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(4, 0x1.34bdfp+2, 0x1.16397ap+1, 0x1.90fd88p-1);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(5, 0x1.c7871ap+3, 0x1.c9a982p-4, 0x1.3e66dp-1);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = box_ob(6, 0x1.3b8332p+3, 0x1.6c5672p+1, 0x1.60c7c4p+3, 0x1.98f692p+1);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(7, 0x1.804a92p+0, 0x1.7c53c4p+2, 0x1.72a13cp-2);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(8, 0x1.5632a6p+3, 0x1.4cdd0cp+2, 0x1.b3f13ep-3);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(9, 0x1.100938p+4, 0x1.710246p+2, 0x1.3720a2p-1);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(10, 0x1.8aebf2p+3, 0x1.e5031p+0, 0x1.b65828p-2);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = box_ob(11, 0x1.e86fd8p+2, 0x1.a5b56p+3, 0x1.133204p+3, 0x1.acd6e6p+3);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = box_ob(12, -0x1.788b3ap-2, 0x1.39848cp+2, 0x1.37231ap-1, 0x1.7c7678p+2);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(13, 0x1.375796p+4, 0x1.30e9fp+0, 0x1.9bf7eep-1);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = box_ob(14, 0x1.f5e47ep+2, 0x1.f0bdep+2, 0x1.2b128p+3, 0x1.014a8ap+3);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(15, 0x1.961852p+2, 0x1.3c278p+1, 0x1.a4cda8p-3);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(16, 0x1.30c8e6p+1, 0x1.639608p+1, 0x1.9ea38p-3);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(17, 0x1.205486p+4, 0x1.087cdep-1, 0x1.41285cp-1);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(18, 0x1.d23cf6p+3, 0x1.92f266p+3, 0x1.8e4e4cp-1);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = box_ob(19, 0x1.0ac8eap+3, 0x1.641338p+3, 0x1.17fa66p+3, 0x1.869424p+3);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(20, 0x1.8d784p+1, 0x1.cdc9a4p-1, 0x1.8b7efep-1);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = circle_ob(21, 0x1.a429a6p+1, 0x1.1ee444p+0, 0x1.72c5a2p-3);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+    ob = circle_ob(1000, 0x1.c541d6p+3, 0x1.b1e6d6p+3, 0x1.ef31a6p-4);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = box_ob(1001, 0x1.01100ep+3, 0x1.59034cp+2, 0x1.24a9fep+3, 0x1.b4c90cp+2);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    assert_int_equal(vp_planner_remove_obstacle(&g_planner, 1), VP_OK);
+    assert_int_equal(vp_planner_remove_obstacle(&g_planner, 12), VP_OK);
+    ob = circle_ob(1002, 0x1.b259c2p+3, 0x1.3d89e2p+3, 0x1.3fe306p-1);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    ob = box_ob(1003, 0x1.35819ep+1, 0x1.3cd1dap+3, 0x1.804e3p+1, 0x1.7571fep+3);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    s.x = (vp_real)0x1.5ad6fcp+1;
+    s.y = (vp_real)0x1.be96f8p+3;
+    g.x = (vp_real)0x1.18d826p+4;
+    g.y = (vp_real)0x1.bf2dccp+3;
+    assert_true(g_planner.updates_local > 0u);
+    assert_int_equal(vp_planner_init(&g_rebuilt, &g_planner.cfg), VP_OK);
+    for (k = 0; k < (int)g_planner.n_obst; ++k) {
+        assert_int_equal(vp_planner_add_obstacle(&g_rebuilt, &g_planner.obst[k]), VP_OK);
+    }
+    assert_int_equal(vp_planner_build(&g_rebuilt), VP_OK);
+    for (k = 0; k < 2; ++k) {
+        vp_plan_opts_t opts;
+        static vp_path_t other;
+        vp_plan_opts_default(&opts);
+        opts.shortcut = k == 0;
+        assert_int_equal(vp_planner_plan(&g_planner, s, g, &opts, &g_path), VP_OK);
+        assert_int_equal(vp_planner_plan(&g_rebuilt, s, g, &opts, &other), VP_OK);
+        assert_int_equal(g_path.n, other.n);
+        assert_true(g_path.length_raw == other.length_raw);
+        assert_true(g_path.length == other.length);
+        assert_memory_equal(g_path.pts, other.pts, sizeof(vp_vec2_t) * g_path.n);
+        check_path(&g_planner, &g_path, s, g);
+    }
+}
+
 /* Running out of room in the middle of an update leaves the map as it was. */
 static void test_update_capacity_keeps_map(void **state)
 {
@@ -981,6 +1073,7 @@ int main(void)
         cmocka_unit_test(test_local_updates_equal_rebuild),
         cmocka_unit_test(test_update_capacity_keeps_map),
         cmocka_unit_test(test_update_capacity_midway),
+        cmocka_unit_test(regress_join_tie_by_slot),
     };
     vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
