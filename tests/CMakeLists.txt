@@ -51,6 +51,18 @@ foreach(m regress property)
     endif()
 endforeach()
 
+# The library with voronoi mode compiled out (VP_NO_VORONOI_MODE, the firmware's power-only build):
+# tests/unit/test_power_only.c, in both number types.
+vp_add_library(voroplan_test_po_d POWER_ONLY CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/unit/vp_test_config.h)
+vp_add_library(voroplan_test_po_f FLOAT POWER_ONLY CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/unit/vp_test_config.h)
+foreach(variant d f)
+    add_executable(test_power_only_${variant} unit/test_power_only.c)
+    target_compile_options(test_power_only_${variant} PRIVATE ${VP_LIGHT_FLAGS})
+    target_link_libraries(test_power_only_${variant} PRIVATE voroplan_test_po_${variant} vp_test_support)
+endforeach()
+add_test(NAME unit.power_only.double COMMAND test_power_only_d)
+add_test(NAME unit.power_only.float COMMAND test_power_only_f)
+
 # The planner tests once more with asserts compiled out.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_planner.c)
     add_executable(test_planner_na unit/test_planner.c)

@@ -50,7 +50,9 @@ static bool join_edge(const vp_planner_t *p, vp_idx_t e, const vp_idx_t *split, 
 static vp_err_t split_edge(vp_planner_t *p, vp_idx_t e, vp_vec2_t q, uint8_t kind, vp_idx_t *pt,
                            vp_idx_t *split, vp_idx_t *n_split);
 static bool edge_dead(vp_idx_t e, const vp_idx_t *split, vp_idx_t n_split);
+#ifndef VP_NO_VORONOI_MODE
 static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
+#endif
 static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
 static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
 static vp_idx_t power_cell(vp_planner_t *p, vp_vec2_t q);
@@ -82,8 +84,10 @@ static void gen_release(vp_planner_t *p, vp_idx_t g);
 static void obst_drop(vp_planner_t *p, vp_idx_t i);
 static void member_unlink(vp_planner_t *p, vp_idx_t i);
 static void member_link(vp_planner_t *p, vp_idx_t i, vp_idx_t g);
+#ifndef VP_NO_VORONOI_MODE
 static vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_idx_t *n_g, vp_idx_t *n_gone);
 static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone);
+#endif
 static void shortcut(const vp_planner_t *p, vp_path_t *out);
 static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, const vp_plan_opts_t *opts,
                              bool do_shortcut, vp_path_t *out);
@@ -403,6 +407,7 @@ static void bisector_exit(const vp_planner_t *p, vp_idx_t g, vp_idx_t h, vp_vec2
 
 /* ---- joining start and goal -------------------------------------------------------------------- */
 
+#ifndef VP_NO_VORONOI_MODE
 /* The paper: join the nearest temporary point (Voronoi vertex or roadmap-edge midpoint; here any
  * roadmap point, so that maps without Voronoi vertices still join) by a free segment. Candidates are
  * taken in order of distance; at most VP_JOIN_ATTEMPTS of them. */
@@ -456,6 +461,7 @@ static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_id
     }
     return VP_ERR_NO_PATH;
 }
+#endif
 
 /* The active generator of least power distance at q: a greedy descent over the triangulation from the
  * triangle that contains q (the power function is linear on the lifted points, so its minimum over
@@ -771,6 +777,11 @@ vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg)
         cfg->safety < VP_REAL(0.0) || (cfg->diagram != VP_DIAGRAM_POWER && cfg->diagram != VP_DIAGRAM_VORONOI)) {
         return VP_ERR_INVALID;
     }
+#ifdef VP_NO_VORONOI_MODE
+    if (cfg->diagram != VP_DIAGRAM_POWER) {
+        return VP_ERR_INVALID; /* compiled out (vp_config.h) */
+    }
+#endif
     if (!(cfg->ws_max.x - cfg->ws_min.x > VP_REAL(2.0) * cfg->robot_radius &&
           cfg->ws_max.y - cfg->ws_min.y > VP_REAL(2.0) * cfg->robot_radius)) {
         return VP_ERR_INVALID;
@@ -1012,6 +1023,7 @@ static void obst_drop(vp_planner_t *p, vp_idx_t i)
     p->n_obst = last;
 }
 
+#ifndef VP_NO_VORONOI_MODE
 /* ---- voronoi mode: local merge -------------------------------------------------------------------- */
 
 /* Absorb into the group every generator whose inflated circle overlaps or touches circle m (inflated):
@@ -1154,6 +1166,7 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
     }
     return err;
 }
+#endif /* VP_NO_VORONOI_MODE */
 
 vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
 {
@@ -1190,6 +1203,7 @@ vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
     if (!p->built) {
         return VP_OK;
     }
+#ifndef VP_NO_VORONOI_MODE
     if (p->cfg.diagram == VP_DIAGRAM_VORONOI) {
         p->mobst[0] = i;
         err = voronoi_update(p, 1, 0);
@@ -1203,6 +1217,7 @@ vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
         }
         return VP_OK;
     }
+#endif
     g = gen_alloc(p);
     if (g == VP_NONE) {
         obst_drop(p, i);
@@ -1246,6 +1261,7 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id)
         obst_drop(p, i);
         return VP_OK;
     }
+#ifndef VP_NO_VORONOI_MODE
     if (p->cfg.diagram == VP_DIAGRAM_VORONOI) {
         vp_obstacle_t keep = p->obst[i];
         vp_idx_t n_g = 0, o;
@@ -1272,6 +1288,7 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id)
         }
         return VP_OK;
     }
+#endif
     g = p->obst_gen[i];
     vp_tri_log_reset(&p->tri);
     err = vp_tri_remove(&p->tri, g);
@@ -1294,27 +1311,34 @@ vp_err_t vp_planner_build(vp_planner_t *p)
     vp_idx_t i;
     vp_err_t err = VP_OK;
     bool weighted;
+    const vp_circle_t *circ;
     VP_ASSERT(p != NULL);
     p->built = false;
     infl = p->cfg.robot_radius + p->cfg.safety;
     weighted = p->cfg.diagram == VP_DIAGRAM_POWER;
     p->gen_free = VP_NONE;
+    circ = p->ocirc; /* power mode: one generator per obstacle, in its slot */
     if (weighted) {
         for (i = 0; i < p->n_obst; ++i) {
-            p->merged[i] = p->ocirc[i];
             p->obst_gen[i] = i;
             p->gen_obst[i] = i;
         }
         p->n_gen = p->n_obst;
     } else {
+#ifndef VP_NO_VORONOI_MODE
         err = vp_merge_circles(p->ocirc, p->n_obst, infl, p->merged, &p->n_gen, p->obst_gen, p->scratch);
         if (err != VP_OK) {
             return err;
         }
+        circ = p->merged;
+#else
+        (void)infl;
+        return VP_ERR_STATE; /* init refuses voronoi mode in this build */
+#endif
     }
     vp_tri_init(&p->tri, weighted);
     for (i = 0; i < p->n_gen && err == VP_OK; ++i) {
-        err = gen_set(p, i, p->merged[i]);
+        err = gen_set(p, i, circ[i]);
         if (err == VP_OK) {
             err = vp_tri_stage(&p->tri, i, p->gen[i].g, p->gen[i].w);
         }
@@ -1322,12 +1346,16 @@ vp_err_t vp_planner_build(vp_planner_t *p)
     if (err == VP_OK) {
         err = vp_tri_insert_all(&p->tri, (vp_idx_t)p->n_gen);
     }
+#ifndef VP_NO_VORONOI_MODE
     p->rmax = VP_REAL(0.0);
+#endif
     for (i = 0; i < p->n_gen; ++i) {
         p->gen_first[i] = VP_NONE;
+#ifndef VP_NO_VORONOI_MODE
         if (p->gen[i].c.r > p->rmax) {
             p->rmax = p->gen[i].c.r;
         }
+#endif
     }
     for (i = 0; i < p->n_obst; ++i) {
         vp_idx_t g = p->obst_gen[i];
@@ -1416,10 +1444,14 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
                 (void)join_nearest_free(p, g_pt, split, &n_split);
             }
         } else {
+#ifndef VP_NO_VORONOI_MODE
             err = join_voronoi(p, s_pt, split, &n_split);
             if (err == VP_OK) {
                 err = join_voronoi(p, g_pt, split, &n_split);
             }
+#else
+            err = VP_ERR_STATE; /* init refuses voronoi mode in this build */
+#endif
         }
     }
     if (err == VP_OK) {
@@ -1621,6 +1653,7 @@ static vp_err_t plan_shortest(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, 
         c.r = (p->gen[g].c.r + VP_SQRT(dx * dx + dy * dy) + extra) * (VP_REAL(1.0) + VP_REAL(2.0) * VP_CLEAR_EPS);
         err = vp_path_add_disc_tag(ws, c, g);
     }
+#ifndef VP_NO_VORONOI_MODE
     if (p->cfg.diagram == VP_DIAGRAM_VORONOI) {
         for (g = 0; g < p->n_obst && err == VP_OK; ++g) {
             vp_circle_t c = p->ocirc[g];
@@ -1628,6 +1661,9 @@ static vp_err_t plan_shortest(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, 
             err = vp_path_add_disc_tag(ws, c, (vp_idx_t)(VP_TAG_OBST + g));
         }
     }
+#else
+    (void)infl;
+#endif
     if (err == VP_OK) {
         err = vp_path_shortest(ws, start, goal, max_dev, out->pts, VP_MAX_PATH, &out->n, &out->length_exact,
                                &out->length);

@@ -114,8 +114,9 @@ typedef struct {
     vp_idx_t n_gen, gen_free;
     vp_idx_t gen_first[VP_MAX_GENERATORS]; /* first obstacle a generator holds (list through obst_next) */
     vp_idx_t obst_next[VP_MAX_OBSTACLES];
+#ifndef VP_NO_VORONOI_MODE
     vp_real rmax;                          /* at least every inflated radius (voronoi-mode searches) */
-    vp_circle_t merged[VP_MAX_GENERATORS];
+    vp_circle_t merged[VP_MAX_GENERATORS]; /* voronoi mode: the merged circles */
     /* voronoi-mode update scratch: the obstacles to merge again, their circles and groups, the
      * generators that leave and come */
     vp_idx_t mobst[VP_MAX_OBSTACLES];
@@ -125,6 +126,7 @@ typedef struct {
     uint32_t gseen[VP_MAX_GENERATORS];
     uint32_t gseen_stamp;
     vp_idx_t scratch[2 * VP_MAX_OBSTACLES];
+#endif
     vp_triangulation_t tri;
     vp_roadmap_t rm;
     vp_search_t search;

@@ -161,6 +161,11 @@ typedef uint32_t vp_idx_t;
 #define VP_NONE ((vp_idx_t)0xFFFFFFFFu)
 #endif
 
+/* ---- modes ----------------------------------------------------------------------------------- */
+/* -DVP_NO_VORONOI_MODE compiles the paper's voronoi mode (merged circles, VP_DIAGRAM_VORONOI) out:
+ * vp_planner_init then refuses it with VP_ERR_INVALID, and vp_planner_t loses the merge state and
+ * scratch (vp_planner_t's size, flash: tools/budget, "power-only"). The power mode is unchanged. */
+
 /* ---- asserts --------------------------------------------------------------------------------- */
 /* Programmer errors (NULL planner, index out of range) are asserts; data errors are return codes.
  * Override VP_ASSERT to route to your firmware's handler; -DVP_NO_ASSERT compiles them out. */
