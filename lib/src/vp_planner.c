@@ -55,6 +55,7 @@ static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_id
 #endif
 static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
 static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
+static vp_idx_t fan_step(const vp_triangulation_t *t, vp_idx_t g, vp_idx_t *ti);
 static vp_idx_t power_cell(vp_planner_t *p, vp_vec2_t q);
 typedef struct {
     vp_real d;   /* squared distance from the point to join */
@@ -62,7 +63,6 @@ typedef struct {
     uint32_t id; /* a point or edge slot: the last resort only */
 } vp_cand_t;
 static bool cand_less(const vp_cand_t *a, const vp_cand_t *b);
-static bool order_next(const vp_cand_t *k, const vp_cand_t *last, const vp_cand_t *best);
 static void nearest_on_edge(const vp_roadmap_t *rm, vp_idx_t e, vp_vec2_t q, vp_vec2_t *c, vp_real *t);
 static vp_err_t link_at(vp_planner_t *p, vp_idx_t s, vp_idx_t e, vp_vec2_t c, vp_real t, uint8_t kind,
                         vp_idx_t *split, vp_idx_t *n_split);
@@ -338,12 +338,6 @@ static bool cand_less(const vp_cand_t *a, const vp_cand_t *b)
     return a->id < b->id;
 }
 
-/* Is k after last and before the best so far? */
-static bool order_next(const vp_cand_t *k, const vp_cand_t *last, const vp_cand_t *best)
-{
-    return cand_less(last, k) && cand_less(k, best);
-}
-
 /* The point of roadmap edge e nearest to q: *c, at parameter *t in [0, 1] from its end a. */
 static void nearest_on_edge(const vp_roadmap_t *rm, vp_idx_t e, vp_vec2_t q, vp_vec2_t *c, vp_real *t)
 {
@@ -443,7 +437,7 @@ static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_id
                 k.c.y = VP_REAL(0.5) * (rm->pt[rm->edge[e].a].y + rm->pt[rm->edge[e].b].y);
             }
             k.d = dist2(q, k.c);
-            if (order_next(&k, &last, &best)) {
+            if (cand_less(&last, &k) && cand_less(&k, &best)) { /* the next after last */
                 best = k;
             }
         }
@@ -462,6 +456,16 @@ static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_id
     return VP_ERR_NO_PATH;
 }
 #endif
+
+/* Around generator g in the triangulation: the neighbour across triangle *ti's edge after g (VP_VINF
+ * on the hull), and *ti moves on to the next triangle of g's fan. */
+static vp_idx_t fan_step(const vp_triangulation_t *t, vp_idx_t g, vp_idx_t *ti)
+{
+    const vp_tri_t *tr = &t->tri[*ti];
+    int j = tr->v[0] == g ? 0 : (tr->v[1] == g ? 1 : 2);
+    *ti = tr->n[(j + 2) % 3];
+    return tr->v[(j + 1) % 3];
+}
 
 /* The active generator of least power distance at q: a greedy descent over the triangulation from the
  * triangle that contains q (the power function is linear on the lifted points, so its minimum over
@@ -509,9 +513,7 @@ static vp_idx_t power_cell(vp_planner_t *p, vp_vec2_t q)
         vp_idx_t start = t->vert[g].tri, ti = start, next = VP_NONE;
         uint32_t guard = 0;
         do {
-            const vp_tri_t *tr = &t->tri[ti];
-            int j = tr->v[0] == g ? 0 : (tr->v[1] == g ? 1 : 2);
-            vp_idx_t x = tr->v[(j + 1) % 3];
+            vp_idx_t x = fan_step(t, g, &ti);
             if (x != VP_VINF) {
                 vp_real pw = dist2(q, p->gen[x].c.c) - p->gen[x].c.r * p->gen[x].c.r;
                 if (pw < best || (pw == best && gen_before(p, x, next == VP_NONE ? g : next))) {
@@ -519,7 +521,6 @@ static vp_idx_t power_cell(vp_planner_t *p, vp_vec2_t q)
                     next = x;
                 }
             }
-            ti = tr->n[(j + 2) % 3];
         } while (ti != start && ++guard < VP_MAX_TRIANGLES);
         if (next == VP_NONE) {
             break;
@@ -553,7 +554,7 @@ static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, 
             }
             nearest_on_edge(rm, (vp_idx_t)k.id, q, &k.c, &t);
             k.d = dist2(q, k.c);
-            if (order_next(&k, &last, &best)) {
+            if (cand_less(&last, &k) && cand_less(&k, &best)) { /* the next after last */
                 best = k;
                 best_t = t;
             }
@@ -602,12 +603,10 @@ static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_
         vp_idx_t start = t->vert[g].tri, ti = start;
         uint32_t guard = 0;
         do {
-            const vp_tri_t *tr = &t->tri[ti];
-            int j = tr->v[0] == g ? 0 : (tr->v[1] == g ? 1 : 2);
-            if (tr->v[(j + 1) % 3] != VP_VINF) {
-                bisector_exit(p, g, tr->v[(j + 1) % 3], q, d, &tmax, &exit_g);
+            vp_idx_t h = fan_step(t, g, &ti);
+            if (h != VP_VINF) {
+                bisector_exit(p, g, h, q, d, &tmax, &exit_g);
             }
-            ti = tr->n[(j + 2) % 3];
         } while (ti != start && ++guard < VP_MAX_TRIANGLES);
     } else {
         vp_idx_t i;
@@ -650,7 +649,7 @@ static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_
         }
     }
     tol = VP_REAL(16.0) * clear_tol(p) + VP_REAL(1e-3) * p->cfg.robot_radius;
-    if (best.id != UINT32_MAX && VP_SQRT(best.d) <= tol && segment_free(p, q, best.c)) {
+    if (best.id != UINT32_MAX && best.d <= tol * tol && segment_free(p, q, best.c)) {
         return link_at(p, s, (vp_idx_t)best.id, best.c, best_t, VP_PT_LINK, split, n_split);
     }
     /* q inside overlapping circles, or a rounding corner case: the general join */

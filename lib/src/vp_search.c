@@ -36,6 +36,7 @@ static bool vp_is_labeled(const vp_search_t *s, vp_idx_t v);
 static void vp_label(vp_search_t *s, vp_idx_t v);
 static void vp_search_start(vp_search_t *s, vp_idx_t n, vp_idx_t src);
 
+static bool vp_tie_before(const vp_search_t *s, vp_idx_t a, vp_idx_t b);
 static bool vp_heap_less(const vp_search_t *s, vp_idx_t a, vp_idx_t b);
 static void vp_heap_place(vp_search_t *s, vp_idx_t pos, vp_idx_t v);
 static void vp_heap_sift_up(vp_search_t *s, vp_idx_t pos);
@@ -158,18 +159,30 @@ static void vp_search_start(vp_search_t *s, vp_idx_t n, vp_idx_t src)
     s->dist[src] = VP_REAL(0.0);
 }
 
-/* ---- indexed binary heap ------------------------------------------------------------------------- */
-/* Order (dist, index) lexicographically: the classical search's choice, ties to the lowest index. Only
- * touched points of finite distance enter the heap. */
-static bool vp_heap_less(const vp_search_t *s, vp_idx_t a, vp_idx_t b)
+/* Of two points at the same distance, the one first in (x, y) order; the index only for points at one
+ * place. Not the index alone: a locally updated roadmap holds its points in other slots than a fresh
+ * build, and both must take the same path when two routes have the same float length. */
+static bool vp_tie_before(const vp_search_t *s, vp_idx_t a, vp_idx_t b)
 {
-    if (s->dist[a] < s->dist[b]) {
-        return true;
+    vp_vec2_t pa = s->pts[a], pb = s->pts[b];
+    if (pa.x != pb.x) {
+        return pa.x < pb.x;
     }
-    if (s->dist[b] < s->dist[a]) {
-        return false;
+    if (pa.y != pb.y) {
+        return pa.y < pb.y;
     }
     return a < b;
+}
+
+/* ---- indexed binary heap ------------------------------------------------------------------------- */
+/* Order by distance, ties as in vp_tie_before: the classical search's choice. Only touched points of
+ * finite distance enter the heap. */
+static bool vp_heap_less(const vp_search_t *s, vp_idx_t a, vp_idx_t b)
+{
+    if (s->dist[a] != s->dist[b]) {
+        return s->dist[a] < s->dist[b];
+    }
+    return vp_tie_before(s, a, b);
 }
 
 static void vp_heap_place(vp_search_t *s, vp_idx_t pos, vp_idx_t v)
@@ -244,16 +257,15 @@ static vp_idx_t vp_heap_pop(vp_search_t *s)
 }
 
 /* ---- classical selection ------------------------------------------------------------------------- */
-/* The unlabeled point of least distance, the lowest index on ties; VP_NONE if every one is infinite.
+/* The unlabeled point of least distance, ties as in vp_tie_before; VP_NONE if every one is infinite.
  * The classical search touches every point when it starts. */
 static vp_idx_t vp_classical_select(const vp_search_t *s, vp_idx_t n)
 {
     vp_idx_t best = VP_NONE;
-    vp_real best_d = VP_REAL_INF;
     uint32_t v;
     for (v = 0u; v < n; ++v) {
-        if (s->heap_pos[v] != VP_SEARCH_LABELED && s->dist[v] < best_d) {
-            best_d = s->dist[v];
+        if (s->heap_pos[v] != VP_SEARCH_LABELED && s->dist[v] < VP_REAL_INF &&
+            (best == VP_NONE || vp_heap_less(s, (vp_idx_t)v, best))) {
             best = (vp_idx_t)v;
         }
     }
@@ -370,6 +382,7 @@ void vp_search_init(vp_search_t *s)
     s->n_heap = 0;
     s->evaluations = 0u;
     s->labeled_count = 0u;
+    s->pts = NULL; /* set by each search */
 }
 
 vp_err_t vp_dijkstra_classical(const vp_adjmat_t *m, const vp_vec2_t *pts, vp_idx_t src, vp_idx_t dst,
@@ -385,6 +398,7 @@ vp_err_t vp_dijkstra_classical(const vp_adjmat_t *m, const vp_vec2_t *pts, vp_id
     }
 #endif
     vp_search_start(s, m->n, src);
+    s->pts = pts;
     /* the classical search is O(n^2): it touches every point, and heap[] marks the columns of the row
      * being expanded (heap[v] == t: entry (t, v) is stored); t is labeled once, so the mark is new */
     for (v = 0u; v < m->n; ++v) {
@@ -433,6 +447,7 @@ vp_err_t vp_dijkstra_improved(const vp_adjmat_t *m, const vp_vec2_t *pts, vp_idx
     VP_ASSERT(m != NULL && pts != NULL && s != NULL);
     VP_ASSERT(src < m->n && dst < m->n);
     vp_search_start(s, m->n, src);
+    s->pts = pts;
     vp_heap_decrease(s, src);
     /* every round labels one point: at most n rounds */
     for (round = 0u; round < m->n && s->n_heap > 0u; ++round) {

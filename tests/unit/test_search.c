@@ -648,8 +648,10 @@ static void test_src_equals_dst(void **state)
     assert_int_equal(r.path_n, 1);
 }
 
-/* Two shortest paths of equal length: both searches take the one through the lower index (labeled
- * first; the later equal relaxation is not strictly shorter). */
+/* Two shortest paths of equal length: both searches take the one through the point first in (x, y)
+ * order (labeled first; the later equal relaxation is not strictly shorter), whatever the points'
+ * indices: a locally updated roadmap numbers its points unlike a fresh build, and both must plan the
+ * same path (regress_search_tie_by_index). */
 static void test_ties_square(void **state)
 {
     (void)state;
@@ -664,18 +666,19 @@ static void test_ties_square(void **state)
     graph_add(1, 3);
     graph_add(2, 3);
 
+    /* 1 = (1, 0), 2 = (0, 1): through (0, 1), index 2, both ways */
     reference(4, 0);
     run_t r = check_search(0, 3);
     assert_int_equal(r.err, VP_OK);
     assert_int_equal(r.path_n, 3);
-    assert_int_equal(g_path_c[1], 1);
+    assert_int_equal(g_path_c[1], 2);
 
     reference(4, 3);
     r = check_search(3, 0);
     assert_int_equal(r.path_n, 3);
-    assert_int_equal(g_path_c[1], 1);
+    assert_int_equal(g_path_c[1], 2);
 
-    /* the same square with 1 and 2 swapped: now the other corner has the lower index */
+    /* the same square with 1 and 2 swapped: (0, 1) is index 1 now, and still the way */
     g_pts[1].x = VP_REAL(0.0);
     g_pts[1].y = VP_REAL(1.0);
     g_pts[2].x = VP_REAL(1.0);
@@ -710,6 +713,37 @@ static void test_ties_square(void **state)
             (void)check_search(src, dst);
         }
     }
+}
+
+/* regress_search_tie_by_index: one square numbered two ways (as a locally updated roadmap and a fresh
+ * build may number the same points) has two shortest paths of the same float length; both numberings
+ * must take the same one, point for point. With ties to the lower index they took different ones. */
+static void regress_search_tie_by_index(void **state)
+{
+    static const double sq[4][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+    static const int numbering[2][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}};
+    vp_vec2_t way[2][3];
+    (void)state;
+    for (int nb = 0; nb < 2; nb++) {
+        for (int v = 0; v < 4; v++) {
+            g_pts[numbering[nb][v]].x = (vp_real)sq[v][0];
+            g_pts[numbering[nb][v]].y = (vp_real)sq[v][1];
+        }
+        graph_begin(4);
+        graph_add(numbering[nb][0], numbering[nb][1]);
+        graph_add(numbering[nb][0], numbering[nb][2]);
+        graph_add(numbering[nb][1], numbering[nb][3]);
+        graph_add(numbering[nb][2], numbering[nb][3]);
+        reference(4, numbering[nb][0]);
+        run_t r = check_search(numbering[nb][0], numbering[nb][3]);
+        assert_int_equal(r.err, VP_OK);
+        assert_int_equal(r.path_n, 3);
+        for (int k = 0; k < 3; k++) {
+            way[nb][k] = g_pts[g_path_c[k]];
+            assert_int_equal(g_path_i[k], g_path_c[k]);
+        }
+    }
+    assert_memory_equal(way[0], way[1], sizeof(way[0]));
 }
 
 /* ---- vp_search_path ------------------------------------------------------------------------------ */
@@ -1136,6 +1170,7 @@ int main(void)
         cmocka_unit_test(test_adj_random_model),
         cmocka_unit_test(test_src_equals_dst),
         cmocka_unit_test(test_ties_square),
+        cmocka_unit_test(regress_search_tie_by_index),
         cmocka_unit_test(test_unreachable),
         cmocka_unit_test(test_path_capacity),
         cmocka_unit_test(test_path_tentative_point),

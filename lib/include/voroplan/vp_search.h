@@ -69,6 +69,7 @@ typedef struct {
     vp_idx_t n_heap;
     uint32_t evaluations; /* d(t) + W(t, v) evaluations of the last search (the paper's Table 1) */
     uint32_t labeled_count;
+    const vp_vec2_t *pts; /* the points of the last search: ties in distance go by (x, y) */
 } vp_search_t;
 
 #define VP_SEARCH_LABELED ((vp_idx_t)(VP_NONE - 1u))
