@@ -78,11 +78,11 @@ typedef struct {
 void vp_search_init(vp_search_t *s);
 
 /* The paper's classical Dijkstra from src to dst over points pts[0..m->n): every round labels the
- * unlabeled point t of least d (ties: lowest index), then evaluates d(t) + W(t, v) for every unlabeled v,
- * finite entry or not (an entry not stored reads as infinite); it stops when dst is labeled or no finite
- * d is left. Cost O(n^2). Returns VP_OK (the tree is read through vp_search_dist/prev), VP_ERR_NO_PATH,
- * VP_ERR_CAPACITY (only with VP_MAX_POINTS > 92682: m->n above that, where the counter n(n-1)/2 would
- * not fit uint32_t). s->evaluations counts the evaluations. */
+ * unlabeled point t of least d (ties: the point first in (x, y) order), then evaluates d(t) + W(t, v)
+ * for every unlabeled v, finite entry or not (an entry not stored reads as infinite); it stops when dst
+ * is labeled or no finite d is left. Cost O(n^2). Returns VP_OK (the tree is read through
+ * vp_search_dist/prev), VP_ERR_NO_PATH, VP_ERR_CAPACITY (only with VP_MAX_POINTS > 92682: m->n above
+ * that, where the counter n(n-1)/2 would not fit uint32_t). s->evaluations counts the evaluations. */
 vp_err_t vp_dijkstra_classical(const vp_adjmat_t *m, const vp_vec2_t *pts, vp_idx_t src, vp_idx_t dst,
                                vp_search_t *s) VP_CHECK_RESULT;
 
