@@ -56,7 +56,6 @@ static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_id
 static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
 static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
 static vp_idx_t fan_step(const vp_triangulation_t *t, vp_idx_t g, vp_idx_t *ti);
-static vp_idx_t power_cell(vp_planner_t *p, vp_vec2_t q);
 typedef struct {
     vp_real d;   /* squared distance from the point to join */
     vp_vec2_t c; /* where the join would end */
@@ -467,69 +466,6 @@ static vp_idx_t fan_step(const vp_triangulation_t *t, vp_idx_t g, vp_idx_t *ti)
     return tr->v[(j + 1) % 3];
 }
 
-/* The active generator of least power distance at q: a greedy descent over the triangulation from the
- * triangle that contains q (the power function is linear on the lifted points, so its minimum over
- * the lower hull is found by descent). VP_NONE without generators. */
-static vp_idx_t power_cell(vp_planner_t *p, vp_vec2_t q)
-{
-    vp_triangulation_t *t = &p->tri;
-    vp_idx_t g = VP_NONE, i;
-    vp_real best = VP_REAL_INF;
-    uint32_t step;
-    if (t->n_active == 0u) {
-        return VP_NONE;
-    }
-    if (t->dim < 2) {
-        for (i = 0; i < t->n_line; ++i) {
-            vp_idx_t k = t->line[i];
-            vp_real pw = dist2(q, p->gen[k].c.c) - p->gen[k].c.r * p->gen[k].c.r;
-            if (pw < best || (pw == best && g != VP_NONE && gen_before(p, k, g))) {
-                best = pw;
-                g = k;
-            }
-        }
-        return g;
-    }
-    for (i = 0; i < p->n_gen && g == VP_NONE; ++i) {
-        if (t->vert[i].state == VP_TV_ACTIVE) {
-            g = i;
-        }
-    }
-    {
-        vp_ipoint_t gq;
-        vp_idx_t tri;
-        if (vp_grid_from_real(q.x, &gq.x) == VP_OK && vp_grid_from_real(q.y, &gq.y) == VP_OK &&
-            vp_tri_locate(t, gq, &tri) == VP_OK) {
-            int k;
-            for (k = 0; k < 3; ++k) {
-                if (t->tri[tri].v[k] != VP_VINF) {
-                    g = t->tri[tri].v[k];
-                }
-            }
-        }
-    }
-    best = dist2(q, p->gen[g].c.c) - p->gen[g].c.r * p->gen[g].c.r;
-    for (step = 0; step < VP_MAX_GENERATORS; ++step) {
-        vp_idx_t start = t->vert[g].tri, ti = start, next = VP_NONE;
-        uint32_t guard = 0;
-        do {
-            vp_idx_t x = fan_step(t, g, &ti);
-            if (x != VP_VINF) {
-                vp_real pw = dist2(q, p->gen[x].c.c) - p->gen[x].c.r * p->gen[x].c.r;
-                if (pw < best || (pw == best && gen_before(p, x, next == VP_NONE ? g : next))) {
-                    best = pw;
-                    next = x;
-                }
-            }
-        } while (ti != start && ++guard < VP_MAX_TRIANGLES);
-        if (next == VP_NONE) {
-            break;
-        }
-        g = next;
-    }
-    return g;
-}
-
 /* Fallback and general join: the nearest point of any roadmap edge that a free segment reaches,
  * edges taken in order of distance. O(edges) per candidate plus O(generators) per segment check. */
 static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split)
@@ -579,7 +515,7 @@ static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_
     vp_roadmap_t *rm = &p->rm;
     const vp_triangulation_t *t = &p->tri;
     vp_vec2_t q = rm->pt[s], d, x;
-    vp_idx_t g = power_cell(p, q), exit_g = VP_NONE, e;
+    vp_idx_t g = vp_roadmap_cell(t, p->gen, true, q), exit_g = VP_NONE, e;
     vp_real tmax = VP_REAL_INF, len, best_t = VP_REAL(0.0), tol;
     vp_cand_t best, k;
     if (g == VP_NONE) {

@@ -1256,6 +1256,20 @@ void vp_roadmap_free_edge(vp_roadmap_t *rm, vp_idx_t e)
     }
 }
 
+/* Is generator a before b in (centre x, centre y, radius) order? The cell search breaks ties in power
+ * by it, not by slot: a locally updated map holds its generators in other slots than a fresh build. */
+static bool gen_first(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b)
+{
+    const vp_circle_t *ca = &gen[a].c, *cb = &gen[b].c;
+    if (ca->c.x != cb->c.x) {
+        return ca->c.x < cb->c.x;
+    }
+    if (ca->c.y != cb->c.y) {
+        return ca->c.y < cb->c.y;
+    }
+    return ca->r < cb->r;
+}
+
 vp_idx_t vp_roadmap_cell(const vp_triangulation_t *t, const vp_gen_t *gen, bool weighted, vp_vec2_t q)
 {
     vp_idx_t g = VP_NONE, i;
@@ -1269,7 +1283,7 @@ vp_idx_t vp_roadmap_cell(const vp_triangulation_t *t, const vp_gen_t *gen, bool 
             vp_idx_t k = t->line[i];
             vp_real ex = q.x - gen[k].c.c.x, ey = q.y - gen[k].c.c.y;
             vp_real pw = ex * ex + ey * ey - (weighted ? gen[k].c.r * gen[k].c.r : VP_REAL(0.0));
-            if (pw < best) {
+            if (pw < best || (pw == best && g != VP_NONE && gen_first(gen, k, g))) {
                 best = pw;
                 g = k;
             }
@@ -1308,7 +1322,7 @@ vp_idx_t vp_roadmap_cell(const vp_triangulation_t *t, const vp_gen_t *gen, bool 
             if (x != VP_VINF) {
                 vp_real ex = q.x - gen[x].c.c.x, ey = q.y - gen[x].c.c.y;
                 vp_real pw = ex * ex + ey * ey - (weighted ? gen[x].c.r * gen[x].c.r : VP_REAL(0.0));
-                if (pw < best) {
+                if (pw < best || (pw == best && gen_first(gen, x, next == VP_NONE ? g : next))) {
                     best = pw;
                     next = x;
                 }
