@@ -493,7 +493,7 @@ static bool random_free_point(const vp_planner_t *p, vp_vec2_t *out, double marg
 
 static void test_random_paths(void **state)
 {
-    int iters = vp_test_iters(60), it;
+    int iters = vp_test_iters(120), it;
     int asked[2] = {0, 0}, found[2] = {0, 0};
     (void)state;
     for (it = 0; it < iters; ++it) {
@@ -524,13 +524,17 @@ static void test_random_paths(void **state)
            asked[1]);
     /* start and goal are free in the circle model, on maps of 0-60 obstacles in 300 m^2. Measured
      * (VP_TEST_ITERS=3000, double): power 5981 of 6000 (99.7 %), voronoi 3101 of 6000 (51.7 %: the
-     * merge walls off corridors). A planner that silently says no_path too often fails here; the bounds
-     * are more than 4 standard deviations below those shares at the default 120 queries per mode. */
+     * merge walls off corridors). A planner that silently says no_path too often fails here. The four
+     * queries of a map succeed or fail together, so the spread is that of the maps, not of the
+     * queries: over 40 seeds at 30 voronoi maps (120 queries) 62.8 found, standard deviation 8.9 (a
+     * binomial would give 5.5), and a bound of 30 % failed 2 seeds in 160 (274505401082436,
+     * 221306659469485: 34 and 35 of 120). Now 60 maps per mode (240 queries: mean ~126, sd ~12.6) and
+     * bounds of 90 % / 25 %, more than 5 standard deviations below. */
     if (asked[0] >= 40) {
         assert_true(found[0] >= (asked[0] * 90) / 100);
     }
     if (asked[1] >= 40) {
-        assert_true(found[1] >= (asked[1] * 30) / 100);
+        assert_true(found[1] >= (asked[1] * 25) / 100);
     }
 }
 
