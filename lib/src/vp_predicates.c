@@ -443,6 +443,22 @@ int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
     return vp_cmp_products(b.x, a.x, c.y, a.y, b.y, a.y, c.x, a.x);
 }
 
+vp_real vp_orient_value(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
+{
+    int64_t da = (int64_t)b.x - a.x, db = (int64_t)c.y - a.y, dc = (int64_t)b.y - a.y, dd = (int64_t)c.x - a.x;
+    uint64_t mp = (uint64_t)vp_mag(da) * vp_mag(db), mq = (uint64_t)vp_mag(dc) * vp_mag(dd);
+    int sp = vp_sgn(da) * vp_sgn(db), sq = vp_sgn(dc) * vp_sgn(dd);
+    vp_real v;
+    if (sp == sq) {
+        /* same sign class: the difference of the magnitudes is exact in 64 bits, rounded once */
+        v = (mp >= mq) ? (vp_real)sp * (vp_real)(mp - mq) : -(vp_real)sp * (vp_real)(mq - mp);
+    } else {
+        /* opposite signs or one product 0: the two terms add, no cancellation */
+        v = (vp_real)sp * (vp_real)mp - (vp_real)sq * (vp_real)mq;
+    }
+    return v / (VP_GRID_SCALE * VP_GRID_SCALE); /* a power of two: exact */
+}
+
 int vp_dot_sign(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
 {
     /* (bx-ax)(cx-ax) + (by-ay)(cy-ay) = (bx-ax)(cx-ax) - (ay-by)(cy-ay) */

@@ -7,8 +7,8 @@
  * from which the open inside of the relevant inflated circles is removed; what is left becomes roadmap
  * edges ("pieces"). Which circles are relevant:
  *  - power mode: a point of the power cell of g that lies inside any circle lies inside circle g
- *    (pow_k >= pow_g there), so an edge of (a, b) needs circle a only, a boundary piece in cell g
- *    circle g only;
+ *    (pow_k >= pow_g there), so a boundary piece in cell g needs circle g only and an edge of (a, b)
+ *    circles a and b (which meet its line in the same points; both, for rounding: set_discs);
  *  - voronoi mode: a big circle k may reach into cells beyond its own. A cell h meets the open disc k
  *    only if |c_h - c_k| < 2 r_k, and the cells crossed by the segment from c_k to such a point form a
  *    chain of Delaunay neighbours that all satisfy the same bound, so a breadth-first search from k
@@ -110,10 +110,15 @@ static bool grid_less(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b)
     return gen[a].g.x < gen[b].g.x || (gen[a].g.x == gen[b].g.x && gen[a].g.y < gen[b].g.y);
 }
 
+/* A Voronoi edge of (a, b) is cut by both circles in both modes. In power mode they meet the bisector
+ * in the same points, but only in exact arithmetic: beside a huge circle the computed edge lies
+ * ~1e-8 m off the radical axis, which the huge circle crosses at a grazing angle (~ h / r), so its
+ * cut alone may leave a point millimetres inside the small circle (fuzz G5); the union keeps every
+ * cut point outside both circles as computed. */
 static void set_discs(const vp_roadmap_t *rm, vp_discs_t *ds, vp_idx_t a, vp_idx_t b)
 {
     ds->first[0] = a;
-    ds->first[1] = rm->weighted ? VP_NONE : b; /* power mode: circle a decides alone */
+    ds->first[1] = b;
     ds->cells[0] = rm->weighted ? VP_NONE : a;
     ds->cells[1] = rm->weighted ? VP_NONE : b;
 }
@@ -155,8 +160,8 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it)
 
 /* Circumcentre (voronoi mode) or power centre (power mode) of finite triangle ti, computed relative to
  * its vertex of least grid point and in the counter-clockwise order from it, so that it does not
- * depend on how the triangle is stored. False when the centre is not finite (the real centres are
- * collinear: the edge then runs to infinity, as in dimension 1). */
+ * depend on how the triangle is stored. False when the centre is not finite (grid points collinear, or
+ * a centre beyond vp_real: the edge then runs to infinity, as in dimension 1). */
 static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
                        vp_vec2_t *out)
 {
@@ -176,7 +181,10 @@ static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, cons
     wa = gen_weight(rm, a);
     lb = bx * bx + by * by - (gen_weight(rm, b) - wa);
     lc = cx * cx + cy * cy - (gen_weight(rm, c) - wa);
-    d = VP_REAL(2.0) * (bx * cy - by * cx);
+    /* the determinant from its exact value, never from the rounded coordinates: near-collinear
+     * centres (a vertex far away) rounded it to 0 or to the wrong sign in float, which made the edges
+     * lines and put all three in the workspace (fuzz G8: a boundary piece in the wrong cell, uncut) */
+    d = VP_REAL(2.0) * vp_orient_value(a->g, b->g, c->g);
     if (d == VP_REAL(0.0)) {
         return false;
     }

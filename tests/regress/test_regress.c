@@ -492,6 +492,113 @@ static void regress_reversed_vertex_edge_no_path(void **state)
     assert_int_equal(plan_checked(v2(-16640, 0), v2(15000, 15000)), VP_OK);
 }
 
+/* ---- h-safe2: fuzz findings G5 and G8 (safety) -------------------------------------------------- */
+
+/* Every live roadmap edge keeps at least the robot radius from every obstacle's true shape (the
+ * roadmap stays out of every inflated circle, which holds the shape grown by the radius), by the
+ * oracle's geometry. Returns the number of edges that do not. */
+static int roadmap_edges_clear(void)
+{
+    const vp_roadmap_t *rm = &g_p.rm;
+    double tol = oracle_tol(&g_p), r = (double)g_p.cfg.robot_radius;
+    int bad = 0;
+    vp_idx_t e, k;
+    for (e = 0; e < rm->n_edges; ++e) {
+        or_pt_t a, b;
+        if (rm->edge[e].a == VP_NONE) {
+            continue;
+        }
+        a = or_pt(rm->pt[rm->edge[e].a]);
+        b = or_pt(rm->pt[rm->edge[e].b]);
+        for (k = 0; k < g_p.n_obst; ++k) {
+            double d = or_seg_shape(&g_p.obst[k], a, b);
+            if (d < r - tol) {
+                print_error("roadmap edge %u (%.17g,%.17g)-(%.17g,%.17g) comes %.9g from obstacle %d\n", (unsigned)e,
+                            a.x, a.y, b.x, b.y, d, (int)g_p.obst[k].id);
+                bad++;
+            }
+        }
+    }
+    return bad;
+}
+
+/* Fuzz finding G5 (power mode): a polygon whose circumscribed circle is 21 km across reaches into the
+ * workspace beside two small circles. The Voronoi edges of the huge circle and a small one were cut
+ * by the huge circle alone (in exact arithmetic both meet the radical axis in the same points), but
+ * the computed edge lies ~1e-8 m off that axis and the huge circle crosses it at a grazing angle
+ * (~ chord / radius), so the cut points landed 0.4-0.55 mm inside the small circles: a roadmap point,
+ * and a path from it, closer than the robot radius. Edges are now cut by both circles. The same with
+ * a circle of 50 m in float (13.8 mm inside before). Built at once and by local updates. */
+static void regress_power_edge_cut_by_one_circle(void **state)
+{
+    static const double huge[] = {-29958.039215686276, -29999.56363775082, 4.179750277943084, 4.1960774313725491,
+                                  -17398.216948912261, -17397.208317797813};
+    static const double big[3][3] = {{-34.41815185546875, -24.926021575927734, 50},
+                                     {5.3320951461791992, 4.7977895736694336, 0.5},
+                                     {5.0819811820983887, 5.7130818367004395, 0.5}};
+    int local, map;
+    (void)state;
+    for (map = 0; map < 2; ++map) {
+#ifdef VP_REAL_FLOAT
+        if (map == 0) {
+            continue; /* float with a 21 km circle beside small ones: G5b, open (docs/model.md) */
+        }
+#endif
+        for (local = 0; local < 2; ++local) {
+            init(0, 0, 10, 10, 0.25, 0, VP_DIAGRAM_POWER);
+            if (map == 0) {
+                vp_obstacle_t ob = polygon(14, huge, 3);
+                add_circle(6, 3.3174019607843137, 6.2549019607843137, 0.5);
+                if (local) {
+                    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+                }
+                add_circle(7, 2.3330269607843137, 6.0049019607843137, 0.5);
+                assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
+            } else {
+                add_circle(1, big[1][0], big[1][1], big[1][2]);
+                add_circle(2, big[2][0], big[2][1], big[2][2]);
+                if (local) {
+                    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+                }
+                add_circle(3, big[0][0], big[0][1], big[0][2]);
+            }
+            if (!local) {
+                assert_int_equal(vp_planner_build(&g_p), VP_OK);
+            }
+            assert_int_equal(roadmap_edges_clear(), 0);
+            (void)plan_checked(v2(0.28222705424582284, 3.3472190432593267), v2(1.2941023882697611, 7.2548867019952512));
+            (void)plan_checked(v2(3.4, 5.2), v2(1.9, 7.0));
+            (void)plan_checked(v2(9, 1), v2(5.5, 5.4));
+        }
+    }
+}
+
+/* Fuzz finding G8 (float builds): three centres almost on one line (exact orientation 578 grid units
+ * squared against products of 1e11) have their power centre 800 km away; the power centre's
+ * determinant was computed from the rounded coordinates and came out 0 in float, so the vertex was
+ * taken as "at infinity" and all three Voronoi edges crossed the workspace as whole lines. The top
+ * boundary piece then fell in the cell of a circle hidden inside the polygon's inflated circle and was
+ * not cut by the polygon's: a path along the top edge through the polygon. The determinant is now the
+ * exact orientation, rounded once (vp_orient_value). */
+static void regress_power_centre_rounded_orientation(void **state)
+{
+    static const double quad[] = {18.548171997070312, 14.179449081420898, 11.85877513885498,  15.910177230834961,
+                                  10.128046035766602, 9.2207794189453125, 16.81744384765625, 7.49005126953125};
+    int mode;
+    (void)state;
+    for (mode = 0; mode < 2; ++mode) {
+        vp_obstacle_t ob = polygon(3, quad, 4);
+        init(0, 0, 20, 15, 0.25, 0, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+        add_circle(1, 5.999847412109375, 7.5001144409179688, 0.94999998807907104);
+        add_circle(2, 11.955748558044434, 10.500114440917969, 0.94999998807907104);
+        assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
+        assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        assert_int_equal(roadmap_edges_clear(), 0);
+        assert_int_equal(plan_checked(v2(1.0000762939453125, 7.5001144409179688), v2(18.999923706054688, 7.5001144409179688)),
+                         VP_OK);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -500,6 +607,8 @@ int main(void)
         cmocka_unit_test(regress_plan_restores_slots),   cmocka_unit_test(regress_shortest_margin_escape),
         cmocka_unit_test(regress_border_corner_crossing_no_path),
         cmocka_unit_test(regress_reversed_vertex_edge_no_path),
+        cmocka_unit_test(regress_power_edge_cut_by_one_circle),
+        cmocka_unit_test(regress_power_centre_rounded_orientation),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);

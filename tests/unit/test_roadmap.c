@@ -39,13 +39,19 @@ static double seg_point_dist(vp_vec2_t a, vp_vec2_t b, double px, double py)
     return hypot(ax + t * dx - px, ay + t * dy - py);
 }
 
+/* A generator as the planner makes it (vp_roadmap.h, vp_gen_t): its circle IS its grid values, centre
+ * g / 2^VP_GRID_BITS and radius on the grid with r^2 = w, since the roadmap takes some constructions
+ * from the grid values (a power centre's determinant) and others from the circle. */
 static void set_gen(vp_idx_t i, double x, double y, double r, bool weighted)
 {
     vp_gen_t *g = &g_gen[i];
-    g->c.c = v2(x, y);
-    g->c.r = (vp_real)r;
-    assert_int_equal(vp_grid_from_real(g->c.c.x, &g->g.x), VP_OK);
-    assert_int_equal(vp_grid_from_real(g->c.c.y, &g->g.y), VP_OK);
+    int32_t rg;
+    assert_int_equal(vp_grid_from_real((vp_real)x, &g->g.x), VP_OK);
+    assert_int_equal(vp_grid_from_real((vp_real)y, &g->g.y), VP_OK);
+    assert_int_equal(vp_grid_from_real((vp_real)r, &rg), VP_OK);
+    g->c.c.x = vp_grid_to_real(g->g.x);
+    g->c.c.y = vp_grid_to_real(g->g.y);
+    g->c.r = vp_grid_to_real(rg);
     g->w = 0;
     if (weighted) {
         assert_int_equal(vp_grid_weight(g->c.r, &g->w), VP_OK);

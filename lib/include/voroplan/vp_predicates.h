@@ -35,6 +35,11 @@ vp_err_t vp_grid_weight(vp_real r, int64_t *out) VP_CHECK_RESULT;
 /* Orientation: +1 if a, b, c turn counter-clockwise, -1 clockwise, 0 collinear (or coincident). */
 int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);
 
+/* The cross product (b - a) x (c - a) of the grid points in square metres (the grid values in metres),
+ * rounded to vp_real from its exact value: its sign is vp_orient's, 0 only when collinear. For
+ * constructions that divide by it (a power centre), so that they agree with the predicates. */
+vp_real vp_orient_value(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);
+
 /* Sign of the dot product (b - a) . (c - a). */
 int vp_dot_sign(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);
 

@@ -32,7 +32,9 @@ enum {
     VP_PT_LINK = 8      /* where a start/goal connection meets a roadmap edge (power mode) */
 };
 
-/* A generator as the roadmap sees it: an inflated circle and its grid image. */
+/* A generator as the roadmap sees it: an inflated circle and its grid image, the same values (the
+ * planner makes them so): c.c is g in metres and, in power mode, c.r^2 is w in square metres. The
+ * constructions use c, the predicates g and w, a power centre's determinant g (vp_orient_value). */
 typedef struct {
     vp_circle_t c;     /* inflated circle (metres) */
     vp_ipoint_t g;     /* centre on the predicate grid */
