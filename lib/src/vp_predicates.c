@@ -78,6 +78,7 @@ static int vp_cmp_products(int32_t a0, int32_t a1, int32_t b0, int32_t b1, int32
                            int32_t d0, int32_t d1);
 static void vp_minor(vp_factor_t *r, const vp_ipoint_t *p, const vp_ipoint_t *q, const vp_ipoint_t *d);
 static void vp_lift(vp_factor_t *r, const vp_ipoint_t *p, int64_t wp, const vp_ipoint_t *d, int64_t wd);
+static vp_real vp_factor_real(vp_factor_t f);
 static void vp_power_term(vp_wide_t *acc, const vp_ipoint_t *const pts[4], const int64_t w[4], int i);
 static int vp_power_sign(const vp_ipoint_t *const pts[4], const int64_t w[4]);
 static int vp_power1d_sign(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb,
@@ -97,6 +98,7 @@ VP_STATIC_ASSERT((int64_t)VP_COORD_MAX * ((int64_t)1 << VP_GRID_BITS) <= (int64_
 
 #define VP_W62 ((uint64_t)1 << 62) /* weights of the contract are below this */
 #define VP_GRID_SCALE ((vp_real)((int32_t)1 << VP_GRID_BITS))
+#define VP_LIMB_SCALE VP_REAL(4294967296.0) /* 2^32 */
 
 /* ---- wide integers ----------------------------------------------------------------------------- */
 /* Only 32-bit additions with carries by comparison: cheap on a Cortex-M0 without 64-bit registers. */
@@ -443,20 +445,28 @@ int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
     return vp_cmp_products(b.x, a.x, c.y, a.y, b.y, a.y, c.x, a.x);
 }
 
+/* A factor (exact) rounded to vp_real and scaled from grid units squared to square metres: a few
+ * roundings (one per limb), the sign kept (0 only for 0). */
+static vp_real vp_factor_real(vp_factor_t f)
+{
+    int neg = vp_factor_abs(&f);
+    vp_real v = ((vp_real)f.w[2] * VP_LIMB_SCALE + (vp_real)f.w[1]) * VP_LIMB_SCALE + (vp_real)f.w[0];
+    v /= VP_GRID_SCALE * VP_GRID_SCALE; /* a power of two: exact */
+    return neg ? -v : v;
+}
+
 vp_real vp_orient_value(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
 {
-    int64_t da = (int64_t)b.x - a.x, db = (int64_t)c.y - a.y, dc = (int64_t)b.y - a.y, dd = (int64_t)c.x - a.x;
-    uint64_t mp = (uint64_t)vp_mag(da) * vp_mag(db), mq = (uint64_t)vp_mag(dc) * vp_mag(dd);
-    int sp = vp_sgn(da) * vp_sgn(db), sq = vp_sgn(dc) * vp_sgn(dd);
-    vp_real v;
-    if (sp == sq) {
-        /* same sign class: the difference of the magnitudes is exact in 64 bits, rounded once */
-        v = (mp >= mq) ? (vp_real)sp * (vp_real)(mp - mq) : -(vp_real)sp * (vp_real)(mq - mp);
-    } else {
-        /* opposite signs or one product 0: the two terms add, no cancellation */
-        v = (vp_real)sp * (vp_real)mp - (vp_real)sq * (vp_real)mq;
-    }
-    return v / (VP_GRID_SCALE * VP_GRID_SCALE); /* a power of two: exact */
+    vp_factor_t m;
+    vp_minor(&m, &b, &c, &a); /* (b - a) x (c - a) */
+    return vp_factor_real(m);
+}
+
+vp_real vp_lift_value(vp_ipoint_t p, int64_t wp, vp_ipoint_t d, int64_t wd)
+{
+    vp_factor_t l;
+    vp_lift(&l, &p, wp, &d, wd);
+    return vp_factor_real(l);
 }
 
 int vp_dot_sign(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)

@@ -55,8 +55,8 @@ static void disc_iter_start(vp_disc_iter_t *it, const vp_roadmap_t *rm, const vp
 static vp_idx_t disc_iter_next(vp_disc_iter_t *it);
 static vp_real gen_weight(const vp_roadmap_t *rm, const vp_gen_t *g);
 static bool grid_less(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b);
-static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
-                       vp_vec2_t *out);
+static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out);
+static vp_real grid_diff(int32_t p, int32_t q);
 static int tri_conflict(const vp_triangulation_t *t, vp_idx_t ti, vp_idx_t v);
 static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt);
 static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
@@ -102,6 +102,12 @@ static void set_discs(const vp_roadmap_t *rm, vp_discs_t *ds, vp_idx_t a, vp_idx
 static vp_real gen_weight(const vp_roadmap_t *rm, const vp_gen_t *g)
 {
     return rm->weighted ? g->c.r * g->c.r : VP_REAL(0.0);
+}
+
+/* p - q of two grid values, in metres: exact, then rounded once */
+static vp_real grid_diff(int32_t p, int32_t q)
+{
+    return (vp_real)((int64_t)p - q) * (VP_REAL(1.0) / (vp_real)((int32_t)1 << VP_GRID_BITS));
 }
 
 /* The canonical order of generators: by grid point (distinct for active generators). */
@@ -159,31 +165,34 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it)
 }
 
 /* Circumcentre (voronoi mode) or power centre (power mode) of finite triangle ti, computed relative to
- * its vertex of least grid point and in the counter-clockwise order from it, so that it does not
- * depend on how the triangle is stored. False when the centre is not finite (grid points collinear, or
- * a centre beyond vp_real: the edge then runs to infinity, as in dimension 1). */
-static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
-                       vp_vec2_t *out)
+ * its vertex of least weight (then least grid point) and in the counter-clockwise order from it, so
+ * that it does not depend on how the triangle is stored. From the grid values: the differences, the
+ * lifted terms and the determinant each rounded once from their exact values, so that no large
+ * squares cancel (beside a circle of kilometres the centre lies near the small circles, and its offset
+ * from one of them is small: fuzz G5 in float) and the determinant has the predicates' sign (fuzz G8).
+ * False when the centre is not finite (grid points collinear, or a centre beyond vp_real: the edge
+ * then runs to infinity, as in dimension 1). */
+static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out)
 {
     const vp_tri_t *tr = &t->tri[ti];
-    int f = 0;
+    int f = 0, k;
     const vp_gen_t *a, *b, *c;
-    vp_real bx, by, cx, cy, wa, lb, lc, d;
-    if (grid_less(gen, tr->v[1], tr->v[f])) f = 1;
-    if (grid_less(gen, tr->v[2], tr->v[f])) f = 2;
+    vp_real bx, by, cx, cy, lb, lc, d;
+    for (k = 1; k < 3; ++k) {
+        const vp_gen_t *q = &gen[tr->v[k]], *r = &gen[tr->v[f]];
+        if (q->w < r->w || (q->w == r->w && grid_less(gen, tr->v[k], tr->v[f]))) {
+            f = k;
+        }
+    }
     a = &gen[tr->v[f]];
     b = &gen[tr->v[(f + 1) % 3]];
     c = &gen[tr->v[(f + 2) % 3]];
-    bx = b->c.c.x - a->c.c.x;
-    by = b->c.c.y - a->c.c.y;
-    cx = c->c.c.x - a->c.c.x;
-    cy = c->c.c.y - a->c.c.y;
-    wa = gen_weight(rm, a);
-    lb = bx * bx + by * by - (gen_weight(rm, b) - wa);
-    lc = cx * cx + cy * cy - (gen_weight(rm, c) - wa);
-    /* the determinant from its exact value, never from the rounded coordinates: near-collinear
-     * centres (a vertex far away) rounded it to 0 or to the wrong sign in float, which made the edges
-     * lines and put all three in the workspace (fuzz G8: a boundary piece in the wrong cell, uncut) */
+    bx = grid_diff(b->g.x, a->g.x);
+    by = grid_diff(b->g.y, a->g.y);
+    cx = grid_diff(c->g.x, a->g.x);
+    cy = grid_diff(c->g.y, a->g.y);
+    lb = vp_lift_value(b->g, b->w, a->g, a->w); /* |b - a|^2 - (w_b - w_a) */
+    lc = vp_lift_value(c->g, c->w, a->g, a->w);
     d = VP_REAL(2.0) * vp_orient_value(a->g, b->g, c->g);
     if (d == VP_REAL(0.0)) {
         return false;
@@ -650,7 +659,7 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
     vp_idx_t a = grid_less(gen, ve->gb, ve->ga) ? ve->gb : ve->ga;
     vp_idx_t b = a == ve->ga ? ve->gb : ve->ga;
     const vp_gen_t *ga = &gen[a], *gb = &gen[b];
-    vp_real dx = gb->c.c.x - ga->c.c.x, dy = gb->c.c.y - ga->c.c.y;
+    vp_real dx = grid_diff(gb->g.x, ga->g.x), dy = grid_diff(gb->g.y, ga->g.y);
     vp_real d2 = dx * dx + dy * dy;
     vp_real len, s, ux, uy, px, py, tlo, thi;
     int lo_side = -1, hi_side = -1;
@@ -662,9 +671,17 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
         return VP_OK;
     }
     len = VP_SQRT(d2);
-    s = VP_REAL(0.5) + (gen_weight(rm, ga) - gen_weight(rm, gb)) / (VP_REAL(2.0) * d2);
-    px = ga->c.c.x + s * dx;
-    py = ga->c.c.y + s * dy;
+    /* the foot of the bisector on the line of centres, measured from the generator of lesser weight
+     * with its exact lifted term: beside a huge circle it lies near the small one */
+    if (gb->w < ga->w) {
+        s = vp_lift_value(ga->g, ga->w, gb->g, gb->w) / (VP_REAL(2.0) * d2);
+        px = gb->c.c.x - s * dx;
+        py = gb->c.c.y - s * dy;
+    } else {
+        s = vp_lift_value(gb->g, gb->w, ga->g, ga->w) / (VP_REAL(2.0) * d2);
+        px = ga->c.c.x + s * dx;
+        py = ga->c.c.y + s * dy;
+    }
     ux = -dy / len;
     uy = dx / len;
     tlo = lo_inf ? -VP_REAL_INF : (lo_v.x - px) * ux + (lo_v.y - py) * uy;
@@ -763,8 +780,8 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
         left = right;
         right = tmp;
     }
-    linf = vp_tri_ghost(&t->tri[left]) || !tri_centre(rm, t, gen, left, &lv);
-    rinf = vp_tri_ghost(&t->tri[right]) || !tri_centre(rm, t, gen, right, &rv);
+    linf = vp_tri_ghost(&t->tri[left]) || !tri_centre(t, gen, left, &lv);
+    rinf = vp_tri_ghost(&t->tri[right]) || !tri_centre(t, gen, right, &rv);
     if (!linf && !rinf) {
         /* both ends finite: an exactly cocircular pair has one vertex; keep the two vertex points linked
          * when that vertex is free */

@@ -539,11 +539,6 @@ static void regress_power_edge_cut_by_one_circle(void **state)
     int local, map;
     (void)state;
     for (map = 0; map < 2; ++map) {
-#ifdef VP_REAL_FLOAT
-        if (map == 0) {
-            continue; /* float with a 21 km circle beside small ones: G5b, open (docs/model.md) */
-        }
-#endif
         for (local = 0; local < 2; ++local) {
             init(0, 0, 10, 10, 0.25, 0, VP_DIAGRAM_POWER);
             if (map == 0) {
@@ -599,6 +594,43 @@ static void regress_power_centre_rounded_orientation(void **state)
     }
 }
 
+/* Fuzz findings G5 in float and G5b: beside a circle of 1-21 km the power centres and bisectors were
+ * computed from the big circle's centre (the least grid point), as differences of squares of ~15 km
+ * (|b - a|^2 - (w_b - w_a), 2e8 m^2 cancelling to 4e4) rounded in float: vertices metres off, roadmap
+ * edges through the small circles (13 cm with a 1 km circle, 12 m with 21 km; G5b: a path through
+ * circle 8). Both are now taken from the generator of least weight, with the lifted terms rounded once
+ * from their exact values (vp_lift_value). Checked in both number types. */
+static void regress_power_centre_cancelling_squares(void **state)
+{
+    static const double g5b[] = {-29958.0390625, -29999.564453125, 4.179750442504883, 4.196077346801758,
+                                 -17398.216796875, -17397.208984375};
+    static const double big[3][3] = {{-460.0640869140625, -880.40936279296875, 1000},
+                                     {3.7202033996582031, 5.6797370910644531, 0.5},
+                                     {2.5624608993530273, 5.7825531959533691, 0.5}};
+    vp_obstacle_t ob = polygon(14, g5b, 3);
+    vp_err_t err;
+    (void)state;
+    /* G5b's map (tests/fuzz/findings/scenario/G5b_float_chain_collision.json): no path, as in double */
+    init(0, 0, 10, 10, 0.25, 0, VP_DIAGRAM_POWER);
+    add_circle(7, 2.333026885986328, 6.004901885986328, 0.5);
+    add_circle(8, 1.3486520051956177, 5.754901885986328, 0.5);
+    add_circle(9, 0.9114935994148254, 6.497053146362305, 0.5);
+    assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    assert_int_equal(roadmap_edges_clear(), 0);
+    err = plan_checked(v2(0.2822270691394806, 3.3472189903259277), v2(1.294102430343628, 7.254886627197266));
+    assert_true(err == VP_OK || err == VP_ERR_NO_PATH);
+    /* a circle of 1 km reaching into the workspace beside two small ones */
+    init(0, 0, 10, 10, 0.25, 0, VP_DIAGRAM_POWER);
+    add_circle(1, big[0][0], big[0][1], big[0][2]);
+    add_circle(2, big[1][0], big[1][1], big[1][2]);
+    add_circle(3, big[2][0], big[2][1], big[2][2]);
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    assert_int_equal(roadmap_edges_clear(), 0);
+    (void)plan_checked(v2(9, 9), v2(9, 1));
+    (void)plan_checked(v2(3, 9.5), v2(6, 3));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -609,6 +641,7 @@ int main(void)
         cmocka_unit_test(regress_reversed_vertex_edge_no_path),
         cmocka_unit_test(regress_power_edge_cut_by_one_circle),
         cmocka_unit_test(regress_power_centre_rounded_orientation),
+        cmocka_unit_test(regress_power_centre_cancelling_squares),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
