@@ -455,17 +455,17 @@ static vp_real vp_factor_real(vp_factor_t f)
     return neg ? -v : v;
 }
 
-vp_real vp_orient_value(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
+vp_real vp_orient_value(const vp_ipoint_t *a, const vp_ipoint_t *b, const vp_ipoint_t *c)
 {
     vp_factor_t m;
-    vp_minor(&m, &b, &c, &a); /* (b - a) x (c - a) */
+    vp_minor(&m, b, c, a); /* (b - a) x (c - a) */
     return vp_factor_real(m);
 }
 
-vp_real vp_lift_value(vp_ipoint_t p, int64_t wp, vp_ipoint_t d, int64_t wd)
+vp_real vp_lift_value(const vp_ipoint_t *p, const vp_ipoint_t *d, int64_t dw)
 {
     vp_factor_t l;
-    vp_lift(&l, &p, wp, &d, wd);
+    vp_lift(&l, p, dw, d, 0);
     return vp_factor_real(l);
 }
 

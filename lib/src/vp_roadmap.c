@@ -56,7 +56,6 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it);
 static vp_real gen_weight(const vp_roadmap_t *rm, const vp_gen_t *g);
 static bool grid_less(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b);
 static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out);
-static vp_real grid_diff(int32_t p, int32_t q);
 static int tri_conflict(const vp_triangulation_t *t, vp_idx_t ti, vp_idx_t v);
 static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt);
 static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
@@ -102,12 +101,6 @@ static void set_discs(const vp_roadmap_t *rm, vp_discs_t *ds, vp_idx_t a, vp_idx
 static vp_real gen_weight(const vp_roadmap_t *rm, const vp_gen_t *g)
 {
     return rm->weighted ? g->c.r * g->c.r : VP_REAL(0.0);
-}
-
-/* p - q of two grid values, in metres: exact, then rounded once */
-static vp_real grid_diff(int32_t p, int32_t q)
-{
-    return (vp_real)((int64_t)p - q) * (VP_REAL(1.0) / (vp_real)((int32_t)1 << VP_GRID_BITS));
 }
 
 /* The canonical order of generators: by grid point (distinct for active generators). */
@@ -166,10 +159,10 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it)
 
 /* Circumcentre (voronoi mode) or power centre (power mode) of finite triangle ti, computed relative to
  * its vertex of least weight (then least grid point) and in the counter-clockwise order from it, so
- * that it does not depend on how the triangle is stored. From the grid values: the differences, the
- * lifted terms and the determinant each rounded once from their exact values, so that no large
- * squares cancel (beside a circle of kilometres the centre lies near the small circles, and its offset
- * from one of them is small: fuzz G5 in float) and the determinant has the predicates' sign (fuzz G8).
+ * that it does not depend on how the triangle is stored. The lifted terms and the determinant are
+ * the predicates' exact values rounded (vp_lift_value, vp_orient_value), so that no large squares
+ * cancel (beside a circle of kilometres the centre lies near the small circles, and its offset from
+ * one of them is small: fuzz G5 in float) and the determinant has the predicates' sign (fuzz G8).
  * False when the centre is not finite (grid points collinear, or a centre beyond vp_real: the edge
  * then runs to infinity, as in dimension 1). */
 static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out)
@@ -187,13 +180,13 @@ static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_
     a = &gen[tr->v[f]];
     b = &gen[tr->v[(f + 1) % 3]];
     c = &gen[tr->v[(f + 2) % 3]];
-    bx = grid_diff(b->g.x, a->g.x);
-    by = grid_diff(b->g.y, a->g.y);
-    cx = grid_diff(c->g.x, a->g.x);
-    cy = grid_diff(c->g.y, a->g.y);
-    lb = vp_lift_value(b->g, b->w, a->g, a->w); /* |b - a|^2 - (w_b - w_a) */
-    lc = vp_lift_value(c->g, c->w, a->g, a->w);
-    d = VP_REAL(2.0) * vp_orient_value(a->g, b->g, c->g);
+    bx = b->c.c.x - a->c.c.x;
+    by = b->c.c.y - a->c.c.y;
+    cx = c->c.c.x - a->c.c.x;
+    cy = c->c.c.y - a->c.c.y;
+    lb = vp_lift_value(&b->g, &a->g, b->w - a->w); /* |b - a|^2 - (w_b - w_a) */
+    lc = vp_lift_value(&c->g, &a->g, c->w - a->w);
+    d = VP_REAL(2.0) * vp_orient_value(&a->g, &b->g, &c->g);
     if (d == VP_REAL(0.0)) {
         return false;
     }
@@ -659,9 +652,13 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
     vp_idx_t a = grid_less(gen, ve->gb, ve->ga) ? ve->gb : ve->ga;
     vp_idx_t b = a == ve->ga ? ve->gb : ve->ga;
     const vp_gen_t *ga = &gen[a], *gb = &gen[b];
-    vp_real dx = grid_diff(gb->g.x, ga->g.x), dy = grid_diff(gb->g.y, ga->g.y);
+    /* the foot of the bisector on the line of centres is measured from the generator of lesser weight
+     * (gl) with the exact lifted term: beside a huge circle it lies near the small one */
+    const vp_gen_t *gl = gb->w < ga->w ? gb : ga, *gh = gl == ga ? gb : ga;
+    vp_real s = vp_lift_value(&gh->g, &gl->g, gh->w - gl->w);
+    vp_real dx = gb->c.c.x - ga->c.c.x, dy = gb->c.c.y - ga->c.c.y;
     vp_real d2 = dx * dx + dy * dy;
-    vp_real len, s, ux, uy, px, py, tlo, thi;
+    vp_real len, ux, uy, px, py, tlo, thi;
     int lo_side = -1, hi_side = -1;
     int axis;
     vp_end_t e0, e1;
@@ -671,17 +668,12 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
         return VP_OK;
     }
     len = VP_SQRT(d2);
-    /* the foot of the bisector on the line of centres, measured from the generator of lesser weight
-     * with its exact lifted term: beside a huge circle it lies near the small one */
-    if (gb->w < ga->w) {
-        s = vp_lift_value(ga->g, ga->w, gb->g, gb->w) / (VP_REAL(2.0) * d2);
-        px = gb->c.c.x - s * dx;
-        py = gb->c.c.y - s * dy;
-    } else {
-        s = vp_lift_value(gb->g, gb->w, ga->g, ga->w) / (VP_REAL(2.0) * d2);
-        px = ga->c.c.x + s * dx;
-        py = ga->c.c.y + s * dy;
+    s /= VP_REAL(2.0) * d2;
+    if (gl != ga) {
+        s = -s; /* from b towards a */
     }
+    px = gl->c.c.x + s * dx;
+    py = gl->c.c.y + s * dy;
     ux = -dy / len;
     uy = dx / len;
     tlo = lo_inf ? -VP_REAL_INF : (lo_v.x - px) * ux + (lo_v.y - py) * uy;
