@@ -55,7 +55,9 @@ static void disc_iter_start(vp_disc_iter_t *it, const vp_roadmap_t *rm, const vp
 static vp_idx_t disc_iter_next(vp_disc_iter_t *it);
 static vp_real gen_weight(const vp_roadmap_t *rm, const vp_gen_t *g);
 static bool grid_less(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b);
-static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out);
+static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
+                       vp_vec2_t *out);
+static vp_real lift_of(const vp_roadmap_t *rm, const vp_gen_t *p, const vp_gen_t *d, vp_real sq);
 static int tri_conflict(const vp_triangulation_t *t, vp_idx_t ti, vp_idx_t v);
 static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt);
 static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
@@ -157,20 +159,34 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it)
     return VP_NONE;
 }
 
+/* The lifted term |p - d|^2 - (w_p - w_d), sq = |p - d|^2 as computed: in vp_real when at most two
+ * bits cancel (error <= ~12 ulps of the result), else the predicates' exact value rounded
+ * (vp_lift_value): beside a circle of kilometres squares of ~15 km cancel to a few metres squared. */
+static vp_real lift_of(const vp_roadmap_t *rm, const vp_gen_t *p, const vp_gen_t *d, vp_real sq)
+{
+    vp_real dw = gen_weight(rm, p) - gen_weight(rm, d), v = sq - dw;
+    if (VP_REAL(4.0) * VP_FABS(v) >= sq + VP_FABS(dw)) {
+        return v;
+    }
+    return vp_lift_value(&p->g, &d->g, p->w - d->w);
+}
+
 /* Circumcentre (voronoi mode) or power centre (power mode) of finite triangle ti, computed relative to
  * its vertex of least weight (then least grid point) and in the counter-clockwise order from it, so
- * that it does not depend on how the triangle is stored. The lifted terms and the determinant are
- * the predicates' exact values rounded (vp_lift_value, vp_orient_value), so that no large squares
- * cancel (beside a circle of kilometres the centre lies near the small circles, and its offset from
- * one of them is small: fuzz G5 in float) and the determinant has the predicates' sign (fuzz G8).
+ * that it does not depend on how the triangle is stored. The lifted terms (lift_of) and the
+ * determinant do not cancel: beside a circle of kilometres the centre lies near the small circles,
+ * and its offset from one of them is small (fuzz G5 in float); a determinant where more than two bits
+ * cancel is the exact orientation rounded (vp_orient_value), so that it has the predicates' sign
+ * (fuzz G8: 0 in float for near-collinear centres, the vertex taken as at infinity).
  * False when the centre is not finite (grid points collinear, or a centre beyond vp_real: the edge
  * then runs to infinity, as in dimension 1). */
-static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out)
+static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
+                       vp_vec2_t *out)
 {
     const vp_tri_t *tr = &t->tri[ti];
     int f = 0, k;
     const vp_gen_t *a, *b, *c;
-    vp_real bx, by, cx, cy, lb, lc, d;
+    vp_real bx, by, cx, cy, lb, lc, p1, p2, d;
     for (k = 1; k < 3; ++k) {
         const vp_gen_t *q = &gen[tr->v[k]], *r = &gen[tr->v[f]];
         if (q->w < r->w || (q->w == r->w && grid_less(gen, tr->v[k], tr->v[f]))) {
@@ -184,9 +200,15 @@ static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_
     by = b->c.c.y - a->c.c.y;
     cx = c->c.c.x - a->c.c.x;
     cy = c->c.c.y - a->c.c.y;
-    lb = vp_lift_value(&b->g, &a->g, b->w - a->w); /* |b - a|^2 - (w_b - w_a) */
-    lc = vp_lift_value(&c->g, &a->g, c->w - a->w);
-    d = VP_REAL(2.0) * vp_orient_value(&a->g, &b->g, &c->g);
+    lb = lift_of(rm, b, a, bx * bx + by * by);
+    lc = lift_of(rm, c, a, cx * cx + cy * cy);
+    p1 = bx * cy;
+    p2 = by * cx;
+    d = p1 - p2;
+    if (!(VP_REAL(4.0) * VP_FABS(d) >= VP_FABS(p1) + VP_FABS(p2))) {
+        d = vp_orient_value(&a->g, &b->g, &c->g);
+    }
+    d *= VP_REAL(2.0);
     if (d == VP_REAL(0.0)) {
         return false;
     }
@@ -655,9 +677,9 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
     /* the foot of the bisector on the line of centres is measured from the generator of lesser weight
      * (gl) with the exact lifted term: beside a huge circle it lies near the small one */
     const vp_gen_t *gl = gb->w < ga->w ? gb : ga, *gh = gl == ga ? gb : ga;
-    vp_real s = vp_lift_value(&gh->g, &gl->g, gh->w - gl->w);
     vp_real dx = gb->c.c.x - ga->c.c.x, dy = gb->c.c.y - ga->c.c.y;
     vp_real d2 = dx * dx + dy * dy;
+    vp_real s = lift_of(rm, gh, gl, d2);
     vp_real len, ux, uy, px, py, tlo, thi;
     int lo_side = -1, hi_side = -1;
     int axis;
@@ -772,8 +794,8 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
         left = right;
         right = tmp;
     }
-    linf = vp_tri_ghost(&t->tri[left]) || !tri_centre(t, gen, left, &lv);
-    rinf = vp_tri_ghost(&t->tri[right]) || !tri_centre(t, gen, right, &rv);
+    linf = vp_tri_ghost(&t->tri[left]) || !tri_centre(rm, t, gen, left, &lv);
+    rinf = vp_tri_ghost(&t->tri[right]) || !tri_centre(rm, t, gen, right, &rv);
     if (!linf && !rinf) {
         /* both ends finite: an exactly cocircular pair has one vertex; keep the two vertex points linked
          * when that vertex is free */
