@@ -462,13 +462,6 @@ vp_real vp_orient_value(const vp_ipoint_t *a, const vp_ipoint_t *b, const vp_ipo
     return vp_factor_real(m);
 }
 
-vp_real vp_lift_value(const vp_ipoint_t *p, const vp_ipoint_t *d, int64_t dw)
-{
-    vp_factor_t l;
-    vp_lift(&l, p, dw, d, 0);
-    return vp_factor_real(l);
-}
-
 int vp_dot_sign(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
 {
     /* (bx-ax)(cx-ax) + (by-ay)(cy-ay) = (bx-ax)(cx-ax) - (ay-by)(cy-ay) */

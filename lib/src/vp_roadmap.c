@@ -57,7 +57,6 @@ static vp_real gen_weight(const vp_roadmap_t *rm, const vp_gen_t *g);
 static bool grid_less(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b);
 static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
                        vp_vec2_t *out);
-static vp_real lift_of(const vp_roadmap_t *rm, const vp_gen_t *p, const vp_gen_t *d, vp_real sq);
 static int tri_conflict(const vp_triangulation_t *t, vp_idx_t ti, vp_idx_t v);
 static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt);
 static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
@@ -159,25 +158,15 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it)
     return VP_NONE;
 }
 
-/* The lifted term |p - d|^2 - (w_p - w_d), sq = |p - d|^2 as computed: in vp_real when at most two
- * bits cancel (error <= ~12 ulps of the result), else the predicates' exact value rounded
- * (vp_lift_value): beside a circle of kilometres squares of ~15 km cancel to a few metres squared. */
-static vp_real lift_of(const vp_roadmap_t *rm, const vp_gen_t *p, const vp_gen_t *d, vp_real sq)
-{
-    vp_real dw = gen_weight(rm, p) - gen_weight(rm, d), v = sq - dw;
-    if (VP_REAL(4.0) * VP_FABS(v) >= sq + VP_FABS(dw)) {
-        return v;
-    }
-    return vp_lift_value(&p->g, &d->g, p->w - d->w);
-}
-
 /* Circumcentre (voronoi mode) or power centre (power mode) of finite triangle ti, computed relative to
  * its vertex of least weight (then least grid point) and in the counter-clockwise order from it, so
- * that it does not depend on how the triangle is stored. The lifted terms (lift_of) and the
- * determinant do not cancel: beside a circle of kilometres the centre lies near the small circles,
- * and its offset from one of them is small (fuzz G5 in float); a determinant where more than two bits
- * cancel is the exact orientation rounded (vp_orient_value), so that it has the predicates' sign
- * (fuzz G8: 0 in float for near-collinear centres, the vertex taken as at infinity).
+ * that it does not depend on how the triangle is stored. Beside a circle of kilometres the centre
+ * lies near the small circles: measured from the big one, both equations lost all precision to
+ * squares of ~15 km and the vertex was metres off in float (fuzz G5, G5b); from a small one only the
+ * equation of the big one does, which moves the vertex along the small ones' bisector. A determinant
+ * where more than two bits cancel is the exact orientation rounded (vp_orient_value), so that it has
+ * the predicates' sign (fuzz G8: 0 in float for near-collinear centres, the vertex taken as at
+ * infinity).
  * False when the centre is not finite (grid points collinear, or a centre beyond vp_real: the edge
  * then runs to infinity, as in dimension 1). */
 static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
@@ -186,7 +175,7 @@ static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, cons
     const vp_tri_t *tr = &t->tri[ti];
     int f = 0, k;
     const vp_gen_t *a, *b, *c;
-    vp_real bx, by, cx, cy, lb, lc, p1, p2, d;
+    vp_real bx, by, cx, cy, wa, lb, lc, p1, p2, d;
     for (k = 1; k < 3; ++k) {
         const vp_gen_t *q = &gen[tr->v[k]], *r = &gen[tr->v[f]];
         if (q->w < r->w || (q->w == r->w && grid_less(gen, tr->v[k], tr->v[f]))) {
@@ -200,8 +189,9 @@ static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, cons
     by = b->c.c.y - a->c.c.y;
     cx = c->c.c.x - a->c.c.x;
     cy = c->c.c.y - a->c.c.y;
-    lb = lift_of(rm, b, a, bx * bx + by * by);
-    lc = lift_of(rm, c, a, cx * cx + cy * cy);
+    wa = gen_weight(rm, a);
+    lb = bx * bx + by * by - (gen_weight(rm, b) - wa);
+    lc = cx * cx + cy * cy - (gen_weight(rm, c) - wa);
     p1 = bx * cy;
     p2 = by * cx;
     d = p1 - p2;
@@ -674,13 +664,9 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
     vp_idx_t a = grid_less(gen, ve->gb, ve->ga) ? ve->gb : ve->ga;
     vp_idx_t b = a == ve->ga ? ve->gb : ve->ga;
     const vp_gen_t *ga = &gen[a], *gb = &gen[b];
-    /* the foot of the bisector on the line of centres is measured from the generator of lesser weight
-     * (gl) with the exact lifted term: beside a huge circle it lies near the small one */
-    const vp_gen_t *gl = gb->w < ga->w ? gb : ga, *gh = gl == ga ? gb : ga;
     vp_real dx = gb->c.c.x - ga->c.c.x, dy = gb->c.c.y - ga->c.c.y;
     vp_real d2 = dx * dx + dy * dy;
-    vp_real s = lift_of(rm, gh, gl, d2);
-    vp_real len, ux, uy, px, py, tlo, thi;
+    vp_real len, s, ux, uy, px, py, tlo, thi;
     int lo_side = -1, hi_side = -1;
     int axis;
     vp_end_t e0, e1;
@@ -690,12 +676,9 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
         return VP_OK;
     }
     len = VP_SQRT(d2);
-    s /= VP_REAL(2.0) * d2;
-    if (gl != ga) {
-        s = -s; /* from b towards a */
-    }
-    px = gl->c.c.x + s * dx;
-    py = gl->c.c.y + s * dy;
+    s = VP_REAL(0.5) + (gen_weight(rm, ga) - gen_weight(rm, gb)) / (VP_REAL(2.0) * d2);
+    px = ga->c.c.x + s * dx;
+    py = ga->c.c.y + s * dy;
     ux = -dy / len;
     uy = dx / len;
     tlo = lo_inf ? -VP_REAL_INF : (lo_v.x - px) * ux + (lo_v.y - py) * uy;

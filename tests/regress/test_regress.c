@@ -594,12 +594,12 @@ static void regress_power_centre_rounded_orientation(void **state)
     }
 }
 
-/* Fuzz findings G5 in float and G5b: beside a circle of 1-21 km the power centres and bisectors were
- * computed from the big circle's centre (the least grid point), as differences of squares of ~15 km
- * (|b - a|^2 - (w_b - w_a), 2e8 m^2 cancelling to 4e4) rounded in float: vertices metres off, roadmap
- * edges through the small circles (13 cm with a 1 km circle, 12 m with 21 km; G5b: a path through
- * circle 8). Both are now taken from the generator of least weight, with the lifted terms rounded once
- * from their exact values (vp_lift_value). Checked in both number types. */
+/* Fuzz findings G5 in float and G5b: beside a circle of 1-21 km the power centres were computed from
+ * the big circle's centre (the least grid point), where both equations are differences of squares of
+ * ~15 km (|b - a|^2 - (w_b - w_a), 2e8 m^2 cancelling to 4e4) rounded in float: vertices metres off,
+ * roadmap edges through the small circles (13 cm with a 1 km circle, 12 m with 21 km; G5b: a path
+ * through circle 8). They are now computed from the generator of least weight. Checked in both number
+ * types. */
 static void regress_power_centre_cancelling_squares(void **state)
 {
     static const double g5b[] = {-29958.0390625, -29999.564453125, 4.179750442504883, 4.196077346801758,

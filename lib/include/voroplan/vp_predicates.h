@@ -40,11 +40,6 @@ int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);
  * constructions that divide by it (a power centre), so that they agree with the predicates. */
 vp_real vp_orient_value(const vp_ipoint_t *a, const vp_ipoint_t *b, const vp_ipoint_t *c);
 
-/* The lifted term |p - d|^2 - dw in square metres (dw = wp - wd, a difference of two weights), rounded
- * to vp_real from its exact value (the power test's): a power centre's or bisector's offset from d
- * without the cancellation of two large squares (a circle of kilometres beside small ones). */
-vp_real vp_lift_value(const vp_ipoint_t *p, const vp_ipoint_t *d, int64_t dw);
-
 /* Sign of the dot product (b - a) . (c - a). */
 int vp_dot_sign(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);
 

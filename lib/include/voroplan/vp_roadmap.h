@@ -34,9 +34,8 @@ enum {
 
 /* A generator as the roadmap sees it: an inflated circle and its grid image, the same values (the
  * planner makes them so): c.c is g in metres (rounded to vp_real) and, in power mode, c.r^2 is w in
- * square metres. The constructions use c, except the lifted terms and determinants of power centres
- * and bisectors, which are the predicates' exact values of g and w rounded (vp_lift_value,
- * vp_orient_value). */
+ * square metres. The constructions use c (a power centre's determinant, where it cancels, the exact
+ * orientation of g: vp_orient_value). */
 typedef struct {
     vp_circle_t c;     /* inflated circle (metres) */
     vp_ipoint_t g;     /* centre on the predicate grid */
