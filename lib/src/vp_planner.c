@@ -1148,7 +1148,7 @@ vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
             if (vp_planner_build(p) != VP_OK) {
                 return VP_ERR_INTERNAL;
             }
-            return err == VP_ERR_CAPACITY ? VP_ERR_CAPACITY : VP_ERR_INTERNAL;
+            return (err == VP_ERR_CAPACITY || err == VP_ERR_RANGE) ? err : VP_ERR_INTERNAL;
         }
         return VP_OK;
     }
@@ -1219,7 +1219,7 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id)
             if (vp_planner_add_obstacle(p, &keep) != VP_OK || vp_planner_build(p) != VP_OK) {
                 return VP_ERR_INTERNAL;
             }
-            return err == VP_ERR_CAPACITY ? VP_ERR_CAPACITY : VP_ERR_INTERNAL;
+            return (err == VP_ERR_CAPACITY || err == VP_ERR_RANGE) ? err : VP_ERR_INTERNAL;
         }
         return VP_OK;
     }

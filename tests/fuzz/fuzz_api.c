@@ -42,7 +42,7 @@
 /* Known, open findings (FINDINGS.md) that a long run may suppress so that it keeps finding others: only
  * those named in the environment variable FZ_SUPPRESS (e.g. "G1,G4"; `tools/fuzz --long --suppress
  * G1,G4` sets it; --ci never does). A temporary list: remove an entry when its fix is merged.
- *   G1  voronoi mode: adding an obstacle to a built map returns VP_ERR_INTERNAL
+ *   G1  voronoi mode: adding an obstacle to a built map returns VP_ERR_INTERNAL (fixed: VP_ERR_RANGE now)
  *   G4  voronoi mode: build returns VP_ERR_RANGE (a merged circle beyond VP_COORD_MAX)
  * (FZ_KNOWN_RANGE_SUM, F6, was removed when h-safety 2dbe369 fixed it.) */
 static int suppressed(const char *id)

@@ -929,6 +929,37 @@ static void regress_join_tie_by_slot(void **state)
     }
 }
 
+/* regress_voronoi_add_merge_out_of_range (fuzz G1): in voronoi mode a new circle that merges with a
+ * known one into a circle beyond VP_COORD_MAX (here of ~33 km) was refused as VP_ERR_INTERNAL, as if
+ * the library were broken. It is VP_ERR_RANGE, as a full build of the same map says (docs/model.md),
+ * and the map stays as it was. */
+static void regress_voronoi_add_merge_out_of_range(void **state)
+{
+    vp_planner_cfg_t cfg;
+    vp_obstacle_t a = circle_ob(1, -30000, 30000, 14249.943778667886);
+    vp_obstacle_t b = circle_ob(2, -16501.258869306475, 0, 18647.107945056774);
+    vp_vec2_t s = v2(-1664, -1248), g = v2(-1664, -20000);
+    vp_plan_opts_t opts;
+    vp_err_t before;
+    (void)state;
+    cfg_make(&cfg, -30000, -30000, 30000, 30000, 0.25, 1e-6, VP_DIAGRAM_VORONOI);
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &a), VP_OK);
+    assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+    vp_plan_opts_default(&opts);
+    before = vp_planner_plan(&g_planner, s, g, &opts, &g_path);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &b), VP_ERR_RANGE);
+    assert_int_equal(g_planner.n_obst, 1);
+    assert_true(g_planner.built);
+    assert_int_equal(vp_planner_find_obstacle(&g_planner, 2), VP_NONE);
+    assert_int_equal(vp_planner_plan(&g_planner, s, g, &opts, &g_path), before);
+    /* the same map built whole: the same answer */
+    assert_int_equal(vp_planner_init(&g_rebuilt, &cfg), VP_OK);
+    assert_int_equal(vp_planner_add_obstacle(&g_rebuilt, &a), VP_OK);
+    assert_int_equal(vp_planner_add_obstacle(&g_rebuilt, &b), VP_OK);
+    assert_int_equal(vp_planner_build(&g_rebuilt), VP_ERR_RANGE);
+}
+
 /* Running out of room in the middle of an update leaves the map as it was. */
 static void test_update_capacity_keeps_map(void **state)
 {
@@ -1078,6 +1109,7 @@ int main(void)
         cmocka_unit_test(test_update_capacity_keeps_map),
         cmocka_unit_test(test_update_capacity_midway),
         cmocka_unit_test(regress_join_tie_by_slot),
+        cmocka_unit_test(regress_voronoi_add_merge_out_of_range),
     };
     vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);

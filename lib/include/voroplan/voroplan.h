@@ -149,7 +149,8 @@ void vp_plan_opts_default(vp_plan_opts_t *opts);
  * VP_ERR_RANGE (beyond VP_COORD_MAX). On error the planner is left empty but usable after a new init. */
 vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg) VP_CHECK_RESULT;
 
-/* Add an obstacle (copied). Returns VP_OK, VP_ERR_INVALID / VP_ERR_RANGE (see vp_obstacle_check),
+/* Add an obstacle (copied). Returns VP_OK, VP_ERR_INVALID / VP_ERR_RANGE (see vp_obstacle_check;
+ * voronoi mode, built map: also a merged circle beyond VP_COORD_MAX, as vp_planner_build would say),
  * VP_ERR_DUPLICATE (id in use), VP_ERR_CAPACITY (VP_MAX_OBSTACLES, or the map has no room for the
  * change). On error nothing changes (the map is the same as before, its points and edges perhaps in
  * other slots).
@@ -166,7 +167,8 @@ vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob) VP_CH
 /* Remove the obstacle with this id (a retracted detection), updating a built map as add does
  * (power mode: the generator leaves the triangulation, hidden circles it covered come back, the region
  * of its cell is re-made). Returns VP_OK, VP_ERR_NOT_FOUND, VP_ERR_CAPACITY (the map had no room for
- * the change: nothing changed). */
+ * the change: nothing changed), VP_ERR_RANGE (voronoi mode: a merged circle beyond VP_COORD_MAX;
+ * nothing changed). */
 vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id) VP_CHECK_RESULT;
 
 /* Build circles, diagram and roadmap from the obstacles added so far. Returns VP_OK, VP_ERR_CAPACITY
