@@ -14,11 +14,13 @@
  * that never come closer to a shape q is within the margin of (outward normals at the shapes' nearest
  * points; q beyond every margin: the nearest shape's), and such a segment must lie in that cone (its
  * edges within tol) and pass the caller's rule (it never comes closer to a shape than its ends are, up
- * to the planner's tolerance, unless it stays out of the shape's margin: gen_rule in vp_planner.c). The path may bend where a ray along an edge of that cone leaves the
- * last of those discs (an "exit" point on that disc; "entry" points for the goal, read backwards).
+ * to the planner's tolerance, unless it stays out of the shape's margin: gen_rule in vp_planner.c). The path may bend where
+ * the segment leaves the last of those discs (an "exit" point on that disc; "entry" points for the goal, read backwards)
+ * when it cannot turn further: along an edge of that cone, or along a tangent to another disc whose
+ * tangent point lies inside those discs (it grazes that disc, and goes on to where it leaves them).
  * What is optimal, then: the search is exact over its graph, and the graph holds every taut path whose
  * part inside the start's (goal's) discs is one straight segment that goes straight to a tangent point
- * or the other end or bends only where a cone edge leaves the discs. With the disc as its own shape
+ * or the other end or bends only where a cone edge or such a tangent leaves the discs. With the disc as its own shape
  * that is every taut path of the model. With true shapes it is every taut path of the model "cone and
  * rule", but not of the planner's rule alone: that rule also allows segments outside the cone (from a
  * point beyond a shape's margin, whose cone is the nearest shape's, narrower than the rule; segments
@@ -515,7 +517,7 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
                 }
                 c->from = c->arr;
                 c->seg = false;
-                c->kdst += 8u;
+                c->kdst += VP_PATH_TARGETS;
             }
         }
     } else {
@@ -528,7 +530,7 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
         c->orient = 0;
         c->kind = PN_EXIT;
         c->ksrc = pcode;
-        c->kdst = 2u * (uint32_t)ws->n_disc + 16u + e;
+        c->kdst = 2u * (uint32_t)ws->n_disc + 2u * VP_PATH_TARGETS + e;
         c->cost = dist(nd->pt, c->arr);
     }
     if (o != 0) {
@@ -688,11 +690,15 @@ static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec
     return 1;
 }
 
-/* q inside discs: the rays along the edges of the cone of directions v with v . u >= 0 for every
- * direction u that bounds the cone of a disc holding q (away_dirs: a direction perpendicular to one u
- * that keeps v . u' >= 0 for the others), and where each leaves the last of those discs. Two in exact
- * arithmetic when the cone is a proper cone (its two edges); rounding can accept a few more candidate
- * edges, kept too: at most VP_PATH_MARGIN points, written to pt / pd. O(discs^2 x VP_PATH_AWAY^2). */
+/* q inside discs: where the first segment from q may end and the path bend — on the last of q's discs
+ * that the segment leaves, for each direction the segment cannot turn past: an edge of the cone of
+ * directions v with v . u >= 0 for every direction u that bounds the cone of a disc holding q (away_dirs:
+ * a direction perpendicular to one u that keeps v . u' >= 0 for the others), or a tangent from q to
+ * another disc whose tangent point lies inside q's discs (the segment grazes that disc there and cannot
+ * end inside: it goes on to where it leaves them; without these points the path would jump to another
+ * route where a tangent point crosses a disc's boundary). Two cone edges in exact arithmetic when the
+ * cone is a proper cone, rounding can accept a few more, kept too; at most VP_PATH_MARGIN points,
+ * written to pt / pd. O(discs^2 x VP_PATH_AWAY^2). */
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd)
 {
     uint8_t n = 0;
@@ -701,18 +707,32 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
     int s;
     for (k = 0; k < ws->n_disc; ++k) {
         const vp_circle_t ck = ws->disc[k];
-        uint8_t nk, a;
-        if (!(dist(q, ck.c) < ck.r - ws->tol)) {
-            continue;
+        vp_real dk = dist(q, ck.c);
+        uint8_t nk = 1, a;
+        if (dk < ck.r - ws->tol) {
+            nk = away_dirs(ws, k, q, uk);
+        } else if (!(dk > ck.r)) {
+            continue; /* q on disc k's circle: no tangent */
         }
-        nk = away_dirs(ws, k, q, uk);
         for (a = 0; a < nk; ++a) {
             for (s = -1; s <= 1; s += 2) {
-                vp_real rx = -(vp_real)s * uk[a].y, ry = (vp_real)s * uk[a].x, tbest = -VP_REAL(1.0);
+                vp_real rx, ry, tbest = -VP_REAL(1.0), tmin = VP_REAL(0.0);
                 vp_idx_t jb = VP_NONE;
                 bool ok = true, dup = false;
                 uint8_t e, ni, b;
                 vp_vec2_t x;
+                if (dk < ck.r - ws->tol) {
+                    rx = -(vp_real)s * uk[a].y; /* an edge of disc k's cone */
+                    ry = (vp_real)s * uk[a].x;
+                } else {
+                    vp_circle_t cq;
+                    cq.c = q;
+                    cq.r = VP_REAL(0.0);
+                    (void)tangent(cq, 0, ck, s, &x, &x); /* exists: q is outside disc k */
+                    tmin = dist(q, x);
+                    rx = (x.x - q.x) / tmin;
+                    ry = (x.y - q.y) / tmin;
+                }
                 for (i = 0; i < ws->n_disc && ok; ++i) {
                     const vp_circle_t ci = ws->disc[i];
                     vp_real vx = q.x - ci.c.x, vy = q.y - ci.c.y, vl = VP_SQRT(vx * vx + vy * vy);
@@ -731,8 +751,8 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
                         }
                     }
                 }
-                if (!ok || jb == VP_NONE) {
-                    continue;
+                if (!ok || jb == VP_NONE || !(tbest > tmin)) {
+                    continue; /* a tangent point outside q's discs: the tangent itself is a candidate */
                 }
                 x.x = q.x + tbest * rx;
                 x.y = q.y + tbest * ry;

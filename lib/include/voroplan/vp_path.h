@@ -14,7 +14,8 @@
  * straight towards) its centre; with vp_path_set_margin the caller's rule for the true shapes the disc
  * stands for (never closer to a shape than the segment's ends, the cone of allowed directions given by
  * the shapes' outward normals) — and end (start) outside it; where a ray from the start along an edge
- * of that cone leaves the last of the start's discs, the path may bend (and the same for the goal).
+ * of that cone, or along a tangent to another disc whose tangent point lies inside the start's discs,
+ * leaves the last of them, the path may bend (and the same for the goal).
  *
  * Memory: all in vp_path_ws_t (caller-owned, see vp_config.h: VP_MAX_PATH_NODES, VP_MAX_PATH_BLOCKS).
  * No heap, no recursion, every loop bounded by a capacity.
@@ -31,7 +32,8 @@ extern "C" {
 /* Discs one search can hold: power mode uses the generators, voronoi mode also each obstacle's own. */
 #define VP_PATH_MAX_DISCS (VP_MAX_GENERATORS + VP_MAX_OBSTACLES)
 /* Exit points of the start's margin, entry points of the goal's (the edges of the cone of allowed
- * directions: 2, and a few more that rounding cannot tell apart). */
+ * directions: 2, and a few more that rounding cannot tell apart; tangents that graze another disc inside
+ * the margin: 0-2 in the unit tests' maps; points beyond the capacity are left out). */
 #define VP_PATH_MARGIN 4u
 #define VP_PATH_TARGETS (1u + VP_PATH_MARGIN)
 /* Directions one disc's margin rule may give at a point (vp_path_away_fn). */
