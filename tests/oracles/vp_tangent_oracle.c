@@ -162,31 +162,58 @@ static void point_tangents(ograph_t *g, const orc_disc_t *d, int n, const orc_bo
     }
 }
 
-/* Where rays from q along the boundary of the allowed cone leave q's discs: nodes (exit points). */
+/* The ray from q in unit direction (rx, ry): allowed by every disc q is inside of (never closer to its
+ * centre), and where it leaves the last of them (*t along the ray, *j that disc). 0 when not allowed. */
+static int ray_exit(const orc_disc_t *d, int n, const orc_box_t *box, double qx, double qy, double rx, double ry,
+                    double *t, int *j)
+{
+    int i;
+    *t = -1.0;
+    *j = -1;
+    for (i = 0; i < n; ++i) {
+        double vx = qx - d[i].x, vy = qy - d[i].y, vl = hypot(vx, vy);
+        if (vl < d[i].r - box->tol) {
+            double b = rx * vx + ry * vy, c = vl * vl - d[i].r * d[i].r, ti;
+            if (b < -1e-12 * vl) return 0; /* this direction moves closer to disc i */
+            ti = -b + sqrt(b * b - c);
+            if (ti > *t) {
+                *t = ti;
+                *j = i;
+            }
+        }
+    }
+    return *j >= 0;
+}
+
+/* Where the first segment from q (inside discs) may end and the path bend: on the last of q's discs
+ * that the segment leaves, for the directions the segment cannot turn past — the edges of the allowed
+ * cone (perpendicular to q - centre of a disc q is in), and the tangents from q to another disc whose
+ * tangent point lies inside q's discs (the segment grazes that disc, and cannot end there: it goes on
+ * to where it leaves them). Nodes (exit points), with an edge from q. */
 static void exit_points(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t *box, int q, int *out, int *n_out)
 {
     double qx = g->node[q].x, qy = g->node[q].y;
-    int i, k, s;
+    int k, s, e;
     *n_out = 0;
     for (k = 0; k < n; ++k) {
         double ux = qx - d[k].x, uy = qy - d[k].y, ul = hypot(ux, uy);
-        if (!(ul < d[k].r - box->tol) || ul == 0.0) continue;
+        int inside = ul < d[k].r - box->tol;
+        if (inside && ul == 0.0) continue;
+        if (!inside && !(ul > d[k].r)) continue;
         for (s = -1; s <= 1; s += 2) {
-            double rx = -s * uy / ul, ry = s * ux / ul, tbest = -1.0;
-            int ok = 1, jbest = -1, dup = 0, e;
-            for (i = 0; i < n && ok; ++i) {
-                double vx = qx - d[i].x, vy = qy - d[i].y, vl = hypot(vx, vy);
-                if (vl < d[i].r - box->tol) {
-                    double b = rx * vx + ry * vy, c = vl * vl - d[i].r * d[i].r, t;
-                    if (b < -1e-12 * vl) ok = 0; /* this direction moves closer to disc i */
-                    t = -b + sqrt(b * b - c);
-                    if (t > tbest) {
-                        tbest = t;
-                        jbest = i;
-                    }
-                }
+            double rx, ry, tbest, tmin = 0.0;
+            int jbest, dup = 0;
+            if (inside) {
+                rx = -s * uy / ul; /* an edge of the cone of disc k */
+                ry = s * ux / ul;
+            } else {
+                /* the tangent from q to disc k: it counts only when its point is inside q's discs */
+                double a = atan2(-uy, -ux) + s * asin(d[k].r / ul), tl = sqrt(ul * ul - d[k].r * d[k].r);
+                rx = cos(a);
+                ry = sin(a);
+                tmin = tl;
             }
-            if (!ok || jbest < 0) continue;
+            if (!ray_exit(d, n, box, qx, qy, rx, ry, &tbest, &jbest) || !(tbest > tmin)) continue;
             {
                 double ex = qx + tbest * rx, ey = qy + tbest * ry;
                 for (e = 0; e < *n_out; ++e) {
@@ -407,9 +434,16 @@ int orc_shortest(const orc_disc_t *d, int n, const orc_box_t *box0, double sx, d
 {
     ograph_t g;
     orc_box_t box = *box0;
-    int s, t, i, j, ex[8], n_ex = 0, fx[8], n_fx = 0, k, l;
+    int s, t, i, j, *ex, n_ex = 0, *fx, n_fx = 0, k, l;
     double res;
     memset(&g, 0, sizeof g);
+    ex = malloc((size_t)(2 * n + 1) * sizeof *ex);
+    fx = malloc((size_t)(2 * n + 1) * sizeof *fx);
+    if (ex == NULL || fx == NULL) {
+        free(ex);
+        free(fx);
+        return -1;
+    }
     if (box.tol <= 0.0) {
         double m = fmax(fmax(fabs(box.lox), fabs(box.hix)), fmax(fabs(box.loy), fabs(box.hiy)));
         box.tol = 1e-11 * (m + 1.0);
@@ -419,6 +453,8 @@ int orc_shortest(const orc_disc_t *d, int n, const orc_box_t *box0, double sx, d
     if (sx == gx && sy == gy) {
         *len = 0.0;
         free(g.node);
+        free(ex);
+        free(fx);
         return 0;
     }
     if (seg_ok(d, n, &box, sx, sy, gx, gy, 1, 1)) add_edge(&g, s, t, hypot(gx - sx, gy - sy));
@@ -465,6 +501,8 @@ int orc_shortest(const orc_disc_t *d, int n, const orc_box_t *box0, double sx, d
         }
     }
     for (i = 0; i < n && !g.fail; ++i) circle_arcs(&g, d, n, &box, i);
+    free(ex);
+    free(fx);
     if (g.fail) {
         free(g.node); free(g.ea); free(g.eb); free(g.ew);
         return -1;
