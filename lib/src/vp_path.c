@@ -237,14 +237,14 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
         if (c->c.x + c->r < x0 || c->c.x - c->r > x1 || c->c.y + c->r < y0 || c->c.y - c->r > y1) {
             continue; /* bounding boxes apart */
         }
-        if (ws->seg_ok != NULL && ((a_may && dist(a, c->c) < c->r - ws->tol) || (b_may && dist(b, c->c) < c->r - ws->tol))) {
+        bool a_in = dist(a, c->c) < c->r - ws->tol, b_in = dist(b, c->c) < c->r - ws->tol;
+        if (ws->seg_ok != NULL && ((a_may && a_in) || (b_may && b_in))) {
             /* an end inside (the start or the goal): the other end outside (the model: no bend point
              * in a disc), the segment in the cone, and the caller's rule for the true shapes */
-            vp_vec2_t u[VP_PATH_AWAY], q = a_may && dist(a, c->c) < c->r - ws->tol ? a : b;
-            vp_vec2_t o = q.x == a.x && q.y == a.y ? b : a;
+            vp_vec2_t u[VP_PATH_AWAY], q = a_may && a_in ? a : b, o = a_may && a_in ? b : a;
             vp_real vx = o.x - q.x, vy = o.y - q.y, vl = VP_SQRT(vx * vx + vy * vy);
             uint8_t nu, k;
-            if (dist(a, c->c) < c->r - ws->tol && dist(b, c->c) < c->r - ws->tol) {
+            if (a_in && b_in) {
                 return false;
             }
             /* in the cone the caller gives (edges: within tol), as the exit and entry rays are */
