@@ -514,6 +514,22 @@ int orc_shortest(const orc_disc_t *d, int n, const orc_box_t *box0, double sx, d
     return 0;
 }
 
+/* The polyline check's rule for one segment and one disc: a segment with one end inside the disc (from
+ * or to a margin) must never come closer to its centre than that end is, by more than tol (a distance,
+ * as the planner's rule for such a segment), and have its other end outside; otherwise seg_ok_disc. */
+static int seg_ok_poly(const orc_disc_t *c, double ax, double ay, double bx, double by, double tol, int a_may,
+                       int b_may)
+{
+    double r = c->r - tol;
+    int a_in = a_may && r > 0.0 && sq(ax - c->x) + sq(ay - c->y) < r * r;
+    int b_in = b_may && r > 0.0 && sq(bx - c->x) + sq(by - c->y) < r * r;
+    if (a_in != b_in) {
+        double e = a_in ? hypot(ax - c->x, ay - c->y) : hypot(bx - c->x, by - c->y);
+        return sqrt(seg_dist2(ax, ay, bx, by, c->x, c->y)) >= e - tol;
+    }
+    return seg_ok_disc(c, ax, ay, bx, by, tol, a_may, b_may);
+}
+
 int orc_polyline_check(const orc_disc_t *d, int n, const orc_box_t *box, const double *pts, int m,
                        double tol, const char **why)
 {
@@ -527,7 +543,7 @@ int orc_polyline_check(const orc_disc_t *d, int n, const orc_box_t *box, const d
     }
     for (k = 0; k + 1 < m; ++k) {
         for (i = 0; i < n; ++i) {
-            if (!seg_ok_disc(&d[i], pts[2 * k], pts[2 * k + 1], pts[2 * k + 2], pts[2 * k + 3], tol, k == 0,
+            if (!seg_ok_poly(&d[i], pts[2 * k], pts[2 * k + 1], pts[2 * k + 2], pts[2 * k + 3], tol, k == 0,
                              k + 2 == m)) {
                 *why = "segment enters a disc";
                 return k + 1;
