@@ -356,115 +356,466 @@ static void test_clearance(void **state)
 
 /* ---- against the oracle ----------------------------------------------------------------------- */
 
+/* The library's discs are the generators' circles (vp_planner.c, gen_fill): the true inflated circle
+ * with its radius rounded up on the 2^-16 m predicate grid (up to a step and a half) and relative slack,
+ * under 3e-5 m larger here. A pinch narrower than that is open for the oracle on the true circles and
+ * closed for the library, and where the path bends at an exit point close to the start the growth
+ * lengthens a short path by more than 1e-3 of it. So a length above the oracle's is checked against the
+ * oracle on the circles grown by GROWN_BY as well: the library's discs lie between the two. */
+#define GROWN_BY 4e-5
+
+#ifdef VP_REAL_FLOAT
+/* float: inflated circles within NEAR_GAP of touching (2 x the tolerance b.tol, 8.4e-5 m, and 2 x
+ * GROWN_BY) are pinched as much as touching ones: the library's arc test closes a gap under its
+ * tolerance, the oracle's segment test (each radius less tol) opens an overlap under 2 tol, so which
+ * way is open is a matter of each side's tolerance; such maps are checked for safety only */
+#define NEAR_GAP 2.5e-4
+#else
+#define NEAR_GAP 0.0
+#endif
+
+/* Inflated circles within NEAR_GAP of touching each other or a wall. */
+static int near_touching(const ob_t *ob, int n)
+{
+    orc_box_t b = box();
+    int i, j;
+    for (i = 0; i < n; ++i) {
+        double ri = (ob[i].r + ROBOT + SAFETY) * GROW;
+        if (fabs(ob[i].x - ri - b.lox) < NEAR_GAP || fabs(b.hix - ob[i].x - ri) < NEAR_GAP ||
+            fabs(ob[i].y - ri - b.loy) < NEAR_GAP || fabs(b.hiy - ob[i].y - ri) < NEAR_GAP) {
+            return 1;
+        }
+        for (j = i + 1; j < n; ++j) {
+            double rj = (ob[j].r + ROBOT + SAFETY) * GROW;
+            if (fabs(hypot(ob[i].x - ob[j].x, ob[i].y - ob[j].y) - ri - rj) < NEAR_GAP) return 1;
+        }
+    }
+    return 0;
+}
+
+/* The oracle's discs: the inflated circles of ob[0..n), grown by extra. */
+static orc_disc_t g_disc[MAX_OB + 64];
+static const orc_disc_t *discs(const ob_t *ob, int n, double extra)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        g_disc[i].x = ob[i].x;
+        g_disc[i].y = ob[i].y;
+        g_disc[i].r = (ob[i].r + ROBOT + SAFETY) * GROW + extra;
+    }
+    return g_disc;
+}
+
+static int oracle(const ob_t *ob, int n, double extra, vp_vec2_t s, vp_vec2_t g, double *len)
+{
+    orc_box_t b = box();
+    return orc_shortest(discs(ob, n, extra), n, &b, (double)s.x, (double)s.y, (double)g.x, (double)g.y, len);
+}
+
+/* VP_PATH_DUMP: a query's map and points, exactly (hex), to replay it */
+static void dump_case(const char *what, const ob_t *ob, int n, vp_vec2_t s, vp_vec2_t g)
+{
+    int k;
+    if (getenv("VP_PATH_DUMP") == NULL) return;
+    printf("CASE %s n %d\n", what, n);
+    for (k = 0; k < n; ++k) printf("OB %a %a %a\n", ob[k].x, ob[k].y, ob[k].r);
+    printf("SG %a %a %a %a\nEND\n", (double)s.x, (double)s.y, (double)g.x, (double)g.y);
+}
+
+typedef struct {
+    int n_ratio, unsafe, mismatch, over, fallback, touching, kinds[5];
+    unsigned max_nodes;
+    double worst;
+} cmp_t;
+static double g_ratio[100000];
+
+/* One query on the built map ob[0..n) (map kind `kind`), against the oracle: the polyline safe, then
+ * (unless touching: safety only) path / no path and the length as the oracle's (see GROWN_BY). */
+static void compare(const ob_t *ob, int n, int kind, int touching, vp_vec2_t s, vp_vec2_t g, cmp_t *st)
+{
+    vp_plan_opts_t opts;
+    vp_err_t err;
+    double orc = 0.0, orc1 = 0.0, r;
+    int o, o1;
+    const char *why;
+    vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTEST; /* the default is the shortcut path */
+    err = vp_planner_plan(&g_planner, s, g, &opts, &g_path);
+    if (g_planner.path.n_node > st->max_nodes) st->max_nodes = g_planner.path.n_node;
+    o = oracle(ob, n, 0.0, s, g, &orc);
+    assert_true(o >= 0);
+    if (err == VP_OK && polyline_unsafe(discs(ob, n, 0.0), n, &g_path, &why)) {
+        st->unsafe++;
+        dump_case("unsafe", ob, n, s, g);
+        print_message("unsafe (%s): map kind %d, %d circles, (%.9g,%.9g)->(%.9g,%.9g)\n", why, kind, n,
+                      (double)s.x, (double)s.y, (double)g.x, (double)g.y);
+    }
+    if (touching) {
+        st->touching++; /* safety only (checked above) */
+        return;
+    }
+    if (err == VP_OK && o == 1 && g_path.kind != VP_PATH_SHORTEST) {
+        /* the search found no path, as the oracle, and the planner took the roadmap's: its rule lets a
+         * segment from a margin come closer to a shape by less than the planner's tolerance (outside the
+         * cone, vp_path.c), so it may leave where the model does not; safe (checked above) */
+        st->fallback++;
+        return;
+    }
+    if ((err == VP_OK) != (o == 0)) {
+        if (err == VP_ERR_NO_PATH && oracle(ob, n, GROWN_BY, s, g, &orc1) == 1) {
+            return; /* the oracle's way is a pinch the library's growth closes */
+        }
+        st->mismatch++;
+        dump_case("mismatch", ob, n, s, g);
+        print_message("mismatch: lib %s, oracle %s: map kind %d, %d circles, (%.9g,%.9g)->(%.9g,%.9g)\n",
+                      vp_strerror(err), o == 0 ? "path" : "no path", kind, n, (double)s.x, (double)s.y,
+                      (double)g.x, (double)g.y);
+        return;
+    }
+    if (err != VP_OK) {
+        assert_int_equal(err, VP_ERR_NO_PATH);
+        return;
+    }
+    if (g_path.kind != VP_PATH_SHORTEST) {
+        st->fallback++; /* out of search nodes: the shortcut path (counted, not compared) */
+        return;
+    }
+    r = orc > 0.0 ? (double)g_path.length_exact / orc : 1.0;
+    if (r > 1.001) {
+        /* within the oracle's on the grown circles (none there: the growth closes the oracle's way) */
+        o1 = oracle(ob, n, GROWN_BY, s, g, &orc1);
+        assert_true(o1 >= 0);
+        if (o1 == 1 || (double)g_path.length_exact <= orc1 * (1.0 + 1e-6)) r = 1.0;
+    }
+    if (r > 1.001 || r < 1.0 - 1e-6) {
+        dump_case("ratio", ob, n, s, g);
+        print_message("ratio %.9f: map kind %d, %d circles, (%.9g,%.9g)->(%.9g,%.9g), lib %.9g oracle %.9g\n", r,
+                      kind, n, (double)s.x, (double)s.y, (double)g.x, (double)g.y, (double)g_path.length_exact, orc);
+    }
+    /* the polyline: longer than the exact path, by little */
+    assert_true((double)g_path.length >= (double)g_path.length_exact * (1.0 - 1e-5));
+    if (st->n_ratio < 100000) g_ratio[st->n_ratio++] = r;
+    if (r > st->worst) st->worst = r;
+    if (r > 1.001) st->over++;
+    st->kinds[kind < 5 ? kind : 4]++;
+}
+
 static void test_oracle(void **state)
 {
     static ob_t ob[MAX_OB + 64];
-    static orc_disc_t d[MAX_OB + 64];
-    static double ratio[100000];
-    unsigned max_nodes = 0;
-    int fallback = 0, touching = 0, over = 0;
-    int iters = vp_test_iters(1000), it, n_ratio = 0, unsafe = 0, mismatch = 0, kinds[5] = {0};
-    double worst = 0.0, median;
+    cmp_t st;
+    int iters = vp_test_iters(1000), it;
+    double median;
     (void)state;
+    memset(&st, 0, sizeof st);
     for (it = 0; it < iters; ++it) {
-        int kind = it % 5, n = random_map(ob, kind), i, q;
+        int kind = it % 5, n = random_map(ob, kind), q;
+        int touching = g_touching || near_touching(ob, n);
         build(VP_DIAGRAM_POWER, ob, n);
-        for (i = 0; i < n; ++i) {
-            d[i].x = ob[i].x;
-            d[i].y = ob[i].y;
-            d[i].r = (ob[i].r + ROBOT + SAFETY) * GROW;
-        }
         for (q = 0; q < 2; ++q) {
             vp_vec2_t s, g;
-            vp_plan_opts_t opts;
-            vp_err_t err;
-            orc_box_t b = box();
-            double orc = 0.0;
-            int o;
-            const char *why;
             if (!random_point(ob, n, &s) || !random_point(ob, n, &g)) {
                 continue;
             }
-            vp_plan_opts_default(&opts);
-            opts.path = VP_PATH_SHORTEST; /* the default is the shortcut path */
-            err = vp_planner_plan(&g_planner, s, g, &opts, &g_path);
-            if (g_planner.path.n_node > max_nodes) max_nodes = g_planner.path.n_node;
-            o = orc_shortest(d, n, &b, (double)s.x, (double)s.y, (double)g.x, (double)g.y, &orc);
-            assert_true(o >= 0);
-            if (err == VP_OK && polyline_unsafe(d, n, &g_path, &why)) {
-                unsafe++;
-                print_message("unsafe (%s): map kind %d, %d circles, (%.9g,%.9g)->(%.9g,%.9g)\n", why, kind, n,
-                              (double)s.x, (double)s.y, (double)g.x, (double)g.y);
-                if (getenv("VP_PATH_DEBUG") != NULL) {
-                    int k2;
-                    printf("circles:");
-                    for (k2 = 0; k2 < n; ++k2) printf(" [%.9g,%.9g,%.9g]", ob[k2].x, ob[k2].y, ob[k2].r);
-                    printf("\npoly:");
-                    for (k2 = 0; k2 < (int)g_path.n; ++k2) printf(" [%.9g,%.9g]", (double)g_path.pts[k2].x, (double)g_path.pts[k2].y);
-                    printf("\n");
-                }
-            }
-            if (g_touching) {
-                touching++; /* safety only (checked above) */
-                continue;
-            }
-            if ((err == VP_OK) != (o == 0)) {
-                mismatch++;
-                if (getenv("VP_PATH_DEBUG") != NULL) {
-                    int k2;
-                    printf("discs:");
-                    for (k2 = 0; k2 < n; ++k2) printf(" [%.17g,%.17g,%.17g]", d[k2].x, d[k2].y, d[k2].r);
-                    printf("\npoly: [%.17g,%.17g] [%.17g,%.17g]\n", (double)s.x, (double)s.y, (double)g.x, (double)g.y);
-                    exit(3);
-                }
-                print_message("mismatch: lib %s, oracle %s: map kind %d, %d circles, (%.9g,%.9g)->(%.9g,%.9g)\n",
-                              vp_strerror(err), o == 0 ? "path" : "no path", kind, n, (double)s.x, (double)s.y,
-                              (double)g.x, (double)g.y);
-                continue;
-            }
-            if (err != VP_OK) {
-                assert_int_equal(err, VP_ERR_NO_PATH);
-                continue;
-            }
-            if (g_path.kind != VP_PATH_SHORTEST) {
-                fallback++; /* out of search nodes: the shortcut path (counted, not compared) */
-                continue;
-            }
-            {
-                double r = orc > 0.0 ? (double)g_path.length_exact / orc : 1.0;
-                if ((r > 1.001 || r < 1.0 - 1e-6) && getenv("VP_PATH_DEBUG") != NULL) {
-                    int k2;
-                    printf("discs:");
-                    for (k2 = 0; k2 < n; ++k2) printf(" [%.17g,%.17g,%.17g]", d[k2].x, d[k2].y, d[k2].r);
-                    printf("\npoly:");
-                    for (k2 = 0; k2 < (int)g_path.n; ++k2) printf(" [%.17g,%.17g]", (double)g_path.pts[k2].x, (double)g_path.pts[k2].y);
-                    printf("\n");
-                    exit(3);
-                }
-                if (r > 1.001 || r < 1.0 - 1e-6) {
-                    print_message("ratio %.9f: map kind %d, %d circles, (%.9g,%.9g)->(%.9g,%.9g), lib %.9g oracle %.9g\n",
-                                  r, kind, n, (double)s.x, (double)s.y, (double)g.x, (double)g.y,
-                                  (double)g_path.length_exact, orc);
-                }
-                /* the polyline: longer than the exact path, by little */
-                assert_true((double)g_path.length >= (double)g_path.length_exact * (1.0 - 1e-5));
-                if (n_ratio < 100000) ratio[n_ratio++] = r;
-                if (r > worst) worst = r;
-                if (r > 1.001) over++;
-                kinds[kind]++;
-            }
+            compare(ob, n, kind, touching, s, g, &st);
         }
     }
-    qsort(ratio, (size_t)n_ratio, sizeof ratio[0], cmp_double);
-    median = n_ratio ? ratio[n_ratio / 2] : 1.0;
+    qsort(g_ratio, (size_t)st.n_ratio, sizeof g_ratio[0], cmp_double);
+    median = st.n_ratio ? g_ratio[st.n_ratio / 2] : 1.0;
     print_message("oracle: %d maps, %d paths (kinds %d/%d/%d/%d/%d), median %.7f, worst %.7f (%d above 1.001), unsafe %d, mismatch %d, most nodes %u, fallbacks %d, touching (safety only) %d\n",
-                  iters, n_ratio, kinds[0], kinds[1], kinds[2], kinds[3], kinds[4], median, worst, over, unsafe, mismatch, max_nodes, fallback, touching);
-    assert_int_equal(unsafe, 0);
-    assert_int_equal(mismatch, 0);
+                  iters, st.n_ratio, st.kinds[0], st.kinds[1], st.kinds[2], st.kinds[3], st.kinds[4], median, st.worst,
+                  st.over, st.unsafe, st.mismatch, st.max_nodes, st.fallback, st.touching);
+    assert_int_equal(st.unsafe, 0);
+    assert_int_equal(st.mismatch, 0);
     assert_true(median <= 1.0001);
-    /* Known open bug (VP_TEST_SEED=7, a dense map: the library returns 2.38x the oracle): issue 10's
-     * "worst <= 1.001" is not met yet; at most 1 path in 1000 may exceed it, and each is printed above. */
-    assert_true(over * 1000 <= n_ratio);
+    /* issue 10's "worst <= 1.001": at most 1 path in 1000 above it (each printed) */
+    assert_true(st.over * 1000 <= st.n_ratio);
+}
+
+/* ---- regressions of the oracle test (issue 10) ------------------------------------------------- */
+
+/* The least length over first segments from q (inside discs) in 20000 directions: the ray's end where it
+ * leaves q's discs (moving away from each centre), then the oracle from there (pushed off that circle by
+ * 1e-7 m) to p. Independent of how the oracle and the library place exit points. */
+static double first_segment_scan(const ob_t *ob, int n, vp_vec2_t q, vp_vec2_t p)
+{
+    const orc_disc_t *dd = discs(ob, n, 0.0);
+    orc_box_t b = box();
+    double qx = (double)q.x, qy = (double)q.y, best = INFINITY;
+    int k, i;
+    for (k = 0; k < 20000; ++k) {
+        double th = 6.283185307179586 * k / 20000.0, rx = cos(th), ry = sin(th), tb = -1.0, ex, ey, l;
+        int jb = -1, ok = 1;
+        for (i = 0; i < n && ok; ++i) {
+            double vx = qx - dd[i].x, vy = qy - dd[i].y, vl = hypot(vx, vy);
+            if (vl < dd[i].r) {
+                double bb = rx * vx + ry * vy, t = -bb + sqrt(bb * bb - (vl * vl - dd[i].r * dd[i].r));
+                if (bb < 0.0) ok = 0;
+                if (t > tb) {
+                    tb = t;
+                    jb = i;
+                }
+            }
+        }
+        if (!ok || jb < 0) continue;
+        ex = qx + tb * rx + 1e-7 * rx;
+        ey = qy + tb * ry + 1e-7 * ry;
+        if (ex < b.lox || ex > b.hix || ey < b.loy || ey > b.hiy) continue;
+        for (i = 0; i < n && ok; ++i) {
+            if (hypot(qx - dd[i].x, qy - dd[i].y) >= dd[i].r && seg_dist2(qx, qy, ex, ey, dd[i].x, dd[i].y) < dd[i].r * dd[i].r) {
+                ok = 0; /* through a disc q is not in */
+            }
+        }
+        if (ok && orc_shortest(dd, n, &b, ex, ey, (double)p.x, (double)p.y, &l) == 0 && tb + l < best) best = tb + l;
+    }
+    return best;
+}
+
+/* regress_tangent_exit: the start in the margin of A may leave it moving away from A's centre; the
+ * only short way (round B, which overlaps A) is the tangent from the start to B, whose tangent point
+ * lies inside A: the segment grazes B there, goes on to where it leaves A, and bends. Neither the library
+ * nor the oracle had that exit point (only the cone's edges): both took a longer way here (checked by
+ * a scan of first-segment directions), the library 2.38x the length with VP_TEST_SEED=7 (the map
+ * below; the oracle 1.14x there, with a cusp) and the oracle reported no path where the roadmap found one
+ * with VP_TEST_SEED=23881815540878; where a tangent point lay on A's circle the length jumped with the
+ * radius (1.08x, VP_TEST_SEED=21060022027400). Read backwards the same for the goal (entry points). */
+static void regress_tangent_exit(void **state)
+{
+    static const ob_t ab[2] = {{10.0, 7.5, 1.0}, {10591.0 / 1024.0, 8486.0 / 1024.0, 0.15}};
+    static const ob_t seed7[55] = {
+    {8.900390625, 3.923828125, 0.8017578125}, {4.3828125, 7.2373046875, 0.7900390625},
+    {7.0810546875, 8.8212890625, 0.7060546875}, {8.4912109375, 12.044921875, 0.3857421875},
+    {14.814453125, 8.3662109375, 0.3349609375}, {7.0224609375, 6.541015625, 0.662109375},
+    {7.1484375, 9.4443359375, 0.83984375}, {6.4267578125, 8.5693359375, 0.8701171875},
+    {9.2119140625, 4.419921875, 0.603515625}, {8.7490234375, 5.685546875, 0.5478515625},
+    {11.9228515625, 10.3310546875, 0.203125}, {14.7294921875, 7.1640625, 0.640625},
+    {6.822265625, 2.9462890625, 0.6689453125}, {4.8203125, 9.724609375, 0.2431640625},
+    {4.4853515625, 11.0615234375, 0.8974609375}, {6.609375, 11.74609375, 0.8115234375},
+    {6.3037109375, 6.0556640625, 0.4033203125}, {9.755859375, 4.177734375, 0.39453125},
+    {15.3173828125, 2.8505859375, 0.8330078125}, {12.3046875, 9.1171875, 0.521484375},
+    {4.822265625, 3.373046875, 0.3798828125}, {12.44140625, 12.28125, 0.6455078125},
+    {15.24609375, 7.931640625, 0.357421875}, {5.8466796875, 8.7509765625, 0.6259765625},
+    {13.4541015625, 7.251953125, 0.677734375}, {9.5615234375, 8.80859375, 0.34765625},
+    {13.9560546875, 9.392578125, 0.96484375}, {5.4619140625, 12.5068359375, 0.40234375},
+    {13.28515625, 9.8310546875, 0.5537109375}, {15.9775390625, 3.1708984375, 0.650390625},
+    {8.1142578125, 9.9619140625, 0.5205078125}, {5.5751953125, 10.861328125, 0.923828125},
+    {14.4814453125, 9.7421875, 0.4365234375}, {4.4912109375, 8.294921875, 0.3037109375},
+    {10.36328125, 6.8125, 0.2578125}, {13.6259765625, 10.814453125, 0.599609375},
+    {6.7021484375, 11.65625, 0.4482421875}, {11.4296875, 12.796875, 0.2099609375},
+    {6.6005859375, 10.494140625, 0.6455078125}, {9.1474609375, 6.115234375, 0.427734375},
+    {5.0634765625, 7.451171875, 0.2158203125}, {11.173828125, 6.7939453125, 0.3212890625},
+    {10.025390625, 7.0986328125, 0.6279296875}, {10.83984375, 9.9990234375, 0.392578125},
+    {5.55078125, 11.6923828125, 0.66796875}, {10.6806640625, 10.4306640625, 0.9443359375},
+    {9.015625, 5.810546875, 0.4580078125}, {4.841796875, 10.9912109375, 0.224609375},
+    {6.75, 11.9189453125, 0.5927734375}, {5.517578125, 4.97265625, 0.9921875},
+    {7.0146484375, 11.6982421875, 0.98828125}, {15.462890625, 9.9375, 0.4052734375},
+    {8.3369140625, 11.25390625, 0.482421875}, {14.240234375, 11.3798828125, 0.9365234375},
+    {15.9423828125, 10.43359375, 0.6572265625}};
+    vp_vec2_t p[2] = {v2(10.0, 8.76), v2(12.5, 7.0)};
+    vp_vec2_t p7[2] = {v2(6.198337548769921, 12.774577342068957), v2(17.220920458957014, 11.864644684048448)};
+    cmp_t st;
+    int q;
+    (void)state;
+    memset(&st, 0, sizeof st);
+    build(VP_DIAGRAM_POWER, ab, 2);
+    for (q = 0; q < 2; ++q) {
+        double orc, scan;
+        vp_plan_opts_t opts;
+        vp_plan_opts_default(&opts);
+        opts.path = VP_PATH_SHORTEST;
+        assert_int_equal(vp_planner_plan(&g_planner, p[q], p[1 - q], &opts, &g_path), VP_OK);
+        assert_int_equal(g_path.kind, VP_PATH_SHORTEST);
+        assert_int_equal(oracle(ab, 2, 0.0, p[q], p[1 - q], &orc), 0);
+        scan = first_segment_scan(ab, 2, p[0], p[1]); /* p[0] is the point in a margin */
+        assert_true(fabs(orc - scan) < 1e-4 * scan);
+        assert_true(fabs((double)g_path.length_exact - orc) < 1e-4 * orc);
+        compare(ab, 2, 0, 0, p[q], p[1 - q], &st);
+    }
+    build(VP_DIAGRAM_POWER, seed7, 55);
+    for (q = 0; q < 2; ++q) {
+        compare(seed7, 55, 1, 0, p7[q], p7[1 - q], &st);
+    }
+    assert_int_equal(st.over, 0);
+    assert_int_equal(st.mismatch, 0);
+    assert_int_equal(st.unsafe, 0);
+}
+
+/* regress_grown_discs: the library's discs are up to 3e-5 m larger than the true inflated circles
+ * (GROWN_BY). With VP_TEST_SEED=21060022027400 the oracle went between two circles 3.5e-5 m apart
+ * that the library's discs close (1.008x); with VP_TEST_SEED=114 a 0.1 m path from an exit point
+ * close to the start was 6e-4 m longer (1.006x); with VP_TEST_SEED=7 in float the oracle (its segment
+ * test shrinks each circle by the float tolerance, 8.4e-5 m) left a closed ring of 16 circles between
+ * neighbours that overlap by 1.2e-5 and 7.9e-5 m, which the library's discs overlap by 6e-5 m more
+ * (1.07x; in double the ring is closed for both). Each is the library's model, as the oracle on the
+ * grown circles says. */
+static void regress_grown_discs(void **state)
+{
+    static const ob_t pinch[36] = {
+        {15.2255859375, 2.388671875, 0.6201171875}, {5.6435546875, 4.5087890625, 0.2578125},
+        {12.478515625, 11.982421875, 0.109375}, {13.466796875, 9.5146484375, 0.7265625},
+        {7.3095703125, 11.4775390625, 0.6396484375}, {8.2373046875, 9.892578125, 0.9228515625},
+        {5.44921875, 11.919921875, 0.5029296875}, {12.8486328125, 5.1103515625, 0.4404296875},
+        {10.1337890625, 8.1962890625, 0.3203125}, {7.51171875, 8.2021484375, 0.1689453125},
+        {9.4296875, 11.9794921875, 0.17578125}, {14.09375, 5.673828125, 0.7470703125},
+        {11.4072265625, 2.74609375, 0.4833984375}, {10.8525390625, 4.2216796875, 0.140625},
+        {4.7275390625, 7.28125, 0.45703125}, {13.0673828125, 8.7255859375, 0.826171875},
+        {4.759765625, 7.9521484375, 0.3740234375}, {7.5283203125, 11.0302734375, 0.2451171875},
+        {9.4765625, 11.3017578125, 0.5146484375}, {11.6865234375, 9.8603515625, 0.455078125},
+        {14.9111328125, 9.0908203125, 0.9267578125}, {9.390625, 12.140625, 0.560546875},
+        {5.2373046875, 6.3359375, 0.578125}, {8.853515625, 5.814453125, 0.685546875},
+        {6.5693359375, 12.330078125, 0.8154296875}, {4.56640625, 5.396484375, 0.4609375},
+        {6.59375, 12.36328125, 0.271484375}, {6.83203125, 11.455078125, 0.501953125},
+        {11.3798828125, 3.87109375, 0.78125}, {8.5712890625, 11.4130859375, 0.212890625},
+        {15.3076171875, 2.267578125, 0.142578125}, {4.16015625, 6.59375, 0.5595703125},
+        {4.470703125, 8.5029296875, 0.8330078125}, {5.1416015625, 4.1328125, 0.5498046875},
+        {12.59765625, 6.125, 0.3837890625}, {15.357421875, 4.447265625, 0.33203125}};
+    static const ob_t near[5] = {
+        {8.73828125, 2.44140625, 0.328125}, {6.0078125, 7.33984375, 0.6875},
+        {4.9853515625, 8.919921875, 0.8779296875}, {9.6796875, 5.9931640625, 0.150390625},
+        {13.263671875, 5.7509765625, 0.5380859375}};
+    static const ob_t ring[22] = {
+        {12.1123046875, 6.111328125, 0.28125}, {11.8662109375, 7.349609375, 0.28125},
+        {11.1650390625, 8.3994140625, 0.28125}, {10.115234375, 9.1005859375, 0.28125},
+        {8.876953125, 9.3466796875, 0.28125}, {7.638671875, 9.1005859375, 0.28125},
+        {6.5888671875, 8.3994140625, 0.28125}, {5.8876953125, 7.349609375, 0.28125},
+        {5.6416015625, 6.111328125, 0.28125}, {5.8876953125, 4.873046875, 0.28125},
+        {6.5888671875, 3.8232421875, 0.28125}, {7.638671875, 3.1220703125, 0.28125},
+        {8.876953125, 2.8759765625, 0.28125}, {10.115234375, 3.1220703125, 0.28125},
+        {11.1650390625, 3.8232421875, 0.28125}, {11.8662109375, 4.873046875, 0.28125},
+        {9.716796875, 4.3486328125, 0.1494140625}, {13.7998046875, 6.6923828125, 0.400390625},
+        {18.4287109375, 6.7099609375, 0.3017578125}, {15.6474609375, 1.029296875, 0.2568359375},
+        {5.9541015625, 13.8515625, 0.248046875}, {0.6416015625, 7.6796875, 0.166015625}};
+    vp_vec2_t s1 = v2(6.944194475462126, 1.9658792066129924), g1 = v2(13.892248702401709, 4.6606601907057055);
+    vp_vec2_t s2 = v2(6.051109908426906, 8.31517581763596), g2 = v2(6.0736002442482055, 8.370962250439518);
+    vp_vec2_t s3 = v2(6.381612300872803, 3.2735118865966797), g3 = v2(13.508720397949219, 14.161223411560059);
+    cmp_t st;
+    (void)state;
+    memset(&st, 0, sizeof st);
+    build(VP_DIAGRAM_POWER, pinch, 36);
+    compare(pinch, 36, 1, 0, s1, g1, &st);
+    build(VP_DIAGRAM_POWER, near, 5);
+    compare(near, 5, 1, 0, s2, g2, &st);
+    build(VP_DIAGRAM_POWER, ring, 22);
+    compare(ring, 22, 2, 0, s3, g3, &st);
+    assert_int_equal(st.n_ratio, 3);
+    assert_int_equal(st.over, 0);
+    assert_int_equal(st.mismatch, 0);
+}
+
+/* regress_float_pinch: a closed ring of 19 circles whose inflated neighbours are 9.3e-5 m apart or
+ * overlap by 7.4e-5 m (VP_TEST_SEED=43572474025609, float): within the float tolerance, so the library
+ * went round (25.0 m) where the oracle went between two of them (18.0 m; 19.5 m on the grown circles,
+ * 1.39x). near_touching makes such a map safety only in float; in double it is compared as any other. */
+static void regress_float_pinch(void **state)
+{
+    static const ob_t ring[26] = {
+    {12.2421875, 9.0732421875, 0.4130859375}, {11.9912109375, 10.578125, 0.4130859375},
+    {11.2646484375, 11.9208984375, 0.4130859375}, {10.1416015625, 12.9541015625, 0.4130859375},
+    {8.744140625, 13.5673828125, 0.4130859375}, {7.2236328125, 13.693359375, 0.4130859375},
+    {5.744140625, 13.318359375, 0.4130859375}, {4.466796875, 12.4833984375, 0.4130859375},
+    {3.529296875, 11.279296875, 0.4130859375}, {3.0341796875, 9.8359375, 0.4130859375},
+    {3.0341796875, 8.310546875, 0.4130859375}, {3.529296875, 6.8671875, 0.4130859375},
+    {4.466796875, 5.6630859375, 0.4130859375}, {5.744140625, 4.828125, 0.4130859375},
+    {7.2236328125, 4.453125, 0.4130859375}, {8.744140625, 4.5791015625, 0.4130859375},
+    {10.1416015625, 5.1923828125, 0.4130859375}, {11.2646484375, 6.2255859375, 0.4130859375},
+    {11.9912109375, 7.568359375, 0.4130859375}, {5.5537109375, 10.890625, 0.5361328125},
+    {6.3037109375, 14.830078125, 0.548828125}, {12.193359375, 9.4423828125, 0.2607421875},
+    {5.7890625, 9.0498046875, 0.515625}, {2.990234375, 10.8974609375, 0.4296875},
+    {7.1220703125, 12.1337890625, 0.4619140625}, {12.03515625, 6.04296875, 0.130859375}};
+    vp_vec2_t s = v2(3.5452940464019775, 12.71189022064209), g = v2(7.741698741912842, 10.825027465820312);
+    cmp_t st;
+    (void)state;
+    memset(&st, 0, sizeof st);
+    build(VP_DIAGRAM_POWER, ring, 26);
+    compare(ring, 26, 2, near_touching(ring, 26), s, g, &st);
+    compare(ring, 26, 2, near_touching(ring, 26), g, s, &st);
+    assert_int_equal(st.over, 0);
+    assert_int_equal(st.mismatch, 0);
+    assert_int_equal(st.unsafe, 0);
+}
+
+/* regress_fallback_rule: the start 0.083 m inside a margin, every way out closed in the model (the
+ * search and the oracle: no path); in float the planner's roadmap path leaves the margin 0.18 degrees
+ * outside the cone, 3e-6 m closer to the obstacle (within the planner's tolerance, as its rule allows):
+ * a path where the oracle has none (VP_TEST_SEED=139573238838435). A fallback, safe, not a mismatch. */
+static void regress_fallback_rule(void **state)
+{
+    static const ob_t map[72] = {
+    {15.0478515625, 12.50390625, 0.712890625}, {7.8359375, 2.833984375, 0.8984375},
+    {5.205078125, 2.48046875, 0.46484375}, {10.251953125, 11.1982421875, 0.3759765625},
+    {4.89453125, 5.2626953125, 0.6435546875}, {8.515625, 9.642578125, 0.1572265625},
+    {8.716796875, 8.4580078125, 0.888671875}, {4.3427734375, 8.3583984375, 0.6005859375},
+    {9.5458984375, 11.3271484375, 0.1416015625}, {8.8154296875, 3.2421875, 0.1376953125},
+    {13.83984375, 5.0625, 0.5390625}, {6.3173828125, 11.0625, 0.7529296875},
+    {6.232421875, 2.6943359375, 0.755859375}, {6.3203125, 5.0185546875, 0.322265625},
+    {4.486328125, 3.9423828125, 0.158203125}, {12.2685546875, 3.3515625, 0.78515625},
+    {4.251953125, 11.9736328125, 0.1689453125}, {4.1630859375, 2.244140625, 0.8544921875},
+    {6.4658203125, 6.9501953125, 0.4267578125}, {11.7744140625, 12.3193359375, 0.3349609375},
+    {10.0498046875, 5.3486328125, 0.927734375}, {9.2431640625, 10.8232421875, 0.7734375},
+    {11.1435546875, 2.0390625, 0.2421875}, {9.9375, 6.791015625, 0.19140625},
+    {4.8681640625, 10.0498046875, 0.6591796875}, {15.85546875, 7.0458984375, 0.4658203125},
+    {5.3134765625, 11.560546875, 0.9912109375}, {6.95703125, 9.5478515625, 0.1708984375},
+    {8.3212890625, 6.134765625, 0.2265625}, {15.65234375, 6.43359375, 0.9482421875},
+    {7.9814453125, 11.982421875, 0.345703125}, {5.041015625, 12.2724609375, 0.1767578125},
+    {10.625, 9.8310546875, 0.3017578125}, {12.3876953125, 8.796875, 0.7900390625},
+    {12.62890625, 9.443359375, 0.4619140625}, {7.1962890625, 10.267578125, 0.3984375},
+    {11.724609375, 3.435546875, 0.9169921875}, {9.421875, 12.97265625, 0.7451171875},
+    {6.0771484375, 6.5302734375, 0.8583984375}, {8.4560546875, 12.9140625, 0.736328125},
+    {5.896484375, 4.2197265625, 0.494140625}, {11.7421875, 5.0185546875, 0.8955078125},
+    {12.94140625, 3.48046875, 0.7978515625}, {9.0234375, 11.3212890625, 0.34375},
+    {6.298828125, 8.9443359375, 0.205078125}, {5.0029296875, 12.30078125, 0.345703125},
+    {14.1201171875, 3.6640625, 0.8935546875}, {4.744140625, 3.9033203125, 0.2666015625},
+    {5.888671875, 5.1279296875, 0.2529296875}, {14.5947265625, 4.884765625, 0.986328125},
+    {7.2353515625, 6.4814453125, 0.3173828125}, {7.466796875, 11.314453125, 0.619140625},
+    {8.1494140625, 11.248046875, 0.13671875}, {8.568359375, 6.1416015625, 0.35546875},
+    {12.51171875, 10.1806640625, 0.125}, {12.623046875, 11.16015625, 0.484375},
+    {13.69140625, 4.236328125, 0.771484375}, {8.802734375, 6.3828125, 0.6748046875},
+    {14.6923828125, 8.2431640625, 0.4560546875}, {8.80078125, 11.19140625, 0.16796875},
+    {5.703125, 4.927734375, 0.6552734375}, {7.9658203125, 12.1689453125, 0.21484375},
+    {13.4765625, 8.7666015625, 0.7119140625}, {12.5908203125, 10.4765625, 0.4462890625},
+    {10.9658203125, 8.74609375, 0.501953125}, {12.2265625, 11.892578125, 0.833984375},
+    {12.1826171875, 8.89453125, 0.1708984375}, {10.115234375, 2.080078125, 0.4091796875},
+    {5.978515625, 12.611328125, 0.53125}, {14.7060546875, 9.6044921875, 0.314453125},
+    {14.7978515625, 4.298828125, 0.1064453125}, {14.654296875, 9.9306640625, 0.19921875}};
+    vp_vec2_t s = v2(10.130914688110352, 10.113588333129883), g = v2(17.692598342895508, 5.094316005706787);
+    cmp_t st;
+    double len;
+    (void)state;
+    memset(&st, 0, sizeof st);
+    build(VP_DIAGRAM_POWER, map, 72);
+    assert_int_equal(oracle(map, 72, 0.0, s, g, &len), 1);
+    compare(map, 72, 1, 0, s, g, &st);
+    assert_int_equal(st.mismatch, 0);
+    assert_int_equal(st.unsafe, 0);
+}
+
+/* regress_margin_safety: the start inside two margins of a closed ring, no way out in the model; in
+ * float the roadmap's path leaves 0.5 degrees outside the cone, 3e-5 m closer to the obstacle (within
+ * the planner's tolerance). The oracle's polyline check tested the direction (its cosine against
+ * tol / distance), stricter than the distance rule it states: "unsafe" (VP_TEST_SEED=58733124467381).
+ * It now checks the distance: never closer to the centre than the end inside, by more than tol. */
+static void regress_margin_safety(void **state)
+{
+    static const ob_t map[22] = {
+    {12.7041015625, 7.1171875, 0.392578125}, {12.3955078125, 8.4697265625, 0.392578125},
+    {11.5302734375, 9.5537109375, 0.392578125}, {10.2802734375, 10.15625, 0.392578125},
+    {8.8935546875, 10.15625, 0.392578125}, {7.6435546875, 9.5537109375, 0.392578125},
+    {6.7783203125, 8.4697265625, 0.392578125}, {6.4697265625, 7.1171875, 0.392578125},
+    {6.7783203125, 5.7646484375, 0.392578125}, {7.6435546875, 4.6806640625, 0.392578125},
+    {8.8935546875, 4.078125, 0.392578125}, {10.2802734375, 4.078125, 0.392578125},
+    {11.5302734375, 4.6806640625, 0.392578125}, {12.3955078125, 5.7646484375, 0.392578125},
+    {9.728515625, 6.3671875, 0.3330078125}, {0.0205078125, 2.029296875, 0.5439453125},
+    {7.1484375, 12.197265625, 0.23046875}, {7.5712890625, 10.7158203125, 0.49609375},
+    {2.517578125, 7.814453125, 0.533203125}, {18.357421875, 5.9453125, 0.1005859375},
+    {2.6943359375, 12.796875, 0.23046875}, {3.0205078125, 10.12890625, 0.328125}};
+    vp_vec2_t s = v2(11.981145858764648, 5.247443675994873), g = v2(0.858586311340332, 12.606240272521973);
+    cmp_t st;
+    (void)state;
+    memset(&st, 0, sizeof st);
+    build(VP_DIAGRAM_POWER, map, 22);
+    compare(map, 22, 2, 0, s, g, &st);
+    assert_int_equal(st.unsafe, 0);
+    assert_int_equal(st.mismatch, 0);
 }
 
 /* vp_path_set_margin: the caller's margin rule decides segments with an end inside a disc. The disc
@@ -528,6 +879,9 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_one_circle), cmocka_unit_test(test_margin), cmocka_unit_test(test_kinds),
         cmocka_unit_test(test_clearance), cmocka_unit_test(test_oracle), cmocka_unit_test(test_margin_rule),
+        cmocka_unit_test(regress_tangent_exit), cmocka_unit_test(regress_grown_discs),
+        cmocka_unit_test(regress_float_pinch), cmocka_unit_test(regress_fallback_rule),
+        cmocka_unit_test(regress_margin_safety),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
