@@ -711,7 +711,7 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
         uint8_t nk = 1, a;
         if (dk < ck.r - ws->tol) {
             nk = away_dirs(ws, k, q, uk);
-        } else if (!(dk > ck.r)) {
+        } else if (!(dk > ck.r + ws->tol)) {
             continue; /* q on disc k's circle: no tangent */
         }
         for (a = 0; a < nk; ++a) {
@@ -751,7 +751,10 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
                         }
                     }
                 }
-                if (!ok || jb == VP_NONE || !(tbest > tmin)) {
+                if (jb == VP_NONE) {
+                    return n; /* q is in no disc (O(discs) then) */
+                }
+                if (!ok || !(tbest > tmin)) {
                     continue; /* a tangent point outside q's discs: the tangent itself is a candidate */
                 }
                 x.x = q.x + tbest * rx;
