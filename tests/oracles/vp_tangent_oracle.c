@@ -514,17 +514,18 @@ int orc_shortest(const orc_disc_t *d, int n, const orc_box_t *box0, double sx, d
     return 0;
 }
 
-/* The polyline check's rule for one segment and one disc: a segment with one end inside the disc (from
- * or to a margin) must never come closer to its centre than that end is, by more than tol (a distance,
- * as the planner's rule for such a segment), and have its other end outside; otherwise seg_ok_disc. */
+/* The polyline check's rule for one segment and one disc: a segment with an end inside the disc (from
+ * or to a margin, or both: a straight path from start to goal in the same margin) must never come
+ * closer to its centre than its ends inside are, by more than tol (a distance: the planner's safety
+ * rule for such a segment); otherwise seg_ok_disc. */
 static int seg_ok_poly(const orc_disc_t *c, double ax, double ay, double bx, double by, double tol, int a_may,
                        int b_may)
 {
-    double r = c->r - tol;
-    int a_in = a_may && r > 0.0 && sq(ax - c->x) + sq(ay - c->y) < r * r;
-    int b_in = b_may && r > 0.0 && sq(bx - c->x) + sq(by - c->y) < r * r;
-    if (a_in != b_in) {
-        double e = a_in ? hypot(ax - c->x, ay - c->y) : hypot(bx - c->x, by - c->y);
+    double r = c->r - tol, da = hypot(ax - c->x, ay - c->y), db = hypot(bx - c->x, by - c->y);
+    int a_in = a_may && r > 0.0 && da < r;
+    int b_in = b_may && r > 0.0 && db < r;
+    if (a_in || b_in) {
+        double e = a_in && b_in ? fmin(da, db) : (a_in ? da : db);
         return sqrt(seg_dist2(ax, ay, bx, by, c->x, c->y)) >= e - tol;
     }
     return seg_ok_disc(c, ax, ay, bx, by, tol, a_may, b_may);

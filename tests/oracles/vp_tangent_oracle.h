@@ -33,8 +33,8 @@ int orc_shortest(const orc_disc_t *d, int n, const orc_box_t *box, double sx, do
                  double gy, double *len);
 
 /* Check a polyline pts[0..m) (x, y pairs) against the model: every vertex inside the box (within tol),
- * every segment obeys the disc rule above within tol (a segment from or to a margin: it never comes
- * closer to the disc's centre than its end inside, by more than the distance tol). Returns 0 when safe, else the index of the first
+ * every segment obeys the disc rule above within tol (a segment from or to a margin, or both: it
+ * never comes closer to the disc's centre than its ends inside, by more than the distance tol). Returns 0 when safe, else the index of the first
  * bad segment + 1; *why says what. */
 int orc_polyline_check(const orc_disc_t *d, int n, const orc_box_t *box, const double *pts, int m,
                        double tol, const char **why);
