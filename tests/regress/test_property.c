@@ -14,6 +14,7 @@
  * VP_TEST_ITERS sets the number of maps (default 300: about a second); the seed is printed.
  */
 #include <voroplan/voroplan.h>
+#include "../unit/vp_test_build.h"
 #include "vp_test_support.h"
 #include "oracle.h"
 
@@ -34,14 +35,6 @@ typedef struct {
 
 static unsigned char g_cell[GRID_MAX * GRID_MAX];
 static int g_queue[GRID_MAX * GRID_MAX];
-
-static vp_vec2_t v2(double x, double y)
-{
-    vp_vec2_t p;
-    p.x = (vp_real)x;
-    p.y = (vp_real)y;
-    return p;
-}
 
 /* smallest of the candidate circles through 2 or 3 of the vertices that hold them all: the smallest
  * enclosing circle (it is always one of those), by brute force */

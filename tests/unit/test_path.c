@@ -4,6 +4,7 @@
  * start and goal in margins. Lengths within the targets of issue 10, every polyline safe by the
  * oracle's own geometry. */
 #include <voroplan/voroplan.h>
+#include "vp_test_build.h"
 #include "vp_test_support.h"
 
 #include <math.h>
@@ -35,14 +36,6 @@ static vp_path_t g_path;
 typedef struct {
     double x, y, r;
 } ob_t;
-
-static vp_vec2_t v2(double x, double y)
-{
-    vp_vec2_t p;
-    p.x = (vp_real)x;
-    p.y = (vp_real)y;
-    return p;
-}
 
 /* on the 1/1024 m grid: exact in float and on the predicate grid, so the oracle sees the same circles */
 static double q10(double v)

@@ -4,6 +4,7 @@
  * by a plan, and the two searches agreeing.
  */
 #include <voroplan/voroplan.h>
+#include "vp_test_build.h"
 #include "vp_test_support.h"
 #include "../regress/oracle.h"
 
@@ -16,50 +17,6 @@ static vp_planner_t g_planner;
 static vp_path_t g_path;
 
 /* ---- helpers ---------------------------------------------------------------------------------- */
-
-static vp_vec2_t v2(double x, double y)
-{
-    vp_vec2_t p;
-    p.x = (vp_real)x;
-    p.y = (vp_real)y;
-    return p;
-}
-
-static void cfg_make(vp_planner_cfg_t *cfg, double x0, double y0, double x1, double y1, double r, double s,
-                     vp_diagram_t d)
-{
-    vp_planner_cfg_default(cfg);
-    cfg->ws_min = v2(x0, y0);
-    cfg->ws_max = v2(x1, y1);
-    cfg->robot_radius = (vp_real)r;
-    cfg->safety = (vp_real)s;
-    cfg->diagram = d;
-}
-
-static vp_obstacle_t circle_ob(int32_t id, double x, double y, double r)
-{
-    vp_obstacle_t ob;
-    memset(&ob, 0, sizeof(ob));
-    ob.id = id;
-    ob.shape = VP_SHAPE_CIRCLE;
-    ob.circle.c = v2(x, y);
-    ob.circle.r = (vp_real)r;
-    return ob;
-}
-
-static vp_obstacle_t box_ob(int32_t id, double x0, double y0, double x1, double y1)
-{
-    vp_obstacle_t ob;
-    memset(&ob, 0, sizeof(ob));
-    ob.id = id;
-    ob.shape = VP_SHAPE_POLYGON;
-    ob.n_verts = 4;
-    ob.verts[0] = v2(x0, y0);
-    ob.verts[1] = v2(x1, y0);
-    ob.verts[2] = v2(x1, y1);
-    ob.verts[3] = v2(x0, y1);
-    return ob;
-}
 
 /* Tolerance of clearance checks, relative to the map scale. */
 static double tol_for(const vp_planner_t *p)
@@ -134,26 +91,26 @@ static void test_init_errors(void **state)
 {
     vp_planner_cfg_t cfg;
     (void)state;
-    cfg_make(&cfg, 0, 0, 10, 10, 0.25, 0.1, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 0, 0, 10, 10, 0.25, 0.1, VP_DIAGRAM_POWER);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
     cfg.ws_min.x = (vp_real)NAN;
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_ERR_INVALID);
-    cfg_make(&cfg, 0, 0, 10, 10, 0.25, 0.1, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 0, 0, 10, 10, 0.25, 0.1, VP_DIAGRAM_POWER);
     cfg.robot_radius = (vp_real)INFINITY;
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_ERR_INVALID);
-    cfg_make(&cfg, 10, 0, 0, 10, 0.25, 0.1, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 10, 0, 0, 10, 0.25, 0.1, VP_DIAGRAM_POWER);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_ERR_INVALID);
-    cfg_make(&cfg, 0, 0, 10, 10, 0.0, 0.1, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 0, 0, 10, 10, 0.0, 0.1, VP_DIAGRAM_POWER);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_ERR_INVALID);
-    cfg_make(&cfg, 0, 0, 10, 10, -1.0, 0.1, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 0, 0, 10, 10, -1.0, 0.1, VP_DIAGRAM_POWER);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_ERR_INVALID);
-    cfg_make(&cfg, 0, 0, 10, 10, 0.25, -0.1, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 0, 0, 10, 10, 0.25, -0.1, VP_DIAGRAM_POWER);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_ERR_INVALID);
-    cfg_make(&cfg, 0, 0, 10, 10, 0.25, 0.1, (vp_diagram_t)7);
+    vp_test_cfg(&cfg, 0, 0, 10, 10, 0.25, 0.1, (vp_diagram_t)7);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_ERR_INVALID);
-    cfg_make(&cfg, 0, 0, 0.4, 10, 0.25, 0.1, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 0, 0, 0.4, 10, 0.25, 0.1, VP_DIAGRAM_POWER);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_ERR_INVALID);
-    cfg_make(&cfg, 0, 0, 1e6, 10, 0.25, 0.1, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 0, 0, 1e6, 10, 0.25, 0.1, VP_DIAGRAM_POWER);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_ERR_RANGE);
 }
 
@@ -163,7 +120,7 @@ static void test_obstacle_errors(void **state)
     vp_obstacle_t ob;
     vp_idx_t i;
     (void)state;
-    cfg_make(&cfg, 0, 0, 40, 40, 0.25, 0.1, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 0, 0, 40, 40, 0.25, 0.1, VP_DIAGRAM_POWER);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
     ob = circle_ob(1, 5, 5, -1);
     assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_ERR_INVALID);
@@ -200,7 +157,7 @@ static void test_plan_errors(void **state)
     int32_t hit = 0;
     (void)state;
     vp_plan_opts_default(&opts);
-    cfg_make(&cfg, 0, 0, 10, 10, 0.25, 0.1, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 0, 0, 10, 10, 0.25, 0.1, VP_DIAGRAM_POWER);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
     assert_int_equal(vp_planner_plan(&g_planner, v2(1, 1), v2(9, 9), &opts, &g_path), VP_ERR_STATE);
     ob = box_ob(7, 4, 4, 6, 6);
@@ -233,7 +190,7 @@ static void test_no_path(void **state)
         vp_obstacle_t ob;
         vp_plan_opts_t opts;
         int i;
-        cfg_make(&cfg, 0, 0, 10, 6, 0.25, 0.1, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+        vp_test_cfg(&cfg, 0, 0, 10, 6, 0.25, 0.1, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
         assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
         for (i = 0; i < 7; ++i) {
             ob = circle_ob(i + 1, 5.0, 0.5 + (double)i * 0.85, 0.5);
@@ -256,7 +213,7 @@ static void test_empty_map(void **state)
     (void)state;
     for (mode = 0; mode < 2; ++mode) {
         vp_planner_cfg_t cfg;
-        cfg_make(&cfg, 0, 0, 20, 15, 0.25, 0.15, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+        vp_test_cfg(&cfg, 0, 0, 20, 15, 0.25, 0.15, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
         assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
         assert_int_equal(vp_planner_build(&g_planner), VP_OK);
         plan_ok(&g_planner, v2(1, 7.5), v2(19, 7.5));
@@ -275,7 +232,7 @@ static void test_one_two_obstacles(void **state)
         for (n = 1; n <= 2; ++n) {
             vp_planner_cfg_t cfg;
             vp_obstacle_t ob;
-            cfg_make(&cfg, 0, 0, 20, 15, 0.25, 0.15, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+            vp_test_cfg(&cfg, 0, 0, 20, 15, 0.25, 0.15, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
             assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
             ob = circle_ob(1, 10, 7.5, 2.0);
             assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
@@ -297,7 +254,7 @@ static void test_collinear_centres(void **state)
     (void)state;
     for (mode = 0; mode < 2; ++mode) {
         vp_planner_cfg_t cfg;
-        cfg_make(&cfg, 0, 0, 20, 15, 0.25, 0.1, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+        vp_test_cfg(&cfg, 0, 0, 20, 15, 0.25, 0.1, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
         assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
         for (i = 0; i < 6; ++i) {
             vp_obstacle_t ob = circle_ob(i + 1, 2.0 + 3.0 * i, 2.0 + 2.0 * i, 0.6);
@@ -316,7 +273,7 @@ static void test_cocircular_ring_and_grid(void **state)
     (void)state;
     for (mode = 0; mode < 2; ++mode) {
         vp_planner_cfg_t cfg;
-        cfg_make(&cfg, 0, 0, 20, 20, 0.2, 0.05, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+        vp_test_cfg(&cfg, 0, 0, 20, 20, 0.2, 0.05, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
         assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
         /* a square grid: every in-circle test of four neighbours is exactly 0 */
         for (i = 0; i < 5; ++i) {
@@ -346,7 +303,7 @@ static void test_far_from_origin(void **state)
     (void)state;
     for (mode = 0; mode < 2; ++mode) {
         vp_planner_cfg_t cfg;
-        cfg_make(&cfg, 1000, 1000, 1020, 1015, 0.25, 0.15, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+        vp_test_cfg(&cfg, 1000, 1000, 1020, 1015, 0.25, 0.15, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
         assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
         for (i = 0; i < 8; ++i) {
             vp_obstacle_t ob = circle_ob(i + 1, 1003.0 + 2.0 * i, 1003.0 + (double)((i * 7) % 9), 0.6);
@@ -365,7 +322,7 @@ static void test_duplicate_centres(void **state)
     for (mode = 0; mode < 2; ++mode) {
         vp_planner_cfg_t cfg;
         vp_obstacle_t ob;
-        cfg_make(&cfg, 0, 0, 20, 15, 0.25, 0.1, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+        vp_test_cfg(&cfg, 0, 0, 20, 15, 0.25, 0.1, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
         assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
         ob = circle_ob(1, 10, 7.5, 1.0);
         assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
@@ -394,7 +351,7 @@ static void test_start_inside_inflated(void **state)
     for (mode = 0; mode < 2; ++mode) {
         vp_planner_cfg_t cfg;
         vp_obstacle_t ob;
-        cfg_make(&cfg, 0, 0, 20, 15, 0.25, 0.5, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+        vp_test_cfg(&cfg, 0, 0, 20, 15, 0.25, 0.5, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
         assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
         ob = circle_ob(1, 10, 7.5, 1.0);
         assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
@@ -415,7 +372,7 @@ static void test_corridors(void **state)
     int i, mode;
     (void)state;
     for (mode = 0; mode < 2; ++mode) {
-        cfg_make(&cfg, 0, 0, 12, 8, 0.2, 0.05, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
+        vp_test_cfg(&cfg, 0, 0, 12, 8, 0.2, 0.05, mode ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER);
         assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
         /* two rows of long boxes with a 1.2 m corridor between them; their circumscribed circles overlap */
         for (i = 0; i < 5; ++i) {
@@ -447,7 +404,7 @@ static void random_map(vp_planner_t *p, vp_diagram_t mode, int n, double w, doub
 {
     vp_planner_cfg_t cfg;
     int i;
-    cfg_make(&cfg, 0, 0, w, h, 0.2, vp_test_uniform(0.0, 0.2), mode);
+    vp_test_cfg(&cfg, 0, 0, w, h, 0.2, vp_test_uniform(0.0, 0.2), mode);
     assert_int_equal(vp_planner_init(p, &cfg), VP_OK);
     for (i = 0; i < n; ++i) {
         vp_obstacle_t ob;
@@ -796,16 +753,6 @@ static void check_equals_rebuild(vp_planner_t *p)
     }
 }
 
-static vp_obstacle_t random_obstacle(int32_t id, double w, double h, double rmax)
-{
-    double x = vp_test_uniform(0, w), y = vp_test_uniform(0, h);
-    if (vp_test_rand() % 3 == 0) {
-        double a = vp_test_uniform(0.1, rmax), b = vp_test_uniform(0.1, rmax);
-        return box_ob(id, x - a, y - b, x + a, y + b);
-    }
-    return circle_ob(id, x, y, vp_test_uniform(0.05, rmax));
-}
-
 /* Any sequence of local adds and removes gives the map a full build gives, in both modes. */
 static void test_local_updates_equal_rebuild(void **state)
 {
@@ -849,7 +796,7 @@ static void regress_join_tie_by_slot(void **state)
     vp_vec2_t s, g;
     int k;
     (void)state;
-    cfg_make(&cfg, 0, 0, 0x1.4p+4, 0x1.ep+3, 0.2, 0x1.2eb06p-5, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 0, 0, 0x1.4p+4, 0x1.ep+3, 0.2, 0x1.2eb06p-5, VP_DIAGRAM_POWER);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
     ob = circle_ob(1, 0x1.201942p+4, 0x1.daf408p+3, 0x1.36517cp-1);
     assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
@@ -942,7 +889,7 @@ static void regress_voronoi_add_merge_out_of_range(void **state)
     vp_plan_opts_t opts;
     vp_err_t before;
     (void)state;
-    cfg_make(&cfg, -30000, -30000, 30000, 30000, 0.25, 1e-6, VP_DIAGRAM_VORONOI);
+    vp_test_cfg(&cfg, -30000, -30000, 30000, 30000, 0.25, 1e-6, VP_DIAGRAM_VORONOI);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
     assert_int_equal(vp_planner_add_obstacle(&g_planner, &a), VP_OK);
     assert_int_equal(vp_planner_build(&g_planner), VP_OK);
@@ -968,7 +915,7 @@ static void test_update_capacity_keeps_map(void **state)
     (void)state;
     /* a dense cluster of overlapping circles: every Voronoi edge is cut, so the points run out before
      * the obstacles do */
-    cfg_make(&cfg, 0, 0, 12, 12, 0.1, 0.1, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 0, 0, 12, 12, 0.1, 0.1, VP_DIAGRAM_POWER);
     assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
     assert_int_equal(vp_planner_build(&g_planner), VP_OK);
     for (i = 0; i < VP_MAX_OBSTACLES && refused == 0; ++i) {

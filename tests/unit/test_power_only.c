@@ -13,6 +13,7 @@
 #include <cmocka.h>
 
 #include "voroplan/voroplan.h"
+#include "vp_test_build.h"
 #include "vp_test_support.h"
 #include "../regress/oracle.h"
 
@@ -22,46 +23,6 @@
 
 static vp_planner_t g_p, g_fresh;
 static vp_path_t g_path, g_other;
-
-static vp_vec2_t v2(double x, double y)
-{
-    vp_vec2_t v;
-    v.x = (vp_real)x;
-    v.y = (vp_real)y;
-    return v;
-}
-
-static void cfg_make(vp_planner_cfg_t *cfg, double w, double h, double r, double s, vp_diagram_t d)
-{
-    vp_planner_cfg_default(cfg);
-    cfg->ws_min = v2(0, 0);
-    cfg->ws_max = v2(w, h);
-    cfg->robot_radius = (vp_real)r;
-    cfg->safety = (vp_real)s;
-    cfg->diagram = d;
-}
-
-static vp_obstacle_t random_obstacle(int32_t id, double w, double h, double rmax)
-{
-    vp_obstacle_t ob;
-    double x = vp_test_uniform(0, w), y = vp_test_uniform(0, h);
-    memset(&ob, 0, sizeof(ob));
-    ob.id = id;
-    if (vp_test_rand() % 3 == 0) {
-        double a = vp_test_uniform(0.1, rmax), b = vp_test_uniform(0.1, rmax);
-        ob.shape = VP_SHAPE_POLYGON;
-        ob.n_verts = 4;
-        ob.verts[0] = v2(x - a, y - b);
-        ob.verts[1] = v2(x + a, y - b);
-        ob.verts[2] = v2(x + a, y + b);
-        ob.verts[3] = v2(x - a, y + b);
-    } else {
-        ob.shape = VP_SHAPE_CIRCLE;
-        ob.circle.c = v2(x, y);
-        ob.circle.r = (vp_real)vp_test_uniform(0.05, rmax);
-    }
-    return ob;
-}
 
 /* a random start or goal the planner accepts */
 static int random_query_point(const vp_planner_t *p, vp_vec2_t *q)
@@ -94,9 +55,9 @@ static void test_voronoi_refused(void **state)
 {
     vp_planner_cfg_t cfg;
     (void)state;
-    cfg_make(&cfg, 10, 10, 0.25, 0.0, VP_DIAGRAM_VORONOI);
+    vp_test_cfg(&cfg, 0, 0, 10, 10, 0.25, 0.0, VP_DIAGRAM_VORONOI);
     assert_int_equal(vp_planner_init(&g_p, &cfg), VP_ERR_INVALID);
-    cfg_make(&cfg, 10, 10, 0.25, 0.0, VP_DIAGRAM_POWER);
+    vp_test_cfg(&cfg, 0, 0, 10, 10, 0.25, 0.0, VP_DIAGRAM_POWER);
     assert_int_equal(vp_planner_init(&g_p, &cfg), VP_OK);
     assert_int_equal(vp_planner_build(&g_p), VP_OK);
 }
@@ -111,7 +72,7 @@ static void test_updates_safe_and_equal(void **state)
     for (it = 0; it < iters; ++it) {
         vp_planner_cfg_t cfg;
         int i, op, next_id = 1;
-        cfg_make(&cfg, 20, 15, 0.2, vp_test_uniform(0.0, 0.2), VP_DIAGRAM_POWER);
+        vp_test_cfg(&cfg, 0, 0, 20, 15, 0.2, vp_test_uniform(0.0, 0.2), VP_DIAGRAM_POWER);
         assert_int_equal(vp_planner_init(&g_p, &cfg), VP_OK);
         for (i = (int)vp_test_randint(0, 30); i > 0; --i) {
             vp_obstacle_t ob = random_obstacle(next_id++, 20, 15, 0.9);

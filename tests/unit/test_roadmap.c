@@ -4,6 +4,7 @@
  * and the point/edge capacities.
  */
 #include <voroplan/voroplan.h>
+#include "vp_test_build.h"
 #include "vp_test_support.h"
 
 #include <math.h>
@@ -19,14 +20,6 @@ static vp_gen_t g_gen[VP_MAX_GENERATORS];
 #else
 #define TOL 1e-7
 #endif
-
-static vp_vec2_t v2(double x, double y)
-{
-    vp_vec2_t p;
-    p.x = (vp_real)x;
-    p.y = (vp_real)y;
-    return p;
-}
 
 static double seg_point_dist(vp_vec2_t a, vp_vec2_t b, double px, double py)
 {
