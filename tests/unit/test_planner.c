@@ -691,18 +691,24 @@ static size_t roadmap_segments(const vp_planner_t *p, double *out)
 }
 
 /* p equals a full build from its obstacles: same roadmap segments bit for bit, same plans. */
-static void check_equals_rebuild(vp_planner_t *p)
+/* g_rebuilt = a fresh planner built from p's configuration and obstacles (in p's order). */
+static void rebuild_from(const vp_planner_t *p)
 {
-    static double sa[4 * VP_MAX_EDGES], sb[4 * VP_MAX_EDGES];
-    size_t na, nb;
     vp_idx_t i;
-    int q;
-    assert_true(p->built);
     assert_int_equal(vp_planner_init(&g_rebuilt, &p->cfg), VP_OK);
     for (i = 0; i < p->n_obst; ++i) {
         assert_int_equal(vp_planner_add_obstacle(&g_rebuilt, &p->obst[i]), VP_OK);
     }
     assert_int_equal(vp_planner_build(&g_rebuilt), VP_OK);
+}
+
+static void check_equals_rebuild(vp_planner_t *p)
+{
+    static double sa[4 * VP_MAX_EDGES], sb[4 * VP_MAX_EDGES];
+    size_t na, nb;
+    int q;
+    assert_true(p->built);
+    rebuild_from(p);
     assert_int_equal(vp_tri_validate(&p->tri), VP_OK);
     assert_int_equal(p->tri.n_active, g_rebuilt.tri.n_active);
     na = roadmap_segments(p, sa);
@@ -856,11 +862,7 @@ static void regress_join_tie_by_slot(void **state)
     g.x = (vp_real)0x1.18d826p+4;
     g.y = (vp_real)0x1.bf2dccp+3;
     assert_true(g_planner.updates_local > 0u);
-    assert_int_equal(vp_planner_init(&g_rebuilt, &g_planner.cfg), VP_OK);
-    for (k = 0; k < (int)g_planner.n_obst; ++k) {
-        assert_int_equal(vp_planner_add_obstacle(&g_rebuilt, &g_planner.obst[k]), VP_OK);
-    }
-    assert_int_equal(vp_planner_build(&g_rebuilt), VP_OK);
+    rebuild_from(&g_planner);
     for (k = 0; k < 2; ++k) {
         vp_plan_opts_t opts;
         static vp_path_t other;
