@@ -382,7 +382,7 @@ void vp_svg_obstacles(vp_svg_t *s, const vp_obstacle_t *obst, size_t n, const vp
 void vp_svg_inflated(vp_svg_t *s, const vp_planner_t *p, const vp_svg_style_t *st)
 {
     for (vp_idx_t i = 0; i < p->n_gen; i++) {
-        if (p->tri.vert[i].state == VP_TV_UNUSED) {
+        if (vp_tri_vstate(&p->tri, i) == VP_TV_UNUSED) {
             continue; /* a generator slot freed by a removal */
         }
         vp_svg_circle(s, p->gen[i].c.c, (double)p->gen[i].c.r, st);

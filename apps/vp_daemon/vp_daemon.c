@@ -219,7 +219,7 @@ void publish_roadmap(daemon_t *d)
         }
     }
     for (vp_idx_t i = 0; i < g_planner.n_gen; i++) {
-        if (g_planner.tri.vert[i].state == VP_TV_UNUSED) {
+        if (vp_tri_vstate(&g_planner.tri, i) == VP_TV_UNUSED) {
             continue;
         }
         g_rm_c[nc][0] = (double)g_planner.gen[i].c.c.x;

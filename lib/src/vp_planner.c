@@ -189,7 +189,7 @@ static bool segment_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b)
     vp_idx_t g;
     vp_real tol = clear_tol(p);
     for (g = 0; g < p->n_gen; ++g) {
-        if (p->tri.vert[g].state == VP_TV_UNUSED) {
+        if (vp_tri_vstate(&p->tri, g) == VP_TV_UNUSED) {
             continue; /* a free generator slot */
         }
         if (!gen_rule(p, g, a, b, tol)) {
@@ -1008,7 +1008,7 @@ static vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_idx_t *n_g, v
                 const vp_tri_t *tr = &t->tri[ti];
                 int j = tr->v[0] == h ? 0 : (tr->v[1] == h ? 1 : 2);
                 vp_idx_t x = tr->v[(j + 1) % 3];
-                if (x != VP_VINF && t->vert[x].state == VP_TV_ACTIVE && p->gseen[x] != p->gseen_stamp &&
+                if (x != VP_VINF && vp_tri_vstate(t, x) == VP_TV_ACTIVE && p->gseen[x] != p->gseen_stamp &&
                     qt < 2u * VP_MAX_OBSTACLES) {
                     p->gseen[x] = p->gseen_stamp;
                     queue[qt++] = x;
@@ -1578,7 +1578,7 @@ static vp_err_t plan_shortest(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, 
     for (g = 0; g < p->n_gen && err == VP_OK; ++g) {
         vp_circle_t c;
         vp_real dx, dy;
-        if (p->tri.vert[g].state == VP_TV_UNUSED) {
+        if (vp_tri_vstate(&p->tri, g) == VP_TV_UNUSED) {
             continue; /* a free generator slot */
         }
         c.c.x = vp_grid_to_real(p->gen[g].g.x);

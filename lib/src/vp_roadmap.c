@@ -955,7 +955,7 @@ static vp_idx_t nb_next(vp_nb_iter_t *it)
         if (it->ti == it->start) {
             it->done = true;
         }
-        if (x != VP_VINF && t->vert[x].state == VP_TV_ACTIVE) {
+        if (x != VP_VINF && vp_tri_vstate(t, x) == VP_TV_ACTIVE) {
             return x;
         }
     }
@@ -1015,7 +1015,7 @@ static vp_err_t build_cut_records(vp_roadmap_t *rm, const vp_triangulation_t *t,
         return VP_OK;
     }
     for (k = 0; k < n_gen; ++k) {
-        if (t->vert[k].state == VP_TV_ACTIVE) {
+        if (vp_tri_vstate(t, k) == VP_TV_ACTIVE) {
             vp_err_t err = reach_from(rm, t, gen, k);
             if (err != VP_OK) {
                 return err;
@@ -1321,7 +1321,7 @@ vp_idx_t vp_roadmap_cell(const vp_triangulation_t *t, const vp_gen_t *gen, bool 
         }
     }
     for (i = 0; i < VP_MAX_GENERATORS && g == VP_NONE; ++i) {
-        if (t->vert[i].state == VP_TV_ACTIVE) {
+        if (vp_tri_vstate(t, i) == VP_TV_ACTIVE) {
             g = i;
         }
     }
@@ -1402,7 +1402,7 @@ static vp_err_t redo_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
     vp_idx_t i, pos;
     for (i = 0; i < rm->n_dcell; ++i) {
         vp_idx_t x = rm->dcell[i];
-        if (t->vert[x].state != VP_TV_ACTIVE) {
+        if (vp_tri_vstate(t, x) != VP_TV_ACTIVE) {
             continue;
         }
         for (pos = 0; pos < rm->n_border; ++pos) {
@@ -1432,7 +1432,7 @@ static vp_err_t redo_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
         vp_idx_t x = rm->dcell[i];
         vp_idx_t start, ti;
         uint32_t guard = 0;
-        if (t->vert[x].state != VP_TV_ACTIVE) {
+        if (vp_tri_vstate(t, x) != VP_TV_ACTIVE) {
             continue;
         }
         start = ti = t->vert[x].tri;

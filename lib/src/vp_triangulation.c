@@ -340,6 +340,8 @@ static vp_idx_t vp_slot_alloc(vp_triangulation_t *t)
         VP_ASSERT(t->n_slots < VP_MAX_TRIANGLES);
         s = t->n_slots;
         t->n_slots = (vp_idx_t)(s + 1u);
+        t->hid_head[s] = VP_NONE; /* a slot's entries come into use with it (vp_tri_init) */
+        t->mark[s] = 0u;
     }
     vp_log_new(t, s);
     return s;
@@ -523,7 +525,7 @@ static vp_err_t vp_lift_to_2d(vp_triangulation_t *t, vp_idx_t v)
 #undef VP_G
     /* the hidden vertices (on the line: duplicates and dominated points) into the fan triangle over their
      * segment; a scan of all vertices, as the fan itself is O(n) */
-    for (i = 0; i < (uint32_t)VP_MAX_GENERATORS; ++i) {
+    for (i = 0; i < (uint32_t)t->v_init; ++i) {
         if (t->vert[i].state == (uint8_t)VP_TV_HIDDEN) {
             uint32_t seg = vp_line_search(t, t->vert[i].p);
             seg = (seg > 0u) ? seg - 1u : 0u;
@@ -1212,7 +1214,7 @@ static vp_err_t vp_remove_line(vp_triangulation_t *t, vp_idx_t v)
     n = t->n_line;
     t->dim = (int8_t)((n >= 2u) ? 1 : (n == 1u) ? 0 : -1);
     /* line[i - 1] and line[i] are now the neighbours v had (either may be missing) */
-    for (h = 0; h < (uint32_t)VP_MAX_GENERATORS; ++h) {
+    for (h = 0; h < (uint32_t)t->v_init; ++h) {
         vp_ipoint_t q = t->vert[h].p;
         if (t->vert[h].state != (uint8_t)VP_TV_HIDDEN) {
             continue;
@@ -1647,24 +1649,24 @@ static bool vp_check_slots(const vp_triangulation_t *t)
             return false;
         }
     }
-    for (s = 0; s < (uint32_t)VP_MAX_TRIANGLES; ++s) {
+    for (s = 0; s < (uint32_t)t->n_slots; ++s) {
         if (t->mark[s] != 0u) {
             return false;
         }
     }
-    for (s = 0; s <= (uint32_t)VP_MAX_GENERATORS; ++s) {
+    for (s = 0; s < (uint32_t)t->v_init; ++s) {
         if (t->link[s] != VP_NONE) {
             return false;
         }
     }
-    return true;
+    return t->link[VP_LINK_INF] == VP_NONE && t->v_init <= VP_MAX_GENERATORS && t->v_end <= t->v_init;
 }
 
 /* States, n_active, vertex -> triangle links. */
 static bool vp_check_vertices(const vp_triangulation_t *t)
 {
     uint32_t v, active = 0;
-    for (v = 0; v < (uint32_t)VP_MAX_GENERATORS; ++v) {
+    for (v = 0; v < (uint32_t)t->v_init; ++v) {
         const vp_tvert_t *x = &t->vert[v];
         if (x->state > (uint8_t)VP_TV_HIDDEN) {
             return false;
@@ -1718,7 +1720,7 @@ static bool vp_check_line(const vp_triangulation_t *t)
             return false;
         }
     }
-    for (v = 0; v < (uint32_t)VP_MAX_GENERATORS; ++v) {
+    for (v = 0; v < (uint32_t)t->v_init; ++v) {
         const vp_tvert_t *h = &t->vert[v];
         if (h->state != (uint8_t)VP_TV_HIDDEN) {
             continue;
@@ -1849,7 +1851,7 @@ static bool vp_check_hull(const vp_triangulation_t *t, uint32_t n_ghosts)
 static bool vp_check_rings(const vp_triangulation_t *t)
 {
     uint32_t v, s, rings = 0, incidences = 0;
-    for (v = 0; v < (uint32_t)VP_MAX_GENERATORS; ++v) {
+    for (v = 0; v < (uint32_t)t->v_init; ++v) {
         uint32_t ring = 0;
         if (t->vert[v].state != (uint8_t)VP_TV_ACTIVE) {
             continue;
@@ -1873,7 +1875,7 @@ static bool vp_check_rings(const vp_triangulation_t *t)
 static bool vp_check_hidden_2d(const vp_triangulation_t *t)
 {
     uint32_t v, steps;
-    for (v = 0; v < (uint32_t)VP_MAX_GENERATORS; ++v) {
+    for (v = 0; v < (uint32_t)t->v_init; ++v) {
         const vp_tvert_t *h = &t->vert[v];
         vp_idx_t cur = t->hint, found = VP_NONE;
         if (h->state != (uint8_t)VP_TV_HIDDEN) {
@@ -1915,14 +1917,14 @@ static bool vp_check_hidden_2d(const vp_triangulation_t *t)
 static bool vp_check_hidden_lists(const vp_triangulation_t *t)
 {
     uint32_t s, v, listed = 0, hidden = 0;
-    for (v = 0; v < (uint32_t)VP_MAX_GENERATORS; ++v) {
+    for (v = 0; v < (uint32_t)t->v_init; ++v) {
         bool is_hidden = t->vert[v].state == (uint8_t)VP_TV_HIDDEN;
         hidden += is_hidden ? 1u : 0u;
         if ((t->dim < 2 || !is_hidden) && (t->hid_tri[v] != VP_NONE || t->hid_next[v] != VP_NONE)) {
             return false;
         }
     }
-    for (s = 0; s < (uint32_t)VP_MAX_TRIANGLES; ++s) {
+    for (s = 0; s < (uint32_t)t->n_slots; ++s) {
         vp_idx_t h = t->hid_head[s];
         const vp_tri_t *tr = &t->tri[s];
         if (h == VP_NONE) {
@@ -1933,7 +1935,7 @@ static bool vp_check_hidden_lists(const vp_triangulation_t *t)
         }
         while (h != VP_NONE) {
             const vp_tvert_t *x;
-            if (h >= VP_MAX_GENERATORS || ++listed > hidden) {
+            if (h >= t->v_init || ++listed > hidden) {
                 return false;
             }
             x = &t->vert[h];
@@ -1976,37 +1978,43 @@ void vp_tri_log_reset(vp_triangulation_t *t)
 
 void vp_tri_init(vp_triangulation_t *t, bool weighted)
 {
-    unsigned char *bytes = (unsigned char *)t;
-    size_t i;
     VP_ASSERT(t != NULL);
-    for (i = 0; i < sizeof *t; ++i) {
-        bytes[i] = 0u;
-    }
-    for (i = 0; i < (size_t)VP_MAX_GENERATORS; ++i) {
-        t->vert[i].tri = VP_NONE;
-        t->line[i] = VP_NONE;
-    }
-    for (i = 0; i < (size_t)VP_MAX_TRIANGLES; ++i) {
-        t->tri[i].v[0] = t->tri[i].v[1] = t->tri[i].v[2] = VP_NONE;
-        t->tri[i].n[0] = t->tri[i].n[1] = t->tri[i].n[2] = VP_NONE;
-    }
-    for (i = 0; i <= (size_t)VP_MAX_GENERATORS; ++i) {
-        t->link[i] = VP_NONE;
-        t->hole[i] = VP_NONE;
-        t->hole_blk[i] = VP_NONE;
-    }
-    for (i = 0; i < (size_t)VP_MAX_TRIANGLES; ++i) {
-        t->hid_head[i] = VP_NONE;
-    }
-    for (i = 0; i < (size_t)VP_MAX_GENERATORS; ++i) {
-        t->hid_tri[i] = VP_NONE;
-        t->hid_next[i] = VP_NONE;
-    }
+    t->n_slots = 0;
     t->free_head = VP_NONE;
-    t->hint = VP_NONE;
+    t->n_tri = 0;
+    t->n_active = 0;
     t->dim = -1;
     t->weighted = weighted;
+    t->n_line = 0;
+    t->hint = VP_NONE;
     t->rng = VP_RNG_SEED;
+    t->v_end = 0;
+    t->v_init = 0;
+    t->bulk = false;
+    t->link[VP_LINK_INF] = VP_NONE;
+    t->n_log_dead = 0;
+    t->n_log_new = 0;
+    t->log_full = false;
+}
+
+/* Bring the vertex entries up to v (included) into use, as vp_tri_init would leave them (v < capacity). */
+static void vp_vert_grow(vp_triangulation_t *t, vp_idx_t v)
+{
+    uint32_t i;
+    for (i = t->v_init; i <= (uint32_t)v; ++i) {
+        vp_tvert_t *x = &t->vert[i];
+        x->p.x = 0;
+        x->p.y = 0;
+        x->w = 0;
+        x->tri = VP_NONE;
+        x->state = (uint8_t)VP_TV_UNUSED;
+        t->hid_tri[i] = VP_NONE;
+        t->hid_next[i] = VP_NONE;
+        t->link[i] = VP_NONE; /* line[], hole[] and hole_blk[] are written before they are read */
+    }
+    if ((uint32_t)v >= (uint32_t)t->v_init) {
+        t->v_init = (vp_idx_t)(v + 1u);
+    }
 }
 
 vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t w)
@@ -2014,15 +2022,17 @@ vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t
     vp_tvert_t saved;
     vp_err_t err;
     uint32_t rng;
-    vp_idx_t hint;
+    vp_idx_t hint, v_init;
     VP_ASSERT(t != NULL);
-    VP_ASSERT(v < VP_MAX_GENERATORS && t->vert[v].state == (uint8_t)VP_TV_UNUSED);
-    if (v >= VP_MAX_GENERATORS || t->vert[v].state != (uint8_t)VP_TV_UNUSED) {
+    VP_ASSERT(v < VP_MAX_GENERATORS && vp_tri_vstate(t, v) == (uint8_t)VP_TV_UNUSED);
+    if (v >= VP_MAX_GENERATORS || vp_tri_vstate(t, v) != (uint8_t)VP_TV_UNUSED) {
         return VP_ERR_INVALID;
     }
     if (t->weighted && (w < 0 || w >= VP_WEIGHT_LIMIT)) {
         return VP_ERR_INVALID;
     }
+    v_init = t->v_init;
+    vp_vert_grow(t, v);
     saved = t->vert[v];
     rng = t->rng;
     hint = t->hint;
@@ -2044,6 +2054,7 @@ vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t
         t->vert[v] = saved;
         t->rng = rng;
         t->hint = hint;
+        t->v_init = v_init; /* the entries grown for v read as unused again */
     } else if ((uint32_t)v >= (uint32_t)t->v_end) {
         t->v_end = (vp_idx_t)(v + 1u);
     }
@@ -2053,13 +2064,14 @@ vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t
 vp_err_t vp_tri_stage(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t w)
 {
     VP_ASSERT(t != NULL);
-    VP_ASSERT(v < VP_MAX_GENERATORS && t->vert[v].state == (uint8_t)VP_TV_UNUSED);
-    if (v >= VP_MAX_GENERATORS || t->vert[v].state != (uint8_t)VP_TV_UNUSED) {
+    VP_ASSERT(v < VP_MAX_GENERATORS && vp_tri_vstate(t, v) == (uint8_t)VP_TV_UNUSED);
+    if (v >= VP_MAX_GENERATORS || vp_tri_vstate(t, v) != (uint8_t)VP_TV_UNUSED) {
         return VP_ERR_INVALID;
     }
     if (t->weighted && (w < 0 || w >= VP_WEIGHT_LIMIT)) {
         return VP_ERR_INVALID;
     }
+    vp_vert_grow(t, v);
     t->vert[v].p = p;
     t->vert[v].w = t->weighted ? w : 0;
     t->vert[v].tri = VP_NONE;
@@ -2077,7 +2089,7 @@ vp_err_t vp_tri_insert_all(vp_triangulation_t *t, vp_idx_t n)
         return VP_ERR_INVALID;
     }
     for (i = 0; i < n; ++i) {
-        if (t->vert[i].state != (uint8_t)VP_TV_STAGED) {
+        if (vp_tri_vstate(t, (vp_idx_t)i) != (uint8_t)VP_TV_STAGED) {
             return VP_ERR_INVALID;
         }
     }
@@ -2106,7 +2118,7 @@ vp_err_t vp_tri_remove(vp_triangulation_t *t, vp_idx_t v)
 {
     VP_ASSERT(t != NULL);
     VP_ASSERT(v < VP_MAX_GENERATORS);
-    if (v >= VP_MAX_GENERATORS || t->vert[v].state == (uint8_t)VP_TV_UNUSED) {
+    if (v >= VP_MAX_GENERATORS || vp_tri_vstate(t, v) == (uint8_t)VP_TV_UNUSED) {
         return VP_ERR_INVALID;
     }
     if (t->vert[v].state == (uint8_t)VP_TV_HIDDEN) {
@@ -2139,7 +2151,7 @@ vp_err_t vp_tri_ring(const vp_triangulation_t *t, vp_idx_t v, vp_idx_t *out, vp_
     vp_idx_t begin;
     VP_ASSERT(t != NULL && n != NULL && (out != NULL || cap == 0u));
     *n = 0;
-    if (v >= VP_MAX_GENERATORS || t->vert[v].state != (uint8_t)VP_TV_ACTIVE) {
+    if (v >= VP_MAX_GENERATORS || vp_tri_vstate(t, v) != (uint8_t)VP_TV_ACTIVE) {
         return VP_ERR_INVALID;
     }
     if (t->dim < 2) {

@@ -407,14 +407,7 @@ static void random_map(vp_planner_t *p, vp_diagram_t mode, int n, double w, doub
     vp_test_cfg(&cfg, 0, 0, w, h, 0.2, vp_test_uniform(0.0, 0.2), mode);
     assert_int_equal(vp_planner_init(p, &cfg), VP_OK);
     for (i = 0; i < n; ++i) {
-        vp_obstacle_t ob;
-        double x = vp_test_uniform(0, w), y = vp_test_uniform(0, h);
-        if (vp_test_rand() % 3 == 0) {
-            double a = vp_test_uniform(0.1, rmax), b = vp_test_uniform(0.1, rmax);
-            ob = box_ob(i + 1, x - a, y - b, x + a, y + b);
-        } else {
-            ob = circle_ob(i + 1, x, y, vp_test_uniform(0.05, rmax));
-        }
+        vp_obstacle_t ob = random_obstacle(i + 1, w, h, rmax);
         assert_int_equal(vp_planner_add_obstacle(p, &ob), VP_OK);
     }
     assert_int_equal(vp_planner_build(p), VP_OK);
@@ -759,6 +752,32 @@ static void check_equals_rebuild(vp_planner_t *p)
     }
 }
 
+/* A planner on memory full of garbage (reused, or never cleared: init costs what is used, issue 9)
+ * plans as one on clean memory, through a build and local updates, in both modes. */
+static void test_garbage_memory_plans_as_clean(void **state)
+{
+    static const unsigned char garbage[] = {0xa5u, 0xffu};
+    int g, op;
+    (void)state;
+    for (g = 0; g < 4; ++g) {
+        vp_diagram_t mode = (g % 2) ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
+        memset(&g_planner, garbage[g / 2], sizeof g_planner);
+        memset(&g_rebuilt, garbage[1 - g / 2], sizeof g_rebuilt);
+        random_map(&g_planner, mode, 25, 20, 15, mode == VP_DIAGRAM_VORONOI ? 0.5 : 0.9);
+        check_equals_rebuild(&g_planner);
+        for (op = 0; op < 6; ++op) {
+            if (op % 2 == 0 && g_planner.n_obst > 0) {
+                int32_t id = g_planner.obst[vp_test_randint(0, g_planner.n_obst - 1)].id;
+                assert_int_equal(vp_planner_remove_obstacle(&g_planner, id), VP_OK);
+            } else {
+                vp_obstacle_t ob = random_obstacle(900 + op, 20, 15, 0.6);
+                assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+            }
+            check_equals_rebuild(&g_planner);
+        }
+    }
+}
+
 /* Any sequence of local adds and removes gives the map a full build gives, in both modes. */
 static void test_local_updates_equal_rebuild(void **state)
 {
@@ -1054,6 +1073,7 @@ int main(void)
         cmocka_unit_test(test_random_paths),
         cmocka_unit_test(test_plan_keeps_map),
         cmocka_unit_test(test_power_completeness),
+        cmocka_unit_test(test_garbage_memory_plans_as_clean),
         cmocka_unit_test(test_local_updates_equal_rebuild),
         cmocka_unit_test(test_update_capacity_keeps_map),
         cmocka_unit_test(test_update_capacity_midway),

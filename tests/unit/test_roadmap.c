@@ -110,7 +110,7 @@ static void check_roadmap(vp_idx_t n, bool weighted)
             double mag = fabs(p0) + 1.0;
             assert_true(fabs(p0 - p1) <= 1e2 * tol * mag);
             for (k = 0; k < n; ++k) {
-                if (g_tri.vert[k].state != VP_TV_ACTIVE) {
+                if (vp_tri_vstate(&g_tri, k) != VP_TV_ACTIVE) {
                     continue;
                 }
                 assert_true(power(k, mx, my, weighted) >= p0 - 1e2 * tol * mag);
@@ -123,7 +123,7 @@ static void check_roadmap(vp_idx_t n, bool weighted)
             if (ed->g0 != VP_NONE) {
                 double p0 = power(ed->g0, mx, my, weighted), mag = fabs(p0) + 1.0;
                 for (k = 0; k < n; ++k) {
-                    if (g_tri.vert[k].state == VP_TV_ACTIVE) {
+                    if (vp_tri_vstate(&g_tri, k) == VP_TV_ACTIVE) {
                         assert_true(power(k, mx, my, weighted) >= p0 - 1e2 * tol * mag);
                     }
                 }

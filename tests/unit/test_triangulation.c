@@ -87,7 +87,7 @@ static int count_state(const vp_triangulation_t *t, int state)
 {
     int v, n = 0;
     for (v = 0; v < NMAX; ++v) {
-        n += t->vert[v].state == state;
+        n += vp_tri_vstate(t, v) == state;
     }
     return n;
 }
@@ -137,7 +137,7 @@ static void check_global(const vp_triangulation_t *t, int n)
         }
         for (q = 0; q < n; ++q) {
             const vp_tvert_t *d = &t->vert[q];
-            if (d->state == VP_TV_UNUSED) {
+            if (vp_tri_vstate(t, (vp_idx_t)q) == VP_TV_UNUSED) {
                 continue;
             }
             if (!vp_tri_ghost(tr)) {
@@ -171,7 +171,7 @@ static void check_rings(const vp_triangulation_t *t)
     for (v = 0; v < NMAX; ++v) {
         vp_idx_t n = 0;
         int incident = 0;
-        if (t->vert[v].state != VP_TV_ACTIVE) {
+        if (vp_tri_vstate(t, v) != VP_TV_ACTIVE) {
             continue;
         }
         assert_int_equal(vp_tri_ring(t, (vp_idx_t)v, g_ring, VP_MAX_TRIANGLES, &n), VP_OK);
@@ -210,7 +210,7 @@ static int oracle_hull_count(const vp_triangulation_t *t)
     static int act[NMAX];
     int n = 0, i, j, k, h = 0;
     for (i = 0; i < NMAX; ++i) {
-        if (t->vert[i].state == VP_TV_ACTIVE) {
+        if (vp_tri_vstate(t, i) == VP_TV_ACTIVE) {
             act[n++] = i;
         }
     }
@@ -250,7 +250,7 @@ static void insert_all(vp_triangulation_t *t, const pt_t *pts, int n, int valida
     for (i = 0; i < n; ++i) {
         int v = g_order[i];
         assert_int_equal(ins(t, v, pts[v].p.x, pts[v].p.y, pts[v].w), VP_OK);
-        assert_int_not_equal(t->vert[v].state, VP_TV_UNUSED);
+        assert_int_not_equal(vp_tri_vstate(t, v), VP_TV_UNUSED);
         if (validate_each) {
             check_structure(t, 1);
         }
@@ -428,7 +428,7 @@ static void test_small_unweighted(void **state)
     assert_int_equal(vp_tri_ring(&g_t, 0, out, 8, &n), VP_OK);
     assert_int_equal(n, 0);
     assert_int_equal(ins(&g_t, 1, 5, 5, 0), VP_OK); /* duplicate */
-    assert_int_equal(g_t.vert[1].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 1), VP_TV_HIDDEN);
     assert_int_equal(g_t.n_active, 1);
     check_structure(&g_t, 1);
     assert_int_equal(ins(&g_t, 2, 7, 9, 0), VP_OK);
@@ -444,7 +444,7 @@ static void test_small_unweighted(void **state)
     assert_int_equal(ins(&g_t, 5, 6, 7, 0), VP_OK);
     assert_int_equal(ins(&g_t, 6, 7, 9, 0), VP_OK);
     check_structure(&g_t, 1);
-    assert_int_equal(g_t.vert[6].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 6), VP_TV_HIDDEN);
     assert_int_equal(g_t.n_line, 5);
     {
         const vp_idx_t want[5] = {4, 0, 5, 2, 3};
@@ -473,8 +473,8 @@ static void test_small_unweighted(void **state)
     /* a duplicate of a hull vertex and of the apex in two dimensions */
     assert_int_equal(ins(&g_t, 8, 9, 13, 0), VP_OK);
     assert_int_equal(ins(&g_t, 9, 0, 0, 0), VP_OK);
-    assert_int_equal(g_t.vert[8].state, VP_TV_HIDDEN);
-    assert_int_equal(g_t.vert[9].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 8), VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 9), VP_TV_HIDDEN);
     check_structure(&g_t, 1);
 }
 
@@ -486,38 +486,38 @@ static void test_small_weighted(void **state)
     vp_tri_init(&g_t, true);
     assert_int_equal(ins(&g_t, 0, 0, 0, 100), VP_OK);  /* h -100 */
     assert_int_equal(ins(&g_t, 1, 0, 0, 50), VP_OK);   /* duplicate, lighter: hidden */
-    assert_int_equal(g_t.vert[1].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 1), VP_TV_HIDDEN);
     assert_int_equal(ins(&g_t, 2, 0, 0, 100), VP_OK);  /* duplicate, same weight: hidden */
-    assert_int_equal(g_t.vert[2].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 2), VP_TV_HIDDEN);
     assert_int_equal(ins(&g_t, 3, 0, 0, 101), VP_OK);  /* heavier: replaces 0 */
-    assert_int_equal(g_t.vert[3].state, VP_TV_ACTIVE);
-    assert_int_equal(g_t.vert[0].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 3), VP_TV_ACTIVE);
+    assert_int_equal(vp_tri_vstate(&g_t, 0), VP_TV_HIDDEN);
     check_structure(&g_t, 1);
     assert_int_equal(g_t.dim, 0);
     assert_int_equal(ins(&g_t, 4, 10, 0, 100), VP_OK); /* h 0 */
     check_structure(&g_t, 1);
     assert_int_equal(g_t.dim, 1);
     assert_int_equal(ins(&g_t, 5, 5, 0, 0), VP_OK);    /* h 25 above the chord (-50.5): hidden */
-    assert_int_equal(g_t.vert[5].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 5), VP_TV_HIDDEN);
     assert_int_equal(ins(&g_t, 6, 5, 0, 80), VP_OK);   /* h -55 below: active */
-    assert_int_equal(g_t.vert[6].state, VP_TV_ACTIVE);
+    assert_int_equal(vp_tri_vstate(&g_t, 6), VP_TV_ACTIVE);
     assert_int_equal(ins(&g_t, 7, 2, 0, 0), VP_OK);    /* h 4 above (-3,5) chord: hidden */
-    assert_int_equal(g_t.vert[7].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 7), VP_TV_HIDDEN);
     check_structure(&g_t, 1);
     assert_int_equal(g_t.n_line, 3);
     assert_int_equal(vp_tri_ring(&g_t, 6, out, 8, &n), VP_OK);
     assert_int_equal(n, 2);
     /* a heavier duplicate of the end point (10,0): h -100, then (5,0) at -55 is above the chord -100.5 */
     assert_int_equal(ins(&g_t, 8, 10, 0, 200), VP_OK);
-    assert_int_equal(g_t.vert[4].state, VP_TV_HIDDEN);
-    assert_int_equal(g_t.vert[6].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 4), VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 6), VP_TV_HIDDEN);
     assert_int_equal(g_t.n_line, 2);
     check_structure(&g_t, 1);
     /* far beyond an end point with a large weight: it dominates the old end point */
     assert_int_equal(ins(&g_t, 9, 20, 0, 700), VP_OK); /* h -300; (10,0) at -100 is above (-101 .. -300) chord? */
     check_structure(&g_t, 1);
-    assert_int_equal(g_t.vert[9].state, VP_TV_ACTIVE);
-    assert_int_equal(g_t.vert[8].state, o_power1d(P(0, 0), 101, P(20, 0), 700, P(10, 0), 200) > 0 ?
+    assert_int_equal(vp_tri_vstate(&g_t, 9), VP_TV_ACTIVE);
+    assert_int_equal(vp_tri_vstate(&g_t, 8), o_power1d(P(0, 0), 101, P(20, 0), 700, P(10, 0), 200) > 0 ?
                      VP_TV_ACTIVE : VP_TV_HIDDEN);
     /* off the line */
     assert_int_equal(ins(&g_t, 10, 3, 7, 0), VP_OK);
@@ -718,7 +718,7 @@ static void test_grid(void **state)
                 /* the same grid again: every point a duplicate */
                 for (i = 0; i < n; ++i) {
                     assert_int_equal(ins(&g_t, n + i, g_pts[i].p.x, g_pts[i].p.y, g_pts[i].w), VP_OK);
-                    assert_int_equal(g_t.vert[n + i].state, VP_TV_HIDDEN);
+                    assert_int_equal(vp_tri_vstate(&g_t, n + i), VP_TV_HIDDEN);
                 }
                 check_structure(&g_t, 1);
             }
@@ -739,7 +739,7 @@ static void test_duplicates(void **state)
     for (i = 0; i < n; ++i) {
         memcpy(&g_copy, &g_t, sizeof g_t);
         assert_int_equal(ins(&g_t, n + i, g_pts[i].p.x, g_pts[i].p.y, 5), VP_OK);
-        assert_int_equal(g_t.vert[n + i].state, VP_TV_HIDDEN);
+        assert_int_equal(vp_tri_vstate(&g_t, n + i), VP_TV_HIDDEN);
         assert_memory_equal(g_t.tri, g_copy.tri, sizeof g_t.tri);
         assert_int_equal(g_t.n_active, g_copy.n_active);
         check_structure(&g_t, 1);
@@ -750,22 +750,22 @@ static void test_duplicates(void **state)
     insert_all(&g_t, g_pts, n, 1);
     for (i = 0; i < n; ++i) {
         int v = i;
-        if (g_t.vert[v].state != VP_TV_ACTIVE) {
+        if (vp_tri_vstate(&g_t, v) != VP_TV_ACTIVE) {
             continue;
         }
         memcpy(&g_copy, &g_t, sizeof g_t);
         assert_int_equal(ins(&g_t, 100 + i, g_pts[v].p.x, g_pts[v].p.y, g_pts[v].w), VP_OK);
-        assert_int_equal(g_t.vert[100 + i].state, VP_TV_HIDDEN);
+        assert_int_equal(vp_tri_vstate(&g_t, 100 + i), VP_TV_HIDDEN);
         assert_memory_equal(g_t.tri, g_copy.tri, sizeof g_t.tri);
         if (g_pts[v].w > 0) {
             assert_int_equal(ins(&g_t, 150 + i, g_pts[v].p.x, g_pts[v].p.y, g_pts[v].w - 1), VP_OK);
-            assert_int_equal(g_t.vert[150 + i].state, VP_TV_HIDDEN);
+            assert_int_equal(vp_tri_vstate(&g_t, 150 + i), VP_TV_HIDDEN);
         }
         assert_int_equal(vp_tri_ring(&g_t, (vp_idx_t)v, before, 64, &nb), VP_OK);
         /* heavier by one unit: replaces v; its neighbours are unchanged unless dominated */
         assert_int_equal(ins(&g_t, 200 + i, g_pts[v].p.x, g_pts[v].p.y, g_pts[v].w + 1), VP_OK);
-        assert_int_equal(g_t.vert[200 + i].state, VP_TV_ACTIVE);
-        assert_int_equal(g_t.vert[v].state, VP_TV_HIDDEN);
+        assert_int_equal(vp_tri_vstate(&g_t, 200 + i), VP_TV_ACTIVE);
+        assert_int_equal(vp_tri_vstate(&g_t, v), VP_TV_HIDDEN);
         assert_true(g_t.n_active <= g_copy.n_active);
         assert_int_equal(vp_tri_ring(&g_t, (vp_idx_t)(200 + i), after, 64, &na), VP_OK);
         assert_true(na >= 2 && nb >= 2);
@@ -777,13 +777,13 @@ static void test_duplicates(void **state)
     {
         int v = -1;
         for (i = 0; i < n && v < 0; ++i) {
-            if (g_t.vert[200 + i].state == VP_TV_ACTIVE) {
+            if (vp_tri_vstate(&g_t, 200 + i) == VP_TV_ACTIVE) {
                 v = 200 + i;
             }
         }
         assert_true(v >= 0);
         assert_int_equal(ins(&g_t, 250, g_t.vert[v].p.x, g_t.vert[v].p.y, 4000000), VP_OK);
-        assert_int_equal(g_t.vert[v].state, VP_TV_HIDDEN);
+        assert_int_equal(vp_tri_vstate(&g_t, v), VP_TV_HIDDEN);
         check_structure(&g_t, 1);
         check_global(&g_t, 251);
         assert_true(g_t.n_active < g_copy.n_active);
@@ -835,7 +835,7 @@ static void test_on_edges(void **state)
                 if (((a.x + b.x) & 1) == 0 && ((a.y + b.y) & 1) == 0 && !vp_tri_ghost(&g_t.tri[tr->n[i]])) {
                     int before = g_t.n_active;
                     assert_int_equal(ins(&g_t, v, (a.x + b.x) / 2, (a.y + b.y) / 2, 0), VP_OK);
-                    if (g_t.vert[v].state == VP_TV_ACTIVE) {
+                    if (vp_tri_vstate(&g_t, v) == VP_TV_ACTIVE) {
                         assert_int_equal(g_t.n_active, before + 1);
                         done = 1;
                     }
@@ -860,8 +860,8 @@ static void test_on_edges_weighted(void **state)
     assert_int_equal(ins(&g_t, 2, 0, 8, 0), VP_OK);
     assert_int_equal(ins(&g_t, 3, 16, 0, 200), VP_OK);
     check_structure(&g_t, 1);
-    assert_int_equal(g_t.vert[1].state, VP_TV_HIDDEN);
-    assert_int_equal(g_t.vert[3].state, VP_TV_ACTIVE);
+    assert_int_equal(vp_tri_vstate(&g_t, 1), VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 3), VP_TV_ACTIVE);
     assert_int_equal(g_t.n_active, 3);
     /* the same, lighter (64 < (256 - 100) / 2): the hull keeps three collinear vertices */
     vp_tri_init(&g_t, true);
@@ -883,15 +883,15 @@ static void test_on_edges_weighted(void **state)
     assert_int_equal(ins(&g_t, 2, 0, 8, 100), VP_OK);
     memcpy(&g_copy, &g_t, sizeof g_t);
     assert_int_equal(ins(&g_t, 3, 4, 0, 0), VP_OK);
-    assert_int_equal(g_t.vert[3].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 3), VP_TV_HIDDEN);
     assert_memory_equal(g_t.tri, g_copy.tri, sizeof g_t.tri);
     check_structure(&g_t, 1);
     /* inside, too light: hidden */
     assert_int_equal(ins(&g_t, 4, 2, 2, 0), VP_OK);
-    assert_int_equal(g_t.vert[4].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 4), VP_TV_HIDDEN);
     /* on a hull edge, heavy enough: splits it */
     assert_int_equal(ins(&g_t, 5, 4, 0, 200), VP_OK);
-    assert_int_equal(g_t.vert[5].state, VP_TV_ACTIVE);
+    assert_int_equal(vp_tri_vstate(&g_t, 5), VP_TV_ACTIVE);
     check_structure(&g_t, 1);
     check_global(&g_t, 6);
     /* a heavy point inside hides everything but the hull */
@@ -1171,10 +1171,10 @@ static void test_oracle_regular(void **state)
         for (q = 0; q < n; ++q) {
             int o = oracle_hidden(g_pts, n, q);
             if (o < 0) {
-                assert_int_equal(g_t.vert[q].state, VP_TV_HIDDEN);
+                assert_int_equal(vp_tri_vstate(&g_t, q), VP_TV_HIDDEN);
                 ++hidden;
             } else if (o > 0) {
-                assert_int_equal(g_t.vert[q].state, VP_TV_ACTIVE);
+                assert_int_equal(vp_tri_vstate(&g_t, q), VP_TV_ACTIVE);
             }
             checked += o != 0;
         }
@@ -1207,12 +1207,109 @@ static void test_capacity_max(void **state)
     }
 }
 
+/* Slots [0, end) handed out: those past n_slots come into use as dead triangles (vp_tri_init leaves
+ * them uninitialised), so that only the free list and the slots past end can be given out. */
+static void use_slots(vp_triangulation_t *t, uint32_t end)
+{
+    uint32_t s;
+    for (s = t->n_slots; s < end; ++s) {
+        t->tri[s].v[0] = t->tri[s].v[1] = t->tri[s].v[2] = VP_NONE;
+        t->tri[s].n[0] = t->tri[s].n[1] = t->tri[s].n[2] = VP_NONE;
+        t->hid_head[s] = VP_NONE;
+        t->mark[s] = 0u;
+    }
+    t->n_slots = (vp_idx_t)end;
+}
+
+static void use_all_slots(vp_triangulation_t *t) { use_slots(t, VP_MAX_TRIANGLES); }
+
 /* the parts of the struct that are not scratch of one insertion */
 static void assert_unchanged(const vp_triangulation_t *a, const vp_triangulation_t *b)
 {
-    assert_memory_equal(a, b, offsetof(vp_triangulation_t, cavity));
-    assert_memory_equal(a->mark, b->mark, sizeof a->mark);
-    assert_memory_equal(a->link, b->link, sizeof a->link);
+    size_t nv = b->v_init, ns = b->n_slots, i;
+    /* the scalars, then the entries in use: vertices [0, v_init), slots [0, n_slots) (vp_tri_init) */
+    assert_int_equal(a->v_init, b->v_init);
+    assert_int_equal(a->n_slots, b->n_slots);
+    assert_int_equal(a->free_head, b->free_head);
+    assert_int_equal(a->n_tri, b->n_tri);
+    assert_int_equal(a->n_active, b->n_active);
+    assert_int_equal(a->dim, b->dim);
+    assert_int_equal(a->weighted, b->weighted);
+    assert_int_equal(a->n_line, b->n_line);
+    assert_int_equal(a->hint, b->hint);
+    assert_int_equal(a->rng, b->rng);
+    assert_int_equal(a->v_end, b->v_end);
+    assert_int_equal(a->bulk, b->bulk);
+    for (i = 0; i < nv; ++i) { /* field by field: the padding of a vertex entry is not state */
+        assert_int_equal(a->vert[i].p.x, b->vert[i].p.x);
+        assert_int_equal(a->vert[i].p.y, b->vert[i].p.y);
+        assert_int_equal(a->vert[i].w, b->vert[i].w);
+        assert_int_equal(a->vert[i].tri, b->vert[i].tri);
+        assert_int_equal(a->vert[i].state, b->vert[i].state);
+    }
+    assert_memory_equal(a->tri, b->tri, ns * sizeof a->tri[0]);
+    assert_memory_equal(a->line, b->line, (size_t)b->n_line * sizeof a->line[0]);
+    assert_memory_equal(a->hid_head, b->hid_head, ns * sizeof a->hid_head[0]);
+    assert_memory_equal(a->hid_tri, b->hid_tri, nv * sizeof a->hid_tri[0]);
+    assert_memory_equal(a->hid_next, b->hid_next, nv * sizeof a->hid_next[0]);
+    assert_memory_equal(a->mark, b->mark, ns * sizeof a->mark[0]);
+    assert_memory_equal(a->link, b->link, nv * sizeof a->link[0]);
+    assert_int_equal(a->link[VP_MAX_GENERATORS], b->link[VP_MAX_GENERATORS]);
+}
+
+/* vp_tri_init costs what is used, not the capacity (issue 9): it leaves the arrays alone, and a
+ * triangulation started on memory full of garbage (a reused or uninitialised struct) is the one started
+ * on zeroed memory, through inserts, a bulk build and removals; the entries past what was used stay
+ * untouched. Fails if an array is read before it is brought into use, or cleared over its capacity. */
+static void test_init_touches_only_what_is_used(void **state)
+{
+    static const unsigned char garbage[] = {0xa5u, 0xffu, 0x00u};
+    int n = 40, g, weighted, i;
+    (void)state;
+    for (g = 0; g < 3; ++g) {
+        for (weighted = 0; weighted < 2; ++weighted) {
+            const unsigned char *tail;
+            random_points(g_pts, n, 0, 0, 1000, weighted ? 40000 : 0);
+            memset(&g_copy, 0, sizeof g_copy);
+            memset(&g_t, garbage[g], sizeof g_t);
+            vp_tri_init(&g_copy, weighted != 0);
+            vp_tri_init(&g_t, weighted != 0);
+            tail = (const unsigned char *)&g_t.vert[VP_MAX_GENERATORS - 1];
+            assert_int_equal(tail[0], garbage[g]); /* init wrote no vertex entry */
+            assert_int_equal(((const unsigned char *)&g_t.tri[VP_MAX_TRIANGLES - 1])[0], garbage[g]);
+            assert_int_equal(g_t.hid_head[VP_MAX_TRIANGLES - 1], (vp_idx_t)(garbage[g] * 0x101u));
+            for (i = 0; i < n; ++i) { /* the first half one by one, in index order, then the rest in bulk */
+                if (i < n / 2) {
+                    assert_int_equal(ins(&g_t, i, g_pts[i].p.x, g_pts[i].p.y, g_pts[i].w), VP_OK);
+                    assert_int_equal(ins(&g_copy, i, g_pts[i].p.x, g_pts[i].p.y, g_pts[i].w), VP_OK);
+                }
+            }
+            assert_unchanged(&g_t, &g_copy);
+            assert_int_equal(vp_tri_validate(&g_t), VP_OK);
+            for (i = 0; i < n / 2; i += 3) {
+                assert_int_equal(vp_tri_remove(&g_t, (vp_idx_t)i), VP_OK);
+                assert_int_equal(vp_tri_remove(&g_copy, (vp_idx_t)i), VP_OK);
+            }
+            assert_unchanged(&g_t, &g_copy);
+            assert_int_equal(vp_tri_validate(&g_t), VP_OK);
+            /* a bulk build on the reused struct: staged vertices are brought into use by vp_tri_stage */
+            memset(&g_t, garbage[g], sizeof g_t);
+            vp_tri_init(&g_t, weighted != 0);
+            vp_tri_init(&g_copy, weighted != 0);
+            for (i = 0; i < n; ++i) {
+                assert_int_equal(vp_tri_stage(&g_t, (vp_idx_t)i, g_pts[i].p, g_pts[i].w), VP_OK);
+                assert_int_equal(vp_tri_stage(&g_copy, (vp_idx_t)i, g_pts[i].p, g_pts[i].w), VP_OK);
+            }
+            assert_int_equal(vp_tri_insert_all(&g_t, (vp_idx_t)n), VP_OK);
+            assert_int_equal(vp_tri_insert_all(&g_copy, (vp_idx_t)n), VP_OK);
+            assert_unchanged(&g_t, &g_copy);
+            assert_int_equal(vp_tri_validate(&g_t), VP_OK);
+            check_global(&g_t, n);
+            assert_int_equal(g_t.v_init, n);
+            assert_int_equal(tail[0], garbage[g]); /* still untouched past what is used */
+            assert_int_equal(vp_tri_vstate(&g_t, VP_MAX_GENERATORS - 1), VP_TV_UNUSED);
+        }
+    }
 }
 
 /* No free slot left: every insertion that needs a new triangle fails with VP_ERR_CAPACITY and changes
@@ -1225,7 +1322,7 @@ static void test_capacity_exhausted(void **state)
     random_points(g_pts, n, 0, 0, 1000, 0);
     insert_all(&g_t, g_pts, n, 1);
     assert_int_equal(g_t.free_head, VP_NONE);
-    g_t.n_slots = VP_MAX_TRIANGLES; /* the unlisted slots past the old end stay free but unusable */
+    use_all_slots(&g_t); /* the unlisted slots past the old end stay free but unusable */
     assert_int_equal(vp_tri_validate(&g_t), VP_OK);
     {
         const int64_t probes[][2] = {{1, 2}, {5000, 5000}, {-5000, 3}, {0, 0}};
@@ -1263,7 +1360,7 @@ static void test_capacity_exhausted(void **state)
     }
     /* a duplicate needs nothing */
     assert_int_equal(ins(&g_t, n, g_pts[3].p.x, g_pts[3].p.y, 0), VP_OK);
-    assert_int_equal(g_t.vert[n].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, n), VP_TV_HIDDEN);
     assert_int_equal(vp_tri_validate(&g_t), VP_OK);
 
     /* regular: a heavier duplicate replaces a vertex with as many triangles as it removes */
@@ -1271,15 +1368,15 @@ static void test_capacity_exhausted(void **state)
     random_points(g_pts, n, 0, 0, 1000, 0);
     insert_all(&g_t, g_pts, n, 1);
     assert_int_equal(g_t.free_head, VP_NONE);
-    g_t.n_slots = VP_MAX_TRIANGLES;
+    use_all_slots(&g_t);
     memcpy(&g_copy, &g_t, sizeof g_t);
     assert_int_equal(vp_tri_insert(&g_t, (vp_idx_t)n, P(5000, 3), 0), VP_ERR_CAPACITY);
     assert_unchanged(&g_t, &g_copy);
     for (i = 0; i < n; ++i) {
-        if (g_t.vert[i].state == VP_TV_ACTIVE) {
+        if (vp_tri_vstate(&g_t, i) == VP_TV_ACTIVE) {
             assert_int_equal(ins(&g_t, n + i, g_pts[i].p.x, g_pts[i].p.y, 1), VP_OK);
-            assert_int_equal(g_t.vert[n + i].state, VP_TV_ACTIVE);
-            assert_int_equal(g_t.vert[i].state, VP_TV_HIDDEN);
+            assert_int_equal(vp_tri_vstate(&g_t, n + i), VP_TV_ACTIVE);
+            assert_int_equal(vp_tri_vstate(&g_t, i), VP_TV_HIDDEN);
             assert_int_equal(vp_tri_validate(&g_t), VP_OK);
         }
     }
@@ -1294,12 +1391,12 @@ static void test_capacity_exhausted(void **state)
         for (k = 0; k < 8; ++k) {
             assert_int_equal(ins(&g_t, k, 2 * k, 3 * k, 0), VP_OK);
         }
-        g_t.n_slots = (vp_idx_t)(VP_MAX_TRIANGLES - 15); /* 15 < 2 * 8 slots left */
+        use_slots(&g_t, VP_MAX_TRIANGLES - 15); /* 15 < 2 * 8 slots left */
         memcpy(&g_copy, &g_t, sizeof g_t);
         assert_int_equal(vp_tri_insert(&g_t, 8, P(1, 0), 0), VP_ERR_CAPACITY);
         assert_unchanged(&g_t, &g_copy);
         assert_int_equal(vp_tri_validate(&g_t), VP_OK);
-        g_t.n_slots = (vp_idx_t)(VP_MAX_TRIANGLES - 16); /* exactly enough */
+        g_t.n_slots = (vp_idx_t)(VP_MAX_TRIANGLES - 16); /* exactly enough (the last slot in use is dead) */
         assert_int_equal(vp_tri_insert(&g_t, 8, P(1, 0), 0), VP_OK);
         assert_int_equal(vp_tri_validate(&g_t), VP_OK);
         assert_int_equal(g_t.n_slots, VP_MAX_TRIANGLES);
@@ -1419,6 +1516,10 @@ static void test_validate_rejects(void **state)
         /* a hidden vertex that would be in conflict */
         memcpy(&g_t, &g_copy, sizeof g_t);
         g_t.vert[n].p = P(1, 1);
+        g_t.vert[n].w = 0;
+        g_t.vert[n].tri = VP_NONE;
+        g_t.hid_tri[n] = g_t.hid_next[n] = g_t.link[n] = VP_NONE;
+        g_t.v_init = (vp_idx_t)(n + 1); /* vertex n comes into use (vp_tri_vstate) */
         g_t.vert[n].state = VP_TV_HIDDEN;
         assert_int_equal(vp_tri_validate(&g_t), VP_ERR_INTERNAL);
         g_t.vert[n].state = VP_TV_UNUSED;
@@ -1428,7 +1529,7 @@ static void test_validate_rejects(void **state)
     vp_tri_init(&g_t, true);
     random_points(g_pts, n, 0, 0, 1000, 400000);
     insert_all(&g_t, g_pts, n, 1);
-    for (i = 0; i < n && g_t.vert[i].state != VP_TV_HIDDEN; ++i) {
+    for (i = 0; i < n && vp_tri_vstate(&g_t, i) != VP_TV_HIDDEN; ++i) {
     }
     assert_true(i < n);
     g_t.vert[i].w = W62 - 1;
@@ -1558,7 +1659,7 @@ static int state_keys(const vp_triangulation_t *t, int state, tkey_t *out)
 {
     int v, n = 0;
     for (v = 0; v < NMAX; ++v) {
-        if (t->vert[v].state == state) {
+        if (vp_tri_vstate(t, v) == state) {
             tkey_t k;
             memset(&k, 0, sizeof k);
             k.k[0] = t->vert[v].p.x;
@@ -1576,7 +1677,7 @@ static void build_fresh(vp_triangulation_t *dst, const vp_triangulation_t *src)
 {
     int v, n = 0, i;
     for (v = 0; v < NMAX; ++v) {
-        if (src->vert[v].state != VP_TV_UNUSED) {
+        if (vp_tri_vstate(src, v) != VP_TV_UNUSED) {
             g_ids[n++] = v;
         }
     }
@@ -1704,13 +1805,13 @@ static void rem(vp_triangulation_t *t, int v)
     memcpy(&g_before, t, sizeof *t);
     vp_tri_log_reset(t);
     assert_int_equal(vp_tri_remove(t, (vp_idx_t)v), VP_OK);
-    assert_int_equal(t->vert[v].state, VP_TV_UNUSED);
+    assert_int_equal(vp_tri_vstate(t, v), VP_TV_UNUSED);
     check_structure(t, 1);
     if (t->dim == 2) {
         assert_true(t->hint < t->n_slots && vp_tri_live(&t->tri[t->hint]));
     }
     if (g_before.dim < 2 || t->dim < 2) { /* (dim 2 -> 2 may also pass through a line: 3 vertices left) */
-        assert_true(t->log_full || g_before.vert[v].state == VP_TV_HIDDEN);
+        assert_true(t->log_full || vp_tri_vstate(&g_before, v) == VP_TV_HIDDEN);
     }
     g_logs_checked += check_log(t, &g_before);
 }
@@ -1733,7 +1834,7 @@ static int pick(const vp_triangulation_t *t, int used)
     int v;
     do {
         v = (int)vp_test_randint(0, NMAX - 1);
-    } while ((t->vert[v].state != VP_TV_UNUSED) != used);
+    } while ((vp_tri_vstate(t, v) != VP_TV_UNUSED) != used);
     return v;
 }
 
@@ -1747,7 +1848,7 @@ static void build_bulk(vp_triangulation_t *t, int weighted, int n)
     vp_tri_init(t, weighted != 0);
     for (i = 0; i < n; ++i) {
         assert_int_equal(vp_tri_stage(t, (vp_idx_t)i, g_pts[i].p, g_pts[i].w), VP_OK);
-        assert_int_equal(t->vert[i].state, VP_TV_STAGED);
+        assert_int_equal(vp_tri_vstate(t, i), VP_TV_STAGED);
     }
     assert_int_equal(vp_tri_insert_all(t, (vp_idx_t)n), VP_OK);
 }
@@ -1780,7 +1881,7 @@ static void test_insert_all_equals_sequential(void **state)
                 build_in_index_order(&g_seq, weighted, n);
                 if (!weighted || general) { /* weighted ties (coplanar lifted points) may hide either one */
                     for (i = 0; i < n; ++i) {
-                        assert_int_equal(g_t.vert[i].state, g_seq.vert[i].state);
+                        assert_int_equal(vp_tri_vstate(&g_t, i), vp_tri_vstate(&g_seq, i));
                     }
                 }
                 if (general && n > 0) {
@@ -1821,15 +1922,15 @@ static void test_insert_all_duplicates_lowest_index(void **state)
                     }
                 }
                 if (!first) {
-                    assert_int_equal(g_t.vert[i].state, VP_TV_HIDDEN);
+                    assert_int_equal(vp_tri_vstate(&g_t, i), VP_TV_HIDDEN);
                 } else if (g_t.dim == 2 && !weighted) {
-                    assert_int_equal(g_t.vert[i].state, VP_TV_ACTIVE);
+                    assert_int_equal(vp_tri_vstate(&g_t, i), VP_TV_ACTIVE);
                 }
             }
             build_in_index_order(&g_seq, weighted, n);
             if (g_t.dim == 2) {
                 for (i = 0; i < n; ++i) {
-                    assert_int_equal(g_t.vert[i].state, g_seq.vert[i].state);
+                    assert_int_equal(vp_tri_vstate(&g_t, i), vp_tri_vstate(&g_seq, i));
                 }
             }
         }
@@ -1846,15 +1947,15 @@ static void test_insert_all_invalid(void **state)
     assert_int_equal(vp_tri_stage(&g_t, 0, P(0, 0), 0), VP_OK);
     assert_int_equal(vp_tri_insert_all(&g_t, 2), VP_ERR_INVALID); /* vertex 1 not staged */
     assert_int_equal(vp_tri_insert_all(&g_t, (vp_idx_t)(NMAX + 1)), VP_ERR_INVALID);
-    assert_int_equal(g_t.vert[0].state, VP_TV_STAGED);
+    assert_int_equal(vp_tri_vstate(&g_t, 0), VP_TV_STAGED);
     assert_int_equal(vp_tri_insert_all(&g_t, 1), VP_OK);
-    assert_int_equal(g_t.vert[0].state, VP_TV_ACTIVE);
+    assert_int_equal(vp_tri_vstate(&g_t, 0), VP_TV_ACTIVE);
     assert_int_equal(vp_tri_stage(&g_t, 1, P(5, 0), 0), VP_OK);
     assert_int_equal(vp_tri_insert_all(&g_t, 2), VP_ERR_INVALID); /* not empty any more */
     vp_tri_init(&g_t, true);
     assert_int_equal(vp_tri_stage(&g_t, 0, P(0, 0), -1), VP_ERR_INVALID);
     assert_int_equal(vp_tri_stage(&g_t, 0, P(0, 0), W62), VP_ERR_INVALID);
-    assert_int_equal(g_t.vert[0].state, VP_TV_UNUSED);
+    assert_int_equal(vp_tri_vstate(&g_t, 0), VP_TV_UNUSED);
 }
 
 /* Location after a bulk build: every query point, inside or outside the hull, far from the previous
@@ -1917,9 +2018,9 @@ static void test_remove_small(void **state)
         vp_tri_init(&g_t, weighted != 0);
         ins_checked(&g_t, 0, P(0, 0), 10);
         ins_checked(&g_t, 1, P(0, 0), 5); /* duplicate, hidden */
-        assert_int_equal(g_t.vert[1].state, VP_TV_HIDDEN);
+        assert_int_equal(vp_tri_vstate(&g_t, 1), VP_TV_HIDDEN);
         rem(&g_t, 0); /* dim 0 -> 0: the duplicate takes over */
-        assert_int_equal(g_t.vert[1].state, VP_TV_ACTIVE);
+        assert_int_equal(vp_tri_vstate(&g_t, 1), VP_TV_ACTIVE);
         assert_int_equal(g_t.dim, 0);
         rem(&g_t, 1);
         assert_int_equal(g_t.dim, -1);
@@ -1933,7 +2034,7 @@ static void test_remove_small(void **state)
         assert_same_as_fresh(&g_t);
         rem(&g_t, 1); /* 2 -> 2: the duplicate 3 replaces 1 */
         assert_int_equal(g_t.dim, 2);
-        assert_int_equal(g_t.vert[3].state, VP_TV_ACTIVE);
+        assert_int_equal(vp_tri_vstate(&g_t, 3), VP_TV_ACTIVE);
         assert_same_as_fresh(&g_t);
         rem(&g_t, 2); /* 2 -> 1 */
         assert_int_equal(g_t.dim, 1);
@@ -1976,18 +2077,18 @@ static void test_remove_uncovers(void **state)
     ins_checked(&g_t, 2, P(0, 1000), 0);
     ins_checked(&g_t, 3, P(300, 300), 0);
     ins_checked(&g_t, 4, P(250, 320), 0);
-    assert_int_equal(g_t.vert[3].state, VP_TV_ACTIVE);
-    assert_int_equal(g_t.vert[4].state, VP_TV_ACTIVE);
+    assert_int_equal(vp_tri_vstate(&g_t, 3), VP_TV_ACTIVE);
+    assert_int_equal(vp_tri_vstate(&g_t, 4), VP_TV_ACTIVE);
     ins_checked(&g_t, 5, P(280, 300), 200000); /* hides 3 and 4 */
-    assert_int_equal(g_t.vert[3].state, VP_TV_HIDDEN);
-    assert_int_equal(g_t.vert[4].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 3), VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 4), VP_TV_HIDDEN);
     ins_checked(&g_t, 6, P(200, 200), 10); /* inserted hidden */
-    assert_int_equal(g_t.vert[6].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 6), VP_TV_HIDDEN);
     ins_checked(&g_t, 7, P(600, 100), 0);
     assert_same_as_fresh(&g_t);
     rem(&g_t, 5);
-    assert_int_equal(g_t.vert[3].state, VP_TV_ACTIVE);
-    assert_int_equal(g_t.vert[4].state, VP_TV_ACTIVE);
+    assert_int_equal(vp_tri_vstate(&g_t, 3), VP_TV_ACTIVE);
+    assert_int_equal(vp_tri_vstate(&g_t, 4), VP_TV_ACTIVE);
     assert_same_as_fresh(&g_t);
     check_global(&g_t, 8);
     /* a heavy hull vertex hides a near one; removing it makes that one a hull vertex */
@@ -1997,15 +2098,15 @@ static void test_remove_uncovers(void **state)
     ins_checked(&g_t, 2, P(500, 800), 0);
     ins_checked(&g_t, 3, P(500, 10), 0);
     ins_checked(&g_t, 4, P(500, -10), 100000);
-    assert_int_equal(g_t.vert[3].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 3), VP_TV_HIDDEN);
     rem(&g_t, 4);
-    assert_int_equal(g_t.vert[3].state, VP_TV_ACTIVE);
+    assert_int_equal(vp_tri_vstate(&g_t, 3), VP_TV_ACTIVE);
     assert_same_as_fresh(&g_t);
     /* removing a hidden vertex changes nothing else */
     ins_checked(&g_t, 5, P(500, 300), 1000);
     ins_checked(&g_t, 6, P(510, 300), 1000);
     ins_checked(&g_t, 7, P(505, 300), 0);
-    assert_int_equal(g_t.vert[7].state, VP_TV_HIDDEN);
+    assert_int_equal(vp_tri_vstate(&g_t, 7), VP_TV_HIDDEN);
     memcpy(&g_copy, &g_t, sizeof g_t);
     rem(&g_t, 7);
     assert_memory_equal(g_t.tri, g_copy.tri, sizeof g_t.tri);
@@ -2028,14 +2129,14 @@ static void test_remove_flat(void **state)
             int v = orders[o][k];
             ins_checked(&g_t, v, P(xy[v][0], xy[v][1]), xy[v][2]);
         }
-        assert_int_equal(g_t.vert[4].state, VP_TV_ACTIVE);
-        flat += g_t.vert[2].state == VP_TV_ACTIVE;
+        assert_int_equal(vp_tri_vstate(&g_t, 4), VP_TV_ACTIVE);
+        flat += vp_tri_vstate(&g_t, 2) == VP_TV_ACTIVE;
         rem(&g_t, 4);
         check_global(&g_t, 5);
-        assert_int_equal(g_t.n_active, 4 - (g_t.vert[2].state == VP_TV_HIDDEN));
+        assert_int_equal(g_t.n_active, 4 - (vp_tri_vstate(&g_t, 2) == VP_TV_HIDDEN));
         rem(&g_t, 3); /* then the line p x r, where the 1D rules hide x */
         assert_int_equal(g_t.dim, 1);
-        assert_int_equal(g_t.vert[2].state, VP_TV_HIDDEN);
+        assert_int_equal(vp_tri_vstate(&g_t, 2), VP_TV_HIDDEN);
     }
     assert_true(flat >= 3);
 }
@@ -2092,7 +2193,7 @@ static void run_sequence(int weighted, int64_t r, int64_t wmax, int n_ops, int *
                 p = P(vp_test_randint(-r, r), vp_test_randint(-r, r));
                 dup = 0;
                 for (j = 0; j < NMAX; ++j) {
-                    dup |= g_t.vert[j].state != VP_TV_UNUSED && g_t.vert[j].p.x == p.x && g_t.vert[j].p.y == p.y;
+                    dup |= vp_tri_vstate(&g_t, j) != VP_TV_UNUSED && g_t.vert[j].p.x == p.x && g_t.vert[j].p.y == p.y;
                 }
             } while (dup);
             ins_checked(&g_t, v, p, weighted ? vp_test_randint(0, wmax) : 0);
@@ -2100,11 +2201,11 @@ static void run_sequence(int weighted, int64_t r, int64_t wmax, int n_ops, int *
             int v = pick(&g_t, 1), q;
             static uint8_t was_hidden[NMAX];
             for (q = 0; q < NMAX; ++q) {
-                was_hidden[q] = g_t.vert[q].state == VP_TV_HIDDEN;
+                was_hidden[q] = vp_tri_vstate(&g_t, q) == VP_TV_HIDDEN;
             }
             rem(&g_t, v);
             for (q = 0; q < NMAX; ++q) {
-                *uncovered += was_hidden[q] && g_t.vert[q].state == VP_TV_ACTIVE;
+                *uncovered += was_hidden[q] && vp_tri_vstate(&g_t, q) == VP_TV_ACTIVE;
             }
         }
         if (used < 40 || op % 16 == 0) {
@@ -2298,13 +2399,13 @@ static void test_remove_capacity(void **state)
     vp_tri_init(&g_t, true);
     random_points(g_pts, 60, 0, 0, 1000, 300000);
     insert_all(&g_t, g_pts, 60, 0);
-    g_t.n_slots = VP_MAX_TRIANGLES; /* no slot left beyond the free list */
+    use_all_slots(&g_t); /* no slot left beyond the free list */
     g_t.free_head = VP_NONE;
     assert_int_equal(vp_tri_validate(&g_t), VP_OK);
     for (v = 0; v < 60; ++v) {
         int k, h = 0;
         vp_idx_t deg = 0;
-        if (g_t.vert[v].state != VP_TV_ACTIVE) {
+        if (vp_tri_vstate(&g_t, v) != VP_TV_ACTIVE) {
             continue;
         }
         assert_int_equal(vp_tri_ring(&g_t, (vp_idx_t)v, g_ring, VP_MAX_TRIANGLES, &deg), VP_OK);
@@ -2331,7 +2432,7 @@ static void test_remove_capacity(void **state)
     /* with no hidden vertex in the star a removal frees two slots and needs none */
     for (v = 0; v < 60; ++v) {
         int k, h = 0;
-        if (g_t.vert[v].state != VP_TV_ACTIVE) {
+        if (vp_tri_vstate(&g_t, v) != VP_TV_ACTIVE) {
             continue;
         }
         for (k = 0; k < g_t.n_slots; ++k) {
@@ -2384,7 +2485,7 @@ static void test_remove_internal_unchanged(void **state)
     random_points(g_pts, n, 0, 0, 1000, 30000);
     insert_all(&g_t, g_pts, n, 1);
     for (i = 0; i < n; ++i) {
-        if (g_t.vert[i].state == VP_TV_ACTIVE) {
+        if (vp_tri_vstate(&g_t, i) == VP_TV_ACTIVE) {
             vp_idx_t st = g_t.vert[i].tri, o;
             const vp_tri_t *tr = &g_t.tri[st];
             int k = tr->v[0] == i ? 0 : tr->v[1] == i ? 1 : 2, j;
@@ -2432,6 +2533,7 @@ int main(void)
         cmocka_unit_test(test_oracle_delaunay),
         cmocka_unit_test(test_oracle_regular),
         cmocka_unit_test(test_capacity_max),
+        cmocka_unit_test(test_init_touches_only_what_is_used),
         cmocka_unit_test(test_capacity_exhausted),
         cmocka_unit_test(test_invalid_input),
         cmocka_unit_test(test_validate_rejects),

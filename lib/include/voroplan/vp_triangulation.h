@@ -65,6 +65,8 @@ typedef struct {
     vp_idx_t hint;      /* where the next point location starts (dim == 2: always a live triangle) */
     uint32_t rng;       /* state of the walk's coin (deterministic) */
     vp_idx_t v_end;     /* one past the highest vertex index ever inserted (the jump's sample range) */
+    vp_idx_t v_init;    /* vertex-indexed entries [0, v_init) are initialised; the others read as
+                         * VP_TV_UNUSED (vp_tri_vstate): init and reset cost what is used, not capacity */
     bool bulk;          /* inside vp_tri_insert_all: walks start at the last insertion, no jump */
     /* dim == 2: every hidden vertex sits in the list of one live finite triangle that contains it (its
      * closure), so that a removal finds the hidden vertices it may uncover without a scan.
@@ -91,8 +93,17 @@ typedef struct {
     bool log_full; /* more changes than the log holds, or a change made in dim <= 1: rebuild instead */
 } vp_triangulation_t;
 
-/* Start empty. weighted selects the regular triangulation (power mode). */
+/* Start empty. weighted selects the regular triangulation (power mode). Cost: a few scalars; the arrays
+ * are initialised as they come into use (vertices up to v_init, triangle slots up to n_slots), so that a
+ * planner of a large capacity starts, and is reset, in time and resident memory of what it holds. */
 void vp_tri_init(vp_triangulation_t *t, bool weighted);
+
+/* The state (VP_TV_*) of vertex v: VP_TV_UNUSED for every index not yet in use. Read vertex states
+ * through this, never t->vert[v].state directly: entries at and above v_init are not initialised. */
+static inline uint8_t vp_tri_vstate(const vp_triangulation_t *t, vp_idx_t v)
+{
+    return (v < t->v_init) ? t->vert[v].state : (uint8_t)VP_TV_UNUSED;
+}
 
 /* Insert vertex v (v < VP_MAX_GENERATORS, state UNUSED) at grid point p with weight w (w >= 0, < 2^62;
  * ignored unless weighted). Afterwards vert[v].state is ACTIVE, or HIDDEN when v duplicates an active
