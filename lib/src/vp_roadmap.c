@@ -556,10 +556,52 @@ static void border_remove(vp_roadmap_t *rm, vp_idx_t b)
 
 /* ---- Voronoi edges ----------------------------------------------------------------------------- */
 
-static uint32_t vedge_hash(vp_idx_t a, vp_idx_t b)
+static uint32_t vedge_hash(const vp_roadmap_t *rm, vp_idx_t a, vp_idx_t b)
 {
     uint32_t h = (uint32_t)a * 2654435761u ^ ((uint32_t)b * 40503u + 0x9E37u);
-    return (h ^ (h >> 15)) % (uint32_t)VP_VEDGE_SLOTS;
+    return (h ^ (h >> 15)) % rm->n_vslots;
+}
+
+/* The table's size for a build over n_gen generator slots: as VP_VEDGE_SLOTS is for VP_MAX_GENERATORS,
+ * for twice n_gen plus 16 (local adds fill it up to that before a build must grow it). */
+static uint32_t vedge_slots_for(vp_idx_t n_gen)
+{
+    uint32_t n = 2u * (uint32_t)n_gen + 16u;
+    return (n >= (uint32_t)VP_MAX_GENERATORS) ? (uint32_t)VP_VEDGE_SLOTS : (9u * n) / 2u + 1u;
+}
+
+/* Voronoi edges the table holds at its size for this build. */
+static uint32_t vedge_cap(const vp_roadmap_t *rm)
+{
+    return (rm->n_vslots >= (uint32_t)VP_VEDGE_SLOTS) ? (uint32_t)VP_MAX_VEDGES : 2u * (rm->n_vslots - 1u) / 3u;
+}
+
+/* No room for another Voronoi edge: a build sizes the table again unless it is at its capacity. */
+static vp_err_t vedge_full(const vp_roadmap_t *rm)
+{
+    return (rm->n_vslots < (uint32_t)VP_VEDGE_SLOTS) ? VP_ERR_STATE : VP_ERR_CAPACITY;
+}
+
+/* Entries [n_tri_init, t->n_slots) of tri_pt and [n_gen_init, n_gen) of the generator-indexed arrays
+ * come into use. */
+static void use_entries(vp_roadmap_t *rm, const vp_triangulation_t *t, vp_idx_t n_gen)
+{
+    uint32_t i;
+    for (i = rm->n_tri_init; i < (uint32_t)t->n_slots; ++i) {
+        rm->tri_pt[i] = VP_NONE;
+    }
+    if (t->n_slots > rm->n_tri_init) {
+        rm->n_tri_init = t->n_slots;
+    }
+    for (i = rm->n_gen_init; i < (uint32_t)n_gen; ++i) {
+        rm->cut_head[i] = VP_NONE;
+        rm->cut_chead[i] = VP_NONE;
+        rm->dcell_mark[i] = 0;
+        rm->seen[i] = 0;
+    }
+    if (n_gen > rm->n_gen_init) {
+        rm->n_gen_init = n_gen;
+    }
 }
 
 /* The table entry of Voronoi edge {a, b}; with create, a new empty one if absent (NULL when full). */
@@ -571,14 +613,14 @@ static vp_vedge_t *vedge_find(vp_roadmap_t *rm, vp_idx_t a, vp_idx_t b, bool cre
         a = b;
         b = tmp;
     }
-    i = vedge_hash(a, b);
-    for (n = 0; n < VP_VEDGE_SLOTS; ++n) {
+    i = vedge_hash(rm, a, b);
+    for (n = 0; n < rm->n_vslots; ++n) {
         vp_vedge_t *ve = &rm->vedge[i];
         if (ve->ga == a && ve->gb == b) {
             return ve;
         }
         if (ve->ga == VP_NONE) {
-            if (!create || rm->n_vedges >= VP_MAX_VEDGES) {
+            if (!create || (uint32_t)rm->n_vedges >= vedge_cap(rm)) {
                 return NULL;
             }
             ve->ga = a;
@@ -589,7 +631,7 @@ static vp_vedge_t *vedge_find(vp_roadmap_t *rm, vp_idx_t a, vp_idx_t b, bool cre
             rm->n_vedges++;
             return ve;
         }
-        i = (i + 1u) % (uint32_t)VP_VEDGE_SLOTS;
+        i = (i + 1u) % rm->n_vslots;
     }
     return NULL;
 }
@@ -614,13 +656,13 @@ static void vedge_remove(vp_roadmap_t *rm, vp_idx_t a, vp_idx_t b)
     ve->ga = VP_NONE;
     rm->n_vedges--;
     j = i;
-    for (n = 0; n < VP_VEDGE_SLOTS; ++n) {
+    for (n = 0; n < rm->n_vslots; ++n) {
         uint32_t home;
-        j = (j + 1u) % (uint32_t)VP_VEDGE_SLOTS;
+        j = (j + 1u) % rm->n_vslots;
         if (rm->vedge[j].ga == VP_NONE) {
             break;
         }
-        home = vedge_hash(rm->vedge[j].ga, rm->vedge[j].gb);
+        home = vedge_hash(rm, rm->vedge[j].ga, rm->vedge[j].gb);
         /* move j back into the hole at i unless its home lies cyclically in (i, j] */
         if ((i < j) ? (home <= i || home > j) : (home <= i && home > j)) {
             rm->vedge[i] = rm->vedge[j];
@@ -768,7 +810,7 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
     }
     ve = vedge_find(rm, a, b, true);
     if (ve == NULL) {
-        return VP_ERR_CAPACITY;
+        return vedge_full(rm);
     }
     ve->stamp = rm->stamp;
     /* ti holds a->b counter-clockwise, so ti is on the left of a->b */
@@ -1003,11 +1045,9 @@ static vp_err_t build_cut_records(vp_roadmap_t *rm, const vp_triangulation_t *t,
                                   vp_idx_t n_gen)
 {
     vp_idx_t k;
-    for (k = 0; k < VP_MAX_GENERATORS; ++k) {
-        rm->cut_head[k] = VP_NONE;
-        rm->cut_chead[k] = VP_NONE;
-        rm->dcell_mark[k] = 0;
-    }
+    rm->n_gen_init = 0;
+    use_entries(rm, t, n_gen); /* cut_head, cut_chead, dcell_mark, seen of [0, n_gen) cleared */
+    rm->seen_stamp = 0;
     rm->n_cuts = 0;
     rm->cut_free = VP_NONE;
     rm->n_dcell = 0;
@@ -1454,10 +1494,10 @@ vp_err_t vp_roadmap_update(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
 {
     vp_err_t err;
     VP_ASSERT(rm != NULL && t != NULL && gen != NULL);
-    (void)n_gen;
     if (!rm->weighted || t->log_full || t->dim < 2) {
         return VP_ERR_STATE;
     }
+    use_entries(rm, t, n_gen);
     if (++rm->stamp == 0u) {
         rm->stamp = 1u;
     }
@@ -1477,6 +1517,12 @@ vp_err_t vp_roadmap_update_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, 
     VP_ASSERT(rm != NULL && t != NULL && gen != NULL);
     if (rm->weighted || t->log_full || t->dim < 2) {
         return VP_ERR_STATE;
+    }
+    for (i = 0; i < n_born; ++i) { /* the new generators' entries come into use */
+        use_entries(rm, t, (born[i] >= rm->n_gen_init) ? (vp_idx_t)(born[i] + 1u) : rm->n_gen_init);
+    }
+    if (n_born == 0u) {
+        use_entries(rm, t, rm->n_gen_init);
     }
     if (++rm->stamp == 0u) {
         rm->stamp = 1u;
@@ -1547,6 +1593,7 @@ vp_err_t vp_roadmap_build(vp_roadmap_t *rm, const vp_triangulation_t *t, const v
                           vp_idx_t n_gen, vp_vec2_t lo, vp_vec2_t hi, bool weighted)
 {
     vp_err_t err;
+    uint32_t n;
     vp_idx_t i;
     int c;
     VP_ASSERT(rm != NULL && t != NULL && (gen != NULL || n_gen == 0u));
@@ -1566,12 +1613,11 @@ vp_err_t vp_roadmap_build(vp_roadmap_t *rm, const vp_triangulation_t *t, const v
     if (++rm->stamp == 0u) {
         rm->stamp = 1u;
     }
-    for (i = 0; i < VP_VEDGE_SLOTS; ++i) {
-        rm->vedge[i].ga = VP_NONE;
+    rm->n_vslots = vedge_slots_for(n_gen);
+    for (n = 0; n < rm->n_vslots; ++n) {
+        rm->vedge[n].ga = VP_NONE;
     }
-    for (i = 0; i < VP_MAX_TRIANGLES; ++i) {
-        rm->tri_pt[i] = VP_NONE;
-    }
+    rm->n_tri_init = 0; /* tri_pt of [0, t->n_slots) and the generator entries: build_cut_records */
     vp_adj_reset(&rm->adj, 0);
     err = build_cut_records(rm, t, gen, n_gen);
     for (c = 0; c < 4 && err == VP_OK; ++c) {
@@ -1586,7 +1632,7 @@ vp_err_t vp_roadmap_build(vp_roadmap_t *rm, const vp_triangulation_t *t, const v
         for (i = 0; i + 1u < t->n_line && err == VP_OK; ++i) {
             vp_idx_t a = t->line[i], b = t->line[i + 1u];
             vp_vedge_t *ve = vedge_find(rm, a, b, true);
-            err = ve == NULL ? VP_ERR_CAPACITY : emit_bisector(rm, gen, ve, true, none, VP_NONE, true, none, VP_NONE);
+            err = ve == NULL ? vedge_full(rm) : emit_bisector(rm, gen, ve, true, none, VP_NONE, true, none, VP_NONE);
         }
     }
     if (t->dim == 2) {

@@ -778,6 +778,35 @@ static void test_garbage_memory_plans_as_clean(void **state)
     }
 }
 
+/* The Voronoi-edge table is sized by the map at each build (issue 9): a map built empty and grown by
+ * local adds outgrows it, the add that does so builds the roadmap again with a larger table, and the
+ * map still equals a full build; most adds stay local. */
+static void test_vedge_table_grows_by_rebuild(void **state)
+{
+    int m, k;
+    (void)state;
+    for (m = 0; m < 2; ++m) {
+        vp_diagram_t mode = m ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
+        uint32_t slots0;
+        random_map(&g_planner, mode, 0, 20, 15, 0.3);
+        slots0 = g_planner.rm.n_vslots;
+        assert_true(slots0 < VP_VEDGE_SLOTS || VP_MAX_GENERATORS <= 16);
+        for (k = 0; k < 40 && g_planner.n_gen + 1 < VP_MAX_GENERATORS; ++k) {
+            vp_obstacle_t ob = random_obstacle(100 + k, 20, 15, 0.3);
+            assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+            if (k % 8 == 7) {
+                check_equals_rebuild(&g_planner);
+            }
+        }
+        check_equals_rebuild(&g_planner);
+        if (VP_MAX_GENERATORS > 40) {
+            assert_true(g_planner.rm.n_vslots > slots0); /* it grew */
+            assert_true(g_planner.updates_rebuilt > 0u);
+            assert_true(g_planner.updates_local > g_planner.updates_rebuilt);
+        }
+    }
+}
+
 /* Any sequence of local adds and removes gives the map a full build gives, in both modes. */
 static void test_local_updates_equal_rebuild(void **state)
 {
@@ -1074,6 +1103,7 @@ int main(void)
         cmocka_unit_test(test_plan_keeps_map),
         cmocka_unit_test(test_power_completeness),
         cmocka_unit_test(test_garbage_memory_plans_as_clean),
+        cmocka_unit_test(test_vedge_table_grows_by_rebuild),
         cmocka_unit_test(test_local_updates_equal_rebuild),
         cmocka_unit_test(test_update_capacity_keeps_map),
         cmocka_unit_test(test_update_capacity_midway),

@@ -95,6 +95,12 @@ typedef struct {
     vp_idx_t tri_pt[VP_MAX_TRIANGLES]; /* Voronoi vertex point of a triangle, VP_NONE until used */
     vp_vedge_t vedge[VP_VEDGE_SLOTS];
     vp_idx_t n_vedges;
+    /* What is in use (init and build cost what the map holds, not the capacity): the table's size for
+     * this build (vedge_slots_for: twice the generators with room to spare, at most VP_VEDGE_SLOTS; an
+     * update that outgrows it asks for a build), the tri_pt[] entries and the generator-indexed entries
+     * (cut_head, cut_chead, dcell_mark, seen) initialised so far. */
+    uint32_t n_vslots;
+    vp_idx_t n_tri_init, n_gen_init;
     vp_border_t border[VP_MAX_BORDER];
     vp_idx_t order[VP_MAX_BORDER]; /* live border entries by s */
     vp_idx_t n_border, border_hw, border_free;
@@ -129,7 +135,8 @@ vp_err_t vp_roadmap_build(vp_roadmap_t *rm, const vp_triangulation_t *t, const v
  * (vp_tri_log_*), touching only the Voronoi edges of the destroyed and created triangles, their
  * vertices and the boundary next to their crossings: cost proportional to the change. The result is the
  * roadmap vp_roadmap_build would make (same points and edges up to order). Returns VP_OK, VP_ERR_STATE
- * (voronoi mode, or a log that overflowed or a change of dimension: build instead), VP_ERR_CAPACITY
+ * (voronoi mode, or a log that overflowed or a change of dimension, or more Voronoi edges than the
+ * table was sized for at the last build: build instead), VP_ERR_CAPACITY
  * (the roadmap is then half-updated: build it again from the triangulation it fitted), VP_ERR_INTERNAL. */
 vp_err_t vp_roadmap_update(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t n_gen)
     VP_CHECK_RESULT;
