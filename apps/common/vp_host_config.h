@@ -6,12 +6,12 @@
  * vp_search.h). The pages of a static planner that are never written are never resident, so the
  * memory in use can follow the map, not the capacity -- except where the library clears or hashes
  * over a whole capacity-sized array. Measured at 10^6 (12-obstacle map, tests of issue 9):
- * vp_planner_init 2.5 s / 178 MB resident, the first build 1.8 s / 303 MB, a warm build 78 ms: all of
- * it vp_tri_init (a memset of the whole 172 MB triangulation, on init and on every build) and
- * vp_roadmap_build (clearing the 108 MB Voronoi-edge hash table, tri_pt and the cut-record heads over
- * their capacities; and the hash spreads its entries over the whole table, a page per entry), plus
- * the 8 MB obstacle-id table of vp_planner_init. Until those touch only what is used, 10^6 is not the
- * default.
+ * before issue 9's use-sized init, vp_planner_init took 2.5 s / 178 MB resident and the first build
+ * 1.8 s / 303 MB (whole-capacity clears in vp_tri_init, vp_roadmap_build, the id table and the path
+ * hash). Now every one of them touches only what the map uses (v_init / n_slots, the Voronoi-edge
+ * table sized per build, tables that grow by rehashing): with -DVP_HOST_MAX_OBSTACLES=1000000,
+ * `vp_plan plan tests/data/default.json` takes 2.3 MB RSS and a 10,000-obstacle map 24 MB (measured
+ * with /usr/bin/time -v on 2026-12-18). The default stays 12,000: the 10^6 struct reserves 1.37 GB.
  */
 #ifndef VP_HOST_CONFIG_H
 #define VP_HOST_CONFIG_H

@@ -107,7 +107,8 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b);
 static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p);
 static vp_err_t blocks(vp_path_ws_t *ws, vp_idx_t i);
 static vp_real arc_limit(const vp_path_ws_t *ws, vp_idx_t i, vp_real a, int o);
-static uint32_t hash_of(uint32_t ksrc, uint32_t kdst);
+static uint32_t hash_of(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst);
+static void hash_resize(vp_path_ws_t *ws, uint32_t n);
 static vp_idx_t lookup(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst);
 static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, vp_real g, vp_idx_t *out);
 static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c);
@@ -352,16 +353,32 @@ static vp_real arc_limit(const vp_path_ws_t *ws, vp_idx_t i, vp_real a, int o)
 
 /* ---- node table --------------------------------------------------------------------------------- */
 
-static uint32_t hash_of(uint32_t ksrc, uint32_t kdst)
+static uint32_t hash_of(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst)
 {
     uint32_t h = ksrc * 2654435761u ^ (kdst + 0x9E3779B9u) * 2246822519u;
     h ^= h >> 15;
-    return h % (uint32_t)VP_PATH_HASH;
+    return h % ws->n_hash;
+}
+
+/* Heads [0, n) empty and in use (n <= VP_PATH_HASH), the nodes so far linked again: the table grows
+ * with the search (at most half as many nodes as heads), so init costs what is used. */
+static void hash_resize(vp_path_ws_t *ws, uint32_t n)
+{
+    uint32_t i;
+    ws->n_hash = n;
+    for (i = 0; i < n; ++i) {
+        ws->hash[i] = VP_NONE;
+    }
+    for (i = 0; i < ws->n_node; ++i) { /* in creation order: each chain newest first, as before */
+        uint32_t h = hash_of(ws, ws->node[i].ksrc, ws->node[i].kdst);
+        ws->node[i].hnext = ws->hash[h];
+        ws->hash[h] = (vp_idx_t)i;
+    }
 }
 
 static vp_idx_t lookup(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst)
 {
-    vp_idx_t x = ws->hash[hash_of(ksrc, kdst)];
+    vp_idx_t x = ws->hash[hash_of(ws, ksrc, kdst)];
     uint32_t guard = 0;
     while (x != VP_NONE && guard++ < VP_MAX_PATH_NODES) {
         if (ws->node[x].ksrc == ksrc && ws->node[x].kdst == kdst) {
@@ -375,11 +392,16 @@ static vp_idx_t lookup(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst)
 static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, vp_real g, vp_idx_t *out)
 {
     vp_pnode_t *nd;
-    uint32_t h = hash_of(c->ksrc, c->kdst);
+    uint32_t h;
     vp_err_t err;
     if (ws->n_node >= VP_MAX_PATH_NODES) {
         return VP_ERR_CAPACITY;
     }
+    if (2u * ((uint32_t)ws->n_node + 1u) > ws->n_hash && ws->n_hash < (uint32_t)VP_PATH_HASH) {
+        uint32_t n = 4u * ((uint32_t)ws->n_node + 1u);
+        hash_resize(ws, n < (uint32_t)VP_PATH_HASH ? n : (uint32_t)VP_PATH_HASH);
+    }
+    h = hash_of(ws, c->ksrc, c->kdst);
     nd = &ws->node[ws->n_node];
     nd->pt = c->arr;
     nd->g = g;
@@ -861,11 +883,10 @@ void vp_path_init(vp_path_ws_t *ws)
 {
     uint32_t i;
     VP_ASSERT(ws != NULL);
-    for (i = 0; i < (uint32_t)VP_PATH_HASH; ++i) {
-        ws->hash[i] = VP_NONE;
-    }
-    ws->n_disc = 0;
     ws->n_node = 0;
+    i = 64u;
+    hash_resize(ws, i < (uint32_t)VP_PATH_HASH ? i : (uint32_t)VP_PATH_HASH);
+    ws->n_disc = 0;
     ws->n_heap = 0;
     ws->n_blk = 0;
     ws->expanded = 0;
@@ -1048,7 +1069,7 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
     }
     /* leave the hash table empty for the next search */
     for (i = 0; i < ws->n_node; ++i) {
-        ws->hash[hash_of(ws->node[i].ksrc, ws->node[i].kdst)] = VP_NONE;
+        ws->hash[hash_of(ws, ws->node[i].ksrc, ws->node[i].kdst)] = VP_NONE;
     }
     if (err != VP_OK) {
         *n = 0;

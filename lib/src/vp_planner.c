@@ -69,7 +69,8 @@ static bool gen_before(const vp_planner_t *p, vp_idx_t a, vp_idx_t b);
 static void bisector_exit(const vp_planner_t *p, vp_idx_t g, vp_idx_t h, vp_vec2_t q, vp_vec2_t d, vp_real *tmax,
                           vp_idx_t *exit_g);
 static vp_real clear_tol(const vp_planner_t *p);
-static uint32_t id_hash(int32_t id);
+static uint32_t id_hash(const vp_planner_t *p, int32_t id);
+static void id_resize(vp_planner_t *p, uint32_t n);
 static uint32_t id_probe(const vp_planner_t *p, int32_t id);
 static void id_erase(vp_planner_t *p, uint32_t i);
 static vp_vec2_t shrunk_lo(const vp_planner_t *p);
@@ -681,7 +682,6 @@ void vp_plan_opts_default(vp_plan_opts_t *opts)
 vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg)
 {
     const vp_real lim = (vp_real)VP_COORD_MAX;
-    vp_idx_t i;
     VP_ASSERT(p != NULL && cfg != NULL);
     p->n_obst = 0;
     p->n_gen = 0;
@@ -693,9 +693,7 @@ vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg)
     p->n_tmp_edges = 0;
     p->updates_local = 0;
     p->updates_rebuilt = 0;
-    for (i = 0; i < VP_ID_SLOTS; ++i) {
-        p->id_slot[i] = VP_NONE;
-    }
+    id_resize(p, (VP_ID_SLOTS < 33) ? (uint32_t)VP_ID_SLOTS : 33u);
     vp_path_init(&p->path);
     vp_planner_cfg_default(&p->cfg);
     vp_search_init(&p->search);
@@ -739,24 +737,39 @@ vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg)
 
 /* ---- obstacle ids ------------------------------------------------------------------------------- */
 
-static uint32_t id_hash(int32_t id)
+static uint32_t id_hash(const vp_planner_t *p, int32_t id)
 {
     uint32_t h = (uint32_t)id * 2654435761u;
-    return (h ^ (h >> 16)) % (uint32_t)VP_ID_SLOTS;
+    return (h ^ (h >> 16)) % p->n_id_slots;
 }
 
 /* The table slot holding id, or the empty slot where it would go. */
 static uint32_t id_probe(const vp_planner_t *p, int32_t id)
 {
-    uint32_t i = id_hash(id), n;
-    for (n = 0; n < VP_ID_SLOTS; ++n) {
+    uint32_t i = id_hash(p, id), n;
+    for (n = 0; n < p->n_id_slots; ++n) {
         vp_idx_t k = p->id_slot[i];
         if (k == VP_NONE || p->obst[k].id == id) {
             return i;
         }
-        i = (i + 1u) % (uint32_t)VP_ID_SLOTS;
+        i = (i + 1u) % p->n_id_slots;
     }
     return i; /* not reached: the table is never more than half full */
+}
+
+/* Slots [0, n) empty and in use (n <= VP_ID_SLOTS), the ids of obst[] entered again: the table grows
+ * with the obstacles (never more than half full), so init costs what is used. */
+static void id_resize(vp_planner_t *p, uint32_t n)
+{
+    vp_idx_t k;
+    uint32_t i;
+    p->n_id_slots = n;
+    for (i = 0; i < n; ++i) {
+        p->id_slot[i] = VP_NONE;
+    }
+    for (k = 0; k < p->n_obst; ++k) {
+        p->id_slot[id_probe(p, p->obst[k].id)] = k;
+    }
 }
 
 /* Drop the id at slot i, closing the probe sequence behind it (backward shift). */
@@ -764,13 +777,13 @@ static void id_erase(vp_planner_t *p, uint32_t i)
 {
     uint32_t j = i, n;
     p->id_slot[i] = VP_NONE;
-    for (n = 0; n < VP_ID_SLOTS; ++n) {
+    for (n = 0; n < p->n_id_slots; ++n) {
         uint32_t home;
-        j = (j + 1u) % (uint32_t)VP_ID_SLOTS;
+        j = (j + 1u) % p->n_id_slots;
         if (p->id_slot[j] == VP_NONE) {
             break;
         }
-        home = id_hash(p->obst[p->id_slot[j]].id);
+        home = id_hash(p, p->obst[p->id_slot[j]].id);
         if ((i < j) ? (home <= i || home > j) : (home <= i && home > j)) {
             p->id_slot[i] = p->id_slot[j];
             p->id_slot[j] = VP_NONE;
@@ -1128,6 +1141,11 @@ vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
     }
     if (p->n_obst >= VP_MAX_OBSTACLES) {
         return VP_ERR_CAPACITY;
+    }
+    if (2u * ((uint32_t)p->n_obst + 1u) >= p->n_id_slots && p->n_id_slots < (uint32_t)VP_ID_SLOTS) {
+        uint32_t n = 4u * ((uint32_t)p->n_obst + 1u) + 1u;
+        id_resize(p, n < (uint32_t)VP_ID_SLOTS ? n : (uint32_t)VP_ID_SLOTS);
+        slot = id_probe(p, ob->id);
     }
     i = p->n_obst;
     p->obst[i] = *ob;

@@ -807,6 +807,45 @@ static void test_vedge_table_grows_by_rebuild(void **state)
     }
 }
 
+/* The obstacle-id table grows with the obstacles (issue 9: init costs what is used): ids that collide
+ * in any small table (multiples of 2^16 and of the table sizes, negative, extreme) are all found after
+ * each growth, after removals (the backward shift) and after growing again; duplicates stay refused. */
+static void test_id_table_grows(void **state)
+{
+    vp_planner_cfg_t cfg;
+    int32_t ids[VP_MAX_OBSTACLES];
+    int n = VP_MAX_OBSTACLES < 200 ? VP_MAX_OBSTACLES : 200, k, j;
+    (void)state;
+    vp_test_cfg(&cfg, 0, 0, 100, 100, 0.1, 0.0, VP_DIAGRAM_POWER);
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+    assert_true(g_planner.n_id_slots < VP_ID_SLOTS || VP_ID_SLOTS <= 33);
+    for (k = 0; k < n; ++k) {
+        vp_obstacle_t ob;
+        ids[k] = (k % 4 == 0) ? k * 65536 : (k % 4 == 1) ? -k * 33 : (k % 4 == 2) ? INT32_MAX - k : k * 401;
+        ob = circle_ob(ids[k], 1.0 + (double)(k % 14) * 7.0, 1.0 + (double)(k / 14) * 7.0, 0.2);
+        assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+        assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_ERR_DUPLICATE);
+        for (j = 0; j <= k; ++j) {
+            vp_idx_t i = vp_planner_find_obstacle(&g_planner, ids[j]);
+            assert_true(i != VP_NONE && g_planner.obst[i].id == ids[j]);
+        }
+        assert_true(2u * g_planner.n_obst < g_planner.n_id_slots); /* never more than half full */
+    }
+    for (k = 0; k < n; k += 2) {
+        assert_int_equal(vp_planner_remove_obstacle(&g_planner, ids[k]), VP_OK);
+    }
+    for (k = 0; k < n; ++k) {
+        vp_idx_t i = vp_planner_find_obstacle(&g_planner, ids[k]);
+        if (k % 2 == 0) {
+            assert_int_equal(i, VP_NONE);
+        } else {
+            assert_true(i != VP_NONE && g_planner.obst[i].id == ids[k]);
+        }
+    }
+    assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+    check_equals_rebuild(&g_planner);
+}
+
 /* Any sequence of local adds and removes gives the map a full build gives, in both modes. */
 static void test_local_updates_equal_rebuild(void **state)
 {
@@ -1104,6 +1143,7 @@ int main(void)
         cmocka_unit_test(test_power_completeness),
         cmocka_unit_test(test_garbage_memory_plans_as_clean),
         cmocka_unit_test(test_vedge_table_grows_by_rebuild),
+        cmocka_unit_test(test_id_table_grows),
         cmocka_unit_test(test_local_updates_equal_rebuild),
         cmocka_unit_test(test_update_capacity_keeps_map),
         cmocka_unit_test(test_update_capacity_midway),

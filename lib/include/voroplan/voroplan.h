@@ -108,6 +108,7 @@ typedef struct {
     vp_circle_t ocirc[VP_MAX_OBSTACLES];  /* circumscribed circle of each obstacle (not inflated) */
     vp_idx_t obst_gen[VP_MAX_OBSTACLES];  /* generator that holds each obstacle */
     vp_idx_t id_slot[VP_ID_SLOTS];        /* obstacle id -> index, open addressing, VP_NONE empty */
+    uint32_t n_id_slots;                  /* slots in use: grows with the obstacles (rehashed from obst) */
     vp_gen_t gen[VP_MAX_GENERATORS];      /* slots [0, n_gen); a free one is UNUSED in the triangulation */
     vp_idx_t gen_obst[VP_MAX_GENERATORS]; /* power mode: the obstacle of each generator */
     vp_idx_t gen_next[VP_MAX_GENERATORS]; /* free generator slots */

@@ -86,6 +86,7 @@ typedef struct {
     vp_pnode_t node[VP_MAX_PATH_NODES];
     vp_idx_t heap[VP_MAX_PATH_NODES];
     vp_idx_t hash[VP_PATH_HASH];
+    uint32_t n_hash; /* heads in use: the table grows with the nodes of the searches (rehashed) */
     vp_idx_t n_disc, n_blk, n_node, n_heap;
     vp_vec2_t lo, hi, start, goal;
     vp_vec2_t tgt[VP_PATH_TARGETS]; /* the goal and the entry points of its margin */
