@@ -252,10 +252,10 @@ static void bench_cold_warm(const map_t *m, vp_diagram_t d, int queries)
 
 static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
 {
-    double t0, t_build, *t_imp, *t_cls;
-    double sum_raw = 0, sum_len = 0;
+    double t0, t_build, *t_imp, *t_cls, *t_sp;
+    double sum_raw = 0, sum_len = 0, sum_sp = 0, worst_sp = 0;
     uint64_t ev_c = 0, ev_i = 0, pts = 0;
-    int q, ok = 0, no_path = 0, n_t = 0;
+    int q, ok = 0, no_path = 0, n_t = 0, sp_other = 0;
     vp_err_t e;
     if (load(m, d) != 0) {
         exit(1);
@@ -274,7 +274,8 @@ static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
            (unsigned)g_planner.rm.n_edges);
     t_imp = calloc((size_t)queries + 1, sizeof(double));
     t_cls = calloc((size_t)queries + 1, sizeof(double));
-    if (t_imp == NULL || t_cls == NULL) {
+    t_sp = calloc((size_t)queries + 1, sizeof(double));
+    if (t_imp == NULL || t_cls == NULL || t_sp == NULL) {
         exit(1);
     }
     for (q = 0; q < queries; ++q) {
@@ -308,6 +309,24 @@ static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
             exit(1);
         }
         ev_c += g_path.evals_classical;
+        /* the same query as the exact shortest path (issue 10): its time and its length over the
+         * shortcut path's */
+        o.search = VP_SEARCH_IMPROVED;
+        o.path = VP_PATH_SHORTEST;
+        t0 = now_s();
+        e = vp_planner_plan(&g_planner, s, g, &o, &g_path);
+        t_sp[n_t] = now_s() - t0;
+        if (e != VP_OK) {
+            fprintf(stderr, "vp_bench: shortest: %s where the shortcut path exists\n", vp_strerror(e));
+            exit(1);
+        }
+        if (g_path.kind != VP_PATH_SHORTEST) {
+            sp_other++; /* fell back to the shortcut path */
+        }
+        sum_sp += (double)g_path.length / (double)len_imp;
+        if ((double)g_path.length / (double)len_imp > worst_sp) {
+            worst_sp = (double)g_path.length / (double)len_imp;
+        }
         n_t++;
         ok++;
     }
@@ -318,6 +337,9 @@ static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
                "\"mean_length_raw_m\":%.3f,\"mean_length_m\":%.3f",
                (double)pts / ok, (double)ev_c / ok, (double)ev_i / ok, 1e3 * median(t_imp, n_t),
                1e3 * median(t_cls, n_t), sum_raw / ok, sum_len / ok);
+        printf(",\"plan_ms_shortest_median\":%.3f,\"shortest_over_shortcut_mean\":%.4f,"
+               "\"shortest_over_shortcut_worst\":%.4f,\"shortest_fallbacks\":%d",
+               1e3 * median(t_sp, n_t), sum_sp / ok, worst_sp, sp_other);
     } else {
         printf("\"mean_path_points\":0");
     }
@@ -326,6 +348,7 @@ static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
     printf("}");
     free(t_imp);
     free(t_cls);
+    free(t_sp);
 }
 
 /* ---- local updates against a full build -------------------------------------------------------- */
