@@ -522,3 +522,14 @@ foreach(map regress_polygon_margin_escape regress_near_collinear_poles regress_j
                     EXIT 0 STATUS ok PATH tests/data/${map}.json PATH_ARGS --diagram|${diagram})
     endforeach()
 endforeach()
+
+# ---- vp_bench ---------------------------------------------------------------------------------------
+# a small run of every part (cold/warm, plans in three kinds, local updates): it exits 1 when the
+# classical and improved searches disagree, when the shortest path fails where the shortcut path exists,
+# or when an updated map differs from a full build
+add_test(NAME app.vp_bench.smoke
+         COMMAND sh -c "out=$($0 --sizes 50,200 --queries 4 --updates 6 --diagram both) || exit 1; \
+echo \"$out\"; echo \"$out\" | grep -q '\"identical_to_rebuild\":false' && exit 1; \
+test $(echo \"$out\" | grep -c '\"plan_ms_shortest_median\"') = 4 && \
+test $(echo \"$out\" | grep -c '\"identical_to_rebuild\":true') = 4"
+                 $<TARGET_FILE:vp_bench>)
