@@ -249,18 +249,22 @@ static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt)
 }
 
 /* The open interval (l0, l1) of the segment parameter inside circle k, false if the segment's line
- * misses the open disc. */
+ * misses the open disc. The discriminant is alpha (r^2 - h^2), h the distance of the centre from the
+ * line: computed as alpha r^2 - cross^2, not as beta^2 - alpha gamma, whose two terms grow with the
+ * square of the distance from a (a 24 km edge past a 1 m circle: 5e16 against 6e8, all lost in float,
+ * the circle missed, fuzz G11; a 15 m border side past a 1 cm circle: 4 % lost, the cut 0.5 mm inside
+ * the circle, fuzz G10). */
 static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
                           vp_real *l0, vp_real *l1)
 {
     const vp_circle_t *c = &gen[k].c;
     vp_real ex = a.x - c->c.x, ey = a.y - c->c.y;
-    vp_real beta = dx * ex + dy * ey;
-    vp_real gamma = ex * ex + ey * ey - c->r * c->r;
-    vp_real disc = beta * beta - alpha * gamma, sq;
+    vp_real cross = dx * ey - dy * ex;
+    vp_real disc = alpha * (c->r * c->r) - cross * cross, sq, beta;
     if (!(disc > VP_REAL(0.0))) {
         return false;
     }
+    beta = dx * ex + dy * ey;
     sq = VP_SQRT(disc);
     *l0 = (-beta - sq) / alpha;
     *l1 = (-beta + sq) / alpha;
@@ -306,25 +310,26 @@ static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end
         vp_real next = VP_REAL(1.0), l0, l1;
         bool moved = true;
         uint32_t pass = 0;
-        /* skip what covers cur (circles are open: a start exactly at cur counts as covering) */
+        /* skip what covers cur (circles are open: a start exactly at cur counts as covering); the pass
+         * that moves no more has found the next circle start after cur */
         while (moved && pass++ < max_steps) {
             moved = false;
+            next = VP_REAL(1.0);
             disc_iter_start(&it, rm, ds);
             while ((k = disc_iter_next(&it)) != VP_NONE) {
-                if (disc_interval(gen, k, a->p, dx, dy, alpha, &l0, &l1) && l0 <= cur && cur < l1) {
+                if (!disc_interval(gen, k, a->p, dx, dy, alpha, &l0, &l1)) {
+                    continue;
+                }
+                if (l0 <= cur && cur < l1) {
                     cur = l1;
                     moved = true;
+                } else if (l0 > cur && l0 < next) {
+                    next = l0;
                 }
             }
         }
         if (cur >= VP_REAL(1.0)) {
             return VP_OK;
-        }
-        disc_iter_start(&it, rm, ds);
-        while ((k = disc_iter_next(&it)) != VP_NONE) {
-            if (disc_interval(gen, k, a->p, dx, dy, alpha, &l0, &l1) && l0 > cur && l0 < next) {
-                next = l0;
-            }
         }
         if (next > cur) {
             vp_idx_t pa, pb, e;

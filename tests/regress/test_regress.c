@@ -631,6 +631,57 @@ static void regress_power_centre_cancelling_squares(void **state)
     (void)plan_checked(v2(3, 9.5), v2(6, 3));
 }
 
+/* ---- h-safe3: fuzz findings G9-G12 ------------------------------------------------------------ */
+
+/* Fuzz findings G11 and G10 (float): where a roadmap segment a-b meets a circle was solved with the
+ * discriminant beta^2 - alpha gamma, two terms that grow with the square of the centre's distance from
+ * a, cancelling to alpha (r^2 - h^2). G11 (workspace of +-30 km): the power edge of a 1.5 m circle and a
+ * tiny one is a line 24 km long through both inflated circles, 0.47 m from the tiny one's centre:
+ * 5e16 against 6e8, the discriminant came out <= 0, the edge was not cut and ran through the circle
+ * (0.47 m from it with a robot radius of 1 m). It is now alpha r^2 - cross^2, with nothing that large
+ * to cancel. Built at once and by local updates. */
+static void regress_cut_discriminant_cancelling_squares(void **state)
+{
+    static const double c[4][3] = {{4992, -6656, 0.5},
+                                   {-29915.76953125, -19411.765625, 2647.059814453125},
+                                   {16857.404296875, 0.45777064561843872, 1.4972877502441406},
+                                   {16858.310546875, 3.2077004909515381, 0.00010000100155593827}};
+    int local, i;
+    (void)state;
+    for (local = 0; local < 2; ++local) {
+        init(-30000, -30000, 30000, 30000, 1, 0.15000000596046448, VP_DIAGRAM_POWER);
+        for (i = 0; i < 4; ++i) {
+            if (local && i == 3) {
+                assert_int_equal(vp_planner_build(&g_p), VP_OK);
+            }
+            add_circle(i == 3 ? INT32_MAX : i, c[i][0], c[i][1], c[i][2]);
+        }
+        if (!local) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        assert_int_equal(roadmap_edges_clear(), 0);
+        assert_int_equal(plan_checked(v2(8588.2353515625, 0), v2(29966.666015625, 29900)), VP_OK);
+    }
+    /* G10 (voronoi mode, float, robot radius 1 mm): the left side of the shrunk workspace, 15 m long,
+     * cut by a circle of 1.2 cm 5.5 m from its end: beta^2 and alpha gamma of 6.7e3 for a difference
+     * of 0.026, 4 % of it lost in float; the cut point fell 0.5 mm inside the circle and the start's
+     * join to it came within 0.5 mm of the obstacle. Both modes. */
+    for (local = 0; local < 4; ++local) {
+        init(0, 0, 20, 15, 0.0010000000474974513, 0, local & 2 ? VP_DIAGRAM_POWER : VP_DIAGRAM_VORONOI);
+        add_circle(1, 29957.291015625, -29999.572265625, 9.5467430583084933e-07);
+        add_circle(2, 29999.87109375, -29999.92578125, 0.0010000000474974513);
+        if (local & 1) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        add_circle(INT32_MAX, 0.0057984283193945885, 5.4575419425964355, 0.010765774175524712);
+        if (!(local & 1)) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        assert_int_equal(roadmap_edges_clear(), 0);
+        assert_int_equal(plan_checked(v2(0.39154648780822754, 6.4117646217346191), v2(2.5, 1.875)), VP_OK);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -642,6 +693,7 @@ int main(void)
         cmocka_unit_test(regress_power_edge_cut_by_one_circle),
         cmocka_unit_test(regress_power_centre_rounded_orientation),
         cmocka_unit_test(regress_power_centre_cancelling_squares),
+        cmocka_unit_test(regress_cut_discriminant_cancelling_squares),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
