@@ -249,7 +249,7 @@ static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt)
 }
 
 /* The open interval (l0, l1) of the segment parameter inside circle k, false if the segment's line
- * misses the open disc. The discriminant is alpha (r^2 - h^2), h the distance of the centre from the
+ * misses the open disc; a segment of one point (alpha 0) is wholly inside or outside. The discriminant is alpha (r^2 - h^2), h the distance of the centre from the
  * line: computed as alpha r^2 - cross^2, not as beta^2 - alpha gamma, whose two terms grow with the
  * square of the distance from a (a 24 km edge past a 1 m circle: 5e16 against 6e8, all lost in float,
  * the circle missed, fuzz G11; a 15 m border side past a 1 cm circle: 4 % lost, the cut 0.5 mm inside
@@ -260,6 +260,11 @@ static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real 
     const vp_circle_t *c = &gen[k].c;
     vp_real ex = a.x - c->c.x, ey = a.y - c->c.y;
     vp_real cross = dx * ey - dy * ex;
+    if (!(alpha > VP_REAL(0.0))) {
+        *l0 = VP_REAL(-1.0);
+        *l1 = VP_REAL(2.0);
+        return ex * ex + ey * ey < c->r * c->r;
+    }
     vp_real disc = alpha * (c->r * c->r) - cross * cross, sq, beta;
     if (!(disc > VP_REAL(0.0))) {
         return false;
@@ -291,7 +296,9 @@ static vp_err_t piece_point(vp_roadmap_t *rm, const vp_end_t *a, const vp_end_t 
 /* Remove the open insides of the circles of ds from segment a-b and add what is left as roadmap edges
  * tagged (g0, g1), chained from *head. Sweep over the segment parameter without storing the
  * intervals: each step skips the circles covering the current position, then runs free to the next
- * circle start. */
+ * circle start. Ends at one place (two vertices that rounding put together, a cocircular pair) are
+ * linked by an edge of length 0 unless a circle covers them: dropping it disconnected the map there
+ * (fuzz G12). */
 static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end_t *a, const vp_end_t *b,
                              const vp_discs_t *ds, vp_idx_t g0, vp_idx_t g1, vp_idx_t *head)
 {
@@ -301,9 +308,6 @@ static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end
     uint32_t step;
     const uint32_t max_steps = 2u * (2u * VP_MAX_GENERATORS + VP_MAX_CUTS) + 4u;
     const uint8_t kind = (g1 == VP_NONE) ? (uint8_t)VP_PT_BCUT : (uint8_t)VP_PT_CUT;
-    if (!(alpha > VP_REAL(0.0))) {
-        return VP_OK;
-    }
     for (step = 0; step < max_steps; ++step) {
         vp_disc_iter_t it;
         vp_idx_t k;
@@ -337,14 +341,16 @@ static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end
             if (err == VP_OK) {
                 err = piece_point(rm, a, b, next, kind, &pb);
             }
-            if (err == VP_OK) {
+            if (err == VP_OK && pa != pb) {
                 err = vp_roadmap_add_edge(rm, pa, pb, g0, g1, &e);
+                if (err == VP_OK) {
+                    rm->enext[e] = *head;
+                    *head = e;
+                }
             }
             if (err != VP_OK) {
                 return err;
             }
-            rm->enext[e] = *head;
-            *head = e;
         }
         cur = next;
     }
@@ -803,28 +809,7 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
                 if (lv.x < rm->lo.x || lv.x > rm->hi.x || lv.y < rm->lo.y || lv.y > rm->hi.y) {
                     return VP_OK;
                 }
-                {
-                    vp_disc_iter_t it;
-                    vp_idx_t c;
-                    disc_iter_start(&it, rm, &ds);
-                    while ((c = disc_iter_next(&it)) != VP_NONE) {
-                        vp_real ex = lv.x - gen[c].c.c.x, ey = lv.y - gen[c].c.c.y;
-                        if (ex * ex + ey * ey < gen[c].c.r * gen[c].c.r) {
-                            return VP_OK;
-                        }
-                    }
-                }
-                {
-                    vp_idx_t pa, pb, ed;
-                    vp_err_t err = resolve_end(rm, &e0, &pa);
-                    if (err == VP_OK) err = resolve_end(rm, &e1, &pb);
-                    if (err == VP_OK && pa != pb) err = vp_roadmap_add_edge(rm, pa, pb, ve->ga, ve->gb, &ed);
-                    if (err == VP_OK && pa != pb) {
-                        rm->enext[ed] = ve->head;
-                        ve->head = ed;
-                    }
-                    return err;
-                }
+                return emit_segment(rm, gen, &e0, &e1, &ds, ve->ga, ve->gb, &ve->head);
             }
         }
     }

@@ -682,6 +682,48 @@ static void regress_cut_discriminant_cancelling_squares(void **state)
     }
 }
 
+/* Fuzz finding G12 (power mode, float): six equal circles a grid step apart on a diagonal and a circle
+ * 16 m away. The power centres of the triangles (far circle, two neighbours) cancel in float (products
+ * of 5e3 for numerators of 2e-3) and land up to 0.5 m off, two of them at one place; the Voronoi edge
+ * between those two had length 0, and emit_segment dropped every segment of length 0, so the two
+ * vertex points were not linked (the G6 link of reversed vertices went through it) and the map fell
+ * apart: no_path beside a free straight segment. Ends at one place are now linked by an edge of
+ * length 0 unless a circle covers them. Built at once and by local updates. */
+static void regress_coinciding_vertices_unlinked_no_path(void **state)
+{
+    static const double c[12][3] = {
+        {4, 0.11787594109773636, 2.5010380744934082},
+        {0.077515833079814911, 13.70588207244873, 1.4205882549285889},
+        {0, 0, 0.0010000000474974513},
+        {2.000152587890625, 0, 1.9992525577545166},
+        {0.27034518122673035, -1.2851251363754272, 1.7893364429473877},
+        {0.077500574290752411, 13.705866813659668, 0.061192493885755539},
+        {18.203708648681641, 2.4557106494903564, 1.4205882549285889},
+        {18.203693389892578, 2.4556953907012939, 1.4205882549285889},
+        {18.203678131103516, 2.4556801319122314, 1.4205882549285889},
+        {18.203662872314453, 2.4556648731231689, 1.4205882549285889},
+        {18.203647613525391, 2.4556496143341064, 1.4205882549285889},
+        {18.203632354736328, 2.4556343555450439, 1.4205882549285889}};
+    int local, i;
+    (void)state;
+    for (local = 0; local < 2; ++local) {
+        init(0, 0, 20, 15, 0.25, 0.15000000596046448, VP_DIAGRAM_POWER);
+        for (i = 0; i < 12; ++i) {
+            if (local && i == 6) {
+                assert_int_equal(vp_planner_build(&g_p), VP_OK);
+            }
+            add_circle(i + 1, c[i][0], c[i][1], c[i][2]);
+        }
+        if (!local) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        assert_int_equal(roadmap_edges_clear(), 0);
+        assert_int_equal(plan_checked(v2(10.000152587890625, 0.30006867647171021), v2(10.000152587890625, 14.699931144714355)),
+                         VP_OK);
+        assert_int_equal(plan_checked(v2(10, 8), v2(12, 8)), VP_OK);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -694,6 +736,7 @@ int main(void)
         cmocka_unit_test(regress_power_centre_rounded_orientation),
         cmocka_unit_test(regress_power_centre_cancelling_squares),
         cmocka_unit_test(regress_cut_discriminant_cancelling_squares),
+        cmocka_unit_test(regress_coinciding_vertices_unlinked_no_path),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
