@@ -1449,13 +1449,26 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
         err = VP_ERR_CAPACITY;
     }
     if (err == VP_OK) {
+        /* Steps of length 0 are no path points: a Voronoi vertex of k cocircular generators is the k - 2
+         * points of its triangles, linked by edges of length 0 along the triangulation's diagonals,
+         * which depend on the order of the updates; listing every point passed gave a locally updated
+         * map a path of one point more than a fresh build's (fuzz G9). Start and goal stay. */
         vp_real len = VP_REAL(0.0);
+        vp_idx_t n = 0;
         for (i = 0; i < n_route; ++i) {
-            out->pts[i] = rm->pt[p->route[i]];
-            if (i > 0u) {
-                len += VP_SQRT(dist2(out->pts[i - 1u], out->pts[i]));
+            vp_vec2_t q = rm->pt[p->route[i]];
+            if (n > 0u && out->pts[n - 1u].x == q.x && out->pts[n - 1u].y == q.y) {
+                if (n > 1u) {
+                    n--; /* q replaces the point it repeats */
+                } else if (i + 1u < n_route) {
+                    continue; /* the start stays */
+                }
+            } else if (n > 0u) {
+                len += VP_SQRT(dist2(out->pts[n - 1u], q));
             }
+            out->pts[n++] = q;
         }
+        n_route = n;
         out->n = n_route;
         out->n_raw = n_route;
         out->length = len;

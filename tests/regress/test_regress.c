@@ -724,6 +724,57 @@ static void regress_coinciding_vertices_unlinked_no_path(void **state)
     }
 }
 
+/* Fuzz finding G9 (power mode, both number types): five equal circles on one circle about the workspace
+ * centre make a Voronoi vertex of degree 5 at (10, 7.5). The roadmap holds it as the points of its three
+ * triangles, linked by edges of length 0 along the triangulation's two diagonals; a local update and a
+ * fresh build choose different diagonals, and the roadmap path listed every point it passed: one
+ * point more after the updates than in a fresh build, at the same length. Steps of length 0 are now
+ * left out of the path. Both plans, roadmap and shortcut, with no point repeated. */
+static void regress_cocircular_vertex_path_points(void **state)
+{
+    static const double c[8][3] = {{-0x1p-17, -0x1p-17, 0x1p-1},
+                                   {0x1.f815ebafc8aa5p-2, 0x1.47974302ae5edp-3, 0x1.c009c009c009cp-5},
+                                   {0x1.f8162bafc8aa5p-2, 0x1.47974302ae5edp-3, 0x1.000300030003p-3},
+                                   {2.125, 9.5, 0x1.000300030003p-3},
+                                   {17.5, 10.625, 0x1.000300030003p-3},
+                                   {3, 11.625, 0x1.000300030003p-3},
+                                   {16.5, 12.375, 0x1.000300030003p-3},
+                                   {5.125, 14, 0x1.000300030003p-3}};
+    static vp_path_t paths[2][2];
+    vp_vec2_t s = v2(0x1.3601360136013p+1, 0x1.d14cd14cd14cdp+0), g = v2(19.75, 0x1.7e817e817e818p+3);
+    int local, i, sc;
+    (void)state;
+    for (local = 0; local < 2; ++local) {
+        init(0, 0, 20, 15, 0.25, 0x1.0c6f7a0b5ed8dp-20, VP_DIAGRAM_POWER);
+        for (i = 0; i < 8; ++i) {
+            add_circle(i + 1, c[i][0], c[i][1], c[i][2]);
+            if (i == 0 && local) {
+                assert_int_equal(vp_planner_build(&g_p), VP_OK);
+            }
+        }
+        if (!local) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        assert_int_equal(plan_checked(s, g), VP_OK);
+        for (sc = 0; sc < 2; ++sc) {
+            vp_plan_opts_t opts;
+            vp_idx_t k;
+            vp_plan_opts_default(&opts);
+            opts.shortcut = sc == 1;
+            assert_int_equal(vp_planner_plan(&g_p, s, g, &opts, &paths[local][sc]), VP_OK);
+            for (k = 1; k < paths[local][sc].n; ++k) {
+                assert_false(paths[local][sc].pts[k].x == paths[local][sc].pts[k - 1u].x &&
+                             paths[local][sc].pts[k].y == paths[local][sc].pts[k - 1u].y);
+            }
+        }
+    }
+    for (sc = 0; sc < 2; ++sc) {
+        assert_int_equal(paths[0][sc].n, paths[1][sc].n);
+        assert_true(paths[0][sc].length == paths[1][sc].length);
+        assert_memory_equal(paths[0][sc].pts, paths[1][sc].pts, sizeof(vp_vec2_t) * paths[0][sc].n);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -737,6 +788,7 @@ int main(void)
         cmocka_unit_test(regress_power_centre_cancelling_squares),
         cmocka_unit_test(regress_cut_discriminant_cancelling_squares),
         cmocka_unit_test(regress_coinciding_vertices_unlinked_no_path),
+        cmocka_unit_test(regress_cocircular_vertex_path_points),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
