@@ -249,18 +249,27 @@ static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt)
 }
 
 /* The open interval (l0, l1) of the segment parameter inside circle k, false if the segment's line
- * misses the open disc. */
+ * misses the open disc; a segment of one point (alpha 0) is wholly inside or outside. The discriminant is alpha (r^2 - h^2), h the distance of the centre from the
+ * line: computed as alpha r^2 - cross^2, not as beta^2 - alpha gamma, whose two terms grow with the
+ * square of the distance from a (a 24 km edge past a 1 m circle: 5e16 against 6e8, all lost in float,
+ * the circle missed, fuzz G11; a 15 m border side past a 1 cm circle: 4 % lost, the cut 0.5 mm inside
+ * the circle, fuzz G10). */
 static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
                           vp_real *l0, vp_real *l1)
 {
     const vp_circle_t *c = &gen[k].c;
     vp_real ex = a.x - c->c.x, ey = a.y - c->c.y;
-    vp_real beta = dx * ex + dy * ey;
-    vp_real gamma = ex * ex + ey * ey - c->r * c->r;
-    vp_real disc = beta * beta - alpha * gamma, sq;
+    vp_real cross = dx * ey - dy * ex;
+    if (!(alpha > VP_REAL(0.0))) {
+        *l0 = VP_REAL(-1.0);
+        *l1 = VP_REAL(2.0);
+        return ex * ex + ey * ey < c->r * c->r;
+    }
+    vp_real disc = alpha * (c->r * c->r) - cross * cross, sq, beta;
     if (!(disc > VP_REAL(0.0))) {
         return false;
     }
+    beta = dx * ex + dy * ey;
     sq = VP_SQRT(disc);
     *l0 = (-beta - sq) / alpha;
     *l1 = (-beta + sq) / alpha;
@@ -287,7 +296,9 @@ static vp_err_t piece_point(vp_roadmap_t *rm, const vp_end_t *a, const vp_end_t 
 /* Remove the open insides of the circles of ds from segment a-b and add what is left as roadmap edges
  * tagged (g0, g1), chained from *head. Sweep over the segment parameter without storing the
  * intervals: each step skips the circles covering the current position, then runs free to the next
- * circle start. */
+ * circle start. Ends at one place (two vertices that rounding put together, a cocircular pair) are
+ * linked by an edge of length 0 unless a circle covers them: dropping it disconnected the map there
+ * (fuzz G12). */
 static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end_t *a, const vp_end_t *b,
                              const vp_discs_t *ds, vp_idx_t g0, vp_idx_t g1, vp_idx_t *head)
 {
@@ -297,34 +308,32 @@ static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end
     uint32_t step;
     const uint32_t max_steps = 2u * (2u * VP_MAX_GENERATORS + VP_MAX_CUTS) + 4u;
     const uint8_t kind = (g1 == VP_NONE) ? (uint8_t)VP_PT_BCUT : (uint8_t)VP_PT_CUT;
-    if (!(alpha > VP_REAL(0.0))) {
-        return VP_OK;
-    }
     for (step = 0; step < max_steps; ++step) {
         vp_disc_iter_t it;
         vp_idx_t k;
         vp_real next = VP_REAL(1.0), l0, l1;
         bool moved = true;
         uint32_t pass = 0;
-        /* skip what covers cur (circles are open: a start exactly at cur counts as covering) */
+        /* skip what covers cur (circles are open: a start exactly at cur counts as covering); the pass
+         * that moves no more has found the next circle start after cur */
         while (moved && pass++ < max_steps) {
             moved = false;
+            next = VP_REAL(1.0);
             disc_iter_start(&it, rm, ds);
             while ((k = disc_iter_next(&it)) != VP_NONE) {
-                if (disc_interval(gen, k, a->p, dx, dy, alpha, &l0, &l1) && l0 <= cur && cur < l1) {
+                if (!disc_interval(gen, k, a->p, dx, dy, alpha, &l0, &l1)) {
+                    continue;
+                }
+                if (l0 <= cur && cur < l1) {
                     cur = l1;
                     moved = true;
+                } else if (l0 > cur && l0 < next) {
+                    next = l0;
                 }
             }
         }
         if (cur >= VP_REAL(1.0)) {
             return VP_OK;
-        }
-        disc_iter_start(&it, rm, ds);
-        while ((k = disc_iter_next(&it)) != VP_NONE) {
-            if (disc_interval(gen, k, a->p, dx, dy, alpha, &l0, &l1) && l0 > cur && l0 < next) {
-                next = l0;
-            }
         }
         if (next > cur) {
             vp_idx_t pa, pb, e;
@@ -332,14 +341,16 @@ static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end
             if (err == VP_OK) {
                 err = piece_point(rm, a, b, next, kind, &pb);
             }
-            if (err == VP_OK) {
+            if (err == VP_OK && pa != pb) {
                 err = vp_roadmap_add_edge(rm, pa, pb, g0, g1, &e);
+                if (err == VP_OK) {
+                    rm->enext[e] = *head;
+                    *head = e;
+                }
             }
             if (err != VP_OK) {
                 return err;
             }
-            rm->enext[e] = *head;
-            *head = e;
         }
         cur = next;
     }
@@ -840,28 +851,7 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
                 if (lv.x < rm->lo.x || lv.x > rm->hi.x || lv.y < rm->lo.y || lv.y > rm->hi.y) {
                     return VP_OK;
                 }
-                {
-                    vp_disc_iter_t it;
-                    vp_idx_t c;
-                    disc_iter_start(&it, rm, &ds);
-                    while ((c = disc_iter_next(&it)) != VP_NONE) {
-                        vp_real ex = lv.x - gen[c].c.c.x, ey = lv.y - gen[c].c.c.y;
-                        if (ex * ex + ey * ey < gen[c].c.r * gen[c].c.r) {
-                            return VP_OK;
-                        }
-                    }
-                }
-                {
-                    vp_idx_t pa, pb, ed;
-                    vp_err_t err = resolve_end(rm, &e0, &pa);
-                    if (err == VP_OK) err = resolve_end(rm, &e1, &pb);
-                    if (err == VP_OK && pa != pb) err = vp_roadmap_add_edge(rm, pa, pb, ve->ga, ve->gb, &ed);
-                    if (err == VP_OK && pa != pb) {
-                        rm->enext[ed] = ve->head;
-                        ve->head = ed;
-                    }
-                    return err;
-                }
+                return emit_segment(rm, gen, &e0, &e1, &ds, ve->ga, ve->gb, &ve->head);
             }
         }
     }

@@ -631,6 +631,150 @@ static void regress_power_centre_cancelling_squares(void **state)
     (void)plan_checked(v2(3, 9.5), v2(6, 3));
 }
 
+/* ---- h-safe3: fuzz findings G9-G12 ------------------------------------------------------------ */
+
+/* Fuzz findings G11 and G10 (float): where a roadmap segment a-b meets a circle was solved with the
+ * discriminant beta^2 - alpha gamma, two terms that grow with the square of the centre's distance from
+ * a, cancelling to alpha (r^2 - h^2). G11 (workspace of +-30 km): the power edge of a 1.5 m circle and a
+ * tiny one is a line 24 km long through both inflated circles, 0.47 m from the tiny one's centre:
+ * 5e16 against 6e8, the discriminant came out <= 0, the edge was not cut and ran through the circle
+ * (0.47 m from it with a robot radius of 1 m). It is now alpha r^2 - cross^2, with nothing that large
+ * to cancel. Built at once and by local updates. */
+static void regress_cut_discriminant_cancelling_squares(void **state)
+{
+    static const double c[4][3] = {{4992, -6656, 0.5},
+                                   {-29915.76953125, -19411.765625, 2647.059814453125},
+                                   {16857.404296875, 0.45777064561843872, 1.4972877502441406},
+                                   {16858.310546875, 3.2077004909515381, 0.00010000100155593827}};
+    int local, i;
+    (void)state;
+    for (local = 0; local < 2; ++local) {
+        init(-30000, -30000, 30000, 30000, 1, 0.15000000596046448, VP_DIAGRAM_POWER);
+        for (i = 0; i < 4; ++i) {
+            if (local && i == 3) {
+                assert_int_equal(vp_planner_build(&g_p), VP_OK);
+            }
+            add_circle(i == 3 ? INT32_MAX : i, c[i][0], c[i][1], c[i][2]);
+        }
+        if (!local) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        assert_int_equal(roadmap_edges_clear(), 0);
+        assert_int_equal(plan_checked(v2(8588.2353515625, 0), v2(29966.666015625, 29900)), VP_OK);
+    }
+    /* G10 (voronoi mode, float, robot radius 1 mm): the left side of the shrunk workspace, 15 m long,
+     * cut by a circle of 1.2 cm 5.5 m from its end: beta^2 and alpha gamma of 6.7e3 for a difference
+     * of 0.026, 4 % of it lost in float; the cut point fell 0.5 mm inside the circle and the start's
+     * join to it came within 0.5 mm of the obstacle. Both modes. */
+    for (local = 0; local < 4; ++local) {
+        init(0, 0, 20, 15, 0.0010000000474974513, 0, local & 2 ? VP_DIAGRAM_POWER : VP_DIAGRAM_VORONOI);
+        add_circle(1, 29957.291015625, -29999.572265625, 9.5467430583084933e-07);
+        add_circle(2, 29999.87109375, -29999.92578125, 0.0010000000474974513);
+        if (local & 1) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        add_circle(INT32_MAX, 0.0057984283193945885, 5.4575419425964355, 0.010765774175524712);
+        if (!(local & 1)) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        assert_int_equal(roadmap_edges_clear(), 0);
+        assert_int_equal(plan_checked(v2(0.39154648780822754, 6.4117646217346191), v2(2.5, 1.875)), VP_OK);
+    }
+}
+
+/* Fuzz finding G12 (power mode, float): six equal circles a grid step apart on a diagonal and a circle
+ * 16 m away. The power centres of the triangles (far circle, two neighbours) cancel in float (products
+ * of 5e3 for numerators of 2e-3) and land up to 0.5 m off, two of them at one place; the Voronoi edge
+ * between those two had length 0, and emit_segment dropped every segment of length 0, so the two
+ * vertex points were not linked (the G6 link of reversed vertices went through it) and the map fell
+ * apart: no_path beside a free straight segment. Ends at one place are now linked by an edge of
+ * length 0 unless a circle covers them. Built at once and by local updates. */
+static void regress_coinciding_vertices_unlinked_no_path(void **state)
+{
+    static const double c[12][3] = {
+        {4, 0.11787594109773636, 2.5010380744934082},
+        {0.077515833079814911, 13.70588207244873, 1.4205882549285889},
+        {0, 0, 0.0010000000474974513},
+        {2.000152587890625, 0, 1.9992525577545166},
+        {0.27034518122673035, -1.2851251363754272, 1.7893364429473877},
+        {0.077500574290752411, 13.705866813659668, 0.061192493885755539},
+        {18.203708648681641, 2.4557106494903564, 1.4205882549285889},
+        {18.203693389892578, 2.4556953907012939, 1.4205882549285889},
+        {18.203678131103516, 2.4556801319122314, 1.4205882549285889},
+        {18.203662872314453, 2.4556648731231689, 1.4205882549285889},
+        {18.203647613525391, 2.4556496143341064, 1.4205882549285889},
+        {18.203632354736328, 2.4556343555450439, 1.4205882549285889}};
+    int local, i;
+    (void)state;
+    for (local = 0; local < 2; ++local) {
+        init(0, 0, 20, 15, 0.25, 0.15000000596046448, VP_DIAGRAM_POWER);
+        for (i = 0; i < 12; ++i) {
+            if (local && i == 6) {
+                assert_int_equal(vp_planner_build(&g_p), VP_OK);
+            }
+            add_circle(i + 1, c[i][0], c[i][1], c[i][2]);
+        }
+        if (!local) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        assert_int_equal(roadmap_edges_clear(), 0);
+        assert_int_equal(plan_checked(v2(10.000152587890625, 0.30006867647171021), v2(10.000152587890625, 14.699931144714355)),
+                         VP_OK);
+        assert_int_equal(plan_checked(v2(10, 8), v2(12, 8)), VP_OK);
+    }
+}
+
+/* Fuzz finding G9 (power mode, both number types): five equal circles on one circle about the workspace
+ * centre make a Voronoi vertex of degree 5 at (10, 7.5). The roadmap holds it as the points of its three
+ * triangles, linked by edges of length 0 along the triangulation's two diagonals; a local update and a
+ * fresh build choose different diagonals, and the roadmap path listed every point it passed: one
+ * point more after the updates than in a fresh build, at the same length. Steps of length 0 are now
+ * left out of the path. Both plans, roadmap and shortcut, with no point repeated. */
+static void regress_cocircular_vertex_path_points(void **state)
+{
+    static const double c[8][3] = {{-0x1p-17, -0x1p-17, 0x1p-1},
+                                   {0x1.f815ebafc8aa5p-2, 0x1.47974302ae5edp-3, 0x1.c009c009c009cp-5},
+                                   {0x1.f8162bafc8aa5p-2, 0x1.47974302ae5edp-3, 0x1.000300030003p-3},
+                                   {2.125, 9.5, 0x1.000300030003p-3},
+                                   {17.5, 10.625, 0x1.000300030003p-3},
+                                   {3, 11.625, 0x1.000300030003p-3},
+                                   {16.5, 12.375, 0x1.000300030003p-3},
+                                   {5.125, 14, 0x1.000300030003p-3}};
+    static vp_path_t paths[2][2];
+    vp_vec2_t s = v2(0x1.3601360136013p+1, 0x1.d14cd14cd14cdp+0), g = v2(19.75, 0x1.7e817e817e818p+3);
+    int local, i, sc;
+    (void)state;
+    for (local = 0; local < 2; ++local) {
+        init(0, 0, 20, 15, 0.25, 0x1.0c6f7a0b5ed8dp-20, VP_DIAGRAM_POWER);
+        for (i = 0; i < 8; ++i) {
+            add_circle(i + 1, c[i][0], c[i][1], c[i][2]);
+            if (i == 0 && local) {
+                assert_int_equal(vp_planner_build(&g_p), VP_OK);
+            }
+        }
+        if (!local) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        assert_int_equal(plan_checked(s, g), VP_OK);
+        for (sc = 0; sc < 2; ++sc) {
+            vp_plan_opts_t opts;
+            vp_idx_t k;
+            vp_plan_opts_default(&opts);
+            opts.shortcut = sc == 1;
+            assert_int_equal(vp_planner_plan(&g_p, s, g, &opts, &paths[local][sc]), VP_OK);
+            for (k = 1; k < paths[local][sc].n; ++k) {
+                assert_false(paths[local][sc].pts[k].x == paths[local][sc].pts[k - 1u].x &&
+                             paths[local][sc].pts[k].y == paths[local][sc].pts[k - 1u].y);
+            }
+        }
+    }
+    for (sc = 0; sc < 2; ++sc) {
+        assert_int_equal(paths[0][sc].n, paths[1][sc].n);
+        assert_true(paths[0][sc].length == paths[1][sc].length);
+        assert_memory_equal(paths[0][sc].pts, paths[1][sc].pts, sizeof(vp_vec2_t) * paths[0][sc].n);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -642,6 +786,9 @@ int main(void)
         cmocka_unit_test(regress_power_edge_cut_by_one_circle),
         cmocka_unit_test(regress_power_centre_rounded_orientation),
         cmocka_unit_test(regress_power_centre_cancelling_squares),
+        cmocka_unit_test(regress_cut_discriminant_cancelling_squares),
+        cmocka_unit_test(regress_coinciding_vertices_unlinked_no_path),
+        cmocka_unit_test(regress_cocircular_vertex_path_points),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
