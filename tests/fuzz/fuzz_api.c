@@ -1,7 +1,8 @@
 /*
  * fuzz_api.c — libFuzzer harness: the library API as an operation sequence decoded from the bytes.
  *
- * Bytes: a header (workspace, robot radius, safety, diagram, plan options) and then operations until
+ * Bytes: a header (workspace, robot radius, safety, diagram, plan options: search, count_both, the path
+ * kind — shortest, shortcut, roadmap — with max_dev and clearance, decode_opts) and then operations until
  * the bytes run out (at most FZ_MAX_OPS): add a circle, add a polygon, remove, build, plan, add with a
  * used or extreme id. Values are drawn from adversarial families: near-collinear and cocircular centres
  * (exactly cocircular: Pythagorean points on a circle of 65 grid-power units), duplicates, touching and
@@ -16,6 +17,15 @@
  *     tolerance of fuzz_check.h); VP_ERR_COLLISION / VP_ERR_OUTSIDE must be true of start or goal;
  *     VP_ERR_NO_PATH in power mode is cross-checked by the straight segment and, on maps of at most
  *     FZ_GRID_MAX_SHAPES shapes, by a conservative grid (fuzz_check.h);
+ *   - the path kind (check_kind): out->kind is the one asked for (VP_PATH_ROADMAP when opts.shortcut is
+ *     false; a shortest request may fall back to VP_PATH_SHORTCUT, and its path is then the shortcut
+ *     path bit for bit); lengths: length is the polyline's, length_exact == length except for the
+ *     shortest path, whose exact length lies between |start - goal| and its polyline's. Power mode only
+ *     (voronoi mode's shortest path also avoids the merged circles, which the harness does not know):
+ *     each bend of a shortest path lies within max_dev (+ clearance) of an inflated circle; with start and
+ *     goal outside every inflated circle, the shortest path is not longer than the shortcut path when that
+ *     one keeps a margin (np_margin) from the circles (so it is a path of the shortest search's model
+ *     too), and a shortest path means the roadmap must find one (completeness);
  *   - after every add/remove on a built map (local updates, refused or not): a second planner is built
  *     from the same obstacles and must answer the same query bit for bit (error, points, lengths).
  * Any failure prints "FINDING <kind>: ..." and aborts.
@@ -63,7 +73,9 @@ typedef struct {
 } rd_t;
 
 static vp_planner_t g_p, g_ref;
-static vp_path_t g_path, g_path_ref;
+static vp_path_t g_path, g_path_ref, g_path_cmp;
+static vp_plan_opts_t g_opts;
+static char g_note[96];
 
 /* the harness's own record of the obstacles */
 static shape_t g_shape[VP_MAX_OBSTACLES];
@@ -312,6 +324,115 @@ static pt_t pt_of(vp_vec2_t v)
     return q;
 }
 
+/* the least (distance - inflated radius) of q from the inflated enclosing circles (INFINITY when none)
+ * and of the segment a-b (seg != 0) */
+static double infl_gap(pt_t a, pt_t b, int seg)
+{
+    double m = INFINITY, infl = g_w.radius + g_w.safety;
+    for (int i = 0; i < g_n; i++) {
+        double d = (seg ? point_seg(g_w.enc_c[i], a, b) : dist(g_w.enc_c[i], a)) - g_w.enc_r[i] - infl;
+        m = d < m ? d : m;
+    }
+    return m;
+}
+
+static double poly_len(const pt_t *pts, int n)
+{
+    double l = 0.0;
+    for (int i = 0; i + 1 < n; i++) {
+        l += dist(pts[i], pts[i + 1]);
+    }
+    return l;
+}
+
+/* the path kind and lengths of a VP_OK result (the checks of the header comment's "path kind") */
+static void check_kind(const vp_path_t *path, const pt_t *pts, vp_vec2_t s, vp_vec2_t gl)
+{
+    int n = (int)path->n;
+    vp_path_kind_t want = g_opts.shortcut ? g_opts.path : VP_PATH_ROADMAP;
+    double L = poly_len(pts, n), rel = FZ_IS_FLOAT ? 1e-5 : 1e-9, slack = g_w.tol * (n + 1) + rel * L;
+    double le = (double)path->length_exact, lp = (double)path->length;
+    pt_t ps = pt_of(s), pg = pt_of(gl);
+    if (path->kind != want && !(want == VP_PATH_SHORTEST && path->kind == VP_PATH_SHORTCUT)) {
+        fz_finding(&g_w, "path-kind", "asked for path kind %d (shortcut %d), got kind %d", (int)g_opts.path,
+                   (int)g_opts.shortcut, (int)path->kind);
+    }
+    if (fabs(lp - L) > slack) {
+        fz_finding(&g_w, "path-length", "kind %d: length %.17g, the polyline of %d points is %.17g long",
+                   (int)path->kind, lp, n, L);
+    }
+    if (path->kind != VP_PATH_SHORTEST) {
+        if (memcmp(&path->length_exact, &path->length, sizeof path->length) != 0) {
+            fz_finding(&g_w, "path-length", "kind %d: length_exact %.17g differs from length %.17g", (int)path->kind,
+                       le, lp);
+        }
+        if (want == VP_PATH_SHORTEST) { /* a fallback to the roadmap: the shortcut path itself */
+            vp_plan_opts_t o = g_opts;
+            vp_err_t e;
+            o.path = VP_PATH_SHORTCUT;
+            e = vp_planner_plan(&g_p, s, gl, &o, &g_path_cmp);
+            if (e != VP_OK || g_path_cmp.n != path->n || memcmp(&g_path_cmp.length, &path->length, sizeof path->length) ||
+                memcmp(g_path_cmp.pts, path->pts, path->n * sizeof path->pts[0]) != 0) {
+                fz_finding(&g_w, "shortest-fallback", "the shortest request fell back to the roadmap (%u points, "
+                           "length %.17g), the shortcut plan gives %s, %u points, length %.17g", (unsigned)path->n, lp,
+                           vp_strerror(e), (unsigned)g_path_cmp.n, (double)g_path_cmp.length);
+            }
+        }
+        return;
+    }
+    /* the shortest path */
+    if (!(le <= lp + slack) || !(le >= dist(ps, pg) - slack)) {
+        fz_finding(&g_w, "shortest-length", "exact length %.17g, polyline %.17g, straight start-goal %.17g", le, lp,
+                   dist(ps, pg));
+    }
+    if (!g_w.voronoi) { /* power mode: every bend on an inflated circle (voronoi: merged circles unknown here) */
+        double extra = path->clearance_fallback ? 0.0 : (double)g_opts.clearance;
+        for (int i = 1; i + 1 < n; i++) {
+            double gap = infl_gap(pts[i], pts[i], 0);
+            if (gap > extra + (double)g_opts.max_dev + g_w.np_margin) {
+                fz_finding(&g_w, "shortest-bend", "point %d of %d (%.17g, %.17g) is %.17g beyond every inflated circle "
+                           "(max_dev %.17g, clearance %.17g)", i, n, pts[i].x, pts[i].y, gap, (double)g_opts.max_dev,
+                           extra);
+            }
+        }
+    }
+    if (g_w.voronoi || (g_opts.clearance > 0 && !path->clearance_fallback) || g_n == 0 ||
+        !(infl_gap(ps, ps, 0) > g_w.np_margin) || !(infl_gap(pg, pg, 0) > g_w.np_margin)) {
+        /* voronoi mode: the shortest path also avoids the merged circles, the shortcut path does not; a
+         * clearance kept; start / goal in a margin (the search's graph is not complete there) */
+        return;
+    }
+    {
+        vp_plan_opts_t o = g_opts;
+        vp_err_t e;
+        static pt_t q[VP_MAX_PATH];
+        o.path = VP_PATH_SHORTCUT;
+        o.count_both = false;
+        e = vp_planner_plan(&g_p, s, gl, &o, &g_path_cmp);
+        if (e == VP_OK) {
+            int m = (int)g_path_cmp.n, clear = 1;
+            double lc = (double)g_path_cmp.length;
+            for (int i = 0; i < m; i++) {
+                q[i] = pt_of(g_path_cmp.pts[i]);
+            }
+            for (int i = 0; i + 1 < m && clear; i++) {
+                clear = infl_gap(q[i], q[i + 1], 1) > g_w.np_margin;
+            }
+            if (clear && !(le <= lc + slack + rel * lc)) {
+                fz_finding(&g_w, "shortest-longer", "shortest path: exact length %.17g (%d points); the shortcut path "
+                           "(%d points, at least %.3g from every inflated circle) is %.17g long", le, n, m,
+                           g_w.np_margin, lc);
+            }
+        } else if (e == VP_ERR_NO_PATH && !g_w.voronoi) {
+            fz_finding(&g_w, "false-no-path", "power mode: the shortcut plan says no_path from (%.17g, %.17g) to "
+                       "(%.17g, %.17g), but the shortest path (%d points, length %.17g) found one", ps.x, ps.y, pg.x,
+                       pg.y, n, le);
+        } else if (e != VP_ERR_NO_PATH && e != VP_ERR_CAPACITY) {
+            fz_finding(&g_w, "plan-error", "the shortcut plan beside a shortest path: %s", vp_strerror(e));
+        }
+    }
+}
+
 /* the harness's own judgement of one plan result */
 static void check_result(vp_err_t e, const vp_path_t *path, vp_vec2_t s, vp_vec2_t gl)
 {
@@ -328,6 +449,7 @@ static void check_result(vp_err_t e, const vp_path_t *path, vp_vec2_t s, vp_vec2
             pts[i] = pt_of(path->pts[i]);
         }
         fz_check_path(&g_w, pts, (int)path->n, ps, pg);
+        check_kind(path, pts, s, gl);
         break;
     case VP_ERR_OUTSIDE:
         if (fz_in_shrunk(&g_w, ps, -g_w.tol) && fz_in_shrunk(&g_w, pg, -g_w.tol)) {
@@ -413,6 +535,66 @@ static void check_fresh(vp_vec2_t s, vp_vec2_t gl, const vp_plan_opts_t *opts)
     }
 }
 
+/* The plan options from the header's second byte h1: bit 3 the search, bit 4 count_both, bits 5-7 (k) the
+ * path kind, bit 2 (alt) a variant of it. k = 0, 5, 7 keep the encoding from before the path kinds
+ * (VP_PATH_SHORTCUT; alt: opts.shortcut off, the roadmap path), so that reproducers and corpora written
+ * then (F3, G1, G10 have h1 = 0xff, G11 0xa4) decode as they did. No byte is read.
+ *   k = 1  VP_PATH_SHORTEST, defaults (max_dev 0.01 m, clearance 0); alt: opts.shortcut off, which
+ *          makes it the roadmap path whatever opts.path says
+ *   k = 2  VP_PATH_SHORTEST with clearance = the robot radius; alt: clearance = the workspace size, which
+ *          no map allows (the fallback to none, out->clearance_fallback)
+ *   k = 3  VP_PATH_ROADMAP through opts.path (opts.shortcut on); alt: and opts.shortcut off
+ *   k = 4  VP_PATH_SHORTEST with max_dev 1e-4 m (many polyline points, below float resolution at 30 km);
+ *          alt: max_dev 0.5 m
+ *   k = 6  VP_PATH_SHORTEST with max_dev 1e-3 x the workspace size; alt: and clearance 1e-3 m */
+static void decode_opts(uint8_t h1, const gen_t *g, vp_plan_opts_t *o)
+{
+    int alt = (h1 & 4) != 0;
+    vp_plan_opts_default(o);
+    o->search = (h1 & 8) ? VP_SEARCH_CLASSICAL : VP_SEARCH_IMPROVED;
+    o->count_both = (h1 & 16) != 0;
+    switch ((h1 >> 5) & 7) {
+    default: /* 0, 5, 7 */
+        o->shortcut = !alt;
+        break;
+    case 1:
+        o->path = VP_PATH_SHORTEST;
+        o->shortcut = !alt;
+        break;
+    case 2:
+        o->path = VP_PATH_SHORTEST;
+        o->clearance = (vp_real)(alt ? g->S : g->rr);
+        break;
+    case 3:
+        o->path = VP_PATH_ROADMAP;
+        o->shortcut = !alt;
+        break;
+    case 4:
+        o->path = VP_PATH_SHORTEST;
+        o->max_dev = (vp_real)(alt ? 0.5 : 1e-4);
+        break;
+    case 6:
+        o->path = VP_PATH_SHORTEST;
+        o->max_dev = (vp_real)(1e-3 * g->S);
+        o->clearance = (vp_real)(alt ? 1e-3 : 0.0);
+        break;
+    }
+}
+
+/* the plan options as vp_plan arguments, for the reproducer */
+static void note_opts(const vp_plan_opts_t *o)
+{
+    static const char *const kinds[3] = {"shortest", "shortcut", "roadmap"};
+    int k = (int)o->path;
+    snprintf(g_note, sizeof g_note, "--path %s%s%s", k >= 0 && k < 3 ? kinds[k] : "?",
+             o->shortcut ? "" : " --no-shortcut", o->search == VP_SEARCH_CLASSICAL ? " --dijkstra classical" : "");
+    if (o->path == VP_PATH_SHORTEST && o->shortcut) {
+        size_t l = strlen(g_note);
+        snprintf(g_note + l, sizeof g_note - l, " --clearance %.17g (max_dev %.17g)", (double)o->clearance,
+                 (double)o->max_dev);
+    }
+}
+
 static const double k_rad[8] = {0.25, 0.1, 0.01, 0.5, 1.0, 1e-3, 0.3, -1};
 static const double k_saf[8] = {0.0, 0.0, 0.15, 0.3, 1e-6, 0.05, -1, 0.0};
 
@@ -462,10 +644,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     cfg.robot_radius = (vp_real)g.rr;
     cfg.safety = (vp_real)g.safety;
     cfg.diagram = (h1 & 2) ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
-    vp_plan_opts_default(&opts);
-    opts.shortcut = (h1 & 4) == 0;
-    opts.search = (h1 & 8) ? VP_SEARCH_CLASSICAL : VP_SEARCH_IMPROVED;
-    opts.count_both = (h1 & 16) != 0;
+    decode_opts(h1, &g, &opts);
+    g_opts = opts;
 
     memset(&g_w, 0, sizeof g_w);
     g_w.lo = (pt_t){(double)cfg.ws_min.x, (double)cfg.ws_min.y};
@@ -474,6 +654,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     g_w.safety = (double)cfg.safety;
     g_w.what = g_what;
     g_w.voronoi = cfg.diagram == VP_DIAGRAM_VORONOI;
+    note_opts(&opts);
+    g_w.plan_note = g_note;
     snprintf(g_what, sizeof g_what, "api harness, %s mode, %s", cfg.diagram == VP_DIAGRAM_POWER ? "power" : "voronoi",
              FZ_IS_FLOAT ? "float" : "double");
     g_n = 0;

@@ -34,11 +34,12 @@ void fz_finding(const fz_world_t *w, const char *kind, const char *fmt, ...)
     }
     if (w != NULL && w->has_query) {
         /* a voroplan-scenario/1 reproducer: `vp_plan plan FILE.json [--diagram voronoi]` */
-        fprintf(stderr, "REPRODUCER (%s mode): {\"format\": \"voroplan-scenario/1\", \"name\": \"%s\", "
+        fprintf(stderr, "REPRODUCER (%s mode%s%s): {\"format\": \"voroplan-scenario/1\", \"name\": \"%s\", "
                 "\"workspace\": {\"min\": [%.17g, %.17g], \"max\": [%.17g, %.17g]}, "
                 "\"robot\": {\"radius\": %.17g, \"safety\": %.17g}, \"start\": [%.17g, %.17g], "
                 "\"goal\": [%.17g, %.17g], \"obstacles\": [",
-                w->voronoi ? "voronoi" : "power", kind, w->lo.x, w->lo.y, w->hi.x, w->hi.y, w->radius, w->safety,
+                w->voronoi ? "voronoi" : "power", w->plan_note != NULL ? ", " : "",
+                w->plan_note != NULL ? w->plan_note : "", kind, w->lo.x, w->lo.y, w->hi.x, w->hi.y, w->radius, w->safety,
                 w->qs.x, w->qs.y, w->qg.x, w->qg.y);
         for (int i = 0; i < w->n; i++) {
             const shape_t *s = &w->shape[i];

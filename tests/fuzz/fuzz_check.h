@@ -42,6 +42,7 @@ typedef struct {
     int has_query;         /* start/goal below are set: a finding prints a scenario JSON reproducer */
     pt_t qs, qg;
     int voronoi;           /* the diagram (for the reproducer's note) */
+    const char *plan_note; /* the plan options as vp_plan arguments (e.g. "--path shortest"), or NULL */
     const shape_t *pending; /* an obstacle being added to the built map (printed as "unknown"), or NULL */
 } fz_world_t;
 

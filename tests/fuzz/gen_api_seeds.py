@@ -10,9 +10,14 @@ def frac(f):
     return bytes([v & 255, v >> 8])
 
 
-def header(ws=0, rad=0, saf=0, voronoi=False, classical=False, no_shortcut=False):
+# path kinds (fuzz_api.c, decode_opts): k = (h1 >> 5) & 7; alt = bit 2 (no_shortcut below)
+K_SHORTCUT, K_SHORTEST, K_SHORTEST_CLEAR, K_ROADMAP, K_SHORTEST_DEV, K_SHORTEST_REL = 0, 1, 2, 3, 4, 6
+
+
+def header(ws=0, rad=0, saf=0, voronoi=False, classical=False, no_shortcut=False, kind=K_SHORTCUT, count_both=False):
     h0 = ws | (rad << 3) | ((saf & 3) << 6)
     h1 = (saf >> 2) | (2 if voronoi else 0) | (4 if no_shortcut else 0) | (8 if classical else 0)
+    h1 |= (16 if count_both else 0) | (kind << 5)
     return bytes([h0, h1])
 
 
@@ -102,6 +107,25 @@ seeds = {
     + bytes([7, 0]) + p_uniform(0.2, 0.2) + r_frac(0.1) + bytes([7, 1]) + p_uniform(0.8, 0.2) + r_frac(0.1)
     + bytes([7, 4]) + p_uniform(0.5, 0.8) + r_frac(0.1) + BUILD + remove(1),
 }
+
+# the same maps with the other path kinds (the shortest path, its options, the roadmap path by opts.path)
+def rekind(data, kind, alt=False, count_both=False):
+    h1 = (data[1] & ~(4 | 16 | 0xe0)) | (4 if alt else 0) | (16 if count_both else 0) | (kind << 5)
+    return data[:1] + bytes([h1]) + data[2:]
+
+
+seeds.update({
+    "shortest_one_circle": rekind(seeds["one_circle"], K_SHORTEST),
+    "shortest_two_circles_update": rekind(seeds["two_circles_update"], K_SHORTEST, count_both=True),
+    "shortest_voronoi_merge": rekind(seeds["voronoi_merge"], K_SHORTEST),
+    "shortest_cocircular": rekind(seeds["cocircular"], K_SHORTEST_DEV),
+    "shortest_collinear": rekind(seeds["collinear"], K_SHORTEST_CLEAR),
+    "shortest_polygon_margin": rekind(seeds["polygon_margin"], K_SHORTEST),
+    "shortest_coord_max": rekind(seeds["coord_max"], K_SHORTEST_REL),
+    "shortest_polygons": rekind(seeds["polygons"], K_SHORTEST_CLEAR, alt=True),
+    "shortest_no_shortcut": rekind(seeds["nested_dup"], K_SHORTEST, alt=True),
+    "roadmap_by_path": rekind(seeds["edge_queries"], K_ROADMAP),
+})
 
 out = sys.argv[1]
 os.makedirs(out, exist_ok=True)
