@@ -1,7 +1,9 @@
 /*
  * fuzz_scenario.c — libFuzzer harness: scenario bytes -> vp_scenario_parse (apps/common/vp_scenario.c,
  * cJSON) -> in both diagram modes: vp_scenario_setup_planner, build, plan start -> goal; then each
- * `unknown` obstacle is added to the built map (a local update) and the plan is repeated.
+ * `unknown` obstacle is added to the built map (a local update) and the plan is repeated. Each plan is
+ * made with every path kind vp_plan offers (--path shortcut, roadmap, shortest; the shortest with
+ * --clearance 0 or the robot radius).
  * Built four times (tests/fuzz/CMakeLists.txt): small capacities (fuzz_config.h) and the host
  * capacities (apps/common/vp_host_config.h), vp_real double and float.
  *
@@ -30,6 +32,7 @@
 
 static vp_planner_t g_p;
 static vp_path_t g_path;
+static size_t g_size; /* of the input */
 
 static shape_t to_shape(const vp_obstacle_t *ob)
 {
@@ -51,12 +54,24 @@ static shape_t to_shape(const vp_obstacle_t *ob)
     return s;
 }
 
-static void plan_and_check(fz_world_t *w, const vp_scenario_t *scn, vp_diagram_t diagram)
+/* one plan with the given path kind (vp_plan --path KIND [--clearance C]) and its checks */
+static void plan_kind(fz_world_t *w, const vp_scenario_t *scn, vp_diagram_t diagram, vp_path_kind_t kind,
+                      double clearance)
 {
+    static const char *const names[3] = {"--path shortest", "--path shortcut", "--path roadmap"};
+    static char note[64];
     vp_plan_opts_t opts;
     pt_t s = {(double)scn->start.x, (double)scn->start.y}, g = {(double)scn->goal.x, (double)scn->goal.y};
     vp_err_t e;
     vp_plan_opts_default(&opts);
+    opts.path = kind;
+    opts.clearance = (vp_real)clearance;
+    if (clearance > 0) {
+        snprintf(note, sizeof note, "%s --clearance %.17g", names[kind], clearance);
+    } else {
+        snprintf(note, sizeof note, "%s", names[kind]);
+    }
+    w->plan_note = note;
     w->has_query = 1;
     w->qs = s;
     w->qg = g;
@@ -70,6 +85,9 @@ static void plan_and_check(fz_world_t *w, const vp_scenario_t *scn, vp_diagram_t
             pts[i].y = (double)g_path.pts[i].y;
         }
         fz_check_path(w, pts, (int)g_path.n, s, g);
+        if (g_path.kind != kind && !(kind == VP_PATH_SHORTEST && g_path.kind == VP_PATH_SHORTCUT)) {
+            fz_finding(w, "path-kind", "asked for path kind %d, got %d", (int)kind, (int)g_path.kind);
+        }
         break;
     }
     case VP_ERR_NO_PATH:
@@ -89,6 +107,15 @@ static void plan_and_check(fz_world_t *w, const vp_scenario_t *scn, vp_diagram_t
     }
 }
 
+/* the path kinds a vp_plan user can select: shortcut (the default), roadmap, shortest (its clearance, 0
+ * or the robot radius, chosen by the parity of the input's length: no byte of the scenario is taken) */
+static void plan_and_check(fz_world_t *w, const vp_scenario_t *scn, vp_diagram_t diagram)
+{
+    plan_kind(w, scn, diagram, VP_PATH_SHORTCUT, 0.0);
+    plan_kind(w, scn, diagram, VP_PATH_ROADMAP, 0.0);
+    plan_kind(w, scn, diagram, VP_PATH_SHORTEST, (g_size & 1) ? (double)scn->robot_radius : 0.0);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -99,6 +126,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     vp_scenario_t scn;
     vp_scn_error_t err;
     vp_scn_status_t st = vp_scenario_parse("fuzz.json", (const char *)data, size, &scn, &err, NULL);
+    g_size = size;
     if (st != VP_SCN_OK) {
         if (st != VP_SCN_INVALID && st != VP_SCN_CAPACITY) {
             fz_finding(NULL, "parse-status", "vp_scenario_parse returned %d: %s", (int)st, err.msg);
