@@ -324,13 +324,19 @@ static pt_t pt_of(vp_vec2_t v)
     return q;
 }
 
-/* the least (distance - inflated radius) of q from the inflated enclosing circles (INFINITY when none)
- * and of the segment a-b (seg != 0) */
+/* the least distance of the point a (seg = 0) or the segment a-b from the inflated enclosing circles,
+ * less their radius and a slack (INFINITY when there is none): > 0 is outside every inflated circle
+ * by more than the slack. The slack is np_margin plus k x (|centre| + radius), k = 4e-5 (float) or 1e-9
+ * (double), 10x VP_CLEAR_EPS / 100x: the library's circle of a polygon tens of kilometres across, and
+ * its grid circle grown to contain it, may be larger than the harness's by that much, which
+ * np_margin (relative to the workspace) does not cover when the obstacle lies far outside it. */
 static double infl_gap(pt_t a, pt_t b, int seg)
 {
-    double m = INFINITY, infl = g_w.radius + g_w.safety;
+    double m = INFINITY, infl = g_w.radius + g_w.safety, k = FZ_IS_FLOAT ? 4e-5 : 1e-9;
     for (int i = 0; i < g_n; i++) {
-        double d = (seg ? point_seg(g_w.enc_c[i], a, b) : dist(g_w.enc_c[i], a)) - g_w.enc_r[i] - infl;
+        pt_t c = g_w.enc_c[i];
+        double R = g_w.enc_r[i] + infl, slack = g_w.np_margin + k * (fabs(c.x) + fabs(c.y) + R);
+        double d = (seg ? point_seg(c, a, b) : dist(c, a)) - R - slack;
         m = d < m ? d : m;
     }
     return m;
@@ -389,7 +395,7 @@ static void check_kind(const vp_path_t *path, const pt_t *pts, vp_vec2_t s, vp_v
         double extra = path->clearance_fallback ? 0.0 : (double)g_opts.clearance;
         for (int i = 1; i + 1 < n; i++) {
             double gap = infl_gap(pts[i], pts[i], 0);
-            if (gap > extra + (double)g_opts.max_dev + g_w.np_margin) {
+            if (gap > extra + (double)g_opts.max_dev) {
                 fz_finding(&g_w, "shortest-bend", "point %d of %d (%.17g, %.17g) is %.17g beyond every inflated circle "
                            "(max_dev %.17g, clearance %.17g)", i, n, pts[i].x, pts[i].y, gap, (double)g_opts.max_dev,
                            extra);
@@ -397,7 +403,7 @@ static void check_kind(const vp_path_t *path, const pt_t *pts, vp_vec2_t s, vp_v
         }
     }
     if (g_w.voronoi || (g_opts.clearance > 0 && !path->clearance_fallback) || g_n == 0 ||
-        !(infl_gap(ps, ps, 0) > g_w.np_margin) || !(infl_gap(pg, pg, 0) > g_w.np_margin)) {
+        !(infl_gap(ps, ps, 0) > 0.0) || !(infl_gap(pg, pg, 0) > 0.0)) {
         /* voronoi mode: the shortest path also avoids the merged circles, the shortcut path does not; a
          * clearance kept; start / goal in a margin (the search's graph is not complete there) */
         return;
@@ -416,7 +422,7 @@ static void check_kind(const vp_path_t *path, const pt_t *pts, vp_vec2_t s, vp_v
                 q[i] = pt_of(g_path_cmp.pts[i]);
             }
             for (int i = 0; i + 1 < m && clear; i++) {
-                clear = infl_gap(q[i], q[i + 1], 1) > g_w.np_margin;
+                clear = infl_gap(q[i], q[i + 1], 1) > 0.0;
             }
             if (clear && !(le <= lc + slack + rel * lc)) {
                 fz_finding(&g_w, "shortest-longer", "shortest path: exact length %.17g (%d points); the shortcut path "
