@@ -40,6 +40,19 @@ vp_add_library(fz_vp_small_f FLOAT CONFIG_FILE ${FZ_SMALL_CONFIG})
 vp_add_library(fz_vp_host_d CONFIG_FILE ${FZ_HOST_CONFIG})
 vp_add_library(fz_vp_host_f FLOAT CONFIG_FILE ${FZ_HOST_CONFIG})
 
+# The library without libFuzzer's comparison tracing (-fsanitize-coverage=trace-cmp, part of
+# -fsanitize=fuzzer-no-link): its integer comparisons are loop bounds, indices and grid coordinates
+# computed from the decoded doubles, never input bytes, so the values they record cannot be spliced
+# into an input; the callbacks (one per compare, e.g. per iteration of the loops that clear the
+# capacity-sized arrays in vp_planner_init / vp_tri_init) took about a third of the API harness's time.
+# Edge coverage (inline 8-bit counters) stays. FZ_LIB_TRACE_CMP=ON restores it (to compare).
+option(FZ_LIB_TRACE_CMP "trace comparisons in the library too" OFF)
+if(NOT FZ_LIB_TRACE_CMP)
+    foreach(v small_d small_f host_d host_f)
+        target_compile_options(fz_vp_${v} PRIVATE -fno-sanitize-coverage=trace-cmp)
+    endforeach()
+endif()
+
 # the harness's own geometry (tests/apps/check_util.c and fuzz_check.c: nothing from lib/)
 add_library(fz_check STATIC ${VP_ROOT}/tests/apps/check_util.c fuzz_check.c)
 target_include_directories(fz_check PUBLIC ${VP_ROOT}/tests/apps ${CMAKE_CURRENT_SOURCE_DIR})

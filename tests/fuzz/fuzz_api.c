@@ -54,6 +54,8 @@
  * G1,G4` sets it; --ci never does). A temporary list: remove an entry when its fix is merged.
  *   G1  voronoi mode: adding an obstacle to a built map returns VP_ERR_INTERNAL (fixed: VP_ERR_RANGE now)
  *   G4  voronoi mode: build returns VP_ERR_RANGE (a merged circle beyond VP_COORD_MAX)
+ *   G13 the shortest path with a clearance: a locally updated map's path differs from a fresh build's
+ *   G14 the shortest path with start or goal in an inflated circle (a margin): the same
  * (FZ_KNOWN_RANGE_SUM, F6, was removed when h-safety 2dbe369 fixed it.) */
 static int suppressed(const char *id)
 {
@@ -524,6 +526,11 @@ static void check_fresh(vp_vec2_t s, vp_vec2_t gl, const vp_plan_opts_t *opts)
     e1 = vp_planner_plan(&g_p, s, gl, opts, &g_path);
     e2 = vp_planner_plan(&g_ref, s, gl, opts, &g_path_ref);
     check_result(e1, &g_path, s, gl);
+    if (g_opts.path == VP_PATH_SHORTEST && g_opts.shortcut &&
+        ((suppressed("G13") && g_opts.clearance > 0) ||
+         (suppressed("G14") && (!(infl_gap(pt_of(s), pt_of(s), 0) > 0.0) || !(infl_gap(pt_of(gl), pt_of(gl), 0) > 0.0))))) {
+        return; /* known open: the shortest path out of (into) a margin differs after a local update */
+    }
     if (e1 != e2) {
         fz_finding(&g_w, "local-vs-fresh", "updated map: %s, fresh build: %s", vp_strerror(e1), vp_strerror(e2));
     }

@@ -217,17 +217,28 @@ void fz_check_path(const fz_world_t *w, const pt_t *pts, int n, pt_t start, pt_t
     }
 }
 
-/* the closed square [q - h, q + h] keeps at least the margin from every inflated disc */
+/* the closed square [q - h, q + h] keeps at least the margin from every inflated disc (squared
+ * distances: the margin dwarfs their rounding) */
 static int square_free(const fz_world_t *w, pt_t q, double h)
 {
     double infl = w->radius + w->safety + w->np_margin;
     for (int i = 0; i < w->n; i++) {
         double dx = fmax(fabs(w->enc_c[i].x - q.x) - h, 0.0), dy = fmax(fabs(w->enc_c[i].y - q.y) - h, 0.0);
-        if (hypot(dx, dy) <= w->enc_r[i] + infl) {
+        double R = w->enc_r[i] + infl;
+        if (dx * dx + dy * dy <= R * R) {
             return 0;
         }
     }
     return 1;
+}
+
+/* 1 (free) or 2 (blocked) for the grid cell (k, j) of fz_path_exists */
+static unsigned char cell_state(const fz_world_t *w, double x0, double y0, double x1, double y1, double cs, double h,
+                                int k, int j)
+{
+    pt_t q = {x0 + (k + 0.5) * cs, y0 + (j + 0.5) * cs};
+    int inside = q.x + h <= x1 && q.y + h <= y1;
+    return (inside && square_free(w, q, h)) ? 1 : 2;
 }
 
 int fz_path_exists(const fz_world_t *w, pt_t start, pt_t goal, int use_grid, const char **how)
@@ -272,15 +283,12 @@ int fz_path_exists(const fz_world_t *w, pt_t start, pt_t goal, int use_grid, con
         if (si < 0 || sj < 0 || gi < 0 || gj < 0 || si >= nx || sj >= ny || gi >= nx || gj >= ny) {
             return 0;
         }
+        /* cells are judged when the search first reaches them (most of a blocked map is never visited) */
         memset(state, 0, sizeof state);
-        for (int j = 0; j < ny; j++) {
-            for (int k = 0; k < nx; k++) {
-                pt_t q = {x0 + (k + 0.5) * cs, y0 + (j + 0.5) * cs};
-                int inside = q.x + h <= x1 && q.y + h <= y1;
-                state[j * FZ_GRID + k] = (inside && square_free(w, q, h)) ? 1 : 2;
-            }
-        }
-        if (state[sj * FZ_GRID + si] != 1 || state[gj * FZ_GRID + gi] != 1) {
+#define FZ_CELL(k, j)                                                                                             \
+    (state[(j) * FZ_GRID + (k)] != 0 ? state[(j) * FZ_GRID + (k)]                                                  \
+                                     : (state[(j) * FZ_GRID + (k)] = cell_state(w, x0, y0, x1, y1, cs, h, k, j)))
+        if (FZ_CELL(si, sj) != 1 || FZ_CELL(gi, gj) != 1) {
             return 0;
         }
         queue[tail++] = sj * FZ_GRID + si;
@@ -294,12 +302,13 @@ int fz_path_exists(const fz_world_t *w, pt_t start, pt_t goal, int use_grid, con
             }
             for (int d = 0; d < 4; d++) {
                 int ni = ci + di[d], nj = cj + dj[d];
-                if (ni >= 0 && nj >= 0 && ni < nx && nj < ny && state[nj * FZ_GRID + ni] == 1) {
+                if (ni >= 0 && nj >= 0 && ni < nx && nj < ny && FZ_CELL(ni, nj) == 1) {
                     state[nj * FZ_GRID + ni] = 3;
                     queue[tail++] = nj * FZ_GRID + ni;
                 }
             }
         }
+#undef FZ_CELL
     }
     return 0;
 }
