@@ -54,6 +54,7 @@
  * G1,G4` sets it; --ci never does). A temporary list: remove an entry when its fix is merged.
  *   G1  voronoi mode: adding an obstacle to a built map returns VP_ERR_INTERNAL (fixed: VP_ERR_RANGE now)
  *   G4  voronoi mode: build returns VP_ERR_RANGE (a merged circle beyond VP_COORD_MAX)
+ *   G9  a locally updated map's path has the same length as a fresh build's, one point more or less
  *   G13 the shortest path with a clearance: a locally updated map's path differs from a fresh build's
  *   G14 the shortest path with start or goal in an inflated circle (a margin): the same
  * (FZ_KNOWN_RANGE_SUM, F6, was removed when h-safety 2dbe369 fixed it.) */
@@ -61,11 +62,18 @@ static int suppressed(const char *id)
 {
     static const char *env;
     static int init;
+    size_t n = strlen(id);
     if (!init) {
         env = getenv("FZ_SUPPRESS");
         init = 1;
     }
-    return env != NULL && strstr(env, id) != NULL;
+    /* whole ids of the comma-separated list ("G1" is not "G13") */
+    for (const char *e = env; e != NULL && *e != '\0'; e = strchr(e, ',') != NULL ? strchr(e, ',') + 1 : NULL) {
+        if (strncmp(e, id, n) == 0 && (e[n] == ',' || e[n] == '\0')) {
+            return 1;
+        }
+    }
+    return 0;
 }
 #define FZ_GRID_MAX_SHAPES 16
 
@@ -530,6 +538,11 @@ static void check_fresh(vp_vec2_t s, vp_vec2_t gl, const vp_plan_opts_t *opts)
         ((suppressed("G13") && g_opts.clearance > 0) ||
          (suppressed("G14") && (!(infl_gap(pt_of(s), pt_of(s), 0) > 0.0) || !(infl_gap(pt_of(gl), pt_of(gl), 0) > 0.0))))) {
         return; /* known open: the shortest path out of (into) a margin differs after a local update */
+    }
+    if (suppressed("G9") && e1 == VP_OK && e2 == VP_OK &&
+        memcmp(&g_path.length, &g_path_ref.length, sizeof g_path.length) == 0 &&
+        (g_path.n + 1u == g_path_ref.n || g_path_ref.n + 1u == g_path.n)) {
+        return; /* known open: the same length with one point more or less */
     }
     if (e1 != e2) {
         fz_finding(&g_w, "local-vs-fresh", "updated map: %s, fresh build: %s", vp_strerror(e1), vp_strerror(e2));
