@@ -7,6 +7,10 @@ if(NOT TARGET PkgConfig::CJSON) # imported targets are local to apps/
 endif()
 
 add_executable(check_path check_path.c check_traj.c check_util.c)
+# the checker's own geometry, tested against known answers (regressions of false findings)
+add_executable(test_check_util test_check_util.c check_util.c)
+target_link_libraries(test_check_util PRIVATE PkgConfig::CJSON m)
+add_test(NAME app.check_util COMMAND test_check_util)
 target_compile_options(check_path PRIVATE -std=c99 -Wall -Wextra -Werror)
 target_link_libraries(check_path PRIVATE PkgConfig::CJSON m)
 

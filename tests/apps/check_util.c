@@ -182,12 +182,19 @@ static double seg_seg(pt_t a, pt_t b, pt_t c, pt_t d)
 int in_convex(const shape_t *s, pt_t p)
 {
     int pos = 0, neg = 0;
+    double lx = INFINITY, ly = INFINITY, hx = -INFINITY, hy = -INFINITY;
     for (int i = 0; i < s->n; i++) {
         double c = cross(s->v[i], s->v[(i + 1) % s->n], p);
         pos |= c > 0;
         neg |= c < 0;
+        lx = fmin(lx, s->v[i].x);
+        ly = fmin(ly, s->v[i].y);
+        hx = fmax(hx, s->v[i].x);
+        hy = fmax(hy, s->v[i].y);
     }
-    return !(pos && neg);
+    /* inside its bounding box too: for a flat polygon (all orientations about 0) the signs alone call
+     * every point on the line through it inside (regress_flat_polygon_line_point) */
+    return !(pos && neg) && p.x >= lx && p.x <= hx && p.y >= ly && p.y <= hy;
 }
 
 double point_shape(pt_t p, const shape_t *s)
