@@ -712,6 +712,50 @@ static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec
     return 1;
 }
 
+/* The order of q's margin points: nearer q first, then by x, then y (geometry, not disc index). */
+static bool mp_before(vp_vec2_t q, vp_vec2_t a, vp_vec2_t b)
+{
+    vp_real ea = (a.x - q.x) * (a.x - q.x) + (a.y - q.y) * (a.y - q.y);
+    vp_real eb = (b.x - q.x) * (b.x - q.x) + (b.y - q.y) * (b.y - q.y);
+    if (ea != eb) {
+        return ea < eb;
+    }
+    return a.x != b.x ? a.x < b.x : a.y < b.y;
+}
+
+/* Keep x (on disc d) among q's margin points pt / pd [0, n), which stay in mp_before order: of points
+ * within 16 tol of each other the first in that order, of more than VP_PATH_MARGIN the first ones. So
+ * the set depends on the geometry, not on the order the discs were added in (a local update of the
+ * planner reuses generator slots). The new count. O(VP_PATH_MARGIN). */
+static uint8_t margin_keep(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd, uint8_t n, vp_vec2_t x,
+                           vp_idx_t d)
+{
+    uint8_t e, w = n;
+    for (e = 0; e < n; ++e) {
+        if (dist(pt[e], x) <= VP_REAL(16.0) * ws->tol) {
+            if (mp_before(q, pt[e], x)) {
+                return n; /* a duplicate before x */
+            }
+            w = e; /* x replaces it */
+            break;
+        }
+    }
+    if (w == n) {
+        if (n < VP_PATH_MARGIN) {
+            n++;
+        } else if (!mp_before(q, x, pt[--w])) {
+            return n; /* the last one stays */
+        }
+    }
+    for (; w > 0u && mp_before(q, x, pt[w - 1u]); --w) {
+        pt[w] = pt[w - 1u];
+        pd[w] = pd[w - 1u];
+    }
+    pt[w] = x;
+    pd[w] = d;
+    return n;
+}
+
 /* q inside discs: where the first segment from q may end and the path bend — on the last of q's discs
  * that the segment leaves, for each direction the segment cannot turn past: an edge of the cone of
  * directions v with v . u >= 0 for every direction u that bounds the cone of a disc holding q (away_dirs:
@@ -719,8 +763,8 @@ static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec
  * another disc whose tangent point lies inside q's discs (the segment grazes that disc there and cannot
  * end inside: it goes on to where it leaves them; without these points the path would jump to another
  * route where a tangent point crosses a disc's boundary). Two cone edges in exact arithmetic when the
- * cone is a proper cone, rounding can accept a few more, kept too; at most VP_PATH_MARGIN points,
- * written to pt / pd. O(discs^2 x VP_PATH_AWAY^2). */
+ * cone is a proper cone, rounding can accept a few more, kept too; at most VP_PATH_MARGIN points in the
+ * rectangle, the nearest q (margin_keep), written to pt / pd. O(discs^2 x VP_PATH_AWAY^2). */
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd)
 {
     uint8_t n = 0;
@@ -740,8 +784,8 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
             for (s = -1; s <= 1; s += 2) {
                 vp_real rx, ry, tbest = -VP_REAL(1.0), tmin = VP_REAL(0.0);
                 vp_idx_t jb = VP_NONE;
-                bool ok = true, dup = false;
-                uint8_t e, ni, b;
+                bool ok = true;
+                uint8_t ni, b;
                 vp_vec2_t x;
                 if (dk < ck.r - ws->tol) {
                     rx = -(vp_real)s * uk[a].y; /* an edge of disc k's cone */
@@ -767,7 +811,9 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
                             }
                         }
                         t = -bb + VP_SQRT(bb * bb - cc);
-                        if (t > tbest) {
+                        /* a tie (x on both circles): the smaller disc, not the first index (t >= 0 > -1:
+                         * jb is set) */
+                        if (t > tbest || (t == tbest && ci.r < ws->disc[jb].r)) {
                             tbest = t;
                             jb = i;
                         }
@@ -781,15 +827,8 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
                 }
                 x.x = q.x + tbest * rx;
                 x.y = q.y + tbest * ry;
-                for (e = 0; e < n; ++e) {
-                    if (dist(pt[e], x) <= VP_REAL(16.0) * ws->tol) {
-                        dup = true;
-                    }
-                }
-                if (!dup && n < VP_PATH_MARGIN) {
-                    pt[n] = x;
-                    pd[n] = jb;
-                    n++;
+                if (in_box(ws, x)) {
+                    n = margin_keep(ws, q, pt, pd, n, x, jb); /* outside the rectangle: no segment ends there */
                 }
             }
         }

@@ -913,6 +913,119 @@ static void test_margin_rule(void **state)
     assert_true(ws.away == NULL && ws.seg_ok == NULL);
 }
 
+/* regress_margin_dup_disc_order: the start and the goal lie in two near-duplicate discs (centres and
+ * radii a few tolerances apart: G13, two tiny circles grown by a clearance of 20 m, float). The cone
+ * edges of both discs give exit (entry) points within 16 tol of each other, and margin_points kept the
+ * first in disc order: a local update of the planner, which reuses generator slots, gave another bend
+ * point (3e-5 m off in G13) than a fresh build. The kept point must not depend on the order of the
+ * discs. */
+static void regress_margin_dup_disc_order(void **state)
+{
+    static vp_path_ws_t ws;
+    vp_circle_t c[2];
+    vp_vec2_t pts[2][256], s = v2(0.4, 7.5), g = v2(19.6, 7.5);
+    vp_idx_t n[2];
+    vp_real len[2], lp[2];
+    int k, differ = 0;
+    (void)state;
+    vp_path_init(&ws);
+    for (k = 0; k < 2; ++k) {
+        vp_real tol;
+        vp_path_reset(&ws, v2(0.25, 0.25), v2(19.75, 14.75));
+        tol = ws.tol;
+        c[0].c = v2(1.72, 0.25);
+        c[0].r = (vp_real)20.25;
+        c[1].c = v2((double)(c[0].c.x + (vp_real)3.0 * tol), (double)(c[0].c.y + tol));
+        c[1].r = c[0].r - (vp_real)2.0 * tol;
+        assert_int_equal(vp_path_add_disc(&ws, c[k]), VP_OK);
+        assert_int_equal(vp_path_add_disc(&ws, c[1 - k]), VP_OK);
+        assert_int_equal(vp_path_shortest(&ws, s, g, (vp_real)0.01, pts[k], 256, &n[k], &len[k], &lp[k]), VP_OK);
+        assert_true(ws.n_ex >= 1u && ws.n_tgt >= 2u); /* start and goal in the margins: bends there */
+    }
+    if (n[0] != n[1] || memcmp(&len[0], &len[1], sizeof len[0]) != 0 ||
+        memcmp(pts[0], pts[1], n[0] * sizeof pts[0][0]) != 0) {
+        differ = 1;
+        for (k = 0; k < (int)n[0] && k < (int)n[1]; ++k) {
+            printf("point %d: (%.17g, %.17g) vs (%.17g, %.17g)\n", k, (double)pts[0][k].x, (double)pts[0][k].y,
+                   (double)pts[1][k].x, (double)pts[1][k].y);
+        }
+    }
+    assert_int_equal(differ, 0);
+}
+
+/* regress_margin_capacity_disc_order: the goal lies in the circumscribed circle of a 21 km sliver
+ * triangle, beyond its margin (2.38 m from it, margin 0.55 m); the start 0.57 m outside that circle
+ * (G14, power mode, float and double). The goal's margin gives 6 candidate entry points: the 2 edges of
+ * the nearest shape's cone and 4 where tangents to two small circles leave the big one; margin_points
+ * kept the first VP_PATH_MARGIN = 4 in disc order. After a local update (the small circle took the
+ * freed slot 0) the 4 tangent points came first, all some 30 km outside the workspace, the one usable
+ * entry point (the cone edge at 1.4 m) was dropped: the search found no path and the roadmap's
+ * straight segment was returned (3.64 m), where a fresh build gave the search's path (4.51 m). Both
+ * must be the same plan. (The straight segment is safe, 0.571 m from the triangle, and shorter: the
+ * search's graph does not hold it, because it arrives outside the goal's cone, see vp_path.c.) */
+static void regress_margin_capacity_disc_order(void **state)
+{
+    static vp_planner_t fresh;
+    vp_planner_cfg_t cfg;
+    vp_obstacle_t ob[4];
+    vp_plan_opts_t opts;
+    vp_path_t *pf = &g_path;
+    static vp_path_t pl;
+    vp_vec2_t s = v2(4.3200732433051039, 5.0000762951094835), g = v2(7.875, 4.21875);
+    int i;
+    (void)state;
+    memset(ob, 0, sizeof ob);
+    ob[0].id = 5;
+    ob[0].shape = VP_SHAPE_POLYGON;
+    ob[0].n_verts = 3;
+    ob[0].verts[0] = v2(29999.999954222934, 29939.647516594185);
+    ob[0].verts[1] = v2(5.59375, 5.3046875);
+    ob[0].verts[2] = v2(21010.886980136569, 20950.574989238066);
+    ob[1].id = 4;
+    ob[1].shape = VP_SHAPE_CIRCLE;
+    ob[1].circle.c = v2(11.749691004806591, 4.9991607537956817);
+    ob[1].circle.r = (vp_real)0.30487702249577631;
+    ob[2].id = 6;
+    ob[2].shape = VP_SHAPE_CIRCLE;
+    ob[2].circle.c = v2(11.953307392996109, 3.7499046311131456);
+    ob[2].circle.r = (vp_real)0.073242351415274284;
+    ob[3].id = 2; /* only in the local map's history: frees slot 0 */
+    ob[3].shape = VP_SHAPE_CIRCLE;
+    ob[3].circle.c = v2(0.6, 0.6);
+    ob[3].circle.r = (vp_real)0.05;
+    vp_planner_cfg_default(&cfg);
+    cfg.ws_min = v2(0, 0);
+    cfg.ws_max = v2(12, 10);
+    cfg.robot_radius = (vp_real)0.25;
+    cfg.safety = (vp_real)0.3;
+    cfg.diagram = VP_DIAGRAM_POWER;
+    assert_int_equal(vp_planner_init(&fresh, &cfg), VP_OK);
+    for (i = 0; i < 3; ++i) {
+        assert_int_equal(vp_planner_add_obstacle(&fresh, &ob[i]), VP_OK);
+    }
+    assert_int_equal(vp_planner_build(&fresh), VP_OK);
+    /* the local map: slots [2, 4, 5], build, remove 2, add 6 (into slot 0) */
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob[3]), VP_OK);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob[1]), VP_OK);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob[0]), VP_OK);
+    assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+    assert_int_equal(vp_planner_remove_obstacle(&g_planner, 2), VP_OK);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob[2]), VP_OK);
+    vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTEST;
+    assert_int_equal(vp_planner_plan(&fresh, s, g, &opts, pf), VP_OK);
+    assert_int_equal(vp_planner_plan(&g_planner, s, g, &opts, &pl), VP_OK);
+    printf("fresh: kind %d, %u points, %.17g m; local: kind %d, %u points, %.17g m\n", (int)pf->kind,
+           (unsigned)pf->n, (double)pf->length, (int)pl.kind, (unsigned)pl.n, (double)pl.length);
+    assert_int_equal(pl.kind, pf->kind);
+    assert_int_equal(pl.n, pf->n);
+    assert_memory_equal(&pl.length, &pf->length, sizeof pl.length);
+    assert_memory_equal(pl.pts, pf->pts, pf->n * sizeof pf->pts[0]);
+    /* and the search's own path, not the roadmap's (a usable entry point was kept) */
+    assert_int_equal(pl.kind, VP_PATH_SHORTEST);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -920,7 +1033,8 @@ int main(void)
         cmocka_unit_test(test_clearance), cmocka_unit_test(test_oracle), cmocka_unit_test(test_margin_rule),
         cmocka_unit_test(regress_tangent_exit), cmocka_unit_test(regress_grown_discs),
         cmocka_unit_test(regress_float_pinch), cmocka_unit_test(regress_fallback_rule),
-        cmocka_unit_test(regress_margin_safety),
+        cmocka_unit_test(regress_margin_safety), cmocka_unit_test(regress_margin_dup_disc_order),
+        cmocka_unit_test(regress_margin_capacity_disc_order),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);

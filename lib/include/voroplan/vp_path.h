@@ -33,7 +33,7 @@ extern "C" {
 #define VP_PATH_MAX_DISCS (VP_MAX_GENERATORS + VP_MAX_OBSTACLES)
 /* Exit points of the start's margin, entry points of the goal's (the edges of the cone of allowed
  * directions: 2, and a few more that rounding cannot tell apart; tangents that graze another disc inside
- * the margin: 0-2 in the unit tests' maps; points beyond the capacity are left out). */
+ * the margin: 0-2 in the unit tests' maps; of more, the nearest, whatever the order of the discs). */
 #define VP_PATH_MARGIN 4u
 #define VP_PATH_TARGETS (1u + VP_PATH_MARGIN)
 /* Directions one disc's margin rule may give at a point (vp_path_away_fn). */
