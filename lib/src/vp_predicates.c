@@ -71,6 +71,9 @@ static void vp_limbs_neg(uint32_t *r, int n);
 static int vp_limbs_sign(const uint32_t *a, int n);
 static int vp_factor_abs(vp_factor_t *f);
 static void vp_wide_mac(vp_wide_t *acc, const vp_factor_t *a, const vp_factor_t *b, int negative);
+static void vp_wide_mac_signed(vp_wide_t *acc, vp_factor_t a, vp_factor_t b, int negative);
+static void vp_factor_set(vp_factor_t *f, int64_t v);
+static vp_real vp_limbs_real(uint32_t *w, int n);
 
 static uint32_t vp_mag(int64_t d);
 static int vp_sgn(int64_t d);
@@ -78,7 +81,6 @@ static int vp_cmp_products(int32_t a0, int32_t a1, int32_t b0, int32_t b1, int32
                            int32_t d0, int32_t d1);
 static void vp_minor(vp_factor_t *r, const vp_ipoint_t *p, const vp_ipoint_t *q, const vp_ipoint_t *d);
 static void vp_lift(vp_factor_t *r, const vp_ipoint_t *p, int64_t wp, const vp_ipoint_t *d, int64_t wd);
-static vp_real vp_factor_real(vp_factor_t f);
 static void vp_power_term(vp_wide_t *acc, const vp_ipoint_t *const pts[4], const int64_t w[4], int i);
 static int vp_power_sign(const vp_ipoint_t *const pts[4], const int64_t w[4]);
 static int vp_power1d_sign(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb,
@@ -192,6 +194,35 @@ static void vp_wide_mac(vp_wide_t *acc, const vp_factor_t *a, const vp_factor_t 
     }
 }
 
+/* acc += a * b, or acc -= a * b if negative; a and b signed. */
+static void vp_wide_mac_signed(vp_wide_t *acc, vp_factor_t a, vp_factor_t b, int negative)
+{
+    int flip = vp_factor_abs(&a) != vp_factor_abs(&b);
+    vp_wide_mac(acc, &a, &b, flip != negative);
+}
+
+/* f = v */
+static void vp_factor_set(vp_factor_t *f, int64_t v)
+{
+    vp_limbs_zero(f->w, VP_FACTOR_LIMBS);
+    vp_limbs_add_i64(f->w, VP_FACTOR_LIMBS, v, 0);
+}
+
+/* The n-limb integer w rounded to vp_real (w becomes its magnitude): one rounding per limb, the sign
+ * kept, 0 only for 0. */
+static vp_real vp_limbs_real(uint32_t *w, int n)
+{
+    int neg = vp_limbs_sign(w, n) < 0, i;
+    vp_real v = VP_REAL(0.0);
+    if (neg) {
+        vp_limbs_neg(w, n);
+    }
+    for (i = n - 1; i >= 0; i--) {
+        v = v * VP_LIMB_SCALE + (vp_real)w[i];
+    }
+    return neg ? -v : v;
+}
+
 /* ---- predicate terms --------------------------------------------------------------------------- */
 
 /* |d| of a coordinate difference d (at most 2^32 - 1: fits 32 bits) */
@@ -254,11 +285,9 @@ static void vp_power_term(vp_wide_t *acc, const vp_ipoint_t *const pts[4], const
 {
     vp_factor_t m, l;
     int j = (i == 2) ? 0 : i + 1, k = (j == 2) ? 0 : j + 1; /* no division: none on a Cortex-M0 */
-    int negative;
     vp_minor(&m, pts[j], pts[k], pts[3]);
     vp_lift(&l, pts[i], w[i], pts[3], w[3]);
-    negative = vp_factor_abs(&m) != vp_factor_abs(&l);
-    vp_wide_mac(acc, &l, &m, negative);
+    vp_wide_mac_signed(acc, l, m, 0);
 }
 
 /* The sign of the power determinant of pts[0..2] against pts[3]. */
@@ -279,7 +308,7 @@ static int vp_power1d_sign(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *
 {
     vp_wide_t acc;
     vp_factor_t l, t;
-    int negative, s;
+    int s;
     int32_t ta = a->x, tb = b->x, td = d->x;
 
     if (a->x == b->x) {
@@ -289,15 +318,11 @@ static int vp_power1d_sign(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *
     }
     vp_limbs_zero(acc.w, VP_WIDE_LIMBS);
     vp_lift(&l, a, wa, d, wd);
-    vp_limbs_zero(t.w, VP_FACTOR_LIMBS);
-    vp_limbs_add_i64(t.w, VP_FACTOR_LIMBS, (int64_t)tb - td, 0);
-    negative = vp_factor_abs(&l) != vp_factor_abs(&t);
-    vp_wide_mac(&acc, &l, &t, negative);
+    vp_factor_set(&t, (int64_t)tb - td);
+    vp_wide_mac_signed(&acc, l, t, 0);
     vp_lift(&l, b, wb, d, wd);
-    vp_limbs_zero(t.w, VP_FACTOR_LIMBS);
-    vp_limbs_add_i64(t.w, VP_FACTOR_LIMBS, (int64_t)td - ta, 0);
-    negative = vp_factor_abs(&l) != vp_factor_abs(&t);
-    vp_wide_mac(&acc, &l, &t, negative);
+    vp_factor_set(&t, (int64_t)td - ta);
+    vp_wide_mac_signed(&acc, l, t, 0);
     s = vp_limbs_sign(acc.w, VP_WIDE_LIMBS);
     return (tb > ta) ? s : -s;
 }
@@ -445,21 +470,36 @@ int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
     return vp_cmp_products(b.x, a.x, c.y, a.y, b.y, a.y, c.x, a.x);
 }
 
-/* A factor (exact) rounded to vp_real and scaled from grid units squared to square metres: a few
- * roundings (one per limb), the sign kept (0 only for 0). */
-static vp_real vp_factor_real(vp_factor_t f)
+/* Nx = Cy Lb - By Lc and Ny = Bx Lc - Cx Lb (B = b - a, C = c - a, L their lifted terms) exactly in 192
+ * bits (|.| < 2^100), the orientation B x C exactly in 96 bits; each rounded once to vp_real, then
+ * divided. */
+bool vp_power_centre(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb, const vp_ipoint_t *c,
+                     int64_t wc, vp_vec2_t *off)
 {
-    int neg = vp_factor_abs(&f);
-    vp_real v = ((vp_real)f.w[2] * VP_LIMB_SCALE + (vp_real)f.w[1]) * VP_LIMB_SCALE + (vp_real)f.w[0];
-    v /= VP_GRID_SCALE * VP_GRID_SCALE; /* a power of two: exact */
-    return neg ? -v : v;
-}
-
-vp_real vp_orient_value(const vp_ipoint_t *a, const vp_ipoint_t *b, const vp_ipoint_t *c)
-{
-    vp_factor_t m;
-    vp_minor(&m, b, c, a); /* (b - a) x (c - a) */
-    return vp_factor_real(m);
+    vp_factor_t bx, by, cx, cy, lb, lc, m;
+    vp_wide_t nx, ny;
+    vp_real d;
+    vp_factor_set(&bx, (int64_t)b->x - a->x);
+    vp_factor_set(&by, (int64_t)b->y - a->y);
+    vp_factor_set(&cx, (int64_t)c->x - a->x);
+    vp_factor_set(&cy, (int64_t)c->y - a->y);
+    vp_lift(&lb, b, wb, a, wa);
+    vp_lift(&lc, c, wc, a, wa);
+    vp_minor(&m, b, c, a);
+    vp_limbs_zero(nx.w, VP_WIDE_LIMBS);
+    vp_limbs_zero(ny.w, VP_WIDE_LIMBS);
+    vp_wide_mac_signed(&nx, cy, lb, 0);
+    vp_wide_mac_signed(&nx, by, lc, 1);
+    vp_wide_mac_signed(&ny, bx, lc, 0);
+    vp_wide_mac_signed(&ny, cx, lb, 1);
+    /* N / (2 m) is in grid units, 2^VP_GRID_BITS of them to the metre (powers of two: exact) */
+    d = vp_limbs_real(m.w, VP_FACTOR_LIMBS) * (VP_REAL(2.0) * VP_GRID_SCALE);
+    if (d == VP_REAL(0.0)) {
+        return false;
+    }
+    off->x = vp_limbs_real(nx.w, VP_WIDE_LIMBS) / d;
+    off->y = vp_limbs_real(ny.w, VP_WIDE_LIMBS) / d;
+    return true;
 }
 
 int vp_dot_sign(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)

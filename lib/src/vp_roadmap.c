@@ -55,8 +55,7 @@ static void disc_iter_start(vp_disc_iter_t *it, const vp_roadmap_t *rm, const vp
 static vp_idx_t disc_iter_next(vp_disc_iter_t *it);
 static vp_real gen_weight(const vp_roadmap_t *rm, const vp_gen_t *g);
 static bool grid_less(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b);
-static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
-                       vp_vec2_t *out);
+static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out);
 static int tri_conflict(const vp_triangulation_t *t, vp_idx_t ti, vp_idx_t v);
 static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt);
 static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
@@ -158,24 +157,23 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it)
     return VP_NONE;
 }
 
-/* Circumcentre (voronoi mode) or power centre (power mode) of finite triangle ti, computed relative to
- * its vertex of least weight (then least grid point) and in the counter-clockwise order from it, so
- * that it does not depend on how the triangle is stored. Beside a circle of kilometres the centre
- * lies near the small circles: measured from the big one, both equations lost all precision to
- * squares of ~15 km and the vertex was metres off in float (fuzz G5, G5b); from a small one only the
- * equation of the big one does, which moves the vertex along the small ones' bisector. A determinant
- * where more than two bits cancel is the exact orientation rounded (vp_orient_value), so that it has
- * the predicates' sign (fuzz G8: 0 in float for near-collinear centres, the vertex taken as at
- * infinity).
+/* Circumcentre (voronoi mode) or power centre (power mode) of finite triangle ti, as an offset from
+ * its vertex of least weight (then least grid point), in the counter-clockwise order from it, so that
+ * it does not depend on how the triangle is stored. The offset comes from exact integer numerators
+ * (vp_power_centre): in floating point they cancelled, beside a circle of kilometres measured from the
+ * big one (fuzz G5, G5b: the vertex metres off), and for a far circle and two circles a grid step
+ * apart from any vertex (fuzz G15: products of 1e14 for a numerator of 3e4, rounded to 0 in float, the
+ * vertex at the far circle's centre, 12 km off, and the map fell apart); the exact orientation as
+ * divisor has the predicates' sign (fuzz G8: 0 in float for near-collinear centres). From the least
+ * weight the offset is short beside a huge circle, which keeps its rounding small.
  * False when the centre is not finite (grid points collinear, or a centre beyond vp_real: the edge
  * then runs to infinity, as in dimension 1). */
-static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
-                       vp_vec2_t *out)
+static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out)
 {
     const vp_tri_t *tr = &t->tri[ti];
     int f = 0, k;
     const vp_gen_t *a, *b, *c;
-    vp_real bx, by, cx, cy, wa, lb, lc, p1, p2, d;
+    vp_vec2_t off;
     for (k = 1; k < 3; ++k) {
         const vp_gen_t *q = &gen[tr->v[k]], *r = &gen[tr->v[f]];
         if (q->w < r->w || (q->w == r->w && grid_less(gen, tr->v[k], tr->v[f]))) {
@@ -185,25 +183,11 @@ static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, cons
     a = &gen[tr->v[f]];
     b = &gen[tr->v[(f + 1) % 3]];
     c = &gen[tr->v[(f + 2) % 3]];
-    bx = b->c.c.x - a->c.c.x;
-    by = b->c.c.y - a->c.c.y;
-    cx = c->c.c.x - a->c.c.x;
-    cy = c->c.c.y - a->c.c.y;
-    wa = gen_weight(rm, a);
-    lb = bx * bx + by * by - (gen_weight(rm, b) - wa);
-    lc = cx * cx + cy * cy - (gen_weight(rm, c) - wa);
-    p1 = bx * cy;
-    p2 = by * cx;
-    d = p1 - p2;
-    if (!(VP_REAL(4.0) * VP_FABS(d) >= VP_FABS(p1) + VP_FABS(p2))) {
-        d = vp_orient_value(&a->g, &b->g, &c->g);
-    }
-    d *= VP_REAL(2.0);
-    if (d == VP_REAL(0.0)) {
+    if (!vp_power_centre(&a->g, a->w, &b->g, b->w, &c->g, c->w, &off)) {
         return false;
     }
-    out->x = a->c.c.x + (cy * lb - by * lc) / d;
-    out->y = a->c.c.y + (bx * lc - cx * lb) / d;
+    out->x = a->c.c.x + off.x;
+    out->y = a->c.c.y + off.y;
     return VP_ISFINITE(out->x) && VP_ISFINITE(out->y);
 }
 
@@ -830,8 +814,8 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
         left = right;
         right = tmp;
     }
-    linf = vp_tri_ghost(&t->tri[left]) || !tri_centre(rm, t, gen, left, &lv);
-    rinf = vp_tri_ghost(&t->tri[right]) || !tri_centre(rm, t, gen, right, &rv);
+    linf = vp_tri_ghost(&t->tri[left]) || !tri_centre(t, gen, left, &lv);
+    rinf = vp_tri_ghost(&t->tri[right]) || !tri_centre(t, gen, right, &rv);
     if (!linf && !rinf) {
         /* both ends finite: an exactly cocircular pair has one vertex; keep the two vertex points linked
          * when that vertex is free */

@@ -574,7 +574,7 @@ static void regress_power_edge_cut_by_one_circle(void **state)
  * taken as "at infinity" and all three Voronoi edges crossed the workspace as whole lines. The top
  * boundary piece then fell in the cell of a circle hidden inside the polygon's inflated circle and was
  * not cut by the polygon's: a path along the top edge through the polygon. The determinant is now the
- * exact orientation, rounded once (vp_orient_value). */
+ * exact orientation, rounded once (vp_orient_value; now vp_power_centre, numerators exact too). */
 static void regress_power_centre_rounded_orientation(void **state)
 {
     static const double quad[] = {18.548171997070312, 14.179449081420898, 11.85877513885498,  15.910177230834961,
@@ -775,6 +775,50 @@ static void regress_cocircular_vertex_path_points(void **state)
     }
 }
 
+/* ---- h-safe4: fuzz finding G15 ------------------------------------------------------------------ */
+
+/* Fuzz finding G15 (power mode, float, workspace of +-30 km): eight equal circles a grid step (2^-16 m)
+ * apart on a vertical line at x = 24,610 and an equal circle at (-29,900, -29,970). The power centre of
+ * a triangle (far circle, two neighbours) was solved in floating point from the far circle (the least
+ * grid point among equal weights): its numerators are differences of products of 1e14 for a value of
+ * 3e4, 0 in float, so each such vertex came out at the far circle's centre, 19 km from the true one at
+ * x = -10,884, and inside that circle: their edges were cut away and the map fell apart, no_path beside
+ * a free straight segment. The numerators are now exact integers (vp_power_centre), rounded once.
+ * Built at once and by local updates; both number types. */
+static void regress_power_centre_cancelling_numerators(void **state)
+{
+    static const double c[13][3] = {{24610.208984375, 0, 1.4205882549285889},
+                                    {24610.208984375, -1.52587890625e-05, 1.4205882549285889},
+                                    {24610.208984375, -3.0517578125e-05, 1.4205882549285889},
+                                    {24610.208984375, -4.57763671875e-05, 1.4205882549285889},
+                                    {24610.208984375, -6.103515625e-05, 1.4205882549285889},
+                                    {24610.208984375, -7.62939453125e-05, 1.4205882549285889},
+                                    {24610.208984375, -9.1552734375e-05, 1.4205882549285889},
+                                    {24610.208984375, -0.0001068115234375, 1.4205882549285889},
+                                    {-29900.1640625, -29970.7109375, 1.4205882549285889},
+                                    {29999.771484375, 24823.529296875, 1.4205882549285889},
+                                    {29999.771484375, 24823.529296875, 0.0010000000474974513},
+                                    {29999.7734375, 24823.529296875, 0.0010000000474974513},
+                                    {29487.7734375, 22807.529296875, 0.3125}};
+    int local, i;
+    (void)state;
+    for (local = 0; local < 2; ++local) {
+        init(-30000, -30000, 30000, 30000, 0.25, 0, VP_DIAGRAM_POWER);
+        for (i = 0; i < 13; ++i) {
+            if (local && i == 8) {
+                assert_int_equal(vp_planner_build(&g_p), VP_OK);
+            }
+            add_circle(i + 1, c[i][0], c[i][1], c[i][2]);
+        }
+        if (!local) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+        assert_int_equal(roadmap_edges_clear(), 0);
+        assert_int_equal(plan_checked(v2(-512, -2016), v2(4032, 1024)), VP_OK);
+        assert_int_equal(plan_checked(v2(-20000, 100), v2(-20000, -100)), VP_OK);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -789,6 +833,7 @@ int main(void)
         cmocka_unit_test(regress_cut_discriminant_cancelling_squares),
         cmocka_unit_test(regress_coinciding_vertices_unlinked_no_path),
         cmocka_unit_test(regress_cocircular_vertex_path_points),
+        cmocka_unit_test(regress_power_centre_cancelling_numerators),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);

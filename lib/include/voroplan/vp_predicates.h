@@ -35,10 +35,14 @@ vp_err_t vp_grid_weight(vp_real r, int64_t *out) VP_CHECK_RESULT;
 /* Orientation: +1 if a, b, c turn counter-clockwise, -1 clockwise, 0 collinear (or coincident). */
 int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);
 
-/* The cross product (b - a) x (c - a) of the grid points in square metres (the grid values in metres),
- * rounded to vp_real from its exact value (a few roundings): its sign is vp_orient's, 0 only when collinear. For
- * constructions that divide by it (a power centre), so that they agree with the predicates. */
-vp_real vp_orient_value(const vp_ipoint_t *a, const vp_ipoint_t *b, const vp_ipoint_t *c);
+/* The power centre of grid points a, b, c with weights wa, wb, wc (weights 0: the circumcentre), as its
+ * offset from a in metres: the two numerators and the orientation (b - a) x (c - a) exact in integers,
+ * each rounded once to vp_real (a few roundings), then divided, so the offset is within a few ulps of
+ * its exact value whatever cancels; the orientation has vp_orient's sign, so the centre agrees with the
+ * predicates. False when a, b, c are collinear. For a roadmap's Voronoi vertices (fuzz G15: a far
+ * circle and two a grid step apart, the float numerators cancelled to 0, a vertex 12 km off). */
+bool vp_power_centre(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb, const vp_ipoint_t *c,
+                     int64_t wc, vp_vec2_t *off);
 
 /* Sign of the dot product (b - a) . (c - a). */
 int vp_dot_sign(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);

@@ -34,8 +34,8 @@ enum {
 
 /* A generator as the roadmap sees it: an inflated circle and its grid image, the same values (the
  * planner makes them so): c.c is g in metres (rounded to vp_real) and, in power mode, c.r^2 is w in
- * square metres. The constructions use c (a power centre's determinant, where it cancels, the exact
- * orientation of g: vp_orient_value). */
+ * square metres. The constructions use c, a Voronoi vertex g and w (its offset from a generator in
+ * exact integers: vp_power_centre). */
 typedef struct {
     vp_circle_t c;     /* inflated circle (metres) */
     vp_ipoint_t g;     /* centre on the predicate grid */
