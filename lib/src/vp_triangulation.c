@@ -2002,14 +2002,7 @@ static void vp_vert_grow(vp_triangulation_t *t, vp_idx_t v)
 {
     uint32_t i;
     for (i = t->v_init; i <= (uint32_t)v; ++i) {
-        vp_tvert_t *x = &t->vert[i];
-        x->p.x = 0;
-        x->p.y = 0;
-        x->w = 0;
-        x->tri = VP_NONE;
-        x->state = (uint8_t)VP_TV_UNUSED;
-        t->hid_tri[i] = VP_NONE;
-        t->hid_next[i] = VP_NONE;
+        vp_forget(t, (vp_idx_t)i);
         t->link[i] = VP_NONE; /* line[], hole[] and hole_blk[] are written before they are read */
     }
     if ((uint32_t)v >= (uint32_t)t->v_init) {

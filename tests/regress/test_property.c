@@ -176,17 +176,6 @@ static vp_obstacle_t random_polygon(int32_t id, double cx, double cy, double siz
     return ob;
 }
 
-static vp_obstacle_t circle(int32_t id, double x, double y, double r)
-{
-    vp_obstacle_t ob;
-    memset(&ob, 0, sizeof(ob));
-    ob.id = id;
-    ob.shape = VP_SHAPE_CIRCLE;
-    ob.circle.c = v2(x, y);
-    ob.circle.r = (vp_real)r;
-    return ob;
-}
-
 /* a point of the shrunk workspace; near obstacle k (in its margin) when near >= 0 */
 static vp_vec2_t pick_point(double x0, double y0, double w, double h, double r, double infl, int near)
 {
@@ -323,14 +312,14 @@ static void property_adversarial_maps(void **state)
                 break;
             case 1: /* centres almost on one line (x or y), offsets below and near the grid step */
                 if (it % 2) {
-                    ob = circle(i + 1, x0 + w * 0.6 + vp_test_uniform(-1e-5, 1e-5) * i, y0 + h * (i + 0.5) / n, rr * 0.5);
+                    ob = circle_ob(i + 1, x0 + w * 0.6 + vp_test_uniform(-1e-5, 1e-5) * i, y0 + h * (i + 0.5) / n, rr * 0.5);
                 } else {
-                    ob = circle(i + 1, x0 + w * (i + 0.5) / n, y0 + h * 0.4 + vp_test_uniform(-1e-5, 1e-5) * i, rr * 0.5);
+                    ob = circle_ob(i + 1, x0 + w * (i + 0.5) / n, y0 + h * 0.4 + vp_test_uniform(-1e-5, 1e-5) * i, rr * 0.5);
                 }
                 break;
             case 2: { /* cocircular centres */
                 double a = 6.2831853 * i / n + vp_test_uniform(-1e-6, 1e-6);
-                ob = circle(i + 1, x0 + w / 2 + 0.35 * w * cos(a), y0 + h / 2 + 0.35 * h * sin(a), rr * 0.4);
+                ob = circle_ob(i + 1, x0 + w / 2 + 0.35 * w * cos(a), y0 + h / 2 + 0.35 * h * sin(a), rr * 0.4);
                 break;
             }
             default: /* circles touching or crossing the workspace edge, duplicates */
@@ -338,9 +327,9 @@ static void property_adversarial_maps(void **state)
                     ob = g_p.obst[vp_test_randint(0, (int64_t)g_p.n_obst - 1)];
                     ob.id = i + 1;
                 } else if (vp_test_rand() % 2) {
-                    ob = circle(i + 1, x0 + (vp_test_rand() % 2 ? -rr : w + rr) + vp_test_uniform(-0.3, 0.3), cy, rr);
+                    ob = circle_ob(i + 1, x0 + (vp_test_rand() % 2 ? -rr : w + rr) + vp_test_uniform(-0.3, 0.3), cy, rr);
                 } else {
-                    ob = circle(i + 1, cx, y0 + (vp_test_rand() % 2 ? -rr : h + rr) + vp_test_uniform(-0.3, 0.3), rr);
+                    ob = circle_ob(i + 1, cx, y0 + (vp_test_rand() % 2 ? -rr : h + rr) + vp_test_uniform(-0.3, 0.3), rr);
                 }
                 break;
             }

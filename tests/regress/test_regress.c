@@ -3,6 +3,7 @@
  * checked by tests/regress/oracle.h (independent geometry against the true shapes).
  */
 #include <voroplan/voroplan.h>
+#include "../unit/vp_test_build.h"
 #include "vp_test_support.h"
 #include "oracle.h"
 
@@ -14,34 +15,16 @@ static vp_planner_t g_p;
 static vp_path_t g_path;
 static vp_roadmap_t g_before, g_after;
 
-static vp_vec2_t v2(double x, double y)
-{
-    vp_vec2_t p;
-    p.x = (vp_real)x;
-    p.y = (vp_real)y;
-    return p;
-}
-
 static void init(double x0, double y0, double x1, double y1, double r, double s, vp_diagram_t d)
 {
     vp_planner_cfg_t cfg;
-    vp_planner_cfg_default(&cfg);
-    cfg.ws_min = v2(x0, y0);
-    cfg.ws_max = v2(x1, y1);
-    cfg.robot_radius = (vp_real)r;
-    cfg.safety = (vp_real)s;
-    cfg.diagram = d;
+    vp_test_cfg(&cfg, x0, y0, x1, y1, r, s, d);
     assert_int_equal(vp_planner_init(&g_p, &cfg), VP_OK);
 }
 
 static void add_circle(int32_t id, double x, double y, double r)
 {
-    vp_obstacle_t ob;
-    memset(&ob, 0, sizeof(ob));
-    ob.id = id;
-    ob.shape = VP_SHAPE_CIRCLE;
-    ob.circle.c = v2(x, y);
-    ob.circle.r = (vp_real)r;
+    vp_obstacle_t ob = circle_ob(id, x, y, r);
     assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
 }
 
