@@ -76,7 +76,8 @@ static void on_signal(int sig)
 static void usage(FILE *f)
 {
     fputs("usage: vp_daemon [--lcm-url URL] [--recv-buf BYTES] [--prefix P] [--channel KIND=NAME]...\n"
-          "                 [--status-hz HZ] [--diagram power|voronoi] [--no-shortcut] [--exit-after SECONDS]\n"
+          "                 [--status-hz HZ] [--diagram power|voronoi] [--path shortest|shortcut|roadmap]\n"
+          "                 [--clearance C] [--no-shortcut] [--exit-after SECONDS]\n"
           "                 [--journal FILE [--journal-batch N] [--journal-max-bytes B] [--journal-check]]\n"
           "                 [--fleet K [--fleet-base B] [--fleet-margin M] [--fleet-timeout S]] [--quiet]\n"
           "\n"
@@ -94,7 +95,12 @@ static void usage(FILE *f)
     vp_lcm_channels_usage(f);
     fputs("  --status-hz HZ       status messages per second, > 0 (default 5)\n"
           "  --diagram D          diagram of a map before any request asks for one (default power)\n"
-          "  --no-shortcut        publish roadmap paths (no string pulling)\n"
+          "  --path K             the paths published, as vp_plan's --path: shortcut (default; the roadmap\n"
+          "                       path string-pulled), shortest (the exact shortest path around the inflated\n"
+          "                       circles, arcs as points outside them within 0.01 m) or roadmap\n"
+          "  --clearance C        shortest: keep C metres more from every inflated circle where the map\n"
+          "                       allows it, else the minimum (default 0)\n"
+          "  --no-shortcut        publish roadmap paths (no string pulling; the same as --path roadmap)\n"
           "  --exit-after S       exit after S seconds (a guard for scripts; default never)\n"
           "  --journal FILE       append every accepted map, detection, removal, move and request to FILE\n"
           "                       before acting on it; at start replay FILE and publish its path again\n"
@@ -938,6 +944,30 @@ int main(int argc, char **argv)
                 hz = x;
             } else {
                 exit_after = x;
+            }
+        } else if (strcmp(a, "--path") == 0 || strcmp(a, "--clearance") == 0) {
+            if (v == NULL) {
+                fprintf(stderr, DAEMON_NAME ": %s needs a value (see --help)\n", a);
+                return 2;
+            }
+            i++;
+            if (strcmp(a, "--clearance") == 0) {
+                char *end;
+                double x = strtod(v, &end);
+                if (*end != '\0' || !isfinite(x) || x < 0.0 || x > 1e6) {
+                    fprintf(stderr, DAEMON_NAME ": --clearance: metres in 0..1e6 (got '%s')\n", v);
+                    return 2;
+                }
+                d.opts.clearance = (vp_real)x;
+            } else if (strcmp(v, "shortest") == 0) {
+                d.opts.path = VP_PATH_SHORTEST;
+            } else if (strcmp(v, "shortcut") == 0) {
+                d.opts.path = VP_PATH_SHORTCUT;
+            } else if (strcmp(v, "roadmap") == 0) {
+                d.opts.path = VP_PATH_ROADMAP;
+            } else {
+                fprintf(stderr, DAEMON_NAME ": --path: shortest, shortcut or roadmap (got '%s')\n", v);
+                return 2;
             }
         } else if (strcmp(a, "--diagram") == 0) {
             i++;

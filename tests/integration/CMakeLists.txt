@@ -65,6 +65,25 @@ foreach(c IN LISTS cases)
              WORKING_DIRECTORY ${VP_INT_SRC})
     set_tests_properties(integration.sim.${map}.${diagram} PROPERTIES TIMEOUT 90)
 endforeach()
+# The same runs with the exact shortest path (vp_daemon --path shortest, vp_plan sim --path shortest):
+# the robot follows the polyline with its arc points; power mode (voronoi's replans differ little).
+set(shortest_cases "default power 0 2" "sim_block power 0 1" "sim_inside power 0 1" "sim_two power 0 2"
+    "sim_fov power 0 1")
+foreach(c IN LISTS shortest_cases)
+    separate_arguments(f UNIX_COMMAND "${c}")
+    list(GET f 0 map)
+    list(GET f 1 diagram)
+    list(GET f 2 code)
+    list(GET f 3 replans)
+    vp_int_url(url)
+    add_test(NAME integration.sim.${map}.${diagram}.shortest
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_sim.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                     $<TARGET_FILE:vp_plan> $<TARGET_FILE:lcm_compare> ${VP_INT_WORK} sim.${map}.${diagram}.shortest
+                     tests/data/${map}.json ${diagram} ${url} ${code} ${replans}
+             WORKING_DIRECTORY ${VP_INT_SRC})
+    set_tests_properties(integration.sim.${map}.${diagram}.shortest PROPERTIES TIMEOUT 90
+                         ENVIRONMENT "VP_PLAN_OPTS=--path shortest")
+endforeach()
 
 # The hostile publisher: bad messages of every kind, floods; the daemon stays up and counts them.
 add_executable(lcm_hostile lcm_hostile.c)
@@ -223,3 +242,18 @@ add_test(NAME integration.fleet.late_join
                  tests/data/fleet_corridor_r1.json tests/data/fleet_corridor_r3.json
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.fleet.late_join PROPERTIES TIMEOUT 90)
+
+# vp_daemon's planner options on the command line: a bad value is one line naming the option, exit 2.
+foreach(c "path_bad|--path|bogus|--path: shortest, shortcut or roadmap \\(got 'bogus'\\)"
+          "path_missing|--path||--path needs a value \\(see --help\\)"
+          "clearance_negative|--clearance|-1|--clearance: metres in 0..1e6 \\(got '-1'\\)"
+          "clearance_nan|--clearance|nan|--clearance: metres in 0..1e6 \\(got 'nan'\\)")
+    string(REPLACE "|" ";" f "${c}")
+    list(GET f 0 name)
+    list(GET f 1 opt)
+    list(GET f 2 val)
+    list(GET f 3 msg)
+    add_test(NAME integration.daemon_cli.${name}
+             COMMAND sh -c "\"$0\" \"$1\" $2 2>&1; echo \"rc=$?\"" $<TARGET_FILE:vp_daemon> ${opt} "${val}")
+    set_tests_properties(integration.daemon_cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${msg}\nrc=2" TIMEOUT 10)
+endforeach()

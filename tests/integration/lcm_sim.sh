@@ -4,6 +4,8 @@
 # Usage: lcm_sim.sh DAEMON FAKE_SENSOR VP_PLAN COMPARE WORK NAME SCENARIO DIAGRAM URL EXIT [REPLANS]
 #   EXIT: the fake sensor's expected exit code (0 goal, 3 no path, 5 collision);
 #   REPLANS: the expected number of replans (compared with vp_plan sim's run too, unless EXIT is 5).
+# VP_PLAN_OPTS (environment, optional): planner options given to vp_daemon and to vp_plan sim alike,
+# e.g. "--path shortest".
 # Every process runs under `timeout` and is killed on every exit path (trap); without a multicast
 # route LCM cannot start and the test fails within seconds.
 set -u
@@ -17,7 +19,9 @@ cleanup() { if [ -n "$dpid" ]; then kill "$dpid" 2>/dev/null; wait "$dpid" 2>/de
 trap cleanup EXIT
 trap 'exit 1' INT TERM HUP
 
-timeout -k 2 60 "$daemon" --lcm-url "$url" --exit-after 55 --status-hz 20 2>"$dir/daemon.log" &
+opts=${VP_PLAN_OPTS:-}
+# shellcheck disable=SC2086 # opts is a list of options
+timeout -k 2 60 "$daemon" --lcm-url "$url" --exit-after 55 --status-hz 20 $opts 2>"$dir/daemon.log" &
 dpid=$!
 rc=0
 timeout -k 2 50 "$fake" "$scn" --lcm-url "$url" --diagram "$diagram" --timeout 5 --progress \
@@ -34,6 +38,7 @@ if [ "$want_exit" = 5 ]; then
     echo "PASS: the collision was reported"; exit 0
 fi
 grep -q "COLLISION" "$dir/fake.log" && { echo "FAIL: collision"; exit 1; }
-timeout 30 "$vpplan" sim "$scn" --diagram "$diagram" >"$dir/sim.json" 2>"$dir/sim.log"
+# shellcheck disable=SC2086
+timeout 30 "$vpplan" sim "$scn" --diagram "$diagram" $opts >"$dir/sim.json" 2>"$dir/sim.log"
 "$compare" "$dir/lcm.json" "$dir/sim.json" 1e-6 $replans || { echo "FAIL: not the trajectory of vp_plan sim"; exit 1; }
 echo "PASS"
