@@ -19,6 +19,12 @@
 /* Candidates a join tries, nearest first, before it gives up (each try costs O(points + edges)). */
 #define VP_JOIN_ATTEMPTS 256u
 
+#if defined(__GNUC__) || defined(__clang__)
+#define VP_NOINLINE __attribute__((noinline))
+#else
+#define VP_NOINLINE
+#endif
+
 #ifdef VP_REAL_FLOAT
 #define VP_CLEAR_EPS VP_REAL(4e-6)
 #define VP_REL_SLACK VP_REAL(1e-6) /* > 8 float epsilons: the roundings of an inflated radius */
@@ -53,7 +59,7 @@ static bool edge_dead(vp_idx_t e, const vp_idx_t *split, vp_idx_t n_split);
 #ifndef VP_NO_VORONOI_MODE
 static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
 #endif
-static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
+static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split, bool *general);
 static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
 static vp_idx_t fan_step(const vp_triangulation_t *t, vp_idx_t g, vp_idx_t *ti);
 typedef struct {
@@ -81,6 +87,7 @@ static vp_err_t apply_log(vp_planner_t *p);
 static vp_err_t finish_update(vp_planner_t *p, vp_idx_t g, bool insert);
 static vp_idx_t gen_alloc(vp_planner_t *p);
 static void gen_release(vp_planner_t *p, vp_idx_t g);
+static VP_NOINLINE vp_err_t obst_put(vp_planner_t *p, const vp_obstacle_t *ob, vp_idx_t *i);
 static void obst_drop(vp_planner_t *p, vp_idx_t i);
 static void member_unlink(vp_planner_t *p, vp_idx_t i);
 static void member_link(vp_planner_t *p, vp_idx_t i, vp_idx_t g);
@@ -510,8 +517,10 @@ static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, 
 /* Power mode: from q straight away from the centre of the circle whose cell holds q, to the boundary of
  * that cell (a Voronoi edge of the cell or the workspace boundary). Inside the cell every point is
  * at least as far (in power) from other circles as from this one, and the power to this one grows
- * along the ray, so the segment cannot enter any circle when q is outside them all. */
-static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split)
+ * along the ray, so the segment cannot enter any circle when q is outside them all. Where that join
+ * cannot be made (q in overlapping circles, a rounding corner case) *general is set: the caller then
+ * runs join_nearest_free (not from here, so that the two frames are never on the stack at once). */
+static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split, bool *general)
 {
     vp_roadmap_t *rm = &p->rm;
     const vp_triangulation_t *t = &p->tri;
@@ -520,13 +529,15 @@ static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_
     vp_real tmax = VP_REAL_INF, len, best_t = VP_REAL(0.0), tol;
     vp_cand_t best, k;
     if (g == VP_NONE) {
-        return join_nearest_free(p, s, split, n_split);
+        *general = true;
+        return VP_OK;
     }
     d.x = q.x - p->gen[g].c.c.x;
     d.y = q.y - p->gen[g].c.c.y;
     len = VP_SQRT(d.x * d.x + d.y * d.y);
     if (!(len > VP_REAL(0.0))) {
-        return join_nearest_free(p, s, split, n_split);
+        *general = true;
+        return VP_OK;
     }
     d.x /= len;
     d.y /= len;
@@ -590,7 +601,8 @@ static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_
         return link_at(p, s, (vp_idx_t)best.id, best.c, best_t, VP_PT_LINK, split, n_split);
     }
     /* q inside overlapping circles, or a rounding corner case: the general join */
-    return join_nearest_free(p, s, split, n_split);
+    *general = true;
+    return VP_OK;
 }
 
 /* ---- shortcut ---------------------------------------------------------------------------------- */
@@ -1116,12 +1128,13 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
 }
 #endif /* VP_NO_VORONOI_MODE */
 
-vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
+/* Check obstacle ob and put it into the obstacle table as obstacle *i (no generator yet). Out of line:
+ * its probe generator must not sit in the frame of vp_planner_add_obstacle, which goes on to the
+ * deepest call chain of the library (voronoi_update; the 1 KiB stack budget, tools/budget). */
+static VP_NOINLINE vp_err_t obst_put(vp_planner_t *p, const vp_obstacle_t *ob, vp_idx_t *i)
 {
     vp_err_t err;
-    vp_idx_t i, g;
     uint32_t slot;
-    VP_ASSERT(p != NULL && ob != NULL);
     err = vp_obstacle_check(ob);
     if (err != VP_OK) {
         return err;
@@ -1147,14 +1160,23 @@ vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
         id_resize(p, n < (uint32_t)VP_ID_SLOTS ? n : (uint32_t)VP_ID_SLOTS);
         slot = id_probe(p, ob->id);
     }
-    i = p->n_obst;
-    p->obst[i] = *ob;
-    p->ocirc[i] = vp_obstacle_circle(ob);
-    p->obst_gen[i] = VP_NONE;
-    p->id_slot[slot] = i;
+    *i = p->n_obst;
+    p->obst[*i] = *ob;
+    p->ocirc[*i] = vp_obstacle_circle(ob);
+    p->obst_gen[*i] = VP_NONE;
+    p->id_slot[slot] = *i;
     p->n_obst++;
-    if (!p->built) {
-        return VP_OK;
+    return VP_OK;
+}
+
+vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
+{
+    vp_err_t err;
+    vp_idx_t i, g;
+    VP_ASSERT(p != NULL && ob != NULL);
+    err = obst_put(p, ob, &i);
+    if (err != VP_OK || !p->built) {
+        return err;
     }
 #ifndef VP_NO_VORONOI_MODE
     if (p->cfg.diagram == VP_DIAGRAM_VORONOI) {
@@ -1216,29 +1238,23 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id)
     }
 #ifndef VP_NO_VORONOI_MODE
     if (p->cfg.diagram == VP_DIAGRAM_VORONOI) {
-        vp_obstacle_t keep = p->obst[i];
         vp_idx_t n_g = 0, o;
         uint32_t guard = 0;
         g = p->obst_gen[i];
-        member_unlink(p, i);
+        member_unlink(p, i); /* out of its group; the update reads only the obstacles in mobst */
         for (o = p->gen_first[g]; o != VP_NONE && guard++ < VP_MAX_OBSTACLES; o = p->obst_next[o]) {
             p->mobst[n_g++] = o;
         }
         p->gone[0] = g;
-        obst_drop(p, i); /* may move the last obstacle into slot i: fix mobst */
-        for (o = 0; o < n_g; ++o) {
-            if (p->mobst[o] == p->n_obst) {
-                p->mobst[o] = i;
-            }
-        }
         err = voronoi_update(p, n_g, 1);
         if (err != VP_OK) {
-            p->built = false; /* put the obstacle back without an update, then build the previous map */
-            if (vp_planner_add_obstacle(p, &keep) != VP_OK || vp_planner_build(p) != VP_OK) {
+            p->built = false; /* the obstacle is still in the table: build the previous map */
+            if (vp_planner_build(p) != VP_OK) {
                 return VP_ERR_INTERNAL;
             }
             return (err == VP_ERR_CAPACITY || err == VP_ERR_RANGE) ? err : VP_ERR_INTERNAL;
         }
+        obst_drop(p, i); /* only now: it may move the last obstacle into slot i */
         return VP_OK;
     }
 #endif
@@ -1388,13 +1404,17 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
         } else if (p->cfg.diagram == VP_DIAGRAM_POWER) {
             /* the join that cannot collide, plus the nearest free one (often shorter: the radial join
              * can lead past a goal and back); Dijkstra takes whichever is better */
-            err = join_power(p, s_pt, split, &n_split);
-            if (err == VP_OK) {
-                (void)join_nearest_free(p, s_pt, split, &n_split);
-                err = join_power(p, g_pt, split, &n_split);
-            }
-            if (err == VP_OK) {
-                (void)join_nearest_free(p, g_pt, split, &n_split);
+            int k;
+            for (k = 0; k < 2 && err == VP_OK; ++k) {
+                vp_idx_t q = k == 0 ? s_pt : g_pt;
+                bool general = false;
+                err = join_power(p, q, split, &n_split, &general);
+                if (err == VP_OK && general) {
+                    err = join_nearest_free(p, q, split, &n_split);
+                }
+                if (err == VP_OK) {
+                    (void)join_nearest_free(p, q, split, &n_split);
+                }
             }
         } else {
 #ifndef VP_NO_VORONOI_MODE
