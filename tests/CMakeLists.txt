@@ -34,6 +34,22 @@ foreach(m predicates circles triangulation search roadmap planner path)
     endif()
 endforeach()
 
+# The segment test by cells crossed against the scan it stands for (tests/unit/test_walk.c): the library
+# once more with VP_WALK_VERIFY, which exports both answers; both number types.
+foreach(variant d f)
+    if(variant STREQUAL "f")
+        vp_add_library(voroplan_test_wv_${variant} FLOAT CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/unit/vp_test_config.h)
+    else()
+        vp_add_library(voroplan_test_wv_${variant} CONFIG_FILE ${CMAKE_CURRENT_SOURCE_DIR}/unit/vp_test_config.h)
+    endif()
+    target_compile_definitions(voroplan_test_wv_${variant} PRIVATE VP_WALK_VERIFY)
+    add_executable(test_walk_${variant} unit/test_walk.c)
+    target_compile_options(test_walk_${variant} PRIVATE ${VP_LIGHT_FLAGS})
+    target_link_libraries(test_walk_${variant} PRIVATE voroplan_test_wv_${variant} vp_test_support)
+endforeach()
+add_test(NAME unit.walk.double COMMAND test_walk_d)
+add_test(NAME unit.walk.float COMMAND test_walk_f)
+
 # Regression tests (tests/regress/: one CMocka test per bug, oracle.h independent geometry), in both
 # number types like the unit tests.
 foreach(m regress property)

@@ -46,6 +46,9 @@ static uint8_t shape_away(const vp_planner_t *p, const vp_obstacle_t *ob, vp_vec
                           uint8_t cap, bool any);
 static uint8_t sp_away(const void *ctx, vp_idx_t tag, vp_vec2_t q, vp_vec2_t *u, uint8_t cap);
 static bool sp_seg(const void *ctx, vp_idx_t tag, vp_vec2_t a, vp_vec2_t b);
+static bool walk_blocked(const vp_planner_t *p, vp_idx_t h, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool *near);
+static int walk_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b, vp_real tol);
+static bool segment_scan(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b, vp_real tol);
 static bool segment_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b);
 static void restore_map(vp_planner_t *p, const vp_idx_t *split, vp_idx_t n_split);
 static vp_err_t tmp_point(vp_planner_t *p, vp_vec2_t q, uint8_t kind, vp_idx_t *idx);
@@ -191,11 +194,79 @@ static bool shape_rule(const vp_planner_t *p, const vp_obstacle_t *ob, vp_vec2_t
     return vp_obstacle_segment_distance(ob, a, b) >= need - tol;
 }
 
-/* Is segment a-b free for the robot: gen_rule against every generator. Cost O(generators). */
-static bool segment_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b)
+/* walk_free's test of generator h's circle: true if the segment is blocked by it as gen_rule says (it
+ * comes closer than r - tol with no end inside); *near when it comes within r + 4 tol otherwise. */
+static bool walk_blocked(const vp_planner_t *p, vp_idx_t h, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool *near)
+{
+    vp_circle_t c = p->gen[h].c;
+    vp_real dh = seg_circle_dist(a, b, c.c), r = c.r - tol;
+    if (!(dh < c.r + VP_REAL(4.0) * tol)) {
+        return false;
+    }
+    if (dh < r && !(dist2(a, c.c) < r * r) && !(dist2(b, c.c) < r * r)) {
+        return true;
+    }
+    *near = true; /* grazed, or an end inside: the scan decides */
+    return false;
+}
+
+/* Power mode: decide segment_free by walking the cells of the power diagram that a-b crosses, testing
+ * each cell's circle and its neighbours'. Returns 1 (free), 0 (blocked) or -1 (undecided: scan).
+ *
+ * Why the cells crossed are enough: a point x of the segment inside any generator's circle has negative
+ * power to it, so also to the generator whose cell holds x (the least power there), i.e. x is inside
+ * that circle too (a hidden generator has no cell, and its circle lies in the union of the others). So
+ * the segment meets the union of the circles iff it meets the circle of a cell it crosses. The walk's
+ * exits are computed in floating point and may put a point of the segment into a cell next to the one
+ * that holds it; the neighbours of every cell walked through are tested too, and a segment that comes
+ * within 4 tol of any tested circle is left to the scan, as is one with an end in a circle (the scan's
+ * margin rule), a triangulation of dimension < 2 and a walk that does not get through in
+ * 2 * VP_MAX_GENERATORS steps. A blocked answer is gen_rule's own for that circle (no end inside it), so
+ * the walk answers as the scan does whenever it answers. Cost O(cells crossed * their degree), plus
+ * O(sqrt(generators)) to find a's cell. */
+static int walk_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b, vp_real tol)
+{
+    const vp_triangulation_t *t = &p->tri;
+    vp_vec2_t d;
+    vp_idx_t g;
+    uint32_t step;
+    bool near = false;
+    if (t->dim < 2) {
+        return -1;
+    }
+    g = vp_roadmap_cell(t, p->gen, true, a);
+    if (g == VP_NONE || walk_blocked(p, g, a, b, tol, &near)) {
+        return g == VP_NONE ? -1 : 0;
+    }
+    d.x = b.x - a.x;
+    d.y = b.y - a.y;
+    for (step = 0; step < 2u * VP_MAX_GENERATORS; ++step) {
+        vp_idx_t start = t->vert[g].tri, ti = start, next = VP_NONE;
+        vp_real texit = VP_REAL_INF;
+        uint32_t guard = 0;
+        do {
+            vp_idx_t h = fan_step(t, g, &ti);
+            if (h != VP_VINF) {
+                if (walk_blocked(p, h, a, b, tol, &near)) {
+                    return 0;
+                }
+                /* an exit towards h has d.(c_h - c_g) > 0, so h's own walk never exits back to g: no
+                 * two cells hand the walk to each other */
+                bisector_exit(p, g, h, a, d, &texit, &next);
+            }
+        } while (ti != start && ++guard < VP_MAX_TRIANGLES);
+        if (!(texit < VP_REAL(1.0)) || next == VP_NONE) {
+            return near ? -1 : 1; /* b is in g's cell */
+        }
+        g = next;
+    }
+    return -1;
+}
+
+/* gen_rule against every generator. Cost O(generators). */
+static bool segment_scan(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b, vp_real tol)
 {
     vp_idx_t g;
-    vp_real tol = clear_tol(p);
     for (g = 0; g < p->n_gen; ++g) {
         if (vp_tri_vstate(&p->tri, g) == VP_TV_UNUSED) {
             continue; /* a free generator slot */
@@ -206,6 +277,31 @@ static bool segment_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b)
     }
     return true;
 }
+
+/* Is segment a-b free for the robot: gen_rule against every generator (power mode: walk_free, which
+ * answers as the scan does in O(cells crossed), and the scan where it leaves the answer open). */
+static bool segment_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b)
+{
+    vp_real tol = clear_tol(p);
+    if (p->cfg.diagram == VP_DIAGRAM_POWER) {
+        int w = walk_free(p, a, b, tol);
+        if (w >= 0) {
+            return w == 1;
+        }
+    }
+    return segment_scan(p, a, b, tol);
+}
+
+#ifdef VP_WALK_VERIFY
+/* Test builds only (tests/unit/test_walk.c): walk_free's answer (1, 0 or -1) and the scan's. */
+void vp_planner_segment_check(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b, int *walk, bool *scan);
+void vp_planner_segment_check(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b, int *walk, bool *scan)
+{
+    vp_real tol = clear_tol(p);
+    *walk = p->cfg.diagram == VP_DIAGRAM_POWER ? walk_free(p, a, b, tol) : -1;
+    *scan = segment_scan(p, a, b, tol);
+}
+#endif
 
 /* ---- temporaries of a plan --------------------------------------------------------------------- */
 
