@@ -13,6 +13,31 @@
  *    that it never skips a pair that the touch test |c1 - c2|^2 <= (r1 + r2 + 2*inflate)^2 accepts.
  *    The touch test itself is the contract's, evaluated once per pair, symmetric in its arguments.
  *
+ * Distance to a polygon (vp_obstacle_distance; the sides and distances of vp_segment_point_distance and
+ * vp_obstacle_segment_distance too). u = the unit roundoff (2^-24 float, 2^-53 double).
+ *  - Each edge [a, b] is measured from its end nearer p (edge_dist2): w = p - that end, e = b - a, the
+ *    side e x w, the projection e . w. From the far end the side of a 42 km edge is off by ~u |e| 42 km,
+ *    2.5 mm of distance in float however near p is to the other end (fuzz G17, G23 and six more: a start
+ *    0.07 m beyond a sliver's tip was inside it). With rho_i = min(|p - a|, |p - b|), edge i's distance
+ *    and signed line distance are within delta_i = 16 u rho_i of exact: e and w are within u of theirs,
+ *    the cross and dot products within 2u |e| |w| of theirs, the division and square root add 3u
+ *    relative, a clamp decided wrongly at the near end moves the foot by less than 4u rho_i, and the far
+ *    end clamps only an edge shorter than sqrt(6u) rho_i.
+ *  - Inside or outside. The signs of the sides cannot tell it beyond the tip of a sliver thinner than the
+ *    rounding (check_polygon accepts angles below u): p is within delta of both long sides' lines there,
+ *    and "inside every side" made a point metres beyond the tip -(its distance). With m_seg = the least
+ *    edge distance and m_line = the largest line distance (signed, > 0 outside), exactly m_seg = -m_line
+ *    inside and m_seg >= m_line > 0 outside. p is taken inside when m_seg + 3 m_line <= 0 and the result
+ *    is m_line inside, m_seg outside. With both within delta of exact the result is within 5 delta of
+ *    the signed distance sd: a true inside point taken outside has |sd| < 2 delta (result m_seg <=
+ *    |sd| + delta), a true outside point taken inside has sd <= 4 delta (result m_line in (-delta, 0]).
+ *  - Bound: |vp_obstacle_distance(p) - sd(p)| <= 80 u rho, rho = the largest rho_i of the edges that
+ *    attain, exactly or as computed, m_seg or m_line. So at most 80 u (|p| + 2^0.5 VP_COORD_MAX)
+ *    (0.2 m float, 4e-10 m double), and 80 u |p - v| when those edges end at a vertex v (beside a
+ *    sliver's tip: 5e-6 m in float for p 1 m from it). Proven for a convex polygon: check_polygon's float
+ *    turns can accept a vertex whose exact turn has the other sign by a relative u or so (a u-flat
+ *    vertex), where the shape is off its convex hull by about u times the vertex's edges.
+ *
  * Merge rule (vp_merge_circles). Passes repeat until one finds no touching pair. One pass tests every
  * pair of the current circles (sort and sweep on x, union-find) and joins all touching pairs at once,
  * transitively. The circle of a joined group is the fold of vp_circle_enclose2 over the circles it
@@ -42,7 +67,9 @@ enum { VP_KEY_WINDOW = 0, VP_KEY_CANON = 1 };
 
 /* ---- static helpers -------------------------------------------------------------------------- */
 static vp_real cross3(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c);
+static vp_real turn(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c);
 static vp_real dist2(vp_vec2_t a, vp_vec2_t b);
+static vp_real edge_dist2(vp_vec2_t a, vp_vec2_t b, vp_vec2_t p, vp_real *side, vp_real *line2);
 static bool real_ok(vp_real v);
 static bool real_in_range(vp_real v);
 static vp_err_t check_circle(const vp_circle_t *c);
@@ -73,6 +100,12 @@ static vp_idx_t merge_output(vp_circle_t *out, vp_idx_t *parent, vp_idx_t *first
 static vp_real cross3(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c)
 {
     return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+/* (b - a) x (c - b): the turn at b, as check_polygon tests it */
+static vp_real turn(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c)
+{
+    return (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
 }
 
 static vp_real dist2(vp_vec2_t a, vp_vec2_t b)
@@ -126,8 +159,8 @@ static vp_err_t check_polygon(const vp_vec2_t *v, size_t n)
     }
     for (i = 0; i < n; ++i) {
         vp_vec2_t a = v[i], b = v[(i + 1u) % n], c = v[(i + 2u) % n];
-        vp_real turn = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
-        int s = turn > VP_REAL(0.0) ? 1 : (turn < VP_REAL(0.0) ? -1 : 0);
+        vp_real t = turn(a, b, c);
+        int s = t > VP_REAL(0.0) ? 1 : (t < VP_REAL(0.0) ? -1 : 0);
         if (s == 0 || (sign != 0 && s != sign)) {
             return VP_ERR_INVALID;
         }
@@ -147,6 +180,35 @@ static vp_err_t check_polygon(const vp_vec2_t *v, size_t n)
         }
     }
     return VP_OK;
+}
+
+/* ---- point and edge (the numerics of the file head) --------------------------------------- */
+/* Edge [a, b] seen from p, all from the end of the edge nearer p (w = p - that end): returns the squared
+ * distance from p to the segment; *side = (b - a) x (p - a), > 0 when p is left of a->b; *line2 = the
+ * squared distance from p to the edge's line (|w| squared for a zero-length edge). */
+static vp_real edge_dist2(vp_vec2_t a, vp_vec2_t b, vp_vec2_t p, vp_real *side, vp_real *line2)
+{
+    vp_real ex = b.x - a.x, ey = b.y - a.y, len2 = ex * ex + ey * ey;
+    vp_real wx = p.x - a.x, wy = p.y - a.y, fx = p.x - b.x, fy = p.y - b.y;
+    vp_real dn = wx * wx + wy * wy, df = fx * fx + fy * fy, dot, cr, sense = VP_REAL(1.0);
+    if (df < dn) { /* from b: the same side (b - a) x (p - b), the projection measured from b */
+        vp_real t = dn;
+        dn = df;
+        df = t;
+        wx = fx;
+        wy = fy;
+        ex = -ex;
+        ey = -ey;
+        sense = VP_REAL(-1.0);
+    }
+    cr = ex * wy - ey * wx;
+    *side = sense * cr;
+    dot = ex * wx + ey * wy;
+    *line2 = len2 > VP_REAL(0.0) ? cr * cr / len2 : dn;
+    if (!(dot > VP_REAL(0.0)) || !(len2 > VP_REAL(0.0))) {
+        return dn; /* beyond the near end */
+    }
+    return dot >= len2 ? df : *line2; /* beyond the far end (a very short edge), or beside the edge */
 }
 
 /* ---- smallest enclosing circle (local coordinates, relative to pts[0]) ------------------------ */
@@ -515,64 +577,51 @@ vp_circle_t vp_circle_enclose2(vp_circle_t a, vp_circle_t b)
 vp_real vp_obstacle_distance(const vp_obstacle_t *ob, vp_vec2_t p)
 {
     size_t i, n;
-    vp_real area2 = VP_REAL(0.0), orient, dmin = VP_REAL_INF;
-    bool inside = true;
+    vp_real orient, seg2 = VP_REAL_INF, line2 = VP_REAL_INF;
+    bool inner = true;
     VP_ASSERT(ob != NULL);
     if (ob->shape == (uint8_t)VP_SHAPE_CIRCLE) {
         return VP_SQRT(dist2(ob->circle.c, p)) - ob->circle.r;
     }
     VP_ASSERT(ob->n_verts >= 3u && ob->n_verts <= VP_MAX_POLY_VERTS);
     n = ob->n_verts <= VP_MAX_POLY_VERTS ? ob->n_verts : (size_t)VP_MAX_POLY_VERTS;
-    for (i = 1; i + 1u < n; ++i) {
-        area2 += cross3(ob->verts[0], ob->verts[i], ob->verts[i + 1u]);
-    }
-    orient = area2 >= VP_REAL(0.0) ? VP_REAL(1.0) : VP_REAL(-1.0);
+    /* the orientation check_polygon accepted (every turn has its sign) */
+    orient = turn(ob->verts[0], ob->verts[1], ob->verts[2]);
     for (i = 0; i < n; ++i) {
-        vp_vec2_t a = ob->verts[i], b = ob->verts[(i + 1u) % n];
-        vp_real d = vp_segment_point_distance(a, b, p);
-        if (orient * cross3(a, b, p) < VP_REAL(0.0)) {
-            inside = false;
+        vp_real side, l2, d2 = edge_dist2(ob->verts[i], ob->verts[(i + 1u) % n], p, &side, &l2);
+        if (orient * side < VP_REAL(0.0)) {
+            inner = false; /* p is outside this edge's line */
         }
-        if (d < dmin) {
-            dmin = d;
+        if (d2 < seg2) {
+            seg2 = d2;
+        }
+        if (l2 < line2) {
+            line2 = l2;
         }
     }
-    return inside ? -dmin : dmin;
+    /* inside: m_seg + 3 m_line <= 0 (see the file head), m_line = -sqrt(line2) when p is inside every line */
+    return inner && seg2 <= VP_REAL(9.0) * line2 ? -VP_SQRT(line2) : VP_SQRT(seg2);
 }
 
 vp_real vp_segment_point_distance(vp_vec2_t a, vp_vec2_t b, vp_vec2_t p)
 {
-    vp_real abx = b.x - a.x, aby = b.y - a.y;
-    vp_real len2 = abx * abx + aby * aby;
-    vp_real t;
-    vp_vec2_t q;
-    if (!(len2 > VP_REAL(0.0))) {
-        return VP_SQRT(dist2(a, p));
-    }
-    t = ((p.x - a.x) * abx + (p.y - a.y) * aby) / len2;
-    if (t <= VP_REAL(0.0)) {
-        return VP_SQRT(dist2(a, p));
-    }
-    if (t >= VP_REAL(1.0)) {
-        return VP_SQRT(dist2(b, p));
-    }
-    q.x = a.x + abx * t;
-    q.y = a.y + aby * t;
-    return VP_SQRT(dist2(q, p));
+    vp_real side, l2;
+    return VP_SQRT(edge_dist2(a, b, p, &side, &l2));
 }
 
 vp_real vp_obstacle_segment_distance(const vp_obstacle_t *ob, vp_vec2_t a, vp_vec2_t b)
 {
     size_t i, n;
-    vp_real dmin;
+    vp_real dmin, l2;
     VP_ASSERT(ob != NULL);
     if (ob->shape == (uint8_t)VP_SHAPE_CIRCLE) {
         dmin = vp_segment_point_distance(a, b, ob->circle.c) - ob->circle.r;
         return dmin > VP_REAL(0.0) ? dmin : VP_REAL(0.0);
     }
-    /* a segment that starts inside the polygon, or crosses one of its sides, meets it; otherwise the
-     * distance between two disjoint segments is that of an end of one to the other */
-    if (vp_obstacle_distance(ob, a) <= VP_REAL(0.0)) {
+    /* a segment with an end inside the polygon, or crossing one of its sides, meets it; otherwise the
+     * distance between two disjoint segments is that of an end of one to the other. Every side and
+     * distance is computed from the end nearer the point (edge_dist2). */
+    if (vp_obstacle_distance(ob, a) <= VP_REAL(0.0) || vp_obstacle_distance(ob, b) <= VP_REAL(0.0)) {
         return VP_REAL(0.0);
     }
     VP_ASSERT(ob->n_verts >= 3u && ob->n_verts <= VP_MAX_POLY_VERTS);
@@ -580,20 +629,23 @@ vp_real vp_obstacle_segment_distance(const vp_obstacle_t *ob, vp_vec2_t a, vp_ve
     dmin = VP_REAL_INF;
     for (i = 0; i < n; ++i) {
         vp_vec2_t u = ob->verts[i], v = ob->verts[(i + 1u) % n];
-        vp_real s1 = cross3(a, b, u), s2 = cross3(a, b, v), s3 = cross3(u, v, a), s4 = cross3(u, v, b), d;
-        bool collinear = s1 == VP_REAL(0.0) && s2 == VP_REAL(0.0); /* then the end distances below say it */
-        if (!collinear && ((s1 <= VP_REAL(0.0) && s2 >= VP_REAL(0.0)) || (s1 >= VP_REAL(0.0) && s2 <= VP_REAL(0.0))) &&
+        vp_real s1, s2, s3, s4, d, e;
+        d = edge_dist2(a, b, u, &s1, &l2);
+        (void)edge_dist2(a, b, v, &s2, &l2);
+        e = edge_dist2(u, v, a, &s3, &l2);
+        if (e < d) d = e;
+        e = edge_dist2(u, v, b, &s4, &l2);
+        if (e < d) d = e;
+        if (!(s1 == VP_REAL(0.0) && s2 == VP_REAL(0.0)) && /* collinear: the end distances say it */
+            ((s1 <= VP_REAL(0.0) && s2 >= VP_REAL(0.0)) || (s1 >= VP_REAL(0.0) && s2 <= VP_REAL(0.0))) &&
             ((s3 <= VP_REAL(0.0) && s4 >= VP_REAL(0.0)) || (s3 >= VP_REAL(0.0) && s4 <= VP_REAL(0.0)))) {
             return VP_REAL(0.0); /* the segments cross or touch */
         }
-        d = vp_segment_point_distance(a, b, u);
-        if (vp_segment_point_distance(u, v, a) < d) d = vp_segment_point_distance(u, v, a);
-        if (vp_segment_point_distance(u, v, b) < d) d = vp_segment_point_distance(u, v, b);
         if (d < dmin) {
             dmin = d;
         }
     }
-    return dmin;
+    return VP_SQRT(dmin);
 }
 
 vp_err_t vp_merge_circles(const vp_circle_t *circles, vp_idx_t n, vp_real inflate, vp_circle_t *out,

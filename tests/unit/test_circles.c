@@ -687,6 +687,197 @@ static void test_segment_random(void **state)
     }
 }
 
+/* ---- distances beside long slivers (fuzz G17, G23: false VP_ERR_COLLISION) ---------------------- */
+/* Unit roundoff of vp_real. */
+#define REAL_U (REAL_EPS / 2.0)
+
+/* Long double oracle of one edge seen from p, from the end nearer p (the exact side and projection do
+ * not depend on the end; from the far end a long double side of a 42 km edge would be off by more than
+ * the double build's bound): the segment distance, and *line = the signed distance to the edge's line,
+ * > 0 on the right of a->b (outside a counter-clockwise polygon), *rho = p's distance to that end. */
+static long double ld_edge(vp_vec2_t a, vp_vec2_t b, vp_vec2_t p, long double *line, long double *rho)
+{
+    long double ex = (long double)b.x - a.x, ey = (long double)b.y - a.y;
+    long double ax = (long double)p.x - a.x, ay = (long double)p.y - a.y;
+    long double bx = (long double)p.x - b.x, by = (long double)p.y - b.y;
+    long double l = sqrtl(ex * ex + ey * ey), da = sqrtl(ax * ax + ay * ay), db = sqrtl(bx * bx + by * by);
+    long double wx = da <= db ? ax : bx, wy = da <= db ? ay : by, t;
+    *rho = da <= db ? da : db;
+    *line = -(ex * wy - ey * wx) / l;
+    t = (ax * ex + ay * ey) / (l * l); /* only its sign and whether it passes 1 matter */
+    if (t <= 0.0L) return da;
+    if (t >= 1.0L) return db;
+    return fabsl(*line);
+}
+
+/* vp_obstacle_distance against the long double oracle, within the bound of vp_circles.c's head:
+ * 80 u rho, rho over the edges that may attain the least distance or the largest line distance as
+ * computed (each value within 16 u rho_i of exact). Returns the error in units of u * rho. */
+static double check_sliver_distance(const vp_obstacle_t *ob, vp_vec2_t p)
+{
+    long double seg[VP_MAX_POLY_VERTS], line[VP_MAX_POLY_VERTS], rho[VP_MAX_POLY_VERTS];
+    long double mseg = INFINITY, mline = -INFINITY, dseg = 0, dline = 0, r = 0, want, o;
+    const vp_vec2_t *v = ob->verts;
+    int i, n = ob->n_verts;
+    double got = (double)vp_obstacle_distance(ob, p), tol;
+    o = ((long double)v[1].x - v[0].x) * ((long double)v[2].y - v[1].y) -
+        ((long double)v[1].y - v[0].y) * ((long double)v[2].x - v[1].x);
+    for (i = 0; i < n; ++i) {
+        seg[i] = ld_edge(v[i], v[(i + 1) % n], p, &line[i], &rho[i]);
+        if (o < 0) line[i] = -line[i];
+        if (seg[i] < mseg) { mseg = seg[i]; dseg = 16.0L * REAL_U * rho[i]; }
+        if (line[i] > mline) { mline = line[i]; dline = 16.0L * REAL_U * rho[i]; }
+    }
+    for (i = 0; i < n; ++i) {
+        long double d = 16.0L * REAL_U * rho[i];
+        if ((seg[i] - d <= mseg + dseg || line[i] + d >= mline - dline) && rho[i] > r) r = rho[i];
+    }
+    want = mline <= 0 ? mline : mseg;
+    tol = (double)(80.0L * REAL_U * r + 64.0L * LDBL_EPSILON * r);
+    if (!(fabs(got - (double)want) <= tol)) {
+        print_error("sliver distance at (%a, %a): %.17g, oracle %.17Lg (tol %.3g, rho %.3Lg)\n", (double)p.x,
+                    (double)p.y, got, want, tol, r);
+        for (i = 0; i < n; ++i) print_error("  vertex (%a, %a)\n", (double)v[i].x, (double)v[i].y);
+        fail();
+    }
+    return r > 0 ? fabs(got - (double)want) / (double)(REAL_U * r) : 0.0;
+}
+
+static vp_obstacle_t tri_ob(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c)
+{
+    vp_obstacle_t ob;
+    memset(&ob, 0, sizeof ob);
+    ob.id = 3;
+    ob.shape = VP_SHAPE_POLYGON;
+    ob.n_verts = 3;
+    ob.verts[0] = a;
+    ob.verts[1] = b;
+    ob.verts[2] = c;
+    return ob;
+}
+
+/* Cause 1 (fuzz G17, G23, and bf9f0523 & co.): a side computed from the far end of a 42 km edge. p is
+ * 0.088 m beyond the tip T of the sliver A T B, on the outer side of edge A->T by eps = ulp(30000) / 8
+ * only, and inside its other two sides; from A, p - A rounds to a point of the line A T and the side is
+ * 0: "inside every side", the distance was -0.088. B is offset so that p stays inside T->B (1 m float,
+ * 1e-7 m double). */
+static void regress_polygon_side_from_far_vertex(void **state)
+{
+    double eps = 30000.0 * REAL_EPS / 8.0;
+#ifdef VP_REAL_FLOAT
+    double off = 1.0;
+#else
+    double off = 1e-7;
+#endif
+    vp_vec2_t A = V(-30000, -30000), T = V(0, 0), B = V(-30000, -30000 + off), p = V(0.0625, 0.0625 - eps);
+    vp_obstacle_t ob = tri_ob(A, T, B);
+    double want = dist_d(T, p);
+    (void)state;
+    assert_int_equal(vp_obstacle_check(&ob), VP_OK);
+    assert_true(fabs((double)vp_obstacle_distance(&ob, p) - want) <= 80.0 * REAL_U * want);
+    (void)check_sliver_distance(&ob, p);
+    /* the polygon of fuzz artifact bf9f0523 (a 10 m workspace, robot 0.25 m): its goal, 5.74 m away */
+    ob = tri_ob(V(-29998.82421875, -29998.82421875), V(9.9999999747524271e-07, 9.9999999747524271e-07),
+                V(-29645.92578125, -29645.865234375));
+    assert_int_equal(vp_obstacle_check(&ob), VP_OK);
+    assert_true(vp_obstacle_distance(&ob, V(9.5001144409179688, 9.4999618530273438)) > 5.7);
+    assert_true(vp_obstacle_distance(&ob, V(0.50003814697265625, 0.50003814697265625)) > 0.7);
+}
+
+/* The same far-end side in vp_obstacle_segment_distance's crossing test: the segment a b lies beyond the
+ * tip T of regress_polygon_side_from_far_vertex's sliver, both ends on the outer side of A->T by eps or
+ * less, its line crossing the axis 0.27 m inside the sliver (so it separates A and T). From A the side
+ * of a was 0, which the crossing test takes for "a on the line": the distance was 0 (a false contact). */
+static void regress_segment_side_from_far_vertex(void **state)
+{
+    double eps = 30000.0 * REAL_EPS / 8.0;
+#ifdef VP_REAL_FLOAT
+    double off = 1.0;
+#else
+    double off = 1e-7;
+#endif
+    vp_vec2_t T = V(0, 0), a = V(0.0625, 0.0625 - eps), b = V(0.03125, 0.03125 - 0.875 * eps);
+    vp_obstacle_t ob = tri_ob(V(-30000, -30000), T, V(-30000, -30000 + off));
+    double want = dist_d(T, b), got = (double)vp_obstacle_segment_distance(&ob, a, b);
+    (void)state;
+    assert_int_equal(vp_obstacle_check(&ob), VP_OK);
+    if (!(fabs(got - want) <= 80.0 * REAL_U * dist_d(T, a))) {
+        print_error("segment distance %.17g, want %.17g\n", got, want);
+        fail();
+    }
+    got = (double)vp_obstacle_segment_distance(&ob, b, a);
+    assert_true(fabs(got - want) <= 80.0 * REAL_U * dist_d(T, a));
+}
+
+/* Cause 2: inside by the signs of the sides alone, beyond the tip of a sliver thinner than the rounding
+ * (its angle below u; check_polygon accepts it). T = (0, 0), A = (-30000, -30000), B a few ulps off the
+ * line T A; p about 2 m beyond T: every side, even from the near end, has p inside, and the distance
+ * was -2.1 m. Found by a search over such slivers, one per number type. */
+static void regress_sliver_tip_sign_rule(void **state)
+{
+#ifdef VP_REAL_FLOAT
+    vp_vec2_t B = V(-0x1.ee8p+13, -0x1.ee7ffep+13), p = V(0x1.7bb656p+0, 0x1.7bb656p+0);
+#else
+    vp_vec2_t B = V(-0x1.b928p+13, -0x1.b927ffffffffep+13), p = V(0x1.797c517be39c8p+0, 0x1.797c517be39c7p+0);
+#endif
+    vp_vec2_t T = V(0, 0);
+    vp_obstacle_t ob = tri_ob(T, V(-30000, -30000), B);
+    double want = dist_d(T, p);
+    (void)state;
+    assert_int_equal(vp_obstacle_check(&ob), VP_OK);
+    assert_true(fabs((double)vp_obstacle_distance(&ob, p) - want) <= 80.0 * REAL_U * want);
+    (void)check_sliver_distance(&ob, p);
+}
+
+/* The bound on random slivers: a tip within 1 mm of the origin, far vertices 5 to 30 km away, some
+ * thinner than the rounding, a fourth vertex sometimes; points in [-2, 2]^2, on the axis beyond the tip
+ * (1 mm to 1 km) and beside the long sides. */
+static void test_distance_sliver_random(void **state)
+{
+    int it, iters = vp_test_iters(3000), used = 0;
+    double worst = 0.0;
+    (void)state;
+    for (it = 0; it < iters; ++it) {
+        vp_obstacle_t ob;
+        double ang = vp_test_uniform(0, 2 * M_PI), L = vp_test_uniform(5000, 30000), L2, wid, c, s;
+        double tx = vp_test_uniform(-1e-3, 1e-3), ty = vp_test_uniform(-1e-3, 1e-3);
+        int q, kind = it % 3;
+        c = cos(ang);
+        s = sin(ang);
+        L2 = L * vp_test_uniform(0.3, 1.0);
+        wid = kind == 0 ? vp_test_uniform(1, 20) * 30000.0 * REAL_EPS : L2 * vp_test_uniform(1e-6, 1e-2);
+        memset(&ob, 0, sizeof ob);
+        ob.shape = VP_SHAPE_POLYGON;
+        ob.n_verts = kind == 2 ? 4 : 3;
+        ob.verts[0] = V(tx, ty);
+        ob.verts[1] = V(tx + L * c, ty + L * s);
+        if (kind == 2) {
+            ob.verts[2] = V(tx + L * c - 0.5 * wid * s, ty + L * s + 0.5 * wid * c);
+            ob.verts[3] = V(tx + L2 * c - wid * s, ty + L2 * s + wid * c);
+        } else {
+            ob.verts[2] = V(tx + L2 * c - wid * s, ty + L2 * s + wid * c);
+        }
+        if (vp_obstacle_check(&ob) != VP_OK) {
+            continue;
+        }
+        used++;
+        for (q = 0; q < 20; ++q) {
+            vp_vec2_t p;
+            double D = pow(10.0, vp_test_uniform(-3, 3)), side = vp_test_uniform(-1, 1) * D * 1e-3;
+            if (q < 8) {
+                p = V(vp_test_uniform(-2, 2), vp_test_uniform(-2, 2));
+            } else if (q < 14) {
+                p = V(tx - D * c - side * s, ty - D * s + side * c); /* beyond the tip */
+            } else {
+                p = V(tx + D * c - side * s, ty + D * s + side * c); /* beside the long sides */
+            }
+            worst = fmax(worst, check_sliver_distance(&ob, p));
+        }
+    }
+    print_message("slivers: %d of %d accepted, worst error %.3g u rho (bound 80)\n", used, iters, worst);
+    assert_true(used > iters / 4);
+}
+
 /* ---- merge ----------------------------------------------------------------------------------- */
 enum { MERGE_MAX = 320 };
 
@@ -1132,6 +1323,10 @@ int main(void)
         cmocka_unit_test(test_distance_exact),
         cmocka_unit_test(test_distance_random),
         cmocka_unit_test(test_segment_random),
+        cmocka_unit_test(regress_polygon_side_from_far_vertex),
+        cmocka_unit_test(regress_segment_side_from_far_vertex),
+        cmocka_unit_test(regress_sliver_tip_sign_rule),
+        cmocka_unit_test(test_distance_sliver_random),
         cmocka_unit_test(test_merge_errors),
         cmocka_unit_test(test_merge_none),
         cmocka_unit_test(test_merge_touch_exact),
