@@ -618,10 +618,11 @@ vp_real vp_obstacle_segment_distance(const vp_obstacle_t *ob, vp_vec2_t a, vp_ve
         dmin = vp_segment_point_distance(a, b, ob->circle.c) - ob->circle.r;
         return dmin > VP_REAL(0.0) ? dmin : VP_REAL(0.0);
     }
-    /* a segment with an end inside the polygon, or crossing one of its sides, meets it; otherwise the
+    /* a segment that starts inside the polygon, or crosses one of its sides, meets it; otherwise the
      * distance between two disjoint segments is that of an end of one to the other. Every side and
-     * distance is computed from the end nearer the point (edge_dist2). */
-    if (vp_obstacle_distance(ob, a) <= VP_REAL(0.0) || vp_obstacle_distance(ob, b) <= VP_REAL(0.0)) {
+     * distance is computed from the end nearer the point (edge_dist2): from the far end, the side of a
+     * point beyond a sliver's tip was 0, which the crossing test takes for a contact. */
+    if (vp_obstacle_distance(ob, a) <= VP_REAL(0.0)) {
         return VP_REAL(0.0);
     }
     VP_ASSERT(ob->n_verts >= 3u && ob->n_verts <= VP_MAX_POLY_VERTS);
