@@ -46,9 +46,9 @@
  * edges in increasing order of f = g + cost + h(end) (recomputed by a scan of its O(discs) candidates
  * whenever the cursor moves), and the heap holds each node's next candidate. So the heap top is always
  * the open edge of least f — exactly the edge order of A* run on the whole graph. The arc part of an edge
- * is checked when the candidate is scanned (against the disc's blocked angular intervals: O(1) per
- * candidate after an O(discs) set-up per disc); the segment part, which costs O(discs), only when the
- * edge is popped. A popped edge whose segment is not free refutes its key for good (the segment is the
+ * is checked when the candidate is scanned (against how far the free arc reaches from the node's point
+ * in either sense: O(1) per candidate after an O(discs) set-up per node); the segment part, which costs
+ * O(discs), only when the edge is popped. A popped edge whose segment is not free refutes its key for good (the segment is the
  * same for every edge with that key, so none of them is valid), otherwise its end becomes a node with g = the popped f - h: with a
  * consistent h the first edge popped into a state carries that state's least g, so it is never reopened.
  * (Refuted keys are not stored: the same segment may be checked again from another node on its disc.)
@@ -101,12 +101,13 @@ typedef struct {
 static vp_real dist(vp_vec2_t a, vp_vec2_t b);
 static vp_real wrap2pi(vp_real a);
 static vp_real acos_c(vp_real c);
+static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec2_t q, int o);
 static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta, vp_vec2_t *tb);
 static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may);
 static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b);
 static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p);
-static vp_err_t blocks(vp_path_ws_t *ws, vp_idx_t i);
-static vp_real arc_limit(const vp_path_ws_t *ws, vp_idx_t i, vp_real a, int o);
+static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i);
+static void arc_limits(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_real *lim);
 static uint32_t hash_of(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst);
 static void hash_resize(vp_path_ws_t *ws, uint32_t n);
 static vp_idx_t lookup(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst);
@@ -121,8 +122,8 @@ static void heap_remove_top(vp_path_ws_t *ws);
 static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t *u);
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
 static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len);
-static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_real a0, vp_real sweep, int o, vp_real max_dev,
-                         vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len);
+static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p0, vp_real sweep, vp_vec2_t q, int o,
+                         vp_real max_dev, vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len);
 
 /* ---- geometry ---------------------------------------------------------------------------------- */
 
@@ -160,6 +161,22 @@ static vp_real acos_c(vp_real c)
         return VP_PI;
     }
     return VP_ATAN2(VP_SQRT(VP_REAL(1.0) - c * c), c);
+}
+
+/* The sweep (radians, [0, 2 pi)) of the arc of disc i from its point p to its point q in sense o, from
+ * the chord q - p against the radius p - c (atan2 of their cross and of the dot of p - c with q - c), not
+ * from two absolute angles: on a disc far larger than its angles' resolution (kilometres in float) two
+ * atan2 values are as far off as the arc is long. An arc that goes back by at most tol along the circle
+ * is none (rounding), not all but that of the circle. */
+static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec2_t q, int o)
+{
+    const vp_circle_t *ci = &ws->disc[i];
+    vp_real vx = p.x - ci->c.x, vy = p.y - ci->c.y, dx = q.x - p.x, dy = q.y - p.y;
+    vp_real s = (vp_real)o * VP_ATAN2(vx * dy - vy * dx, vx * vx + vy * vy + vx * dx + vy * dy);
+    if (s < VP_REAL(0.0)) {
+        s = -s * ci->r <= ws->tol ? VP_REAL(0.0) : s + VP_TWO_PI;
+    }
+    return s;
 }
 
 /* The segment that leaves circle a with turning sense oa (+1: a on its left) and arrives at circle b
@@ -269,86 +286,69 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
 
 /* ---- blocked arcs -------------------------------------------------------------------------------- */
 
-/* The angular intervals of disc i's circle that lie in another disc or outside the rectangle (touching
- * counts: a zero-width interval), computed once per search. O(discs). */
-static vp_err_t blocks(vp_path_ws_t *ws, vp_idx_t i)
+/* The angle tolerance on disc i: atol, or the angle of tol along its circle where that is less (a disc
+ * of kilometres: atol would be metres there). */
+static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i)
 {
-    const vp_circle_t ci = ws->disc[i];
-    vp_idx_t j;
-    int w;
-    if (ws->blk_first[i] != VP_NONE) {
-        return VP_OK;
-    }
-    ws->blk_first[i] = ws->n_blk;
-    ws->blk_n[i] = 0;
-    if (!(ci.r > VP_REAL(0.0))) {
-        return VP_OK;
-    }
-    for (j = 0; j < ws->n_disc; ++j) {
-        const vp_circle_t cj = ws->disc[j];
-        vp_real dx = cj.c.x - ci.c.x, dy = cj.c.y - ci.c.y, d = VP_SQRT(dx * dx + dy * dy), phi, beta;
-        if (j == i || d >= ci.r + cj.r + ws->tol || d + cj.r <= ci.r + ws->tol) {
-            continue; /* apart, or inside disc i (its interior meets no point of i's circle) */
-        }
-        if (d + ci.r <= cj.r) {
-            phi = VP_REAL(0.0);
-            beta = VP_PI; /* all of i's circle is inside j */
-        } else {
-            phi = VP_ATAN2(dy, dx);
-            beta = acos_c((ci.r * ci.r + d * d - cj.r * cj.r) / (VP_REAL(2.0) * ci.r * d));
-        }
-        if (ws->n_blk >= VP_MAX_PATH_BLOCKS) {
-            return VP_ERR_CAPACITY;
-        }
-        ws->blk_phi[ws->n_blk] = phi;
-        ws->blk_beta[ws->n_blk] = beta;
-        ws->n_blk++;
-        ws->blk_n[i]++;
-    }
-    for (w = 0; w < 4; ++w) {
-        /* left, right, bottom, top: the part beyond the wall is centred at phi, half width beta */
-        vp_real off, phi, beta;
-        bool hit;
-        switch (w) {
-        case 0: off = ws->lo.x - ci.c.x; phi = VP_PI; hit = off > -ci.r - ws->tol; beta = acos_c(-off / ci.r); break;
-        case 1: off = ws->hi.x - ci.c.x; phi = VP_REAL(0.0); hit = off < ci.r + ws->tol; beta = acos_c(off / ci.r); break;
-        case 2: off = ws->lo.y - ci.c.y; phi = -VP_REAL(0.5) * VP_PI; hit = off > -ci.r - ws->tol; beta = acos_c(-off / ci.r); break;
-        default: off = ws->hi.y - ci.c.y; phi = VP_REAL(0.5) * VP_PI; hit = off < ci.r + ws->tol; beta = acos_c(off / ci.r); break;
-        }
-        if (!hit) {
-            continue;
-        }
-        if (ws->n_blk >= VP_MAX_PATH_BLOCKS) {
-            return VP_ERR_CAPACITY;
-        }
-        ws->blk_phi[ws->n_blk] = phi;
-        ws->blk_beta[ws->n_blk] = beta;
-        ws->n_blk++;
-        ws->blk_n[i]++;
-    }
-    return VP_OK;
+    return ws->tol < ws->atol * ws->disc[i].r ? ws->tol / ws->disc[i].r : ws->atol;
 }
 
-/* How far (radians) the free arc reaches from angle a on disc i in sense o; 0 when a is blocked. The
- * blocks of i must be computed. */
-static vp_real arc_limit(const vp_path_ws_t *ws, vp_idx_t i, vp_real a, int o)
+/* How far (radians) the free arc of disc i reaches from its point p clockwise (lim[0]) and counter-
+ * clockwise (lim[1]): up to the first part of the circle that lies in another disc or outside the
+ * rectangle (touching counts); 0 when p is in such a part. Each part is found from p: the angle to
+ * the other disc's centre from the cross and dot of p - c with that centre - p, its half width from
+ * that centre's distance to the circle through p, (d^2 - |p - c|^2) / (d + |p - c|): no absolute angles
+ * and no difference of squared radii, which on a disc of kilometres (float) are millimetres off, as far
+ * as a small disc beside the arc reaches into it. O(discs). */
+static void arc_limits(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_real *lim)
 {
-    vp_real lim = VP_TWO_PI;
-    vp_idx_t k, end = (vp_idx_t)(ws->blk_first[i] + ws->blk_n[i]);
-    for (k = ws->blk_first[i]; k < end; ++k) {
-        vp_real beta = ws->blk_beta[k];
-        vp_real sc = wrap2pi((vp_real)o * (ws->blk_phi[k] - a));
-        if (beta >= VP_PI - ws->atol) {
-            return VP_REAL(0.0);
+    const vp_circle_t ci = ws->disc[i];
+    vp_real vx = p.x - ci.c.x, vy = p.y - ci.c.y, l2 = vx * vx + vy * vy, lv = VP_SQRT(l2), at = arc_tol(ws, i);
+    uint32_t j;
+    lim[0] = VP_TWO_PI;
+    lim[1] = VP_TWO_PI;
+    for (j = 0; j < (uint32_t)ws->n_disc + 4u; ++j) {
+        vp_real psi, beta, sc;
+        int s;
+        if (j < ws->n_disc) {
+            const vp_circle_t cj = ws->disc[j];
+            vp_real wx = cj.c.x - p.x, wy = cj.c.y - p.y, vw = VP_REAL(2.0) * (vx * wx + vy * wy) + wx * wx + wy * wy;
+            vp_real d = VP_SQRT(l2 + vw), e = vw / (d + lv), h;
+            if (j == i || e >= cj.r + ws->tol || e <= ws->tol - cj.r) {
+                continue; /* apart, or inside disc i (its interior meets no point of i's circle) */
+            }
+            psi = VP_ATAN2(vx * wy - vy * wx, l2 + VP_REAL(0.5) * (vw - wx * wx - wy * wy));
+            /* 1 - cos(beta) = (rj^2 - e^2) / (2 lv d); all of i's circle in j: beta = pi */
+            h = e + VP_REAL(2.0) * lv <= cj.r ? VP_REAL(1.0) : (cj.r - e) * (cj.r + e) / (VP_REAL(4.0) * lv * d);
+            h = h < VP_REAL(1.0) ? VP_SQRT(h) : VP_REAL(1.0);
+            beta = VP_REAL(2.0) * VP_ATAN2(h, VP_SQRT(VP_REAL(1.0) - h * h));
+        } else {
+            /* left, right, bottom, top: the part beyond the wall, centred at its outward normal n; the
+             * centre is D from the wall: p's distance inside it plus v . n */
+            uint32_t w = j - ws->n_disc;
+            vp_real nx = w == 0u ? -VP_REAL(1.0) : (w == 1u ? VP_REAL(1.0) : VP_REAL(0.0));
+            vp_real ny = w == 2u ? -VP_REAL(1.0) : (w == 3u ? VP_REAL(1.0) : VP_REAL(0.0));
+            vp_real in = w == 0u ? p.x - ws->lo.x : (w == 1u ? ws->hi.x - p.x : (w == 2u ? p.y - ws->lo.y : ws->hi.y - p.y));
+            vp_real dd = in + vx * nx + vy * ny;
+            if (!(dd < lv + ws->tol) || !(lv > VP_REAL(0.0))) {
+                continue;
+            }
+            psi = VP_ATAN2(vx * ny - vy * nx, vx * nx + vy * ny);
+            beta = acos_c(dd / lv);
         }
-        if (sc < beta - ws->atol || sc > VP_TWO_PI - beta + ws->atol) {
-            return VP_REAL(0.0); /* a itself is in the blocked part */
+        sc = wrap2pi(psi);
+        if (beta >= VP_PI - at || sc < beta - at || sc > VP_TWO_PI - beta + at) {
+            lim[0] = VP_REAL(0.0); /* p itself is in the blocked part */
+            lim[1] = VP_REAL(0.0);
+            return;
         }
-        if (sc - beta < lim) {
-            lim = sc - beta;
+        for (s = 0; s < 2; ++s) {
+            vp_real l = (s ? sc : VP_TWO_PI - sc) - beta;
+            if (l < lim[s]) {
+                lim[s] = l < VP_REAL(0.0) ? VP_REAL(0.0) : l;
+            }
         }
     }
-    return lim < VP_REAL(0.0) ? VP_REAL(0.0) : lim;
 }
 
 /* ---- node table --------------------------------------------------------------------------------- */
@@ -393,7 +393,6 @@ static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, 
 {
     vp_pnode_t *nd;
     uint32_t h;
-    vp_err_t err;
     if (ws->n_node >= VP_MAX_PATH_NODES) {
         return VP_ERR_CAPACITY;
     }
@@ -419,13 +418,7 @@ static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, 
     nd->lim[0] = VP_REAL(0.0);
     nd->lim[1] = VP_REAL(0.0);
     if (c->disc != VP_NONE) {
-        vp_real a = VP_ATAN2(c->arr.y - ws->disc[c->disc].c.y, c->arr.x - ws->disc[c->disc].c.x);
-        err = blocks(ws, c->disc);
-        if (err != VP_OK) {
-            return err;
-        }
-        nd->lim[0] = arc_limit(ws, c->disc, a, -1);
-        nd->lim[1] = arc_limit(ws, c->disc, a, 1);
+        arc_limits(ws, c->disc, c->arr, nd->lim);
     }
     nd->hnext = ws->hash[h];
     ws->hash[h] = ws->n_node;
@@ -558,16 +551,11 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
     if (o != 0) {
         /* the arc along the node's disc from its point to c->from */
         const vp_circle_t *ci = &ws->disc[nd->disc];
-        vp_real a0 = VP_ATAN2(nd->pt.y - ci->c.y, nd->pt.x - ci->c.x);
-        vp_real a1 = VP_ATAN2(c->from.y - ci->c.y, c->from.x - ci->c.x);
-        vp_real sw = wrap2pi((vp_real)o * (a1 - a0));
-        if (sw > VP_TWO_PI - ws->atol) {
-            sw = VP_REAL(0.0);
-        }
-        if (sw > nd->lim[o > 0 ? 1 : 0] + ws->atol) {
+        vp_real sw = arc_sweep(ws, nd->disc, nd->pt, c->from, o);
+        if (sw > nd->lim[o > 0 ? 1 : 0] + arc_tol(ws, nd->disc)) {
             return false;
         }
-        c->dep = a1;
+        c->dep = sw;
         c->dep_o = (int8_t)o;
         c->cost = sw * ci->r + (c->seg ? dist(c->from, c->arr) : VP_REAL(0.0));
     }
@@ -855,37 +843,55 @@ static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_
     return VP_OK;
 }
 
-/* The arc of disc i from angle a0 over sweep (sense o) as the vertices of its circumscribing polygon
- * (tangent lines at a0, a0 + theta, ..., a0 + sweep; vertices at radius r / cos(theta / 2), within
- * max_dev of the circle), then the arc's end point. The step is halved while the polygon would cut a
- * neighbouring disc or leave the rectangle. The arc's start point is the last point already emitted. */
-static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_real a0, vp_real sweep, int o, vp_real max_dev,
-                         vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len)
+/* The vertex at angle phi (sense o) from p0 and radius rr = |p0 - c| + off of the disc whose outward unit
+ * radius at p0 is u: p0 + (rr cos phi - |p0 - c|) u + rr sin phi (u turned by o). */
+static vp_vec2_t arc_vertex(vp_vec2_t p0, const vp_real *u, int o, vp_real off, vp_real rr, vp_real phi)
+{
+    vp_real s2 = VP_SIN(VP_REAL(0.5) * phi), a = off - VP_REAL(2.0) * rr * s2 * s2, b = (vp_real)o * rr * VP_SIN(phi);
+    vp_vec2_t v;
+    v.x = p0.x + a * u[0] - b * u[1];
+    v.y = p0.y + a * u[1] + b * u[0];
+    return v;
+}
+
+/* The arc of disc i from its point p0 over sweep (sense o) as the vertices of its circumscribing
+ * polygon (tangent lines at p0 and every theta after it; vertices at radius r / cos(theta / 2) + tol,
+ * within max_dev + tol of the circle), then the arc's end point q (the tangent point the next segment
+ * starts at, as the search checked it). The vertices are p0 moved along its radius and its tangent (a
+ * vertex at angle phi and radius rr: rr cos phi - |p0 - c| along the radius, rr sin phi along the
+ * tangent), not the centre plus a radius vector: on a disc of kilometres in float the latter is only
+ * good to millimetres, the former to the rounding of the offsets. The step is halved while the polygon
+ * would cut a neighbouring disc or leave the rectangle. */
+static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p0, vp_real sweep, vp_vec2_t q, int o,
+                         vp_real max_dev, vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len)
 {
     const vp_circle_t ci = ws->disc[i];
-    vp_real r = ci.r, tmax, th = VP_REAL(0.0), rr = r;
+    vp_real r = ci.r, h, th = VP_REAL(0.0), rr = r, off = VP_REAL(0.0), u[2], l0;
     uint32_t k, ref, m;
     vp_err_t err = VP_OK;
-    if (!(sweep > ws->atol) || !(r > VP_REAL(0.0)) || *n == 0u) {
-        return VP_OK;
+    u[0] = p0.x - ci.c.x;
+    u[1] = p0.y - ci.c.y;
+    l0 = VP_SQRT(u[0] * u[0] + u[1] * u[1]);
+    if (!(sweep * r > ws->tol) || !(l0 > VP_REAL(0.0))) {
+        return emit(pts, cap, n, q, len); /* a chord of at most tol along the circle: within tol^2 / (8 r) */
     }
-    tmax = VP_REAL(2.0) * acos_c(r / (r + max_dev));
-    k = tmax > VP_REAL(0.0) ? (uint32_t)(sweep / tmax) + 1u : VP_PATH_ARC_STEPS;
-    if (k > VP_PATH_ARC_STEPS) {
-        k = VP_PATH_ARC_STEPS;
-    }
+    u[0] /= l0;
+    u[1] /= l0;
+    /* the largest step t: r / cos(t / 2) = r + max_dev, i.e. 2 sin^2(t / 4) = max_dev / (r + max_dev) */
+    h = VP_SQRT(max_dev / (VP_REAL(2.0) * (r + max_dev)));
+    h = VP_REAL(4.0) * VP_ATAN2(h, VP_SQRT(VP_REAL(1.0) - h * h));
+    k = h > VP_REAL(0.0) && sweep / h < (vp_real)VP_PATH_ARC_STEPS ? (uint32_t)(sweep / h) + 1u : VP_PATH_ARC_STEPS;
     for (ref = 0; ref <= VP_PATH_REFINE; ++ref) {
-        vp_vec2_t prev = pts[*n - 1u];
+        vp_vec2_t prev = p0;
         bool ok = true;
         th = sweep / (vp_real)k;
-        rr = r / VP_COS(VP_REAL(0.5) * th) * (VP_REAL(1.0) + VP_REAL(4.0) * VP_PATH_EPS) + ws->tol;
+        h = VP_SIN(VP_REAL(0.25) * th);
+        /* rr - l0 = (r - l0) + r (1 / cos(th / 2) - 1) + tol, the middle term without cancellation */
+        off = (r - l0) + VP_REAL(2.0) * r * h * h / VP_COS(VP_REAL(0.5) * th) + ws->tol;
+        rr = l0 + off;
         for (m = 0; m <= k && ok; ++m) {
-            vp_vec2_t v;
+            vp_vec2_t v = m < k ? arc_vertex(p0, u, o, off, rr, ((vp_real)m + VP_REAL(0.5)) * th) : q;
             vp_idx_t j;
-            vp_real a = m < k ? a0 + (vp_real)o * ((vp_real)m + VP_REAL(0.5)) * th : a0 + (vp_real)o * sweep;
-            vp_real rad = m < k ? rr : r;
-            v.x = ci.c.x + rad * VP_COS(a);
-            v.y = ci.c.y + rad * VP_SIN(a);
             if (!in_box(ws, v)) {
                 ok = false;
             }
@@ -906,12 +912,7 @@ static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_real a0, vp_real
         k *= 2u;
     }
     for (m = 0; m <= k && err == VP_OK; ++m) {
-        vp_vec2_t v;
-        vp_real a = m < k ? a0 + (vp_real)o * ((vp_real)m + VP_REAL(0.5)) * th : a0 + (vp_real)o * sweep;
-        vp_real rad = m < k ? rr : r;
-        v.x = ci.c.x + rad * VP_COS(a);
-        v.y = ci.c.y + rad * VP_SIN(a);
-        err = emit(pts, cap, n, v, len);
+        err = emit(pts, cap, n, m < k ? arc_vertex(p0, u, o, off, rr, ((vp_real)m + VP_REAL(0.5)) * th) : q, len);
     }
     return err;
 }
@@ -927,7 +928,6 @@ void vp_path_init(vp_path_ws_t *ws)
     hash_resize(ws, i < (uint32_t)VP_PATH_HASH ? i : (uint32_t)VP_PATH_HASH);
     ws->n_disc = 0;
     ws->n_heap = 0;
-    ws->n_blk = 0;
     ws->expanded = 0;
     ws->away = NULL;
     ws->seg_ok = NULL;
@@ -1002,13 +1002,8 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
     ws->goal = goal;
     ws->n_node = 0;
     ws->n_heap = 0;
-    ws->n_blk = 0;
     ws->expanded = 0;
     ws->refuted = 0;
-    for (i = 0; i < ws->n_disc; ++i) {
-        ws->blk_first[i] = VP_NONE;
-        ws->blk_n[i] = 0;
-    }
     if (start.x == goal.x && start.y == goal.y) {
         if (cap < 2u) {
             return VP_ERR_CAPACITY;
@@ -1093,12 +1088,16 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
             const vp_pnode_t *from = &ws->node[cur];
             const vp_pnode_t *to = &ws->node[from->parent];
             if (to->dep_o != 0 && from->disc != VP_NONE) {
-                vp_real a0 = VP_ATAN2(from->pt.y - ws->disc[from->disc].c.y, from->pt.x - ws->disc[from->disc].c.x);
-                vp_real sw = wrap2pi((vp_real)to->dep_o * (to->dep - a0));
-                if (sw > VP_TWO_PI - ws->atol) {
-                    sw = VP_REAL(0.0);
+                /* the arc ends where the segment to `to` starts: the same tangent as its candidate */
+                const vp_circle_t *cf = &ws->disc[from->disc];
+                vp_circle_t t;
+                vp_vec2_t q = to->pt, dummy;
+                t.c = to->kind == PN_ARC ? ws->disc[to->disc].c : to->pt;
+                t.r = to->kind == PN_ARC ? ws->disc[to->disc].r : VP_REAL(0.0);
+                if (to->kind == PN_ARC || to->kdst < 2u * (uint32_t)ws->n_disc + VP_PATH_TARGETS) {
+                    (void)tangent(*cf, to->dep_o, t, to->orient, &q, &dummy);
                 }
-                err = emit_arc(ws, from->disc, a0, sw, to->dep_o, max_dev, pts, cap, n, len_poly);
+                err = emit_arc(ws, from->disc, from->pt, to->dep, q, to->dep_o, max_dev, pts, cap, n, len_poly);
             }
             if (err == VP_OK) {
                 err = emit(pts, cap, n, to->kind == PN_GOAL ? goal : to->pt, len_poly);

@@ -1026,6 +1026,88 @@ static void regress_margin_capacity_disc_order(void **state)
     assert_int_equal(pl.kind, VP_PATH_SHORTEST);
 }
 
+/* The distance from segment a-b to the convex polygon v[0..n) (0 when they cross), in double. */
+static double seg_poly_dist(double ax, double ay, double bx, double by, const double *v, int n)
+{
+    double m = INFINITY;
+    int k, inside = 1;
+    for (k = 0; k < n; ++k) {
+        double px = v[2 * k], py = v[2 * k + 1], qx = v[2 * ((k + 1) % n)], qy = v[2 * ((k + 1) % n) + 1];
+        double d1 = (qx - px) * (ay - py) - (qy - py) * (ax - px), d2 = (qx - px) * (by - py) - (qy - py) * (bx - px);
+        double d3 = (bx - ax) * (py - ay) - (by - ay) * (px - ax), d4 = (bx - ax) * (qy - ay) - (by - ay) * (qx - ax);
+        double t = sqrt(seg_dist2(ax, ay, bx, by, px, py));
+        m = t < m ? t : m;
+        t = sqrt(seg_dist2(px, py, qx, qy, ax, ay));
+        m = t < m ? t : m;
+        t = sqrt(seg_dist2(px, py, qx, qy, bx, by));
+        m = t < m ? t : m;
+        if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
+            m = 0.0;
+        }
+        inside = inside && d1 >= 0; /* counter-clockwise: a on the left of every edge */
+    }
+    return inside ? 0.0 : m;
+}
+
+/* regress_huge_disc_arc (fuzz G25 and its class, api_f): power mode, float, a 1 m workspace, a 1 mm
+ * robot, a circle of 0.126 m and a triangle whose circumscribed circle has a radius of 21.2 km (a
+ * vertex at 30 km); start and goal in that circle's margin. The shortest path left it at an exit point
+ * and came back at the entry point along the big circle, an arc the search took as none: its sweep came
+ * from two absolute angles (atan2, 6e-8 rad apart in float: 1.3 mm on that circle) and a sweep back by
+ * less than 2e-5 rad (0.42 m there) counted as zero; the arc's blocked parts too were absolute angles
+ * and a difference of squared radii (the small circle's 0.016 m^2 below the float resolution of 4.5e8
+ * m^2), and had 2e-5 rad of tolerance. The path went straight through the small circle (0.02 m deep),
+ * length_exact 0.055 m for a start-goal distance of 0.196 m. Now sweeps and blocked parts are taken
+ * from the points (cross and dot of the radius with the chord), tolerances are lengths on the circle
+ * (arc_tol), and the polyline's vertices are offsets from the arc's first point. */
+static void regress_huge_disc_arc(void **state)
+{
+    static const double tri[6] = {-29989.412109375, -29999.89453125, 0.1250019073486328, 0.0,
+                                  -1792.0906982421875, -1736.5841064453125};
+    const double cx = 0.09145092219114304, cy = 0.1538650393486023, cr = 0.126053124666214, robot = 0.0010000000474974513;
+    vp_planner_cfg_t cfg;
+    vp_plan_opts_t opts;
+    vp_obstacle_t ob;
+    vp_vec2_t s = v2(0.21789312362670898, 0.16631869971752167), g = v2(0.06045331060886383, 0.28294190764427185);
+    double poly = 0.0, tol = 1e-4 * robot;
+    vp_idx_t i;
+    int k;
+    (void)state;
+    vp_test_cfg(&cfg, 0, 0, 1, 1, robot, 9.999999974752427e-07, VP_DIAGRAM_POWER);
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+    ob = circle_ob(3, cx, cy, cr);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    memset(&ob, 0, sizeof ob);
+    ob.id = 6;
+    ob.shape = VP_SHAPE_POLYGON;
+    ob.n_verts = 3;
+    for (k = 0; k < 3; ++k) {
+        ob.verts[k] = v2(tri[2 * k], tri[2 * k + 1]);
+    }
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+    vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTEST;
+    opts.max_dev = (vp_real)1e-4;
+    assert_int_equal(vp_planner_plan(&g_planner, s, g, &opts, &g_path), VP_OK);
+    assert_true(g_path.n >= 2u);
+    for (i = 0; i + 1u < g_path.n; ++i) {
+        double ax = (double)g_path.pts[i].x, ay = (double)g_path.pts[i].y;
+        double bx = (double)g_path.pts[i + 1u].x, by = (double)g_path.pts[i + 1u].y;
+        double dc = sqrt(seg_dist2(ax, ay, bx, by, cx, cy)) - cr, dp = seg_poly_dist(ax, ay, bx, by, tri, 3);
+        if (dc < robot - tol || dp < robot - tol) {
+            printf("segment %u (%.9g, %.9g)-(%.9g, %.9g): %.9g from the circle, %.9g from the triangle\n",
+                   (unsigned)i, ax, ay, bx, by, dc, dp);
+        }
+        assert_true(dc >= robot - tol);
+        assert_true(dp >= robot - tol);
+        poly += hypot(bx - ax, by - ay);
+    }
+    /* the exact length: at least the straight distance, at most the polyline's */
+    assert_true((double)g_path.length_exact >= hypot((double)(g.x - s.x), (double)(g.y - s.y)) - 1e-6);
+    assert_true((double)g_path.length_exact <= poly + 1e-6);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1034,7 +1116,7 @@ int main(void)
         cmocka_unit_test(regress_tangent_exit), cmocka_unit_test(regress_grown_discs),
         cmocka_unit_test(regress_float_pinch), cmocka_unit_test(regress_fallback_rule),
         cmocka_unit_test(regress_margin_safety), cmocka_unit_test(regress_margin_dup_disc_order),
-        cmocka_unit_test(regress_margin_capacity_disc_order),
+        cmocka_unit_test(regress_margin_capacity_disc_order), cmocka_unit_test(regress_huge_disc_arc),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);

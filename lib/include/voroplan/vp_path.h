@@ -60,7 +60,7 @@ typedef struct {
     vp_vec2_t pt;
     vp_real g;        /* exact length from the start (arcs included) */
     vp_real cf;       /* f of its next candidate, VP_REAL_INF when none is left */
-    vp_real dep;      /* angle on the parent's disc where the path leaves it (when dep_o != 0) */
+    vp_real dep;      /* sweep of the arc along the parent's disc before the segment (when dep_o != 0) */
     vp_real lim[2];   /* how far the free arc reaches from pt, clockwise [0] / counter-clockwise [1] */
     uint32_t cid;     /* id of the next candidate */
     uint32_t ksrc, kdst; /* the key: where the last segment comes from and goes to */
@@ -80,7 +80,9 @@ typedef struct {
     vp_path_away_fn away;                  /* margin rule, NULL: the disc is its own shape */
     vp_path_seg_fn seg_ok;
     const void *mctx;
-    vp_idx_t blk_first[VP_PATH_MAX_DISCS]; /* first blocked interval of a disc, VP_NONE: not computed */
+    /* unused since the arc limits are computed per node (arc_limits in vp_path.c); they go with the RAM
+     * formula of vp_config.h (VP_MAX_PATH_BLOCKS) */
+    vp_idx_t blk_first[VP_PATH_MAX_DISCS];
     vp_idx_t blk_n[VP_PATH_MAX_DISCS];
     vp_real blk_phi[VP_MAX_PATH_BLOCKS], blk_beta[VP_MAX_PATH_BLOCKS]; /* centre angle, half width */
     vp_pnode_t node[VP_MAX_PATH_NODES];
