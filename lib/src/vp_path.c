@@ -99,8 +99,6 @@ typedef struct {
 } vp_cand_t;
 
 static vp_real dist(vp_vec2_t a, vp_vec2_t b);
-static vp_real wrap2pi(vp_real a);
-static vp_real acos_c(vp_real c);
 static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec2_t q, int o);
 static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta, vp_vec2_t *tb);
 static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may);
@@ -133,36 +131,6 @@ static vp_real dist(vp_vec2_t a, vp_vec2_t b)
     return VP_SQRT(dx * dx + dy * dy);
 }
 
-/* a reduced to [0, 2 pi) */
-static vp_real wrap2pi(vp_real a)
-{
-    if (a < VP_REAL(0.0)) {
-        a += VP_TWO_PI;
-        if (a < VP_REAL(0.0)) {
-            a = VP_REAL(0.0);
-        }
-    }
-    if (a >= VP_TWO_PI) {
-        a -= VP_TWO_PI;
-        if (a >= VP_TWO_PI || a < VP_REAL(0.0)) {
-            a = VP_REAL(0.0);
-        }
-    }
-    return a;
-}
-
-/* acos of c clamped to [-1, 1] */
-static vp_real acos_c(vp_real c)
-{
-    if (c >= VP_REAL(1.0)) {
-        return VP_REAL(0.0);
-    }
-    if (c <= -VP_REAL(1.0)) {
-        return VP_PI;
-    }
-    return VP_ATAN2(VP_SQRT(VP_REAL(1.0) - c * c), c);
-}
-
 /* The sweep (radians, [0, 2 pi)) of the arc of disc i from its point p to its point q in sense o, from
  * the chord q - p against the radius p - c (atan2 of their cross and of the dot of p - c with q - c), not
  * from two absolute angles: on a disc far larger than its angles' resolution (kilometres in float) two
@@ -172,7 +140,7 @@ static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec
 {
     const vp_circle_t *ci = &ws->disc[i];
     vp_real vx = p.x - ci->c.x, vy = p.y - ci->c.y, dx = q.x - p.x, dy = q.y - p.y;
-    vp_real s = (vp_real)o * VP_ATAN2(vx * dy - vy * dx, vx * vx + vy * vy + vx * dx + vy * dy);
+    vp_real s = (vp_real)o * VP_ATAN2(vx * dy - vy * dx, vx * (vx + dx) + vy * (vy + dy));
     if (s < VP_REAL(0.0)) {
         s = -s * ci->r <= ws->tol ? VP_REAL(0.0) : s + VP_TWO_PI;
     }
@@ -295,7 +263,7 @@ static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i)
 
 /* How far (radians) the free arc of disc i reaches from its point p clockwise (lim[0]) and counter-
  * clockwise (lim[1]): up to the first part of the circle that lies in another disc or outside the
- * rectangle (touching counts); 0 when p is in such a part. Each part is found from p: the angle to
+ * rectangle (touching counts), plus the angle tolerance arc_tol (all when p is in such a part). Each part is found from p: the angle to
  * the other disc's centre from the cross and dot of p - c with that centre - p, its half width from
  * that centre's distance to the circle through p, (d^2 - |p - c|^2) / (d + |p - c|): no absolute angles
  * and no difference of squared radii, which on a disc of kilometres (float) are millimetres off, as far
@@ -307,45 +275,46 @@ static void arc_limits(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_real 
     uint32_t j;
     lim[0] = VP_TWO_PI;
     lim[1] = VP_TWO_PI;
-    for (j = 0; j < (uint32_t)ws->n_disc + 4u; ++j) {
-        vp_real psi, beta, sc;
+    for (j = 0; j < (uint32_t)ws->n_disc + 4u && lv > VP_REAL(0.0); ++j) {
+        vp_real psi, h, beta, sc;
         int s;
+        /* h = sin^2(beta / 2) of the blocked part's half width beta, psi the angle to its centre */
         if (j < ws->n_disc) {
             const vp_circle_t cj = ws->disc[j];
-            vp_real wx = cj.c.x - p.x, wy = cj.c.y - p.y, vw = VP_REAL(2.0) * (vx * wx + vy * wy) + wx * wx + wy * wy;
-            vp_real d = VP_SQRT(l2 + vw), e = vw / (d + lv), h;
+            vp_real wx = cj.c.x - p.x, wy = cj.c.y - p.y, vw = vx * wx + vy * wy;
+            vp_real e2 = VP_REAL(2.0) * vw + wx * wx + wy * wy, d = VP_SQRT(l2 + e2), e = e2 / (d + lv);
             if (j == i || e >= cj.r + ws->tol || e <= ws->tol - cj.r) {
                 continue; /* apart, or inside disc i (its interior meets no point of i's circle) */
             }
-            psi = VP_ATAN2(vx * wy - vy * wx, l2 + VP_REAL(0.5) * (vw - wx * wx - wy * wy));
+            psi = VP_ATAN2(vx * wy - vy * wx, l2 + vw);
             /* 1 - cos(beta) = (rj^2 - e^2) / (2 lv d); all of i's circle in j: beta = pi */
             h = e + VP_REAL(2.0) * lv <= cj.r ? VP_REAL(1.0) : (cj.r - e) * (cj.r + e) / (VP_REAL(4.0) * lv * d);
-            h = h < VP_REAL(1.0) ? VP_SQRT(h) : VP_REAL(1.0);
-            beta = VP_REAL(2.0) * VP_ATAN2(h, VP_SQRT(VP_REAL(1.0) - h * h));
         } else {
-            /* left, right, bottom, top: the part beyond the wall, centred at its outward normal n; the
-             * centre is D from the wall: p's distance inside it plus v . n */
-            uint32_t w = j - ws->n_disc;
-            vp_real nx = w == 0u ? -VP_REAL(1.0) : (w == 1u ? VP_REAL(1.0) : VP_REAL(0.0));
-            vp_real ny = w == 2u ? -VP_REAL(1.0) : (w == 3u ? VP_REAL(1.0) : VP_REAL(0.0));
-            vp_real in = w == 0u ? p.x - ws->lo.x : (w == 1u ? ws->hi.x - p.x : (w == 2u ? p.y - ws->lo.y : ws->hi.y - p.y));
-            vp_real dd = in + vx * nx + vy * ny;
-            if (!(dd < lv + ws->tol) || !(lv > VP_REAL(0.0))) {
+            /* left, right, bottom, top (axis w >> 1, the high side when w & 1): the part beyond the wall,
+             * centred at its outward normal n; the centre is dd from the wall (p's distance inside it plus
+             * v . n), cos(beta) = dd / lv */
+            uint32_t w = j - ws->n_disc, ax = w >> 1u;
+            vp_real sg = (w & 1u) ? VP_REAL(1.0) : -VP_REAL(1.0), vn = sg * (ax ? vy : vx);
+            vp_real dd = sg * ((w & 1u) ? (ax ? ws->hi.y - p.y : ws->hi.x - p.x) : (ax ? ws->lo.y - p.y : ws->lo.x - p.x));
+            dd += vn;
+            if (!(dd < lv + ws->tol)) {
                 continue;
             }
-            psi = VP_ATAN2(vx * ny - vy * nx, vx * nx + vy * ny);
-            beta = acos_c(dd / lv);
+            psi = VP_ATAN2(ax ? sg * vx : -sg * vy, vn);
+            h = (lv - dd) / (VP_REAL(2.0) * lv);
         }
-        sc = wrap2pi(psi);
+        h = h >= VP_REAL(1.0) ? VP_REAL(1.0) : (h > VP_REAL(0.0) ? VP_SQRT(h) : VP_REAL(0.0));
+        beta = VP_REAL(2.0) * VP_ATAN2(h, VP_SQRT(VP_REAL(1.0) - h * h));
+        sc = psi < VP_REAL(0.0) ? psi + VP_TWO_PI : psi;
         if (beta >= VP_PI - at || sc < beta - at || sc > VP_TWO_PI - beta + at) {
-            lim[0] = VP_REAL(0.0); /* p itself is in the blocked part */
-            lim[1] = VP_REAL(0.0);
+            lim[0] = at; /* p itself is in the blocked part */
+            lim[1] = at;
             return;
         }
         for (s = 0; s < 2; ++s) {
-            vp_real l = (s ? sc : VP_TWO_PI - sc) - beta;
+            vp_real l = (s ? sc : VP_TWO_PI - sc) - beta + at;
             if (l < lim[s]) {
-                lim[s] = l < VP_REAL(0.0) ? VP_REAL(0.0) : l;
+                lim[s] = l;
             }
         }
     }
@@ -552,7 +521,7 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
         /* the arc along the node's disc from its point to c->from */
         const vp_circle_t *ci = &ws->disc[nd->disc];
         vp_real sw = arc_sweep(ws, nd->disc, nd->pt, c->from, o);
-        if (sw > nd->lim[o > 0 ? 1 : 0] + arc_tol(ws, nd->disc)) {
+        if (sw > nd->lim[o > 0 ? 1 : 0]) {
             return false;
         }
         c->dep = sw;
@@ -877,42 +846,43 @@ static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p0, vp_re
     }
     u[0] /= l0;
     u[1] /= l0;
-    /* the largest step t: r / cos(t / 2) = r + max_dev, i.e. 2 sin^2(t / 4) = max_dev / (r + max_dev) */
-    h = VP_SQRT(max_dev / (VP_REAL(2.0) * (r + max_dev)));
-    h = VP_REAL(4.0) * VP_ATAN2(h, VP_SQRT(VP_REAL(1.0) - h * h));
+    /* the largest step t: r / cos(t / 2) = r + max_dev, i.e. 2 sin^2(t / 4) = max_dev / (r + max_dev);
+     * 4 sin(t / 4) is less than t: a step a little shorter */
+    h = VP_REAL(4.0) * VP_SQRT(max_dev / (VP_REAL(2.0) * (r + max_dev)));
     k = h > VP_REAL(0.0) && sweep / h < (vp_real)VP_PATH_ARC_STEPS ? (uint32_t)(sweep / h) + 1u : VP_PATH_ARC_STEPS;
     for (ref = 0; ref <= VP_PATH_REFINE; ++ref) {
+        /* emitted while checked; taken back when a step cuts a neighbour or leaves the rectangle (the last
+         * try, at the most steps, is kept whatever it cuts, as before) */
         vp_vec2_t prev = p0;
+        vp_idx_t n0 = *n;
+        vp_real len0 = *len;
         bool ok = true;
         th = sweep / (vp_real)k;
         h = VP_SIN(VP_REAL(0.25) * th);
-        /* rr - l0 = (r - l0) + r (1 / cos(th / 2) - 1) + tol, the middle term without cancellation */
-        off = (r - l0) + VP_REAL(2.0) * r * h * h / VP_COS(VP_REAL(0.5) * th) + ws->tol;
+        /* rr - l0 = (r - l0) + r (1 / cos(th / 2) - 1) + tol, the middle term without cancellation:
+         * 2 r h^2 / (1 - 2 h^2), h = sin(th / 4) */
+        h = VP_REAL(2.0) * h * h;
+        off = (r - l0) + r * h / (VP_REAL(1.0) - h) + ws->tol;
         rr = l0 + off;
-        for (m = 0; m <= k && ok; ++m) {
+        for (m = 0; m <= k && err == VP_OK; ++m) {
             vp_vec2_t v = m < k ? arc_vertex(p0, u, o, off, rr, ((vp_real)m + VP_REAL(0.5)) * th) : q;
             vp_idx_t j;
-            if (!in_box(ws, v)) {
-                ok = false;
-            }
+            ok = ok && in_box(ws, v);
             for (j = 0; j < ws->n_disc && ok; ++j) {
                 const vp_circle_t *cj = &ws->disc[j];
-                if (j == i || VP_FABS(cj->c.x - ci.c.x) > cj->r + rr || VP_FABS(cj->c.y - ci.c.y) > cj->r + rr) {
-                    continue;
-                }
-                if (!disc_rule(*cj, prev, v, ws->tol, false, false)) {
-                    ok = false;
+                if (j != i && VP_FABS(cj->c.x - ci.c.x) <= cj->r + rr && VP_FABS(cj->c.y - ci.c.y) <= cj->r + rr) {
+                    ok = disc_rule(*cj, prev, v, ws->tol, false, false);
                 }
             }
             prev = v;
+            err = emit(pts, cap, n, v, len);
         }
-        if (ok || 2u * k > VP_PATH_ARC_STEPS) {
+        if (ok || err != VP_OK || 2u * k > VP_PATH_ARC_STEPS) {
             break;
         }
+        *n = n0;
+        *len = len0;
         k *= 2u;
-    }
-    for (m = 0; m <= k && err == VP_OK; ++m) {
-        err = emit(pts, cap, n, m < k ? arc_vertex(p0, u, o, off, rr, ((vp_real)m + VP_REAL(0.5)) * th) : q, len);
     }
     return err;
 }
@@ -1092,8 +1062,11 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
                 const vp_circle_t *cf = &ws->disc[from->disc];
                 vp_circle_t t;
                 vp_vec2_t q = to->pt, dummy;
-                t.c = to->kind == PN_ARC ? ws->disc[to->disc].c : to->pt;
-                t.r = to->kind == PN_ARC ? ws->disc[to->disc].r : VP_REAL(0.0);
+                t.c = to->pt;
+                t.r = VP_REAL(0.0);
+                if (to->kind == PN_ARC) {
+                    t = ws->disc[to->disc];
+                }
                 if (to->kind == PN_ARC || to->kdst < 2u * (uint32_t)ws->n_disc + VP_PATH_TARGETS) {
                     (void)tangent(*cf, to->dep_o, t, to->orient, &q, &dummy);
                 }

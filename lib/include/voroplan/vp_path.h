@@ -61,7 +61,8 @@ typedef struct {
     vp_real g;        /* exact length from the start (arcs included) */
     vp_real cf;       /* f of its next candidate, VP_REAL_INF when none is left */
     vp_real dep;      /* sweep of the arc along the parent's disc before the segment (when dep_o != 0) */
-    vp_real lim[2];   /* how far the free arc reaches from pt, clockwise [0] / counter-clockwise [1] */
+    vp_real lim[2];   /* how far the free arc reaches from pt, clockwise [0] / counter-clockwise [1], plus
+                         the angle tolerance */
     uint32_t cid;     /* id of the next candidate */
     uint32_t ksrc, kdst; /* the key: where the last segment comes from and goes to */
     vp_idx_t disc;    /* disc the node lies on, VP_NONE for start and goal */
