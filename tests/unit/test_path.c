@@ -1059,7 +1059,8 @@ static double seg_poly_dist(double ax, double ay, double bx, double by, const do
  * m^2), and had 2e-5 rad of tolerance. The path went straight through the small circle (0.02 m deep),
  * length_exact 0.055 m for a start-goal distance of 0.196 m. Now sweeps and blocked parts are taken
  * from the points (cross and dot of the radius with the chord), tolerances are lengths on the circle
- * (arc_tol), and the polyline's vertices are offsets from the arc's first point. */
+ * (arc_tol), and the polyline's vertices are offsets from the arc's first point (they were the centre
+ * plus a radius vector, 4e-6 relative outside: 0.34 m on that circle). */
 static void regress_huge_disc_arc(void **state)
 {
     static const double tri[6] = {-29989.412109375, -29999.89453125, 0.1250019073486328, 0.0,
@@ -1090,6 +1091,9 @@ static void regress_huge_disc_arc(void **state)
     opts.path = VP_PATH_SHORTEST;
     opts.max_dev = (vp_real)1e-4;
     assert_int_equal(vp_planner_plan(&g_planner, s, g, &opts, &g_path), VP_OK);
+    /* the search's own path, not the roadmap's (with the sweeps fixed alone the arc past the small circle
+     * was still taken as free, and its polyline ran out of points: a fallback) */
+    assert_int_equal(g_path.kind, VP_PATH_SHORTEST);
     assert_true(g_path.n >= 2u);
     for (i = 0; i + 1u < g_path.n; ++i) {
         double ax = (double)g_path.pts[i].x, ay = (double)g_path.pts[i].y;
@@ -1106,6 +1110,9 @@ static void regress_huge_disc_arc(void **state)
     /* the exact length: at least the straight distance, at most the polyline's */
     assert_true((double)g_path.length_exact >= hypot((double)(g.x - s.x), (double)(g.y - s.y)) - 1e-6);
     assert_true((double)g_path.length_exact <= poly + 1e-6);
+    /* the polyline within max_dev of the arcs: its length a little above the exact one (vertices placed
+     * from the centre of the 21 km circle stood 0.34 m off it: 0.90 m for 0.22 m) */
+    assert_true(poly <= (double)g_path.length_exact * (1.0 + 2e-3) + 1e-6);
 }
 
 int main(void)
