@@ -111,6 +111,7 @@ static void hash_resize(vp_path_ws_t *ws, uint32_t n);
 static vp_idx_t lookup(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst);
 static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, vp_real g, vp_idx_t *out);
 static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c);
+static bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec2_t pb, uint32_t ib);
 static bool next_cand(vp_path_ws_t *ws, vp_idx_t x);
 static bool heap_less(const vp_path_ws_t *ws, vp_idx_t a, vp_idx_t b);
 static void heap_up(vp_path_ws_t *ws, vp_idx_t k);
@@ -531,7 +532,22 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
     return true;
 }
 
-/* Scan node x's candidates for the least (f, id) after its cursor whose key is not taken yet; the
+/* The order of candidate edges: by f, equal f by where the edge ends (x, then y), then by candidate id
+ * (which orders by disc index: so only for edges that end at one point). Breaking ties of f by id alone
+ * made the path depend on the discs' order, which a local update of the planner changes (fuzz G21, G22:
+ * near-coincident circles, a bend 1e-6 m or 3e-5 m apart). */
+static bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec2_t pb, uint32_t ib)
+{
+    if (fa != fb) {
+        return fa < fb;
+    }
+    if (pa.x != pb.x) {
+        return pa.x < pb.x;
+    }
+    return pa.y != pb.y ? pa.y < pb.y : ia < ib;
+}
+
+/* Scan node x's candidates for the least (f, end, id) (key_before) after its cursor whose key is not taken yet; the
  * cursor moves there (VP_REAL_INF: none left). O(discs). */
 static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
 {
@@ -539,7 +555,11 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
     const uint32_t total = 8u * (uint32_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN;
     uint32_t id, best_id = UINT32_MAX;
     vp_real best_f = VP_REAL_INF;
+    vp_vec2_t cur = nd->pt, best = nd->pt;
     vp_cand_t c;
+    if (nd->cf > -VP_REAL_INF && cand(ws, x, nd->cid, &c)) {
+        cur = c.arr; /* the cursor's end, its tie key */
+    }
     for (id = 0; id < total; ++id) {
         vp_real f;
         if ((id & 7u) == 0u && id < 8u * (uint32_t)ws->n_disc && best_id != UINT32_MAX) {
@@ -557,10 +577,10 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
             continue;
         }
         f = nd->g + c.cost + dist(c.arr, ws->goal);
-        if (f < nd->cf || (f == nd->cf && id <= nd->cid)) {
+        if (!key_before(nd->cf, cur, nd->cid, f, c.arr, id)) {
             continue; /* at or before the cursor: already taken */
         }
-        if (f > best_f || (f == best_f && id > best_id)) {
+        if (!key_before(f, c.arr, id, best_f, best, best_id)) {
             continue;
         }
         if (lookup(ws, c.ksrc, c.kdst) != VP_NONE) {
@@ -568,6 +588,7 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
         }
         best_f = f;
         best_id = id;
+        best = c.arr;
     }
     nd->cf = best_f;
     nd->cid = best_id;
@@ -579,11 +600,13 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
 static bool heap_less(const vp_path_ws_t *ws, vp_idx_t a, vp_idx_t b)
 {
     const vp_pnode_t *x = &ws->node[a], *y = &ws->node[b];
-    if (x->cf != y->cf) {
+    vp_cand_t ca, cb;
+    if (x->cf != y->cf || !cand(ws, a, x->cid, &ca) || !cand(ws, b, y->cid, &cb)) {
         return x->cf < y->cf;
     }
-    if (x->cid != y->cid) {
-        return x->cid < y->cid;
+    /* equal f: by where the edges end, then by candidate id and node (the same point) */
+    if (ca.arr.x != cb.arr.x || ca.arr.y != cb.arr.y || x->cid != y->cid) {
+        return key_before(x->cf, ca.arr, x->cid, y->cf, cb.arr, y->cid);
     }
     return a < b;
 }

@@ -1115,6 +1115,82 @@ static void regress_huge_disc_arc(void **state)
     assert_true(poly <= (double)g_path.length_exact * (1.0 + 2e-3) + 1e-6);
 }
 
+/* regress_tie_by_disc_index (fuzz G22, G21): power mode, float, +-30 km, four circles of 0.5 m at
+ * x = 16,640 whose centres are 1.5e-5 m apart (below the float resolution there, 2e-3 m) and a hexagon
+ * around them; the start in their margin. Edges of equal f went by candidate id, i.e. disc index: the
+ * path took one circle or another after the order the obstacles came in (a local update reuses
+ * generator slots): 6 different polylines over the 120 orders, a bend 3e-5 m apart. Equal f now goes by
+ * where the edge ends (key_before): one polyline for every order. */
+static void regress_tie_by_disc_index(void **state)
+{
+    static const double circ[4][3] = {{16640, 7.62939453125e-05, 0.5}, {16640, 1.52587890625e-05, 0.5},
+                                      {16640, 4.57763671875e-05, 0.5}, {16640, 6.103515625e-05, 0.5}};
+    static const double hex[12] = {16639.5, -0.0069505725987255573, 16639.755859375, -0.43643051385879517,
+                                   16640.255859375, -0.42944943904876709, 16640.5, 0.0070116077549755573,
+                                   16640.244140625, 0.43649154901504517, 16639.744140625, 0.42951047420501709};
+    static vp_vec2_t first[VP_MAX_PATH];
+    vp_idx_t n_first = 0;
+    vp_planner_cfg_t cfg;
+    vp_plan_opts_t opts;
+    vp_vec2_t s = v2(16640.791015625, 0.1371198445558548), g = v2(-28123.140625, 29999.69921875);
+    int perm[5] = {0, 1, 2, 3, 4}, orders = 0, differ = 0;
+    (void)state;
+    vp_test_cfg(&cfg, -30000, -30000, 30000, 30000, 0.30000001192092896, 0.15000000596046448, VP_DIAGRAM_POWER);
+    vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTEST;
+    opts.max_dev = (vp_real)60;
+    for (;;) {
+        int k, j;
+        assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+        for (k = 0; k < 5; ++k) {
+            vp_obstacle_t ob;
+            if (perm[k] < 4) {
+                ob = circle_ob(perm[k] + 1, circ[perm[k]][0], circ[perm[k]][1], circ[perm[k]][2]);
+            } else {
+                memset(&ob, 0, sizeof ob);
+                ob.id = 9;
+                ob.shape = VP_SHAPE_POLYGON;
+                ob.n_verts = 6;
+                for (j = 0; j < 6; ++j) {
+                    ob.verts[j] = v2(hex[2 * j], hex[2 * j + 1]);
+                }
+            }
+            assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+        }
+        assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+        assert_int_equal(vp_planner_plan(&g_planner, s, g, &opts, &g_path), VP_OK);
+        if (orders++ == 0) {
+            n_first = g_path.n;
+            memcpy(first, g_path.pts, g_path.n * sizeof first[0]);
+        } else if (g_path.n != n_first || memcmp(first, g_path.pts, g_path.n * sizeof first[0]) != 0) {
+            differ++;
+        }
+        /* the next permutation in lexicographic order */
+        for (k = 3; k >= 0 && perm[k] > perm[k + 1]; --k) {
+        }
+        if (k < 0) {
+            break;
+        }
+        for (j = 4; perm[j] < perm[k]; --j) {
+        }
+        {
+            int t = perm[k];
+            perm[k] = perm[j];
+            perm[j] = t;
+        }
+        for (j = k + 1, k = 4; j < k; ++j, --k) {
+            int t = perm[j];
+            perm[j] = perm[k];
+            perm[k] = t;
+        }
+    }
+    assert_int_equal(orders, 120);
+    if (differ != 0) {
+        printf("%d of %d obstacle orders give another polyline\n", differ, orders);
+    }
+    assert_int_equal(differ, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1124,6 +1200,7 @@ int main(void)
         cmocka_unit_test(regress_float_pinch), cmocka_unit_test(regress_fallback_rule),
         cmocka_unit_test(regress_margin_safety), cmocka_unit_test(regress_margin_dup_disc_order),
         cmocka_unit_test(regress_margin_capacity_disc_order), cmocka_unit_test(regress_huge_disc_arc),
+        cmocka_unit_test(regress_tie_by_disc_index),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
