@@ -67,12 +67,6 @@
  */
 #include "voroplan/vp_path.h"
 
-#if defined(__GNUC__) || defined(__clang__)
-#define VP_NOINLINE __attribute__((noinline))
-#else
-#define VP_NOINLINE
-#endif
-
 /* ---- declarations ------------------------------------------------------------------------------ */
 
 #define VP_PI VP_REAL(3.14159265358979323846)
@@ -542,7 +536,7 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
  * (which orders by disc index: so only for edges that end at one point). Breaking ties of f by id alone
  * made the path depend on the discs' order, which a local update of the planner changes (fuzz G21, G22:
  * near-coincident circles, a bend 1e-6 m or 3e-5 m apart). */
-static VP_NOINLINE bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec2_t pb, uint32_t ib)
+static bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec2_t pb, uint32_t ib)
 {
     if (fa != fb) {
         return fa < fb;
