@@ -46,9 +46,9 @@
  * edges in increasing order of f = g + cost + h(end) (recomputed by a scan of its O(discs) candidates
  * whenever the cursor moves), and the heap holds each node's next candidate. So the heap top is always
  * the open edge of least f — exactly the edge order of A* run on the whole graph. The arc part of an edge
- * is checked when the candidate is scanned (against the disc's blocked angular intervals: O(1) per
- * candidate after an O(discs) set-up per disc); the segment part, which costs O(discs), only when the
- * edge is popped. A popped edge whose segment is not free refutes its key for good (the segment is the
+ * is checked when the candidate is scanned (against how far the free arc reaches from the node's point
+ * in either sense: O(1) per candidate after an O(discs) set-up per node); the segment part, which costs
+ * O(discs), only when the edge is popped. A popped edge whose segment is not free refutes its key for good (the segment is the
  * same for every edge with that key, so none of them is valid), otherwise its end becomes a node with g = the popped f - h: with a
  * consistent h the first edge popped into a state carries that state's least g, so it is never reopened.
  * (Refuted keys are not stored: the same segment may be checked again from another node on its disc.)
@@ -99,19 +99,19 @@ typedef struct {
 } vp_cand_t;
 
 static vp_real dist(vp_vec2_t a, vp_vec2_t b);
-static vp_real wrap2pi(vp_real a);
-static vp_real acos_c(vp_real c);
+static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec2_t q, int o);
 static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta, vp_vec2_t *tb);
 static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may);
 static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b);
 static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p);
-static vp_err_t blocks(vp_path_ws_t *ws, vp_idx_t i);
-static vp_real arc_limit(const vp_path_ws_t *ws, vp_idx_t i, vp_real a, int o);
+static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i);
+static void arc_limits(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_real *lim);
 static uint32_t hash_of(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst);
 static void hash_resize(vp_path_ws_t *ws, uint32_t n);
 static vp_idx_t lookup(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst);
 static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, vp_real g, vp_idx_t *out);
 static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c);
+static bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec2_t pb, uint32_t ib);
 static bool next_cand(vp_path_ws_t *ws, vp_idx_t x);
 static bool heap_less(const vp_path_ws_t *ws, vp_idx_t a, vp_idx_t b);
 static void heap_up(vp_path_ws_t *ws, vp_idx_t k);
@@ -121,8 +121,8 @@ static void heap_remove_top(vp_path_ws_t *ws);
 static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t *u);
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
 static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len);
-static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_real a0, vp_real sweep, int o, vp_real max_dev,
-                         vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len);
+static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p0, vp_real sweep, vp_vec2_t q, int o,
+                         vp_real max_dev, vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len);
 
 /* ---- geometry ---------------------------------------------------------------------------------- */
 
@@ -132,34 +132,20 @@ static vp_real dist(vp_vec2_t a, vp_vec2_t b)
     return VP_SQRT(dx * dx + dy * dy);
 }
 
-/* a reduced to [0, 2 pi) */
-static vp_real wrap2pi(vp_real a)
+/* The sweep (radians, [0, 2 pi)) of the arc of disc i from its point p to its point q in sense o, from
+ * the chord q - p against the radius p - c (atan2 of their cross and of the dot of p - c with q - c), not
+ * from two absolute angles: on a disc far larger than its angles' resolution (kilometres in float) two
+ * atan2 values are as far off as the arc is long. An arc that goes back by at most tol along the circle
+ * is none (rounding), not all but that of the circle. */
+static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec2_t q, int o)
 {
-    if (a < VP_REAL(0.0)) {
-        a += VP_TWO_PI;
-        if (a < VP_REAL(0.0)) {
-            a = VP_REAL(0.0);
-        }
+    const vp_circle_t *ci = &ws->disc[i];
+    vp_real vx = p.x - ci->c.x, vy = p.y - ci->c.y, dx = q.x - p.x, dy = q.y - p.y;
+    vp_real s = (vp_real)o * VP_ATAN2(vx * dy - vy * dx, vx * (vx + dx) + vy * (vy + dy));
+    if (s < VP_REAL(0.0)) {
+        s = -s * ci->r <= ws->tol ? VP_REAL(0.0) : s + VP_TWO_PI;
     }
-    if (a >= VP_TWO_PI) {
-        a -= VP_TWO_PI;
-        if (a >= VP_TWO_PI || a < VP_REAL(0.0)) {
-            a = VP_REAL(0.0);
-        }
-    }
-    return a;
-}
-
-/* acos of c clamped to [-1, 1] */
-static vp_real acos_c(vp_real c)
-{
-    if (c >= VP_REAL(1.0)) {
-        return VP_REAL(0.0);
-    }
-    if (c <= -VP_REAL(1.0)) {
-        return VP_PI;
-    }
-    return VP_ATAN2(VP_SQRT(VP_REAL(1.0) - c * c), c);
+    return s;
 }
 
 /* The segment that leaves circle a with turning sense oa (+1: a on its left) and arrives at circle b
@@ -269,86 +255,70 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
 
 /* ---- blocked arcs -------------------------------------------------------------------------------- */
 
-/* The angular intervals of disc i's circle that lie in another disc or outside the rectangle (touching
- * counts: a zero-width interval), computed once per search. O(discs). */
-static vp_err_t blocks(vp_path_ws_t *ws, vp_idx_t i)
+/* The angle tolerance on disc i: atol, or the angle of tol along its circle where that is less (a disc
+ * of kilometres: atol would be metres there). */
+static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i)
 {
-    const vp_circle_t ci = ws->disc[i];
-    vp_idx_t j;
-    int w;
-    if (ws->blk_first[i] != VP_NONE) {
-        return VP_OK;
-    }
-    ws->blk_first[i] = ws->n_blk;
-    ws->blk_n[i] = 0;
-    if (!(ci.r > VP_REAL(0.0))) {
-        return VP_OK;
-    }
-    for (j = 0; j < ws->n_disc; ++j) {
-        const vp_circle_t cj = ws->disc[j];
-        vp_real dx = cj.c.x - ci.c.x, dy = cj.c.y - ci.c.y, d = VP_SQRT(dx * dx + dy * dy), phi, beta;
-        if (j == i || d >= ci.r + cj.r + ws->tol || d + cj.r <= ci.r + ws->tol) {
-            continue; /* apart, or inside disc i (its interior meets no point of i's circle) */
-        }
-        if (d + ci.r <= cj.r) {
-            phi = VP_REAL(0.0);
-            beta = VP_PI; /* all of i's circle is inside j */
-        } else {
-            phi = VP_ATAN2(dy, dx);
-            beta = acos_c((ci.r * ci.r + d * d - cj.r * cj.r) / (VP_REAL(2.0) * ci.r * d));
-        }
-        if (ws->n_blk >= VP_MAX_PATH_BLOCKS) {
-            return VP_ERR_CAPACITY;
-        }
-        ws->blk_phi[ws->n_blk] = phi;
-        ws->blk_beta[ws->n_blk] = beta;
-        ws->n_blk++;
-        ws->blk_n[i]++;
-    }
-    for (w = 0; w < 4; ++w) {
-        /* left, right, bottom, top: the part beyond the wall is centred at phi, half width beta */
-        vp_real off, phi, beta;
-        bool hit;
-        switch (w) {
-        case 0: off = ws->lo.x - ci.c.x; phi = VP_PI; hit = off > -ci.r - ws->tol; beta = acos_c(-off / ci.r); break;
-        case 1: off = ws->hi.x - ci.c.x; phi = VP_REAL(0.0); hit = off < ci.r + ws->tol; beta = acos_c(off / ci.r); break;
-        case 2: off = ws->lo.y - ci.c.y; phi = -VP_REAL(0.5) * VP_PI; hit = off > -ci.r - ws->tol; beta = acos_c(-off / ci.r); break;
-        default: off = ws->hi.y - ci.c.y; phi = VP_REAL(0.5) * VP_PI; hit = off < ci.r + ws->tol; beta = acos_c(off / ci.r); break;
-        }
-        if (!hit) {
-            continue;
-        }
-        if (ws->n_blk >= VP_MAX_PATH_BLOCKS) {
-            return VP_ERR_CAPACITY;
-        }
-        ws->blk_phi[ws->n_blk] = phi;
-        ws->blk_beta[ws->n_blk] = beta;
-        ws->n_blk++;
-        ws->blk_n[i]++;
-    }
-    return VP_OK;
+    return ws->tol < ws->atol * ws->disc[i].r ? ws->tol / ws->disc[i].r : ws->atol;
 }
 
-/* How far (radians) the free arc reaches from angle a on disc i in sense o; 0 when a is blocked. The
- * blocks of i must be computed. */
-static vp_real arc_limit(const vp_path_ws_t *ws, vp_idx_t i, vp_real a, int o)
+/* How far (radians) the free arc of disc i reaches from its point p clockwise (lim[0]) and counter-
+ * clockwise (lim[1]): up to the first part of the circle that lies in another disc or outside the
+ * rectangle (touching counts), plus the angle tolerance arc_tol (all when p is in such a part). Each part is found from p: the angle to
+ * the other disc's centre from the cross and dot of p - c with that centre - p, its half width from
+ * that centre's distance to the circle through p, (d^2 - |p - c|^2) / (d + |p - c|): no absolute angles
+ * and no difference of squared radii, which on a disc of kilometres (float) are millimetres off, as far
+ * as a small disc beside the arc reaches into it. O(discs). */
+static void arc_limits(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_real *lim)
 {
-    vp_real lim = VP_TWO_PI;
-    vp_idx_t k, end = (vp_idx_t)(ws->blk_first[i] + ws->blk_n[i]);
-    for (k = ws->blk_first[i]; k < end; ++k) {
-        vp_real beta = ws->blk_beta[k];
-        vp_real sc = wrap2pi((vp_real)o * (ws->blk_phi[k] - a));
-        if (beta >= VP_PI - ws->atol) {
-            return VP_REAL(0.0);
+    const vp_circle_t ci = ws->disc[i];
+    vp_real vx = p.x - ci.c.x, vy = p.y - ci.c.y, l2 = vx * vx + vy * vy, lv = VP_SQRT(l2), at = arc_tol(ws, i);
+    uint32_t j;
+    lim[0] = VP_TWO_PI;
+    lim[1] = VP_TWO_PI;
+    for (j = 0; j < (uint32_t)ws->n_disc + 4u && lv > VP_REAL(0.0); ++j) {
+        vp_real psi, h, beta, sc;
+        int s;
+        /* h = sin^2(beta / 2) of the blocked part's half width beta, psi the angle to its centre */
+        if (j < ws->n_disc) {
+            const vp_circle_t cj = ws->disc[j];
+            vp_real wx = cj.c.x - p.x, wy = cj.c.y - p.y, vw = vx * wx + vy * wy;
+            vp_real e2 = VP_REAL(2.0) * vw + wx * wx + wy * wy, d = VP_SQRT(l2 + e2), e = e2 / (d + lv);
+            if (j == i || e >= cj.r + ws->tol || e <= ws->tol - cj.r) {
+                continue; /* apart, or inside disc i (its interior meets no point of i's circle) */
+            }
+            psi = VP_ATAN2(vx * wy - vy * wx, l2 + vw);
+            /* 1 - cos(beta) = (rj^2 - e^2) / (2 lv d); all of i's circle in j: beta = pi */
+            h = e + VP_REAL(2.0) * lv <= cj.r ? VP_REAL(1.0) : (cj.r - e) * (cj.r + e) / (VP_REAL(4.0) * lv * d);
+        } else {
+            /* left, right, bottom, top (axis w >> 1, the high side when w & 1): the part beyond the wall,
+             * centred at its outward normal n; the centre is dd from the wall (p's distance inside it plus
+             * v . n), cos(beta) = dd / lv */
+            uint32_t w = j - ws->n_disc, ax = w >> 1u;
+            vp_real sg = (w & 1u) ? VP_REAL(1.0) : -VP_REAL(1.0), vn = sg * (ax ? vy : vx);
+            vp_real dd = sg * ((w & 1u) ? (ax ? ws->hi.y - p.y : ws->hi.x - p.x) : (ax ? ws->lo.y - p.y : ws->lo.x - p.x));
+            dd += vn;
+            if (!(dd < lv + ws->tol)) {
+                continue;
+            }
+            psi = VP_ATAN2(ax ? sg * vx : -sg * vy, vn);
+            h = (lv - dd) / (VP_REAL(2.0) * lv);
         }
-        if (sc < beta - ws->atol || sc > VP_TWO_PI - beta + ws->atol) {
-            return VP_REAL(0.0); /* a itself is in the blocked part */
+        h = h >= VP_REAL(1.0) ? VP_REAL(1.0) : (h > VP_REAL(0.0) ? VP_SQRT(h) : VP_REAL(0.0));
+        beta = VP_REAL(2.0) * VP_ATAN2(h, VP_SQRT(VP_REAL(1.0) - h * h));
+        sc = psi < VP_REAL(0.0) ? psi + VP_TWO_PI : psi;
+        if (beta >= VP_PI - at || sc < beta - at || sc > VP_TWO_PI - beta + at) {
+            lim[0] = at; /* p itself is in the blocked part */
+            lim[1] = at;
+            return;
         }
-        if (sc - beta < lim) {
-            lim = sc - beta;
+        for (s = 0; s < 2; ++s) {
+            vp_real l = (s ? sc : VP_TWO_PI - sc) - beta + at;
+            if (l < lim[s]) {
+                lim[s] = l;
+            }
         }
     }
-    return lim < VP_REAL(0.0) ? VP_REAL(0.0) : lim;
 }
 
 /* ---- node table --------------------------------------------------------------------------------- */
@@ -393,7 +363,6 @@ static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, 
 {
     vp_pnode_t *nd;
     uint32_t h;
-    vp_err_t err;
     if (ws->n_node >= VP_MAX_PATH_NODES) {
         return VP_ERR_CAPACITY;
     }
@@ -419,13 +388,7 @@ static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, 
     nd->lim[0] = VP_REAL(0.0);
     nd->lim[1] = VP_REAL(0.0);
     if (c->disc != VP_NONE) {
-        vp_real a = VP_ATAN2(c->arr.y - ws->disc[c->disc].c.y, c->arr.x - ws->disc[c->disc].c.x);
-        err = blocks(ws, c->disc);
-        if (err != VP_OK) {
-            return err;
-        }
-        nd->lim[0] = arc_limit(ws, c->disc, a, -1);
-        nd->lim[1] = arc_limit(ws, c->disc, a, 1);
+        arc_limits(ws, c->disc, c->arr, nd->lim);
     }
     nd->hnext = ws->hash[h];
     ws->hash[h] = ws->n_node;
@@ -558,23 +521,33 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
     if (o != 0) {
         /* the arc along the node's disc from its point to c->from */
         const vp_circle_t *ci = &ws->disc[nd->disc];
-        vp_real a0 = VP_ATAN2(nd->pt.y - ci->c.y, nd->pt.x - ci->c.x);
-        vp_real a1 = VP_ATAN2(c->from.y - ci->c.y, c->from.x - ci->c.x);
-        vp_real sw = wrap2pi((vp_real)o * (a1 - a0));
-        if (sw > VP_TWO_PI - ws->atol) {
-            sw = VP_REAL(0.0);
-        }
-        if (sw > nd->lim[o > 0 ? 1 : 0] + ws->atol) {
+        vp_real sw = arc_sweep(ws, nd->disc, nd->pt, c->from, o);
+        if (sw > nd->lim[o > 0 ? 1 : 0]) {
             return false;
         }
-        c->dep = a1;
+        c->dep = sw;
         c->dep_o = (int8_t)o;
         c->cost = sw * ci->r + (c->seg ? dist(c->from, c->arr) : VP_REAL(0.0));
     }
     return true;
 }
 
-/* Scan node x's candidates for the least (f, id) after its cursor whose key is not taken yet; the
+/* The order of candidate edges: by f, equal f by where the edge ends (x, then y), then by candidate id
+ * (which orders by disc index: so only for edges that end at one point). Breaking ties of f by id alone
+ * made the path depend on the discs' order, which a local update of the planner changes (fuzz G21, G22:
+ * near-coincident circles, a bend 1e-6 m or 3e-5 m apart). */
+static bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec2_t pb, uint32_t ib)
+{
+    if (fa != fb) {
+        return fa < fb;
+    }
+    if (pa.x != pb.x) {
+        return pa.x < pb.x;
+    }
+    return pa.y != pb.y ? pa.y < pb.y : ia < ib;
+}
+
+/* Scan node x's candidates for the least (f, end, id) (key_before) after its cursor whose key is not taken yet; the
  * cursor moves there (VP_REAL_INF: none left). O(discs). */
 static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
 {
@@ -582,7 +555,11 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
     const uint32_t total = 8u * (uint32_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN;
     uint32_t id, best_id = UINT32_MAX;
     vp_real best_f = VP_REAL_INF;
+    vp_vec2_t cur = nd->pt, best = nd->pt;
     vp_cand_t c;
+    if (nd->cf > -VP_REAL_INF && cand(ws, x, nd->cid, &c)) {
+        cur = c.arr; /* the cursor's end, its tie key */
+    }
     for (id = 0; id < total; ++id) {
         vp_real f;
         if ((id & 7u) == 0u && id < 8u * (uint32_t)ws->n_disc && best_id != UINT32_MAX) {
@@ -600,10 +577,10 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
             continue;
         }
         f = nd->g + c.cost + dist(c.arr, ws->goal);
-        if (f < nd->cf || (f == nd->cf && id <= nd->cid)) {
+        if (!key_before(nd->cf, cur, nd->cid, f, c.arr, id)) {
             continue; /* at or before the cursor: already taken */
         }
-        if (f > best_f || (f == best_f && id > best_id)) {
+        if (!key_before(f, c.arr, id, best_f, best, best_id)) {
             continue;
         }
         if (lookup(ws, c.ksrc, c.kdst) != VP_NONE) {
@@ -611,6 +588,7 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
         }
         best_f = f;
         best_id = id;
+        best = c.arr;
     }
     nd->cf = best_f;
     nd->cid = best_id;
@@ -622,11 +600,13 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
 static bool heap_less(const vp_path_ws_t *ws, vp_idx_t a, vp_idx_t b)
 {
     const vp_pnode_t *x = &ws->node[a], *y = &ws->node[b];
-    if (x->cf != y->cf) {
+    vp_cand_t ca, cb;
+    if (x->cf != y->cf || !cand(ws, a, x->cid, &ca) || !cand(ws, b, y->cid, &cb)) {
         return x->cf < y->cf;
     }
-    if (x->cid != y->cid) {
-        return x->cid < y->cid;
+    /* equal f: by where the edges end, then by candidate id and node (the same point) */
+    if (ca.arr.x != cb.arr.x || ca.arr.y != cb.arr.y || x->cid != y->cid) {
+        return key_before(x->cf, ca.arr, x->cid, y->cf, cb.arr, y->cid);
     }
     return a < b;
 }
@@ -855,63 +835,77 @@ static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_
     return VP_OK;
 }
 
-/* The arc of disc i from angle a0 over sweep (sense o) as the vertices of its circumscribing polygon
- * (tangent lines at a0, a0 + theta, ..., a0 + sweep; vertices at radius r / cos(theta / 2), within
- * max_dev of the circle), then the arc's end point. The step is halved while the polygon would cut a
- * neighbouring disc or leave the rectangle. The arc's start point is the last point already emitted. */
-static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_real a0, vp_real sweep, int o, vp_real max_dev,
-                         vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len)
+/* The vertex at angle phi (sense o) from p0 and radius rr = |p0 - c| + off of the disc whose outward unit
+ * radius at p0 is u: p0 + (rr cos phi - |p0 - c|) u + rr sin phi (u turned by o). */
+static vp_vec2_t arc_vertex(vp_vec2_t p0, const vp_real *u, int o, vp_real off, vp_real rr, vp_real phi)
+{
+    vp_real s2 = VP_SIN(VP_REAL(0.5) * phi), a = off - VP_REAL(2.0) * rr * s2 * s2, b = (vp_real)o * rr * VP_SIN(phi);
+    vp_vec2_t v;
+    v.x = p0.x + a * u[0] - b * u[1];
+    v.y = p0.y + a * u[1] + b * u[0];
+    return v;
+}
+
+/* The arc of disc i from its point p0 over sweep (sense o) as the vertices of its circumscribing
+ * polygon (tangent lines at p0 and every theta after it; vertices at radius r / cos(theta / 2) + tol,
+ * within max_dev + tol of the circle), then the arc's end point q (the tangent point the next segment
+ * starts at, as the search checked it). The vertices are p0 moved along its radius and its tangent (a
+ * vertex at angle phi and radius rr: rr cos phi - |p0 - c| along the radius, rr sin phi along the
+ * tangent), not the centre plus a radius vector: on a disc of kilometres in float the latter is only
+ * good to millimetres, the former to the rounding of the offsets. The step is halved while the polygon
+ * would cut a neighbouring disc or leave the rectangle. */
+static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p0, vp_real sweep, vp_vec2_t q, int o,
+                         vp_real max_dev, vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len)
 {
     const vp_circle_t ci = ws->disc[i];
-    vp_real r = ci.r, tmax, th = VP_REAL(0.0), rr = r;
+    vp_real r = ci.r, h, th = VP_REAL(0.0), rr = r, off = VP_REAL(0.0), u[2], l0;
     uint32_t k, ref, m;
     vp_err_t err = VP_OK;
-    if (!(sweep > ws->atol) || !(r > VP_REAL(0.0)) || *n == 0u) {
-        return VP_OK;
+    u[0] = p0.x - ci.c.x;
+    u[1] = p0.y - ci.c.y;
+    l0 = VP_SQRT(u[0] * u[0] + u[1] * u[1]);
+    if (!(sweep * r > ws->tol) || !(l0 > VP_REAL(0.0))) {
+        return emit(pts, cap, n, q, len); /* a chord of at most tol along the circle: within tol^2 / (8 r) */
     }
-    tmax = VP_REAL(2.0) * acos_c(r / (r + max_dev));
-    k = tmax > VP_REAL(0.0) ? (uint32_t)(sweep / tmax) + 1u : VP_PATH_ARC_STEPS;
-    if (k > VP_PATH_ARC_STEPS) {
-        k = VP_PATH_ARC_STEPS;
-    }
+    u[0] /= l0;
+    u[1] /= l0;
+    /* the largest step t: r / cos(t / 2) = r + max_dev, i.e. 2 sin^2(t / 4) = max_dev / (r + max_dev);
+     * 4 sin(t / 4) is less than t: a step a little shorter */
+    h = VP_REAL(4.0) * VP_SQRT(max_dev / (VP_REAL(2.0) * (r + max_dev)));
+    k = h > VP_REAL(0.0) && sweep / h < (vp_real)VP_PATH_ARC_STEPS ? (uint32_t)(sweep / h) + 1u : VP_PATH_ARC_STEPS;
     for (ref = 0; ref <= VP_PATH_REFINE; ++ref) {
-        vp_vec2_t prev = pts[*n - 1u];
+        /* emitted while checked; taken back when a step cuts a neighbour or leaves the rectangle (the last
+         * try, at the most steps, is kept whatever it cuts, as before) */
+        vp_vec2_t prev = p0;
+        vp_idx_t n0 = *n;
+        vp_real len0 = *len;
         bool ok = true;
         th = sweep / (vp_real)k;
-        rr = r / VP_COS(VP_REAL(0.5) * th) * (VP_REAL(1.0) + VP_REAL(4.0) * VP_PATH_EPS) + ws->tol;
-        for (m = 0; m <= k && ok; ++m) {
-            vp_vec2_t v;
+        h = VP_SIN(VP_REAL(0.25) * th);
+        /* rr - l0 = (r - l0) + r (1 / cos(th / 2) - 1) + tol, the middle term without cancellation:
+         * 2 r h^2 / (1 - 2 h^2), h = sin(th / 4) */
+        h = VP_REAL(2.0) * h * h;
+        off = (r - l0) + r * h / (VP_REAL(1.0) - h) + ws->tol;
+        rr = l0 + off;
+        for (m = 0; m <= k && err == VP_OK; ++m) {
+            vp_vec2_t v = m < k ? arc_vertex(p0, u, o, off, rr, ((vp_real)m + VP_REAL(0.5)) * th) : q;
             vp_idx_t j;
-            vp_real a = m < k ? a0 + (vp_real)o * ((vp_real)m + VP_REAL(0.5)) * th : a0 + (vp_real)o * sweep;
-            vp_real rad = m < k ? rr : r;
-            v.x = ci.c.x + rad * VP_COS(a);
-            v.y = ci.c.y + rad * VP_SIN(a);
-            if (!in_box(ws, v)) {
-                ok = false;
-            }
+            ok = ok && in_box(ws, v);
             for (j = 0; j < ws->n_disc && ok; ++j) {
                 const vp_circle_t *cj = &ws->disc[j];
-                if (j == i || VP_FABS(cj->c.x - ci.c.x) > cj->r + rr || VP_FABS(cj->c.y - ci.c.y) > cj->r + rr) {
-                    continue;
-                }
-                if (!disc_rule(*cj, prev, v, ws->tol, false, false)) {
-                    ok = false;
+                if (j != i && VP_FABS(cj->c.x - ci.c.x) <= cj->r + rr && VP_FABS(cj->c.y - ci.c.y) <= cj->r + rr) {
+                    ok = disc_rule(*cj, prev, v, ws->tol, false, false);
                 }
             }
             prev = v;
+            err = emit(pts, cap, n, v, len);
         }
-        if (ok || 2u * k > VP_PATH_ARC_STEPS) {
+        if (ok || err != VP_OK || 2u * k > VP_PATH_ARC_STEPS) {
             break;
         }
+        *n = n0;
+        *len = len0;
         k *= 2u;
-    }
-    for (m = 0; m <= k && err == VP_OK; ++m) {
-        vp_vec2_t v;
-        vp_real a = m < k ? a0 + (vp_real)o * ((vp_real)m + VP_REAL(0.5)) * th : a0 + (vp_real)o * sweep;
-        vp_real rad = m < k ? rr : r;
-        v.x = ci.c.x + rad * VP_COS(a);
-        v.y = ci.c.y + rad * VP_SIN(a);
-        err = emit(pts, cap, n, v, len);
     }
     return err;
 }
@@ -927,7 +921,6 @@ void vp_path_init(vp_path_ws_t *ws)
     hash_resize(ws, i < (uint32_t)VP_PATH_HASH ? i : (uint32_t)VP_PATH_HASH);
     ws->n_disc = 0;
     ws->n_heap = 0;
-    ws->n_blk = 0;
     ws->expanded = 0;
     ws->away = NULL;
     ws->seg_ok = NULL;
@@ -1002,13 +995,8 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
     ws->goal = goal;
     ws->n_node = 0;
     ws->n_heap = 0;
-    ws->n_blk = 0;
     ws->expanded = 0;
     ws->refuted = 0;
-    for (i = 0; i < ws->n_disc; ++i) {
-        ws->blk_first[i] = VP_NONE;
-        ws->blk_n[i] = 0;
-    }
     if (start.x == goal.x && start.y == goal.y) {
         if (cap < 2u) {
             return VP_ERR_CAPACITY;
@@ -1093,12 +1081,19 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
             const vp_pnode_t *from = &ws->node[cur];
             const vp_pnode_t *to = &ws->node[from->parent];
             if (to->dep_o != 0 && from->disc != VP_NONE) {
-                vp_real a0 = VP_ATAN2(from->pt.y - ws->disc[from->disc].c.y, from->pt.x - ws->disc[from->disc].c.x);
-                vp_real sw = wrap2pi((vp_real)to->dep_o * (to->dep - a0));
-                if (sw > VP_TWO_PI - ws->atol) {
-                    sw = VP_REAL(0.0);
+                /* the arc ends where the segment to `to` starts: the same tangent as its candidate */
+                const vp_circle_t *cf = &ws->disc[from->disc];
+                vp_circle_t t;
+                vp_vec2_t q = to->pt, dummy;
+                t.c = to->pt;
+                t.r = VP_REAL(0.0);
+                if (to->kind == PN_ARC) {
+                    t = ws->disc[to->disc];
                 }
-                err = emit_arc(ws, from->disc, a0, sw, to->dep_o, max_dev, pts, cap, n, len_poly);
+                if (to->kind == PN_ARC || to->kdst < 2u * (uint32_t)ws->n_disc + VP_PATH_TARGETS) {
+                    (void)tangent(*cf, to->dep_o, t, to->orient, &q, &dummy);
+                }
+                err = emit_arc(ws, from->disc, from->pt, to->dep, q, to->dep_o, max_dev, pts, cap, n, len_poly);
             }
             if (err == VP_OK) {
                 err = emit(pts, cap, n, to->kind == PN_GOAL ? goal : to->pt, len_poly);

@@ -1026,6 +1026,171 @@ static void regress_margin_capacity_disc_order(void **state)
     assert_int_equal(pl.kind, VP_PATH_SHORTEST);
 }
 
+/* The distance from segment a-b to the convex polygon v[0..n) (0 when they cross), in double. */
+static double seg_poly_dist(double ax, double ay, double bx, double by, const double *v, int n)
+{
+    double m = INFINITY;
+    int k, inside = 1;
+    for (k = 0; k < n; ++k) {
+        double px = v[2 * k], py = v[2 * k + 1], qx = v[2 * ((k + 1) % n)], qy = v[2 * ((k + 1) % n) + 1];
+        double d1 = (qx - px) * (ay - py) - (qy - py) * (ax - px), d2 = (qx - px) * (by - py) - (qy - py) * (bx - px);
+        double d3 = (bx - ax) * (py - ay) - (by - ay) * (px - ax), d4 = (bx - ax) * (qy - ay) - (by - ay) * (qx - ax);
+        double t = sqrt(seg_dist2(ax, ay, bx, by, px, py));
+        m = t < m ? t : m;
+        t = sqrt(seg_dist2(px, py, qx, qy, ax, ay));
+        m = t < m ? t : m;
+        t = sqrt(seg_dist2(px, py, qx, qy, bx, by));
+        m = t < m ? t : m;
+        if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
+            m = 0.0;
+        }
+        inside = inside && d1 >= 0; /* counter-clockwise: a on the left of every edge */
+    }
+    return inside ? 0.0 : m;
+}
+
+/* regress_huge_disc_arc (fuzz G25 and its class, api_f): power mode, float, a 1 m workspace, a 1 mm
+ * robot, a circle of 0.126 m and a triangle whose circumscribed circle has a radius of 21.2 km (a
+ * vertex at 30 km); start and goal in that circle's margin. The shortest path left it at an exit point
+ * and came back at the entry point along the big circle, an arc the search took as none: its sweep came
+ * from two absolute angles (atan2, 6e-8 rad apart in float: 1.3 mm on that circle) and a sweep back by
+ * less than 2e-5 rad (0.42 m there) counted as zero; the arc's blocked parts too were absolute angles
+ * and a difference of squared radii (the small circle's 0.016 m^2 below the float resolution of 4.5e8
+ * m^2), and had 2e-5 rad of tolerance. The path went straight through the small circle (0.02 m deep),
+ * length_exact 0.055 m for a start-goal distance of 0.196 m. Now sweeps and blocked parts are taken
+ * from the points (cross and dot of the radius with the chord), tolerances are lengths on the circle
+ * (arc_tol), and the polyline's vertices are offsets from the arc's first point (they were the centre
+ * plus a radius vector, 4e-6 relative outside: 0.34 m on that circle). */
+static void regress_huge_disc_arc(void **state)
+{
+    static const double tri[6] = {-29989.412109375, -29999.89453125, 0.1250019073486328, 0.0,
+                                  -1792.0906982421875, -1736.5841064453125};
+    const double cx = 0.09145092219114304, cy = 0.1538650393486023, cr = 0.126053124666214, robot = 0.0010000000474974513;
+    vp_planner_cfg_t cfg;
+    vp_plan_opts_t opts;
+    vp_obstacle_t ob;
+    vp_vec2_t s = v2(0.21789312362670898, 0.16631869971752167), g = v2(0.06045331060886383, 0.28294190764427185);
+    double poly = 0.0, tol = 1e-4 * robot;
+    vp_idx_t i;
+    int k;
+    (void)state;
+    vp_test_cfg(&cfg, 0, 0, 1, 1, robot, 9.999999974752427e-07, VP_DIAGRAM_POWER);
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+    ob = circle_ob(3, cx, cy, cr);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    memset(&ob, 0, sizeof ob);
+    ob.id = 6;
+    ob.shape = VP_SHAPE_POLYGON;
+    ob.n_verts = 3;
+    for (k = 0; k < 3; ++k) {
+        ob.verts[k] = v2(tri[2 * k], tri[2 * k + 1]);
+    }
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+    vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTEST;
+    opts.max_dev = (vp_real)1e-4;
+    assert_int_equal(vp_planner_plan(&g_planner, s, g, &opts, &g_path), VP_OK);
+    /* the search's own path, not the roadmap's (with the sweeps fixed alone the arc past the small circle
+     * was still taken as free, and its polyline ran out of points: a fallback) */
+    assert_int_equal(g_path.kind, VP_PATH_SHORTEST);
+    assert_true(g_path.n >= 2u);
+    for (i = 0; i + 1u < g_path.n; ++i) {
+        double ax = (double)g_path.pts[i].x, ay = (double)g_path.pts[i].y;
+        double bx = (double)g_path.pts[i + 1u].x, by = (double)g_path.pts[i + 1u].y;
+        double dc = sqrt(seg_dist2(ax, ay, bx, by, cx, cy)) - cr, dp = seg_poly_dist(ax, ay, bx, by, tri, 3);
+        if (dc < robot - tol || dp < robot - tol) {
+            printf("segment %u (%.9g, %.9g)-(%.9g, %.9g): %.9g from the circle, %.9g from the triangle\n",
+                   (unsigned)i, ax, ay, bx, by, dc, dp);
+        }
+        assert_true(dc >= robot - tol);
+        assert_true(dp >= robot - tol);
+        poly += hypot(bx - ax, by - ay);
+    }
+    /* the exact length: at least the straight distance, at most the polyline's */
+    assert_true((double)g_path.length_exact >= hypot((double)(g.x - s.x), (double)(g.y - s.y)) - 1e-6);
+    assert_true((double)g_path.length_exact <= poly + 1e-6);
+    /* the polyline within max_dev of the arcs: its length a little above the exact one (vertices placed
+     * from the centre of the 21 km circle stood 0.34 m off it: 0.90 m for 0.22 m) */
+    assert_true(poly <= (double)g_path.length_exact * (1.0 + 2e-3) + 1e-6);
+}
+
+/* regress_tie_by_disc_index (fuzz G22, G21): power mode, float, +-30 km, four circles of 0.5 m at
+ * x = 16,640 whose centres are 1.5e-5 m apart (below the float resolution there, 2e-3 m) and a hexagon
+ * around them; the start in their margin. Edges of equal f went by candidate id, i.e. disc index: the
+ * path took one circle or another after the order the obstacles came in (a local update reuses
+ * generator slots): 6 different polylines over the 120 orders, a bend 3e-5 m apart. Equal f now goes by
+ * where the edge ends (key_before): one polyline for every order. */
+static void regress_tie_by_disc_index(void **state)
+{
+    static const double circ[4][3] = {{16640, 7.62939453125e-05, 0.5}, {16640, 1.52587890625e-05, 0.5},
+                                      {16640, 4.57763671875e-05, 0.5}, {16640, 6.103515625e-05, 0.5}};
+    static const double hex[12] = {16639.5, -0.0069505725987255573, 16639.755859375, -0.43643051385879517,
+                                   16640.255859375, -0.42944943904876709, 16640.5, 0.0070116077549755573,
+                                   16640.244140625, 0.43649154901504517, 16639.744140625, 0.42951047420501709};
+    static vp_vec2_t first[VP_MAX_PATH];
+    vp_idx_t n_first = 0;
+    vp_planner_cfg_t cfg;
+    vp_plan_opts_t opts;
+    vp_vec2_t s = v2(16640.791015625, 0.1371198445558548), g = v2(-28123.140625, 29999.69921875);
+    int perm[5] = {0, 1, 2, 3, 4}, orders = 0, differ = 0;
+    (void)state;
+    vp_test_cfg(&cfg, -30000, -30000, 30000, 30000, 0.30000001192092896, 0.15000000596046448, VP_DIAGRAM_POWER);
+    vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTEST;
+    opts.max_dev = (vp_real)60;
+    for (;;) {
+        int k, j;
+        assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+        for (k = 0; k < 5; ++k) {
+            vp_obstacle_t ob;
+            if (perm[k] < 4) {
+                ob = circle_ob(perm[k] + 1, circ[perm[k]][0], circ[perm[k]][1], circ[perm[k]][2]);
+            } else {
+                memset(&ob, 0, sizeof ob);
+                ob.id = 9;
+                ob.shape = VP_SHAPE_POLYGON;
+                ob.n_verts = 6;
+                for (j = 0; j < 6; ++j) {
+                    ob.verts[j] = v2(hex[2 * j], hex[2 * j + 1]);
+                }
+            }
+            assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+        }
+        assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+        assert_int_equal(vp_planner_plan(&g_planner, s, g, &opts, &g_path), VP_OK);
+        if (orders++ == 0) {
+            n_first = g_path.n;
+            memcpy(first, g_path.pts, g_path.n * sizeof first[0]);
+        } else if (g_path.n != n_first || memcmp(first, g_path.pts, g_path.n * sizeof first[0]) != 0) {
+            differ++;
+        }
+        /* the next permutation in lexicographic order */
+        for (k = 3; k >= 0 && perm[k] > perm[k + 1]; --k) {
+        }
+        if (k < 0) {
+            break;
+        }
+        for (j = 4; perm[j] < perm[k]; --j) {
+        }
+        {
+            int t = perm[k];
+            perm[k] = perm[j];
+            perm[j] = t;
+        }
+        for (j = k + 1, k = 4; j < k; ++j, --k) {
+            int t = perm[j];
+            perm[j] = perm[k];
+            perm[k] = t;
+        }
+    }
+    assert_int_equal(orders, 120);
+    if (differ != 0) {
+        printf("%d of %d obstacle orders give another polyline\n", differ, orders);
+    }
+    assert_int_equal(differ, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1034,7 +1199,8 @@ int main(void)
         cmocka_unit_test(regress_tangent_exit), cmocka_unit_test(regress_grown_discs),
         cmocka_unit_test(regress_float_pinch), cmocka_unit_test(regress_fallback_rule),
         cmocka_unit_test(regress_margin_safety), cmocka_unit_test(regress_margin_dup_disc_order),
-        cmocka_unit_test(regress_margin_capacity_disc_order),
+        cmocka_unit_test(regress_margin_capacity_disc_order), cmocka_unit_test(regress_huge_disc_arc),
+        cmocka_unit_test(regress_tie_by_disc_index),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
