@@ -8,5 +8,4 @@
 #define VP_MAX_POINTS 800
 /* shortest-path search (vp_path.h): room for dense maps (vp_config.h's default is sized for firmware) */
 #define VP_MAX_PATH_NODES (2 * VP_MAX_OBSTACLES + 32)
-#define VP_MAX_PATH_BLOCKS (4 * VP_MAX_OBSTACLES + 32)
 #endif

@@ -134,21 +134,14 @@ typedef double vp_real;
 #endif
 
 /* Nodes of one shortest-path search (vp_path.h: tangent points reached or refuted; the search stops
- * with VP_ERR_CAPACITY when they run out): node, heap entry, two hash slots each; the discs (one per
- * generator and, in voronoi mode, per obstacle) and the blocked arcs (VP_MAX_PATH_BLOCKS) of the same
- * workspace are counted here too. The default is sized for firmware RAM (the shortest path is not the
- * default path): a search that runs out of nodes gives the shortcut path instead (vp_path_t.kind says
- * so). A dense map of G circles may need about 2 * G + 32 nodes and 4 * G + 32 blocks; the host and
- * unit-test configurations use those.
- * RAM: VP_MAX_PATH_NODES * (7*R + 16 + 7*I) + (VP_MAX_GENERATORS + VP_MAX_OBSTACLES) * (3*R + 3*I)
- *      + VP_MAX_PATH_BLOCKS * 2*R */
+ * with VP_ERR_CAPACITY when they run out): node, heap entry, two hash slots each; the discs of the
+ * same workspace (one per generator and, in voronoi mode, per obstacle: circle and tag) are counted
+ * here too. The default is sized for firmware RAM (the shortest path is not the default path): a
+ * search that runs out of nodes gives the shortcut path instead (vp_path_t.kind says so). A dense map
+ * of G circles may need about 2 * G + 32 nodes; the host and unit-test configurations use that.
+ * RAM: VP_MAX_PATH_NODES * (7*R + 16 + 7*I) + (VP_MAX_GENERATORS + VP_MAX_OBSTACLES) * (3*R + I) */
 #ifndef VP_MAX_PATH_NODES
 #define VP_MAX_PATH_NODES (VP_MAX_GENERATORS / 2 + 16)
-#endif
-/* Blocked angular intervals of the discs a search touches (other discs and walls cutting them).
- * RAM: in the line above */
-#ifndef VP_MAX_PATH_BLOCKS
-#define VP_MAX_PATH_BLOCKS (VP_MAX_GENERATORS + 16)
 #endif
 
 /* ---- index type ------------------------------------------------------------------------------ */

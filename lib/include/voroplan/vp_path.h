@@ -17,7 +17,7 @@
  * of that cone, or along a tangent to another disc whose tangent point lies inside the start's discs,
  * leaves the last of them, the path may bend (and the same for the goal).
  *
- * Memory: all in vp_path_ws_t (caller-owned, see vp_config.h: VP_MAX_PATH_NODES, VP_MAX_PATH_BLOCKS).
+ * Memory: all in vp_path_ws_t (caller-owned, see vp_config.h: VP_MAX_PATH_NODES).
  * No heap, no recursion, every loop bounded by a capacity.
  */
 #ifndef VP_PATH_H
@@ -81,16 +81,11 @@ typedef struct {
     vp_path_away_fn away;                  /* margin rule, NULL: the disc is its own shape */
     vp_path_seg_fn seg_ok;
     const void *mctx;
-    /* unused since the arc limits are computed per node (arc_limits in vp_path.c); they go with the RAM
-     * formula of vp_config.h (VP_MAX_PATH_BLOCKS) */
-    vp_idx_t blk_first[VP_PATH_MAX_DISCS];
-    vp_idx_t blk_n[VP_PATH_MAX_DISCS];
-    vp_real blk_phi[VP_MAX_PATH_BLOCKS], blk_beta[VP_MAX_PATH_BLOCKS]; /* centre angle, half width */
     vp_pnode_t node[VP_MAX_PATH_NODES];
     vp_idx_t heap[VP_MAX_PATH_NODES];
     vp_idx_t hash[VP_PATH_HASH];
     uint32_t n_hash; /* heads in use: the table grows with the nodes of the searches (rehashed) */
-    vp_idx_t n_disc, n_blk, n_node, n_heap;
+    vp_idx_t n_disc, n_node, n_heap;
     vp_vec2_t lo, hi, start, goal;
     vp_vec2_t tgt[VP_PATH_TARGETS]; /* the goal and the entry points of its margin */
     vp_idx_t tgt_disc[VP_PATH_TARGETS];
