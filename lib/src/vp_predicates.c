@@ -464,6 +464,17 @@ vp_err_t vp_grid_weight(vp_real r, int64_t *out)
     return VP_OK;
 }
 
+int vp_power_cmp(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb)
+{
+    /* |a - q|^2 - wa + wb - |b - q|^2: below 2^66 + 2^65 in magnitude, exact in a 96-bit factor */
+    vp_factor_t l;
+    uint32_t mx = vp_mag((int64_t)b.x - q.x), my = vp_mag((int64_t)b.y - q.y);
+    vp_lift(&l, &a, wa, &q, wb);
+    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)mx * mx, 0u, 1);
+    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)my * my, 0u, 1);
+    return vp_limbs_sign(l.w, VP_FACTOR_LIMBS);
+}
+
 int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
 {
     /* (b - a) x (c - a) = (bx-ax)(cy-ay) - (by-ay)(cx-ax) */

@@ -55,6 +55,8 @@ static void disc_iter_start(vp_disc_iter_t *it, const vp_roadmap_t *rm, const vp
 static vp_idx_t disc_iter_next(vp_disc_iter_t *it);
 static vp_real gen_weight(const vp_roadmap_t *rm, const vp_gen_t *g);
 static bool grid_less(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b);
+static bool gen_closer(const vp_gen_t *gen, bool weighted, vp_ipoint_t q, vp_idx_t a, vp_idx_t b);
+static int32_t grid_clamp(vp_real v);
 static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out);
 static int tri_conflict(const vp_triangulation_t *t, vp_idx_t ti, vp_idx_t v);
 static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt);
@@ -1080,9 +1082,14 @@ static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp
         m.y = my;
         cell = vp_roadmap_cell(t, gen, rm->weighted, m);
     } else {
-        /* every crossing of that group (same position) is a candidate */
-        vp_real best = VP_REAL_INF, s0 = rm->border[g].s;
+        /* every crossing of that group (same position) is a candidate: the least power at the midpoint,
+         * decided exactly (float powers of two circles a grid step apart tie 30 km away, and a tie
+         * broken by slot labelled the gap differently after an update: fuzz G24) */
+        vp_real s0 = rm->border[g].s;
         vp_idx_t gp = rm->border[g].pos;
+        vp_ipoint_t mg;
+        mg.x = grid_clamp(mx);
+        mg.y = grid_clamp(my);
         for (k = 0; k < n; ++k) {
             const vp_border_t *G = &rm->border[border_at(rm, (vp_idx_t)(gp + n - k))];
             int q;
@@ -1091,10 +1098,7 @@ static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp
             }
             for (q = 0; q < 2; ++q) {
                 vp_idx_t c = q == 0 ? G->ga : G->gb;
-                vp_real ex = mx - gen[c].c.c.x, ey = my - gen[c].c.c.y;
-                vp_real pw = ex * ex + ey * ey - gen_weight(rm, &gen[c]);
-                if (pw < best || (pw == best && c < cell)) {
-                    best = pw;
+                if (cell == VP_NONE || gen_closer(gen, rm->weighted, mg, c, cell)) {
                     cell = c;
                 }
             }
@@ -1292,36 +1296,41 @@ void vp_roadmap_free_edge(vp_roadmap_t *rm, vp_idx_t e)
     }
 }
 
-/* Is generator a before b in (centre x, centre y, radius) order? The cell search breaks ties in power
- * by it, not by slot: a locally updated map holds its generators in other slots than a fresh build. */
-static bool gen_first(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b)
+/* Is generator a's power at grid point q below b's, exactly, ties by grid point (grid_less)? The cell
+ * search decides by it, so that it ends at the same generator from every start: a locally updated map
+ * starts from another hint (and holds its generators in other slots) than a fresh build, and float
+ * powers 60 km away tie over generators a grid step apart, so the descent stopped early, at whichever
+ * of them it met first (fuzz e20285b4, G24: the border's cell, and so the join, differed). */
+static bool gen_closer(const vp_gen_t *gen, bool weighted, vp_ipoint_t q, vp_idx_t a, vp_idx_t b)
 {
-    const vp_circle_t *ca = &gen[a].c, *cb = &gen[b].c;
-    if (ca->c.x != cb->c.x) {
-        return ca->c.x < cb->c.x;
+    int s = vp_power_cmp(q, gen[a].g, weighted ? gen[a].w : 0, gen[b].g, weighted ? gen[b].w : 0);
+    return s < 0 || (s == 0 && grid_less(gen, a, b));
+}
+
+/* q on the grid, clamped to its range */
+static int32_t grid_clamp(vp_real v)
+{
+    int32_t g = 0;
+    if (vp_grid_from_real(v, &g) == VP_ERR_RANGE) {
+        g = (int32_t)(v < VP_REAL(0.0) ? -VP_COORD_MAX : VP_COORD_MAX) * ((int32_t)1 << VP_GRID_BITS);
     }
-    if (ca->c.y != cb->c.y) {
-        return ca->c.y < cb->c.y;
-    }
-    return ca->r < cb->r;
+    return g;
 }
 
 vp_idx_t vp_roadmap_cell(const vp_triangulation_t *t, const vp_gen_t *gen, bool weighted, vp_vec2_t q)
 {
     vp_idx_t g = VP_NONE, i;
-    vp_real best = VP_REAL_INF;
+    vp_ipoint_t qg;
     uint32_t step;
     if (t->n_active == 0u) {
         return VP_NONE;
     }
+    qg.x = grid_clamp(q.x);
+    qg.y = grid_clamp(q.y);
     if (t->dim < 2) {
         for (i = 0; i < t->n_line; ++i) {
-            vp_idx_t k = t->line[i];
-            vp_real ex = q.x - gen[k].c.c.x, ey = q.y - gen[k].c.c.y;
-            vp_real pw = ex * ex + ey * ey - (weighted ? gen[k].c.r * gen[k].c.r : VP_REAL(0.0));
-            if (pw < best || (pw == best && g != VP_NONE && gen_first(gen, k, g))) {
-                best = pw;
-                g = k;
+            if (g == VP_NONE || gen_closer(gen, weighted, qg, t->line[i], g)) {
+                g = t->line[i];
             }
         }
         return g;
@@ -1342,30 +1351,21 @@ vp_idx_t vp_roadmap_cell(const vp_triangulation_t *t, const vp_gen_t *gen, bool 
     if (g == VP_NONE) {
         return VP_NONE;
     }
-    {
-        vp_real ex = q.x - gen[g].c.c.x, ey = q.y - gen[g].c.c.y;
-        best = ex * ex + ey * ey - (weighted ? gen[g].c.r * gen[g].c.r : VP_REAL(0.0));
-    }
     /* descend: the power function is linear on the lifted points, so a vertex with no better neighbour
-     * is the minimum over the lower hull */
+     * is the minimum over the lower hull (ties broken by grid point: a linear order too) */
     for (step = 0; step < VP_MAX_GENERATORS; ++step) {
-        vp_idx_t start = t->vert[g].tri, ti = start, next = VP_NONE;
+        vp_idx_t start = t->vert[g].tri, ti = start, next = g;
         uint32_t guard = 0;
         do {
             const vp_tri_t *tr = &t->tri[ti];
             int j = tr->v[0] == g ? 0 : (tr->v[1] == g ? 1 : 2);
             vp_idx_t x = tr->v[(j + 1) % 3];
-            if (x != VP_VINF) {
-                vp_real ex = q.x - gen[x].c.c.x, ey = q.y - gen[x].c.c.y;
-                vp_real pw = ex * ex + ey * ey - (weighted ? gen[x].c.r * gen[x].c.r : VP_REAL(0.0));
-                if (pw < best || (pw == best && gen_first(gen, x, next == VP_NONE ? g : next))) {
-                    best = pw;
-                    next = x;
-                }
+            if (x != VP_VINF && gen_closer(gen, weighted, qg, x, next)) {
+                next = x;
             }
             ti = tr->n[(j + 2) % 3];
         } while (ti != start && ++guard < VP_MAX_TRIANGLES);
-        if (next == VP_NONE) {
+        if (next == g) {
             break;
         }
         g = next;

@@ -802,6 +802,104 @@ static void regress_power_centre_cancelling_numerators(void **state)
     }
 }
 
+/* ---- h-local4: a locally updated map plans exactly like a fresh build ------------------------------ */
+
+static vp_planner_t g_ref;
+static vp_path_t g_path_ref;
+
+/* One step of an update scenario: 'c' add circle id at (x, y) radius r, 'r' remove id, 'b' build. */
+typedef struct {
+    char op;
+    int32_t id;
+    double x, y, r;
+} step_t;
+
+/* Run the steps on g_p (init'ed; adds and removals on a built map are updates: local, or the roadmap
+ * built again from the updated triangulation), then build the
+ * obstacles it ends with afresh (in its order) in g_ref and plan s -> g on both: bit for bit. */
+static void assert_local_as_fresh(const step_t *st, int n, vp_vec2_t s, vp_vec2_t g, vp_path_kind_t kind,
+                                  bool shortcut)
+{
+    vp_plan_opts_t opts;
+    vp_err_t e1, e2;
+    vp_idx_t i;
+    int k;
+    for (k = 0; k < n; ++k) {
+        if (st[k].op == 'c') {
+            add_circle(st[k].id, st[k].x, st[k].y, st[k].r);
+        } else if (st[k].op == 'r') {
+            assert_int_equal(vp_planner_remove_obstacle(&g_p, st[k].id), VP_OK);
+        } else {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        }
+    }
+    assert_true(g_p.built && g_p.updates_local + g_p.updates_rebuilt > 0u); /* updated, not built afresh */
+    assert_int_equal(vp_planner_init(&g_ref, &g_p.cfg), VP_OK);
+    for (i = 0; i < g_p.n_obst; ++i) {
+        assert_int_equal(vp_planner_add_obstacle(&g_ref, &g_p.obst[i]), VP_OK);
+    }
+    assert_int_equal(vp_planner_build(&g_ref), VP_OK);
+    vp_plan_opts_default(&opts);
+    opts.path = kind;
+    opts.shortcut = shortcut;
+    e1 = vp_planner_plan(&g_p, s, g, &opts, &g_path);
+    e2 = vp_planner_plan(&g_ref, s, g, &opts, &g_path_ref);
+    assert_int_equal(e1, VP_OK);
+    assert_int_equal(e2, VP_OK);
+    assert_int_equal(g_path.n, g_path_ref.n);
+    assert_true(g_path.length == g_path_ref.length);
+    assert_memory_equal(g_path.pts, g_path_ref.pts, sizeof(vp_vec2_t) * g_path.n);
+    assert_int_equal(plan_checked(s, g), VP_OK);
+}
+
+/* Fuzz e20285b4 (power mode, float, 20 x 10 m workspace at (-30,000, 29,990), roadmap path): six small
+ * circles 60 km away, a grid step to 0.4 m apart, and one added at the workspace corner. The cell that
+ * holds a point (vp_roadmap_cell: the start's join, a boundary gap without crossings) was found by a
+ * greedy descent on float powers from the triangulation's hint; 60 km away the powers of neighbours a
+ * few mm apart tie in float (ulp 256 m^2), so the descent stopped at a cluster circle, not at the
+ * corner circle that holds the whole workspace, and where it stopped depended on the hint: after the
+ * update the boundary belonged to the corner circle, in a fresh build to a cluster circle, and the
+ * paths were 34.8 and 51.8 m long. The descent now compares powers exactly on the grid
+ * (vp_power_cmp), ties by grid point, and so ends at the same generator from every start. (Fails
+ * without the fix in float; double resolves these powers.) */
+static void regress_cell_descent_float_ties(void **state)
+{
+    static const step_t st[] = {{'c', 2, -0x1.d4ba2ap+14, -0x1.d4b784p+14, 0x1.89715ap-3},
+                                {'c', 3, -0x1.d4b9d2p+14, -0x1.d4b6aap+14, 0x1.283d4p-5},
+                                {'c', 4, -0x1.d4b9c2p+14, -0x1.d4b682p+14, 0x1.be19fap-8},
+                                {'c', 5, -0x1.d4b9bep+14, -0x1.d4b67ap+14, 0x1.4fe36p-10},
+                                {'c', 6, -0x1.d4b9bep+14, -0x1.d4b678p+14, 0x1.f9cedep-13},
+                                {'c', 7, -0x1.d4b9bep+14, -0x1.d4b678p+14, 0x1.49499ep-13},
+                                {'b', 0, 0, 0, 0},
+                                {'c', 8, -0x1.d4be6ep+14, 0x1.d498p+14, 0x1.0624dep-10}};
+    (void)state;
+    init(-30000, 29990, -29980, 30000, 0x1.47ae14p-7, 0x1.0c6f7ap-20, VP_DIAGRAM_POWER);
+    assert_local_as_fresh(st, 8, v2(-0x1.d4b8p+14, 0x1.d4a808p+14), v2(-0x1.d499p+14, 0x1.d4a81p+14), VP_PATH_ROADMAP,
+                          true);
+}
+
+/* Fuzz G24 (power mode, float, +-30 km, the roadmap path): two circles 4e-5 m apart near (3.20, 0.46),
+ * the smaller one's cell a half-plane beyond 19.9 km, after the removal of a third circle. A boundary
+ * gap after a crossing belongs to the crossing generator of least power at the gap's midpoint; in float
+ * the two powers 30 km away (1.8e9 m^2, differing by 4) tied, and the tie went to the lower slot: the
+ * removal had left the circles in slots 1 and 2, a fresh build put them in 0 and 1 in the other order,
+ * so the whole boundary belonged to one circle after the update (two generators left: the roadmap is
+ * built again from the triangulation, in its slots) and to the other in a fresh build,
+ * and the start's join found no boundary piece of its cell in the fresh build (a border point 0.018 m
+ * apart). The comparison is now exact on the grid, ties by grid point. (Fails without the fix in
+ * float.) */
+static void regress_border_cell_tie_by_slot(void **state)
+{
+    static const step_t st[] = {{'c', INT32_MIN, -0x1.a5df16p+14, -0x1.3e6df8p+14, 0x1.bd4f8cp+13},
+                                {'c', 2, 0x1.9a299ap+1, 0x1.d4c1d4p-2, 0x1.40014p-1},
+                                {'c', 3, 0x1.9a2a1ap+1, 0x1.d4c5d4p-2, 0x1.1f824p-1},
+                                {'b', 0, 0, 0, 0},
+                                {'r', INT32_MIN, 0, 0, 0}};
+    (void)state;
+    init(-30000, -30000, 30000, 30000, 0.25, 0, VP_DIAGRAM_POWER);
+    assert_local_as_fresh(st, 5, v2(-0x1.c520eap+14, 0), v2(-0x1.c60b4cp+14, 0), VP_PATH_SHORTCUT, false);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -817,6 +915,8 @@ int main(void)
         cmocka_unit_test(regress_coinciding_vertices_unlinked_no_path),
         cmocka_unit_test(regress_cocircular_vertex_path_points),
         cmocka_unit_test(regress_power_centre_cancelling_numerators),
+        cmocka_unit_test(regress_cell_descent_float_ties),
+        cmocka_unit_test(regress_border_cell_tie_by_slot),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);

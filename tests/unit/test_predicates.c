@@ -371,6 +371,47 @@ static void test_dot_random(void **state)
     }
 }
 
+/* vp_power_cmp against __int128: |q - a|^2 - wa - (|q - b|^2 - wb) < 2^66 in magnitude */
+static int oracle_power_cmp(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb)
+{
+    i128 ax = (i128)q.x - a.x, ay = (i128)q.y - a.y, bx = (i128)q.x - b.x, by = (i128)q.y - b.y;
+    return sgn128(ax * ax + ay * ay - wa - (bx * bx + by * by - wb));
+}
+
+static void test_power_cmp_random(void **state)
+{
+    (void)state;
+    int n = vp_test_iters(100000), zeros = 0;
+    for (int it = 0; it < n; it++) {
+        vp_ipoint_t p[4];
+        int64_t w[4];
+        switch (it % 3) {
+        case 0: rand_full(p, w, 1); break;
+        case 1: rand_extreme(p, w); break;
+        default: { /* near ties: small lattices, b often a mirror of a about q */
+            int64_t mx, my;
+            rand_degenerate(p, w, 1);
+            mx = 2 * (int64_t)p[0].x - p[1].x;
+            my = 2 * (int64_t)p[0].y - p[1].y;
+            if (it % 2 && mx >= INT32_MIN && mx <= INT32_MAX && my >= INT32_MIN && my <= INT32_MAX) {
+                p[2] = P(mx, my);
+            }
+            break;
+        }
+        }
+        int s = vp_power_cmp(p[0], p[1], w[1], p[2], w[2]);
+        assert_int_equal(s, oracle_power_cmp(p[0], p[1], w[1], p[2], w[2]));
+        assert_int_equal(vp_power_cmp(p[0], p[2], w[2], p[1], w[1]), -s); /* antisymmetric */
+        zeros += s == 0;
+    }
+    vp_ipoint_t q = P(INT32_MIN, INT32_MIN), a = P(INT32_MAX, INT32_MAX), b = P(INT32_MAX, INT32_MIN);
+    assert_int_equal(vp_power_cmp(q, a, 0, b, 0), 1); /* the largest squares, far from 2^64 */
+    assert_int_equal(vp_power_cmp(q, a, 0, a, 0), 0);
+    assert_int_equal(vp_power_cmp(q, a, 1, a, 0), -1);
+    assert_int_equal(vp_power_cmp(q, b, 0, b, W62 - 1), 1);
+    assert_true(zeros > 0 || n < 100); /* the lattices do tie */
+}
+
 static void test_orient_cases(void **state)
 {
     (void)state;
@@ -1092,6 +1133,7 @@ int main(void)
         cmocka_unit_test(test_orient_random),
         cmocka_unit_test(test_dot_random),
         cmocka_unit_test(test_orient_cases),
+        cmocka_unit_test(test_power_cmp_random),
         cmocka_unit_test(test_power_random_full),
         cmocka_unit_test(test_power_random_extreme),
         cmocka_unit_test(test_power_random_small),

@@ -32,6 +32,10 @@ vp_real vp_grid_to_real(int32_t g);
  * Returns VP_OK, VP_ERR_INVALID (NaN/Inf or r < 0), VP_ERR_RANGE (r > VP_COORD_MAX). */
 vp_err_t vp_grid_weight(vp_real r, int64_t *out) VP_CHECK_RESULT;
 
+/* Power comparison at grid point q: the sign of pow_a(q) - pow_b(q), pow_p(q) = |q - p|^2 - wp (weights
+ * of any int64 value; 0 for the Euclidean distance). */
+int vp_power_cmp(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb);
+
 /* Orientation: +1 if a, b, c turn counter-clockwise, -1 clockwise, 0 collinear (or coincident). */
 int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);
 
