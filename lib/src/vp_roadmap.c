@@ -71,6 +71,8 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
 static void border_remove(vp_roadmap_t *rm, vp_idx_t b);
 static void border_group(const vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *lo, vp_idx_t *hi);
 static vp_idx_t border_group_pt(const vp_roadmap_t *rm, vp_idx_t b, bool others);
+static bool border_before(const vp_roadmap_t *rm, vp_vec2_t a, vp_vec2_t b);
+static void border_group_sync(vp_roadmap_t *rm, vp_idx_t b);
 static vp_err_t border_point(vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *pt);
 static void border_drop_pt(vp_roadmap_t *rm, vp_idx_t b);
 static vp_idx_t border_at(const vp_roadmap_t *rm, vp_idx_t pos);
@@ -432,11 +434,14 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
     bd->gap = VP_NONE;
     bd->cell = VP_NONE;
     bd->dirty = 1;
-    /* position: after every entry with smaller s, or equal s and a smaller (ga, gb) key */
+    /* position: after every entry with smaller s, or equal s and before p along the side (a
+     * geometric order, the same in every map), or at p with a smaller (ga, gb) key */
     while (lo < hi) {
         vp_idx_t mid = (vp_idx_t)(lo + (hi - lo) / 2u);
         const vp_border_t *m = &rm->border[rm->order[mid]];
-        bool before = m->s < s || (m->s == s && (m->ga < ga || (m->ga == ga && m->gb < gb)));
+        bool same = m->s == s && m->p.x == p.x && m->p.y == p.y;
+        bool before = m->s < s || (m->s == s && !same && border_before(rm, m->p, p)) ||
+                      (same && (m->ga < ga || (m->ga == ga && m->gb < gb)));
         if (before) {
             lo = (vp_idx_t)(mid + 1u);
         } else {
@@ -451,6 +456,7 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
     bd->pos = lo;
     rm->n_border++;
     border_dirty_prev(rm, lo);
+    border_group_sync(rm, b);
     *idx = b;
     return VP_OK;
 }
@@ -471,6 +477,33 @@ static void border_group(const vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *lo, vp_id
     }
     while (*hi + 1u < rm->n_border && rm->border[rm->order[*hi + 1u]].s == s) {
         ++*hi;
+    }
+}
+
+/* Is border point a before b counter-clockwise? Both lie on one side at one perimeter position. */
+static bool border_before(const vp_roadmap_t *rm, vp_vec2_t a, vp_vec2_t b)
+{
+    if (a.y == rm->lo.y && b.y == rm->lo.y) {
+        return a.x < b.x;
+    }
+    if (a.x == rm->hi.x && b.x == rm->hi.x) {
+        return a.y < b.y;
+    }
+    if (a.y == rm->hi.y && b.y == rm->hi.y) {
+        return a.x > b.x;
+    }
+    return a.y > b.y;
+}
+
+/* The shared point of b's group lies at the group's first entry, whichever entry made it: an update
+ * makes the entries in another order than a build (fuzz a7e096b6: three Voronoi edges a grid step
+ * apart leave the workspace at one float position 30 km out, their point took the first one's y). */
+static void border_group_sync(vp_roadmap_t *rm, vp_idx_t b)
+{
+    vp_idx_t lo, hi, pt = border_group_pt(rm, b, false);
+    if (pt != VP_NONE) {
+        border_group(rm, b, &lo, &hi);
+        rm->pt[pt] = rm->border[rm->order[lo]].p;
     }
 }
 
@@ -504,7 +537,7 @@ static vp_err_t border_point(vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *pt)
             }
         }
         {
-            vp_err_t err = vp_roadmap_add_point(rm, bd->p, kind, &shared);
+            vp_err_t err = vp_roadmap_add_point(rm, rm->border[rm->order[lo]].p, kind, &shared);
             if (err != VP_OK) {
                 return err;
             }
@@ -549,6 +582,9 @@ static void border_remove(vp_roadmap_t *rm, vp_idx_t b)
     bd->pt = VP_NONE;
     bd->gap = rm->border_free;
     rm->border_free = b;
+    if (pos < rm->n_border && rm->border[rm->order[pos]].s == bd->s) {
+        border_group_sync(rm, rm->order[pos]); /* b may have been the first of its group */
+    }
 }
 
 /* ---- Voronoi edges ----------------------------------------------------------------------------- */

@@ -900,6 +900,29 @@ static void regress_border_cell_tie_by_slot(void **state)
     assert_local_as_fresh(st, 5, v2(-0x1.c520eap+14, 0), v2(-0x1.c60b4cp+14, 0), VP_PATH_SHORTCUT, false);
 }
 
+/* Fuzz a7e096b6 (power mode, float, +-30 km, shortcut path): three equal circles a grid step apart on
+ * a vertical line at x = 24,612; their two Voronoi edges (horizontal, 1.5e-5 m apart) and a third leave
+ * the workspace at x = 29,999.75 at one float perimeter position (its ulp there is 8 mm), so their
+ * border entries share one path point; that point took the coordinates of the entry that asked for it
+ * first, which depends on the order the edges are made in: y = -3.8e-5 after an update, -2.3e-5 in a
+ * fresh build. The shared point now lies at the group's first entry in an order by position along the
+ * side (not by slot), and moves when that entry changes. (Fails without the fix in float.) */
+static void regress_border_group_point_creation_order(void **state)
+{
+    static const step_t st[] = {{'c', 2, 0x1.8088d6p+14, -0x1p-16, 0x1.6babacp+0},
+                                {'c', 3, 0x1.8088d6p+14, -0x1p-15, 0x1.6babacp+0},
+                                {'c', 4, 0x1.8088d6p+14, -0x1.8p-15, 0x1.6babacp+0},
+                                {'c', 6, -0x1.d3d96ap+14, -0x1.d3d96ap+14, 0x1.6babacp+0},
+                                {'c', 7, -0x1.d3d96ap+14, -0x1.d3d96ap+14, 0x1.00044cp-16},
+                                {'c', 8, 0x1.e8f878p+13, 0x1.e8f878p+13, 0x1.00044cp-16},
+                                {'b', 0, 0, 0, 0},
+                                {'c', 17, 0x1.d4c1d4p-2, 0x1.d4c1d4p-2, 0x1.8c24ccp+0}};
+    (void)state;
+    init(-30000, -30000, 30000, 30000, 0.25, 0, VP_DIAGRAM_POWER);
+    assert_local_as_fresh(st, 8, v2(0x1.cp+11, -0x1.08p+11), v2(0x1.808e9p+14, -0x1.b94f38p-1), VP_PATH_SHORTCUT,
+                          true);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -917,6 +940,7 @@ int main(void)
         cmocka_unit_test(regress_power_centre_cancelling_numerators),
         cmocka_unit_test(regress_cell_descent_float_ties),
         cmocka_unit_test(regress_border_cell_tie_by_slot),
+        cmocka_unit_test(regress_border_group_point_creation_order),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
