@@ -57,7 +57,8 @@ static vp_real gen_weight(const vp_roadmap_t *rm, const vp_gen_t *g);
 static bool grid_less(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b);
 static bool gen_closer(const vp_gen_t *gen, bool weighted, vp_ipoint_t q, vp_idx_t a, vp_idx_t b);
 static int32_t grid_clamp(vp_real v);
-static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out);
+static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
+                       vp_vec2_t *out);
 static int tri_conflict(const vp_triangulation_t *t, vp_idx_t ti, vp_idx_t v);
 static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt);
 static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
@@ -161,38 +162,24 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it)
     return VP_NONE;
 }
 
-/* Circumcentre (voronoi mode) or power centre (power mode) of finite triangle ti, as an offset from
- * its vertex of least weight (then least grid point), in the counter-clockwise order from it, so that
- * it does not depend on how the triangle is stored. The offset comes from exact integer numerators
- * (vp_power_centre): in floating point they cancelled, beside a circle of kilometres measured from the
- * big one (fuzz G5, G5b: the vertex metres off), and for a far circle and two circles a grid step
- * apart from any vertex (fuzz G15: products of 1e14 for a numerator of 3e4, rounded to 0 in float, the
- * vertex at the far circle's centre, 12 km off, and the map fell apart); the exact orientation as
- * divisor has the predicates' sign (fuzz G8: 0 in float for near-collinear centres). From the least
- * weight the offset is short beside a huge circle, which keeps its rounding small.
- * False when the centre is not finite (grid points collinear, or a centre beyond vp_real: the edge
- * then runs to infinity, as in dimension 1). */
-static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out)
+/* Circumcentre (voronoi mode) or power centre (power mode) of finite triangle ti: its exact value
+ * rounded once (vp_power_centre), so that it depends neither on how the triangle is stored nor on which
+ * triangles of an exactly cocircular vertex exist (they depend on the order of updates: fuzz G9's
+ * variant, each triangle's own rounding put them an ulp apart). Floating-point solves lost it: from a
+ * huge circle's centre, squares of ~15 km (fuzz G5, G5b: metres off), a determinant of near-collinear
+ * centres rounded to 0 (G8: taken as at infinity), numerators of 1e14 for 3e4 with a far circle and two
+ * a grid step apart (G15: at the far circle's centre, 12 km off). False when the grid points are
+ * collinear (the edge then runs to infinity, as in dimension 1). */
+static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
+                       vp_vec2_t *out)
 {
     const vp_tri_t *tr = &t->tri[ti];
-    int f = 0, k;
-    const vp_gen_t *a, *b, *c;
-    vp_vec2_t off;
-    for (k = 1; k < 3; ++k) {
-        const vp_gen_t *q = &gen[tr->v[k]], *r = &gen[tr->v[f]];
-        if (q->w < r->w || (q->w == r->w && grid_less(gen, tr->v[k], tr->v[f]))) {
-            f = k;
-        }
+    const vp_gen_t *a = &gen[tr->v[0]], *b = &gen[tr->v[1]], *c = &gen[tr->v[2]];
+    if (ti < rm->n_tri_init && rm->tri_pt[ti] != VP_NONE) {
+        *out = rm->pt[rm->tri_pt[ti]]; /* made by another of its edges: the same value */
+        return true;
     }
-    a = &gen[tr->v[f]];
-    b = &gen[tr->v[(f + 1) % 3]];
-    c = &gen[tr->v[(f + 2) % 3]];
-    if (!vp_power_centre(&a->g, a->w, &b->g, b->w, &c->g, c->w, &off)) {
-        return false;
-    }
-    out->x = a->c.c.x + off.x;
-    out->y = a->c.c.y + off.y;
-    return VP_ISFINITE(out->x) && VP_ISFINITE(out->y);
+    return vp_power_centre(&a->g, a->w, &b->g, b->w, &c->g, c->w, out);
 }
 
 /* Exact in-circle / power test of finite triangle ti against vertex v. */
@@ -852,8 +839,8 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
         left = right;
         right = tmp;
     }
-    linf = vp_tri_ghost(&t->tri[left]) || !tri_centre(t, gen, left, &lv);
-    rinf = vp_tri_ghost(&t->tri[right]) || !tri_centre(t, gen, right, &rv);
+    linf = vp_tri_ghost(&t->tri[left]) || !tri_centre(rm, t, gen, left, &lv);
+    rinf = vp_tri_ghost(&t->tri[right]) || !tri_centre(rm, t, gen, right, &rv);
     if (!linf && !rinf) {
         /* both ends finite: an exactly cocircular pair has one vertex; keep the two vertex points linked
          * when that vertex is free */

@@ -923,6 +923,30 @@ static void regress_border_group_point_creation_order(void **state)
                           true);
 }
 
+/* Fuzz G9's variant (power mode, both number types, the configuration of h-safe4's ee84df8): four
+ * equal 1 cm circles exactly on one circle whose centre lies a third of a grid step off the grid make a
+ * Voronoi vertex of degree 4, held as the points of its two triangles; which two depends on the order of
+ * the updates. Each triangle's vertex was solved from its own generators and rounded its own way, an
+ * ulp apart, so the updated map had other coordinates there than a fresh build (and a point more on the
+ * path: two vertex points an ulp apart). The centre is now its exact value rounded once
+ * (vp_power_centre): a floating-point quotient corrected by its exact remainder, exact midpoint
+ * comparisons only near a tie. (Fails without the fix in both number types.) */
+static void regress_cocircular_vertex_rounded_per_triangle(void **state)
+{
+    static const step_t st[] = {{'c', 100, 3, 3, 0.3},
+                                {'c', 101, 17, 12, 0.3},
+                                {'c', 102, 3, 12, 0.2},
+                                {'c', 1, 5.7217864990234375, 6.9980010986328125, 0.01},
+                                {'c', 3, 4.8262481689453125, 2.5203094482421875, 0.01},
+                                {'c', 2, 8.408401489257812, 4.3113861083984375, 0.01},
+                                {'b', 0, 0, 0, 0},
+                                {'c', 4, 3.9307098388671875, 3.4158477783203125, 0.01}};
+    (void)state;
+    init(0, 0, 20, 15, 0.25, 0, VP_DIAGRAM_POWER);
+    assert_local_as_fresh(st, 8, v2(6.320294189453125, 4.659893798828125), v2(5.720294189453125, 4.559893798828125),
+                          VP_PATH_SHORTCUT, false);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -941,6 +965,7 @@ int main(void)
         cmocka_unit_test(regress_cell_descent_float_ties),
         cmocka_unit_test(regress_border_cell_tie_by_slot),
         cmocka_unit_test(regress_border_group_point_creation_order),
+        cmocka_unit_test(regress_cocircular_vertex_rounded_per_triangle),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);

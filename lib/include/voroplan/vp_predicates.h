@@ -39,14 +39,14 @@ int vp_power_cmp(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_
 /* Orientation: +1 if a, b, c turn counter-clockwise, -1 clockwise, 0 collinear (or coincident). */
 int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);
 
-/* The power centre of grid points a, b, c with weights wa, wb, wc (weights 0: the circumcentre), as its
- * offset from a in metres: the two numerators and the orientation (b - a) x (c - a) exact in integers,
- * each rounded once to vp_real (a few roundings), then divided, so the offset is within a few ulps of
- * its exact value whatever cancels; the orientation has vp_orient's sign, so the centre agrees with the
- * predicates. False when a, b, c are collinear. For a roadmap's Voronoi vertices (fuzz G15: a far
- * circle and two a grid step apart, the float numerators cancelled to 0, a vertex 12 km off). */
+/* The power centre of grid points a, b, c with weights wa, wb, wc (weights 0: the circumcentre) in
+ * metres, its exact value rounded once to nearest (ties to even): it depends only on the centre, not on
+ * which three generators name it (the triangles of an exactly cocircular vertex agree to the bit: fuzz
+ * G9's variant), and no cancellation loses it (fuzz G15: float numerators cancelled to 0, a vertex 12 km
+ * off). False when a, b, c are collinear. Cost: exact 192-bit numerators, a floating-point quotient
+ * corrected by its exact remainder; exact midpoint comparisons only near a tie (about 1 in 30). */
 bool vp_power_centre(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb, const vp_ipoint_t *c,
-                     int64_t wc, vp_vec2_t *off);
+                     int64_t wc, vp_vec2_t *out);
 
 /* Sign of the dot product (b - a) . (c - a). */
 int vp_dot_sign(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);
