@@ -76,7 +76,9 @@ static void vp_factor_set(vp_factor_t *f, int64_t v);
 static vp_real vp_limbs_real(uint32_t *w, int n);
 static int vp_quot_rem(const vp_wide_t *n, const vp_factor_t *d, uint64_t m, int e, vp_real dr, vp_real p2,
                        vp_real *t);
-static vp_real vp_quot_round(vp_wide_t n, vp_factor_t d, vp_real dr);
+static vp_real vp_quot_round(vp_wide_t *n, const vp_factor_t *d, vp_real dr);
+static bool vp_centre_terms(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb, const vp_ipoint_t *c,
+                            int64_t wc, vp_wide_t *nx, vp_wide_t *ny, vp_factor_t *m);
 
 static uint32_t vp_mag(int64_t d);
 static int vp_sgn(int64_t d);
@@ -254,18 +256,24 @@ static void vp_wide_shl(vp_wide_t *a, int k)
 static int vp_quot_rem(const vp_wide_t *n, const vp_factor_t *d, uint64_t m, int e, vp_real dr, vp_real p2,
                        vp_real *t)
 {
-    vp_wide_t acc = *n, dm;
+    vp_wide_t acc;
     vp_factor_t f;
-    uint32_t borrow = 0u;
+    uint32_t carry = 0u;
     int i, s;
-    vp_limbs_zero(dm.w, VP_WIDE_LIMBS);
     vp_factor_set(&f, (int64_t)m);
-    vp_wide_mac(&dm, d, &f, 0);
-    vp_wide_shl(e < 0 ? &acc : &dm, e < 0 ? -e : e);
-    for (i = 0; i < VP_WIDE_LIMBS; i++) { /* acc -= dm */
-        uint32_t x = acc.w[i], y = x - dm.w[i], b2 = (x < dm.w[i] || y < borrow) ? 1u : 0u;
-        acc.w[i] = y - borrow;
-        borrow = b2;
+    if (e < 0) { /* n 2^-e - d m */
+        acc = *n;
+        vp_wide_shl(&acc, -e);
+        vp_wide_mac(&acc, d, &f, 1);
+    } else { /* n - (d m) 2^e */
+        vp_limbs_zero(acc.w, VP_WIDE_LIMBS);
+        vp_wide_mac(&acc, d, &f, 1);
+        vp_wide_shl(&acc, e);
+        for (i = 0; i < VP_WIDE_LIMBS; i++) {
+            uint32_t x = acc.w[i] + n->w[i], c2 = (x < n->w[i]) ? 1u : 0u;
+            acc.w[i] = x + carry;
+            carry = c2 | ((acc.w[i] < carry) ? 1u : 0u);
+        }
     }
     s = vp_limbs_sign(acc.w, VP_WIDE_LIMBS);
     *t = vp_limbs_real(acc.w, VP_WIDE_LIMBS) / dr;
@@ -283,71 +291,52 @@ static uint64_t vp_split(vp_real y, int *e)
     return (uint64_t)VP_LDEXP(f, VP_REAL_BITS);
 }
 
-/* The exact quotient n / d (d > 0 a magnitude, dr its rounded value) rounded once to nearest, ties to
- * even, so that it depends only on the value n / d. In floating point first: y0 = m 2^e, the quotient of
- * the rounded integers (within 8 u: a few ulps); then the exact remainder n - d m 2^e, divided by d in
- * ulps of y0 (within 2^-12 ulp), rounds m to the nearest integer; only within 2^-6 ulp of a tie is the
- * midpoint compared exactly, and only where the result leaves y0's binade are its neighbours' midpoints
- * compared (exact, a step at a time). */
-static vp_real vp_quot_round(vp_wide_t n, vp_factor_t d, vp_real dr)
+/* The exact quotient n / d (n >= 0 on return, its sign given back; d > 0 a magnitude, dr its rounded
+ * value) rounded once to nearest, ties to even, so that it depends only on the value n / d. In floating
+ * point first: y0 = m 2^e, the quotient of the rounded integers (within 8 u: a few ulps); the exact
+ * remainder n - d m 2^e, divided by d in ulps of y0 (within 2^-12 ulp), rounds m to the nearest integer,
+ * and only within 2^-6 ulp of a tie is the midpoint compared exactly. A result out of y0's binade is
+ * rounded again at the ulp of its own (at most twice more). */
+static vp_real vp_quot_round(vp_wide_t *n, const vp_factor_t *d, vp_real dr)
 {
-    vp_wide_t nc;
-    vp_real y0, p2, t, fr;
+    vp_real y, p2, t, fr;
     uint64_t m;
     int64_t j;
-    int neg = vp_limbs_sign(n.w, VP_WIDE_LIMBS) < 0, e, s, guard;
+    int neg = vp_limbs_sign(n->w, VP_WIDE_LIMBS) < 0, e, s, step;
     if (neg) {
-        vp_limbs_neg(n.w, VP_WIDE_LIMBS);
+        vp_limbs_neg(n->w, VP_WIDE_LIMBS);
     }
-    if (vp_limbs_sign(n.w, VP_WIDE_LIMBS) == 0) {
+    if (vp_limbs_sign(n->w, VP_WIDE_LIMBS) == 0) {
         return VP_REAL(0.0);
     }
-    nc = n;
-    y0 = vp_limbs_real(nc.w, VP_WIDE_LIMBS) / dr;
-    m = vp_split(y0, &e);
-    p2 = y0 / (vp_real)m; /* 2^e, exactly */
-    (void)vp_quot_rem(&n, &d, m, e, dr, p2, &t);
-    j = (int64_t)VP_FLOOR(t);
-    fr = t - (vp_real)j;
-    if (VP_FABS(fr - VP_REAL(0.5)) < VP_REAL(0.015625)) { /* near a tie: the midpoint exactly */
-        s = vp_quot_rem(&n, &d, 2u * m + (uint64_t)(2 * j + 1), e - 1, dr, VP_REAL(0.5) * p2, &t);
-        j += (s > 0 || (s == 0 && ((m + (uint64_t)j) & 1u) != 0u)) ? 1 : 0;
-    } else {
-        j += fr > VP_REAL(0.5) ? 1 : 0;
-    }
-    m += (uint64_t)j;
-    if (m < VP_MANT_LO || m >= 2u * VP_MANT_LO) {
-        /* out of y0's binade (y0 within a few ulps of a power of two: rare): from the power of two, the
-         * midpoints next to it compared exactly */
-        bool up = m >= 2u * VP_MANT_LO;
-        m = VP_MANT_LO;
-        e += up ? 1 : 0;
-        p2 *= up ? VP_REAL(2.0) : VP_REAL(1.0);
-        for (guard = 0; guard < 4; ++guard) {
-            s = vp_quot_rem(&n, &d, 2u * m + 1u, e - 1, dr, VP_REAL(0.5) * p2, &t);
-            if (s > 0 || (s == 0 && (m & 1u) != 0u)) {
-                m = (m + 1u == 2u * VP_MANT_LO) ? VP_MANT_LO : m + 1u;
-                if (m == VP_MANT_LO) {
-                    e++;
-                    p2 *= VP_REAL(2.0);
-                }
-                continue;
-            }
-            s = m == VP_MANT_LO ? vp_quot_rem(&n, &d, 4u * m - 1u, e - 2, dr, VP_REAL(0.25) * p2, &t)
-                                : vp_quot_rem(&n, &d, 2u * m - 1u, e - 1, dr, VP_REAL(0.5) * p2, &t);
-            if (s < 0 || (s == 0 && (m & 1u) != 0u)) {
-                if (m == VP_MANT_LO) {
-                    e--;
-                    p2 *= VP_REAL(0.5);
-                }
-                m = m == VP_MANT_LO ? 2u * VP_MANT_LO - 1u : m - 1u;
-                continue;
-            }
+    y = vp_limbs_real(n->w, VP_WIDE_LIMBS) / dr; /* n >= 0: left as it is */
+    m = vp_split(y, &e);
+    p2 = y / (vp_real)m; /* 2^e, exactly */
+    for (step = 0; step < 3; ++step) {
+        (void)vp_quot_rem(n, d, m, e, dr, p2, &t);
+        j = (int64_t)VP_FLOOR(t);
+        fr = t - (vp_real)j;
+        if (VP_FABS(fr - VP_REAL(0.5)) < VP_REAL(0.015625)) { /* near a tie: the midpoint, exactly */
+            s = vp_quot_rem(n, d, 2u * m + (uint64_t)(2 * j + 1), e - 1, dr, VP_REAL(0.5) * p2, &t);
+            j += (s > 0 || (s == 0 && ((m + (uint64_t)j) & 1u) != 0u)) ? 1 : 0;
+        } else {
+            j += fr > VP_REAL(0.5) ? 1 : 0;
+        }
+        m += (uint64_t)j;
+        if (m >= 2u * VP_MANT_LO) { /* at or above the next power of two: round at its ulp */
+            m >>= 1;
+            e++;
+            p2 *= VP_REAL(2.0);
+        } else if (m < VP_MANT_LO) { /* below y0's binade: at the finer ulp */
+            m <<= 1;
+            e--;
+            p2 *= VP_REAL(0.5);
+        } else {
             break;
         }
     }
-    y0 = (vp_real)m * p2;
-    return neg ? -y0 : y0;
+    y = (vp_real)m * p2;
+    return neg ? -y : y;
 }
 
 /* ---- predicate terms --------------------------------------------------------------------------- */
@@ -610,47 +599,58 @@ int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
 
 /* X = (2 m a.x + Nx) / (2 m), Nx = Cy Lb - By Lc, and Y = (2 m a.y + Ny) / (2 m), Ny = Bx Lc - Cx Lb in
  * grid units (B = b - a, C = c - a, L their lifted terms, m = B x C): the numerators exact in 192 bits
- * (|.| < 2^102), the divisor in 96, each quotient rounded once (vp_quot_round). */
+ * (|.| < 2^102) with m's sign, the divisor *m = 2 |m| (< 2^67). False when m = 0. Apart from
+ * vp_power_centre, so that its factors leave the stack before the quotients are rounded. */
+static VP_NOINLINE bool vp_centre_terms(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb,
+                                        const vp_ipoint_t *c, int64_t wc, vp_wide_t *nx, vp_wide_t *ny,
+                                        vp_factor_t *m)
+{
+    vp_factor_t lb, lc, f; /* one factor slot for the others in turn: the stack is tight */
+    int k;
+    vp_minor(m, b, c, a);
+    if (vp_limbs_sign(m->w, VP_FACTOR_LIMBS) == 0) {
+        return false;
+    }
+    vp_lift(&lb, b, wb, a, wa);
+    vp_lift(&lc, c, wc, a, wa);
+    vp_limbs_zero(nx->w, VP_WIDE_LIMBS);
+    vp_limbs_zero(ny->w, VP_WIDE_LIMBS);
+    vp_factor_set(&f, (int64_t)c->y - a->y);
+    vp_wide_mac_signed(nx, f, lb, 0);
+    vp_factor_set(&f, (int64_t)b->y - a->y);
+    vp_wide_mac_signed(nx, f, lc, 1);
+    vp_factor_set(&f, 2 * (int64_t)a->x);
+    vp_wide_mac_signed(nx, *m, f, 0);
+    vp_factor_set(&f, (int64_t)b->x - a->x);
+    vp_wide_mac_signed(ny, f, lc, 0);
+    vp_factor_set(&f, (int64_t)c->x - a->x);
+    vp_wide_mac_signed(ny, f, lb, 1);
+    vp_factor_set(&f, 2 * (int64_t)a->y);
+    vp_wide_mac_signed(ny, *m, f, 0);
+    if (vp_factor_abs(m)) {
+        vp_limbs_neg(nx->w, VP_WIDE_LIMBS);
+        vp_limbs_neg(ny->w, VP_WIDE_LIMBS);
+    }
+    for (k = VP_FACTOR_LIMBS - 1; k >= 0; k--) {
+        m->w[k] = (m->w[k] << 1) | (k > 0 ? m->w[k - 1] >> 31 : 0u);
+    }
+    return true;
+}
+
+/* Each coordinate, in grid units, rounded once (vp_quot_round), then in metres: 2^-VP_GRID_BITS (exact:
+ * no centre is near the range's ends); m >= 0 is not changed by its conversion. */
 bool vp_power_centre(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb, const vp_ipoint_t *c,
                      int64_t wc, vp_vec2_t *out)
 {
-    vp_factor_t bx, by, cx, cy, lb, lc, m, t;
     vp_wide_t nx, ny;
-    int k;
-    vp_minor(&m, b, c, a);
-    if (vp_limbs_sign(m.w, VP_FACTOR_LIMBS) == 0) {
+    vp_factor_t m;
+    vp_real dr;
+    if (!vp_centre_terms(a, wa, b, wb, c, wc, &nx, &ny, &m)) {
         return false;
     }
-    vp_factor_set(&bx, (int64_t)b->x - a->x);
-    vp_factor_set(&by, (int64_t)b->y - a->y);
-    vp_factor_set(&cx, (int64_t)c->x - a->x);
-    vp_factor_set(&cy, (int64_t)c->y - a->y);
-    vp_lift(&lb, b, wb, a, wa);
-    vp_lift(&lc, c, wc, a, wa);
-    vp_limbs_zero(nx.w, VP_WIDE_LIMBS);
-    vp_limbs_zero(ny.w, VP_WIDE_LIMBS);
-    vp_wide_mac_signed(&nx, cy, lb, 0);
-    vp_wide_mac_signed(&nx, by, lc, 1);
-    vp_factor_set(&t, 2 * (int64_t)a->x);
-    vp_wide_mac_signed(&nx, m, t, 0);
-    vp_wide_mac_signed(&ny, bx, lc, 0);
-    vp_wide_mac_signed(&ny, cx, lb, 1);
-    vp_factor_set(&t, 2 * (int64_t)a->y);
-    vp_wide_mac_signed(&ny, m, t, 0);
-    if (vp_factor_abs(&m)) { /* the divisor 2 |m| (< 2^67), the sign to the numerators */
-        vp_limbs_neg(nx.w, VP_WIDE_LIMBS);
-        vp_limbs_neg(ny.w, VP_WIDE_LIMBS);
-    }
-    for (k = VP_FACTOR_LIMBS - 1; k >= 0; k--) {
-        m.w[k] = (m.w[k] << 1) | (k > 0 ? m.w[k - 1] >> 31 : 0u);
-    }
-    {
-        vp_factor_t dc = m;
-        vp_real dr = vp_limbs_real(dc.w, VP_FACTOR_LIMBS);
-        /* grid units to metres: 2^-VP_GRID_BITS (exact: no centre is near the range's ends) */
-        out->x = vp_quot_round(nx, m, dr) / VP_GRID_SCALE;
-        out->y = vp_quot_round(ny, m, dr) / VP_GRID_SCALE;
-    }
+    dr = vp_limbs_real(m.w, VP_FACTOR_LIMBS);
+    out->x = vp_quot_round(&nx, &m, dr) / VP_GRID_SCALE;
+    out->y = vp_quot_round(&ny, &m, dr) / VP_GRID_SCALE;
     return true;
 }
 
