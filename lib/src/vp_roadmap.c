@@ -55,7 +55,10 @@ static void disc_iter_start(vp_disc_iter_t *it, const vp_roadmap_t *rm, const vp
 static vp_idx_t disc_iter_next(vp_disc_iter_t *it);
 static vp_real gen_weight(const vp_roadmap_t *rm, const vp_gen_t *g);
 static bool grid_less(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b);
-static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out);
+static bool gen_closer(const vp_gen_t *gen, bool weighted, vp_ipoint_t q, vp_idx_t a, vp_idx_t b);
+static int32_t grid_clamp(vp_real v);
+static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
+                       vp_vec2_t *out);
 static int tri_conflict(const vp_triangulation_t *t, vp_idx_t ti, vp_idx_t v);
 static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt);
 static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
@@ -69,6 +72,8 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
 static void border_remove(vp_roadmap_t *rm, vp_idx_t b);
 static void border_group(const vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *lo, vp_idx_t *hi);
 static vp_idx_t border_group_pt(const vp_roadmap_t *rm, vp_idx_t b, bool others);
+static bool border_before(const vp_roadmap_t *rm, vp_vec2_t a, vp_vec2_t b);
+static void border_group_sync(vp_roadmap_t *rm, vp_idx_t b);
 static vp_err_t border_point(vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *pt);
 static void border_drop_pt(vp_roadmap_t *rm, vp_idx_t b);
 static vp_idx_t border_at(const vp_roadmap_t *rm, vp_idx_t pos);
@@ -157,38 +162,24 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it)
     return VP_NONE;
 }
 
-/* Circumcentre (voronoi mode) or power centre (power mode) of finite triangle ti, as an offset from
- * its vertex of least weight (then least grid point), in the counter-clockwise order from it, so that
- * it does not depend on how the triangle is stored. The offset comes from exact integer numerators
- * (vp_power_centre): in floating point they cancelled, beside a circle of kilometres measured from the
- * big one (fuzz G5, G5b: the vertex metres off), and for a far circle and two circles a grid step
- * apart from any vertex (fuzz G15: products of 1e14 for a numerator of 3e4, rounded to 0 in float, the
- * vertex at the far circle's centre, 12 km off, and the map fell apart); the exact orientation as
- * divisor has the predicates' sign (fuzz G8: 0 in float for near-collinear centres). From the least
- * weight the offset is short beside a huge circle, which keeps its rounding small.
- * False when the centre is not finite (grid points collinear, or a centre beyond vp_real: the edge
- * then runs to infinity, as in dimension 1). */
-static bool tri_centre(const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti, vp_vec2_t *out)
+/* Circumcentre (voronoi mode) or power centre (power mode) of finite triangle ti: its exact value
+ * rounded once (vp_power_centre), so that it depends neither on how the triangle is stored nor on which
+ * triangles of an exactly cocircular vertex exist (they depend on the order of updates: fuzz G9's
+ * variant, each triangle's own rounding put them an ulp apart). Floating-point solves lost it: from a
+ * huge circle's centre, squares of ~15 km (fuzz G5, G5b: metres off), a determinant of near-collinear
+ * centres rounded to 0 (G8: taken as at infinity), numerators of 1e14 for 3e4 with a far circle and two
+ * a grid step apart (G15: at the far circle's centre, 12 km off). False when the grid points are
+ * collinear (the edge then runs to infinity, as in dimension 1). */
+static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
+                       vp_vec2_t *out)
 {
     const vp_tri_t *tr = &t->tri[ti];
-    int f = 0, k;
-    const vp_gen_t *a, *b, *c;
-    vp_vec2_t off;
-    for (k = 1; k < 3; ++k) {
-        const vp_gen_t *q = &gen[tr->v[k]], *r = &gen[tr->v[f]];
-        if (q->w < r->w || (q->w == r->w && grid_less(gen, tr->v[k], tr->v[f]))) {
-            f = k;
-        }
+    const vp_gen_t *a = &gen[tr->v[0]], *b = &gen[tr->v[1]], *c = &gen[tr->v[2]];
+    if (ti < rm->n_tri_init && rm->tri_pt[ti] != VP_NONE) {
+        *out = rm->pt[rm->tri_pt[ti]]; /* made by another of its edges: the same value */
+        return true;
     }
-    a = &gen[tr->v[f]];
-    b = &gen[tr->v[(f + 1) % 3]];
-    c = &gen[tr->v[(f + 2) % 3]];
-    if (!vp_power_centre(&a->g, a->w, &b->g, b->w, &c->g, c->w, &off)) {
-        return false;
-    }
-    out->x = a->c.c.x + off.x;
-    out->y = a->c.c.y + off.y;
-    return VP_ISFINITE(out->x) && VP_ISFINITE(out->y);
+    return vp_power_centre(&a->g, a->w, &b->g, b->w, &c->g, c->w, out);
 }
 
 /* Exact in-circle / power test of finite triangle ti against vertex v. */
@@ -430,11 +421,14 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
     bd->gap = VP_NONE;
     bd->cell = VP_NONE;
     bd->dirty = 1;
-    /* position: after every entry with smaller s, or equal s and a smaller (ga, gb) key */
+    /* position: after every entry with smaller s, or equal s and before p along the side (a
+     * geometric order, the same in every map), or at p with a smaller (ga, gb) key */
     while (lo < hi) {
         vp_idx_t mid = (vp_idx_t)(lo + (hi - lo) / 2u);
         const vp_border_t *m = &rm->border[rm->order[mid]];
-        bool before = m->s < s || (m->s == s && (m->ga < ga || (m->ga == ga && m->gb < gb)));
+        bool same = m->s == s && m->p.x == p.x && m->p.y == p.y;
+        bool before = m->s < s || (m->s == s && !same && border_before(rm, m->p, p)) ||
+                      (same && (m->ga < ga || (m->ga == ga && m->gb < gb)));
         if (before) {
             lo = (vp_idx_t)(mid + 1u);
         } else {
@@ -449,6 +443,7 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
     bd->pos = lo;
     rm->n_border++;
     border_dirty_prev(rm, lo);
+    border_group_sync(rm, b);
     *idx = b;
     return VP_OK;
 }
@@ -469,6 +464,33 @@ static void border_group(const vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *lo, vp_id
     }
     while (*hi + 1u < rm->n_border && rm->border[rm->order[*hi + 1u]].s == s) {
         ++*hi;
+    }
+}
+
+/* Is border point a before b counter-clockwise? Both lie on one side at one perimeter position. */
+static bool border_before(const vp_roadmap_t *rm, vp_vec2_t a, vp_vec2_t b)
+{
+    if (a.y == rm->lo.y && b.y == rm->lo.y) {
+        return a.x < b.x;
+    }
+    if (a.x == rm->hi.x && b.x == rm->hi.x) {
+        return a.y < b.y;
+    }
+    if (a.y == rm->hi.y && b.y == rm->hi.y) {
+        return a.x > b.x;
+    }
+    return a.y > b.y;
+}
+
+/* The shared point of b's group lies at the group's first entry, whichever entry made it: an update
+ * makes the entries in another order than a build (fuzz a7e096b6: three Voronoi edges a grid step
+ * apart leave the workspace at one float position 30 km out, their point took the first one's y). */
+static void border_group_sync(vp_roadmap_t *rm, vp_idx_t b)
+{
+    vp_idx_t lo, hi, pt = border_group_pt(rm, b, false);
+    if (pt != VP_NONE) {
+        border_group(rm, b, &lo, &hi);
+        rm->pt[pt] = rm->border[rm->order[lo]].p;
     }
 }
 
@@ -502,7 +524,7 @@ static vp_err_t border_point(vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *pt)
             }
         }
         {
-            vp_err_t err = vp_roadmap_add_point(rm, bd->p, kind, &shared);
+            vp_err_t err = vp_roadmap_add_point(rm, rm->border[rm->order[lo]].p, kind, &shared);
             if (err != VP_OK) {
                 return err;
             }
@@ -547,6 +569,9 @@ static void border_remove(vp_roadmap_t *rm, vp_idx_t b)
     bd->pt = VP_NONE;
     bd->gap = rm->border_free;
     rm->border_free = b;
+    if (pos < rm->n_border && rm->border[rm->order[pos]].s == bd->s) {
+        border_group_sync(rm, rm->order[pos]); /* b may have been the first of its group */
+    }
 }
 
 /* ---- Voronoi edges ----------------------------------------------------------------------------- */
@@ -814,8 +839,8 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
         left = right;
         right = tmp;
     }
-    linf = vp_tri_ghost(&t->tri[left]) || !tri_centre(t, gen, left, &lv);
-    rinf = vp_tri_ghost(&t->tri[right]) || !tri_centre(t, gen, right, &rv);
+    linf = vp_tri_ghost(&t->tri[left]) || !tri_centre(rm, t, gen, left, &lv);
+    rinf = vp_tri_ghost(&t->tri[right]) || !tri_centre(rm, t, gen, right, &rv);
     if (!linf && !rinf) {
         /* both ends finite: an exactly cocircular pair has one vertex; keep the two vertex points linked
          * when that vertex is free */
@@ -1080,9 +1105,14 @@ static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp
         m.y = my;
         cell = vp_roadmap_cell(t, gen, rm->weighted, m);
     } else {
-        /* every crossing of that group (same position) is a candidate */
-        vp_real best = VP_REAL_INF, s0 = rm->border[g].s;
+        /* every crossing of that group (same position) is a candidate: the least power at the midpoint,
+         * decided exactly (float powers of two circles a grid step apart tie 30 km away, and a tie
+         * broken by slot labelled the gap differently after an update: fuzz G24) */
+        vp_real s0 = rm->border[g].s;
         vp_idx_t gp = rm->border[g].pos;
+        vp_ipoint_t mg;
+        mg.x = grid_clamp(mx);
+        mg.y = grid_clamp(my);
         for (k = 0; k < n; ++k) {
             const vp_border_t *G = &rm->border[border_at(rm, (vp_idx_t)(gp + n - k))];
             int q;
@@ -1091,10 +1121,7 @@ static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp
             }
             for (q = 0; q < 2; ++q) {
                 vp_idx_t c = q == 0 ? G->ga : G->gb;
-                vp_real ex = mx - gen[c].c.c.x, ey = my - gen[c].c.c.y;
-                vp_real pw = ex * ex + ey * ey - gen_weight(rm, &gen[c]);
-                if (pw < best || (pw == best && c < cell)) {
-                    best = pw;
+                if (cell == VP_NONE || gen_closer(gen, rm->weighted, mg, c, cell)) {
                     cell = c;
                 }
             }
@@ -1292,36 +1319,41 @@ void vp_roadmap_free_edge(vp_roadmap_t *rm, vp_idx_t e)
     }
 }
 
-/* Is generator a before b in (centre x, centre y, radius) order? The cell search breaks ties in power
- * by it, not by slot: a locally updated map holds its generators in other slots than a fresh build. */
-static bool gen_first(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b)
+/* Is generator a's power at grid point q below b's, exactly, ties by grid point (grid_less)? The cell
+ * search decides by it, so that it ends at the same generator from every start: a locally updated map
+ * starts from another hint (and holds its generators in other slots) than a fresh build, and float
+ * powers 60 km away tie over generators a grid step apart, so the descent stopped early, at whichever
+ * of them it met first (fuzz e20285b4, G24: the border's cell, and so the join, differed). */
+static bool gen_closer(const vp_gen_t *gen, bool weighted, vp_ipoint_t q, vp_idx_t a, vp_idx_t b)
 {
-    const vp_circle_t *ca = &gen[a].c, *cb = &gen[b].c;
-    if (ca->c.x != cb->c.x) {
-        return ca->c.x < cb->c.x;
+    int s = vp_power_cmp(q, gen[a].g, weighted ? gen[a].w : 0, gen[b].g, weighted ? gen[b].w : 0);
+    return s < 0 || (s == 0 && grid_less(gen, a, b));
+}
+
+/* q on the grid, clamped to its range */
+static int32_t grid_clamp(vp_real v)
+{
+    int32_t g = 0;
+    if (vp_grid_from_real(v, &g) == VP_ERR_RANGE) {
+        g = (int32_t)(v < VP_REAL(0.0) ? -VP_COORD_MAX : VP_COORD_MAX) * ((int32_t)1 << VP_GRID_BITS);
     }
-    if (ca->c.y != cb->c.y) {
-        return ca->c.y < cb->c.y;
-    }
-    return ca->r < cb->r;
+    return g;
 }
 
 vp_idx_t vp_roadmap_cell(const vp_triangulation_t *t, const vp_gen_t *gen, bool weighted, vp_vec2_t q)
 {
     vp_idx_t g = VP_NONE, i;
-    vp_real best = VP_REAL_INF;
+    vp_ipoint_t qg;
     uint32_t step;
     if (t->n_active == 0u) {
         return VP_NONE;
     }
+    qg.x = grid_clamp(q.x);
+    qg.y = grid_clamp(q.y);
     if (t->dim < 2) {
         for (i = 0; i < t->n_line; ++i) {
-            vp_idx_t k = t->line[i];
-            vp_real ex = q.x - gen[k].c.c.x, ey = q.y - gen[k].c.c.y;
-            vp_real pw = ex * ex + ey * ey - (weighted ? gen[k].c.r * gen[k].c.r : VP_REAL(0.0));
-            if (pw < best || (pw == best && g != VP_NONE && gen_first(gen, k, g))) {
-                best = pw;
-                g = k;
+            if (g == VP_NONE || gen_closer(gen, weighted, qg, t->line[i], g)) {
+                g = t->line[i];
             }
         }
         return g;
@@ -1342,30 +1374,21 @@ vp_idx_t vp_roadmap_cell(const vp_triangulation_t *t, const vp_gen_t *gen, bool 
     if (g == VP_NONE) {
         return VP_NONE;
     }
-    {
-        vp_real ex = q.x - gen[g].c.c.x, ey = q.y - gen[g].c.c.y;
-        best = ex * ex + ey * ey - (weighted ? gen[g].c.r * gen[g].c.r : VP_REAL(0.0));
-    }
     /* descend: the power function is linear on the lifted points, so a vertex with no better neighbour
-     * is the minimum over the lower hull */
+     * is the minimum over the lower hull (ties broken by grid point: a linear order too) */
     for (step = 0; step < VP_MAX_GENERATORS; ++step) {
-        vp_idx_t start = t->vert[g].tri, ti = start, next = VP_NONE;
+        vp_idx_t start = t->vert[g].tri, ti = start, next = g;
         uint32_t guard = 0;
         do {
             const vp_tri_t *tr = &t->tri[ti];
             int j = tr->v[0] == g ? 0 : (tr->v[1] == g ? 1 : 2);
             vp_idx_t x = tr->v[(j + 1) % 3];
-            if (x != VP_VINF) {
-                vp_real ex = q.x - gen[x].c.c.x, ey = q.y - gen[x].c.c.y;
-                vp_real pw = ex * ex + ey * ey - (weighted ? gen[x].c.r * gen[x].c.r : VP_REAL(0.0));
-                if (pw < best || (pw == best && gen_first(gen, x, next == VP_NONE ? g : next))) {
-                    best = pw;
-                    next = x;
-                }
+            if (x != VP_VINF && gen_closer(gen, weighted, qg, x, next)) {
+                next = x;
             }
             ti = tr->n[(j + 2) % 3];
         } while (ti != start && ++guard < VP_MAX_TRIANGLES);
-        if (next == VP_NONE) {
+        if (next == g) {
             break;
         }
         g = next;
