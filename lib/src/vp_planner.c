@@ -1049,11 +1049,20 @@ static void member_unlink(vp_planner_t *p, vp_idx_t i)
     p->obst_gen[i] = VP_NONE;
 }
 
+/* Obstacle i joins generator g's member list, which is kept in decreasing obstacle index: the order a
+ * build makes (it links obstacles 0, 1, ... at the head), so that a local merge lists a generator's
+ * obstacles as a fresh build does (the shortest path's margin rule reads them in order: fuzz G34, G19;
+ * regress_member_order_local_merge). O(members). */
 static void member_link(vp_planner_t *p, vp_idx_t i, vp_idx_t g)
 {
+    vp_idx_t *link = &p->gen_first[g];
+    uint32_t guard = 0;
     p->obst_gen[i] = g;
-    p->obst_next[i] = p->gen_first[g];
-    p->gen_first[g] = i;
+    while (*link != VP_NONE && *link > i && guard++ < VP_MAX_OBSTACLES) {
+        link = &p->obst_next[*link];
+    }
+    p->obst_next[i] = *link;
+    *link = i;
 }
 
 /* Obstacle i leaves the array (and its generator's members): the last one takes its place. */

@@ -965,6 +965,47 @@ static void regress_join_tie_by_slot(void **state)
     }
 }
 
+/* A voronoi-mode local merge listed a merged generator's obstacles in another order than a fresh build
+ * of the same obstacles (member_link prepended, the merge linked its members in merge order); the
+ * shortest path's margin rule reads the list in order, so the two maps planned apart (fuzz G34, G19).
+ * Every obstacle's generator must list the same obstacles in the same order as in a rebuild. */
+static void regress_member_order_local_merge(void **state)
+{
+    vp_planner_cfg_t cfg;
+    int r;
+    (void)state;
+    vp_test_cfg(&cfg, 0, 0, 20, 20, 0.25, 0.05, VP_DIAGRAM_VORONOI);
+    for (r = 0; r < 8; ++r) {
+        vp_idx_t i;
+        int k;
+        assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+        /* a cluster of overlapping circles that merge into one generator, added in a scrambled order */
+        for (k = 0; k < 6; ++k) {
+            int m = (k * 5 + r) % 6;
+            vp_obstacle_t ob = circle_ob(k + 1, 8.0 + 0.4 * m, 10.0 + 0.3 * (m % 3), 0.5);
+            assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+        }
+        assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+        for (k = 0; k < 3; ++k) {
+            vp_obstacle_t ob = circle_ob(100 + k, 8.2 + 0.5 * k, 10.4, 0.45);
+            assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+        }
+        assert_int_equal(vp_planner_remove_obstacle(&g_planner, (int32_t)(1 + r % 6)), VP_OK);
+        rebuild_from(&g_planner);
+        for (i = 0; i < g_planner.n_obst; ++i) {
+            vp_idx_t a = g_planner.gen_first[g_planner.obst_gen[i]];
+            vp_idx_t b = g_rebuilt.gen_first[g_rebuilt.obst_gen[i]];
+            uint32_t guard = 0;
+            while ((a != VP_NONE || b != VP_NONE) && guard++ < VP_MAX_OBSTACLES) {
+                assert_true(a != VP_NONE && b != VP_NONE);
+                assert_int_equal(g_planner.obst[a].id, g_rebuilt.obst[b].id);
+                a = g_planner.obst_next[a];
+                b = g_rebuilt.obst_next[b];
+            }
+        }
+    }
+}
+
 /* regress_voronoi_add_merge_out_of_range (fuzz G1): in voronoi mode a new circle that merges with a
  * known one into a circle beyond VP_COORD_MAX (here of ~33 km) was refused as VP_ERR_INTERNAL, as if
  * the library were broken. It is VP_ERR_RANGE, as a full build of the same map says (docs/model.md),
@@ -1149,6 +1190,7 @@ int main(void)
         cmocka_unit_test(test_update_capacity_midway),
         cmocka_unit_test(regress_join_tie_by_slot),
         cmocka_unit_test(regress_voronoi_add_merge_out_of_range),
+        cmocka_unit_test(regress_member_order_local_merge),
     };
     vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
