@@ -794,7 +794,29 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
         }
     }
     if (!(tlo < thi)) {
-        return VP_OK;
+        /* The edge meets the shrunk workspace in one point at most. When that point is a Voronoi vertex
+         * on the boundary with this edge leaving from it (or the edge touches a corner), the cells along
+         * the boundary still change there: record the crossing (no piece), or the gaps after it inherit
+         * the cell of an earlier crossing and are cut by the wrong circle; a gap ran through a circle
+         * (regress_vertex_on_border_crossing). */
+        int side = -1;
+        vp_real t = thi;
+        vp_idx_t *cr = &ve->cross[1];
+        if (lo_side < 0 && hi_side >= 0 && !lo_inf && lo_v.x >= rm->lo.x && lo_v.x <= rm->hi.x &&
+            lo_v.y >= rm->lo.y && lo_v.y <= rm->hi.y) {
+            side = hi_side;
+            t = tlo;
+        } else if (hi_side < 0 && lo_side >= 0 && !hi_inf && hi_v.x >= rm->lo.x && hi_v.x <= rm->hi.x &&
+                   hi_v.y >= rm->lo.y && hi_v.y <= rm->hi.y) {
+            side = lo_side;
+            cr = &ve->cross[0];
+        } else if (lo_side >= 0 && hi_side >= 0 && tlo == thi) {
+            side = hi_side;
+        }
+        if (side < 0) {
+            return VP_OK;
+        }
+        return make_end(rm, side, px + t * ux, py + t * uy, a, b, hi_tri, hi_v, &e0, cr);
     }
     err = make_end(rm, lo_side, px + tlo * ux, py + tlo * uy, a, b, lo_tri, lo_v, &e0, &ve->cross[0]);
     if (err == VP_OK) {

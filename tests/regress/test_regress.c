@@ -923,6 +923,45 @@ static void regress_border_group_point_creation_order(void **state)
                           true);
 }
 
+/* A power vertex of (10,7), (10,9) and (26,3) fell exactly on the shrunk workspace's right side
+ * (x = 18.75, y = 8: robot radius 1.25 in a 20 x 10 m workspace); the edge between (10,9) and (26,3)
+ * leaves from it, clipped to one point, and was dropped without its border crossing. The top side then
+ * took its cell from the crossing before (the cell of (10,1)), so the circle of (10,9) did not cut it,
+ * and the path ran along it 0.25 m from that circle's centre (found by the scenario fuzzer, h-local4).
+ * The column of circles at x = 10 closes the workspace: no path. Also in every diagram where an edge
+ * leaves at its vertex on a side: each planned path is checked by the oracle. */
+static void regress_vertex_on_border_crossing(void **state)
+{
+    vp_plan_opts_t opts;
+    char msg[256];
+    int k;
+    (void)state;
+    vp_plan_opts_default(&opts);
+    init(0, 0, 20, 10, 1.25, 0.15, VP_DIAGRAM_POWER);
+    add_circle(1, 10, 1, 1);
+    add_circle(2, 26, 3, 1);
+    add_circle(3, 10, 7, 1);
+    add_circle(4, 10, 9, 1);
+    add_circle(101, 10, 5, 0.8);
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    assert_int_equal(vp_planner_plan(&g_p, v2(2, 5), v2(18, 5), &opts, &g_path), VP_ERR_NO_PATH);
+    /* the same with the column moved down by one at a time: the vertex leaves the side; every path the
+     * planner gives must keep clear of the circles */
+    for (k = 0; k < 4; ++k) {
+        init(0, 0, 20, 10, 1.25, 0.15, VP_DIAGRAM_POWER);
+        add_circle(1, 10, 1 - 0.25 * k, 1);
+        add_circle(2, 26, 3 - 0.25 * k, 1);
+        add_circle(3, 10, 7 - 0.25 * k, 1);
+        add_circle(4, 10, 9 - 0.25 * k, 1);
+        assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        if (vp_planner_plan(&g_p, v2(2, 5), v2(18, 5), &opts, &g_path) == VP_OK) {
+            if (oracle_check_path(&g_p, &g_path, v2(2, 5), v2(18, 5), msg, sizeof(msg)) != 0) {
+                fail_msg("k = %d: %s", k, msg);
+            }
+        }
+    }
+}
+
 /* Fuzz G9's variant (power mode, both number types, the configuration of h-safe4's ee84df8): four
  * equal 1 cm circles exactly on one circle whose centre lies a third of a grid step off the grid make a
  * Voronoi vertex of degree 4, held as the points of its two triangles; which two depends on the order of
@@ -966,6 +1005,7 @@ int main(void)
         cmocka_unit_test(regress_border_cell_tie_by_slot),
         cmocka_unit_test(regress_border_group_point_creation_order),
         cmocka_unit_test(regress_cocircular_vertex_rounded_per_triangle),
+        cmocka_unit_test(regress_vertex_on_border_crossing),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
