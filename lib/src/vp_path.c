@@ -85,6 +85,14 @@
 /* Most polyline steps around one arc. */
 #define VP_PATH_ARC_STEPS 4096u
 
+/* A function kept out of its caller's frame (stack: its locals are not live across the caller's other
+ * calls). */
+#if defined(__GNUC__) || defined(__clang__)
+#define VP_NOINLINE __attribute__((noinline))
+#else
+#define VP_NOINLINE
+#endif
+
 enum { PN_START = 0, PN_ARC = 1, PN_EXIT = 2, PN_ENTRY = 3, PN_GOAL = 4 };
 
 /* One candidate edge out of a node. */
@@ -121,8 +129,8 @@ static void heap_remove_top(vp_path_ws_t *ws);
 static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t *u);
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
 static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len);
-static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p0, vp_real sweep, vp_vec2_t q, int o,
-                         vp_real max_dev, vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len);
+static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real max_dev, vp_vec2_t *pts,
+                                     vp_idx_t cap, vp_idx_t *n, vp_real *len);
 
 /* ---- geometry ---------------------------------------------------------------------------------- */
 
@@ -854,13 +862,32 @@ static vp_vec2_t arc_vertex(vp_vec2_t p0, const vp_real *u, int o, vp_real off, 
  * tangent), not the centre plus a radius vector: on a disc of kilometres in float the latter is only
  * good to millimetres, the former to the rounding of the offsets. The step is halved while the polygon
  * would cut a neighbouring disc or leave the rectangle. */
-static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p0, vp_real sweep, vp_vec2_t q, int o,
-                         vp_real max_dev, vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len)
+static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real max_dev, vp_vec2_t *pts,
+                                     vp_idx_t cap, vp_idx_t *n, vp_real *len)
 {
+    const vp_pnode_t *from = &ws->node[x], *to = &ws->node[from->parent];
+    const vp_idx_t i = from->disc;
     const vp_circle_t ci = ws->disc[i];
+    const vp_vec2_t p0 = from->pt;
+    const vp_real sweep = to->dep;
+    const int o = to->dep_o;
     vp_real r = ci.r, h, th = VP_REAL(0.0), rr = r, off = VP_REAL(0.0), u[2], l0;
     uint32_t k, ref, m;
     vp_err_t err = VP_OK;
+    vp_vec2_t q = to->pt;
+    {
+        /* the arc ends where the segment to `to` starts: the same tangent as its candidate */
+        vp_circle_t t;
+        vp_vec2_t dummy;
+        t.c = to->pt;
+        t.r = VP_REAL(0.0);
+        if (to->kind == PN_ARC) {
+            t = ws->disc[to->disc];
+        }
+        if (to->kind == PN_ARC || to->kdst < 2u * (uint32_t)ws->n_disc + VP_PATH_TARGETS) {
+            (void)tangent(ci, o, t, to->orient, &q, &dummy);
+        }
+    }
     u[0] = p0.x - ci.c.x;
     u[1] = p0.y - ci.c.y;
     l0 = VP_SQRT(u[0] * u[0] + u[1] * u[1]);
@@ -977,13 +1004,104 @@ void vp_path_set_margin(vp_path_ws_t *ws, vp_path_away_fn away, vp_path_seg_fn s
     ws->mctx = ctx;
 }
 
+/* The search from ws->start to ws->goal (the targets and exits set): the goal's node, or VP_NONE. Kept out
+ * of vp_path_shortest's frame, as trace is: the search's locals are not on the stack while an arc is
+ * emitted (emit_arc > sinf: libm's argument reduction is deep on Cortex-M0+). */
+static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
+{
+    vp_cand_t c;
+    vp_idx_t y = VP_NONE;
+    vp_err_t err;
+    uint64_t guard = 0, limit;
+    /* the start node */
+    c.arr = ws->start;
+    c.from = ws->start;
+    c.cost = VP_REAL(0.0);
+    c.dep = VP_REAL(0.0);
+    c.ksrc = UINT32_MAX;
+    c.kdst = UINT32_MAX;
+    c.disc = VP_NONE;
+    c.orient = 0;
+    c.dep_o = 0;
+    c.kind = PN_START;
+    c.seg = false;
+    err = new_node(ws, &c, VP_NONE, VP_REAL(0.0), &y);
+    if (err == VP_OK && next_cand(ws, y)) {
+        heap_push(ws, y);
+    }
+    limit = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN);
+    while (err == VP_OK && ws->n_heap > 0u && guard++ < limit) {
+        vp_idx_t x = ws->heap[0];
+        vp_real g;
+        if (!cand(ws, x, ws->node[x].cid, &c)) {
+            return VP_ERR_INTERNAL;
+        }
+        g = ws->node[x].g + c.cost;
+        if (next_cand(ws, x)) {
+            heap_down(ws, 0);
+        } else {
+            heap_remove_top(ws);
+        }
+        if (lookup(ws, c.ksrc, c.kdst) != VP_NONE) {
+            continue; /* taken since x's cursor moved there */
+        }
+        if (c.seg && !seg_free(ws, c.from, c.arr)) {
+            ws->refuted++; /* blocked (the same segment may come up again from another node on the disc) */
+            continue;
+        }
+        err = new_node(ws, &c, x, g, &y);
+        if (err != VP_OK) {
+            break;
+        }
+        ws->expanded++;
+        if (c.kind == PN_GOAL) {
+            *goal_node = y;
+            break;
+        }
+        if (next_cand(ws, y)) {
+            heap_push(ws, y);
+        }
+    }
+    return err;
+}
+
+/* The path from the start to the goal's node as polyline vertices into pts (arcs as emit_arc makes them),
+ * the parent links reversed on the way. */
+static vp_err_t trace(vp_path_ws_t *ws, vp_idx_t goal_node, vp_real max_dev, vp_vec2_t *pts,
+                                  vp_idx_t cap, vp_idx_t *n, vp_real *len_poly)
+{
+    /* reverse the parent links: then parent is the next node towards the goal */
+    vp_idx_t prev = VP_NONE, cur = goal_node, nxt;
+    uint32_t steps = 0;
+    vp_err_t err;
+    while (cur != VP_NONE && steps++ < VP_MAX_PATH_NODES) {
+        nxt = ws->node[cur].parent;
+        ws->node[cur].parent = prev;
+        prev = cur;
+        cur = nxt;
+    }
+    cur = prev; /* the start */
+    err = emit(pts, cap, n, ws->start, len_poly);
+    steps = 0;
+    while (err == VP_OK && cur != VP_NONE && ws->node[cur].parent != VP_NONE && steps++ < VP_MAX_PATH_NODES) {
+        const vp_pnode_t *from = &ws->node[cur];
+        const vp_pnode_t *to = &ws->node[from->parent];
+        if (to->dep_o != 0 && from->disc != VP_NONE) {
+            err = emit_arc(ws, cur, max_dev, pts, cap, n, len_poly);
+        }
+        if (err == VP_OK) {
+            err = emit(pts, cap, n, to->kind == PN_GOAL ? ws->goal : to->pt, len_poly);
+        }
+        cur = from->parent;
+    }
+    return err;
+}
+
 vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_real max_dev, vp_vec2_t *pts,
                           vp_idx_t cap, vp_idx_t *n, vp_real *len, vp_real *len_poly)
 {
-    vp_cand_t c;
-    vp_idx_t i, y = VP_NONE, goal_node = VP_NONE;
-    vp_err_t err = VP_OK;
-    uint64_t guard = 0, limit;
+    vp_idx_t i, goal_node = VP_NONE;
+    vp_err_t err;
     VP_ASSERT(ws != NULL && pts != NULL && n != NULL && len != NULL && len_poly != NULL);
     *n = 0;
     *len = VP_REAL(0.0);
@@ -1010,96 +1128,13 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
     ws->tgt_disc[0] = VP_NONE;
     ws->n_tgt = (uint8_t)(1u + margin_points(ws, goal, &ws->tgt[1], &ws->tgt_disc[1]));
     ws->n_ex = margin_points(ws, start, ws->ex, ws->ex_disc);
-    /* the start node */
-    c.arr = start;
-    c.from = start;
-    c.cost = VP_REAL(0.0);
-    c.dep = VP_REAL(0.0);
-    c.ksrc = UINT32_MAX;
-    c.kdst = UINT32_MAX;
-    c.disc = VP_NONE;
-    c.orient = 0;
-    c.dep_o = 0;
-    c.kind = PN_START;
-    c.seg = false;
-    err = new_node(ws, &c, VP_NONE, VP_REAL(0.0), &y);
-    if (err == VP_OK && next_cand(ws, y)) {
-        heap_push(ws, y);
-    }
-    limit = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN);
-    while (err == VP_OK && ws->n_heap > 0u && guard++ < limit) {
-        vp_idx_t x = ws->heap[0];
-        vp_real g;
-        if (!cand(ws, x, ws->node[x].cid, &c)) {
-            err = VP_ERR_INTERNAL;
-            break;
-        }
-        g = ws->node[x].g + c.cost;
-        if (next_cand(ws, x)) {
-            heap_down(ws, 0);
-        } else {
-            heap_remove_top(ws);
-        }
-        if (lookup(ws, c.ksrc, c.kdst) != VP_NONE) {
-            continue; /* taken since x's cursor moved there */
-        }
-        if (c.seg && !seg_free(ws, c.from, c.arr)) {
-            ws->refuted++; /* blocked (the same segment may come up again from another node on the disc) */
-            continue;
-        }
-        err = new_node(ws, &c, x, g, &y);
-        if (err != VP_OK) {
-            break;
-        }
-        ws->expanded++;
-        if (c.kind == PN_GOAL) {
-            goal_node = y;
-            break;
-        }
-        if (next_cand(ws, y)) {
-            heap_push(ws, y);
-        }
-    }
+    err = search(ws, &goal_node);
     if (err == VP_OK && goal_node == VP_NONE) {
         err = VP_ERR_NO_PATH;
     }
     if (err == VP_OK) {
-        /* reverse the parent links: then parent is the next node towards the goal */
-        vp_idx_t prev = VP_NONE, cur = goal_node, nxt;
-        uint32_t steps = 0;
-        while (cur != VP_NONE && steps++ < VP_MAX_PATH_NODES) {
-            nxt = ws->node[cur].parent;
-            ws->node[cur].parent = prev;
-            prev = cur;
-            cur = nxt;
-        }
         *len = ws->node[goal_node].g;
-        cur = prev; /* the start */
-        err = emit(pts, cap, n, start, len_poly);
-        steps = 0;
-        while (err == VP_OK && cur != VP_NONE && ws->node[cur].parent != VP_NONE && steps++ < VP_MAX_PATH_NODES) {
-            const vp_pnode_t *from = &ws->node[cur];
-            const vp_pnode_t *to = &ws->node[from->parent];
-            if (to->dep_o != 0 && from->disc != VP_NONE) {
-                /* the arc ends where the segment to `to` starts: the same tangent as its candidate */
-                const vp_circle_t *cf = &ws->disc[from->disc];
-                vp_circle_t t;
-                vp_vec2_t q = to->pt, dummy;
-                t.c = to->pt;
-                t.r = VP_REAL(0.0);
-                if (to->kind == PN_ARC) {
-                    t = ws->disc[to->disc];
-                }
-                if (to->kind == PN_ARC || to->kdst < 2u * (uint32_t)ws->n_disc + VP_PATH_TARGETS) {
-                    (void)tangent(*cf, to->dep_o, t, to->orient, &q, &dummy);
-                }
-                err = emit_arc(ws, from->disc, from->pt, to->dep, q, to->dep_o, max_dev, pts, cap, n, len_poly);
-            }
-            if (err == VP_OK) {
-                err = emit(pts, cap, n, to->kind == PN_GOAL ? goal : to->pt, len_poly);
-            }
-            cur = from->parent;
-        }
+        err = trace(ws, goal_node, max_dev, pts, cap, n, len_poly);
     }
     /* leave the hash table empty for the next search */
     for (i = 0; i < ws->n_node; ++i) {
