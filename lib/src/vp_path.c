@@ -108,8 +108,8 @@ typedef struct {
 
 static vp_real dist(vp_vec2_t a, vp_vec2_t b);
 static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec2_t q, int o);
-static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta, vp_vec2_t *tb);
-static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may);
+static bool tangent(const vp_circle_t *a, int oa, const vp_circle_t *b, int ob, vp_vec2_t *ta, vp_vec2_t *tb);
+static bool disc_rule(const vp_circle_t *c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may);
 static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b);
 static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p);
 static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i);
@@ -160,11 +160,11 @@ static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec
  * with sense ob, tangent to both (a radius 0 is a point; its sense does not matter). With w = cb - ca,
  * travel direction u and L = u turned left: ta = ca - oa ra L, tb = cb - ob rb L, so w.L = ob rb - oa ra
  * = k and u = w / |w| turned clockwise by asin(k / |w|). False when the tangent does not exist. */
-static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta, vp_vec2_t *tb)
+static bool tangent(const vp_circle_t *a, int oa, const vp_circle_t *b, int ob, vp_vec2_t *ta, vp_vec2_t *tb)
 {
-    vp_real wx = b.c.x - a.c.x, wy = b.c.y - a.c.y;
+    vp_real wx = b->c.x - a->c.x, wy = b->c.y - a->c.y;
     vp_real d = VP_SQRT(wx * wx + wy * wy);
-    vp_real k = (vp_real)ob * b.r - (vp_real)oa * a.r, s, c, ux, uy;
+    vp_real k = (vp_real)ob * b->r - (vp_real)oa * a->r, s, c, ux, uy;
     if (!(d > VP_FABS(k)) || !(d > VP_REAL(0.0))) {
         return false;
     }
@@ -175,39 +175,39 @@ static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta,
     ux = wx * c + wy * s;
     uy = -wx * s + wy * c;
     /* L = (-uy, ux) */
-    ta->x = a.c.x + (vp_real)oa * a.r * uy;
-    ta->y = a.c.y - (vp_real)oa * a.r * ux;
-    tb->x = b.c.x + (vp_real)ob * b.r * uy;
-    tb->y = b.c.y - (vp_real)ob * b.r * ux;
+    ta->x = a->c.x + (vp_real)oa * a->r * uy;
+    ta->y = a->c.y - (vp_real)oa * a->r * ux;
+    tb->x = b->c.x + (vp_real)ob * b->r * uy;
+    tb->y = b->c.y - (vp_real)ob * b->r * ux;
     return true;
 }
 
 /* The disc rule for one segment a -> b: from inside the disc (a may be there only when a_may: the start)
  * straight away from its centre, into it (b_may: the goal) straight towards it, never inside at both
  * ends, otherwise not through its interior. */
-static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may)
+static bool disc_rule(const vp_circle_t *c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may)
 {
-    vp_real r = c.r - tol, dx = b.x - a.x, dy = b.y - a.y, l2, t, px, py;
-    bool a_in = a_may && dist(a, c.c) < r;
-    bool b_in = b_may && dist(b, c.c) < r;
+    vp_real r = c->r - tol, dx = b.x - a.x, dy = b.y - a.y, l2, t, px, py;
+    bool a_in = a_may && dist(a, c->c) < r;
+    bool b_in = b_may && dist(b, c->c) < r;
     if (a_in && b_in) {
         return false;
     }
     /* a ray along an edge of the cone of allowed directions is perpendicular: within tol */
     if (a_in) {
-        return dx * (a.x - c.c.x) + dy * (a.y - c.c.y) >= -tol * VP_SQRT(dx * dx + dy * dy);
+        return dx * (a.x - c->c.x) + dy * (a.y - c->c.y) >= -tol * VP_SQRT(dx * dx + dy * dy);
     }
     if (b_in) {
-        return -dx * (b.x - c.c.x) - dy * (b.y - c.c.y) >= -tol * VP_SQRT(dx * dx + dy * dy);
+        return -dx * (b.x - c->c.x) - dy * (b.y - c->c.y) >= -tol * VP_SQRT(dx * dx + dy * dy);
     }
     l2 = dx * dx + dy * dy;
     t = VP_REAL(0.0);
     if (l2 > VP_REAL(0.0)) {
-        t = ((c.c.x - a.x) * dx + (c.c.y - a.y) * dy) / l2;
+        t = ((c->c.x - a.x) * dx + (c->c.y - a.y) * dy) / l2;
         t = t < VP_REAL(0.0) ? VP_REAL(0.0) : (t > VP_REAL(1.0) ? VP_REAL(1.0) : t);
     }
-    px = a.x + t * dx - c.c.x;
-    py = a.y + t * dy - c.c.y;
+    px = a.x + t * dx - c->c.x;
+    py = a.y + t * dy - c->c.y;
     return px * px + py * py >= r * r || r <= VP_REAL(0.0);
 }
 
@@ -254,7 +254,7 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
             }
             continue;
         }
-        if (!disc_rule(*c, a, b, ws->tol, a_may, b_may)) {
+        if (!disc_rule(c, a, b, ws->tol, a_may, b_may)) {
             return false;
         }
     }
@@ -445,7 +445,7 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
                 return false;
             }
             om = q ? 1 : -1;
-            if (!tangent(src, 0, ws->disc[m], om, &t0, &c->arr)) {
+            if (!tangent(&src, 0, &ws->disc[m], om, &t0, &c->arr)) {
                 return false;
             }
             c->ksrc = pcode;
@@ -459,7 +459,7 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
             if (nd->kind == PN_ARC && o != nd->orient) {
                 return false;
             }
-            if (!tangent(ws->disc[nd->disc], o, ws->disc[m], om, &c->from, &c->arr)) {
+            if (!tangent(&ws->disc[nd->disc], o, &ws->disc[m], om, &c->from, &c->arr)) {
                 return false;
             }
             c->ksrc = 2u * (uint32_t)nd->disc + (o > 0 ? 1u : 0u);
@@ -500,7 +500,7 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
                 vp_circle_t t;
                 t.c = c->arr;
                 t.r = VP_REAL(0.0);
-                if (!tangent(ws->disc[nd->disc], o, t, 0, &c->from, &c->arr)) {
+                if (!tangent(&ws->disc[nd->disc], o, &t, 0, &c->from, &c->arr)) {
                     return false;
                 }
                 c->arr = ws->tgt[k];
@@ -782,7 +782,7 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
                     vp_circle_t cq;
                     cq.c = q;
                     cq.r = VP_REAL(0.0);
-                    (void)tangent(cq, 0, ck, s, &x, &x); /* exists: q is outside disc k */
+                    (void)tangent(&cq, 0, &ck, s, &x, &x); /* exists: q is outside disc k */
                     tmin = dist(q, x);
                     rx = (x.x - q.x) / tmin;
                     ry = (x.y - q.y) / tmin;
@@ -885,7 +885,7 @@ static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real
             t = ws->disc[to->disc];
         }
         if (to->kind == PN_ARC || to->kdst < 2u * (uint32_t)ws->n_disc + VP_PATH_TARGETS) {
-            (void)tangent(ci, o, t, to->orient, &q, &dummy);
+            (void)tangent(&ci, o, &t, to->orient, &q, &dummy);
         }
     }
     u[0] = p0.x - ci.c.x;
@@ -921,7 +921,7 @@ static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real
             for (j = 0; j < ws->n_disc && ok; ++j) {
                 const vp_circle_t *cj = &ws->disc[j];
                 if (j != i && VP_FABS(cj->c.x - ci.c.x) <= cj->r + rr && VP_FABS(cj->c.y - ci.c.y) <= cj->r + rr) {
-                    ok = disc_rule(*cj, prev, v, ws->tol, false, false);
+                    ok = disc_rule(cj, prev, v, ws->tol, false, false);
                 }
             }
             prev = v;
