@@ -560,17 +560,20 @@ static bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec
 static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
 {
     vp_pnode_t *nd = &ws->node[x];
-    const uint32_t total = 8u * (uint32_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN;
+    const uint32_t nd8 = 8u * (uint32_t)ws->n_disc, total = nd8 + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN;
     uint32_t id, best_id = UINT32_MAX;
     vp_real best_f = VP_REAL_INF;
     vp_vec2_t cur = nd->pt, best = nd->pt;
     vp_cand_t c;
+    /* the q of a disc's ids (8 m + q) cand may accept from this node: on an arc (sense -1 or +1) only 2, 3
+     * or 4, 5, its sense (cand refuses the others, and decides on these) */
+    const uint32_t qs = nd->kind != PN_ARC ? 0x3Fu : 0x0Cu << (nd->orient + 1);
     if (nd->cf > -VP_REAL_INF && cand(ws, x, nd->cid, &c)) {
         cur = c.arr; /* the cursor's end, its tie key */
     }
     for (id = 0; id < total; ++id) {
         vp_real f;
-        if ((id & 7u) == 0u && id < 8u * (uint32_t)ws->n_disc && best_id != UINT32_MAX) {
+        if ((id & 7u) == 0u && id < nd8 && best_id != UINT32_MAX) {
             /* a lower bound for every edge to disc m: the point's distance to the disc, then the disc's
              * to the goal (arc and segment are at least the first, the rest at least the second) */
             const vp_circle_t *cm = &ws->disc[id >> 3];
@@ -581,7 +584,7 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
                 continue;
             }
         }
-        if (!cand(ws, x, id, &c)) {
+        if ((id < nd8 && ((qs >> (id & 7u)) & 1u) == 0u) || !cand(ws, x, id, &c)) {
             continue;
         }
         f = nd->g + c.cost + dist(c.arr, ws->goal);
@@ -878,14 +881,15 @@ static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real
     {
         /* the arc ends where the segment to `to` starts: the same tangent as its candidate */
         vp_circle_t t;
+        const vp_circle_t *tc = &t;
         vp_vec2_t dummy;
         t.c = to->pt;
         t.r = VP_REAL(0.0);
         if (to->kind == PN_ARC) {
-            t = ws->disc[to->disc];
+            tc = &ws->disc[to->disc];
         }
         if (to->kind == PN_ARC || to->kdst < 2u * (uint32_t)ws->n_disc + VP_PATH_TARGETS) {
-            (void)tangent(&ci, o, &t, to->orient, &q, &dummy);
+            (void)tangent(&ci, o, tc, to->orient, &q, &dummy);
         }
     }
     u[0] = p0.x - ci.c.x;
@@ -1090,7 +1094,7 @@ static vp_err_t trace(vp_path_ws_t *ws, vp_idx_t goal_node, vp_real max_dev, vp_
             err = emit_arc(ws, cur, max_dev, pts, cap, n, len_poly);
         }
         if (err == VP_OK) {
-            err = emit(pts, cap, n, to->kind == PN_GOAL ? ws->goal : to->pt, len_poly);
+            err = emit(pts, cap, n, to->pt, len_poly); /* the goal node's point is the goal (tgt[0]) */
         }
         cur = from->parent;
     }
