@@ -577,9 +577,13 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
             /* a lower bound for every edge to disc m: the point's distance to the disc, then the disc's
              * to the goal (arc and segment are at least the first, the rest at least the second) */
             const vp_circle_t *cm = &ws->disc[id >> 3];
-            vp_real d1 = dist(nd->pt, cm->c) - cm->r, d2 = dist(cm->c, ws->goal) - cm->r;
-            vp_real lb = nd->g + (d1 > VP_REAL(0.0) ? d1 : VP_REAL(0.0)) + (d2 > VP_REAL(0.0) ? d2 : VP_REAL(0.0));
-            if (lb > best_f * (VP_REAL(1.0) + VP_REAL(4.0) * VP_PATH_EPS) + ws->tol) {
+            vp_real thr = best_f * (VP_REAL(1.0) + VP_REAL(4.0) * VP_PATH_EPS) + ws->tol;
+            vp_real d1 = dist(nd->pt, cm->c) - cm->r, lb = nd->g + (d1 > VP_REAL(0.0) ? d1 : VP_REAL(0.0));
+            if (!(lb > thr)) { /* else lb + the second term is above thr too (rounding is monotone) */
+                vp_real d2 = dist(cm->c, ws->goal) - cm->r;
+                lb += d2 > VP_REAL(0.0) ? d2 : VP_REAL(0.0);
+            }
+            if (lb > thr) {
                 id += 7u;
                 continue;
             }
@@ -1008,19 +1012,17 @@ void vp_path_set_margin(vp_path_ws_t *ws, vp_path_away_fn away, vp_path_seg_fn s
     ws->mctx = ctx;
 }
 
-/* The search from ws->start to ws->goal (the targets and exits set): the goal's node, or VP_NONE. Kept out
- * of vp_path_shortest's frame, as trace is: the search's locals are not on the stack while an arc is
- * emitted (emit_arc > sinf: libm's argument reduction is deep on Cortex-M0+). */
+/* The search from ws->start to ws->goal (the targets and exits set): the goal's node in *goal_node, or
+ * VP_ERR_NO_PATH. Kept out of vp_path_shortest's frame: the search's locals are not on the stack while
+ * trace emits an arc (emit_arc > sinf: libm's argument reduction is deep on Cortex-M0+). */
 static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
 {
     vp_cand_t c;
     vp_idx_t y = VP_NONE;
     vp_err_t err;
     uint64_t guard = 0, limit;
-    /* the start node */
+    /* the start node (new_node takes arr, dep, the key, disc, orient, dep_o and kind) */
     c.arr = ws->start;
-    c.from = ws->start;
-    c.cost = VP_REAL(0.0);
     c.dep = VP_REAL(0.0);
     c.ksrc = UINT32_MAX;
     c.kdst = UINT32_MAX;
@@ -1028,7 +1030,6 @@ static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
     c.orient = 0;
     c.dep_o = 0;
     c.kind = PN_START;
-    c.seg = false;
     err = new_node(ws, &c, VP_NONE, VP_REAL(0.0), &y);
     if (err == VP_OK && next_cand(ws, y)) {
         heap_push(ws, y);
@@ -1060,13 +1061,13 @@ static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
         ws->expanded++;
         if (c.kind == PN_GOAL) {
             *goal_node = y;
-            break;
+            return VP_OK;
         }
         if (next_cand(ws, y)) {
             heap_push(ws, y);
         }
     }
-    return err;
+    return err == VP_OK ? VP_ERR_NO_PATH : err;
 }
 
 /* The path from the start to the goal's node as polyline vertices into pts (arcs as emit_arc makes them),
@@ -1133,9 +1134,6 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
     ws->n_tgt = (uint8_t)(1u + margin_points(ws, goal, &ws->tgt[1], &ws->tgt_disc[1]));
     ws->n_ex = margin_points(ws, start, ws->ex, ws->ex_disc);
     err = search(ws, &goal_node);
-    if (err == VP_OK && goal_node == VP_NONE) {
-        err = VP_ERR_NO_PATH;
-    }
     if (err == VP_OK) {
         *len = ws->node[goal_node].g;
         err = trace(ws, goal_node, max_dev, pts, cap, n, len_poly);
