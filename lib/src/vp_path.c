@@ -85,6 +85,14 @@
 /* Most polyline steps around one arc. */
 #define VP_PATH_ARC_STEPS 4096u
 
+/* A function kept out of its caller's frame (stack: its locals are not live across the caller's other
+ * calls). */
+#if defined(__GNUC__) || defined(__clang__)
+#define VP_NOINLINE __attribute__((noinline))
+#else
+#define VP_NOINLINE
+#endif
+
 enum { PN_START = 0, PN_ARC = 1, PN_EXIT = 2, PN_ENTRY = 3, PN_GOAL = 4 };
 
 /* One candidate edge out of a node. */
@@ -100,8 +108,8 @@ typedef struct {
 
 static vp_real dist(vp_vec2_t a, vp_vec2_t b);
 static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec2_t q, int o);
-static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta, vp_vec2_t *tb);
-static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may);
+static bool tangent(const vp_circle_t *a, int oa, const vp_circle_t *b, int ob, vp_vec2_t *ta, vp_vec2_t *tb);
+static bool disc_rule(const vp_circle_t *c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may);
 static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b);
 static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p);
 static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i);
@@ -121,8 +129,8 @@ static void heap_remove_top(vp_path_ws_t *ws);
 static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t *u);
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
 static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len);
-static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p0, vp_real sweep, vp_vec2_t q, int o,
-                         vp_real max_dev, vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len);
+static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real max_dev, vp_vec2_t *pts,
+                                     vp_idx_t cap, vp_idx_t *n, vp_real *len);
 
 /* ---- geometry ---------------------------------------------------------------------------------- */
 
@@ -152,11 +160,11 @@ static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec
  * with sense ob, tangent to both (a radius 0 is a point; its sense does not matter). With w = cb - ca,
  * travel direction u and L = u turned left: ta = ca - oa ra L, tb = cb - ob rb L, so w.L = ob rb - oa ra
  * = k and u = w / |w| turned clockwise by asin(k / |w|). False when the tangent does not exist. */
-static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta, vp_vec2_t *tb)
+static bool tangent(const vp_circle_t *a, int oa, const vp_circle_t *b, int ob, vp_vec2_t *ta, vp_vec2_t *tb)
 {
-    vp_real wx = b.c.x - a.c.x, wy = b.c.y - a.c.y;
+    vp_real wx = b->c.x - a->c.x, wy = b->c.y - a->c.y;
     vp_real d = VP_SQRT(wx * wx + wy * wy);
-    vp_real k = (vp_real)ob * b.r - (vp_real)oa * a.r, s, c, ux, uy;
+    vp_real k = (vp_real)ob * b->r - (vp_real)oa * a->r, s, c, ux, uy;
     if (!(d > VP_FABS(k)) || !(d > VP_REAL(0.0))) {
         return false;
     }
@@ -167,39 +175,39 @@ static bool tangent(vp_circle_t a, int oa, vp_circle_t b, int ob, vp_vec2_t *ta,
     ux = wx * c + wy * s;
     uy = -wx * s + wy * c;
     /* L = (-uy, ux) */
-    ta->x = a.c.x + (vp_real)oa * a.r * uy;
-    ta->y = a.c.y - (vp_real)oa * a.r * ux;
-    tb->x = b.c.x + (vp_real)ob * b.r * uy;
-    tb->y = b.c.y - (vp_real)ob * b.r * ux;
+    ta->x = a->c.x + (vp_real)oa * a->r * uy;
+    ta->y = a->c.y - (vp_real)oa * a->r * ux;
+    tb->x = b->c.x + (vp_real)ob * b->r * uy;
+    tb->y = b->c.y - (vp_real)ob * b->r * ux;
     return true;
 }
 
 /* The disc rule for one segment a -> b: from inside the disc (a may be there only when a_may: the start)
  * straight away from its centre, into it (b_may: the goal) straight towards it, never inside at both
  * ends, otherwise not through its interior. */
-static bool disc_rule(vp_circle_t c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may)
+static bool disc_rule(const vp_circle_t *c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may)
 {
-    vp_real r = c.r - tol, dx = b.x - a.x, dy = b.y - a.y, l2, t, px, py;
-    bool a_in = a_may && dist(a, c.c) < r;
-    bool b_in = b_may && dist(b, c.c) < r;
+    vp_real r = c->r - tol, dx = b.x - a.x, dy = b.y - a.y, l2, t, px, py;
+    bool a_in = a_may && dist(a, c->c) < r;
+    bool b_in = b_may && dist(b, c->c) < r;
     if (a_in && b_in) {
         return false;
     }
     /* a ray along an edge of the cone of allowed directions is perpendicular: within tol */
     if (a_in) {
-        return dx * (a.x - c.c.x) + dy * (a.y - c.c.y) >= -tol * VP_SQRT(dx * dx + dy * dy);
+        return dx * (a.x - c->c.x) + dy * (a.y - c->c.y) >= -tol * VP_SQRT(dx * dx + dy * dy);
     }
     if (b_in) {
-        return -dx * (b.x - c.c.x) - dy * (b.y - c.c.y) >= -tol * VP_SQRT(dx * dx + dy * dy);
+        return -dx * (b.x - c->c.x) - dy * (b.y - c->c.y) >= -tol * VP_SQRT(dx * dx + dy * dy);
     }
     l2 = dx * dx + dy * dy;
     t = VP_REAL(0.0);
     if (l2 > VP_REAL(0.0)) {
-        t = ((c.c.x - a.x) * dx + (c.c.y - a.y) * dy) / l2;
+        t = ((c->c.x - a.x) * dx + (c->c.y - a.y) * dy) / l2;
         t = t < VP_REAL(0.0) ? VP_REAL(0.0) : (t > VP_REAL(1.0) ? VP_REAL(1.0) : t);
     }
-    px = a.x + t * dx - c.c.x;
-    py = a.y + t * dy - c.c.y;
+    px = a.x + t * dx - c->c.x;
+    py = a.y + t * dy - c->c.y;
     return px * px + py * py >= r * r || r <= VP_REAL(0.0);
 }
 
@@ -246,7 +254,7 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
             }
             continue;
         }
-        if (!disc_rule(*c, a, b, ws->tol, a_may, b_may)) {
+        if (!disc_rule(c, a, b, ws->tol, a_may, b_may)) {
             return false;
         }
     }
@@ -437,7 +445,7 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
                 return false;
             }
             om = q ? 1 : -1;
-            if (!tangent(src, 0, ws->disc[m], om, &t0, &c->arr)) {
+            if (!tangent(&src, 0, &ws->disc[m], om, &t0, &c->arr)) {
                 return false;
             }
             c->ksrc = pcode;
@@ -451,7 +459,7 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
             if (nd->kind == PN_ARC && o != nd->orient) {
                 return false;
             }
-            if (!tangent(ws->disc[nd->disc], o, ws->disc[m], om, &c->from, &c->arr)) {
+            if (!tangent(&ws->disc[nd->disc], o, &ws->disc[m], om, &c->from, &c->arr)) {
                 return false;
             }
             c->ksrc = 2u * (uint32_t)nd->disc + (o > 0 ? 1u : 0u);
@@ -492,7 +500,7 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
                 vp_circle_t t;
                 t.c = c->arr;
                 t.r = VP_REAL(0.0);
-                if (!tangent(ws->disc[nd->disc], o, t, 0, &c->from, &c->arr)) {
+                if (!tangent(&ws->disc[nd->disc], o, &t, 0, &c->from, &c->arr)) {
                     return false;
                 }
                 c->arr = ws->tgt[k];
@@ -552,28 +560,35 @@ static bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec
 static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
 {
     vp_pnode_t *nd = &ws->node[x];
-    const uint32_t total = 8u * (uint32_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN;
+    const uint32_t nd8 = 8u * (uint32_t)ws->n_disc, total = nd8 + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN;
     uint32_t id, best_id = UINT32_MAX;
     vp_real best_f = VP_REAL_INF;
     vp_vec2_t cur = nd->pt, best = nd->pt;
     vp_cand_t c;
+    /* the q of a disc's ids (8 m + q) cand may accept from this node: on an arc (sense -1 or +1) only 2, 3
+     * or 4, 5, its sense (cand refuses the others, and decides on these) */
+    const uint32_t qs = nd->kind != PN_ARC ? 0x3Fu : 0x0Cu << (nd->orient + 1);
     if (nd->cf > -VP_REAL_INF && cand(ws, x, nd->cid, &c)) {
         cur = c.arr; /* the cursor's end, its tie key */
     }
     for (id = 0; id < total; ++id) {
         vp_real f;
-        if ((id & 7u) == 0u && id < 8u * (uint32_t)ws->n_disc && best_id != UINT32_MAX) {
+        if ((id & 7u) == 0u && id < nd8 && best_id != UINT32_MAX) {
             /* a lower bound for every edge to disc m: the point's distance to the disc, then the disc's
              * to the goal (arc and segment are at least the first, the rest at least the second) */
             const vp_circle_t *cm = &ws->disc[id >> 3];
-            vp_real d1 = dist(nd->pt, cm->c) - cm->r, d2 = dist(cm->c, ws->goal) - cm->r;
-            vp_real lb = nd->g + (d1 > VP_REAL(0.0) ? d1 : VP_REAL(0.0)) + (d2 > VP_REAL(0.0) ? d2 : VP_REAL(0.0));
-            if (lb > best_f * (VP_REAL(1.0) + VP_REAL(4.0) * VP_PATH_EPS) + ws->tol) {
+            vp_real thr = best_f * (VP_REAL(1.0) + VP_REAL(4.0) * VP_PATH_EPS) + ws->tol;
+            vp_real d1 = dist(nd->pt, cm->c) - cm->r, lb = nd->g + (d1 > VP_REAL(0.0) ? d1 : VP_REAL(0.0));
+            if (!(lb > thr)) { /* else lb + the second term is above thr too (rounding is monotone) */
+                vp_real d2 = dist(cm->c, ws->goal) - cm->r;
+                lb += d2 > VP_REAL(0.0) ? d2 : VP_REAL(0.0);
+            }
+            if (lb > thr) {
                 id += 7u;
                 continue;
             }
         }
-        if (!cand(ws, x, id, &c)) {
+        if ((id < nd8 && ((qs >> (id & 7u)) & 1u) == 0u) || !cand(ws, x, id, &c)) {
             continue;
         }
         f = nd->g + c.cost + dist(c.arr, ws->goal);
@@ -774,7 +789,7 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
                     vp_circle_t cq;
                     cq.c = q;
                     cq.r = VP_REAL(0.0);
-                    (void)tangent(cq, 0, ck, s, &x, &x); /* exists: q is outside disc k */
+                    (void)tangent(&cq, 0, &ck, s, &x, &x); /* exists: q is outside disc k */
                     tmin = dist(q, x);
                     rx = (x.x - q.x) / tmin;
                     ry = (x.y - q.y) / tmin;
@@ -854,13 +869,33 @@ static vp_vec2_t arc_vertex(vp_vec2_t p0, const vp_real *u, int o, vp_real off, 
  * tangent), not the centre plus a radius vector: on a disc of kilometres in float the latter is only
  * good to millimetres, the former to the rounding of the offsets. The step is halved while the polygon
  * would cut a neighbouring disc or leave the rectangle. */
-static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p0, vp_real sweep, vp_vec2_t q, int o,
-                         vp_real max_dev, vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_real *len)
+static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real max_dev, vp_vec2_t *pts,
+                                     vp_idx_t cap, vp_idx_t *n, vp_real *len)
 {
+    const vp_pnode_t *from = &ws->node[x], *to = &ws->node[from->parent];
+    const vp_idx_t i = from->disc;
     const vp_circle_t ci = ws->disc[i];
+    const vp_vec2_t p0 = from->pt;
+    const vp_real sweep = to->dep;
+    const int o = to->dep_o;
     vp_real r = ci.r, h, th = VP_REAL(0.0), rr = r, off = VP_REAL(0.0), u[2], l0;
     uint32_t k, ref, m;
     vp_err_t err = VP_OK;
+    vp_vec2_t q = to->pt;
+    {
+        /* the arc ends where the segment to `to` starts: the same tangent as its candidate */
+        vp_circle_t t;
+        const vp_circle_t *tc = &t;
+        vp_vec2_t dummy;
+        t.c = to->pt;
+        t.r = VP_REAL(0.0);
+        if (to->kind == PN_ARC) {
+            tc = &ws->disc[to->disc];
+        }
+        if (to->kind == PN_ARC || to->kdst < 2u * (uint32_t)ws->n_disc + VP_PATH_TARGETS) {
+            (void)tangent(&ci, o, tc, to->orient, &q, &dummy);
+        }
+    }
     u[0] = p0.x - ci.c.x;
     u[1] = p0.y - ci.c.y;
     l0 = VP_SQRT(u[0] * u[0] + u[1] * u[1]);
@@ -894,7 +929,7 @@ static vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p0, vp_re
             for (j = 0; j < ws->n_disc && ok; ++j) {
                 const vp_circle_t *cj = &ws->disc[j];
                 if (j != i && VP_FABS(cj->c.x - ci.c.x) <= cj->r + rr && VP_FABS(cj->c.y - ci.c.y) <= cj->r + rr) {
-                    ok = disc_rule(*cj, prev, v, ws->tol, false, false);
+                    ok = disc_rule(cj, prev, v, ws->tol, false, false);
                 }
             }
             prev = v;
@@ -977,13 +1012,101 @@ void vp_path_set_margin(vp_path_ws_t *ws, vp_path_away_fn away, vp_path_seg_fn s
     ws->mctx = ctx;
 }
 
+/* The search from ws->start to ws->goal (the targets and exits set): the goal's node in *goal_node, or
+ * VP_ERR_NO_PATH. Kept out of vp_path_shortest's frame: the search's locals are not on the stack while
+ * trace emits an arc (emit_arc > sinf: libm's argument reduction is deep on Cortex-M0+). */
+static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
+{
+    vp_cand_t c;
+    vp_idx_t y = VP_NONE;
+    vp_err_t err;
+    uint64_t guard = 0, limit;
+    /* the start node (new_node takes arr, dep, the key, disc, orient, dep_o and kind) */
+    c.arr = ws->start;
+    c.dep = VP_REAL(0.0);
+    c.ksrc = UINT32_MAX;
+    c.kdst = UINT32_MAX;
+    c.disc = VP_NONE;
+    c.orient = 0;
+    c.dep_o = 0;
+    c.kind = PN_START;
+    err = new_node(ws, &c, VP_NONE, VP_REAL(0.0), &y);
+    if (err == VP_OK && next_cand(ws, y)) {
+        heap_push(ws, y);
+    }
+    limit = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN);
+    while (err == VP_OK && ws->n_heap > 0u && guard++ < limit) {
+        vp_idx_t x = ws->heap[0];
+        vp_real g;
+        if (!cand(ws, x, ws->node[x].cid, &c)) {
+            return VP_ERR_INTERNAL;
+        }
+        g = ws->node[x].g + c.cost;
+        if (next_cand(ws, x)) {
+            heap_down(ws, 0);
+        } else {
+            heap_remove_top(ws);
+        }
+        if (lookup(ws, c.ksrc, c.kdst) != VP_NONE) {
+            continue; /* taken since x's cursor moved there */
+        }
+        if (c.seg && !seg_free(ws, c.from, c.arr)) {
+            ws->refuted++; /* blocked (the same segment may come up again from another node on the disc) */
+            continue;
+        }
+        err = new_node(ws, &c, x, g, &y);
+        if (err != VP_OK) {
+            break;
+        }
+        ws->expanded++;
+        if (c.kind == PN_GOAL) {
+            *goal_node = y;
+            return VP_OK;
+        }
+        if (next_cand(ws, y)) {
+            heap_push(ws, y);
+        }
+    }
+    return err == VP_OK ? VP_ERR_NO_PATH : err;
+}
+
+/* The path from the start to the goal's node as polyline vertices into pts (arcs as emit_arc makes them),
+ * the parent links reversed on the way. */
+static vp_err_t trace(vp_path_ws_t *ws, vp_idx_t goal_node, vp_real max_dev, vp_vec2_t *pts,
+                                  vp_idx_t cap, vp_idx_t *n, vp_real *len_poly)
+{
+    /* reverse the parent links: then parent is the next node towards the goal */
+    vp_idx_t prev = VP_NONE, cur = goal_node, nxt;
+    uint32_t steps = 0;
+    vp_err_t err;
+    while (cur != VP_NONE && steps++ < VP_MAX_PATH_NODES) {
+        nxt = ws->node[cur].parent;
+        ws->node[cur].parent = prev;
+        prev = cur;
+        cur = nxt;
+    }
+    cur = prev; /* the start */
+    err = emit(pts, cap, n, ws->start, len_poly);
+    steps = 0;
+    while (err == VP_OK && cur != VP_NONE && ws->node[cur].parent != VP_NONE && steps++ < VP_MAX_PATH_NODES) {
+        const vp_pnode_t *from = &ws->node[cur];
+        const vp_pnode_t *to = &ws->node[from->parent];
+        if (to->dep_o != 0 && from->disc != VP_NONE) {
+            err = emit_arc(ws, cur, max_dev, pts, cap, n, len_poly);
+        }
+        if (err == VP_OK) {
+            err = emit(pts, cap, n, to->pt, len_poly); /* the goal node's point is the goal (tgt[0]) */
+        }
+        cur = from->parent;
+    }
+    return err;
+}
+
 vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_real max_dev, vp_vec2_t *pts,
                           vp_idx_t cap, vp_idx_t *n, vp_real *len, vp_real *len_poly)
 {
-    vp_cand_t c;
-    vp_idx_t i, y = VP_NONE, goal_node = VP_NONE;
-    vp_err_t err = VP_OK;
-    uint64_t guard = 0, limit;
+    vp_idx_t i, goal_node = VP_NONE;
+    vp_err_t err;
     VP_ASSERT(ws != NULL && pts != NULL && n != NULL && len != NULL && len_poly != NULL);
     *n = 0;
     *len = VP_REAL(0.0);
@@ -1010,96 +1133,10 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
     ws->tgt_disc[0] = VP_NONE;
     ws->n_tgt = (uint8_t)(1u + margin_points(ws, goal, &ws->tgt[1], &ws->tgt_disc[1]));
     ws->n_ex = margin_points(ws, start, ws->ex, ws->ex_disc);
-    /* the start node */
-    c.arr = start;
-    c.from = start;
-    c.cost = VP_REAL(0.0);
-    c.dep = VP_REAL(0.0);
-    c.ksrc = UINT32_MAX;
-    c.kdst = UINT32_MAX;
-    c.disc = VP_NONE;
-    c.orient = 0;
-    c.dep_o = 0;
-    c.kind = PN_START;
-    c.seg = false;
-    err = new_node(ws, &c, VP_NONE, VP_REAL(0.0), &y);
-    if (err == VP_OK && next_cand(ws, y)) {
-        heap_push(ws, y);
-    }
-    limit = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN);
-    while (err == VP_OK && ws->n_heap > 0u && guard++ < limit) {
-        vp_idx_t x = ws->heap[0];
-        vp_real g;
-        if (!cand(ws, x, ws->node[x].cid, &c)) {
-            err = VP_ERR_INTERNAL;
-            break;
-        }
-        g = ws->node[x].g + c.cost;
-        if (next_cand(ws, x)) {
-            heap_down(ws, 0);
-        } else {
-            heap_remove_top(ws);
-        }
-        if (lookup(ws, c.ksrc, c.kdst) != VP_NONE) {
-            continue; /* taken since x's cursor moved there */
-        }
-        if (c.seg && !seg_free(ws, c.from, c.arr)) {
-            ws->refuted++; /* blocked (the same segment may come up again from another node on the disc) */
-            continue;
-        }
-        err = new_node(ws, &c, x, g, &y);
-        if (err != VP_OK) {
-            break;
-        }
-        ws->expanded++;
-        if (c.kind == PN_GOAL) {
-            goal_node = y;
-            break;
-        }
-        if (next_cand(ws, y)) {
-            heap_push(ws, y);
-        }
-    }
-    if (err == VP_OK && goal_node == VP_NONE) {
-        err = VP_ERR_NO_PATH;
-    }
+    err = search(ws, &goal_node);
     if (err == VP_OK) {
-        /* reverse the parent links: then parent is the next node towards the goal */
-        vp_idx_t prev = VP_NONE, cur = goal_node, nxt;
-        uint32_t steps = 0;
-        while (cur != VP_NONE && steps++ < VP_MAX_PATH_NODES) {
-            nxt = ws->node[cur].parent;
-            ws->node[cur].parent = prev;
-            prev = cur;
-            cur = nxt;
-        }
         *len = ws->node[goal_node].g;
-        cur = prev; /* the start */
-        err = emit(pts, cap, n, start, len_poly);
-        steps = 0;
-        while (err == VP_OK && cur != VP_NONE && ws->node[cur].parent != VP_NONE && steps++ < VP_MAX_PATH_NODES) {
-            const vp_pnode_t *from = &ws->node[cur];
-            const vp_pnode_t *to = &ws->node[from->parent];
-            if (to->dep_o != 0 && from->disc != VP_NONE) {
-                /* the arc ends where the segment to `to` starts: the same tangent as its candidate */
-                const vp_circle_t *cf = &ws->disc[from->disc];
-                vp_circle_t t;
-                vp_vec2_t q = to->pt, dummy;
-                t.c = to->pt;
-                t.r = VP_REAL(0.0);
-                if (to->kind == PN_ARC) {
-                    t = ws->disc[to->disc];
-                }
-                if (to->kind == PN_ARC || to->kdst < 2u * (uint32_t)ws->n_disc + VP_PATH_TARGETS) {
-                    (void)tangent(*cf, to->dep_o, t, to->orient, &q, &dummy);
-                }
-                err = emit_arc(ws, from->disc, from->pt, to->dep, q, to->dep_o, max_dev, pts, cap, n, len_poly);
-            }
-            if (err == VP_OK) {
-                err = emit(pts, cap, n, to->kind == PN_GOAL ? goal : to->pt, len_poly);
-            }
-            cur = from->parent;
-        }
+        err = trace(ws, goal_node, max_dev, pts, cap, n, len_poly);
     }
     /* leave the hash table empty for the next search */
     for (i = 0; i < ws->n_node; ++i) {
