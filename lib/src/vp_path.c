@@ -276,7 +276,11 @@ static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i)
  * the other disc's centre from the cross and dot of p - c with that centre - p, its half width from
  * that centre's distance to the circle through p, (d^2 - |p - c|^2) / (d + |p - c|): no absolute angles
  * and no difference of squared radii, which on a disc of kilometres (float) are millimetres off, as far
- * as a small disc beside the arc reaches into it. O(discs). */
+ * as a small disc beside the arc reaches into it. The centres' distance d comes as |p - c| d = the norm
+ * of that cross and dot (Lagrange's identity), good to the rounding of p, not as the root of |p - c|^2 +
+ * (d^2 - |p - c|^2): for centres that coincide that is the root of a rounding (1.5e-8 r in double, 3e-4 r
+ * in float, or NaN), and a disc given twice blocked a quarter of its own circle either side of p (fuzz
+ * shortest-longer, regress_concentric_discs). O(discs). */
 static void arc_limits(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_real *lim)
 {
     const vp_circle_t ci = ws->disc[i];
@@ -290,14 +294,19 @@ static void arc_limits(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_real 
         /* h = sin^2(beta / 2) of the blocked part's half width beta, psi the angle to its centre */
         if (j < ws->n_disc) {
             const vp_circle_t cj = ws->disc[j];
-            vp_real wx = cj.c.x - p.x, wy = cj.c.y - p.y, vw = vx * wx + vy * wy;
-            vp_real e2 = VP_REAL(2.0) * vw + wx * wx + wy * wy, d = VP_SQRT(l2 + e2), e = e2 / (d + lv);
-            if (j == i || e >= cj.r + ws->tol || e <= ws->tol - cj.r) {
-                continue; /* apart, or inside disc i (its interior meets no point of i's circle) */
+            vp_real wx = cj.c.x - p.x, wy = cj.c.y - p.y, vw = vx * wx + vy * wy, cr = vx * wy - vy * wx, dt = l2 + vw;
+            vp_real e2 = VP_REAL(2.0) * vw + wx * wx + wy * wy, m = VP_SQRT(dt * dt + cr * cr), e = e2 * lv / (m + l2);
+            if (j == i || VP_FABS(e - ws->tol) >= cj.r) {
+                /* e = d - lv >= rj + tol or <= tol - rj: apart, or inside disc i (its interior meets no
+                 * point of i's circle) */
+                continue;
             }
-            psi = VP_ATAN2(vx * wy - vy * wx, l2 + vw);
-            /* 1 - cos(beta) = (rj^2 - e^2) / (2 lv d); all of i's circle in j: beta = pi */
-            h = e + VP_REAL(2.0) * lv <= cj.r ? VP_REAL(1.0) : (cj.r - e) * (cj.r + e) / (VP_REAL(4.0) * lv * d);
+            psi = VP_ATAN2(cr, dt);
+            /* 1 - cos(beta) = (rj^2 - e^2) / (2 m), m = lv d; at least 1 when all of i's circle is in j
+             * (rj >= d + lv): beta = pi, also for d = 0 (no division then) */
+            h = (cj.r - e) * (cj.r + e);
+            m *= VP_REAL(4.0);
+            h = h < m ? h / m : VP_REAL(1.0);
         } else {
             /* left, right, bottom, top (axis w >> 1, the high side when w & 1): the part beyond the wall,
              * centred at its outward normal n; the centre is dd from the wall (p's distance inside it plus

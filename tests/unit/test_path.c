@@ -527,6 +527,64 @@ static void test_oracle(void **state)
 
 /* ---- regressions of the oracle test (issue 10) ------------------------------------------------- */
 
+/* regress_concentric_discs (fuzz "shortest-longer", api_f and api_d: length_exact above the shortcut
+ * path's, 18.52 m for 18.04 m; every map had two circles on one centre, equal or not): arc_limits took
+ * the distance d between disc i's centre and another disc j's from the node's point p, sqrt(|p - c|^2 +
+ * (d^2 - |p - c|^2)), which for centres that coincide is the square root of a rounding: 1.5e-8 r in
+ * double, 3e-4 r in float, or NaN where the sum came out negative. An equal disc on the same centre then
+ * was not "inside disc i" by more than tol, and its blocked part came out a quarter circle on either
+ * side of p (or, NaN, none on one side and all on the other): no arc left p, and the search went round.
+ * Now |p - c| d is the norm of the cross and dot of p - c with the other centre - p (good to the rounding
+ * of p). The fuzz map (a circle given twice, double: 18.52 m for 18.03 m), then maps of sparse circles,
+ * each with a twin on its centre (equal, smaller or larger), against the oracle. */
+static void regress_concentric_discs(void **state)
+{
+    static ob_t ob[MAX_OB + 64];
+    cmp_t st;
+    int iters = vp_test_iters(150), it;
+    (void)state;
+    memset(&st, 0, sizeof st);
+    for (it = 0; it < iters; ++it) {
+        int n, k, q;
+        if (it == 0) {
+            /* the fuzz map (its start, goal, circles, inflated by 0.35 m here, not 0.25 m) */
+            static const ob_t fz[6] = {{13.999847412109375, 6.750057220458984, 0.85},
+                                       {13.125200271606445, 9.882352828979492, 0.12720588743686676},
+                                       {12.920903205871582, 9.565631866455078, 0.12720588743686676},
+                                       {12.716606140136719, 9.248910903930664, 0.12720588743686676},
+                                       {12.512309074401855, 8.93218994140625, 0.12720588743686676},
+                                       {12.308012962341309, 8.615468978881836, 0.01}};
+            memcpy(ob, fz, sizeof fz);
+            n = 6;
+        } else {
+            n = random_map(ob, 0);
+            n = n < 30 ? n : 30;
+        }
+        for (k = 0; k < n; ++k) {
+            int t = it == 0 ? 0 : (int)vp_test_randint(0, 2);
+            ob[n + k] = ob[k];
+            if (it == 0 && k > 0) break;
+            if (t != 0) {
+                ob[n + k].r = q10(t == 1 ? 0.5 * ob[k].r : ob[k].r + vp_test_uniform(0.05, 0.5));
+            }
+        }
+        n = it == 0 ? n + 1 : 2 * n;
+        build(VP_DIAGRAM_POWER, ob, n);
+        for (q = 0; q < (it == 0 ? 1 : 4); ++q) {
+            vp_vec2_t s = v2(1.0000762939453125, 7.500114440917969), g = v2(18.999923706054688, 7.500114440917969);
+            if (it > 0 && (!random_point(ob, n, &s) || !random_point(ob, n, &g))) {
+                continue;
+            }
+            compare(ob, n, 0, near_touching(ob, n), s, g, &st);
+        }
+    }
+    print_message("concentric: %d maps, %d paths, worst %.7f (%d above 1.001), unsafe %d, mismatch %d, fallbacks %d\n",
+                  iters, st.n_ratio, st.worst, st.over, st.unsafe, st.mismatch, st.fallback);
+    assert_int_equal(st.unsafe, 0);
+    assert_int_equal(st.mismatch, 0);
+    assert_int_equal(st.over, 0);
+}
+
 /* The least length over first segments from q (inside discs) in 20000 directions: the ray's end where it
  * leaves q's discs (moving away from each centre), then the oracle from there (pushed off that circle by
  * 1e-7 m) to p. Independent of how the oracle and the library place exit points. */
@@ -1200,7 +1258,7 @@ int main(void)
         cmocka_unit_test(regress_float_pinch), cmocka_unit_test(regress_fallback_rule),
         cmocka_unit_test(regress_margin_safety), cmocka_unit_test(regress_margin_dup_disc_order),
         cmocka_unit_test(regress_margin_capacity_disc_order), cmocka_unit_test(regress_huge_disc_arc),
-        cmocka_unit_test(regress_tie_by_disc_index),
+        cmocka_unit_test(regress_tie_by_disc_index), cmocka_unit_test(regress_concentric_discs),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
