@@ -95,7 +95,7 @@ static void obst_drop(vp_planner_t *p, vp_idx_t i);
 static void member_unlink(vp_planner_t *p, vp_idx_t i);
 static void member_link(vp_planner_t *p, vp_idx_t i, vp_idx_t g);
 #ifndef VP_NO_VORONOI_MODE
-static vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_idx_t *n_g, vp_idx_t *n_gone);
+static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_idx_t *n_g, vp_idx_t *n_gone);
 static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone);
 #endif
 static void shortcut(const vp_planner_t *p, vp_path_t *out);
@@ -1094,7 +1094,7 @@ static void obst_drop(vp_planner_t *p, vp_idx_t i)
 /* Absorb into the group every generator whose inflated circle overlaps or touches circle m (inflated):
  * a search over the triangulation from the generator nearest to m's centre, through generators within
  * r_m + rmax of it (they induce a connected part of the Delaunay graph). Returns how many it found. */
-static vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_idx_t *n_g, vp_idx_t *n_gone)
+static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_idx_t *n_g, vp_idx_t *n_gone)
 {
     const vp_triangulation_t *t = &p->tri;
     vp_idx_t start = vp_roadmap_cell(t, p->gen, false, m.c), qh = 0, qt = 0, found = 0;
