@@ -733,7 +733,22 @@ static double check_sliver_distance(const vp_obstacle_t *ob, vp_vec2_t p)
         if ((seg[i] - d <= mseg + dseg || line[i] + d >= mline - dline) && rho[i] > r) r = rho[i];
     }
     want = mline <= 0 ? mline : mseg;
-    tol = (double)(80.0L * REAL_U * r + 64.0L * LDBL_EPSILON * r);
+    /* the library's bound, plus the oracle's own rounding: where long double is no wider than double
+     * (Arm targets) the oracle is computed in the library's precision, a few ulps of the coordinates */
+    {
+        long double mag = fabsl((long double)p.x) + fabsl((long double)p.y);
+        for (i = 0; i < n; ++i) {
+            long double m = fabsl((long double)v[i].x) + fabsl((long double)v[i].y);
+            if (m > mag) mag = m;
+        }
+        tol = (double)(80.0L * REAL_U * r + 64.0L * LDBL_EPSILON * (r + mag));
+        /* and where the oracle's own line distance is within its rounding of 0 (a sliver thinner than
+         * long double resolves: only where long double is double), it cannot say inside or outside:
+         * either answer is accepted */
+        if (fabsl(mline) <= 64.0L * LDBL_EPSILON * (r + mag) && fabs(got - (double)mseg) <= tol) {
+            want = mseg;
+        }
+    }
     if (!(fabs(got - (double)want) <= tol)) {
         print_error("sliver distance at (%a, %a): %.17g, oracle %.17Lg (tol %.3g, rho %.3Lg)\n", (double)p.x,
                     (double)p.y, got, want, tol, r);
