@@ -85,14 +85,6 @@
 /* Most polyline steps around one arc. */
 #define VP_PATH_ARC_STEPS 4096u
 
-/* A function kept out of its caller's frame (stack: its locals are not live across the caller's other
- * calls). */
-#if defined(__GNUC__) || defined(__clang__)
-#define VP_NOINLINE __attribute__((noinline))
-#else
-#define VP_NOINLINE
-#endif
-
 enum { PN_START = 0, PN_ARC = 1, PN_EXIT = 2, PN_ENTRY = 3, PN_GOAL = 4 };
 
 /* One candidate edge out of a node. */

@@ -19,12 +19,6 @@
 /* Candidates a join tries, nearest first, before it gives up (each try costs O(points + edges)). */
 #define VP_JOIN_ATTEMPTS 256u
 
-#if defined(__GNUC__) || defined(__clang__)
-#define VP_NOINLINE __attribute__((noinline))
-#else
-#define VP_NOINLINE
-#endif
-
 #ifdef VP_REAL_FLOAT
 #define VP_CLEAR_EPS VP_REAL(4e-6)
 #define VP_REL_SLACK VP_REAL(1e-6) /* > 8 float epsilons: the roundings of an inflated radius */

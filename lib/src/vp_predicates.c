@@ -44,12 +44,6 @@ typedef float vp_ft;
 #error "VP_PRED_FILTER must be 0, 1 or 2"
 #endif
 
-#if defined(__GNUC__) || defined(__clang__)
-#define VP_NOINLINE __attribute__((noinline))
-#else
-#define VP_NOINLINE
-#endif
-
 #define VP_WIDE_LIMBS 6 /* the accumulator: 6 x 32 = 192 bits */
 #define VP_FACTOR_LIMBS 3 /* a factor (lifted term, minor, parameter difference): 96 bits */
 

@@ -176,8 +176,12 @@ typedef uint32_t vp_idx_t;
 
 #if defined(__GNUC__) || defined(__clang__)
 #define VP_CHECK_RESULT __attribute__((warn_unused_result))
+/* A function kept out of its caller's frame (stack: its locals are not live across the caller's other
+ * calls; the 1 KiB budget of tools/budget), or out of a hot caller (vp_predicates.c's filter). */
+#define VP_NOINLINE __attribute__((noinline))
 #else
 #define VP_CHECK_RESULT
+#define VP_NOINLINE
 #endif
 
 #endif /* VP_CONFIG_H */
