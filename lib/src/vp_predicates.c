@@ -5,10 +5,11 @@
  * Every predicate is the sign of a polynomial in the integer inputs, evaluated exactly in fixed-width
  * two's complement integers of 32-bit limbs: factors (lifted terms, 2x2 minors, parameter differences)
  * in 96 bits (vp_factor_t), the determinant in a 192-bit accumulator (vp_wide_t) to which each product
- * of two factor magnitudes is added or subtracted limb product by limb product. Portable C99: no
- * __int128, no floating point, no heap, no recursion, no division; every loop is bounded by a limb
+ * of two factor magnitudes is added or subtracted limb product by limb product. Portable C99 (a
+ * 128-bit integer only as an option for the orientation, VP_HAVE_INT128), no floating point, no heap, no recursion, no division; every loop is bounded by a limb
  * count. Orientation and dot products need no wide type: they compare two products of 32-bit
- * magnitudes, each held as a sign and a uint64_t.
+ * magnitudes, each held as a sign and a uint64_t (or, where the compiler has one, a difference in a
+ * 128-bit integer: VP_HAVE_INT128 below; the only non-C99 construct, and optional).
  *
  * Why nothing overflows, for ANY int32 coordinates and ANY int64 weights (more than the contract's
  * 0 <= w < 2^62):
@@ -25,6 +26,18 @@
  * determinant as long as |det| < 2^191: true with a margin of 2^58.
  */
 #include "voroplan/voroplan.h"
+
+/* Where the compiler has a 128-bit integer (64-bit hosts: gcc, clang), the orientation is one
+ * difference of two exact products in it instead of the portable comparison of two sign-magnitude
+ * products (the same exact sign, about a fifth of the instructions). VP_NO_INT128 keeps the portable
+ * code everywhere; the Cortex-M targets have no 128-bit type and run it (their unit tests under QEMU
+ * check it as the host's check the 128-bit one). */
+#if defined(__SIZEOF_INT128__) && !defined(VP_NO_INT128)
+#define VP_HAVE_INT128 1
+__extension__ typedef __int128 vp_i128;
+#else
+#define VP_HAVE_INT128 0
+#endif
 
 /* ---- declarations ---------------------------------------------------------------------------- */
 
@@ -90,6 +103,7 @@ static vp_ft vp_ft_diff(int32_t a, int32_t b);
 static vp_ft vp_ft_weight(int64_t wp, int64_t wd);
 static int vp_ft_power(const vp_ipoint_t *const pts[4], const vp_ft lw[3]);
 static int vp_ft_filter(const vp_ipoint_t *const pts[4], const int64_t w[4]);
+static int vp_ft_filter0(const vp_ipoint_t *const pts[4]);
 #endif
 
 /* The grid must hold every accepted coordinate: VP_COORD_MAX * 2^VP_GRID_BITS <= INT32_MAX. */
@@ -460,11 +474,16 @@ static int vp_power1d_sign(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *
 /* (a - b) * 2^-16, one rounding at most (none in double: |a - b| < 2^33) */
 static vp_ft vp_ft_diff(int32_t a, int32_t b)
 {
+#if VP_PRED_FILTER == 1
+    /* double holds every int32 and every difference of two (< 2^33) exactly: no rounding, no branch */
+    return ((double)a - (double)b) * VP_FT_S1;
+#else
     int64_t d = (int64_t)a - b;
     if (d >= INT32_MIN && d <= INT32_MAX) {
         return (vp_ft)(int32_t)d * VP_FT_S1; /* int32 -> float: one instruction on an FPU */
     }
     return (vp_ft)d * VP_FT_S1;
+#endif
 }
 
 /* (wp - wd) * 2^-32 for weights in [0, 2^62) (the difference is exact in int64) */
@@ -517,6 +536,14 @@ static VP_NOINLINE int vp_ft_filter(const vp_ipoint_t *const pts[4], const int64
     for (i = 0; i < 3; ++i) {
         lw[i] = (w[i] == w[3]) ? (vp_ft)0 : vp_ft_weight(w[i], w[3]);
     }
+    return vp_ft_power(pts, lw);
+}
+
+/* The filter for weights all 0 (the Delaunay in-circle test): the same evaluation with the lifted
+ * weight terms 0 (so the same bound), without reading or converting weights. */
+static VP_NOINLINE int vp_ft_filter0(const vp_ipoint_t *const pts[4])
+{
+    static const vp_ft lw[3] = {(vp_ft)0, (vp_ft)0, (vp_ft)0};
     return vp_ft_power(pts, lw);
 }
 #endif
@@ -588,7 +615,14 @@ int vp_power_cmp(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_
 int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
 {
     /* (b - a) x (c - a) = (bx-ax)(cy-ay) - (by-ay)(cx-ax) */
+#if VP_HAVE_INT128
+    /* each difference below 2^32, each product below 2^64, the difference of two below 2^65: exact */
+    vp_i128 d = (vp_i128)((int64_t)b.x - a.x) * ((int64_t)c.y - a.y) -
+                (vp_i128)((int64_t)b.y - a.y) * ((int64_t)c.x - a.x);
+    return (d > 0) - (d < 0);
+#else
     return vp_cmp_products(b.x, a.x, c.y, a.y, b.y, a.y, c.x, a.x);
+#endif
 }
 
 /* X = (2 m a.x + Nx) / (2 m), Nx = Cy Lb - By Lc, and Y = (2 m a.y + Ny) / (2 m), Ny = Bx Lc - Cx Lb in
@@ -672,9 +706,8 @@ int vp_power_test_exact(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp
 #if VP_PRED_FILTER
 int vp_incircle_filter(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c, vp_ipoint_t d)
 {
-    static const int64_t zero[4] = {0, 0, 0, 0};
     const vp_ipoint_t *const pts[4] = {&a, &b, &c, &d};
-    return vp_ft_filter(pts, zero);
+    return vp_ft_filter0(pts);
 }
 
 int vp_power_test_filter(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t c, int64_t wc,
@@ -691,7 +724,7 @@ int vp_incircle(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c, vp_ipoint_t d)
     static const int64_t zero[4] = {0, 0, 0, 0};
     const vp_ipoint_t *const pts[4] = {&a, &b, &c, &d};
 #if VP_PRED_FILTER
-    int s = vp_ft_filter(pts, zero);
+    int s = vp_ft_filter0(pts);
     if (s != 0) {
         return s;
     }

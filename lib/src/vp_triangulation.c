@@ -96,6 +96,7 @@ static vp_err_t vp_remove_rebuild(vp_triangulation_t *t, vp_idx_t v, uint32_t d,
 static vp_err_t vp_remove_2d(vp_triangulation_t *t, vp_idx_t v);
 
 static int vp_hs_cmp(const vp_triangulation_t *t, vp_idx_t a, vp_idx_t b, uint32_t axis, bool down);
+static int32_t vp_hs_key(const vp_triangulation_t *t, vp_idx_t a, uint32_t axis, int32_t flip);
 static void vp_hs_sift(const vp_triangulation_t *t, vp_idx_t *o, uint32_t root, uint32_t n, uint32_t axis,
                        bool down);
 static void vp_hs_heapsort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t n, uint32_t axis, bool down);
@@ -990,6 +991,14 @@ static int vp_hs_cmp(const vp_triangulation_t *t, vp_idx_t a, vp_idx_t b, uint32
     return down ? -r : r;
 }
 
+/* The key of vertex a for a split along axis, ascending or descending: the coordinate, bitwise
+ * inverted when descending (~k orders int32 values exactly in reverse, with no overflow), so that a
+ * split compares plain integers without branching on the axis or the sense. */
+static int32_t vp_hs_key(const vp_triangulation_t *t, vp_idx_t a, uint32_t axis, int32_t flip)
+{
+    return ((axis == 0u) ? t->vert[a].p.x : t->vert[a].p.y) ^ flip;
+}
+
 static void vp_hs_sift(const vp_triangulation_t *t, vp_idx_t *o, uint32_t root, uint32_t n, uint32_t axis,
                        bool down)
 {
@@ -1034,26 +1043,32 @@ static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_idx_t *o, uint32_t l
                             bool down)
 {
     uint32_t m = lo + (hi - lo) / 2u, l = lo, r = hi - 1u, round;
+    int32_t flip = down ? -1 : 0;
     for (round = 0; round < 64u && r > l; ++round) {
         uint32_t mid = l + (r - l) / 2u, i = l, j = r;
-        vp_idx_t piv, tmp;
+        vp_idx_t tmp;
+        int32_t kl = vp_hs_key(t, o[l], axis, flip), km = vp_hs_key(t, o[mid], axis, flip),
+                kr = vp_hs_key(t, o[r], axis, flip), piv;
         /* median of three to o[mid] */
-        if (vp_hs_cmp(t, o[mid], o[l], axis, down) < 0) {
+        if (km < kl) {
             tmp = o[mid]; o[mid] = o[l]; o[l] = tmp;
+            piv = km; km = kl; kl = piv;
         }
-        if (vp_hs_cmp(t, o[r], o[mid], axis, down) < 0) {
+        if (kr < km) {
             tmp = o[r]; o[r] = o[mid]; o[mid] = tmp;
-            if (vp_hs_cmp(t, o[mid], o[l], axis, down) < 0) {
+            km = kr;
+            if (km < kl) {
                 tmp = o[mid]; o[mid] = o[l]; o[l] = tmp;
+                km = kl;
             }
         }
-        piv = o[mid];
+        piv = km;
         /* Hoare: afterwards [l, j] <= piv <= [i, r], i > j; o[l] <= piv <= o[r] keep both scans in range */
         while (i <= j) {
-            while (vp_hs_cmp(t, o[i], piv, axis, down) < 0) {
+            while (vp_hs_key(t, o[i], axis, flip) < piv) {
                 ++i;
             }
-            while (vp_hs_cmp(t, o[j], piv, axis, down) > 0) {
+            while (vp_hs_key(t, o[j], axis, flip) > piv) {
                 --j;
             }
             if (i <= j) {
