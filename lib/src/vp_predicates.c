@@ -490,10 +490,14 @@ static vp_ft vp_ft_diff(int32_t a, int32_t b)
 static vp_ft vp_ft_weight(int64_t wp, int64_t wd)
 {
     int64_t d = wp - wd;
+#if VP_PRED_FILTER == 1
+    return (vp_ft)d * VP_FT_S2; /* int64 -> double: one instruction on a 64-bit host, one rounding */
+#else
     if (d >= INT32_MIN && d <= INT32_MAX) {
-        return (vp_ft)(int32_t)d * VP_FT_S2;
+        return (vp_ft)(int32_t)d * VP_FT_S2; /* a call on Cortex-M only beyond int32 */
     }
     return (vp_ft)d * VP_FT_S2;
+#endif
 }
 
 /* The filtered sign of the power determinant, lw[i] the scaled w_i - w_d; 0 when uncertain. */
@@ -528,10 +532,8 @@ static VP_NOINLINE int vp_ft_filter(const vp_ipoint_t *const pts[4], const int64
 {
     vp_ft lw[3];
     int i;
-    for (i = 0; i < 4; ++i) {
-        if ((uint64_t)w[i] >= VP_W62) {
-            return 0; /* outside the contract: the exact path takes any int64 */
-        }
+    if (((uint64_t)w[0] | (uint64_t)w[1] | (uint64_t)w[2] | (uint64_t)w[3]) >= VP_W62) {
+        return 0; /* outside the contract [0, 2^62) (VP_W62 a power of two): the exact path takes any int64 */
     }
     for (i = 0; i < 3; ++i) {
         lw[i] = (w[i] == w[3]) ? (vp_ft)0 : vp_ft_weight(w[i], w[3]);
