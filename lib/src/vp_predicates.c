@@ -35,6 +35,7 @@
 #if defined(__SIZEOF_INT128__) && !defined(VP_NO_INT128)
 #define VP_HAVE_INT128 1
 __extension__ typedef __int128 vp_i128;
+__extension__ typedef unsigned __int128 vp_u128;
 #else
 #define VP_HAVE_INT128 0
 #endif
@@ -667,10 +668,89 @@ static VP_NOINLINE bool vp_centre_terms(const vp_ipoint_t *a, int64_t wa, const 
     return true;
 }
 
-/* Each coordinate, in grid units, rounded once (vp_quot_round), then in metres: 2^-VP_GRID_BITS (exact:
- * no centre is near the range's ends); m >= 0 is not changed by its conversion. */
+#if VP_HAVE_INT128
+/* Bit length of v > 0. */
+static int vp_u128_bits(vp_u128 v)
+{
+    uint64_t hi = (uint64_t)(v >> 64);
+    return (hi != 0u) ? 128 - __builtin_clzll(hi) : 64 - __builtin_clzll((uint64_t)v);
+}
+
+/* n / d for d > 0, rounded once to nearest vp_real, ties to even (0 for n = 0), in 128-bit integers:
+ * |n| is shifted left by s so that it has VP_REAL_BITS + 3 bits more than d (|n| < 2^101, d < 2^68:
+ * at most 124 bits), so the integer quotient q has at least VP_REAL_BITS + 3 bits; its top
+ * VP_REAL_BITS bits are the mantissa, the bits below and the remainder decide the rounding exactly
+ * (above half, or exactly half and the mantissa odd: up). The result mantissa * 2^(k - s) is exact in
+ * vp_real (a mantissa of VP_REAL_BITS bits, or the next power of two). */
+static vp_real vp_quot128(vp_i128 n, vp_u128 d)
+{
+    vp_u128 a, q, r, low, half;
+    uint64_t mnt;
+    int neg = n < 0, s, k;
+    vp_real y;
+    if (n == 0) {
+        return VP_REAL(0.0);
+    }
+    a = neg ? (vp_u128)0 - (vp_u128)n : (vp_u128)n;
+    s = vp_u128_bits(d) + VP_REAL_BITS + 3 - vp_u128_bits(a);
+    if (s > 0) {
+        a <<= s;
+    } else {
+        s = 0;
+    }
+    q = a / d;
+    r = a % d;
+    k = vp_u128_bits(q) - VP_REAL_BITS; /* >= 3 */
+    mnt = (uint64_t)(q >> k);
+    low = q & ((((vp_u128)1) << k) - 1u);
+    half = ((vp_u128)1) << (k - 1);
+    if (low > half || (low == half && (r != 0u || (mnt & 1u) != 0u))) {
+        ++mnt;
+    }
+    y = VP_LDEXP((vp_real)mnt, k - s);
+    return neg ? -y : y;
+}
+
+/* vp_power_centre in 128-bit integers: the numerators and the divisor of vp_centre_terms (the same
+ * values: |N| < 2^101, 2|m| < 2^67), each coordinate rounded once by vp_quot128. */
+static bool vp_power_centre128(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb,
+                               const vp_ipoint_t *c, int64_t wc, vp_vec2_t *out)
+{
+    int64_t bx = (int64_t)b->x - a->x, by = (int64_t)b->y - a->y;
+    int64_t cx = (int64_t)c->x - a->x, cy = (int64_t)c->y - a->y;
+    vp_i128 lb = (vp_i128)bx * bx + (vp_i128)by * by - (vp_i128)wb + (vp_i128)wa;
+    vp_i128 lc = (vp_i128)cx * cx + (vp_i128)cy * cy - (vp_i128)wc + (vp_i128)wa;
+    vp_i128 m = (vp_i128)bx * cy - (vp_i128)by * cx, nx, ny;
+    if (m == 0) {
+        return false;
+    }
+    nx = (vp_i128)cy * lb - (vp_i128)by * lc + m * (2 * (int64_t)a->x);
+    ny = (vp_i128)bx * lc - (vp_i128)cx * lb + m * (2 * (int64_t)a->y);
+    if (m < 0) {
+        m = -m;
+        nx = -nx;
+        ny = -ny;
+    }
+    out->x = vp_quot128(nx, 2u * (vp_u128)m) / VP_GRID_SCALE;
+    out->y = vp_quot128(ny, 2u * (vp_u128)m) / VP_GRID_SCALE;
+    return true;
+}
+#endif
+
 bool vp_power_centre(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb, const vp_ipoint_t *c,
                      int64_t wc, vp_vec2_t *out)
+{
+#if VP_HAVE_INT128
+    return vp_power_centre128(a, wa, b, wb, c, wc, out);
+#else
+    return vp_power_centre_portable(a, wa, b, wb, c, wc, out);
+#endif
+}
+
+/* Each coordinate, in grid units, rounded once (vp_quot_round), then in metres: 2^-VP_GRID_BITS (exact:
+ * no centre is near the range's ends); m >= 0 is not changed by its conversion. */
+bool vp_power_centre_portable(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb,
+                              const vp_ipoint_t *c, int64_t wc, vp_vec2_t *out)
 {
     vp_wide_t nx, ny;
     vp_factor_t m;

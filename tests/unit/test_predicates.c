@@ -717,6 +717,97 @@ static void test_incircle_beats_naive_double(void **state)
     printf("# naive double wrong in %d of %d one-unit configurations near 1000 m\n", wrong, n);
 }
 
+/* ---- power centre ------------------------------------------------------------------------------ */
+/* vp_power_centre is the exact centre rounded once to nearest, ties to even. Where the library has a
+ * 128-bit integer it evaluates it that way; vp_power_centre_portable is its 192-bit limb evaluation (the
+ * only one on Cortex-M): both must agree bit for bit, and with the test's own rounding on centres it
+ * knows exactly. */
+static void check_centre_pair(vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb, vp_ipoint_t c, int64_t wc)
+{
+    vp_vec2_t f = {0, 0}, q = {0, 0};
+    bool okf = vp_power_centre(&a, wa, &b, wb, &c, wc, &f);
+    bool okq = vp_power_centre_portable(&a, wa, &b, wb, &c, wc, &q);
+    assert_int_equal(okf, okq);
+    assert_int_equal(okf, vp_orient(a, b, c) != 0);
+    if (okf) {
+        if (memcmp(&f, &q, sizeof f) != 0) {
+            printf("# centre of (%ld,%ld,%ld) (%ld,%ld,%ld) (%ld,%ld,%ld): %.17g %.17g against %.17g %.17g\n",
+                   (long)a.x, (long)a.y, (long)wa, (long)b.x, (long)b.y, (long)wb, (long)c.x, (long)c.y,
+                   (long)wc, (double)f.x, (double)f.y, (double)q.x, (double)q.y);
+        }
+        assert_memory_equal(&f, &q, sizeof f);
+    }
+}
+
+static void test_power_centre_evaluations_agree(void **state)
+{
+    (void)state;
+    int n = vp_test_iters(20000);
+    for (int it = 0; it < n; it++) {
+        vp_ipoint_t a, b, c;
+        int64_t wa, wb, wc;
+        switch (it % 5) {
+        case 0: /* anywhere, any weights */
+            a = P(rand_i32(), rand_i32()); b = P(rand_i32(), rand_i32()); c = P(rand_i32(), rand_i32());
+            wa = rand_weight(); wb = rand_weight(); wc = rand_weight();
+            break;
+        case 1: /* a small map, radii up to 1 m */
+            a = P(rand_small(), rand_small()); b = P(rand_small(), rand_small()); c = P(rand_small(), rand_small());
+            wa = vp_test_randint(0, 1 << 16); wa *= wa;
+            wb = vp_test_randint(0, 1 << 16); wb *= wb;
+            wc = vp_test_randint(0, 1 << 16); wc *= wc;
+            break;
+        case 2: { /* near-collinear: c a grid unit or two off the line ab (centres far away) */
+            int64_t ax = rand_small(), ay = rand_small(), dx = vp_test_randint(1, 1 << 12), dy = vp_test_randint(-4, 4);
+            int64_t k = vp_test_randint(2, 200);
+            a = P(ax, ay); b = P(ax + dx, ay + dy);
+            c = P(ax + k * dx + vp_test_randint(-2, 2), ay + k * dy + vp_test_randint(-2, 2));
+            wa = vp_test_randint(0, 1000); wb = vp_test_randint(0, 1000); wc = vp_test_randint(0, 1000);
+            break;
+        }
+        case 3: { /* a tiny triangle far out (coordinates near the range's ends): many exact centres */
+            int64_t ax = vp_test_randint(INT32_MAX / 2, INT32_MAX - 64), ay = -vp_test_randint(INT32_MAX / 2, INT32_MAX - 64);
+            a = P(ax, ay); b = P(ax + 2 * vp_test_randint(1, 8), ay); c = P(ax, ay + 2 * vp_test_randint(1, 8));
+            wa = wb = wc = 0;
+            break;
+        }
+        default: /* huge weights: numerators near their bound */
+            a = P(rand_i32(), rand_i32()); b = P(rand_i32(), rand_i32()); c = P(rand_i32(), rand_i32());
+            wa = W62 - 1 - vp_test_randint(0, 1000); wb = vp_test_randint(0, 1000); wc = W62 - 1;
+            break;
+        }
+        check_centre_pair(a, wa, b, wb, c, wc);
+    }
+}
+
+/* Centres the test knows exactly: a = (0, 0), b = (1, 0), c = (0, 1) with wb = wc = 1 and wa = 2X put
+ * the centre at (X, X) grid units. X at, beside and between the midpoints of two vp_real neighbours
+ * checks the rounding: nearest, ties to even. */
+static void test_power_centre_rounding_ties(void **state)
+{
+    (void)state;
+    const int bits = (int)(sizeof(vp_real) == sizeof(float) ? 24 : 53);
+    int n = vp_test_iters(4000);
+    for (int it = 0; it < n; it++) {
+        int t = (int)vp_test_randint(bits + 1, 60); /* X below 2^60: wa = 2X below 2^61 */
+        int sh = t - bits;                          /* the ulp of X is 2^sh */
+        int64_t mnt = vp_test_randint((int64_t)1 << (bits - 1), ((int64_t)1 << bits) - 1);
+        int64_t half = (int64_t)1 << (sh - 1), off;
+        int kind = it % 4;
+        off = (kind == 0) ? half : (kind == 1) ? half - 1 : (kind == 2) ? half + 1 : vp_test_randint(0, 2 * half - 1);
+        int64_t x = (mnt << sh) + off;
+        vp_ipoint_t a = P(0, 0), b = P(1, 0), c = P(0, 1);
+        vp_vec2_t got;
+        assert_true(vp_power_centre(&a, 2 * x, &b, 1, &c, 1, &got));
+        /* the expected: mnt or mnt + 1 at 2^sh, by the offset; a tie to the even one */
+        int64_t up = (off > half || (off == half && (mnt & 1) != 0)) ? 1 : 0;
+        vp_real want = (vp_real)ldexp((double)(mnt + up), sh - VP_GRID_BITS);
+        assert_true(got.x == want);
+        assert_true(got.y == want);
+        check_centre_pair(a, 2 * x, b, 1, c, 1);
+    }
+}
+
 /* ---- 1-D power test --------------------------------------------------------------------------- */
 
 /* ---- the floating-point filter (VP_PRED_FILTER) ----------------------------------------------- */
@@ -1144,6 +1235,8 @@ int main(void)
         cmocka_unit_test(test_filter_random_rarely_falls_back),
         cmocka_unit_test(test_filter_adversarial),
         cmocka_unit_test(test_filter_lattice_scan),
+        cmocka_unit_test(test_power_centre_evaluations_agree),
+        cmocka_unit_test(test_power_centre_rounding_ties),
         cmocka_unit_test(test_power1d_random),
         cmocka_unit_test(test_power1d_cases),
         cmocka_unit_test(test_grid_from_real_cases),

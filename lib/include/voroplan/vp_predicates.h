@@ -43,10 +43,16 @@ int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);
  * metres, its exact value rounded once to nearest (ties to even): it depends only on the centre, not on
  * which three generators name it (the triangles of an exactly cocircular vertex agree to the bit: fuzz
  * G9's variant), and no cancellation loses it (fuzz G15: float numerators cancelled to 0, a vertex 12 km
- * off). False when a, b, c are collinear. Cost: exact 192-bit numerators, a floating-point quotient
- * corrected by its exact remainder; exact midpoint comparisons only near a tie (about 1 in 30). */
+ * off). False when a, b, c are collinear. Cost: where the compiler has a 128-bit integer (64-bit
+ * hosts), exact numerators in it and one integer division per coordinate, whose remainder decides the
+ * rounding; elsewhere (Cortex-M) vp_power_centre_portable. */
 bool vp_power_centre(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb, const vp_ipoint_t *c,
                      int64_t wc, vp_vec2_t *out);
+/* The portable evaluation of vp_power_centre (192-bit limbs, a floating-point quotient corrected by its
+ * exact remainder): what vp_power_centre runs where the compiler has no 128-bit integer (Cortex-M), and
+ * the oracle its 128-bit evaluation is tested against on hosts (the same results, bit for bit). */
+bool vp_power_centre_portable(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb,
+                              const vp_ipoint_t *c, int64_t wc, vp_vec2_t *out);
 
 /* Sign of the dot product (b - a) . (c - a). */
 int vp_dot_sign(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);
