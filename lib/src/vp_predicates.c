@@ -26,6 +26,7 @@
  * determinant as long as |det| < 2^191: true with a margin of 2^58.
  */
 #include "voroplan/voroplan.h"
+#include "vp_filter.h"
 
 /* Where the compiler has a 128-bit integer (64-bit hosts: gcc, clang), the orientation is one
  * difference of two exact products in it instead of the portable comparison of two sign-magnitude
@@ -42,21 +43,6 @@ __extension__ typedef unsigned __int128 vp_u128;
 
 /* ---- declarations ---------------------------------------------------------------------------- */
 
-/* The filter's number type, its scale factors and its error-bound factor 32 u (u = 2^-53 for double,
- * 2^-24 for float): see the proof in the filter section below and in docs/performance.md. */
-#if VP_PRED_FILTER == 1
-typedef double vp_ft;
-#define VP_FT_S1 0x1p-16
-#define VP_FT_S2 0x1p-32
-#define VP_FT_BOUND 0x1p-48
-#elif VP_PRED_FILTER == 2
-typedef float vp_ft;
-#define VP_FT_S1 0x1p-16f
-#define VP_FT_S2 0x1p-32f
-#define VP_FT_BOUND 0x1p-19f
-#elif VP_PRED_FILTER != 0
-#error "VP_PRED_FILTER must be 0, 1 or 2"
-#endif
 
 #define VP_WIDE_LIMBS 6 /* the accumulator: 6 x 32 = 192 bits */
 #define VP_FACTOR_LIMBS 3 /* a factor (lifted term, minor, parameter difference): 96 bits */
@@ -100,9 +86,6 @@ static int vp_power1d_sign(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *
                            const vp_ipoint_t *d, int64_t wd);
 static vp_err_t vp_grid_round(vp_real v, int32_t *out);
 #if VP_PRED_FILTER
-static vp_ft vp_ft_diff(int32_t a, int32_t b);
-static vp_ft vp_ft_weight(int64_t wp, int64_t wd);
-static int vp_ft_power(const vp_ipoint_t *const pts[4], const vp_ft lw[3]);
 static int vp_ft_filter(const vp_ipoint_t *const pts[4], const int64_t w[4]);
 static int vp_ft_filter0(const vp_ipoint_t *const pts[4]);
 #endif
@@ -112,7 +95,6 @@ VP_STATIC_ASSERT(VP_GRID_BITS >= 0 && VP_GRID_BITS <= 30, grid_bits_in_range);
 VP_STATIC_ASSERT((int64_t)VP_COORD_MAX * ((int64_t)1 << VP_GRID_BITS) <= (int64_t)INT32_MAX,
                  grid_fits_int32);
 
-#define VP_W62 ((uint64_t)1 << 62) /* weights of the contract are below this */
 #define VP_GRID_SCALE ((vp_real)((int32_t)1 << VP_GRID_BITS))
 #define VP_LIMB_SCALE VP_REAL(4294967296.0) /* 2^32 */
 
@@ -453,101 +435,18 @@ static int vp_power1d_sign(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *
 }
 
 /* ---- floating-point filter --------------------------------------------------------------------- */
-/* Semi-static filter in the style of Shewchuk's and CGAL's: the power determinant
- *     det = L_a m(b, c) + L_b m(c, a) + L_c m(a, b),  L_p = |p - d|^2 - (w_p - w_d),  m = 2x2 minor,
- * is evaluated in vp_ft from the coordinate differences (scaled by 2^-16) and the weight differences
- * (scaled by 2^-32), together with its permanent P (the same expression over the absolute values of
- * every product), and its sign is returned only when |det~| > 32 u P~ (~: computed). Why that is safe:
- *   - model: every +, -, * returns the exact result of its operands times (1 + d), |d| <= u (IEEE
- *     round to nearest; a fused multiply-add only removes a rounding). Integer-to-vp_ft conversions
- *     may round either way (C99 6.3.1.4): |d| < 2u. Scaling by a power of two is exact: every value is
- *     a multiple of 2^-64 (so never subnormal) and below 2^74 (never overflows; float holds 2^127);
- *   - det~ expands into the monomials of det (in the exact differences) each times a product of at most
- *     4 conversion factors (one per leaf of the monomial) and 8 operation factors (3 in L, 2 in m, the
- *     product, 2 in the sum), so |det~ - det| <= ((1 + 2u)^4 (1 + u)^8 - 1) P <= 16.1 u P, where P is
- *     the exact sum of the monomials' magnitudes;
- *   - P~ is computed by the same tree over magnitudes: P~ >= (1 - 2u)^4 (1 - u)^8 P, so
- *     P <= (1 + 16.1 u) P~ and |det~ - det| < 16.2 u P~ < 32 u P~ = bound (a product by a power of
- *     two: exact). If |det~| > bound, det has the sign of det~. Otherwise the exact path decides.
- * A difference beyond int32 (only near |coordinates| = VP_COORD_MAX) is converted from int64 (a call
- * on Cortex-M, rare); a weight outside [0, 2^62) sends the test to the exact path. */
 #if VP_PRED_FILTER
-/* (a - b) * 2^-16, one rounding at most (none in double: |a - b| < 2^33) */
-static vp_ft vp_ft_diff(int32_t a, int32_t b)
-{
-#if VP_PRED_FILTER == 1
-    /* double holds every int32 and every difference of two (< 2^33) exactly: no rounding, no branch */
-    return ((double)a - (double)b) * VP_FT_S1;
-#else
-    int64_t d = (int64_t)a - b;
-    if (d >= INT32_MIN && d <= INT32_MAX) {
-        return (vp_ft)(int32_t)d * VP_FT_S1; /* int32 -> float: one instruction on an FPU */
-    }
-    return (vp_ft)d * VP_FT_S1;
-#endif
-}
-
-/* (wp - wd) * 2^-32 for weights in [0, 2^62) (the difference is exact in int64) */
-static vp_ft vp_ft_weight(int64_t wp, int64_t wd)
-{
-    int64_t d = wp - wd;
-#if VP_PRED_FILTER == 1
-    return (vp_ft)d * VP_FT_S2; /* int64 -> double: one instruction on a 64-bit host, one rounding */
-#else
-    if (d >= INT32_MIN && d <= INT32_MAX) {
-        return (vp_ft)(int32_t)d * VP_FT_S2; /* a call on Cortex-M only beyond int32 */
-    }
-    return (vp_ft)d * VP_FT_S2;
-#endif
-}
-
-/* The filtered sign of the power determinant, lw[i] the scaled w_i - w_d; 0 when uncertain. */
-static int vp_ft_power(const vp_ipoint_t *const pts[4], const vp_ft lw[3])
-{
-    const vp_ipoint_t *d = pts[3];
-    vp_ft ax = vp_ft_diff(pts[0]->x, d->x), ay = vp_ft_diff(pts[0]->y, d->y);
-    vp_ft bx = vp_ft_diff(pts[1]->x, d->x), by = vp_ft_diff(pts[1]->y, d->y);
-    vp_ft cx = vp_ft_diff(pts[2]->x, d->x), cy = vp_ft_diff(pts[2]->y, d->y);
-    vp_ft p1 = bx * cy, p2 = by * cx, p3 = cx * ay, p4 = cy * ax, p5 = ax * by, p6 = ay * bx;
-    vp_ft sa = ax * ax + ay * ay, sb = bx * bx + by * by, sc = cx * cx + cy * cy;
-    vp_ft det = (sa - lw[0]) * (p1 - p2) + (sb - lw[1]) * (p3 - p4) + (sc - lw[2]) * (p5 - p6);
-    vp_ft perm;
-#define VP_FT_ABS(x) (((x) < (vp_ft)0) ? -(x) : (x))
-    perm = (sa + VP_FT_ABS(lw[0])) * (VP_FT_ABS(p1) + VP_FT_ABS(p2)) +
-           (sb + VP_FT_ABS(lw[1])) * (VP_FT_ABS(p3) + VP_FT_ABS(p4)) +
-           (sc + VP_FT_ABS(lw[2])) * (VP_FT_ABS(p5) + VP_FT_ABS(p6));
-#undef VP_FT_ABS
-    perm *= VP_FT_BOUND;
-    if (det > perm) {
-        return 1;
-    }
-    if (det < -perm) {
-        return -1;
-    }
-    return 0;
-}
-
 /* The filter for weights w[0..3]: never inlined into the public tests, so that its frame and the exact
  * path's are not on the stack together. */
 static VP_NOINLINE int vp_ft_filter(const vp_ipoint_t *const pts[4], const int64_t w[4])
 {
-    vp_ft lw[3];
-    int i;
-    if (((uint64_t)w[0] | (uint64_t)w[1] | (uint64_t)w[2] | (uint64_t)w[3]) >= VP_W62) {
-        return 0; /* outside the contract [0, 2^62) (VP_W62 a power of two): the exact path takes any int64 */
-    }
-    for (i = 0; i < 3; ++i) {
-        lw[i] = (w[i] == w[3]) ? (vp_ft)0 : vp_ft_weight(w[i], w[3]);
-    }
-    return vp_ft_power(pts, lw);
+    return vp_ft_weighted(pts[0], w[0], pts[1], w[1], pts[2], w[2], pts[3], w[3]);
 }
 
-/* The filter for weights all 0 (the Delaunay in-circle test): the same evaluation with the lifted
- * weight terms 0 (so the same bound), without reading or converting weights. */
+/* The filter for weights all 0 (the Delaunay in-circle test). */
 static VP_NOINLINE int vp_ft_filter0(const vp_ipoint_t *const pts[4])
 {
-    static const vp_ft lw[3] = {(vp_ft)0, (vp_ft)0, (vp_ft)0};
-    return vp_ft_power(pts, lw);
+    return vp_ft_unweighted(pts[0], pts[1], pts[2], pts[3]);
 }
 #endif
 

@@ -20,6 +20,7 @@
  * exactly the hidden vertices of the star it destroys: no other can be uncovered.
  */
 #include "voroplan/voroplan.h"
+#include "vp_filter.h"
 
 /* ---- local constants ------------------------------------------------------------------------- */
 #define VP_MARK_CAVITY ((uint8_t)1)  /* mark[]: triangle is in the cavity */
@@ -170,10 +171,21 @@ static int vp_side(const vp_triangulation_t *t, const vp_idx_t *v, vp_ipoint_t p
         const vp_tvert_t *z = &t->vert[c];
         x = &t->vert[a];
         y = &t->vert[b];
+#if VP_PRED_FILTER
+        /* the filter inline (vp_filter.h), the exact test only when it is uncertain: this is the test
+         * a build runs most (about ten per insertion) */
+        if (t->weighted) {
+            o = vp_ft_weighted(&x->p, x->w, &y->p, y->w, &z->p, z->w, &p, w);
+            return (o != 0) ? o : vp_power_test_exact(x->p, x->w, y->p, y->w, z->p, z->w, p, w);
+        }
+        o = vp_ft_unweighted(&x->p, &y->p, &z->p, &p);
+        return (o != 0) ? o : vp_incircle_exact(x->p, y->p, z->p, p);
+#else
         if (t->weighted) {
             return vp_power_test(x->p, x->w, y->p, y->w, z->p, z->w, p, w);
         }
         return vp_incircle(x->p, y->p, z->p, p);
+#endif
     }
     /* the finite edge, in the triangle's cyclic order after VP_VINF */
     x = &t->vert[(a == VP_VINF) ? b : (b == VP_VINF) ? c : a];
