@@ -1,12 +1,39 @@
 /*
- * vp_filter.h — the floating-point filter of the in-circle and power tests (internal to lib/src: the
- * predicates' public tests and the triangulation's conflict test both evaluate it, the latter inline).
- * The exact integer evaluation (vp_predicates.c) decides whenever the filter returns 0.
+ * vp_filter.h — the floating-point filter of the in-circle and power tests, and the 128-bit orientation
+ * (internal to lib/src: the predicates' public tests and the triangulation's conflict test and walk
+ * evaluate them, the latter inline). The exact integer evaluation (vp_predicates.c) decides whenever
+ * the filter returns 0.
  */
 #ifndef VP_FILTER_H
 #define VP_FILTER_H
 
 #include "voroplan/voroplan.h"
+
+/* Where the compiler has a 128-bit integer (64-bit hosts: gcc, clang), the orientation is one
+ * difference of two exact products in it instead of the portable comparison of two sign-magnitude
+ * products (the same exact sign, about a fifth of the instructions). VP_NO_INT128 keeps the portable
+ * code everywhere; the Cortex-M targets have no 128-bit type and run it (their unit tests under QEMU
+ * check it as the host's check the 128-bit one). */
+#if defined(__SIZEOF_INT128__) && !defined(VP_NO_INT128)
+#define VP_HAVE_INT128 1
+__extension__ typedef __int128 vp_i128;
+__extension__ typedef unsigned __int128 vp_u128;
+#else
+#define VP_HAVE_INT128 0
+#endif
+
+/* The orientation, inline where a 128-bit integer exists (each difference below 2^32, each product
+ * below 2^64, their difference below 2^65: exact); vp_orient elsewhere. */
+static inline int vp_orient_inline(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
+{
+#if VP_HAVE_INT128
+    vp_i128 d = (vp_i128)((int64_t)b.x - a.x) * ((int64_t)c.y - a.y) -
+                (vp_i128)((int64_t)b.y - a.y) * ((int64_t)c.x - a.x);
+    return (d > 0) - (d < 0);
+#else
+    return vp_orient(a, b, c);
+#endif
+}
 
 /* The filter's number type, its scale factors and its error-bound factor 32 u (u = 2^-53 for double,
  * 2^-24 for float): see the proof below and in docs/performance.md. */

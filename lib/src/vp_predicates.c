@@ -28,18 +28,6 @@
 #include "voroplan/voroplan.h"
 #include "vp_filter.h"
 
-/* Where the compiler has a 128-bit integer (64-bit hosts: gcc, clang), the orientation is one
- * difference of two exact products in it instead of the portable comparison of two sign-magnitude
- * products (the same exact sign, about a fifth of the instructions). VP_NO_INT128 keeps the portable
- * code everywhere; the Cortex-M targets have no 128-bit type and run it (their unit tests under QEMU
- * check it as the host's check the 128-bit one). */
-#if defined(__SIZEOF_INT128__) && !defined(VP_NO_INT128)
-#define VP_HAVE_INT128 1
-__extension__ typedef __int128 vp_i128;
-__extension__ typedef unsigned __int128 vp_u128;
-#else
-#define VP_HAVE_INT128 0
-#endif
 
 /* ---- declarations ---------------------------------------------------------------------------- */
 
@@ -518,10 +506,7 @@ int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
 {
     /* (b - a) x (c - a) = (bx-ax)(cy-ay) - (by-ay)(cx-ax) */
 #if VP_HAVE_INT128
-    /* each difference below 2^32, each product below 2^64, the difference of two below 2^65: exact */
-    vp_i128 d = (vp_i128)((int64_t)b.x - a.x) * ((int64_t)c.y - a.y) -
-                (vp_i128)((int64_t)b.y - a.y) * ((int64_t)c.x - a.x);
-    return (d > 0) - (d < 0);
+    return vp_orient_inline(a, b, c);
 #else
     return vp_cmp_products(b.x, a.x, c.y, a.y, b.y, a.y, c.x, a.x);
 #endif

@@ -190,7 +190,7 @@ static int vp_side(const vp_triangulation_t *t, const vp_idx_t *v, vp_ipoint_t p
     /* the finite edge, in the triangle's cyclic order after VP_VINF */
     x = &t->vert[(a == VP_VINF) ? b : (b == VP_VINF) ? c : a];
     y = &t->vert[(a == VP_VINF) ? c : (b == VP_VINF) ? a : b];
-    o = vp_orient(x->p, y->p, p);
+    o = vp_orient_inline(x->p, y->p, p);
     if (o != 0) {
         return o;
     }
@@ -209,12 +209,12 @@ static bool vp_on_closed(const vp_triangulation_t *t, const vp_idx_t *v, vp_ipoi
     vp_idx_t a = v[0], b = v[1], c = v[2];
     if (a != VP_VINF && b != VP_VINF && c != VP_VINF) {
         vp_ipoint_t pa = t->vert[a].p, pb = t->vert[b].p, pc = t->vert[c].p;
-        return vp_orient(pa, pb, p) >= 0 && vp_orient(pb, pc, p) >= 0 && vp_orient(pc, pa, p) >= 0;
+        return vp_orient_inline(pa, pb, p) >= 0 && vp_orient_inline(pb, pc, p) >= 0 && vp_orient_inline(pc, pa, p) >= 0;
     }
     {
         vp_idx_t x = (a == VP_VINF) ? b : (b == VP_VINF) ? c : a;
         vp_idx_t y = (a == VP_VINF) ? c : (b == VP_VINF) ? a : b;
-        return vp_orient(t->vert[x].p, t->vert[y].p, p) == 0 && vp_dot_sign(p, t->vert[x].p, t->vert[y].p) <= 0;
+        return vp_orient_inline(t->vert[x].p, t->vert[y].p, p) == 0 && vp_dot_sign(p, t->vert[x].p, t->vert[y].p) <= 0;
     }
 }
 
@@ -226,7 +226,7 @@ static bool vp_contains(const vp_triangulation_t *t, const vp_tri_t *tr, vp_ipoi
         return false;
     }
     for (i = 0; i < 3u; ++i) {
-        if (vp_orient(t->vert[tr->v[vp_next3[i]]].p, t->vert[tr->v[vp_prev3[i]]].p, p) < 0) {
+        if (vp_orient_inline(t->vert[tr->v[vp_next3[i]]].p, t->vert[tr->v[vp_prev3[i]]].p, p) < 0) {
             return false;
         }
     }
@@ -513,7 +513,7 @@ static vp_err_t vp_lift_to_2d(vp_triangulation_t *t, vp_idx_t v)
     if (vp_slots_available(t, 2u * m) < 2u * m) {
         return VP_ERR_CAPACITY;
     }
-    fwd = vp_orient(t->vert[t->line[0]].p, t->vert[t->line[m - 1u]].p, t->vert[v].p) > 0;
+    fwd = vp_orient_inline(t->vert[t->line[0]].p, t->vert[t->line[m - 1u]].p, t->vert[v].p) > 0;
     for (i = 0; i < 2u * m; ++i) {
         s[i] = vp_slot_alloc(t);
     }
@@ -573,7 +573,7 @@ static vp_err_t vp_scan(const vp_triangulation_t *t, vp_ipoint_t p, vp_idx_t *ou
         if (!vp_tri_live(tr) || (k = vp_inf_index(tr)) == 3u) {
             continue;
         }
-        if (vp_orient(t->vert[tr->v[vp_next3[k]]].p, t->vert[tr->v[vp_prev3[k]]].p, p) > 0) {
+        if (vp_orient_inline(t->vert[tr->v[vp_next3[k]]].p, t->vert[tr->v[vp_prev3[k]]].p, p) > 0) {
             *out = (vp_idx_t)s;
             return VP_OK;
         }
@@ -638,7 +638,7 @@ static vp_err_t vp_walk(vp_triangulation_t *t, vp_ipoint_t p, vp_idx_t *out)
         uint32_t k = vp_inf_index(tr), j;
         vp_idx_t next = VP_NONE;
         if (k < 3u) {
-            if (vp_orient(t->vert[tr->v[vp_next3[k]]].p, t->vert[tr->v[vp_prev3[k]]].p, p) > 0) {
+            if (vp_orient_inline(t->vert[tr->v[vp_next3[k]]].p, t->vert[tr->v[vp_prev3[k]]].p, p) > 0) {
                 *out = cur;
                 return VP_OK;
             }
@@ -647,7 +647,7 @@ static vp_err_t vp_walk(vp_triangulation_t *t, vp_ipoint_t p, vp_idx_t *out)
             uint32_t e = vp_coin3(t);
             for (j = 0; j < 3u; ++j) {
                 uint32_t i = (e + j) % 3u;
-                if (vp_orient(t->vert[tr->v[vp_next3[i]]].p, t->vert[tr->v[vp_prev3[i]]].p, p) < 0) {
+                if (vp_orient_inline(t->vert[tr->v[vp_next3[i]]].p, t->vert[tr->v[vp_prev3[i]]].p, p) < 0) {
                     next = tr->n[i];
                     break;
                 }
@@ -747,7 +747,7 @@ static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t n
         }
         if (j == 3u || u == w) {
             err = VP_ERR_INTERNAL;
-        } else if (u != VP_VINF && w != VP_VINF && vp_orient(t->vert[u].p, t->vert[w].p, p) <= 0) {
+        } else if (u != VP_VINF && w != VP_VINF && vp_orient_inline(t->vert[u].p, t->vert[w].p, p) <= 0) {
             err = VP_ERR_INTERNAL; /* the new triangle would not be counter-clockwise */
         } else if (t->link[vp_link_index(u)] != VP_NONE) {
             err = VP_ERR_INTERNAL; /* the boundary is not one simple cycle */
@@ -806,8 +806,8 @@ static vp_idx_t vp_star_find(const vp_triangulation_t *t, vp_ipoint_t p, uint32_
         if (u == VP_VINF || w == VP_VINF) {
             continue;
         }
-        if (vp_orient(t->vert[u].p, t->vert[w].p, q) >= 0 && vp_orient(t->vert[w].p, p, q) >= 0 &&
-            vp_orient(p, t->vert[u].p, q) >= 0) {
+        if (vp_orient_inline(t->vert[u].p, t->vert[w].p, q) >= 0 && vp_orient_inline(t->vert[w].p, p, q) >= 0 &&
+            vp_orient_inline(p, t->vert[u].p, q) >= 0) {
             return (vp_idx_t)k;
         }
     }
@@ -1215,7 +1215,7 @@ static vp_err_t vp_insert_any(vp_triangulation_t *t, vp_idx_t v)
     if (t->dim == 2) {
         return vp_insert_2d(t, v);
     }
-    if (t->dim == 1 && vp_orient(t->vert[t->line[0]].p, t->vert[t->line[t->n_line - 1u]].p, t->vert[v].p) != 0) {
+    if (t->dim == 1 && vp_orient_inline(t->vert[t->line[0]].p, t->vert[t->line[t->n_line - 1u]].p, t->vert[v].p) != 0) {
         return vp_lift_to_2d(t, v);
     }
     return vp_line_insert(t, v);
@@ -1336,7 +1336,7 @@ static bool vp_hole_collinear(const vp_triangulation_t *t, uint32_t d)
             a = x;
         } else if (b == VP_NONE) {
             b = x;
-        } else if (vp_orient(t->vert[a].p, t->vert[b].p, t->vert[x].p) != 0) {
+        } else if (vp_orient_inline(t->vert[a].p, t->vert[b].p, t->vert[x].p) != 0) {
             return false;
         }
     }
@@ -1358,7 +1358,7 @@ static vp_idx_t vp_ear_blocker(const vp_triangulation_t *t, uint32_t m, uint32_t
     ear[1] = b;
     ear[2] = c;
     if (a != VP_VINF && b != VP_VINF && c != VP_VINF &&
-        vp_orient(t->vert[a].p, t->vert[b].p, t->vert[c].p) <= 0) {
+        vp_orient_inline(t->vert[a].p, t->vert[b].p, t->vert[c].p) <= 0) {
         return b;
     }
     for (k = 0; k < m; ++k) {
@@ -1422,7 +1422,7 @@ static vp_err_t vp_ear_plan(vp_triangulation_t *t, uint32_t d)
         err = VP_ERR_INTERNAL;
     }
     if (err == VP_OK && t->hole[0] != VP_VINF && t->hole[1] != VP_VINF && t->hole[2] != VP_VINF &&
-        vp_orient(t->vert[t->hole[0]].p, t->vert[t->hole[1]].p, t->vert[t->hole[2]].p) <= 0) {
+        vp_orient_inline(t->vert[t->hole[0]].p, t->vert[t->hole[1]].p, t->vert[t->hole[2]].p) <= 0) {
         err = VP_ERR_INTERNAL;
     }
     vp_hole_unmark(t, m);
@@ -1739,7 +1739,7 @@ static bool vp_check_line(const vp_triangulation_t *t)
     }
     for (i = 1; i + 1u < n; ++i) {
         const vp_tvert_t *l = &t->vert[t->line[i - 1u]], *d = &t->vert[t->line[i]], *r = &t->vert[t->line[i + 1u]];
-        if (vp_orient(t->vert[t->line[0]].p, t->vert[t->line[n - 1u]].p, d->p) != 0 ||
+        if (vp_orient_inline(t->vert[t->line[0]].p, t->vert[t->line[n - 1u]].p, d->p) != 0 ||
             vp_dot_sign(d->p, l->p, r->p) >= 0) {
             return false;
         }
@@ -1758,7 +1758,7 @@ static bool vp_check_line(const vp_triangulation_t *t)
         if (n == 1u) {
             i = 0;
         } else {
-            if (vp_orient(t->vert[t->line[0]].p, t->vert[t->line[n - 1u]].p, h->p) != 0) {
+            if (vp_orient_inline(t->vert[t->line[0]].p, t->vert[t->line[n - 1u]].p, h->p) != 0) {
                 return false;
             }
             i = vp_line_search(t, h->p);
@@ -1799,7 +1799,7 @@ static bool vp_check_triangle(const vp_triangulation_t *t, vp_idx_t s)
     if (inf > 1u || tr->v[0] == tr->v[1] || tr->v[1] == tr->v[2] || tr->v[2] == tr->v[0]) {
         return false;
     }
-    if (inf == 0u && vp_orient(t->vert[tr->v[0]].p, t->vert[tr->v[1]].p, t->vert[tr->v[2]].p) <= 0) {
+    if (inf == 0u && vp_orient_inline(t->vert[tr->v[0]].p, t->vert[tr->v[1]].p, t->vert[tr->v[2]].p) <= 0) {
         return false;
     }
     for (i = 0; i < 3u; ++i) {
@@ -1856,7 +1856,7 @@ static bool vp_check_hull(const vp_triangulation_t *t, uint32_t n_ghosts)
             return false;
         }
         c = nt->v[vp_prev3[kn]];
-        o = vp_orient(t->vert[a].p, t->vert[b].p, t->vert[c].p);
+        o = vp_orient_inline(t->vert[a].p, t->vert[b].p, t->vert[c].p);
         if (o > 0 || (o == 0 && vp_dot_sign(t->vert[b].p, t->vert[a].p, t->vert[c].p) >= 0)) {
             return false;
         }
@@ -1917,7 +1917,7 @@ static bool vp_check_hidden_2d(const vp_triangulation_t *t)
             } else {
                 for (i = 0; i < 3u && next == VP_NONE; ++i) {
                     uint32_t e = (i + steps) % 3u;
-                    if (vp_orient(t->vert[tr->v[vp_next3[e]]].p, t->vert[tr->v[vp_prev3[e]]].p, h->p) < 0) {
+                    if (vp_orient_inline(t->vert[tr->v[vp_next3[e]]].p, t->vert[tr->v[vp_prev3[e]]].p, h->p) < 0) {
                         next = tr->n[e];
                     }
                 }
@@ -2065,7 +2065,7 @@ vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t
         }
         err = vp_insert_2d(t, v);
     } else if (t->dim == 1 &&
-               vp_orient(t->vert[t->line[0]].p, t->vert[t->line[t->n_line - 1u]].p, p) != 0) {
+               vp_orient_inline(t->vert[t->line[0]].p, t->vert[t->line[t->n_line - 1u]].p, p) != 0) {
         err = vp_lift_to_2d(t, v);
     } else {
         err = vp_line_insert(t, v);
