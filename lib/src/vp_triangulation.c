@@ -82,7 +82,8 @@ static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t
 static void vp_cavity_unlink(vp_triangulation_t *t, uint32_t nc);
 static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb, uint32_t *nk);
 static vp_idx_t vp_star_find(const vp_triangulation_t *t, vp_ipoint_t p, uint32_t nb, vp_ipoint_t q);
-static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb);
+static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb,
+                                      uint32_t inner);
 static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint32_t nb, uint32_t nk);
 static vp_err_t vp_insert_2d(vp_triangulation_t *t, vp_idx_t v);
 
@@ -305,9 +306,14 @@ static vp_idx_t vp_hid_take(vp_triangulation_t *t, vp_idx_t s, vp_idx_t *head, v
 
 /* ---- change log ------------------------------------------------------------------------------ */
 /* Every change of a triangle's vertex set is logged: the slot with the vertices it had, then the slot
- * as new. Past the log's capacity only log_full is set (the reader then rebuilds). */
+ * as new. Past the log's capacity only log_full is set (the reader then rebuilds); once it is set,
+ * nothing more is written (the reader ignores the log: a bulk build from empty sets it with its first
+ * change of dimension). */
 static void vp_log_dead(vp_triangulation_t *t, vp_idx_t s)
 {
+    if (t->log_full) {
+        return;
+    }
     if (t->n_log_dead < VP_TRI_LOG) {
         uint32_t k = 3u * (uint32_t)t->n_log_dead;
         t->log_dead[t->n_log_dead++] = s;
@@ -321,6 +327,9 @@ static void vp_log_dead(vp_triangulation_t *t, vp_idx_t s)
 
 static void vp_log_new(vp_triangulation_t *t, vp_idx_t s)
 {
+    if (t->log_full) {
+        return;
+    }
     if (t->n_log_new < VP_TRI_LOG) {
         t->log_new[t->n_log_new++] = s;
     } else {
@@ -785,7 +794,7 @@ static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t n
         err = VP_ERR_CAPACITY;
     }
     if (err == VP_OK) {
-        err = vp_cavity_plan_hidden(t, p, nc, nb);
+        err = vp_cavity_plan_hidden(t, p, nc, nb, inner);
     }
     if (err != VP_OK) {
         vp_cavity_unlink(t, nc);
@@ -818,7 +827,8 @@ static vp_idx_t vp_star_find(const vp_triangulation_t *t, vp_ipoint_t p, uint32_
  * boundary edge whose new triangle contains the i-th of them, taken in the order of the cavity's lists,
  * then of the inner vertices as met in cavity[] (their link[] becomes VP_LINK_PLANNED). Before any
  * change, so that a point found in no new triangle is reported. Cost: (hidden + inner) * nb orientations. */
-static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb)
+static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb,
+                                      uint32_t inner)
 {
     uint32_t k, i, n = 0;
     for (k = 0; k < nc; ++k) {
@@ -836,7 +846,7 @@ static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint
             h = t->hid_next[h];
         }
     }
-    for (k = 0; k < nc; ++k) {
+    for (k = 0; k < nc && inner > 0u; ++k) { /* the inner vertices (none: nothing to plan) */
         const vp_tri_t *tr = &t->tri[t->cavity[k]];
         for (i = 0; i < 3u; ++i) {
             vp_idx_t x = tr->v[i], e;
@@ -865,7 +875,7 @@ static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint3
     for (k = 0; k < nc; ++k) {
         (void)vp_hid_take(t, t->cavity[k], &head, &tail);
     }
-    for (k = 0; k < nc; ++k) {
+    for (k = 0; k < nc && nk > 0u; ++k) { /* no inner vertex: none is planned */
         const vp_tri_t *tr = &t->tri[t->cavity[k]];
         for (i = 0; i < 3u; ++i) {
             vp_idx_t x = tr->v[i];
