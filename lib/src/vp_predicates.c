@@ -585,6 +585,17 @@ int vp_power_cmp(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_
     return vp_limbs_sign(l.w, VP_FACTOR_LIMBS);
 }
 
+vp_real vp_power_diff(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb)
+{
+    /* the exact difference of vp_power_cmp, then rounded limb by limb */
+    vp_factor_t l;
+    uint32_t mx = vp_mag((int64_t)b.x - q.x), my = vp_mag((int64_t)b.y - q.y);
+    vp_lift(&l, &a, wa, &q, wb);
+    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)mx * mx, 0u, 1);
+    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)my * my, 0u, 1);
+    return vp_limbs_real(l.w, VP_FACTOR_LIMBS);
+}
+
 int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c)
 {
     /* (b - a) x (c - a) = (bx-ax)(cy-ay) - (by-ay)(cx-ax) */

@@ -53,7 +53,6 @@ typedef struct {
 
 static void disc_iter_start(vp_disc_iter_t *it, const vp_roadmap_t *rm, const vp_discs_t *ds);
 static vp_idx_t disc_iter_next(vp_disc_iter_t *it);
-static vp_real gen_weight(const vp_roadmap_t *rm, const vp_gen_t *g);
 static bool grid_less(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b);
 static bool gen_closer(const vp_gen_t *gen, bool weighted, vp_ipoint_t q, vp_idx_t a, vp_idx_t b);
 static int32_t grid_clamp(vp_real v);
@@ -103,10 +102,8 @@ static void set_discs(const vp_roadmap_t *rm, vp_discs_t *ds, vp_idx_t a, vp_idx
 
 /* ---- small helpers ----------------------------------------------------------------------------- */
 
-static vp_real gen_weight(const vp_roadmap_t *rm, const vp_gen_t *g)
-{
-    return rm->weighted ? g->c.r * g->c.r : VP_REAL(0.0);
-}
+/* grid units per metre (exact) */
+#define RM_GRID_SCALE ((vp_real)((int32_t)1 << VP_GRID_BITS))
 
 /* The canonical order of generators: by grid point (distinct for active generators). */
 static bool grid_less(const vp_gen_t *gen, vp_idx_t a, vp_idx_t b)
@@ -224,30 +221,60 @@ static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt)
 }
 
 /* The open interval (l0, l1) of the segment parameter inside circle k, false if the segment's line
- * misses the open disc; a segment of one point (alpha 0) is wholly inside or outside. The discriminant is alpha (r^2 - h^2), h the distance of the centre from the
- * line: computed as alpha r^2 - cross^2, not as beta^2 - alpha gamma, whose two terms grow with the
- * square of the distance from a (a 24 km edge past a 1 m circle: 5e16 against 6e8, all lost in float,
- * the circle missed, fuzz G11; a 15 m border side past a 1 cm circle: 4 % lost, the cut 0.5 mm inside
- * the circle, fuzz G10). */
+ * misses the open disc; a segment of one point (alpha 0) is wholly inside or outside. The segment is
+ * a + lam (dx, dy), alpha = dx^2 + dy^2; on it the power to the circle is alpha lam^2 + 2 beta lam + P,
+ * beta = (dx, dy) . (a - c), P = |a - c|^2 - r^2. Float cancellations it avoids:
+ *  - a - c and P are taken on the grid, where the circle is exact (its centre is a grid point, its
+ *    radius a grid value: gen_fill), from a's grid point ag: e = (ag - g) rounded once plus a - ag
+ *    (exact, under half a grid step), P = the exact power at ag (vp_power_diff) plus its exact-ish
+ *    change to a. In floating point a - c itself is rounded to the ulp of the centre's coordinate:
+ *    1 mm in float 15 km away, and a 21 km circle's cut of a border side came 0.8 mm short, leaving a
+ *    piece in its cell inside a 0.5 m circle (fuzz G40, regress_huge_circle_cut_on_grid);
+ *  - the discriminant alpha (r^2 - h^2), h the centre's distance from the line, is taken as
+ *    alpha r^2 - cross^2 when alpha r^2 <= beta^2 (a small circle seen from afar: beta^2 - alpha P has
+ *    two terms growing with the square of the distance from a: a 24 km edge past a 1 m circle, 5e16
+ *    against 6e8, fuzz G11; a 15 m border side past a 1 cm circle, fuzz G10), else as beta^2 - alpha P
+ *    (a huge circle near a: r^2 and cross^2 agree to its float resolution, 32 m^2 at 21 km);
+ *  - the root nearer lam = 0 is P / (alpha x the other one) (Vieta), not a difference of -beta and
+ *    the square root, which agree near the circle's edge. */
 static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
                           vp_real *l0, vp_real *l1)
 {
-    const vp_circle_t *c = &gen[k].c;
-    vp_real ex = a.x - c->c.x, ey = a.y - c->c.y;
-    vp_real cross = dx * ey - dy * ex;
+    const vp_gen_t *gk = &gen[k];
+    const vp_real r2 = gk->c.r * gk->c.r;
+    vp_ipoint_t ag;
+    int64_t w = gk->w;
+    vp_real ox, oy, ex, ey, pw, cross, beta, disc, sq, q, la, lb;
+    ag.x = grid_clamp(a.x);
+    ag.y = grid_clamp(a.y);
+    if (w == 0 && vp_grid_weight(gk->c.r, &w) != VP_OK) {
+        w = 0; /* not reached: the radius is a grid value in range */
+    }
+    ox = a.x - vp_grid_to_real(ag.x); /* exact: a and its grid point are within half a step */
+    oy = a.y - vp_grid_to_real(ag.y);
+    ex = (vp_real)((int64_t)ag.x - gk->g.x) / RM_GRID_SCALE;
+    ey = (vp_real)((int64_t)ag.y - gk->g.y) / RM_GRID_SCALE;
+    pw = vp_power_diff(ag, gk->g, w, ag, 0) / (RM_GRID_SCALE * RM_GRID_SCALE);
+    pw += VP_REAL(2.0) * (ex * ox + ey * oy) + (ox * ox + oy * oy);
+    ex += ox;
+    ey += oy;
     if (!(alpha > VP_REAL(0.0))) {
         *l0 = VP_REAL(-1.0);
         *l1 = VP_REAL(2.0);
-        return ex * ex + ey * ey < c->r * c->r;
+        return pw < VP_REAL(0.0);
     }
-    vp_real disc = alpha * (c->r * c->r) - cross * cross, sq, beta;
+    cross = dx * ey - dy * ex;
+    beta = dx * ex + dy * ey;
+    disc = alpha * r2 <= beta * beta ? alpha * r2 - cross * cross : beta * beta - alpha * pw;
     if (!(disc > VP_REAL(0.0))) {
         return false;
     }
-    beta = dx * ex + dy * ey;
     sq = VP_SQRT(disc);
-    *l0 = (-beta - sq) / alpha;
-    *l1 = (-beta + sq) / alpha;
+    q = beta < VP_REAL(0.0) ? sq - beta : -(beta + sq); /* -(beta + sign(beta) sq), no cancellation */
+    la = q / alpha;
+    lb = pw / q;
+    *l0 = la < lb ? la : lb;
+    *l1 = la < lb ? lb : la;
     return true;
 }
 
@@ -726,21 +753,31 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
     vp_idx_t a = grid_less(gen, ve->gb, ve->ga) ? ve->gb : ve->ga;
     vp_idx_t b = a == ve->ga ? ve->gb : ve->ga;
     const vp_gen_t *ga = &gen[a], *gb = &gen[b];
-    vp_real dx = gb->c.c.x - ga->c.c.x, dy = gb->c.c.y - ga->c.c.y;
-    vp_real d2 = dx * dx + dy * dy;
+    /* the grid bisector (the one the predicates decided on): pow_a - pow_b is f(q) + 2 (gb - ga) . (p - q)
+     * in grid units; its foot point from q, the shrunk workspace's centre on the grid, with f(q) exact
+     * and rounded once. From ga as ga + s (gb - ga) it cancelled: 21 km from a huge circle's centre,
+     * s = 1 - 2e-5 and its weight of 4.5e8 m^2 (float resolution 32 m^2) put a border crossing 1 mm
+     * off, ahead of another one, and the boundary gap after them in the wrong cell, cut by the wrong
+     * circle: a path up a wall through a 0.5 m circle (fuzz G41, regress_bisector_foot_cancelling). */
+    vp_real gdx = (vp_real)((int64_t)gb->g.x - ga->g.x), gdy = (vp_real)((int64_t)gb->g.y - ga->g.y);
+    vp_real gd2 = gdx * gdx + gdy * gdy;
+    vp_real dx = gdx / RM_GRID_SCALE, dy = gdy / RM_GRID_SCALE;
     vp_real len, s, ux, uy, px, py, tlo, thi;
+    vp_ipoint_t qg;
     int lo_side = -1, hi_side = -1;
     int axis;
     vp_end_t e0, e1;
     vp_discs_t ds;
     vp_err_t err;
-    if (!(d2 > VP_REAL(0.0))) {
+    if (!(gd2 > VP_REAL(0.0))) {
         return VP_OK;
     }
-    len = VP_SQRT(d2);
-    s = VP_REAL(0.5) + (gen_weight(rm, ga) - gen_weight(rm, gb)) / (VP_REAL(2.0) * d2);
-    px = ga->c.c.x + s * dx;
-    py = ga->c.c.y + s * dy;
+    len = VP_SQRT(dx * dx + dy * dy);
+    qg.x = grid_clamp(VP_REAL(0.5) * rm->lo.x + VP_REAL(0.5) * rm->hi.x);
+    qg.y = grid_clamp(VP_REAL(0.5) * rm->lo.y + VP_REAL(0.5) * rm->hi.y);
+    s = vp_power_diff(qg, ga->g, rm->weighted ? ga->w : 0, gb->g, rm->weighted ? gb->w : 0) / (VP_REAL(2.0) * gd2);
+    px = vp_grid_to_real(qg.x) - s * dx;
+    py = vp_grid_to_real(qg.y) - s * dy;
     ux = -dy / len;
     uy = dx / len;
     tlo = lo_inf ? -VP_REAL_INF : (lo_v.x - px) * ux + (lo_v.y - py) * uy;

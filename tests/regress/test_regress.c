@@ -986,6 +986,74 @@ static void regress_cocircular_vertex_rounded_per_triangle(void **state)
                           VP_PATH_SHORTCUT, false);
 }
 
+/* Every path found from s to g in each path kind keeps clear of every shape (oracle). */
+static void plan_all_kinds_checked(vp_vec2_t s, vp_vec2_t g)
+{
+    vp_plan_opts_t opts;
+    char msg[256];
+    int kind;
+    (void)plan_checked(s, g);
+    for (kind = 0; kind < 3; ++kind) {
+        vp_plan_opts_default(&opts);
+        opts.path = (vp_path_kind_t)kind;
+        opts.max_dev = (vp_real)1e-4;
+        if (vp_planner_plan(&g_p, s, g, &opts, &g_path) == VP_OK &&
+            oracle_check_path(&g_p, &g_path, s, g, msg, sizeof(msg)) != 0) {
+            fail_msg("path kind %d: %s", kind, msg);
+        }
+    }
+}
+
+/* Fuzz finding G41 (power mode, float): a 1 m workspace, robot radius 1 mm, beside a 42 km sliver and
+ * a 29 km circle (generators of radius 21 and 29 km), a 0.5 m circle and a 1 mm one. The foot point of
+ * each power bisector was computed from the lesser generator in grid order as ga + s (gb - ga): from
+ * the generator 21 km away, s = 1 - 2e-5 and its weight of 4.5e8 m^2 (float resolution 32 m^2)
+ * cancel, and the bisector of the 21 km circle and the 1 mm one crossed the bottom side 1 mm off,
+ * after the crossing of the 1 mm circle and the 0.5 m one instead of before it. The boundary gap after
+ * the two then took the 1 mm circle's cell and was not cut by the 0.5 m circle: the roadmap (and the
+ * fallback path of the shortest search, which rightly finds none) ran up the right wall x = 0.999
+ * through it. The foot point is now taken from the workspace centre with the exact power difference
+ * there (vp_power_diff). Every roadmap edge and every path must keep clear of every shape. */
+static void regress_bisector_foot_cancelling(void **state)
+{
+    static const double sliver[] = {-29938.447265625, -29999.630859375, 0.375, 0, -29464.734375, -29524.900390625};
+    vp_obstacle_t ob = polygon(2, sliver, 3);
+    (void)state;
+    init(0, 0, 1, 1, 0.0010000000474974513, 0, VP_DIAGRAM_POWER);
+    add_circle(1, 0.50012969970703125, 0.64454108476638794, 0.5);
+    assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
+    add_circle(3, -29938.447265625, -29999.630859375, 29294.576171875);
+    add_circle(4, 0.41568627953529358, 0.41568627953529358, 9.9999999747524271e-07);
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    assert_int_equal(roadmap_edges_clear(), 0);
+    plan_all_kinds_checked(v2(0.050003815442323685, 0.050003815442323685), v2(0.94999617338180542, 0.94999617338180542));
+}
+
+/* Fuzz finding G40 (power mode, float): the same 1 m workspace beside two 30-42 km triangles (generators
+ * of radius 21 km centred 15 km away) and two circles of 0.5 and 0.1 m. Where a roadmap segment meets
+ * a circle was solved from a - c in floating point, which is rounded to the ulp of the centre's
+ * coordinate (1 mm in float 15 km away): the 21 km circle's cut of the top side came 0.8 mm short, and
+ * the piece left, in that circle's cell, lay inside the 0.5 m circle (the start's join then reached it).
+ * a - c and the power at a are now taken on the grid, the power exactly (disc_interval). */
+static void regress_huge_circle_cut_on_grid(void **state)
+{
+    static const double tri4[] = {-29999.759765625, -29922.732421875, 0.75390625, 0.5, -24255.52734375, -24193.353515625};
+    static const double tri5[] = {29999.767578125,    -29999.951171875, 0.296875, 0.65234375,
+                                  1472.3421630859375, -1528.449462890625};
+    vp_obstacle_t ob;
+    (void)state;
+    init(0, 0, 1, 1, 0.0010000000474974513, 0, VP_DIAGRAM_POWER);
+    add_circle(1, 0.50012969970703125, 0.64454108476638794, 0.5);
+    add_circle(3, 0.64705884456634521, 0.64705884456634521, 0.10570675879716873);
+    ob = polygon(4, tri4, 3);
+    assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
+    ob = polygon(5, tri5, 3);
+    assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    assert_int_equal(roadmap_edges_clear(), 0);
+    plan_all_kinds_checked(v2(0.050003815442323685, 0.050003815442323685), v2(0.94999617338180542, 0.94999617338180542));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1006,6 +1074,8 @@ int main(void)
         cmocka_unit_test(regress_border_group_point_creation_order),
         cmocka_unit_test(regress_cocircular_vertex_rounded_per_triangle),
         cmocka_unit_test(regress_vertex_on_border_crossing),
+        cmocka_unit_test(regress_bisector_foot_cancelling),
+        cmocka_unit_test(regress_huge_circle_cut_on_grid),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
