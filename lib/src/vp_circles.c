@@ -79,6 +79,8 @@ static bool mec_inside(const vp_circle_t *c, vp_vec2_t q);
 static vp_circle_t mec_two(vp_vec2_t a, vp_vec2_t b);
 static vp_circle_t mec_three(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c);
 static vp_vec2_t mec_local(const vp_vec2_t *pts, size_t i);
+static vp_real mec_need(const vp_vec2_t *pts, size_t n, const vp_circle_t *c);
+static vp_circle_t mec_best(const vp_vec2_t *pts, size_t n, vp_circle_t c);
 
 static vp_real win_lo(const vp_circle_t *c);
 static vp_real win_hi(const vp_circle_t *c, vp_real inflate);
@@ -272,6 +274,55 @@ static vp_circle_t mec_three(vp_vec2_t a, vp_vec2_t b, vp_vec2_t c)
         ra = rc;
     }
     out.r = VP_SQRT(ra);
+    return out;
+}
+
+/* The squared radius circle c needs to hold every point (local coordinates). */
+static vp_real mec_need(const vp_vec2_t *pts, size_t n, const vp_circle_t *c)
+{
+    vp_real r2 = VP_REAL(0.0);
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        vp_real d = dist2(c->c, mec_local(pts, i));
+        r2 = d > r2 ? d : r2;
+    }
+    return r2;
+}
+
+/* Of the circles on 2 or 3 of the points that hold c's boundary (within the containment tolerance),
+ * the one that needs the least radius to hold every point, c itself on ties. The move-to-front pass
+ * accepts a point within VP_MEC_TOL r of a circle as inside, so it may stop at a circle that is larger
+ * than the smallest by up to that much and whose centre is then off by up to r (2 VP_MEC_TOL)^(1/2)
+ * along a sliver's short side: 5 mm at r = 5 m in float (fuzz G42, G27: the diameter circle of the
+ * wrong pair of a sliver's ends, 7.6e-6 m larger). Only when at most VP_MEC_SUPPORT points lie in that
+ * band (a sliver's 2 or 3; points spread around a circle fix its centre already). */
+#define VP_MEC_SUPPORT 4u
+static vp_circle_t mec_best(const vp_vec2_t *pts, size_t n, vp_circle_t c)
+{
+    size_t sup[VP_MEC_SUPPORT], ns = 0, i, j, k;
+    vp_real best = mec_need(pts, n, &c), band = best * (VP_REAL(1.0) - VP_REAL(8.0) * VP_MEC_TOL);
+    vp_circle_t out = c;
+    for (i = 0; i < n; ++i) {
+        if (dist2(c.c, mec_local(pts, i)) >= band) {
+            if (ns >= VP_MEC_SUPPORT) {
+                return c;
+            }
+            sup[ns++] = i;
+        }
+    }
+    for (i = 0; i < ns; ++i) {
+        for (j = i + 1u; j < ns; ++j) {
+            for (k = j; k < ns; ++k) { /* k == j: the pair's diameter circle */
+                vp_vec2_t a = mec_local(pts, sup[i]), b = mec_local(pts, sup[j]);
+                vp_circle_t t = k == j ? mec_two(a, b) : mec_three(a, b, mec_local(pts, sup[k]));
+                vp_real need = mec_need(pts, n, &t);
+                if (need < best) {
+                    best = need;
+                    out = t;
+                }
+            }
+        }
+    }
     return out;
 }
 
@@ -517,6 +568,7 @@ vp_err_t vp_enclosing_circle(const vp_vec2_t *pts, size_t n, vp_circle_t *out)
             }
         }
     }
+    c = mec_best(pts, n, c);
     out->c.x = pts[0].x + c.c.x;
     out->c.y = pts[0].y + c.c.y;
     for (i = 0; i < n; ++i) {

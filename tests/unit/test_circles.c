@@ -1326,6 +1326,45 @@ static void test_merge_random(void **state)
     assert_true(merged > 0 && merged < total);
 }
 
+/* Fuzz findings G42 and G27 (float): the smallest enclosing circle of a sliver triangle, its two near
+ * vertices 1 cm apart across its long axis. The move-to-front pass takes a point within VP_MEC_TOL r
+ * of a circle as inside; in float it stopped at the diameter circle of the wrong pair of ends (the far
+ * vertex and the nearer one of the pair), 7.6e-6 m (G42) and 9.6e-6 m (G27) larger than the smallest
+ * but centred 5 mm (G42) and 6 mm (G27) away from it across the axis, so that the shortest path's
+ * bends on the inflated circle lay that far beyond the smallest one's. The circle is now the one of
+ * least radius among those through 2 or 3 of the points near its boundary (mec_best). Every order of
+ * the vertices: the centre within 256 units in the last place of the oracle's (a sliver's circumcentre
+ * is ill-conditioned: the oracle's own, from another vertex, is some 500 double ulps off), 5e-4 m in
+ * float, a tenth of the error. Fails without it in float; double passes either way. */
+static void regress_sliver_enclosing_wrong_pair(void **state)
+{
+    static const double sliver[2][3][2] = {
+        {{1.4850080013275146, 14.599607467651367}, {8.125, 6.71875}, {8.1327610015869141, 6.7252888679504395}},
+        {{6.7058825492858887, 0.019532501697540283}, {0.609375, 10.8125}, {6.695094108581543, 0.013438552618026733}}};
+    static const int perm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    int s, k, i;
+    (void)state;
+    for (s = 0; s < 2; ++s) {
+        for (k = 0; k < 6; ++k) {
+            vp_vec2_t p[3];
+            vp_circle_t c;
+            double ox, oy, ro, m = 0.0, off;
+            for (i = 0; i < 3; ++i) {
+                p[i] = V(sliver[s][perm[k][i]][0], sliver[s][perm[k][i]][1]);
+                m = fmax(m, fmax(fabs((double)p[i].x), fabs((double)p[i].y)));
+            }
+            assert_int_equal(vp_enclosing_circle(p, 3, &c), VP_OK);
+            ro = oracle_mec(p, 3, &ox, &oy);
+            off = hypot((double)c.c.x - ox, (double)c.c.y - oy);
+            if (!(off <= 256.0 * REAL_EPS * (m + ro))) {
+                fail_msg("sliver %d, order %d: centre (%.17g, %.17g) is %.3g from the smallest circle's (%.17g, %.17g), "
+                         "radius %.17g against %.17g", s, k, (double)c.c.x, (double)c.c.y, off, ox, oy, (double)c.r, ro);
+            }
+            check_mec(p, 3, "sliver");
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1341,6 +1380,7 @@ int main(void)
         cmocka_unit_test(regress_polygon_side_from_far_vertex),
         cmocka_unit_test(regress_segment_side_from_far_vertex),
         cmocka_unit_test(regress_sliver_tip_sign_rule),
+        cmocka_unit_test(regress_sliver_enclosing_wrong_pair),
         cmocka_unit_test(test_distance_sliver_random),
         cmocka_unit_test(test_merge_errors),
         cmocka_unit_test(test_merge_none),
