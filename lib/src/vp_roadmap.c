@@ -61,7 +61,7 @@ static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, cons
 static int tri_conflict(const vp_triangulation_t *t, vp_idx_t ti, vp_idx_t v);
 static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt);
 static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
-                          vp_real *l0, vp_real *l1);
+                          vp_real scale, vp_real *l0, vp_real *l1);
 static vp_err_t piece_point(vp_roadmap_t *rm, const vp_end_t *a, const vp_end_t *b, vp_real lam, uint8_t kind,
                            vp_idx_t *pt);
 static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end_t *a, const vp_end_t *b,
@@ -223,13 +223,17 @@ static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt)
 /* The open interval (l0, l1) of the segment parameter inside circle k, false if the segment's line
  * misses the open disc; a segment of one point (alpha 0) is wholly inside or outside. The segment is
  * a + lam (dx, dy), alpha = dx^2 + dy^2; on it the power to the circle is alpha lam^2 + 2 beta lam + P,
- * beta = (dx, dy) . (a - c), P = |a - c|^2 - r^2. Float cancellations it avoids:
- *  - a - c and P are taken on the grid, where the circle is exact (its centre is a grid point, its
- *    radius a grid value: gen_fill), from a's grid point ag: e = (ag - g) rounded once plus a - ag
- *    (exact, under half a grid step), P = the exact power at ag (vp_power_diff) plus its exact-ish
- *    change to a. In floating point a - c itself is rounded to the ulp of the centre's coordinate:
- *    1 mm in float 15 km away, and a 21 km circle's cut of a border side came 0.8 mm short, leaving a
- *    piece in its cell inside a 0.5 m circle (fuzz G40, regress_huge_circle_cut_on_grid);
+ * beta = (dx, dy) . (a - c), P = |a - c|^2 - r^2. For a circle no larger than the segment's
+ * coordinates (scale = |a.x| + |a.y| + |dx| + |dy|) it is solved in floating point as before (the discriminant as alpha r^2 - cross^2, see
+ * below); for a larger one (beside a workspace, a circle of kilometres), the float cancellations it
+ * avoids:
+ *  - P is taken on the grid, where the circle is
+ *    exact (its centre a grid point, its radius a grid value: gen_fill), from a's grid point ag: the
+ *    exact power at ag (vp_power_diff) plus its change to a (a - ag exact, under half a grid step),
+ *    and a - c as (ag - g) rounded once plus a - ag. In floating point |a - c|^2 - r^2 cancels to the
+ *    resolution of r^2 (32 m^2 at 21 km in float): a 21 km circle's cut of a border side came 0.8 mm
+ *    short, leaving a piece in its cell inside a 0.5 m circle (fuzz G40,
+ *    regress_huge_circle_cut_on_grid);
  *  - the discriminant alpha (r^2 - h^2), h the centre's distance from the line, is taken as
  *    alpha r^2 - cross^2 when alpha r^2 <= beta^2 (a small circle seen from afar: beta^2 - alpha P has
  *    two terms growing with the square of the distance from a: a 24 km edge past a 1 m circle, 5e16
@@ -238,13 +242,34 @@ static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt)
  *  - the root nearer lam = 0 is P / (alpha x the other one) (Vieta), not a difference of -beta and
  *    the square root, which agree near the circle's edge. */
 static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
-                          vp_real *l0, vp_real *l1)
+                          vp_real scale, vp_real *l0, vp_real *l1)
 {
     const vp_gen_t *gk = &gen[k];
     const vp_real r2 = gk->c.r * gk->c.r;
+    vp_real ex = a.x - gk->c.c.x, ey = a.y - gk->c.c.y, pw, cross, beta, disc, sq, q, la, lb;
     vp_ipoint_t ag;
     int64_t w = gk->w;
-    vp_real ox, oy, ex, ey, pw, cross, beta, disc, sq, q, la, lb;
+    vp_real ox, oy;
+    if (gk->c.r <= scale) {
+        /* a radius no larger than the segment's coordinates: the roundings are of the size of the
+         * roadmap points' own (u r); the grid evaluation below cost a quarter of the build time when
+         * done for every circle */
+        cross = dx * ey - dy * ex;
+        if (!(alpha > VP_REAL(0.0))) {
+            *l0 = VP_REAL(-1.0);
+            *l1 = VP_REAL(2.0);
+            return ex * ex + ey * ey < r2;
+        }
+        disc = alpha * r2 - cross * cross;
+        if (!(disc > VP_REAL(0.0))) {
+            return false;
+        }
+        beta = dx * ex + dy * ey;
+        sq = VP_SQRT(disc);
+        *l0 = (-beta - sq) / alpha;
+        *l1 = (-beta + sq) / alpha;
+        return true;
+    }
     ag.x = grid_clamp(a.x);
     ag.y = grid_clamp(a.y);
     if (w == 0 && vp_grid_weight(gk->c.r, &w) != VP_OK) {
@@ -306,6 +331,7 @@ static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end
 {
     vp_real dx = b->p.x - a->p.x, dy = b->p.y - a->p.y;
     vp_real alpha = dx * dx + dy * dy;
+    vp_real scale = VP_FABS(a->p.x) + VP_FABS(a->p.y) + VP_FABS(dx) + VP_FABS(dy);
     vp_real cur = VP_REAL(0.0);
     uint32_t step;
     const uint32_t max_steps = 2u * (2u * VP_MAX_GENERATORS + VP_MAX_CUTS) + 4u;
@@ -323,7 +349,7 @@ static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end
             next = VP_REAL(1.0);
             disc_iter_start(&it, rm, ds);
             while ((k = disc_iter_next(&it)) != VP_NONE) {
-                if (!disc_interval(gen, k, a->p, dx, dy, alpha, &l0, &l1)) {
+                if (!disc_interval(gen, k, a->p, dx, dy, alpha, scale, &l0, &l1)) {
                     continue;
                 }
                 if (l0 <= cur && cur < l1) {
@@ -754,11 +780,12 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
     vp_idx_t b = a == ve->ga ? ve->gb : ve->ga;
     const vp_gen_t *ga = &gen[a], *gb = &gen[b];
     /* the grid bisector (the one the predicates decided on): pow_a - pow_b is f(q) + 2 (gb - ga) . (p - q)
-     * in grid units; its foot point from q, the shrunk workspace's centre on the grid, with f(q) exact
-     * and rounded once. From ga as ga + s (gb - ga) it cancelled: 21 km from a huge circle's centre,
-     * s = 1 - 2e-5 and its weight of 4.5e8 m^2 (float resolution 32 m^2) put a border crossing 1 mm
-     * off, ahead of another one, and the boundary gap after them in the wrong cell, cut by the wrong
-     * circle: a path up a wall through a 0.5 m circle (fuzz G41, regress_bisector_foot_cancelling). */
+     * in grid units; for circles larger or farther than the workspace, its foot point from q, the
+     * shrunk workspace's centre on the grid, with f(q) exact and rounded once. From ga as
+     * ga + s (gb - ga) it cancelled: 21 km from a huge circle's centre, s = 1 - 2e-5 and its weight of
+     * 4.5e8 m^2 (float resolution 32 m^2) put a border crossing 1 mm off, ahead of another one, and the
+     * boundary gap after them in the wrong cell, cut by the wrong circle: a path up a wall through a
+     * 0.5 m circle (fuzz G41, regress_bisector_foot_cancelling). */
     vp_real gdx = (vp_real)((int64_t)gb->g.x - ga->g.x), gdy = (vp_real)((int64_t)gb->g.y - ga->g.y);
     vp_real gd2 = gdx * gdx + gdy * gdy;
     vp_real dx = gdx / RM_GRID_SCALE, dy = gdy / RM_GRID_SCALE;
@@ -773,11 +800,27 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
         return VP_OK;
     }
     len = VP_SQRT(dx * dx + dy * dy);
-    qg.x = grid_clamp(VP_REAL(0.5) * rm->lo.x + VP_REAL(0.5) * rm->hi.x);
-    qg.y = grid_clamp(VP_REAL(0.5) * rm->lo.y + VP_REAL(0.5) * rm->hi.y);
-    s = vp_power_diff(qg, ga->g, rm->weighted ? ga->w : 0, gb->g, rm->weighted ? gb->w : 0) / (VP_REAL(2.0) * gd2);
-    px = vp_grid_to_real(qg.x) - s * dx;
-    py = vp_grid_to_real(qg.y) - s * dy;
+    if (VP_FABS(ga->c.c.x) + VP_FABS(ga->c.c.y) + ga->c.r + VP_FABS(gb->c.c.x) + VP_FABS(gb->c.c.y) + gb->c.r <=
+        VP_REAL(4.0) * (VP_FABS(rm->lo.x) + VP_FABS(rm->lo.y) + VP_FABS(rm->hi.x) + VP_FABS(rm->hi.y))) {
+        /* circles no larger or farther than the workspace's coordinates: from ga, every rounding of
+         * their size, as the roadmap points' own are (the exact difference cost 6 % of a build) */
+        vp_real wa = rm->weighted ? ga->c.r * ga->c.r : VP_REAL(0.0);
+        vp_real wb = rm->weighted ? gb->c.r * gb->c.r : VP_REAL(0.0);
+        s = VP_REAL(0.5) + (wa - wb) / (VP_REAL(2.0) * (dx * dx + dy * dy));
+        px = ga->c.c.x + s * dx;
+        py = ga->c.c.y + s * dy;
+    } else {
+        /* the workspace's centre on the grid: the truncated product is exact (mid x 2^16 is an integer
+         * already where vp_real cannot hold a finer one, |mid| >= 256 in float), and so is its value in
+         * metres; |mid| <= VP_COORD_MAX, in range */
+        vp_real mx = VP_REAL(0.5) * rm->lo.x + VP_REAL(0.5) * rm->hi.x;
+        vp_real my = VP_REAL(0.5) * rm->lo.y + VP_REAL(0.5) * rm->hi.y;
+        qg.x = (int32_t)(mx * RM_GRID_SCALE);
+        qg.y = (int32_t)(my * RM_GRID_SCALE);
+        s = vp_power_diff(qg, ga->g, rm->weighted ? ga->w : 0, gb->g, rm->weighted ? gb->w : 0) / (VP_REAL(2.0) * gd2);
+        px = (vp_real)qg.x / RM_GRID_SCALE - s * dx;
+        py = (vp_real)qg.y / RM_GRID_SCALE - s * dy;
+    }
     ux = -dy / len;
     uy = dx / len;
     tlo = lo_inf ? -VP_REAL_INF : (lo_v.x - px) * ux + (lo_v.y - py) * uy;
