@@ -1614,6 +1614,19 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
             shortcut(p, out);
         }
     }
+    if (err == VP_ERR_NO_PATH && segment_free(p, start, goal)) {
+        /* The roadmap holds no path, but the straight segment keeps the clearance rule: it is the path.
+         * A start or goal in a margin may have every join end in a pocket of the roadmap that circles
+         * close, while the segment leaves the margin elsewhere (regress_margin_goal_pocket_straight_free).
+         * The searches' counters stay those of the roadmap. */
+        out->pts[0] = start;
+        out->pts[1] = goal;
+        out->n = 2;
+        out->n_raw = 2;
+        out->length = VP_SQRT(dist2(start, goal));
+        out->length_raw = out->length;
+        err = VP_OK;
+    }
     restore_map(p, split, n_split);
     if (err != VP_OK) {
         out->n = 0;

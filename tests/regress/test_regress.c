@@ -1054,6 +1054,58 @@ static void regress_huge_circle_cut_on_grid(void **state)
     plan_all_kinds_checked(v2(0.050003815442323685, 0.050003815442323685), v2(0.94999617338180542, 0.94999617338180542));
 }
 
+/* unit.power_only.float with VP_TEST_SEED=18538208047033 (and the full library, float): the goal lies in
+ * the margin of a box's inflated circumscribed circle, which with two other circles and the workspace's
+ * bottom side closes a pocket (a gap of 1.8 cm between two of the circles). Both joins of the goal (the
+ * radial one from the circle's centre and the nearest free one) end in the pocket, whose roadmap does
+ * not reach the start's: no_path, while the straight segment from start to goal keeps the clearance
+ * rule (it leaves the margin under the box, 0.47 m from it). When the roadmap holds no path, that
+ * segment, if it keeps the rule, is the path. */
+static void regress_margin_goal_pocket_straight_free(void **state)
+{
+    static const double circles[][4] = {
+        {21, 10.4776878, 4.24229527, 0.365487576}, {2, 16.6222897, 5.76903009, 0.730651319},
+        {25, 13.174221, 9.41383266, 0.571506202},  {5, 0.580150187, 4.9898386, 0.283540726},
+        {6, 1.4100157, 5.12301636, 0.896436393},   {7, 0.633862138, 0.122506708, 0.709081948},
+        {8, 3.38791585, 2.68533421, 0.193030477},  {9, 16.0168877, 13.1612854, 0.133460701},
+        {11, 16.0234795, 11.9225311, 0.518451869}, {13, 14.1209908, 9.72532654, 0.19088082},
+        {14, 13.8566628, 6.43619776, 0.7829898},   {17, 19.7389088, 5.41077995, 0.373630017},
+        {18, 19.4676285, 0.777213097, 0.129761323}, {20, 2.91192842, 5.58779812, 0.74155724},
+        {22, 12.7200632, 3.03341866, 0.124980018}, {23, 4.03674126, 13.4467468, 0.289629996},
+        {24, 5.62403488, 9.43351078, 0.362752378}, {26, 7.28223276, 2.24106741, 0.275891155},
+        {28, 17.1189671, 4.85147619, 0.316195369}, {29, 2.8545723, 3.05949616, 0.218475491},
+        {30, 3.05577898, 6.32624292, 0.649839461}};
+    static const double boxes[][5] = {
+        {3, 11.927021, 7.91672277, 13.3238935, 9.22994423},  {10, 2.4594686, 7.91385937, 3.54846191, 8.89812183},
+        {12, 17.8785305, 0.578642547, 18.4263477, 2.24465227}, {15, 1.93598402, 0.825602114, 3.24968863, 1.33534145},
+        {16, 17.583107, 9.39645958, 18.8285961, 10.8702164},  {19, 15.5525913, 3.04400492, 15.8961086, 3.31899309},
+        {27, 12.8918495, 13.2036648, 13.1423597, 14.021224},  {31, 1.41563785, 1.3199563, 2.33836174, 1.92992306},
+        {32, 2.4180088, 8.12384033, 2.82709503, 8.73612213}};
+    vp_vec2_t s = v2(13.5159178, 1.11939573), g = v2(2.0734911, 0.308518797);
+    vp_plan_opts_t opts;
+    char msg[256];
+    size_t i;
+    (void)state;
+    init(0, 0, 20, 15, 0.2, 0.173935428, VP_DIAGRAM_POWER);
+    for (i = 0; i < sizeof circles / sizeof circles[0]; ++i) {
+        add_circle((int32_t)circles[i][0], circles[i][1], circles[i][2], circles[i][3]);
+    }
+    for (i = 0; i < sizeof boxes / sizeof boxes[0]; ++i) {
+        vp_obstacle_t ob = box_ob((int32_t)boxes[i][0], boxes[i][1], boxes[i][2], boxes[i][3], boxes[i][4]);
+        assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
+    }
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    assert_int_equal(plan_checked(s, g), VP_OK);
+    assert_int_equal(plan_checked(g, s), VP_OK);
+    vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTEST;
+    assert_int_equal(vp_planner_plan(&g_p, s, g, &opts, &g_path), VP_OK);
+    if (oracle_check_path(&g_p, &g_path, s, g, msg, sizeof(msg)) != 0) {
+        print_error("(shortest) %s\n", msg);
+        fail();
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1076,6 +1128,7 @@ int main(void)
         cmocka_unit_test(regress_vertex_on_border_crossing),
         cmocka_unit_test(regress_bisector_foot_cancelling),
         cmocka_unit_test(regress_huge_circle_cut_on_grid),
+        cmocka_unit_test(regress_margin_goal_pocket_straight_free),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
