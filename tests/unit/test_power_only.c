@@ -38,14 +38,55 @@ static int random_query_point(const vp_planner_t *p, vp_vec2_t *q)
     return 0;
 }
 
-/* the straight segment keeps the robot radius plus safety (with the oracle's tolerance to spare) */
+/* The circumscribed circle of a shape of random_obstacle, by the test's own geometry: the circle itself,
+ * or a rectangle's centre and half-diagonal (the smallest circle holding a rectangle). 0 for other shapes. */
+static int own_circle(const vp_obstacle_t *ob, double *cx, double *cy, double *r)
+{
+    if (ob->shape == VP_SHAPE_CIRCLE) {
+        *cx = (double)ob->circle.c.x;
+        *cy = (double)ob->circle.c.y;
+        *r = (double)ob->circle.r;
+        return 1;
+    }
+    if (ob->shape == VP_SHAPE_POLYGON && ob->n_verts == 4) {
+        double x0 = (double)ob->verts[0].x, y0 = (double)ob->verts[0].y;
+        double x2 = (double)ob->verts[2].x, y2 = (double)ob->verts[2].y;
+        *cx = 0.5 * (x0 + x2);
+        *cy = 0.5 * (y0 + y2);
+        *r = 0.5 * sqrt((x2 - x0) * (x2 - x0) + (y2 - y0) * (y2 - y0));
+        return 1;
+    }
+    return 0;
+}
+
+/* The straight segment is a path in the planning model, with the oracle's tolerance to spare: it keeps
+ * the robot radius plus safety from every true shape, and it does not come near the inflated
+ * circumscribed circle of any obstacle that holds neither end (a segment with no end in a circle must
+ * not enter it: README "Two diagram modes"). An end within the tolerance band of a circle's boundary
+ * makes the answer "not proven" (0), as does a shape without a circle of the test's own. A box's true
+ * shape can leave the segment free while its circle blocks it (VP_TEST_SEED=51818375758323 claimed a
+ * straight path through a rectangle's circle, where no_path was right). */
 static int straight_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b)
 {
-    double need = (double)p->cfg.robot_radius + (double)p->cfg.safety + 10.0 * oracle_tol(p);
+    double tol = 10.0 * oracle_tol(p), infl = (double)p->cfg.robot_radius + (double)p->cfg.safety;
+    double need = infl + tol;
     vp_idx_t k;
     for (k = 0; k < p->n_obst; ++k) {
-        if (or_seg_shape(&p->obst[k], or_pt(a), or_pt(b)) < need) {
+        double cx, cy, r, da, db;
+        or_pt_t c;
+        if (or_seg_shape(&p->obst[k], or_pt(a), or_pt(b)) < need || !own_circle(&p->obst[k], &cx, &cy, &r)) {
             return 0;
+        }
+        c.x = cx;
+        c.y = cy;
+        r += infl;
+        da = or_dist(or_pt(a), c);
+        db = or_dist(or_pt(b), c);
+        if (fabs(da - r) <= tol || fabs(db - r) <= tol) {
+            return 0; /* an end on the boundary, as far as the test can tell */
+        }
+        if (da > r && db > r && or_point_seg(c, or_pt(a), or_pt(b)) < r + tol) {
+            return 0; /* enters a circle that holds neither end */
         }
     }
     return 1;
