@@ -58,6 +58,7 @@ static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_id
 #endif
 static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split, bool *general);
 static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
+static vp_err_t join_reached(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
 static vp_idx_t fan_step(const vp_triangulation_t *t, vp_idx_t g, vp_idx_t *ti);
 typedef struct {
     vp_real d;   /* squared distance from the point to join */
@@ -93,6 +94,8 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
 static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone);
 #endif
 static void shortcut(const vp_planner_t *p, vp_path_t *out);
+static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx_t s_pt, vp_idx_t g_pt,
+                             vp_path_t *out, vp_idx_t *n_route_out);
 static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, const vp_plan_opts_t *opts,
                              bool do_shortcut, vp_path_t *out);
 static vp_err_t plan_shortest(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, vp_real extra, vp_real max_dev,
@@ -314,7 +317,7 @@ static bool edge_dead(vp_idx_t e, const vp_idx_t *split, vp_idx_t n_split)
 static vp_err_t tmp_point(vp_planner_t *p, vp_vec2_t q, uint8_t kind, vp_idx_t *idx)
 {
     vp_err_t err;
-    if (p->n_tmp_pts >= 8u) {
+    if (p->n_tmp_pts >= VP_PLAN_TMP_PTS) {
         return VP_ERR_INTERNAL;
     }
     err = vp_roadmap_add_point(&p->rm, q, kind, idx);
@@ -331,7 +334,7 @@ static vp_err_t tmp_edge(vp_planner_t *p, vp_idx_t a, vp_idx_t b, vp_idx_t g0, v
     if (a == b) {
         return VP_OK;
     }
-    if (p->n_tmp_edges >= 16u) {
+    if (p->n_tmp_edges >= VP_PLAN_TMP_EDGES) {
         return VP_ERR_INTERNAL;
     }
     err = vp_roadmap_add_edge(&p->rm, a, b, g0, g1, &e);
@@ -376,7 +379,7 @@ static vp_err_t split_edge(vp_planner_t *p, vp_idx_t e, vp_vec2_t q, uint8_t kin
     vp_roadmap_t *rm = &p->rm;
     vp_redge_t ed = rm->edge[e];
     vp_err_t err;
-    if (*n_split >= 8u) {
+    if (*n_split >= VP_PLAN_TMP_SPLITS) {
         return VP_ERR_INTERNAL;
     }
     err = tmp_point(p, q, kind, pt);
@@ -589,6 +592,49 @@ static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, 
             nearest_on_edge(rm, (vp_idx_t)k.id, q, &k.c, &t);
             k.d = dist2(q, k.c);
             if (cand_less(&last, &k) && cand_less(&k, &best)) { /* the next after last */
+                best = k;
+                best_t = t;
+            }
+        }
+        if (best.id == UINT32_MAX) {
+            break;
+        }
+        last = best;
+        if (segment_free(p, q, best.c)) {
+            return link_at(p, s, (vp_idx_t)best.id, best.c, best_t, VP_PT_LINK, split, n_split);
+        }
+    }
+    return VP_ERR_NO_PATH;
+}
+
+/* After a search that did not reach s: the nearest point of a roadmap edge whose ends the search
+ * labeled (the part of the roadmap it reached) that a free segment from s reaches, edges taken in order
+ * of distance as in join_nearest_free. VP_ERR_NO_PATH when there is none. */
+static vp_err_t join_reached(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split)
+{
+    vp_roadmap_t *rm = &p->rm;
+    vp_vec2_t q = rm->pt[s];
+    vp_cand_t last;
+    uint32_t attempt;
+    last.d = -VP_REAL(1.0);
+    last.c = q;
+    last.id = 0;
+    for (attempt = 0; attempt < VP_JOIN_ATTEMPTS; ++attempt) {
+        vp_cand_t best, k;
+        vp_real best_t = VP_REAL(0.0);
+        best.d = VP_REAL_INF;
+        best.c = q;
+        best.id = UINT32_MAX;
+        for (k.id = 0; k.id < rm->n_edges; ++k.id) {
+            vp_real t;
+            const vp_redge_t *ed = &rm->edge[k.id];
+            if (!join_edge(p, (vp_idx_t)k.id, split, *n_split) || ed->a >= p->search.n || ed->b >= p->search.n ||
+                !vp_search_labeled(&p->search, ed->a) || !vp_search_labeled(&p->search, ed->b)) {
+                continue;
+            }
+            nearest_on_edge(rm, (vp_idx_t)k.id, q, &k.c, &t);
+            k.d = dist2(q, k.c);
+            if (cand_less(&last, &k) && cand_less(&k, &best)) {
                 best = k;
                 best_t = t;
             }
@@ -1463,11 +1509,79 @@ vp_err_t vp_planner_check_position(const vp_planner_t *p, vp_vec2_t q, int32_t *
 }
 
 /* The roadmap path (the paper's; string-pulled when do_shortcut). */
+/* The roadmap search of the running plan from s_pt to g_pt (the selected kind, and the other one first
+ * with count_both, whose path must be the same): the counters into out, the route into p->route. */
+static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx_t s_pt, vp_idx_t g_pt,
+                             vp_path_t *out, vp_idx_t *n_route_out)
+{
+    vp_roadmap_t *rm = &p->rm;
+    vp_idx_t n_route = 0;
+    vp_err_t err = VP_OK;
+    {
+        vp_search_kind_t other = opts->search == VP_SEARCH_IMPROVED ? VP_SEARCH_CLASSICAL : VP_SEARCH_IMPROVED;
+        out->path_points = rm->n_pts;
+        if (opts->count_both) {
+            /* the other search first, on the same matrix; its path must be the same */
+            err = vp_search_run(other, &rm->adj, rm->pt, s_pt, g_pt, &p->search);
+            if (err == VP_OK || err == VP_ERR_NO_PATH) {
+                if (other == VP_SEARCH_CLASSICAL) {
+                    out->evals_classical = p->search.evaluations;
+                } else {
+                    out->evals_improved = p->search.evaluations;
+                }
+                if (err == VP_OK) {
+                    err = vp_search_path(&p->search, s_pt, g_pt, p->route, VP_MAX_POINTS, &n_route);
+                }
+                if (err == VP_ERR_NO_PATH) {
+                    err = VP_OK; /* decided by the selected search below */
+                    n_route = 0;
+                }
+            }
+        }
+    }
+    if (err == VP_OK) {
+        vp_idx_t n_first = n_route;
+        err = vp_search_run(opts->search, &rm->adj, rm->pt, s_pt, g_pt, &p->search);
+        if (opts->search == VP_SEARCH_CLASSICAL) {
+            out->evals_classical = p->search.evaluations;
+        } else {
+            out->evals_improved = p->search.evaluations;
+        }
+        if (err == VP_OK && opts->count_both) {
+            /* the two searches agree point for point, or something is wrong */
+            vp_idx_t k = 0, cur = g_pt;
+            uint32_t guard = 0;
+            if (n_first == 0u) {
+                err = VP_ERR_INTERNAL;
+            }
+            while (err == VP_OK && guard++ < VP_MAX_POINTS) {
+                if (k >= n_first || p->route[n_first - 1u - k] != cur) {
+                    err = VP_ERR_INTERNAL;
+                    break;
+                }
+                k++;
+                if (cur == s_pt) {
+                    break;
+                }
+                cur = p->search.prev[cur];
+            }
+            if (err == VP_OK && k != n_first) {
+                err = VP_ERR_INTERNAL;
+            }
+        }
+        if (err == VP_OK) {
+            err = vp_search_path(&p->search, s_pt, g_pt, p->route, VP_MAX_POINTS, &n_route);
+        }
+    }
+    *n_route_out = n_route;
+    return err;
+}
+
 static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, const vp_plan_opts_t *opts,
                              bool do_shortcut, vp_path_t *out)
 {
     vp_roadmap_t *rm = &p->rm;
-    vp_idx_t split[8];
+    vp_idx_t split[VP_PLAN_TMP_SPLITS];
     vp_idx_t n_split = 0, s_pt = VP_NONE, g_pt = VP_NONE, n_route = 0, i;
     vp_err_t err;
     VP_ASSERT(p != NULL && opts != NULL && out != NULL);
@@ -1527,59 +1641,32 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
         }
     }
     if (err == VP_OK) {
-        vp_search_kind_t other = opts->search == VP_SEARCH_IMPROVED ? VP_SEARCH_CLASSICAL : VP_SEARCH_IMPROVED;
-        out->path_points = rm->n_pts;
-        if (opts->count_both) {
-            /* the other search first, on the same matrix; its path must be the same */
-            err = vp_search_run(other, &rm->adj, rm->pt, s_pt, g_pt, &p->search);
-            if (err == VP_OK || err == VP_ERR_NO_PATH) {
-                if (other == VP_SEARCH_CLASSICAL) {
-                    out->evals_classical = p->search.evaluations;
-                } else {
-                    out->evals_improved = p->search.evaluations;
-                }
-                if (err == VP_OK) {
-                    err = vp_search_path(&p->search, s_pt, g_pt, p->route, VP_MAX_POINTS, &n_route);
-                }
-                if (err == VP_ERR_NO_PATH) {
-                    err = VP_OK; /* decided by the selected search below */
-                    n_route = 0;
-                }
-            }
-        }
+        err = search_route(p, opts, s_pt, g_pt, out, &n_route);
     }
-    if (err == VP_OK) {
-        vp_idx_t n_first = n_route;
-        err = vp_search_run(opts->search, &rm->adj, rm->pt, s_pt, g_pt, &p->search);
-        if (opts->search == VP_SEARCH_CLASSICAL) {
-            out->evals_classical = p->search.evaluations;
-        } else {
-            out->evals_improved = p->search.evaluations;
+    if (err == VP_ERR_NO_PATH) {
+        /* The joins ended where the roadmap does not connect start and goal; a start or goal in a
+         * margin can still reach the other's part of the roadmap by a free segment (every join of a goal
+         * in a margin can end in a pocket that circles close, regress_margin_goal_pocket_joins): one
+         * more join of the goal into the part the search reached from the start, then one of the start
+         * into the part a search from the goal reaches. */
+        vp_err_t e2 = join_reached(p, g_pt, split, &n_split);
+        if (e2 == VP_OK) {
+            err = search_route(p, opts, s_pt, g_pt, out, &n_route);
+        } else if (e2 != VP_ERR_NO_PATH) {
+            err = e2;
         }
-        if (err == VP_OK && opts->count_both) {
-            /* the two searches agree point for point, or something is wrong */
-            vp_idx_t k = 0, cur = g_pt;
-            uint32_t guard = 0;
-            if (n_first == 0u) {
-                err = VP_ERR_INTERNAL;
-            }
-            while (err == VP_OK && guard++ < VP_MAX_POINTS) {
-                if (k >= n_first || p->route[n_first - 1u - k] != cur) {
-                    err = VP_ERR_INTERNAL;
-                    break;
+        if (err == VP_ERR_NO_PATH) {
+            e2 = vp_search_run(VP_SEARCH_IMPROVED, &rm->adj, rm->pt, g_pt, s_pt, &p->search);
+            if (e2 == VP_ERR_NO_PATH) {
+                e2 = join_reached(p, s_pt, split, &n_split);
+                if (e2 == VP_OK) {
+                    err = search_route(p, opts, s_pt, g_pt, out, &n_route);
+                } else if (e2 != VP_ERR_NO_PATH) {
+                    err = e2;
                 }
-                k++;
-                if (cur == s_pt) {
-                    break;
-                }
-                cur = p->search.prev[cur];
+            } else if (e2 != VP_OK) {
+                err = e2;
             }
-            if (err == VP_OK && k != n_first) {
-                err = VP_ERR_INTERNAL;
-            }
-        }
-        if (err == VP_OK) {
-            err = vp_search_path(&p->search, s_pt, g_pt, p->route, VP_MAX_POINTS, &n_route);
         }
     }
     if (err == VP_OK && n_route > VP_MAX_PATH) {

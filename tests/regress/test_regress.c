@@ -1061,7 +1061,7 @@ static void regress_huge_circle_cut_on_grid(void **state)
  * not reach the start's: no_path, while the straight segment from start to goal keeps the clearance
  * rule (it leaves the margin under the box, 0.47 m from it). When the roadmap holds no path, that
  * segment, if it keeps the rule, is the path. */
-static void regress_margin_goal_pocket_straight_free(void **state)
+static void margin_goal_pocket(void **state)
 {
     static const double circles[][4] = {
         {21, 10.4776878, 4.24229527, 0.365487576}, {2, 16.6222897, 5.76903009, 0.730651319},
@@ -1085,8 +1085,11 @@ static void regress_margin_goal_pocket_straight_free(void **state)
     vp_plan_opts_t opts;
     char msg[256];
     size_t i;
-    (void)state;
+    int blocked = *(const int *)*state;
     init(0, 0, 20, 15, 0.2, 0.173935428, VP_DIAGRAM_POWER);
+    if (blocked) {
+        add_circle(99, 10.0, 0.871, 0.1); /* on the straight segment: the way out must bend */
+    }
     for (i = 0; i < sizeof circles / sizeof circles[0]; ++i) {
         add_circle((int32_t)circles[i][0], circles[i][1], circles[i][2], circles[i][3]);
     }
@@ -1104,6 +1107,23 @@ static void regress_margin_goal_pocket_straight_free(void **state)
         print_error("(shortest) %s\n", msg);
         fail();
     }
+}
+
+static void regress_margin_goal_pocket_straight_free(void **state)
+{
+    static const int blocked = 0;
+    *state = (void *)&blocked;
+    margin_goal_pocket(state);
+}
+
+/* The same map with a small circle on the straight segment: the goal's way out of the pocket's margin
+ * leaves under the box and then bends round that circle. The joins into the part of the roadmap the
+ * search reached from the start (join_reached) find it. */
+static void regress_margin_goal_pocket_joins(void **state)
+{
+    static const int blocked = 1;
+    *state = (void *)&blocked;
+    margin_goal_pocket(state);
 }
 
 int main(void)
@@ -1129,6 +1149,7 @@ int main(void)
         cmocka_unit_test(regress_bisector_foot_cancelling),
         cmocka_unit_test(regress_huge_circle_cut_on_grid),
         cmocka_unit_test(regress_margin_goal_pocket_straight_free),
+        cmocka_unit_test(regress_margin_goal_pocket_joins),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);

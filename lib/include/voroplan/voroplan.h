@@ -98,6 +98,13 @@ typedef struct {
     bool clearance_fallback;  /* a clearance was asked for and the map did not allow it: none kept */
 } vp_path_t;
 
+/* Temporaries of one plan: start, goal and up to 8 links (two joins of each end, and one more of each
+ * when the roadmap holds no path at first: vp_planner.c, plan_roadmap), each link a point, a join edge
+ * and the two halves of the edge it splits. */
+#define VP_PLAN_TMP_PTS 10u
+#define VP_PLAN_TMP_EDGES 24u
+#define VP_PLAN_TMP_SPLITS 8u
+
 /* One planner: every byte it uses. Fields are readable (the apps draw from them); change them only
  * through the functions below. */
 typedef struct {
@@ -133,7 +140,8 @@ typedef struct {
     vp_search_t search;
     vp_path_ws_t path;                     /* the shortest-path search */
     vp_idx_t route[VP_MAX_POINTS];
-    vp_idx_t tmp_pts[8], tmp_edges[16]; /* temporaries of the running plan, in the order taken */
+    vp_idx_t tmp_pts[VP_PLAN_TMP_PTS], tmp_edges[VP_PLAN_TMP_EDGES]; /* temporaries of the running plan,
+                                                                       * in the order taken */
     vp_idx_t n_tmp_pts, n_tmp_edges;
     vp_idx_t base_pts, base_edges; /* roadmap slots when the running plan started */
     uint32_t updates_local, updates_rebuilt; /* map updates done locally / by a full build */
