@@ -26,6 +26,7 @@ endif()
 set(VP_LIB_SOURCES
     ${VP_LIB_SOURCE_DIR}/vp_predicates.c
     ${VP_LIB_SOURCE_DIR}/vp_circles.c
+    ${VP_LIB_SOURCE_DIR}/vp_cover.c
     ${VP_LIB_SOURCE_DIR}/vp_triangulation.c
     ${VP_LIB_SOURCE_DIR}/vp_search.c
     ${VP_LIB_SOURCE_DIR}/vp_roadmap.c

@@ -28,7 +28,7 @@ function(vp_add_unit_test module)
     endforeach()
 endfunction()
 
-foreach(m predicates circles triangulation search roadmap planner path)
+foreach(m predicates circles cover triangulation search roadmap planner path)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_${m}.c)
         vp_add_unit_test(${m})
     endif()

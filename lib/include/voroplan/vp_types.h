@@ -37,15 +37,24 @@ typedef struct {
     vp_real r;
 } vp_circle_t;
 
-typedef enum { VP_SHAPE_CIRCLE = 0, VP_SHAPE_POLYGON = 1 } vp_shape_t;
+typedef enum {
+    VP_SHAPE_CIRCLE = 0,  /* circle: `circle` */
+    VP_SHAPE_POLYGON = 1, /* convex polygon: verts[0..n_verts) */
+    VP_SHAPE_SEGMENT = 2, /* wall with flat ends: the rectangle of axis verts[0]-verts[1], half-width circle.r */
+    VP_SHAPE_CAPSULE = 3  /* wall with round ends: the points within circle.r of the segment verts[0]-verts[1] */
+} vp_shape_t;
 
-/* One obstacle: a circle or a convex polygon (either orientation), with a caller-chosen id. */
+/* One obstacle with a caller-chosen id: a circle, a convex polygon (either orientation), or a wall
+ * segment. A segment (VP_SHAPE_SEGMENT, VP_SHAPE_CAPSULE) uses the same fields, so the struct is
+ * unchanged: verts[0] and verts[1] are the two ends of its axis (distinct), n_verts = 2, circle.r is half
+ * its thickness, circle.c is unused; vp_segment_obstacle (vp_cover.h) fills them. Segments are covered by
+ * vp_cover (vp_cover.h); the planner does not take them yet (vp_obstacle_check: VP_ERR_INVALID). */
 typedef struct {
     int32_t id;
     uint8_t shape;   /* vp_shape_t */
-    uint8_t n_verts; /* polygon vertices used, 3..VP_MAX_POLY_VERTS; 0 for circles */
-    vp_circle_t circle;                  /* VP_SHAPE_CIRCLE: the shape itself */
-    vp_vec2_t verts[VP_MAX_POLY_VERTS];  /* VP_SHAPE_POLYGON: the vertices */
+    uint8_t n_verts; /* polygon vertices used, 3..VP_MAX_POLY_VERTS; 0 for circles, 2 for segments */
+    vp_circle_t circle;                  /* VP_SHAPE_CIRCLE: the shape itself; segments: circle.r */
+    vp_vec2_t verts[VP_MAX_POLY_VERTS];  /* VP_SHAPE_POLYGON: the vertices; segments: verts[0..2) */
 } vp_obstacle_t;
 
 /* A short, static, English name for an error code ("capacity exceeded"). Never NULL. */
