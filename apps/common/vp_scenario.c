@@ -1,6 +1,7 @@
 /* vp_scenario.c: see vp_scenario.h */
 #include "vp_scenario.h"
 #include "vp_json_out.h"
+#include "voroplan/vp_cover.h"
 
 #include <cjson/cJSON.h>
 #include <errno.h>
@@ -43,13 +44,28 @@ static vp_scn_status_t as_coord(ctx_t *c, const cJSON *item, const char *field, 
 static vp_scn_status_t as_vec2(ctx_t *c, const cJSON *item, const char *field, vp_vec2_t *out);
 static vp_scn_status_t get_vec2(ctx_t *c, const cJSON *obj, const char *key, const char *prefix,
                                 vp_vec2_t *out);
-static vp_scn_status_t parse_obstacle(ctx_t *c, const cJSON *item, const char *field, vp_obstacle_t *ob);
+/* the pieces of one obstacle of the file (vp_scenario.h: vp_scn_piece_t); a simple polygon of n
+ * vertices is cut into at most n - 2 triangles before they are merged */
+#define PIECES_MAX (VP_MAX_POLY_VERTS + 2)
+typedef struct {
+    vp_obstacle_t ob[PIECES_MAX];
+    vp_scn_piece_t meta; /* file_id, file_shape, seg (file_index and piece: set by the list) */
+    size_t n;
+} pieces_t;
+
+static vp_scn_status_t parse_obstacle(ctx_t *c, const cJSON *item, const char *field, pieces_t *out);
+static vp_scn_status_t parse_segment(ctx_t *c, const cJSON *seg, const char *field, pieces_t *out);
+static bool on_segment(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t p);
+static bool segments_meet(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t p, vp_ipoint_t q);
+static vp_scn_status_t decompose_polygon(ctx_t *c, const char *field, const vp_obstacle_t *poly, pieces_t *out);
 static vp_scn_status_t parse_obstacle_list(ctx_t *c, const cJSON *root, const char *key,
-                                           vp_obstacle_t **out, size_t *n);
+                                           vp_obstacle_t **out, vp_scn_piece_t **meta, size_t *n);
+static vp_scn_status_t parse_model(ctx_t *c, const cJSON *root, vp_scenario_t *scn);
 static vp_scn_status_t check_unique_ids(ctx_t *c, const vp_scenario_t *scn);
+static vp_scn_status_t assign_piece_ids(ctx_t *c, vp_scenario_t *scn);
 static vp_scn_status_t check_inside(ctx_t *c, const vp_scenario_t *scn, const char *field, vp_vec2_t q);
 static vp_scn_status_t check_inflated(ctx_t *c, const vp_scenario_t *scn, const char *list,
-                                      const vp_obstacle_t *ob, size_t n);
+                                      const vp_obstacle_t *ob, const vp_scn_piece_t *meta, size_t n);
 static vp_scn_status_t check_strings(ctx_t *c, const cJSON *root, const char *text, size_t len);
 static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *scn);
 static vp_scn_status_t read_file(ctx_t *c, const char *path, char **text, size_t *len);
@@ -311,24 +327,29 @@ static vp_scn_status_t get_vec2(ctx_t *c, const cJSON *obj, const char *key, con
 
 /* ---- obstacles ------------------------------------------------------------------------------- */
 
-static vp_scn_status_t parse_obstacle(ctx_t *c, const cJSON *item, const char *field, vp_obstacle_t *ob)
+static vp_scn_status_t parse_obstacle(ctx_t *c, const cJSON *item, const char *field, pieces_t *out)
 {
-    static const char *const keys[] = {"id", "circle", "polygon", NULL};
+    static const char *const keys[] = {"id", "circle", "polygon", "segment", NULL};
     static const char *const circle_keys[] = {"center", "radius", NULL};
+    static const char *const shape_names[] = {"circle", "polygon", "segment"};
     char sub[FIELD_MAX];
     char b[2][NUM_MAX];
     vp_scn_status_t st;
-    const cJSON *id, *circle, *poly;
+    const cJSON *id, *circle, *poly, *seg, *shapes[3];
+    vp_obstacle_t *ob = &out->ob[0];
     double v;
+    int n_shapes = 0, first = -1, second = -1;
 
     if (!cJSON_IsObject(item)) {
-        return fail(c, VP_SCN_INVALID, field, "must be an object {\"id\": ..., \"circle\" or \"polygon\"} (got %s)",
+        return fail(c, VP_SCN_INVALID, field,
+                    "must be an object {\"id\": ..., \"circle\", \"polygon\" or \"segment\"} (got %s)",
                     type_name(item));
     }
     if ((st = check_keys(c, item, field, keys)) != VP_SCN_OK) {
         return st;
     }
-    memset(ob, 0, sizeof *ob);
+    memset(out, 0, sizeof *out);
+    out->n = 1;
 
     join(sub, field, "id");
     id = cJSON_GetObjectItemCaseSensitive(item, "id");
@@ -342,19 +363,41 @@ static vp_scn_status_t parse_obstacle(ctx_t *c, const cJSON *item, const char *f
         return fail(c, VP_SCN_INVALID, sub, "must be an integer in the 32-bit range (got %s)", num(b[0], v));
     }
     ob->id = (int32_t)v;
+    out->meta.file_id = ob->id;
 
     circle = cJSON_GetObjectItemCaseSensitive(item, "circle");
     poly = cJSON_GetObjectItemCaseSensitive(item, "polygon");
-    if (circle != NULL && poly != NULL) {
-        return fail(c, VP_SCN_INVALID, field, "has both \"circle\" and \"polygon\" (exactly one shape allowed)");
+    seg = cJSON_GetObjectItemCaseSensitive(item, "segment");
+    shapes[0] = circle;
+    shapes[1] = poly;
+    shapes[2] = seg;
+    for (int k = 0; k < 3; k++) {
+        if (shapes[k] != NULL) {
+            n_shapes++;
+            if (first < 0) {
+                first = k;
+            } else if (second < 0) {
+                second = k;
+            }
+        }
     }
-    if (circle == NULL && poly == NULL) {
-        return fail(c, VP_SCN_INVALID, field, "has no shape (needs exactly one of \"circle\", \"polygon\")");
+    if (n_shapes > 1) {
+        return fail(c, VP_SCN_INVALID, field, "has both \"%s\" and \"%s\" (exactly one shape allowed)",
+                    shape_names[first], shape_names[second]);
+    }
+    if (n_shapes == 0) {
+        return fail(c, VP_SCN_INVALID, field,
+                    "has no shape (needs exactly one of \"circle\", \"polygon\", \"segment\")");
+    }
+    if (seg != NULL) {
+        join(sub, field, "segment");
+        return parse_segment(c, seg, sub, out);
     }
 
     if (circle != NULL) {
         char shape[FIELD_MAX];
         join(shape, field, "circle");
+        out->meta.file_shape = VP_SCN_SHAPE_CIRCLE;
         if (!cJSON_IsObject(circle)) {
             return fail(c, VP_SCN_INVALID, shape, "must be an object {\"center\": [x, y], \"radius\": r} (got %s)",
                         type_name(circle));
@@ -392,6 +435,7 @@ static vp_scn_status_t parse_obstacle(ctx_t *c, const cJSON *item, const char *f
     }
 
     join(sub, field, "polygon");
+    out->meta.file_shape = VP_SCN_SHAPE_POLYGON;
     if (!cJSON_IsArray(poly)) {
         return fail(c, VP_SCN_INVALID, sub, "must be an array of [x, y] vertices (got %s)", type_name(poly));
     }
@@ -441,18 +485,283 @@ static vp_scn_status_t parse_obstacle(ctx_t *c, const cJSON *item, const char *f
         if (on_grid && flat) {
             return fail(c, VP_SCN_INVALID, sub, "zero area: all %d vertices lie on one line", n);
         }
-        return fail(c, VP_SCN_INVALID, sub,
-                    "not a strictly convex polygon (vertices must turn one way; no repeated or collinear "
-                    "consecutive vertices)");
+        /* not convex: a simple polygon is cut into convex pieces */
+        {
+            vp_obstacle_t whole = *ob;
+            return decompose_polygon(c, sub, &whole, out);
+        }
     }
 }
 
+/* "segment": {"from": [x, y], "to": [x, y], "thickness": t, "ends": "flat" | "round"} */
+static vp_scn_status_t parse_segment(ctx_t *c, const cJSON *seg, const char *field, pieces_t *out)
+{
+    static const char *const seg_keys[] = {"from", "to", "thickness", "ends", NULL};
+    char sub[FIELD_MAX];
+    char b[2][NUM_MAX];
+    vp_scn_status_t st;
+    vp_vec2_t a, e;
+    const cJSON *ends;
+    bool round_ends = false;
+    double t;
+    vp_err_t err;
+    if (!cJSON_IsObject(seg)) {
+        return fail(c, VP_SCN_INVALID, field,
+                    "must be an object {\"from\": [x, y], \"to\": [x, y], \"thickness\": t, \"ends\": \"flat\" or "
+                    "\"round\"} (got %s)",
+                    type_name(seg));
+    }
+    if ((st = check_keys(c, seg, field, seg_keys)) != VP_SCN_OK ||
+        (st = get_vec2(c, seg, "from", field, &a)) != VP_SCN_OK ||
+        (st = get_vec2(c, seg, "to", field, &e)) != VP_SCN_OK ||
+        (st = get_number(c, seg, "thickness", field, true, 0.0, &t)) != VP_SCN_OK) {
+        return st;
+    }
+    join(sub, field, "thickness");
+    if (!(t > 0.0) || t > (double)VP_COORD_MAX) {
+        return fail(c, VP_SCN_INVALID, sub, "must be > 0 and at most %s (got %s)", num(b[0], (double)VP_COORD_MAX),
+                    num(b[1], t));
+    }
+    ends = cJSON_GetObjectItemCaseSensitive(seg, "ends");
+    join(sub, field, "ends");
+    if (ends != NULL) {
+        if (!cJSON_IsString(ends)) {
+            return fail(c, VP_SCN_INVALID, sub, "must be the string \"flat\" or \"round\" (got %s)", type_name(ends));
+        }
+        if (strcmp(ends->valuestring, "round") == 0) {
+            round_ends = true;
+        } else if (strcmp(ends->valuestring, "flat") != 0) {
+            return fail(c, VP_SCN_INVALID, sub, "must be \"flat\" or \"round\" (got \"%.64s\")", ends->valuestring);
+        }
+    }
+    if (a.x == e.x && a.y == e.y) {
+        return fail(c, VP_SCN_INVALID, field, "\"from\" and \"to\" are the same point [%s, %s]",
+                    num(b[0], (double)a.x), num(b[1], (double)a.y));
+    }
+    out->meta.file_shape = (uint8_t)(round_ends ? VP_SCN_SHAPE_CAPSULE : VP_SCN_SHAPE_SEGMENT);
+    err = vp_segment_obstacle(&out->meta.seg, a, e, (vp_real)t, round_ends);
+    out->meta.seg.id = out->meta.file_id;
+    if (err == VP_OK) {
+        /* the rectangle, for both ends (a capsule is the rectangle and the two end discs) */
+        vp_obstacle_t flat = out->meta.seg;
+        flat.shape = VP_SHAPE_SEGMENT;
+        err = vp_segment_polygon(&flat, &out->ob[0]);
+    }
+    if (err == VP_ERR_RANGE) {
+        return fail(c, VP_SCN_INVALID, field, "beyond the planner's coordinate range");
+    }
+    if (err != VP_OK) {
+        return fail(c, VP_SCN_INVALID, field,
+                    "too thin for the planner's numbers: its rectangle (thickness %s) is not a valid polygon",
+                    num(b[0], t));
+    }
+    out->ob[0].id = out->meta.file_id;
+    out->n = 1;
+    if (round_ends) {
+        for (int k = 0; k < 2; k++) {
+            vp_obstacle_t *d = &out->ob[1 + k];
+            memset(d, 0, sizeof *d);
+            d->shape = VP_SHAPE_CIRCLE;
+            d->circle.c = k == 0 ? a : e;
+            d->circle.r = out->meta.seg.circle.r;
+            if (vp_obstacle_check(d) != VP_OK) {
+                return fail(c, VP_SCN_INVALID, field, "beyond the planner's coordinate range");
+            }
+        }
+        out->n = 3;
+    }
+    return VP_SCN_OK;
+}
+
+/* Segments [a, b] and [p, q] (grid points) meet, ends included. Exact (vp_orient). */
+static bool on_segment(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t p)
+{
+    return (p.x >= (a.x < b.x ? a.x : b.x)) && (p.x <= (a.x > b.x ? a.x : b.x)) &&
+           (p.y >= (a.y < b.y ? a.y : b.y)) && (p.y <= (a.y > b.y ? a.y : b.y));
+}
+
+static bool segments_meet(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t p, vp_ipoint_t q)
+{
+    int o1 = vp_orient(a, b, p), o2 = vp_orient(a, b, q), o3 = vp_orient(p, q, a), o4 = vp_orient(p, q, b);
+    if (o1 * o2 < 0 && o3 * o4 < 0) {
+        return true;
+    }
+    return (o1 == 0 && on_segment(a, b, p)) || (o2 == 0 && on_segment(a, b, q)) ||
+           (o3 == 0 && on_segment(p, q, a)) || (o4 == 0 && on_segment(p, q, b));
+}
+
+/* A simple polygon that is not convex, cut into convex pieces: checked simple (no repeated vertex, no
+ * three consecutive vertices on one line, no two edges that meet other than neighbours at their
+ * common vertex), ear clipping into triangles, then Hertel-Mehlhorn: neighbouring pieces are merged
+ * while the union stays strictly convex and within VP_MAX_POLY_VERTS vertices. Every decision is the
+ * library's exact orientation test on its grid (vp_orient); the pieces keep the file's vertices and
+ * each passes vp_obstacle_check. At most n - 2 pieces. */
+static vp_scn_status_t decompose_polygon(ctx_t *c, const char *field, const vp_obstacle_t *poly, pieces_t *out)
+{
+    const int n = poly->n_verts;
+    vp_ipoint_t g[VP_MAX_POLY_VERTS];
+    int ring[VP_MAX_POLY_VERTS], nl = n, low = 0;
+    int pc[PIECES_MAX][VP_MAX_POLY_VERTS], pn[PIECES_MAX], np = 0;
+    for (int i = 0; i < n; i++) {
+        if (vp_grid_from_real(poly->verts[i].x, &g[i].x) != VP_OK ||
+            vp_grid_from_real(poly->verts[i].y, &g[i].y) != VP_OK) {
+            return fail(c, VP_SCN_INVALID, field, "beyond the planner's coordinate range");
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        for (int j = i + 1; j < n; j++) {
+            if (g[i].x == g[j].x && g[i].y == g[j].y) {
+                return fail(c, VP_SCN_INVALID, field, "vertices %d and %d are the same point (on the planner's grid)",
+                            i, j);
+            }
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        if (vp_orient(g[(i + n - 1) % n], g[i], g[(i + 1) % n]) == 0) {
+            return fail(c, VP_SCN_INVALID, field,
+                        "vertices %d, %d, %d lie on one line (not a convex polygon, and a non-convex one may not "
+                        "have three consecutive vertices on a line)",
+                        (i + n - 1) % n, i, (i + 1) % n);
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        for (int j = i + 1; j < n; j++) {
+            if (j == i + 1 || (i == 0 && j == n - 1)) {
+                continue;
+            }
+            if (segments_meet(g[i], g[(i + 1) % n], g[j], g[(j + 1) % n])) {
+                return fail(c, VP_SCN_INVALID, field,
+                            "not a simple polygon: edges %d-%d and %d-%d cross or touch (convex pieces need a "
+                            "polygon without self-intersections)",
+                            i, (i + 1) % n, j, (j + 1) % n);
+            }
+        }
+    }
+    /* counter-clockwise ring: the lowest (then leftmost) vertex is convex, its turn gives the orientation */
+    for (int i = 1; i < n; i++) {
+        if (g[i].y < g[low].y || (g[i].y == g[low].y && g[i].x < g[low].x)) {
+            low = i;
+        }
+    }
+    {
+        bool ccw = vp_orient(g[(low + n - 1) % n], g[low], g[(low + 1) % n]) > 0;
+        for (int i = 0; i < n; i++) {
+            ring[i] = ccw ? i : n - 1 - i;
+        }
+    }
+    /* ear clipping: each pass removes one ear (a simple polygon has one), at most n - 3 passes */
+    for (int pass = 0; pass < n && nl > 3; pass++) {
+        int ear = -1;
+        for (int k = 0; k < nl && ear < 0; k++) {
+            int p = ring[(k + nl - 1) % nl], v = ring[k], q = ring[(k + 1) % nl];
+            bool empty = true;
+            if (vp_orient(g[p], g[v], g[q]) <= 0) {
+                continue;
+            }
+            for (int m = 0; m < nl && empty; m++) {
+                int w = ring[m];
+                if (w == p || w == v || w == q) {
+                    continue;
+                }
+                empty = !(vp_orient(g[p], g[v], g[w]) >= 0 && vp_orient(g[v], g[q], g[w]) >= 0 &&
+                          vp_orient(g[q], g[p], g[w]) >= 0);
+            }
+            if (empty) {
+                ear = k;
+            }
+        }
+        if (ear < 0) {
+            return fail(c, VP_SCN_INVALID, field, "could not be cut into convex pieces (no ear found)");
+        }
+        pc[np][0] = ring[(ear + nl - 1) % nl];
+        pc[np][1] = ring[ear];
+        pc[np][2] = ring[(ear + 1) % nl];
+        pn[np++] = 3;
+        for (int k = ear; k + 1 < nl; k++) {
+            ring[k] = ring[k + 1];
+        }
+        nl--;
+    }
+    if (nl != 3 || vp_orient(g[ring[0]], g[ring[1]], g[ring[2]]) <= 0) {
+        return fail(c, VP_SCN_INVALID, field, "could not be cut into convex pieces (a degenerate triangle is left)");
+    }
+    pc[np][0] = ring[0];
+    pc[np][1] = ring[1];
+    pc[np][2] = ring[2];
+    pn[np++] = 3;
+    /* Hertel-Mehlhorn: merge two pieces across their common edge while the result is strictly convex;
+     * each merge removes a piece, so at most np - 1 of them */
+    for (int merges = 0; merges < PIECES_MAX; merges++) {
+        bool merged = false;
+        for (int a = 0; a < np && !merged; a++) {
+            for (int bb = a + 1; bb < np && !merged; bb++) {
+                for (int i = 0; i < pn[a] && !merged; i++) {
+                    int u = pc[a][i], v = pc[a][(i + 1) % pn[a]];
+                    for (int j = 0; j < pn[bb] && !merged; j++) {
+                        int m[2 * VP_MAX_POLY_VERTS], nm = 0;
+                        bool convex = true;
+                        if (pc[bb][j] != v || pc[bb][(j + 1) % pn[bb]] != u || pn[a] + pn[bb] - 2 > VP_MAX_POLY_VERTS) {
+                            continue;
+                        }
+                        for (int k = 0; k < pn[a]; k++) { /* a from v round to u */
+                            m[nm++] = pc[a][(i + 1 + k) % pn[a]];
+                        }
+                        for (int k = 2; k < pn[bb]; k++) { /* b after u, up to before v */
+                            m[nm++] = pc[bb][(j + k) % pn[bb]];
+                        }
+                        for (int k = 0; k < nm && convex; k++) {
+                            convex = vp_orient(g[m[(k + nm - 1) % nm]], g[m[k]], g[m[(k + 1) % nm]]) > 0;
+                        }
+                        if (!convex) {
+                            continue;
+                        }
+                        for (int k = 0; k < nm; k++) {
+                            pc[a][k] = m[k];
+                        }
+                        pn[a] = nm;
+                        for (int k = bb; k + 1 < np; k++) {
+                            memcpy(pc[k], pc[k + 1], sizeof pc[k]);
+                            pn[k] = pn[k + 1];
+                        }
+                        np--;
+                        merged = true;
+                    }
+                }
+            }
+        }
+        if (!merged) {
+            break;
+        }
+    }
+    out->meta.file_shape = VP_SCN_SHAPE_NONCONVEX;
+    out->n = (size_t)np;
+    for (int k = 0; k < np; k++) {
+        vp_obstacle_t *ob = &out->ob[k];
+        memset(ob, 0, sizeof *ob);
+        ob->id = out->meta.file_id;
+        ob->shape = VP_SHAPE_POLYGON;
+        ob->n_verts = (uint8_t)pn[k];
+        for (int i = 0; i < pn[k]; i++) {
+            ob->verts[i] = poly->verts[pc[k][i]];
+        }
+        if (vp_obstacle_check(ob) != VP_OK) {
+            return fail(c, VP_SCN_INVALID, field,
+                        "its convex piece %d (of %d) is rejected by the planner (vertices too close to a line "
+                        "for its numbers)",
+                        k, np);
+        }
+    }
+    return VP_SCN_OK;
+}
+
 static vp_scn_status_t parse_obstacle_list(ctx_t *c, const cJSON *root, const char *key,
-                                           vp_obstacle_t **out, size_t *n)
+                                           vp_obstacle_t **out, vp_scn_piece_t **meta, size_t *n)
 {
     const cJSON *arr = cJSON_GetObjectItemCaseSensitive(root, key);
-    size_t count = 0, i = 0;
+    size_t count = 0, i = 0, cap, used = 0;
+    pieces_t *pc;
     *out = NULL;
+    *meta = NULL;
     *n = 0;
     if (arr == NULL) {
         return VP_SCN_OK;
@@ -470,26 +779,108 @@ static vp_scn_status_t parse_obstacle_list(ctx_t *c, const cJSON *root, const ch
     if (count == 0) {
         return VP_SCN_OK;
     }
-    *out = calloc(count, sizeof **out);
-    if (*out == NULL) {
+    cap = count;
+    *out = calloc(cap, sizeof **out);
+    *meta = calloc(cap, sizeof **meta);
+    pc = malloc(sizeof *pc);
+    if (*out == NULL || *meta == NULL || pc == NULL) {
+        free(pc);
         return fail(c, VP_SCN_NOMEM, key, "out of memory for %zu obstacles", count);
     }
-    *n = count;
     for (const cJSON *it = arr->child; it != NULL; it = it->next, i++) {
         char field[FIELD_MAX];
         vp_scn_status_t st;
         join_index(field, key, i);
-        if ((st = parse_obstacle(c, it, field, &(*out)[i])) != VP_SCN_OK) {
+        if ((st = parse_obstacle(c, it, field, pc)) != VP_SCN_OK) {
+            free(pc);
+            *n = used;
             return st;
         }
+        if (used + pc->n > (size_t)VP_MAX_OBSTACLES) {
+            free(pc);
+            *n = used;
+            return fail(c, VP_SCN_CAPACITY, key,
+                        "the convex pieces of the obstacles are more than the planner's capacity VP_MAX_OBSTACLES = %d",
+                        VP_MAX_OBSTACLES);
+        }
+        if (used + pc->n > cap) {
+            size_t ncap = 2 * cap + PIECES_MAX;
+            vp_obstacle_t *no = realloc(*out, ncap * sizeof **out);
+            vp_scn_piece_t *nm;
+            if (no != NULL) {
+                *out = no;
+            }
+            nm = no != NULL ? realloc(*meta, ncap * sizeof **meta) : NULL;
+            if (nm != NULL) {
+                *meta = nm;
+            }
+            if (no == NULL || nm == NULL) {
+                free(pc);
+                *n = used;
+                return fail(c, VP_SCN_NOMEM, key, "out of memory for the pieces of %zu obstacles", count);
+            }
+            cap = ncap;
+        }
+        for (size_t k = 0; k < pc->n; k++) {
+            (*out)[used] = pc->ob[k];
+            (*meta)[used] = pc->meta;
+            (*meta)[used].file_index = (uint32_t)i;
+            (*meta)[used].piece = (uint8_t)k;
+            used++;
+        }
     }
+    free(pc);
+    *n = used;
     return VP_SCN_OK;
 }
 
-/* ids unique across both lists: sort (id, position) pairs, O(n log n) for 10,000+ obstacles */
+/* "model": {"obstacles": "cover" | "circumscribed", "tolerance": T} (optional, and so are its fields) */
+static vp_scn_status_t parse_model(ctx_t *c, const cJSON *root, vp_scenario_t *scn)
+{
+    static const char *const model_keys[] = {"obstacles", "tolerance", NULL};
+    const cJSON *model, *it;
+    vp_scn_status_t st;
+    char b[2][NUM_MAX];
+    double v;
+    scn->model = VP_SCN_MODEL_DEFAULT;
+    scn->tolerance = (vp_real)VP_SCENARIO_DEFAULT_TOLERANCE;
+    if ((st = get_object(c, root, "model", "", false, &model)) != VP_SCN_OK || model == NULL) {
+        return st;
+    }
+    if ((st = check_keys(c, model, "model", model_keys)) != VP_SCN_OK) {
+        return st;
+    }
+    it = cJSON_GetObjectItemCaseSensitive(model, "obstacles");
+    if (it != NULL) {
+        if (!cJSON_IsString(it)) {
+            return fail(c, VP_SCN_INVALID, "model.obstacles", "must be the string \"cover\" or \"circumscribed\" (got %s)",
+                        type_name(it));
+        }
+        if (strcmp(it->valuestring, "cover") == 0) {
+            scn->model = VP_SCN_MODEL_COVER;
+        } else if (strcmp(it->valuestring, "circumscribed") == 0) {
+            scn->model = VP_SCN_MODEL_CIRCUMSCRIBED;
+        } else {
+            return fail(c, VP_SCN_INVALID, "model.obstacles", "must be \"cover\" or \"circumscribed\" (got \"%.64s\")",
+                        it->valuestring);
+        }
+    }
+    if ((st = get_number(c, model, "tolerance", "model", false, VP_SCENARIO_DEFAULT_TOLERANCE, &v)) != VP_SCN_OK) {
+        return st;
+    }
+    if (!(v > 0.0) || v > (double)VP_COORD_MAX) {
+        return fail(c, VP_SCN_INVALID, "model.tolerance", "must be > 0 and at most %s (got %s)",
+                    num(b[0], (double)VP_COORD_MAX), num(b[1], v));
+    }
+    scn->tolerance = (vp_real)v;
+    return VP_SCN_OK;
+}
+
+/* ids unique across both lists (the files' ids: the first piece of each obstacle): sort (id,
+ * position) pairs, O(n log n) for 10,000+ obstacles */
 typedef struct {
     int32_t id;
-    size_t pos; /* < n_obst: obstacles[pos]; otherwise unknown[pos - n_obst] */
+    size_t pos; /* < n_obst: obstacles[pos]; otherwise unknown[pos - n_obst] (piece positions) */
 } id_entry_t;
 
 static int cmp_id(const void *a, const void *b)
@@ -503,7 +894,7 @@ static int cmp_id(const void *a, const void *b)
 
 static vp_scn_status_t check_unique_ids(ctx_t *c, const vp_scenario_t *scn)
 {
-    size_t n = scn->n_obst + scn->n_unknown;
+    size_t n = scn->n_obst + scn->n_unknown, m = 0;
     id_entry_t *e;
     vp_scn_status_t st = VP_SCN_OK;
     if (n < 2) {
@@ -514,23 +905,30 @@ static vp_scn_status_t check_unique_ids(ctx_t *c, const vp_scenario_t *scn)
         return fail(c, VP_SCN_NOMEM, "obstacles", "out of memory checking ids");
     }
     for (size_t i = 0; i < n; i++) {
-        e[i].pos = i;
-        e[i].id = i < scn->n_obst ? scn->obst[i].id : scn->unknown[i - scn->n_obst].id;
+        const vp_scn_piece_t *pm = i < scn->n_obst ? &scn->obst_piece[i] : &scn->unknown_piece[i - scn->n_obst];
+        if (pm->piece != 0) {
+            continue;
+        }
+        e[m].pos = i;
+        e[m].id = pm->file_id;
+        m++;
     }
-    qsort(e, n, sizeof *e, cmp_id);
-    for (size_t i = 1; i < n; i++) {
+    qsort(e, m, sizeof *e, cmp_id);
+    for (size_t i = 1; i < m; i++) {
         if (e[i].id == e[i - 1].id) {
             char first[FIELD_MAX], second[FIELD_MAX];
             size_t p0 = e[i - 1].pos, p1 = e[i].pos;
             if (p0 < scn->n_obst) {
-                snprintf(first, sizeof first, "obstacles[%zu]", p0);
+                snprintf(first, sizeof first, "obstacles[%lu]", (unsigned long)scn->obst_piece[p0].file_index);
             } else {
-                snprintf(first, sizeof first, "unknown[%zu]", p0 - scn->n_obst);
+                snprintf(first, sizeof first, "unknown[%lu]",
+                         (unsigned long)scn->unknown_piece[p0 - scn->n_obst].file_index);
             }
             if (p1 < scn->n_obst) {
-                snprintf(second, sizeof second, "obstacles[%zu].id", p1);
+                snprintf(second, sizeof second, "obstacles[%lu].id", (unsigned long)scn->obst_piece[p1].file_index);
             } else {
-                snprintf(second, sizeof second, "unknown[%zu].id", p1 - scn->n_obst);
+                snprintf(second, sizeof second, "unknown[%lu].id",
+                         (unsigned long)scn->unknown_piece[p1 - scn->n_obst].file_index);
             }
             st = fail(c, VP_SCN_INVALID, second, "duplicate id %ld (already used by %s)", (long)e[i].id, first);
             break;
@@ -538,6 +936,45 @@ static vp_scn_status_t check_unique_ids(ctx_t *c, const vp_scenario_t *scn)
     }
     free(e);
     return st;
+}
+
+/* The pieces after the first of an obstacle get ids that no obstacle of the file has: counting up
+ * from the largest id, or down from the smallest when the 32-bit range has no room above. */
+static vp_scn_status_t assign_piece_ids(ctx_t *c, vp_scenario_t *scn)
+{
+    int64_t lo = INT32_MAX, hi = INT32_MIN, extra = 0, next, step;
+    size_t n = scn->n_obst + scn->n_unknown;
+    for (size_t i = 0; i < n; i++) {
+        const vp_scn_piece_t *pm = i < scn->n_obst ? &scn->obst_piece[i] : &scn->unknown_piece[i - scn->n_obst];
+        if (pm->piece != 0) {
+            extra++;
+        } else {
+            lo = pm->file_id < lo ? pm->file_id : lo;
+            hi = pm->file_id > hi ? pm->file_id : hi;
+        }
+    }
+    if (extra == 0) {
+        return VP_SCN_OK;
+    }
+    if (hi + extra <= (int64_t)INT32_MAX) {
+        next = hi + 1;
+        step = 1;
+    } else if (lo - extra >= (int64_t)INT32_MIN) {
+        next = lo - 1;
+        step = -1;
+    } else {
+        return fail(c, VP_SCN_INVALID, "obstacles",
+                    "no free ids left for the %ld extra convex pieces (ids span the whole 32-bit range)", (long)extra);
+    }
+    for (size_t i = 0; i < n; i++) {
+        vp_scn_piece_t *pm = i < scn->n_obst ? &scn->obst_piece[i] : &scn->unknown_piece[i - scn->n_obst];
+        vp_obstacle_t *ob = i < scn->n_obst ? &scn->obst[i] : &scn->unknown[i - scn->n_obst];
+        if (pm->piece != 0) {
+            ob->id = (int32_t)next;
+            next += step;
+        }
+    }
+    return VP_SCN_OK;
 }
 
 static vp_scn_status_t check_inside(ctx_t *c, const vp_scenario_t *scn, const char *field, vp_vec2_t q)
@@ -558,20 +995,21 @@ static vp_scn_status_t check_inside(ctx_t *c, const vp_scenario_t *scn, const ch
  * the inflated radius is within VP_COORD_MAX and that the whole inflated circle lies inside the
  * coordinate range +-VP_COORD_MAX (else the build would fail with "coordinate out of range"). */
 static vp_scn_status_t check_inflated(ctx_t *c, const vp_scenario_t *scn, const char *list,
-                                      const vp_obstacle_t *ob, size_t n)
+                                      const vp_obstacle_t *ob, const vp_scn_piece_t *meta, size_t n)
 {
+    static const char *const shape_field[] = {"circle", "polygon", "polygon", "segment", "segment"};
     const double lim = (double)VP_COORD_MAX;
     char b[6][NUM_MAX];
     for (size_t i = 0; i < n; i++) {
         char field[FIELD_MAX], sub[FIELD_MAX], rad[FIELD_MAX];
-        const bool circle = ob[i].shape == VP_SHAPE_CIRCLE;
+        const bool circle = meta[i].file_shape == VP_SCN_SHAPE_CIRCLE;
         const vp_circle_t cc = vp_obstacle_circle(&ob[i]);
         const vp_real r = cc.r + scn->robot_radius + scn->safety;
         const double ext_x = fabs((double)cc.c.x) + (double)r, ext_y = fabs((double)cc.c.y) + (double)r;
         const bool on_x = ext_x >= ext_y;
         const double centre = (double)(on_x ? cc.c.x : cc.c.y);
-        join_index(field, list, i);
-        join(sub, field, circle ? "circle" : "polygon");
+        join_index(field, list, meta[i].file_index);
+        join(sub, field, shape_field[meta[i].file_shape <= VP_SCN_SHAPE_CAPSULE ? meta[i].file_shape : 1]);
         if ((double)r > lim) {
             if (circle) {
                 join(rad, sub, "radius");
@@ -589,7 +1027,8 @@ static vp_scn_status_t check_inflated(ctx_t *c, const vp_scenario_t *scn, const 
             return fail(c, VP_SCN_INVALID, sub,
                         "the inflated circle (centre [%s, %s], radius %s%s + robot.radius + robot.safety = %s m) "
                         "reaches %s = %s, beyond the planner's coordinate range of +-%s m",
-                        num(b[0], (double)cc.c.x), num(b[1], (double)cc.c.y), circle ? "" : "(circumscribed) ",
+                        num(b[0], (double)cc.c.x), num(b[1], (double)cc.c.y),
+                        ob[i].shape == VP_SHAPE_CIRCLE ? "" : "(circumscribed) ",
                         num(b[2], (double)cc.r), num(b[3], (double)r), on_x ? "x" : "y",
                         num(b[4], centre >= 0.0 ? centre + (double)r : centre - (double)r), num(b[5], lim));
         }
@@ -733,7 +1172,7 @@ static vp_scn_status_t check_strings(ctx_t *c, const cJSON *root, const char *te
 static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *scn)
 {
     static const char *const keys[] = {"format", "name", "workspace", "robot", "sensor", "start",
-                                       "goal", "obstacles", "unknown", NULL};
+                                       "goal", "model", "obstacles", "unknown", NULL};
     static const char *const ws_keys[] = {"min", "max", NULL};
     static const char *const robot_keys[] = {"radius", "safety", "speed", NULL};
     static const char *const sensor_keys[] = {"range", "fov_deg", NULL};
@@ -851,9 +1290,14 @@ static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *sc
         return st;
     }
 
-    /* obstacles */
-    if ((st = parse_obstacle_list(c, root, "obstacles", &scn->obst, &scn->n_obst)) != VP_SCN_OK ||
-        (st = parse_obstacle_list(c, root, "unknown", &scn->unknown, &scn->n_unknown)) != VP_SCN_OK) {
+    /* the obstacle model, then the obstacles (as pieces) */
+    if ((st = parse_model(c, root, scn)) != VP_SCN_OK) {
+        return st;
+    }
+    if ((st = parse_obstacle_list(c, root, "obstacles", &scn->obst, &scn->obst_piece, &scn->n_obst)) !=
+            VP_SCN_OK ||
+        (st = parse_obstacle_list(c, root, "unknown", &scn->unknown, &scn->unknown_piece, &scn->n_unknown)) !=
+            VP_SCN_OK) {
         return st;
     }
     if (scn->n_obst + scn->n_unknown > (size_t)VP_MAX_OBSTACLES) {
@@ -861,9 +1305,9 @@ static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *sc
                     "%zu obstacles + %zu unknown, more than the planner's capacity VP_MAX_OBSTACLES = %d",
                     scn->n_obst, scn->n_unknown, VP_MAX_OBSTACLES);
     }
-    if ((st = check_inflated(c, scn, "obstacles", scn->obst, scn->n_obst)) != VP_SCN_OK ||
-        (st = check_inflated(c, scn, "unknown", scn->unknown, scn->n_unknown)) != VP_SCN_OK ||
-        (st = check_unique_ids(c, scn)) != VP_SCN_OK) {
+    if ((st = check_inflated(c, scn, "obstacles", scn->obst, scn->obst_piece, scn->n_obst)) != VP_SCN_OK ||
+        (st = check_inflated(c, scn, "unknown", scn->unknown, scn->unknown_piece, scn->n_unknown)) != VP_SCN_OK ||
+        (st = check_unique_ids(c, scn)) != VP_SCN_OK || (st = assign_piece_ids(c, scn)) != VP_SCN_OK) {
         return st;
     }
 
@@ -1045,7 +1489,9 @@ void vp_scenario_free(vp_scenario_t *scn)
 {
     free(scn->name);
     free(scn->obst);
+    free(scn->obst_piece);
     free(scn->unknown);
+    free(scn->unknown_piece);
     memset(scn, 0, sizeof *scn);
 }
 
@@ -1072,13 +1518,20 @@ static vp_scn_status_t check_position(ctx_t *c, const vp_scenario_t *scn, const 
         return fail(c, VP_SCN_INVALID, field, "[%s, %s] is closer than robot.radius %s to the workspace boundary",
                     num(b[0], (double)q.x), num(b[1], (double)q.y), num(b[2], (double)scn->robot_radius));
     case VP_ERR_COLLISION:
+        for (size_t i = 0; i < scn->n_obst && scn->obst_piece != NULL; i++) { /* a piece: the file's id */
+            if (scn->obst[i].id == id) {
+                id = scn->obst_piece[i].file_id;
+                break;
+            }
+        }
         return fail(c, VP_SCN_INVALID, field, "in collision with obstacle %ld", (long)id);
     default:
         return fail(c, VP_SCN_INVALID, field, "rejected by the planner: %s", vp_strerror(e));
     }
     for (size_t i = 0; i < scn->n_unknown; i++) {
         if (vp_obstacle_distance(&scn->unknown[i], q) < scn->robot_radius) {
-            return fail(c, VP_SCN_INVALID, field, "in collision with unknown obstacle %ld", (long)scn->unknown[i].id);
+            return fail(c, VP_SCN_INVALID, field, "in collision with unknown obstacle %ld",
+                        (long)(scn->unknown_piece != NULL ? scn->unknown_piece[i].file_id : scn->unknown[i].id));
         }
     }
     return VP_SCN_OK;
@@ -1104,7 +1557,7 @@ vp_scn_status_t vp_scenario_setup_planner(const char *path, const vp_scenario_t 
     }
     for (size_t i = 0; i < scn->n_obst; i++) {
         char field[FIELD_MAX];
-        join_index(field, "obstacles", i);
+        join_index(field, "obstacles", scn->obst_piece != NULL ? scn->obst_piece[i].file_index : i);
         e = vp_planner_add_obstacle(p, &scn->obst[i]);
         if (e == VP_ERR_CAPACITY) {
             return fail(&c, VP_SCN_CAPACITY, field, "planner full: %s", vp_strerror(e));

@@ -34,6 +34,39 @@ extern "C" {
 #define VP_SCENARIO_DEFAULT_SPEED 0.5
 #define VP_SCENARIO_DEFAULT_RANGE 2.0
 #define VP_SCENARIO_DEFAULT_FOV_DEG 360.0
+/* model.tolerance when absent: how far a cover's circles may reach beyond the true shape (metres) */
+#define VP_SCENARIO_DEFAULT_TOLERANCE 0.05
+
+/* model.obstacles: how the planner is to replace each obstacle by circles. DEFAULT when the file does
+ * not say (the planner's default). Read and validated here; the planner does not use it yet (issue 11,
+ * step 4): every scenario is planned with circumscribed circles today. */
+typedef enum {
+    VP_SCN_MODEL_DEFAULT = 0,
+    VP_SCN_MODEL_CIRCUMSCRIBED = 1, /* "circumscribed": one circumscribed circle each (the paper's) */
+    VP_SCN_MODEL_COVER = 2          /* "cover": k circles within model.tolerance of the true shape */
+} vp_scn_model_t;
+
+/* The shape an obstacle has in the file. */
+typedef enum {
+    VP_SCN_SHAPE_CIRCLE = 0,
+    VP_SCN_SHAPE_POLYGON = 1,   /* convex polygon: one piece */
+    VP_SCN_SHAPE_NONCONVEX = 2, /* simple non-convex polygon: its convex pieces */
+    VP_SCN_SHAPE_SEGMENT = 3,   /* wall with flat ends: one piece, its rectangle (vp_segment_polygon) */
+    VP_SCN_SHAPE_CAPSULE = 4    /* wall with round ends: three pieces, its rectangle and the two end discs */
+} vp_scn_shape_t;
+
+/* Where an entry of obst[] / unknown[] comes from. An obstacle of the file becomes one or more
+ * entries (pieces), convex shapes the planner takes today; their union is the file's shape (a
+ * segment's rectangle has its corners rounded as vp_segment_polygon says). The first piece keeps the
+ * file's id; the others get ids no obstacle of the file uses (above the largest, or below the
+ * smallest when there is no room above). */
+typedef struct {
+    int32_t file_id;     /* the id in the file */
+    uint32_t file_index; /* its index in `obstacles` (or `unknown`) */
+    uint8_t file_shape;  /* vp_scn_shape_t */
+    uint8_t piece;       /* 0 for the first piece */
+    vp_obstacle_t seg;   /* segment and capsule: the wall itself (vp_segment_obstacle), else zero */
+} vp_scn_piece_t;
 
 /* Why a load failed. */
 typedef enum {
@@ -57,16 +90,22 @@ typedef struct {
     vp_real robot_radius, safety, speed;
     vp_real sensor_range, sensor_fov_deg;
     vp_vec2_t start, goal;
-    vp_obstacle_t *obst; /* `obstacles`, n_obst entries (NULL when 0) */
+    vp_obstacle_t *obst; /* `obstacles` as pieces, n_obst entries (NULL when 0) */
+    vp_scn_piece_t *obst_piece; /* n_obst entries: where each comes from (NULL in a struct a program
+                                   filled itself: then each entry is an obstacle of its own) */
     size_t n_obst;
-    vp_obstacle_t *unknown; /* `unknown`, n_unknown entries (NULL when 0) */
+    vp_obstacle_t *unknown; /* `unknown` as pieces, n_unknown entries (NULL when 0) */
+    vp_scn_piece_t *unknown_piece;
     size_t n_unknown;
+    vp_scn_model_t model;   /* model.obstacles (see vp_scn_model_t) */
+    vp_real tolerance;      /* model.tolerance, VP_SCENARIO_DEFAULT_TOLERANCE when absent */
 } vp_scenario_t;
 
 /* Read and validate the scenario file `path`. On success returns VP_SCN_OK and fills *scn (release it
  * with vp_scenario_free). On failure *scn is left empty (vp_scenario_free on it is harmless) and err
  * holds the status and the message. Warnings (unknown fields) go to `warn` if not NULL.
- * Capacity: obstacles + unknown must not exceed VP_MAX_OBSTACLES (a simulation may add them all). */
+ * Capacity: the pieces of obstacles + unknown must not exceed VP_MAX_OBSTACLES (a simulation may add
+ * them all). */
 vp_scn_status_t vp_scenario_load(const char *path, vp_scenario_t *scn, vp_scn_error_t *err, FILE *warn);
 
 /* The same from a buffer already in memory (len bytes, need not be NUL-terminated); `path` is only

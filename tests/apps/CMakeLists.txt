@@ -75,7 +75,7 @@ endfunction()
 
 # ---- valid maps: a path, checked independently, in both diagrams -----------------------------------
 foreach(map default corridor empty one_obstacle two_obstacles collinear cocircular far_origin
-        narrow_polygons start_in_inflated start_is_goal bom)
+        narrow_polygons start_in_inflated start_is_goal bom poly_nonconvex)
     set(diagrams power voronoi)
     if(map STREQUAL "narrow_polygons")
         set(diagrams power) # voronoi: see below
@@ -95,6 +95,15 @@ vp_app_test(dijkstra.default.voronoi ARGS plan|tests/data/default.json|--diagram
             EXIT 0 STATUS ok COMPARE plan|tests/data/default.json|--diagram=voronoi|--dijkstra=improved)
 vp_app_test(default.output ARGS plan|tests/data/default.json EXIT 0 STATUS ok
             STDOUT "{\"status\":\"ok\",\"scenario\":\"default\",\"diagram\":\"power\",\"length\":|\"path\":[[1.5,2],|[18.5,13]],\"length_raw\":|\"path_points\":|\"generators\":12,|\"dijkstra\":{\"classical\":")
+# issue 11: wall segments (flat and round ends), a non-convex polygon and the model field: the file
+# obstacles become 8 convex pieces (segment 1, capsule 3, L-shape 2, circle, triangle). No PATH check:
+# check_path does not read segments yet.
+foreach(diagram power voronoi)
+    vp_app_test(plan.walls_and_shapes.${diagram} ARGS plan|tests/data/walls_and_shapes.json|--diagram|${diagram}
+                EXIT 0 STATUS ok NO_STDERR STDOUT "\"generators\":")
+endforeach()
+vp_app_test(walls_and_shapes.pieces ARGS plan|tests/data/walls_and_shapes.json EXIT 0 STATUS ok
+            STDOUT "\"generators\":8,")
 # UTF-8 in the name (2-, 3- and 4-byte sequences), an escaped backslash before "u0000" (text, not a
 # NUL) and a \u escape: accepted, and written back as the same characters
 vp_app_test(name_utf8 ARGS plan|tests/data/name_utf8.json EXIT 0 STATUS ok NO_STDERR
@@ -177,7 +186,21 @@ set(VP_INVALID_CASES
     "bad_poly_few|obstacles[2].polygon: needs at least 3 vertices (got 2)"
     "bad_poly_many|obstacles[2].polygon: has 17 vertices, more than the planner's VP_MAX_POLY_VERTS = 16"
     "bad_poly_zero_area|obstacles[2].polygon: zero area"
-    "bad_poly_nonconvex|obstacles[2].polygon: not a strictly convex polygon"
+    "bad_poly_self_intersecting|obstacles[0].polygon: not a simple polygon: edges 0-1 and 2-3 cross or touch"
+    "bad_poly_collinear|obstacles[0].polygon: vertices 0, 1, 2 lie on one line"
+    "bad_poly_repeated|obstacles[0].polygon: vertices 2 and 4 are the same point"
+    # issue 11: wall segments and the obstacle model
+    "bad_segment_type|obstacles[0].segment: must be an object"
+    "bad_segment_same|obstacles[1].segment: \"from\" and \"to\" are the same point [6, 1]"
+    "bad_segment_thickness|obstacles[0].segment.thickness: must be > 0 and at most 30000 (got -0.2)"
+    "bad_segment_ends|obstacles[0].segment.ends: must be \"flat\" or \"round\" (got \"square\")"
+    "bad_segment_missing_to|obstacles[0].segment.to: missing (required)"
+    "bad_segment_and_circle|obstacles[0]: has both \"circle\" and \"segment\""
+    "bad_segment_start_collision|start: in collision with obstacle 7"
+    "bad_model_type|model: must be an object (got a string)"
+    "bad_model_obstacles|model.obstacles: must be \"cover\" or \"circumscribed\" (got \"exact\")"
+    "bad_model_obstacles_type|model.obstacles: must be the string \"cover\" or \"circumscribed\" (got a number)"
+    "bad_model_tolerance|model.tolerance: must be > 0 and at most 30000 (got 0)"
     "bad_poly_vertex|obstacles[2].polygon[2]: must be an array [x, y] of 2 numbers (got 1 elements)"
     "bad_both_shapes|obstacles[0]: has both \"circle\" and \"polygon\""
     "bad_no_shape|obstacles[0]: has no shape"

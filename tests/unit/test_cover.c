@@ -175,15 +175,15 @@ static void test_wall_segments(void **state)
 {
     vp_obstacle_t ob;
     size_t k;
-    int round;
+    int ends;
     (void)state;
-    for (round = 0; round < 2; ++round) {
-        assert_int_equal(vp_segment_obstacle(&ob, V(0, 0), V(6, 0), (vp_real)0.3, round != 0), VP_OK);
-        k = check_cover(&ob, 0.05, round ? "capsule 6 m" : "segment 6 m");
-        printf("# %s 6 m x 0.3 m tol 0.05: k = %zu\n", round ? "capsule" : "segment", k);
+    for (ends = 0; ends < 2; ++ends) {
+        assert_int_equal(vp_segment_obstacle(&ob, V(0, 0), V(6, 0), (vp_real)0.3, ends != 0), VP_OK);
+        k = check_cover(&ob, 0.05, ends ? "capsule 6 m" : "segment 6 m");
+        printf("# %s 6 m x 0.3 m tol 0.05: k = %zu\n", ends ? "capsule" : "segment", k);
         assert_true(k >= 23u && k <= 27u);
-        assert_int_equal(vp_segment_obstacle(&ob, V(1.25, -3.5), V(5.5, 0.75), (vp_real)0.3, round != 0), VP_OK);
-        k = check_cover(&ob, 0.05, round ? "oblique capsule" : "oblique segment");
+        assert_int_equal(vp_segment_obstacle(&ob, V(1.25, -3.5), V(5.5, 0.75), (vp_real)0.3, ends != 0), VP_OK);
+        k = check_cover(&ob, 0.05, ends ? "oblique capsule" : "oblique segment");
         assert_true(k >= 23u && k <= 27u);
     }
 }
@@ -209,8 +209,6 @@ static int random_polygon(vp_obstacle_t *ob, double cx, double cy, double a, dou
     ob->n_verts = (uint8_t)n;
     for (i = 0; i < n; ++i) {
         double ex = a * cos(ang[i]), ey = b * sin(ang[i]);
-        int k = vp_test_rand() % 2 ? i : n - 1 - i;
-        (void)k;
         ob->verts[i] = V(cx + ex * cos(rot) - ey * sin(rot), cy + ex * sin(rot) + ey * cos(rot));
     }
     if (vp_test_rand() % 2) { /* the other orientation */
@@ -297,11 +295,11 @@ static void test_capsules(void **state)
     for (it = 0; it < iters; ++it) {
         double x = vp_test_uniform(-1000, 1000), y = vp_test_uniform(-1000, 1000), l = vp_test_uniform(0.01, 8);
         double ang = vp_test_uniform(0, 6.283185307179586), th = vp_test_uniform(0.01, 1.0);
-        int round = (int)(vp_test_rand() % 2);
+        int ends = (int)(vp_test_rand() % 2);
         char what[64];
         assert_int_equal(vp_segment_obstacle(&ob, V(x, y), V(x + l * cos(ang), y + l * sin(ang)), (vp_real)th,
-                                             round != 0), VP_OK);
-        snprintf(what, sizeof what, "%s %d", round ? "capsule" : "segment", it);
+                                             ends != 0), VP_OK);
+        snprintf(what, sizeof what, "%s %d", ends ? "capsule" : "segment", it);
         (void)check_cover(&ob, vp_test_uniform(0.02, 0.3), what);
     }
     assert_int_equal(vp_segment_obstacle(&ob, V(1, 1), V(1.05, 1), (vp_real)0.4, true), VP_OK);
