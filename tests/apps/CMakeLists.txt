@@ -14,6 +14,12 @@ add_test(NAME app.check_util COMMAND test_check_util)
 target_compile_options(check_path PRIVATE -std=c99 -Wall -Wextra -Werror)
 target_link_libraries(check_path PRIVATE PkgConfig::CJSON m)
 
+# the convex pieces of non-convex polygons and segments (apps/common/vp_scenario.c), checked with the
+# test's own geometry on random simple polygons
+add_executable(test_scenario_pieces test_scenario_pieces.c)
+target_link_libraries(test_scenario_pieces PRIVATE vp_app_common m)
+add_test(NAME app.scenario_pieces COMMAND test_scenario_pieces)
+
 add_executable(gen_scenario gen_scenario.c)
 target_compile_options(gen_scenario PRIVATE -std=c99 -Wall -Wextra -Werror)
 target_link_libraries(gen_scenario PRIVATE m)
