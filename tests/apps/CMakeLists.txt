@@ -102,11 +102,11 @@ vp_app_test(dijkstra.default.voronoi ARGS plan|tests/data/default.json|--diagram
 vp_app_test(default.output ARGS plan|tests/data/default.json EXIT 0 STATUS ok
             STDOUT "{\"status\":\"ok\",\"scenario\":\"default\",\"diagram\":\"power\",\"length\":|\"path\":[[1.5,2],|[18.5,13]],\"length_raw\":|\"path_points\":|\"generators\":12,|\"dijkstra\":{\"classical\":")
 # issue 11: wall segments (flat and round ends), a non-convex polygon and the model field: the file
-# obstacles become 8 convex pieces (segment 1, capsule 3, L-shape 2, circle, triangle). No PATH check:
-# check_path does not read segments yet.
+# obstacles become 8 convex pieces (segment 1, capsule 3, L-shape 2, circle, triangle); check_path
+# measures the path against the walls as the file gives them (its own rectangle and capsule).
 foreach(diagram power voronoi)
     vp_app_test(plan.walls_and_shapes.${diagram} ARGS plan|tests/data/walls_and_shapes.json|--diagram|${diagram}
-                EXIT 0 STATUS ok NO_STDERR STDOUT "\"generators\":")
+                EXIT 0 STATUS ok NO_STDERR PATH tests/data/walls_and_shapes.json PATH_ARGS --diagram|${diagram})
 endforeach()
 vp_app_test(walls_and_shapes.pieces ARGS plan|tests/data/walls_and_shapes.json EXIT 0 STATUS ok
             STDOUT "\"generators\":8,")

@@ -200,6 +200,9 @@ int in_convex(const shape_t *s, pt_t p)
 double point_shape(pt_t p, const shape_t *s)
 {
     double m;
+    if (s->is_capsule) {
+        return fmax(0.0, point_seg(p, s->c, s->d) - s->r);
+    }
     if (s->is_circle) {
         return fmax(0.0, dist(p, s->c) - s->r);
     }
@@ -217,6 +220,9 @@ double point_shape(pt_t p, const shape_t *s)
 double seg_shape(pt_t a, pt_t b, const shape_t *s)
 {
     double m;
+    if (s->is_capsule) {
+        return fmax(0.0, seg_seg(a, b, s->c, s->d) - s->r);
+    }
     if (s->is_circle) {
         return fmax(0.0, point_seg(s->c, a, b) - s->r);
     }
@@ -242,7 +248,7 @@ static int load_shapes(const cJSON *list, shape_t **out, int *n_out)
     cJSON_ArrayForEach(o, list)
     {
         shape_t *s;
-        const cJSON *circ, *poly, *v;
+        const cJSON *circ, *poly, *seg, *v;
         double idv = 0.0;
         if (!ok) {
             break;
@@ -252,7 +258,29 @@ static int load_shapes(const cJSON *list, shape_t **out, int *n_out)
         s->id = (long)idv;
         circ = cJSON_GetObjectItemCaseSensitive(o, "circle");
         poly = cJSON_GetObjectItemCaseSensitive(o, "polygon");
-        if (circ != NULL) {
+        seg = cJSON_GetObjectItemCaseSensitive(o, "segment");
+        if (seg != NULL) {
+            /* a wall (docs/scenario.md): round ends a capsule, flat ends the rectangle a +- w, b +- w */
+            const cJSON *ends = cJSON_GetObjectItemCaseSensitive(seg, "ends");
+            double t = 0.0;
+            ok = ok && pt(cJSON_GetObjectItemCaseSensitive(seg, "from"), &s->c) &&
+                 pt(cJSON_GetObjectItemCaseSensitive(seg, "to"), &s->d) && num(seg, "thickness", &t);
+            s->r = t / 2.0;
+            if (ok && cJSON_IsString(ends) && strcmp(ends->valuestring, "round") == 0) {
+                s->is_capsule = 1;
+            } else if (ok) {
+                double l = dist(s->c, s->d), wx = -(s->d.y - s->c.y) / l * s->r, wy = (s->d.x - s->c.x) / l * s->r;
+                s->n = 4;
+                s->v[0].x = s->c.x + wx;
+                s->v[0].y = s->c.y + wy;
+                s->v[1].x = s->d.x + wx;
+                s->v[1].y = s->d.y + wy;
+                s->v[2].x = s->d.x - wx;
+                s->v[2].y = s->d.y - wy;
+                s->v[3].x = s->c.x - wx;
+                s->v[3].y = s->c.y - wy;
+            }
+        } else if (circ != NULL) {
             s->is_circle = 1;
             ok = ok && pt(cJSON_GetObjectItemCaseSensitive(circ, "center"), &s->c) && num(circ, "radius", &s->r);
         } else if (cJSON_IsArray(poly) && cJSON_GetArraySize(poly) <= MAX_VERTS) {

@@ -18,7 +18,8 @@ typedef struct {
 
 typedef struct {
     int is_circle;
-    pt_t c;
+    int is_capsule; /* a wall with round ends: the points within r of the segment [c, d] */
+    pt_t c, d;
     double r;
     int n;
     pt_t v[MAX_VERTS];
