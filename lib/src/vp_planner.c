@@ -57,8 +57,7 @@ static bool edge_dead(vp_idx_t e, const vp_idx_t *split, vp_idx_t n_split);
 static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
 #endif
 static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split, bool *general);
-static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
-static vp_err_t join_reached(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split);
+static vp_err_t join_free(vp_planner_t *p, vp_idx_t s, bool reached, vp_idx_t *split, vp_idx_t *n_split);
 static vp_idx_t fan_step(const vp_triangulation_t *t, vp_idx_t g, vp_idx_t *ti);
 typedef struct {
     vp_real d;   /* squared distance from the point to join */
@@ -568,8 +567,10 @@ static vp_idx_t fan_step(const vp_triangulation_t *t, vp_idx_t g, vp_idx_t *ti)
 }
 
 /* Fallback and general join: the nearest point of any roadmap edge that a free segment reaches,
- * edges taken in order of distance. O(edges) per candidate plus O(generators) per segment check. */
-static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split)
+ * edges taken in order of distance. O(edges) per candidate plus O(generators) per segment check.
+ * With reached, only edges whose ends the last search labeled (the part of the roadmap it reached)
+ * count, and VP_ERR_NO_PATH says there is none. */
+static vp_err_t join_free(vp_planner_t *p, vp_idx_t s, bool reached, vp_idx_t *split, vp_idx_t *n_split)
 {
     vp_roadmap_t *rm = &p->rm;
     vp_vec2_t q = rm->pt[s];
@@ -586,7 +587,10 @@ static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, 
         best.id = UINT32_MAX;
         for (k.id = 0; k.id < rm->n_edges; ++k.id) {
             vp_real t;
-            if (!join_edge(p, (vp_idx_t)k.id, split, *n_split)) {
+            const vp_redge_t *ed = &rm->edge[k.id];
+            if (!join_edge(p, (vp_idx_t)k.id, split, *n_split) ||
+                (reached && (ed->a >= p->search.n || ed->b >= p->search.n || !vp_search_labeled(&p->search, ed->a) ||
+                             !vp_search_labeled(&p->search, ed->b)))) {
                 continue;
             }
             nearest_on_edge(rm, (vp_idx_t)k.id, q, &k.c, &t);
@@ -607,55 +611,12 @@ static vp_err_t join_nearest_free(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, 
     return VP_ERR_NO_PATH;
 }
 
-/* After a search that did not reach s: the nearest point of a roadmap edge whose ends the search
- * labeled (the part of the roadmap it reached) that a free segment from s reaches, edges taken in order
- * of distance as in join_nearest_free. VP_ERR_NO_PATH when there is none. */
-static vp_err_t join_reached(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split)
-{
-    vp_roadmap_t *rm = &p->rm;
-    vp_vec2_t q = rm->pt[s];
-    vp_cand_t last;
-    uint32_t attempt;
-    last.d = -VP_REAL(1.0);
-    last.c = q;
-    last.id = 0;
-    for (attempt = 0; attempt < VP_JOIN_ATTEMPTS; ++attempt) {
-        vp_cand_t best, k;
-        vp_real best_t = VP_REAL(0.0);
-        best.d = VP_REAL_INF;
-        best.c = q;
-        best.id = UINT32_MAX;
-        for (k.id = 0; k.id < rm->n_edges; ++k.id) {
-            vp_real t;
-            const vp_redge_t *ed = &rm->edge[k.id];
-            if (!join_edge(p, (vp_idx_t)k.id, split, *n_split) || ed->a >= p->search.n || ed->b >= p->search.n ||
-                !vp_search_labeled(&p->search, ed->a) || !vp_search_labeled(&p->search, ed->b)) {
-                continue;
-            }
-            nearest_on_edge(rm, (vp_idx_t)k.id, q, &k.c, &t);
-            k.d = dist2(q, k.c);
-            if (cand_less(&last, &k) && cand_less(&k, &best)) {
-                best = k;
-                best_t = t;
-            }
-        }
-        if (best.id == UINT32_MAX) {
-            break;
-        }
-        last = best;
-        if (segment_free(p, q, best.c)) {
-            return link_at(p, s, (vp_idx_t)best.id, best.c, best_t, VP_PT_LINK, split, n_split);
-        }
-    }
-    return VP_ERR_NO_PATH;
-}
-
 /* Power mode: from q straight away from the centre of the circle whose cell holds q, to the boundary of
  * that cell (a Voronoi edge of the cell or the workspace boundary). Inside the cell every point is
  * at least as far (in power) from other circles as from this one, and the power to this one grows
  * along the ray, so the segment cannot enter any circle when q is outside them all. Where that join
  * cannot be made (q in overlapping circles, a rounding corner case) *general is set: the caller then
- * runs join_nearest_free (not from here, so that the two frames are never on the stack at once). */
+ * runs join_free (not from here, so that the two frames are never on the stack at once). */
 static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split, bool *general)
 {
     vp_roadmap_t *rm = &p->rm;
@@ -1623,10 +1584,10 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
                 bool general = false;
                 err = join_power(p, q, split, &n_split, &general);
                 if (err == VP_OK && general) {
-                    err = join_nearest_free(p, q, split, &n_split);
+                    err = join_free(p, q, false, split, &n_split);
                 }
                 if (err == VP_OK) {
-                    (void)join_nearest_free(p, q, split, &n_split);
+                    (void)join_free(p, q, false, split, &n_split);
                 }
             }
         } else {
@@ -1649,7 +1610,7 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
          * in a margin can end in a pocket that circles close, regress_margin_goal_pocket_joins): one
          * more join of the goal into the part the search reached from the start, then one of the start
          * into the part a search from the goal reaches. */
-        vp_err_t e2 = join_reached(p, g_pt, split, &n_split);
+        vp_err_t e2 = join_free(p, g_pt, true, split, &n_split);
         if (e2 == VP_OK) {
             err = search_route(p, opts, s_pt, g_pt, out, &n_route);
         } else if (e2 != VP_ERR_NO_PATH) {
@@ -1658,7 +1619,7 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
         if (err == VP_ERR_NO_PATH) {
             e2 = vp_search_run(VP_SEARCH_IMPROVED, &rm->adj, rm->pt, g_pt, s_pt, &p->search);
             if (e2 == VP_ERR_NO_PATH) {
-                e2 = join_reached(p, s_pt, split, &n_split);
+                e2 = join_free(p, s_pt, true, split, &n_split);
                 if (e2 == VP_OK) {
                     err = search_route(p, opts, s_pt, g_pt, out, &n_route);
                 } else if (e2 != VP_ERR_NO_PATH) {

@@ -1118,7 +1118,7 @@ static void regress_margin_goal_pocket_straight_free(void **state)
 
 /* The same map with a small circle on the straight segment: the goal's way out of the pocket's margin
  * leaves under the box and then bends round that circle. The joins into the part of the roadmap the
- * search reached from the start (join_reached) find it. */
+ * search reached from the start (join_free with reached) find it. */
 static void regress_margin_goal_pocket_joins(void **state)
 {
     static const int blocked = 1;
