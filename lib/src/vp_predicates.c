@@ -68,6 +68,8 @@ static int vp_cmp_products(int32_t a0, int32_t a1, int32_t b0, int32_t b1, int32
                            int32_t d0, int32_t d1);
 static void vp_minor(vp_factor_t *r, const vp_ipoint_t *p, const vp_ipoint_t *q, const vp_ipoint_t *d);
 static void vp_lift(vp_factor_t *r, const vp_ipoint_t *p, int64_t wp, const vp_ipoint_t *d, int64_t wd);
+static void vp_power_diff_exact(vp_factor_t *l, const vp_ipoint_t *q, const vp_ipoint_t *a, int64_t wa,
+                                const vp_ipoint_t *b, int64_t wb);
 static void vp_power_term(vp_wide_t *acc, const vp_ipoint_t *const pts[4], const int64_t w[4], int i);
 static int vp_power_sign(const vp_ipoint_t *const pts[4], const int64_t w[4]);
 static int vp_power1d_sign(const vp_ipoint_t *a, int64_t wa, const vp_ipoint_t *b, int64_t wb,
@@ -491,14 +493,21 @@ vp_err_t vp_grid_weight(vp_real r, int64_t *out)
     return VP_OK;
 }
 
+/* l = pow_a(q) - pow_b(q) = |a - q|^2 - wa + wb - |b - q|^2, exact: below 2^66 + 2^65 in magnitude, in a
+ * 96-bit factor. */
+static void vp_power_diff_exact(vp_factor_t *l, const vp_ipoint_t *q, const vp_ipoint_t *a, int64_t wa,
+                                const vp_ipoint_t *b, int64_t wb)
+{
+    uint32_t mx = vp_mag((int64_t)b->x - q->x), my = vp_mag((int64_t)b->y - q->y);
+    vp_lift(l, a, wa, q, wb);
+    vp_limbs_addsub(l->w, VP_FACTOR_LIMBS, (uint64_t)mx * mx, 0u, 1);
+    vp_limbs_addsub(l->w, VP_FACTOR_LIMBS, (uint64_t)my * my, 0u, 1);
+}
+
 int vp_power_cmp(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb)
 {
-    /* |a - q|^2 - wa + wb - |b - q|^2: below 2^66 + 2^65 in magnitude, exact in a 96-bit factor */
     vp_factor_t l;
-    uint32_t mx = vp_mag((int64_t)b.x - q.x), my = vp_mag((int64_t)b.y - q.y);
-    vp_lift(&l, &a, wa, &q, wb);
-    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)mx * mx, 0u, 1);
-    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)my * my, 0u, 1);
+    vp_power_diff_exact(&l, &q, &a, wa, &b, wb);
     return vp_limbs_sign(l.w, VP_FACTOR_LIMBS);
 }
 
@@ -506,10 +515,7 @@ vp_real vp_power_diff(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, i
 {
     /* the exact difference of vp_power_cmp, then rounded limb by limb */
     vp_factor_t l;
-    uint32_t mx = vp_mag((int64_t)b.x - q.x), my = vp_mag((int64_t)b.y - q.y);
-    vp_lift(&l, &a, wa, &q, wb);
-    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)mx * mx, 0u, 1);
-    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)my * my, 0u, 1);
+    vp_power_diff_exact(&l, &q, &a, wa, &b, wb);
     return vp_limbs_real(l.w, VP_FACTOR_LIMBS);
 }
 
