@@ -67,6 +67,10 @@
  */
 #include "voroplan/vp_path.h"
 
+#ifdef VP_PATH_CHECK_SCAN
+#include <stdlib.h>
+#endif
+
 /* ---- declarations ------------------------------------------------------------------------------ */
 
 #define VP_PI VP_REAL(3.14159265358979323846)
@@ -98,11 +102,20 @@ typedef struct {
     bool seg;
 } vp_cand_t;
 
+/* The discs whose centres may lie in a box of cells (columns i0..i1 of rows j..j1), then the large
+ * discs: gq_start, then gq_next until VP_NONE. */
+typedef struct {
+    uint32_t i0, i1, j, j1, k, end;
+    bool big;
+} vp_gq_t;
+
 static vp_real dist(vp_vec2_t a, vp_vec2_t b);
 static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec2_t q, int o);
 static bool tangent(const vp_circle_t *a, int oa, const vp_circle_t *b, int ob, vp_vec2_t *ta, vp_vec2_t *tb);
 static bool disc_rule(const vp_circle_t *c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may);
 static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b);
+static void grid_build(vp_path_ws_t *ws);
+static uint32_t grid_ix(vp_real v, vp_real o, vp_real inv, uint32_t n);
 static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p);
 static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i);
 static void arc_limits(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_real *lim);
@@ -209,48 +222,276 @@ static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p)
            p.y <= ws->hi.y + ws->tol;
 }
 
-/* Segment check: endpoints in the rectangle (convex: then all of it), every disc's rule. O(discs). */
-static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
+/* Segment check of disc i (the rule below for a -> b; x0..y1 the segment's bounding box). */
+static bool seg_disc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t a, vp_vec2_t b, bool a_may, bool b_may,
+                     const vp_real *bb)
 {
-    vp_idx_t i;
+    const vp_circle_t *c = &ws->disc[i];
+    bool a_in, b_in;
+    if (c->c.x + c->r < bb[0] || c->c.x - c->r > bb[1] || c->c.y + c->r < bb[2] || c->c.y - c->r > bb[3]) {
+        return true; /* bounding boxes apart */
+    }
+    a_in = dist(a, c->c) < c->r - ws->tol;
+    b_in = dist(b, c->c) < c->r - ws->tol;
+    if (ws->seg_ok != NULL && ((a_may && a_in) || (b_may && b_in))) {
+        /* an end inside (the start or the goal): the other end outside (the model: no bend point
+         * in a disc), the segment in the cone, and the caller's rule for the true shapes */
+        vp_vec2_t u[VP_PATH_AWAY], q = a_may && a_in ? a : b, o = a_may && a_in ? b : a;
+        vp_real vx = o.x - q.x, vy = o.y - q.y, vl = VP_SQRT(vx * vx + vy * vy);
+        uint8_t nu, k;
+        if (a_in && b_in) {
+            return false;
+        }
+        /* in the cone the caller gives (edges: within tol), as the exit and entry rays are */
+        nu = away_dirs(ws, i, q, u);
+        for (k = 0; k < nu; ++k) {
+            if (vx * u[k].x + vy * u[k].y < -ws->tol * vl) {
+                return false;
+            }
+        }
+        return ws->seg_ok(ws->mctx, ws->tag[i], a, b);
+    }
+    return disc_rule(c, a, b, ws->tol, a_may, b_may);
+}
+
+/* Segment check: endpoints in the rectangle (convex: then all of it), every disc's rule. Only a disc
+ * whose centre lies within its radius of the segment can refuse it (an end inside, or the segment
+ * through its interior): per row of cells, the cells within grmax of the segment's part in the row's
+ * band (grown by grmax), then the large discs. O(discs near the segment). */
+static bool seg_free_grid(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
+{
     bool a_may = a.x == ws->start.x && a.y == ws->start.y, b_may = b.x == ws->goal.x && b.y == ws->goal.y;
-    vp_real x0 = a.x < b.x ? a.x : b.x, x1 = a.x < b.x ? b.x : a.x;
-    vp_real y0 = a.y < b.y ? a.y : b.y, y1 = a.y < b.y ? b.y : a.y;
+    vp_real bb[4], R = ws->grmax, dx = b.x - a.x, dy = b.y - a.y;
+    uint32_t j, j0, j1, k;
+    bb[0] = a.x < b.x ? a.x : b.x;
+    bb[1] = a.x < b.x ? b.x : a.x;
+    bb[2] = a.y < b.y ? a.y : b.y;
+    bb[3] = a.y < b.y ? b.y : a.y;
     if (!in_box(ws, a) || !in_box(ws, b)) {
         return false;
     }
-    for (i = 0; i < ws->n_disc; ++i) {
-        const vp_circle_t *c = &ws->disc[i];
-        if (c->c.x + c->r < x0 || c->c.x - c->r > x1 || c->c.y + c->r < y0 || c->c.y - c->r > y1) {
-            continue; /* bounding boxes apart */
+    j0 = grid_ix(bb[2] - R, ws->gorg.y, ws->ginv, ws->gny);
+    j1 = grid_ix(bb[3] + R, ws->gorg.y, ws->ginv, ws->gny);
+    for (j = j0; j <= j1; ++j) {
+        vp_real ylo = j == 0u ? -VP_REAL_INF : ws->gorg.y + (vp_real)j * ws->gs - R;
+        vp_real yhi = j + 1u == ws->gny ? VP_REAL_INF : ws->gorg.y + (vp_real)(j + 1u) * ws->gs + R;
+        vp_real xa = bb[0], xb = bb[1];
+        uint32_t i0, i1;
+        if (dy != VP_REAL(0.0)) {
+            /* the part of the segment in the band */
+            vp_real t0 = (ylo - a.y) / dy, t1 = (yhi - a.y) / dy, t;
+            if (t0 > t1) {
+                t = t0;
+                t0 = t1;
+                t1 = t;
+            }
+            t0 = t0 > VP_REAL(0.0) ? t0 : VP_REAL(0.0);
+            t1 = t1 < VP_REAL(1.0) ? t1 : VP_REAL(1.0);
+            if (t0 > t1) {
+                continue;
+            }
+            xa = a.x + t0 * dx;
+            xb = a.x + t1 * dx;
+            if (xa > xb) {
+                t = xa;
+                xa = xb;
+                xb = t;
+            }
         }
-        bool a_in = dist(a, c->c) < c->r - ws->tol, b_in = dist(b, c->c) < c->r - ws->tol;
-        if (ws->seg_ok != NULL && ((a_may && a_in) || (b_may && b_in))) {
-            /* an end inside (the start or the goal): the other end outside (the model: no bend point
-             * in a disc), the segment in the cone, and the caller's rule for the true shapes */
-            vp_vec2_t u[VP_PATH_AWAY], q = a_may && a_in ? a : b, o = a_may && a_in ? b : a;
-            vp_real vx = o.x - q.x, vy = o.y - q.y, vl = VP_SQRT(vx * vx + vy * vy);
-            uint8_t nu, k;
-            if (a_in && b_in) {
+        i0 = grid_ix(xa - R, ws->gorg.x, ws->ginv, ws->gnx);
+        i1 = grid_ix(xb + R, ws->gorg.x, ws->ginv, ws->gnx);
+        for (k = ws->cell[j * ws->gnx + i0]; k < ws->cell[j * ws->gnx + i1 + 1u]; ++k) {
+            if (!seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb)) {
                 return false;
             }
-            /* in the cone the caller gives (edges: within tol), as the exit and entry rays are */
-            nu = away_dirs(ws, i, q, u);
-            for (k = 0; k < nu; ++k) {
-                if (vx * u[k].x + vy * u[k].y < -ws->tol * vl) {
-                    return false;
-                }
-            }
-            if (!ws->seg_ok(ws->mctx, ws->tag[i], a, b)) {
-                return false;
-            }
-            continue;
         }
-        if (!disc_rule(c, a, b, ws->tol, a_may, b_may)) {
+    }
+    for (k = ws->cell[ws->gnx * ws->gny]; k < ws->n_disc; ++k) {
+        if (!seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb)) {
             return false;
         }
     }
     return true;
+}
+
+static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
+{
+    bool ok = seg_free_grid(ws, a, b);
+#ifdef VP_PATH_CHECK_SCAN
+    {
+        /* every disc, as before the grid: the same answer */
+        bool a_may = a.x == ws->start.x && a.y == ws->start.y, b_may = b.x == ws->goal.x && b.y == ws->goal.y, all;
+        vp_real bb[4];
+        uint32_t k;
+        bb[0] = a.x < b.x ? a.x : b.x;
+        bb[1] = a.x < b.x ? b.x : a.x;
+        bb[2] = a.y < b.y ? a.y : b.y;
+        bb[3] = a.y < b.y ? b.y : a.y;
+        all = in_box(ws, a) && in_box(ws, b);
+        for (k = 0; k < ws->n_disc && all; ++k) {
+            all = seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb);
+        }
+        if (all != ok) {
+            abort();
+        }
+    }
+#endif
+    return ok;
+}
+
+/* ---- the grid ------------------------------------------------------------------------------------ */
+
+/* The column (row) of coordinate v: cells of side 1 / inv from o, the outer ones reaching to infinity. */
+static uint32_t grid_ix(vp_real v, vp_real o, vp_real inv, uint32_t n)
+{
+    vp_real t = (v - o) * inv;
+    if (!(t >= VP_REAL(1.0))) {
+        return 0; /* also NaN */
+    }
+    return t < (vp_real)n ? (uint32_t)t : n - 1u;
+}
+
+/* The sort key of disc i: its cell, gnx * gny for a disc larger than a cell. */
+static uint32_t grid_key(const vp_path_ws_t *ws, uint32_t i)
+{
+    const vp_circle_t *c = &ws->disc[i];
+    if (!(c->r <= ws->gs)) {
+        return ws->gnx * ws->gny;
+    }
+    return grid_ix(c->c.y, ws->gorg.y, ws->ginv, ws->gny) * ws->gnx + grid_ix(c->c.x, ws->gorg.x, ws->ginv, ws->gnx);
+}
+
+/* The order of the discs: by cell, then x, y, r, tag (geometry first: the same order for the same
+ * circles whatever order they were added in). */
+static bool disc_before(const vp_path_ws_t *ws, uint32_t a, uint32_t b)
+{
+    const vp_circle_t *ca = &ws->disc[a], *cb = &ws->disc[b];
+    uint32_t ka = grid_key(ws, a), kb = grid_key(ws, b);
+    if (ka != kb) {
+        return ka < kb;
+    }
+    if (ca->c.x != cb->c.x) {
+        return ca->c.x < cb->c.x;
+    }
+    if (ca->c.y != cb->c.y) {
+        return ca->c.y < cb->c.y;
+    }
+    return ca->r != cb->r ? ca->r < cb->r : ws->tag[a] < ws->tag[b];
+}
+
+static void disc_swap(vp_path_ws_t *ws, uint32_t a, uint32_t b)
+{
+    vp_circle_t c = ws->disc[a];
+    vp_idx_t t = ws->tag[a];
+    ws->disc[a] = ws->disc[b];
+    ws->tag[a] = ws->tag[b];
+    ws->disc[b] = c;
+    ws->tag[b] = t;
+}
+
+/* Heap sort's sift-down of k in [0, n). */
+static void disc_sift(vp_path_ws_t *ws, uint32_t k, uint32_t n)
+{
+    uint32_t guard = 0;
+    while (guard++ < 64u) {
+        uint32_t l = 2u * k + 1u, m = k;
+        if (l < n && disc_before(ws, m, l)) {
+            m = l;
+        }
+        if (l + 1u < n && disc_before(ws, m, l + 1u)) {
+            m = l + 1u;
+        }
+        if (m == k) {
+            break;
+        }
+        disc_swap(ws, k, m);
+        k = m;
+    }
+}
+
+/* The grid of the discs: cells of side gs over the rectangle, about one disc per cell (at most
+ * VP_MAX_PATH_GRID), gs grown while more than an eighth of the discs are larger than a cell (those are
+ * scanned by every check); disc[] and tag[] sorted by cell (heap sort, in place) and cell[] set. O(discs
+ * log discs). */
+static void grid_build(vp_path_ws_t *ws)
+{
+    const uint32_t n = ws->n_disc;
+    vp_real w = ws->hi.x - ws->lo.x, h = ws->hi.y - ws->lo.y, s, rm = VP_REAL(0.0);
+    uint32_t cells = n < (uint32_t)VP_MAX_PATH_GRID ? n : (uint32_t)VP_MAX_PATH_GRID, it, i, k, nc;
+    w = w > VP_REAL(0.0) ? w : VP_REAL(0.0);
+    h = h > VP_REAL(0.0) ? h : VP_REAL(0.0);
+    cells = cells > 0u ? cells : 1u;
+    s = w * h > VP_REAL(0.0) ? VP_SQRT(w * h / (vp_real)cells) : (w > h ? w : h) / (vp_real)cells;
+    if (!(s > VP_REAL(0.0)) || !VP_ISFINITE(s)) {
+        s = VP_REAL(1.0);
+    }
+    for (it = 0; it < 64u; ++it) {
+        uint32_t big = 0;
+        for (i = 0; i < n; ++i) {
+            big += ws->disc[i].r > s ? 1u : 0u;
+        }
+        if (8u * big <= n) {
+            break;
+        }
+        s *= VP_REAL(2.0);
+    }
+    ws->gs = s;
+    ws->ginv = VP_REAL(1.0) / s;
+    ws->gorg = ws->lo;
+    ws->gnx = w / s < (vp_real)cells ? (uint32_t)(w / s) + 1u : cells;
+    ws->gnx = ws->gnx < cells ? ws->gnx : cells;
+    ws->gny = h / s < (vp_real)(cells / ws->gnx) ? (uint32_t)(h / s) + 1u : cells / ws->gnx;
+    ws->gny = ws->gny > 0u ? ws->gny : 1u;
+    nc = ws->gnx * ws->gny;
+    for (i = 0; i < n; ++i) {
+        if (ws->disc[i].r <= s && ws->disc[i].r > rm) {
+            rm = ws->disc[i].r;
+        }
+    }
+    /* the margin: a centre rounded into a neighbouring cell, the tolerance of the checks */
+    ws->grmax = rm + s * VP_REAL(0.015625) + VP_REAL(4.0) * ws->tol;
+    for (i = n / 2u; i > 0u; --i) {
+        disc_sift(ws, i - 1u, n);
+    }
+    for (i = n; i > 1u; --i) {
+        disc_swap(ws, 0, i - 1u);
+        disc_sift(ws, 0, i - 1u);
+    }
+    for (k = 0, i = 0; k <= nc; ++k) {
+        while (i < n && grid_key(ws, i) < k) {
+            ++i;
+        }
+        ws->cell[k] = (vp_idx_t)i;
+    }
+}
+
+/* The discs whose centres may lie in [x0, x1] x [y0, y1] (the cells it meets), then the large ones. */
+static void gq_start(const vp_path_ws_t *ws, vp_gq_t *q, vp_real x0, vp_real y0, vp_real x1, vp_real y1)
+{
+    q->i0 = grid_ix(x0, ws->gorg.x, ws->ginv, ws->gnx);
+    q->i1 = grid_ix(x1, ws->gorg.x, ws->ginv, ws->gnx);
+    q->j = grid_ix(y0, ws->gorg.y, ws->ginv, ws->gny);
+    q->j1 = grid_ix(y1, ws->gorg.y, ws->ginv, ws->gny);
+    q->k = 0;
+    q->end = 0;
+    q->big = false;
+}
+
+static vp_idx_t gq_next(const vp_path_ws_t *ws, vp_gq_t *q)
+{
+    uint32_t guard = 0;
+    while (q->k >= q->end && !q->big && guard++ <= ws->gny) {
+        if (q->j > q->j1) {
+            q->big = true;
+            q->k = ws->cell[ws->gnx * ws->gny];
+            q->end = ws->n_disc;
+        } else {
+            q->k = ws->cell[q->j * ws->gnx + q->i0];
+            q->end = ws->cell[q->j * ws->gnx + q->i1 + 1u];
+            q->j++;
+        }
+    }
+    return q->k < q->end ? (vp_idx_t)q->k++ : VP_NONE;
 }
 
 /* ---- blocked arcs -------------------------------------------------------------------------------- */
@@ -272,62 +513,103 @@ static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i)
  * of that cross and dot (Lagrange's identity), good to the rounding of p, not as the root of |p - c|^2 +
  * (d^2 - |p - c|^2): for centres that coincide that is the root of a rounding (1.5e-8 r in double, 3e-4 r
  * in float, or NaN), and a disc given twice blocked a quarter of its own circle either side of p (fuzz
- * shortest-longer, regress_concentric_discs). O(discs). */
-static void arc_limits(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_real *lim)
+ * shortest-longer, regress_concentric_discs). O(discs near the circle): see arc_limits below. */
+static bool arc_block(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, uint32_t j, vp_real *lim)
 {
     const vp_circle_t ci = ws->disc[i];
     vp_real vx = p.x - ci.c.x, vy = p.y - ci.c.y, l2 = vx * vx + vy * vy, lv = VP_SQRT(l2), at = arc_tol(ws, i);
-    uint32_t j;
-    lim[0] = VP_TWO_PI;
-    lim[1] = VP_TWO_PI;
-    for (j = 0; j < (uint32_t)ws->n_disc + 4u && lv > VP_REAL(0.0); ++j) {
-        vp_real psi, h, beta, sc;
-        int s;
-        /* h = sin^2(beta / 2) of the blocked part's half width beta, psi the angle to its centre */
-        if (j < ws->n_disc) {
-            const vp_circle_t cj = ws->disc[j];
-            vp_real wx = cj.c.x - p.x, wy = cj.c.y - p.y, vw = vx * wx + vy * wy, cr = vx * wy - vy * wx, dt = l2 + vw;
-            vp_real e2 = VP_REAL(2.0) * vw + wx * wx + wy * wy, m = VP_SQRT(dt * dt + cr * cr), e = e2 * lv / (m + l2);
-            if (j == i || VP_FABS(e - ws->tol) >= cj.r) {
-                /* e = d - lv >= rj + tol or <= tol - rj: apart, or inside disc i (its interior meets no
-                 * point of i's circle) */
-                continue;
-            }
-            psi = VP_ATAN2(cr, dt);
-            /* 1 - cos(beta) = (rj^2 - e^2) / (2 m), m = lv d; at least 1 when all of i's circle is in j
-             * (rj >= d + lv): beta = pi, also for d = 0 (no division then) */
-            h = (cj.r - e) * (cj.r + e);
-            m *= VP_REAL(4.0);
-            h = h < m ? h / m : VP_REAL(1.0);
-        } else {
-            /* left, right, bottom, top (axis w >> 1, the high side when w & 1): the part beyond the wall,
-             * centred at its outward normal n; the centre is dd from the wall (p's distance inside it plus
-             * v . n), cos(beta) = dd / lv */
-            uint32_t w = j - ws->n_disc, ax = w >> 1u;
-            vp_real sg = (w & 1u) ? VP_REAL(1.0) : -VP_REAL(1.0), vn = sg * (ax ? vy : vx);
-            vp_real dd = sg * ((w & 1u) ? (ax ? ws->hi.y - p.y : ws->hi.x - p.x) : (ax ? ws->lo.y - p.y : ws->lo.x - p.x));
-            dd += vn;
-            if (!(dd < lv + ws->tol)) {
-                continue;
-            }
-            psi = VP_ATAN2(ax ? sg * vx : -sg * vy, vn);
-            h = (lv - dd) / (VP_REAL(2.0) * lv);
+    vp_real psi, h, beta, sc;
+    int s;
+    /* h = sin^2(beta / 2) of the blocked part's half width beta, psi the angle to its centre */
+    if (j < ws->n_disc) {
+        const vp_circle_t cj = ws->disc[j];
+        vp_real wx = cj.c.x - p.x, wy = cj.c.y - p.y, vw = vx * wx + vy * wy, cr = vx * wy - vy * wx, dt = l2 + vw;
+        vp_real e2 = VP_REAL(2.0) * vw + wx * wx + wy * wy, m = VP_SQRT(dt * dt + cr * cr), e = e2 * lv / (m + l2);
+        if (j == i || VP_FABS(e - ws->tol) >= cj.r) {
+            /* e = d - lv >= rj + tol or <= tol - rj: apart, or inside disc i (its interior meets no
+             * point of i's circle) */
+            return false;
         }
-        h = h >= VP_REAL(1.0) ? VP_REAL(1.0) : (h > VP_REAL(0.0) ? VP_SQRT(h) : VP_REAL(0.0));
-        beta = VP_REAL(2.0) * VP_ATAN2(h, VP_SQRT(VP_REAL(1.0) - h * h));
-        sc = psi < VP_REAL(0.0) ? psi + VP_TWO_PI : psi;
-        if (beta >= VP_PI - at || sc < beta - at || sc > VP_TWO_PI - beta + at) {
-            lim[0] = at; /* p itself is in the blocked part */
-            lim[1] = at;
-            return;
+        psi = VP_ATAN2(cr, dt);
+        /* 1 - cos(beta) = (rj^2 - e^2) / (2 m), m = lv d; at least 1 when all of i's circle is in j
+         * (rj >= d + lv): beta = pi, also for d = 0 (no division then) */
+        h = (cj.r - e) * (cj.r + e);
+        m *= VP_REAL(4.0);
+        h = h < m ? h / m : VP_REAL(1.0);
+    } else {
+        /* left, right, bottom, top (axis w >> 1, the high side when w & 1): the part beyond the wall,
+         * centred at its outward normal n; the centre is dd from the wall (p's distance inside it plus
+         * v . n), cos(beta) = dd / lv */
+        uint32_t w = j - ws->n_disc, ax = w >> 1u;
+        vp_real sg = (w & 1u) ? VP_REAL(1.0) : -VP_REAL(1.0), vn = sg * (ax ? vy : vx);
+        vp_real dd = sg * ((w & 1u) ? (ax ? ws->hi.y - p.y : ws->hi.x - p.x) : (ax ? ws->lo.y - p.y : ws->lo.x - p.x));
+        dd += vn;
+        if (!(dd < lv + ws->tol)) {
+            return false;
         }
-        for (s = 0; s < 2; ++s) {
-            vp_real l = (s ? sc : VP_TWO_PI - sc) - beta + at;
-            if (l < lim[s]) {
-                lim[s] = l;
-            }
+        psi = VP_ATAN2(ax ? sg * vx : -sg * vy, vn);
+        h = (lv - dd) / (VP_REAL(2.0) * lv);
+    }
+    h = h >= VP_REAL(1.0) ? VP_REAL(1.0) : (h > VP_REAL(0.0) ? VP_SQRT(h) : VP_REAL(0.0));
+    beta = VP_REAL(2.0) * VP_ATAN2(h, VP_SQRT(VP_REAL(1.0) - h * h));
+    sc = psi < VP_REAL(0.0) ? psi + VP_TWO_PI : psi;
+    if (beta >= VP_PI - at || sc < beta - at || sc > VP_TWO_PI - beta + at) {
+        lim[0] = at; /* p itself is in the blocked part */
+        lim[1] = at;
+        return true;
+    }
+    for (s = 0; s < 2; ++s) {
+        vp_real l = (s ? sc : VP_TWO_PI - sc) - beta + at;
+        if (l < lim[s]) {
+            lim[s] = l;
         }
     }
+    return false;
+}
+
+/* arc_limits: the parts of the discs that meet disc i's circle (centres within |p - c| + their radius +
+ * tol of its centre: the cells of that box and the large discs), then the walls; the least of their
+ * limits, or at either side when p lies in one of them (arc_block). */
+static void arc_limits(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_real *lim)
+{
+    const vp_circle_t ci = ws->disc[i];
+    vp_real vx = p.x - ci.c.x, vy = p.y - ci.c.y, lv = VP_SQRT(vx * vx + vy * vy), e = lv + ws->grmax + ws->tol;
+    uint32_t w = 0;
+    vp_gq_t q;
+    vp_idx_t j;
+    lim[0] = VP_TWO_PI;
+    lim[1] = VP_TWO_PI;
+    if (!(lv > VP_REAL(0.0))) {
+        return;
+    }
+    gq_start(ws, &q, ci.c.x - e, ci.c.y - e, ci.c.x + e, ci.c.y + e);
+    while ((j = gq_next(ws, &q)) != VP_NONE) {
+        if (arc_block(ws, i, p, j, lim)) {
+            w = 4u; /* p in a blocked part */
+            break;
+        }
+    }
+    for (w = w < 4u ? 0u : 4u; w < 4u; ++w) {
+        if (arc_block(ws, i, p, (uint32_t)ws->n_disc + w, lim)) {
+            break;
+        }
+    }
+#ifdef VP_PATH_CHECK_SCAN
+    {
+        /* every disc, as before the grid: the same limits */
+        vp_real all[2];
+        all[0] = VP_TWO_PI;
+        all[1] = VP_TWO_PI;
+        for (w = 0; w < (uint32_t)ws->n_disc + 4u; ++w) {
+            if (arc_block(ws, i, p, w, all)) {
+                break;
+            }
+        }
+        if (all[0] != lim[0] || all[1] != lim[1]) {
+            abort();
+        }
+    }
+#endif
 }
 
 /* ---- node table --------------------------------------------------------------------------------- */
@@ -394,6 +676,7 @@ static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, 
     nd->orient = c->orient;
     nd->dep_o = c->dep_o;
     nd->kind = c->kind;
+    nd->unchecked = 0u;
     nd->lim[0] = VP_REAL(0.0);
     nd->lim[1] = VP_REAL(0.0);
     if (c->disc != VP_NONE) {
@@ -556,59 +839,307 @@ static bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec
     return pa.y != pb.y ? pa.y < pb.y : ia < ib;
 }
 
-/* Scan node x's candidates for the least (f, end, id) (key_before) after its cursor whose key is not taken yet; the
- * cursor moves there (VP_REAL_INF: none left). O(discs). */
-static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
+/* A node's cursor (cf, cur, cid: its current candidate) and the least candidates after it found so far
+ * (e[0 .. n), in key order, at most VP_MAX_PATH_SCAN: ws->sb), for next_cand. */
+typedef struct {
+    vp_real cf, lim;
+    vp_vec2_t cur;
+    uint32_t cid, qs, n;
+    vp_path_sb_t *e;
+} vp_scan_t;
+
+/* Keep candidate (f, at, id) of node x among b's least if it is after the cursor, before the last kept
+ * (or there is room) and its key is not taken. */
+static void scan_keep(const vp_path_ws_t *ws, vp_scan_t *b, vp_real f, vp_vec2_t at, uint32_t id, const vp_cand_t *c)
 {
-    vp_pnode_t *nd = &ws->node[x];
-    const uint32_t nd8 = 8u * (uint32_t)ws->n_disc, total = nd8 + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN;
-    uint32_t id, best_id = UINT32_MAX;
-    vp_real best_f = VP_REAL_INF;
-    vp_vec2_t cur = nd->pt, best = nd->pt;
-    vp_cand_t c;
-    /* the q of a disc's ids (8 m + q) cand may accept from this node: on an arc (sense -1 or +1) only 2, 3
-     * or 4, 5, its sense (cand refuses the others, and decides on these) */
-    const uint32_t qs = nd->kind != PN_ARC ? 0x3Fu : 0x0Cu << (nd->orient + 1);
-    if (nd->cf > -VP_REAL_INF && cand(ws, x, nd->cid, &c)) {
-        cur = c.arr; /* the cursor's end, its tie key */
+    uint32_t w, k;
+    if (!key_before(b->cf, b->cur, b->cid, f, at, id)) {
+        return; /* at or before the cursor: already taken */
     }
-    for (id = 0; id < total; ++id) {
-        vp_real f;
-        if ((id & 7u) == 0u && id < nd8 && best_id != UINT32_MAX) {
-            /* a lower bound for every edge to disc m: the point's distance to the disc, then the disc's
-             * to the goal (arc and segment are at least the first, the rest at least the second) */
-            const vp_circle_t *cm = &ws->disc[id >> 3];
-            vp_real thr = best_f * (VP_REAL(1.0) + VP_REAL(4.0) * VP_PATH_EPS) + ws->tol;
-            vp_real d1 = dist(nd->pt, cm->c) - cm->r, lb = nd->g + (d1 > VP_REAL(0.0) ? d1 : VP_REAL(0.0));
-            if (!(lb > thr)) { /* else lb + the second term is above thr too (rounding is monotone) */
-                vp_real d2 = dist(cm->c, ws->goal) - cm->r;
-                lb += d2 > VP_REAL(0.0) ? d2 : VP_REAL(0.0);
+    if (b->n == VP_MAX_PATH_SCAN && !key_before(f, at, id, b->e[b->n - 1u].f, b->e[b->n - 1u].at, b->e[b->n - 1u].id)) {
+        return;
+    }
+    for (w = b->n; w > 0u && key_before(f, at, id, b->e[w - 1u].f, b->e[w - 1u].at, b->e[w - 1u].id); --w) {
+    }
+    if (w > 0u && b->e[w - 1u].id == id) {
+        return; /* kept already (a level scans the cells of the levels before it again) */
+    }
+    if (lookup(ws, c->ksrc, c->kdst) != VP_NONE) {
+        return;
+    }
+    if (b->n < VP_MAX_PATH_SCAN) {
+        b->n++;
+    }
+    for (k = b->n - 1u; k > w; --k) {
+        b->e[k] = b->e[k - 1u];
+    }
+    b->e[w].f = f;
+    b->e[w].at = at;
+    b->e[w].id = id;
+}
+
+/* Node x's candidates to disc m (ids 8 m + q) into b (scan_keep). */
+static void scan_disc(const vp_path_ws_t *ws, vp_idx_t x, vp_idx_t m, vp_scan_t *b)
+{
+    const vp_pnode_t *nd = &ws->node[x];
+    uint32_t q;
+    vp_cand_t c;
+    vp_real thr = b->n == VP_MAX_PATH_SCAN && b->e[b->n - 1u].f < b->lim ? b->e[b->n - 1u].f : b->lim;
+    if (thr < VP_REAL_INF) {
+        /* a lower bound for every edge to disc m: the point's distance to the disc, then the disc's
+         * to the goal (arc and segment are at least the first, the rest at least the second); above
+         * the last kept (when there is no room) or above the level's bound (b->lim), none is needed */
+        const vp_circle_t *cm = &ws->disc[m];
+        vp_real d1 = dist(nd->pt, cm->c) - cm->r, lb = nd->g + (d1 > VP_REAL(0.0) ? d1 : VP_REAL(0.0));
+        thr = thr * (VP_REAL(1.0) + VP_REAL(4.0) * VP_PATH_EPS) + ws->tol;
+        if (!(lb > thr)) { /* else lb + the second term is above thr too (rounding is monotone) */
+            vp_real d2 = dist(cm->c, ws->goal) - cm->r;
+            lb += d2 > VP_REAL(0.0) ? d2 : VP_REAL(0.0);
+        }
+        if (lb > thr) {
+            return;
+        }
+    }
+    for (q = 0; q < 6u; ++q) {
+        uint32_t id = 8u * (uint32_t)m + q;
+        /* the q of a disc's ids cand may accept from this node (b->qs); cand decides on these */
+        if (((b->qs >> q) & 1u) != 0u && cand(ws, x, id, &c)) {
+            scan_keep(ws, b, nd->g + c.cost + dist(c.arr, ws->goal), c.arr, id, &c);
+        }
+    }
+}
+
+/* A lower bound of g + cost + h - g(node) for every candidate of a node at p to a disc whose centre lies
+ * in cell (i, j): the distances from p and from the goal to the cell grown by grmax (it holds the disc;
+ * the outer cells reach to infinity). */
+static vp_real cell_lb(const vp_path_ws_t *ws, vp_vec2_t p, uint32_t i, uint32_t j)
+{
+    const vp_real R = ws->grmax;
+    vp_real x0 = i == 0u ? -VP_REAL_INF : ws->gorg.x + (vp_real)i * ws->gs - R;
+    vp_real x1 = i + 1u == ws->gnx ? VP_REAL_INF : ws->gorg.x + (vp_real)(i + 1u) * ws->gs + R;
+    vp_real y0 = j == 0u ? -VP_REAL_INF : ws->gorg.y + (vp_real)j * ws->gs - R;
+    vp_real y1 = j + 1u == ws->gny ? VP_REAL_INF : ws->gorg.y + (vp_real)(j + 1u) * ws->gs + R;
+    vp_real d = VP_REAL(0.0);
+    int e;
+    for (e = 0; e < 2; ++e) {
+        vp_vec2_t a = e ? ws->goal : p;
+        vp_real dx = x0 - a.x > VP_REAL(0.0) ? x0 - a.x : (a.x - x1 > VP_REAL(0.0) ? a.x - x1 : VP_REAL(0.0));
+        vp_real dy = y0 - a.y > VP_REAL(0.0) ? y0 - a.y : (a.y - y1 > VP_REAL(0.0) ? a.y - y1 : VP_REAL(0.0));
+        d += VP_SQRT(dx * dx + dy * dy);
+    }
+    return d;
+}
+
+static void scan_cell(const vp_path_ws_t *ws, vp_idx_t x, uint32_t i, uint32_t j, vp_scan_t *b)
+{
+    uint32_t k, c = j * ws->gnx + i;
+    for (k = ws->cell[c]; k < ws->cell[c + 1u]; ++k) {
+        scan_disc(ws, x, (vp_idx_t)k, b);
+    }
+}
+
+/* Scan the discs of every cell whose bound (cell_lb) is at most sp: per row, the bound is a convex
+ * function of the column (the distance to a translated convex set is convex in the translation), so
+ * those cells are a run of columns. The run is found from the column where the segment from the node to
+ * the goal meets the row (a bound of at most |p - goal| <= sp there) or, when it does not, by walking
+ * down the bound from the nearest such column; cells found beyond sp end the run. (Rounding can make the
+ * computed bound not quite convex only where it is flat within rounding: a cell it hides lies above sp
+ * less that rounding, which the caller's margin on sp covers.) True if some cell was left out. */
+static bool scan_level(const vp_path_ws_t *ws, vp_idx_t x, vp_real sp, vp_scan_t *b)
+{
+    const vp_vec2_t p = ws->node[x].pt, g = ws->goal;
+    const vp_real R = ws->grmax, ymn = p.y < g.y ? p.y : g.y, ymx = p.y < g.y ? g.y : p.y;
+    bool more = false;
+    uint32_t j;
+    for (j = 0; j < ws->gny; ++j) {
+        vp_real ylo = j == 0u ? -VP_REAL_INF : ws->gorg.y + (vp_real)j * ws->gs - R;
+        vp_real yhi = j + 1u == ws->gny ? VP_REAL_INF : ws->gorg.y + (vp_real)(j + 1u) * ws->gs + R;
+        vp_real gp = ylo - p.y > VP_REAL(0.0) ? ylo - p.y : (p.y - yhi > VP_REAL(0.0) ? p.y - yhi : VP_REAL(0.0));
+        vp_real gg = ylo - g.y > VP_REAL(0.0) ? ylo - g.y : (g.y - yhi > VP_REAL(0.0) ? g.y - yhi : VP_REAL(0.0));
+        vp_real ys = ws->gorg.y + ((vp_real)j + VP_REAL(0.5)) * ws->gs, t = VP_REAL(0.0), v;
+        uint32_t i, l, steps;
+        if (gp + gg > sp) {
+            more = true; /* the row's bound (its y distances alone) */
+            continue;
+        }
+        ys = ys < ymn ? ymn : (ys > ymx ? ymx : ys);
+        if (g.y != p.y) {
+            t = (ys - p.y) / (g.y - p.y);
+            t = t < VP_REAL(0.0) ? VP_REAL(0.0) : (t > VP_REAL(1.0) ? VP_REAL(1.0) : t);
+        }
+        i = grid_ix(p.x + t * (g.x - p.x), ws->gorg.x, ws->ginv, ws->gnx);
+        v = cell_lb(ws, p, i, j);
+        if (v > sp) {
+            /* walk down the bound while it falls, to the first cell within sp */
+            vp_real vl = i > 0u ? cell_lb(ws, p, i - 1u, j) : VP_REAL_INF;
+            vp_real vr = i + 1u < ws->gnx ? cell_lb(ws, p, i + 1u, j) : VP_REAL_INF;
+            bool left = vl < vr, found = false;
+            vp_real vn = left ? vl : vr;
+            for (steps = 0; steps < ws->gnx && vn < v; ++steps) {
+                i = left ? i - 1u : i + 1u;
+                v = vn;
+                if (v <= sp) {
+                    found = true;
+                    break;
+                }
+                if (left ? i == 0u : i + 1u >= ws->gnx) {
+                    break;
+                }
+                vn = cell_lb(ws, p, left ? i - 1u : i + 1u, j);
             }
-            if (lb > thr) {
-                id += 7u;
+            if (!found) {
+                more = true;
                 continue;
             }
         }
-        if ((id < nd8 && ((qs >> (id & 7u)) & 1u) == 0u) || !cand(ws, x, id, &c)) {
-            continue;
+        scan_cell(ws, x, i, j, b);
+        for (l = i; l > 0u; --l) {
+            if (cell_lb(ws, p, l - 1u, j) > sp) {
+                more = true;
+                break;
+            }
+            scan_cell(ws, x, l - 1u, j, b);
         }
-        f = nd->g + c.cost + dist(c.arr, ws->goal);
-        if (!key_before(nd->cf, cur, nd->cid, f, c.arr, id)) {
-            continue; /* at or before the cursor: already taken */
+        for (l = i + 1u; l < ws->gnx; ++l) {
+            if (cell_lb(ws, p, l, j) > sp) {
+                more = true;
+                break;
+            }
+            scan_cell(ws, x, l, j, b);
         }
-        if (!key_before(f, c.arr, id, best_f, best, best_id)) {
-            continue;
-        }
-        if (lookup(ws, c.ksrc, c.kdst) != VP_NONE) {
-            continue;
-        }
-        best_f = f;
-        best_id = id;
-        best = c.arr;
     }
-    nd->cf = best_f;
-    nd->cid = best_id;
-    return best_id != UINT32_MAX;
+    return more;
+}
+
+/* Scan node x's candidates after its cursor (their keys not taken) for the least ones in (f, end, id)
+ * order (key_before) into b: every candidate after the cursor has f - g >= S0 = max(cf - g, |p - goal|)
+ * (no edge is shorter than the distance it covers). The discs are scanned by levels S = S0 + gs 4^k:
+ * at each, the large discs (the first level) and the cells whose bound (cell_lb) is at most S, with a
+ * margin for rounding; then every candidate with f - g <= S is in those cells (its disc's bound is at
+ * most its f - g), so the ones kept up to there are the least of all. The scan ends at the first level
+ * where one is, or when no cell is left. Then the targets and exit points (all). The bound of the kept
+ * ones returned: those with f - g <= it are exact (VP_REAL_INF: all). A node looks at the discs of the
+ * ellipse {q : |p - q| + |q - goal| <= S + 2 grmax} of its next candidates, not at every disc (unless
+ * the candidates left are far out). */
+static vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
+{
+    const vp_pnode_t *nd = &ws->node[x];
+    const uint32_t nd8 = 8u * (uint32_t)ws->n_disc, total = nd8 + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN;
+    uint32_t id, lev, k;
+    vp_real S = VP_REAL_INF, dl;
+    vp_cand_t c;
+    bool more;
+    b->n = 0;
+    b->lim = VP_REAL_INF;
+    if (b->qs != 0u) {
+        vp_real base = dist(nd->pt, ws->goal);
+        for (k = ws->cell[ws->gnx * ws->gny]; k < ws->n_disc; ++k) {
+            scan_disc(ws, x, (vp_idx_t)k, b);
+        }
+        if (b->cf > -VP_REAL_INF && b->cf - nd->g > base) {
+            base = b->cf - nd->g;
+        }
+        for (lev = 0, dl = ws->gs; lev < 64u; ++lev, dl *= VP_REAL(4.0)) {
+            vp_real sp;
+            S = base + dl;
+            sp = S * (VP_REAL(1.0) + VP_REAL(64.0) * VP_PATH_EPS) + VP_REAL(8.0) * ws->tol;
+            b->lim = nd->g + sp;
+            more = scan_level(ws, x, sp, b);
+            if (b->n > 0u && b->e[0].f - nd->g <= S) {
+                break;
+            }
+            if (!more) {
+                /* every cell is within S, but the discs in them beyond it were passed: all of them */
+                b->lim = VP_REAL_INF;
+                (void)scan_level(ws, x, VP_REAL_INF, b);
+                S = VP_REAL_INF;
+                break;
+            }
+        }
+    }
+#ifdef VP_PATH_CHECK_SCAN
+    {
+        /* the scan of every disc, as before the grid: the same candidates up to S */
+        vp_path_sb_t e[VP_MAX_PATH_SCAN];
+        vp_scan_t a = *b;
+        uint32_t i;
+        a.n = 0;
+        a.e = e;
+        a.lim = VP_REAL_INF;
+        if (a.qs != 0u) {
+            for (k = 0; k < ws->n_disc; ++k) {
+                scan_disc(ws, x, (vp_idx_t)k, &a);
+            }
+        }
+        for (i = 0; i < a.n && i < b->n && !(b->e[i].f - nd->g > S); ++i) {
+            if (a.e[i].id != b->e[i].id || a.e[i].f != b->e[i].f) {
+                abort(); /* not VP_ASSERT: the test builds define NDEBUG (RelWithDebInfo) */
+            }
+        }
+        if (i < b->n && !(b->e[i].f - nd->g > S)) {
+            abort();
+        }
+    }
+#endif
+    b->lim = VP_REAL_INF;
+    for (id = nd8; id < total; ++id) {
+        if (cand(ws, x, id, &c)) {
+            scan_keep(ws, b, nd->g + c.cost + dist(c.arr, ws->goal), c.arr, id, &c);
+        }
+    }
+    return S;
+}
+
+/* Move node x's cursor to its least candidate after it whose key is not taken, passing those whose
+ * segment is blocked (VP_REAL_INF: none left). A blocked candidate would be refuted when popped (the
+ * segment is the same for every edge with its key), so passing it here leaves the order in which the
+ * heap pops the others as it was: the same search, without a scan per blocked tangent. The exact ones
+ * of a scan (scan) are walked in order with their segments checked; when all of them are blocked, one
+ * more scan gives the cursor, its segment left to the pop (unchecked: a node does not check segments
+ * far beyond what the search reaches). */
+static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
+{
+    vp_pnode_t *nd = &ws->node[x];
+    uint32_t round, i;
+    vp_scan_t b;
+    vp_cand_t c;
+    b.cf = nd->cf;
+    b.cid = nd->cid;
+    b.cur = nd->pt;
+    b.e = ws->sb;
+    /* on an arc (sense -1 or +1) only q 2, 3 or 4, 5, its sense; an entry point takes no disc's */
+    b.qs = nd->kind == PN_ENTRY ? 0u : (nd->kind != PN_ARC ? 0x3Fu : 0x0Cu << (nd->orient + 1));
+    if (nd->cf > -VP_REAL_INF && cand(ws, x, nd->cid, &c)) {
+        b.cur = c.arr; /* the cursor's end, its tie key */
+    }
+    for (round = 0; round < 2u; ++round) {
+        vp_real S = scan(ws, x, &b);
+        for (i = 0; i < b.n && !(b.e[i].f - nd->g > S); ++i) {
+            b.cf = b.e[i].f;
+            b.cid = b.e[i].id;
+            b.cur = b.e[i].at;
+            if (round > 0u) {
+                nd->unchecked = 1u;
+                break;
+            }
+            if (cand(ws, x, b.cid, &c) && (!c.seg || seg_free(ws, c.from, c.arr))) {
+                nd->unchecked = 0u;
+                break;
+            }
+            ws->refuted++; /* blocked (the same segment may come up again from another node on the disc) */
+        }
+        if (i < b.n && !(b.e[i].f - nd->g > S)) {
+            nd->cf = b.cf;
+            nd->cid = b.cid;
+            return true;
+        }
+        if (i == 0u) {
+            break; /* none left */
+        }
+    }
+    nd->cf = VP_REAL_INF;
+    nd->cid = UINT32_MAX;
+    return false;
 }
 
 /* ---- heap of nodes by their next candidate ------------------------------------------------------ */
@@ -766,8 +1297,30 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
     uint8_t n = 0;
     vp_idx_t k, i;
     vp_vec2_t uk[VP_PATH_AWAY], ui[VP_PATH_AWAY];
+    vp_real R = ws->grmax, ub[4];
+    vp_gq_t gk, gi;
     int s;
-    for (k = 0; k < ws->n_disc; ++k) {
+    /* q's discs (centres within their radius of q) and the box around them: a disc that holds q, or
+     * whose tangent point from q lies in one of them, has its centre within its radius of that box */
+    ub[0] = VP_REAL_INF;
+    ub[1] = -VP_REAL_INF;
+    ub[2] = VP_REAL_INF;
+    ub[3] = -VP_REAL_INF;
+    gq_start(ws, &gi, q.x - R, q.y - R, q.x + R, q.y + R);
+    while ((i = gq_next(ws, &gi)) != VP_NONE) {
+        const vp_circle_t *ci = &ws->disc[i];
+        if (dist(q, ci->c) < ci->r - ws->tol) {
+            ub[0] = ci->c.x - ci->r < ub[0] ? ci->c.x - ci->r : ub[0];
+            ub[1] = ci->c.x + ci->r > ub[1] ? ci->c.x + ci->r : ub[1];
+            ub[2] = ci->c.y - ci->r < ub[2] ? ci->c.y - ci->r : ub[2];
+            ub[3] = ci->c.y + ci->r > ub[3] ? ci->c.y + ci->r : ub[3];
+        }
+    }
+    if (!(ub[0] <= ub[1])) {
+        return 0; /* q is in no disc */
+    }
+    gq_start(ws, &gk, ub[0] - R, ub[2] - R, ub[1] + R, ub[3] + R);
+    while ((k = gq_next(ws, &gk)) != VP_NONE) {
         const vp_circle_t ck = ws->disc[k];
         vp_real dk = dist(q, ck.c);
         uint8_t nk = 1, a;
@@ -795,7 +1348,8 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
                     rx = (x.x - q.x) / tmin;
                     ry = (x.y - q.y) / tmin;
                 }
-                for (i = 0; i < ws->n_disc && ok; ++i) {
+                gq_start(ws, &gi, q.x - R, q.y - R, q.x + R, q.y + R);
+                while (ok && (i = gq_next(ws, &gi)) != VP_NONE) {
                     const vp_circle_t ci = ws->disc[i];
                     vp_real vx = q.x - ci.c.x, vy = q.y - ci.c.y, vl = VP_SQRT(vx * vx + vy * vy);
                     if (vl < ci.r - ws->tol) {
@@ -807,18 +1361,16 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
                             }
                         }
                         t = -bb + VP_SQRT(bb * bb - cc);
-                        /* a tie (x on both circles): the smaller disc, not the first index (t >= 0 > -1:
+                        /* a tie (x on both circles): the smaller disc, then the first in disc order
+                         * (geometric: grid_build), whatever order the grid visits them in (t >= 0 > -1:
                          * jb is set) */
-                        if (t > tbest || (t == tbest && ci.r < ws->disc[jb].r)) {
+                        if (t > tbest || (t == tbest && (ci.r < ws->disc[jb].r || (ci.r == ws->disc[jb].r && i < jb)))) {
                             tbest = t;
                             jb = i;
                         }
                     }
                 }
-                if (jb == VP_NONE) {
-                    return n; /* q is in no disc (O(discs) then) */
-                }
-                if (!ok || !(tbest > tmin)) {
+                if (!ok || jb == VP_NONE || !(tbest > tmin)) {
                     continue; /* a tangent point outside q's discs: the tangent itself is a candidate */
                 }
                 x.x = q.x + tbest * rx;
@@ -1039,10 +1591,12 @@ static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
     while (err == VP_OK && ws->n_heap > 0u && guard++ < limit) {
         vp_idx_t x = ws->heap[0];
         vp_real g;
+        bool unchecked;
         if (!cand(ws, x, ws->node[x].cid, &c)) {
             return VP_ERR_INTERNAL;
         }
         g = ws->node[x].g + c.cost;
+        unchecked = ws->node[x].unchecked != 0u;
         if (next_cand(ws, x)) {
             heap_down(ws, 0);
         } else {
@@ -1051,8 +1605,8 @@ static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
         if (lookup(ws, c.ksrc, c.kdst) != VP_NONE) {
             continue; /* taken since x's cursor moved there */
         }
-        if (c.seg && !seg_free(ws, c.from, c.arr)) {
-            ws->refuted++; /* blocked (the same segment may come up again from another node on the disc) */
+        if (unchecked && c.seg && !seg_free(ws, c.from, c.arr)) {
+            ws->refuted++; /* blocked (next_cand checks the first ones of a scan, not this one) */
             continue;
         }
         err = new_node(ws, &c, x, g, &y);
@@ -1130,6 +1684,7 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
         *n = 2;
         return VP_OK;
     }
+    grid_build(ws);
     ws->tgt[0] = goal;
     ws->tgt_disc[0] = VP_NONE;
     ws->n_tgt = (uint8_t)(1u + margin_points(ws, goal, &ws->tgt[1], &ws->tgt_disc[1]));

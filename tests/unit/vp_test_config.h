@@ -8,4 +8,6 @@
 #define VP_MAX_POINTS 800
 /* shortest-path search (vp_path.h): room for dense maps (vp_config.h's default is sized for firmware) */
 #define VP_MAX_PATH_NODES (2 * VP_MAX_OBSTACLES + 32)
+/* vp_path.c checks every scan of the grid against a scan of all discs (the same candidates) */
+#define VP_PATH_CHECK_SCAN 1
 #endif

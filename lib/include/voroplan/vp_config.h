@@ -144,6 +144,20 @@ typedef double vp_real;
 #define VP_MAX_PATH_NODES (VP_MAX_GENERATORS / 2 + 16)
 #endif
 
+/* Cells of the shortest-path search's grid (vp_path.c: the discs sorted by the cell of their centre,
+ * so that a node's candidates, a segment check and a node's free arcs look at the discs near them, not
+ * at every disc). A search uses at most one cell per disc; 1 makes every check scan all discs (the
+ * same paths, the cost of a scan). RAM: (VP_MAX_PATH_GRID + 1) * I + 5*R + 8 */
+#ifndef VP_MAX_PATH_GRID
+#define VP_MAX_PATH_GRID ((VP_MAX_GENERATORS + VP_MAX_OBSTACLES) / 4 + 1)
+#endif
+/* Candidates one scan of a node's tangents keeps in order (vp_path.c next_cand: the least ones, walked
+ * with their segments checked until a free one, so that blocked tangents cost no scan of their own).
+ * RAM: VP_MAX_PATH_SCAN * (3*R + 4) */
+#ifndef VP_MAX_PATH_SCAN
+#define VP_MAX_PATH_SCAN 8
+#endif
+
 /* ---- index type ------------------------------------------------------------------------------ */
 /* vp_idx_t follows the largest capacity; VP_NONE is its largest value and never a valid index. */
 #if (VP_MAX_POINTS < 65534) && (VP_MAX_TRIANGLES < 65535) && (VP_MAX_EDGES < 65535) && \

@@ -72,7 +72,15 @@ typedef struct {
     int8_t orient;    /* turning sense on disc: +1 counter-clockwise, -1 clockwise, 0 none */
     int8_t dep_o;     /* turning sense of the arc on the parent's disc before the segment, 0 none */
     uint8_t kind;
+    uint8_t unchecked; /* the next candidate's segment is not checked yet (next_cand) */
 } vp_pnode_t;
+
+/* One candidate of a scan (next_cand): its f, where it ends, its id. */
+typedef struct {
+    vp_real f;
+    vp_vec2_t at;
+    uint32_t id;
+} vp_path_sb_t;
 
 /* Workspace of the shortest-path search. RAM: see VP_MAX_PATH_NODES in vp_config.h. */
 typedef struct {
@@ -93,6 +101,15 @@ typedef struct {
     vp_vec2_t ex[VP_PATH_MARGIN]; /* the exit points of the start's margin */
     vp_idx_t ex_disc[VP_PATH_MARGIN];
     uint8_t n_ex;
+    /* the grid (set up by vp_path_shortest, which sorts disc[] / tag[] by it): disc[cell[k] ..
+     * cell[k + 1]) have their centres in cell k (column k % gnx, row k / gnx, of side gs from gorg; the
+     * outer cells reach to infinity), disc[cell[gnx * gny] .. n_disc) are larger than gs (scanned by
+     * every check); grmax: the largest radius in a cell, with a margin for rounding */
+    vp_idx_t cell[VP_MAX_PATH_GRID + 1];
+    vp_vec2_t gorg;
+    vp_real gs, ginv, grmax;
+    uint32_t gnx, gny;
+    vp_path_sb_t sb[VP_MAX_PATH_SCAN]; /* the least candidates of the scan under way */
     vp_real tol, atol;       /* length and angle tolerances */
     uint32_t expanded;       /* nodes reached (statistics) */
     uint32_t refuted;        /* popped edges whose segment was blocked (statistics) */
