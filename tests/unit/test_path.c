@@ -1249,11 +1249,115 @@ static void regress_tie_by_disc_index(void **state)
     assert_int_equal(differ, 0);
 }
 
+/* test_grid (issue 10: the search looks at the discs near each node, vp_path.c grid_build): disc sets
+ * the grid must not get wrong, through vp_path directly: discs from 1 mm to larger than the rectangle
+ * (those are in no cell), centres outside the rectangle, a thin rectangle (one row of cells), all
+ * discs in one corner (many per cell), none. The same polyline whatever order the discs come in
+ * (the grid sorts them), and the oracle's length on the same circles (maps with circles within 1e-3 m
+ * of touching each other or a wall: order only). The test builds also check every scan, segment
+ * check and free arc against the scan of all discs (VP_PATH_CHECK_SCAN, vp_test_config.h). */
+static void test_grid(void **state)
+{
+    static vp_path_ws_t ws;
+    static vp_circle_t c[64];
+    static orc_disc_t d[64];
+    static vp_vec2_t pts[2][2048];
+    int iters = vp_test_iters(400), it, paths = 0, compared = 0, bad = 0;
+    (void)state;
+    vp_path_init(&ws);
+    for (it = 0; it < iters; ++it) {
+        int kind = it % 4, n = (int)vp_test_randint(0, 60), i, k, tries, near = 0;
+        double w = kind == 1 ? 40.0 : 20.0, h = kind == 1 ? 0.9 : 15.0;
+        vp_vec2_t p[2];
+        vp_idx_t np[2];
+        vp_real len[2], lp[2];
+        vp_err_t err[2];
+        orc_box_t b;
+        for (i = 0; i < n; ++i) {
+            double u = vp_test_uniform(0, 1), r;
+            r = u < 0.05 ? 0.001 : (u < 0.12 && kind == 2 ? vp_test_uniform(3, 25) : vp_test_uniform(0.05, kind == 1 ? 0.2 : 0.7));
+            c[i].c.x = (vp_real)q10(kind == 3 ? vp_test_uniform(-1, 3) : vp_test_uniform(-2, w + 2));
+            c[i].c.y = (vp_real)q10(kind == 3 ? vp_test_uniform(-1, 3) : vp_test_uniform(-2, h + 2));
+            c[i].r = (vp_real)q10(r);
+            if (c[i].r <= 0) {
+                c[i].r = (vp_real)(1.0 / 1024.0);
+            }
+            d[i].x = (double)c[i].c.x;
+            d[i].y = (double)c[i].c.y;
+            d[i].r = (double)c[i].r;
+        }
+        for (i = 0; i < n; ++i) {
+            double e = fmin(fmin(d[i].x - d[i].r, w - d[i].x - d[i].r), fmin(d[i].y - d[i].r, h - d[i].y - d[i].r));
+            near |= fabs(e) < 1e-3 || fabs(fmin(d[i].x + d[i].r, w - d[i].x + d[i].r)) < 1e-3 ||
+                    fabs(fmin(d[i].y + d[i].r, h - d[i].y + d[i].r)) < 1e-3;
+            for (k = 0; k < i; ++k) {
+                double cd = hypot(d[i].x - d[k].x, d[i].y - d[k].y);
+                near |= fabs(cd - d[i].r - d[k].r) < 1e-3 || fabs(cd - fabs(d[i].r - d[k].r)) < 1e-3;
+            }
+        }
+        for (k = 0; k < 2; ++k) {
+            for (tries = 0; tries < 200; ++tries) {
+                int in = 0;
+                p[k] = v2(q10(vp_test_uniform(0, w)), q10(vp_test_uniform(0, h)));
+                for (i = 0; i < n && !in; ++i) {
+                    in = hypot((double)p[k].x - d[i].x, (double)p[k].y - d[i].y) < d[i].r + 1e-3;
+                }
+                if (!in) {
+                    break;
+                }
+            }
+            if (tries == 200) {
+                break;
+            }
+        }
+        if (k < 2) {
+            continue;
+        }
+        for (k = 0; k < 2; ++k) {
+            vp_path_reset(&ws, v2(0, 0), v2(w, h));
+            for (i = 0; i < n; ++i) {
+                /* the second time in another order: reversed, the first half after the second */
+                int j = k == 0 ? i : (i < n / 2 ? n - 1 - i : i - n / 2);
+                assert_int_equal(vp_path_add_disc(&ws, c[j]), VP_OK);
+            }
+            err[k] = vp_path_shortest(&ws, p[0], p[1], (vp_real)0.01, pts[k], 2048, &np[k], &len[k], &lp[k]);
+        }
+        assert_int_equal(err[0], err[1]);
+        if (err[0] == VP_OK) {
+            assert_int_equal(np[0], np[1]);
+            assert_memory_equal(pts[0], pts[1], np[0] * sizeof pts[0][0]);
+            paths++;
+        } else {
+            assert_int_equal(err[0], VP_ERR_NO_PATH);
+        }
+        if (!near) {
+            double orc;
+            int o;
+            b.lox = 0;
+            b.loy = 0;
+            b.hix = w;
+            b.hiy = h;
+            b.tol = 0.0;
+            o = orc_shortest(d, n, &b, (double)p[0].x, (double)p[0].y, (double)p[1].x, (double)p[1].y, &orc);
+            assert_true(o >= 0);
+            compared++;
+            if ((o == 1) != (err[0] != VP_OK) ||
+                (o == 0 && (fabs((double)len[0] - orc) > 1e-4 * orc + 1e-5))) {
+                print_message("grid: map %d kind %d, %d discs: lib %s %.9g, oracle %s %.9g\n", it, kind, n,
+                              vp_strerror(err[0]), (double)len[0], o ? "no path" : "ok", orc);
+                bad++;
+            }
+        }
+    }
+    print_message("grid: %d maps, %d paths, %d compared with the oracle, %d differ\n", iters, paths, compared, bad);
+    assert_int_equal(bad, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_one_circle), cmocka_unit_test(test_margin), cmocka_unit_test(test_kinds),
-        cmocka_unit_test(test_clearance), cmocka_unit_test(test_oracle), cmocka_unit_test(test_margin_rule),
+        cmocka_unit_test(test_clearance), cmocka_unit_test(test_oracle), cmocka_unit_test(test_grid), cmocka_unit_test(test_margin_rule),
         cmocka_unit_test(regress_tangent_exit), cmocka_unit_test(regress_grown_discs),
         cmocka_unit_test(regress_float_pinch), cmocka_unit_test(regress_fallback_rule),
         cmocka_unit_test(regress_margin_safety), cmocka_unit_test(regress_margin_dup_disc_order),
