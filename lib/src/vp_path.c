@@ -43,15 +43,30 @@
  *
  * The search. A* with h(x) = |x - goal|, which is consistent (no edge is shorter than the straight
  * distance it covers), over edges generated lazily: every reached node keeps a cursor over its candidate
- * edges in increasing order of f = g + cost + h(end) (recomputed by a scan of its O(discs) candidates
- * whenever the cursor moves), and the heap holds each node's next candidate. So the heap top is always
- * the open edge of least f — exactly the edge order of A* run on the whole graph. The arc part of an edge
- * is checked when the candidate is scanned (against how far the free arc reaches from the node's point
- * in either sense: O(1) per candidate after an O(discs) set-up per node); the segment part, which costs
- * O(discs), only when the edge is popped. A popped edge whose segment is not free refutes its key for good (the segment is the
- * same for every edge with that key, so none of them is valid), otherwise its end becomes a node with g = the popped f - h: with a
+ * edges in increasing order of f = g + cost + h(end) (next_cand moves it), and the heap holds each
+ * node's next candidate. So the heap top is always the open edge of least f — exactly the edge order of
+ * A* run on the whole graph. The arc part of an edge is checked when the candidate is scanned (against
+ * how far the free arc reaches from the node's point in either sense: O(1) per candidate after a set-up
+ * per node over the discs that meet its circle). An edge whose segment is not free refutes its key for
+ * good (the segment is the same for every edge with that key, so none of them is valid): next_cand
+ * checks the segments of the first candidates it finds and passes the blocked ones (the heap then pops
+ * the others in the order it would have popped them all), the one it leaves unchecked is checked when
+ * popped; a popped edge with a free segment makes its end a node with g = the popped f - h: with a
  * consistent h the first edge popped into a state carries that state's least g, so it is never reopened.
  * (Refuted keys are not stored: the same segment may be checked again from another node on its disc.)
+ *
+ * Locality. The discs are sorted by the cell of a grid over the rectangle (about one disc per cell;
+ * discs larger than a cell are kept apart and seen by every check). A segment check looks at the cells
+ * within the largest radius of the segment (a disc can refuse a segment only when its centre lies within
+ * its radius of it), the free arcs of a node at the cells its circle's neighbours can be in, the margin
+ * points at the cells around the start's (goal's) discs. The candidates of a node at p: every
+ * candidate to disc m has f - g >= |p - m| + |m - goal| (distances to the disc), and those after the
+ * cursor also f - g >= S0 = max(cf - g, |p - goal|); next_cand scans the cells whose bound (the
+ * distances from p and from the goal to the cell, grown by the largest radius) is at most S = S0 + the
+ * cell side times 4^k, k = 0, 1, ..., until the least candidate found has f - g <= S (then nothing
+ * outside can come before it) — the discs of a thin ellipse about the segment from p to the goal, not
+ * every disc. The result is the same as a scan of all discs (the unit-test builds check every scan,
+ * segment check and free arc against it: VP_PATH_CHECK_SCAN), so the argument below is unchanged.
  * The first goal edge popped ends the search with the least length over all paths in the graph, and the
  * graph holds every taut path of the model (start and goal outside every disc, or the discs their own
  * shapes; see above for true-shape margins) — so the result is then the global optimum, not the best
@@ -62,8 +77,10 @@
  * chord enters the disc; where such a polygon would cut into a neighbouring disc or leave the rectangle,
  * the steps are halved until it does not (bounded).
  *
- * Cost: per reached node one scan of O(discs) candidates per cursor move; per popped edge one O(discs)
- * segment check. Memory: vp_path_ws_t; no heap, no recursion; stack well below 1 KiB.
+ * Cost: O(discs log discs) to sort the discs by cell; per reached node a free-arc set-up over the discs
+ * near its circle and, per cursor move, a scan of the discs in the ellipse of its next candidates; per
+ * checked segment the discs near it (all of them for the discs larger than a cell). Memory:
+ * vp_path_ws_t; no heap, no recursion; stack well below 1 KiB.
  */
 #include "voroplan/vp_path.h"
 

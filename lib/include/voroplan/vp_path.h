@@ -17,7 +17,8 @@
  * of that cone, or along a tangent to another disc whose tangent point lies inside the start's discs,
  * leaves the last of them, the path may bend (and the same for the goal).
  *
- * Memory: all in vp_path_ws_t (caller-owned, see vp_config.h: VP_MAX_PATH_NODES).
+ * Memory: all in vp_path_ws_t (caller-owned, see vp_config.h: VP_MAX_PATH_NODES, VP_MAX_PATH_GRID,
+ * VP_MAX_PATH_SCAN).
  * No heap, no recursion, every loop bounded by a capacity.
  */
 #ifndef VP_PATH_H
@@ -131,8 +132,10 @@ void vp_path_set_margin(vp_path_ws_t *ws, vp_path_away_fn away, vp_path_seg_fn s
  * described above). pts[0..*n) receives the polyline (start first, goal last; arcs as vertices outside
  * their disc within max_dev of it, max_dev > 0), *len the exact length (arcs as arcs), *len_poly the
  * polyline's. Returns VP_OK, VP_ERR_NO_PATH, VP_ERR_CAPACITY (nodes, blocks, or more than cap points),
- * VP_ERR_INVALID (max_dev not > 0). Cost: O(nodes reached x discs) for the search plus O(discs) per
- * segment check; stack < 1 KiB. */
+ * VP_ERR_INVALID (max_dev not > 0). Sorts the discs added since the reset by a grid of the rectangle
+ * (their order, not their set, changes; the path does not depend on the order they were added in).
+ * Cost: O(discs log discs), then per node and per segment check the discs near it (see vp_path.c,
+ * "Locality"); stack < 1 KiB. */
 vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_real max_dev, vp_vec2_t *pts,
                           vp_idx_t cap, vp_idx_t *n, vp_real *len, vp_real *len_poly) VP_CHECK_RESULT;
 
