@@ -230,6 +230,7 @@ static void bench_cold_warm(const map_t *m, vp_diagram_t d, int queries)
         vp_plan_opts_t o;
         double t;
         vp_plan_opts_default(&o);
+        o.path = VP_PATH_SHORTCUT; /* the roadmap path, as before shortest became the default */
         t0 = now_s();
         e = vp_planner_plan(&g_planner, s, g, &o, &g_path);
         t = now_s() - t0;
@@ -283,6 +284,7 @@ static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
         vp_plan_opts_t o;
         vp_real len_imp;
         vp_plan_opts_default(&o);
+        o.path = VP_PATH_SHORTCUT; /* the roadmap path (improved, then classical), then the shortest */
         o.count_both = false;
         t0 = now_s();
         e = vp_planner_plan(&g_planner, s, g, &o, &g_path);

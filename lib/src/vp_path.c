@@ -862,6 +862,7 @@ typedef struct {
     vp_real cf, lim;
     vp_vec2_t cur;
     uint32_t cid, qs, n;
+    uint64_t work; /* candidates evaluated */
     vp_path_sb_t *e;
 } vp_scan_t;
 
@@ -901,7 +902,8 @@ static void scan_disc(const vp_path_ws_t *ws, vp_idx_t x, vp_idx_t m, vp_scan_t 
     const vp_pnode_t *nd = &ws->node[x];
     uint32_t q;
     vp_cand_t c;
-    vp_real thr = b->n == VP_MAX_PATH_SCAN && b->e[b->n - 1u].f < b->lim ? b->e[b->n - 1u].f : b->lim;
+    vp_real thr;
+    thr = b->n == VP_MAX_PATH_SCAN && b->e[b->n - 1u].f < b->lim ? b->e[b->n - 1u].f : b->lim;
     if (thr < VP_REAL_INF) {
         /* a lower bound for every edge to disc m: the point's distance to the disc, then the disc's
          * to the goal (arc and segment are at least the first, the rest at least the second); above
@@ -920,7 +922,11 @@ static void scan_disc(const vp_path_ws_t *ws, vp_idx_t x, vp_idx_t m, vp_scan_t 
     for (q = 0; q < 6u; ++q) {
         uint32_t id = 8u * (uint32_t)m + q;
         /* the q of a disc's ids cand may accept from this node (b->qs); cand decides on these */
-        if (((b->qs >> q) & 1u) != 0u && cand(ws, x, id, &c)) {
+        if (((b->qs >> q) & 1u) == 0u) {
+            continue;
+        }
+        b->work++;
+        if (cand(ws, x, id, &c)) {
             scan_keep(ws, b, nd->g + c.cost + dist(c.arr, ws->goal), c.arr, id, &c);
         }
     }
@@ -1124,13 +1130,16 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
     b.cid = nd->cid;
     b.cur = nd->pt;
     b.e = ws->sb;
+    b.work = 0;
     /* on an arc (sense -1 or +1) only q 2, 3 or 4, 5, its sense; an entry point takes no disc's */
     b.qs = nd->kind == PN_ENTRY ? 0u : (nd->kind != PN_ARC ? 0x3Fu : 0x0Cu << (nd->orient + 1));
     if (nd->cf > -VP_REAL_INF && cand(ws, x, nd->cid, &c)) {
         b.cur = c.arr; /* the cursor's end, its tie key */
     }
-    for (round = 0; round < 2u; ++round) {
+    for (round = 0; round < 2u && ws->work <= ws->work_max; ++round) {
         vp_real S = scan(ws, x, &b);
+        ws->work += b.work;
+        b.work = 0;
         for (i = 0; i < b.n && !(b.e[i].f - nd->g > S); ++i) {
             b.cf = b.e[i].f;
             b.cid = b.e[i].id;
@@ -1626,7 +1635,7 @@ static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
             ws->refuted++; /* blocked (next_cand checks the first ones of a scan, not this one) */
             continue;
         }
-        err = new_node(ws, &c, x, g, &y);
+        err = ws->work > ws->work_max ? VP_ERR_CAPACITY : new_node(ws, &c, x, g, &y);
         if (err != VP_OK) {
             break;
         }
@@ -1638,6 +1647,9 @@ static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
         if (next_cand(ws, y)) {
             heap_push(ws, y);
         }
+    }
+    if (err == VP_OK && ws->work > ws->work_max) {
+        err = VP_ERR_CAPACITY; /* next_cand stopped: the candidates left unseen may hold the path */
     }
     return err == VP_OK ? VP_ERR_NO_PATH : err;
 }
@@ -1692,6 +1704,8 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
     ws->n_heap = 0;
     ws->expanded = 0;
     ws->refuted = 0;
+    ws->work = 0;
+    ws->work_max = (uint64_t)VP_PATH_WORK * ((uint64_t)ws->n_disc + 1024u);
     if (start.x == goal.x && start.y == goal.y) {
         if (cap < 2u) {
             return VP_ERR_CAPACITY;

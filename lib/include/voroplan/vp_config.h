@@ -136,8 +136,8 @@ typedef double vp_real;
 /* Nodes of one shortest-path search (vp_path.h: tangent points reached or refuted; the search stops
  * with VP_ERR_CAPACITY when they run out): node, heap entry, two hash slots each; the discs of the
  * same workspace (one per generator and, in voronoi mode, per obstacle: circle and tag) are counted
- * here too. The default is sized for firmware RAM (the shortest path is not the default path): a
- * search that runs out of nodes gives the shortcut path instead (vp_path_t.kind says so). A dense map
+ * here too. The default is sized for firmware RAM: a search that runs out of nodes gives the shortcut
+ * path instead (vp_path_t.kind says so). A dense map
  * of G circles may need about 2 * G + 32 nodes; the host and unit-test configurations use that.
  * RAM: VP_MAX_PATH_NODES * (7*R + 16 + 7*I) + (VP_MAX_GENERATORS + VP_MAX_OBSTACLES) * (3*R + I) */
 #ifndef VP_MAX_PATH_NODES
@@ -150,6 +150,15 @@ typedef double vp_real;
  * same paths, the cost of a scan). RAM: (VP_MAX_PATH_GRID + 1) * I + 5*R + 8 */
 #ifndef VP_MAX_PATH_GRID
 #define VP_MAX_PATH_GRID ((VP_MAX_GENERATORS + VP_MAX_OBSTACLES) / 4 + 1)
+#endif
+/* The work one shortest-path search may do: at most VP_PATH_WORK * (discs + 1024) candidate tangents
+ * evaluated by its scans (vp_path.c next_cand), then VP_ERR_CAPACITY, and the planner gives the
+ * shortcut path instead (vp_path_t.kind says so). A count, not a time, so a plan is deterministic.
+ * The PythonRobotics demo map (322 overlapping circles) takes 0.81 M; regular lattices of thousands of
+ * circles take far more (many tangents of almost equal length along long free lanes, so every node's
+ * scan reaches far: tests/install's 3,000-circle lattice did not finish in minutes). No RAM. */
+#ifndef VP_PATH_WORK
+#define VP_PATH_WORK 1000
 #endif
 /* Candidates one scan of a node's tangents keeps in order (vp_path.c next_cand: the least ones, walked
  * with their segments checked until a free one, so that blocked tangents cost no scan of their own).

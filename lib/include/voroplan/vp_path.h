@@ -114,6 +114,7 @@ typedef struct {
     vp_real tol, atol;       /* length and angle tolerances */
     uint32_t expanded;       /* nodes reached (statistics) */
     uint32_t refuted;        /* popped edges whose segment was blocked (statistics) */
+    uint64_t work, work_max; /* candidates the scans evaluated so far, and the most (VP_PATH_WORK) */
 } vp_path_ws_t;
 
 /* Make ws ready (once, before its first reset: clears the node table). */
@@ -131,7 +132,8 @@ void vp_path_set_margin(vp_path_ws_t *ws, vp_path_away_fn away, vp_path_seg_fn s
 /* The shortest path from start to goal (both inside [lo, hi], neither in a disc's interior except as
  * described above). pts[0..*n) receives the polyline (start first, goal last; arcs as vertices outside
  * their disc within max_dev of it, max_dev > 0), *len the exact length (arcs as arcs), *len_poly the
- * polyline's. Returns VP_OK, VP_ERR_NO_PATH, VP_ERR_CAPACITY (nodes, blocks, or more than cap points),
+ * polyline's. Returns VP_OK, VP_ERR_NO_PATH, VP_ERR_CAPACITY (nodes, more than cap points, or more work
+ * than VP_PATH_WORK allows: a deterministic count, not a time),
  * VP_ERR_INVALID (max_dev not > 0). Sorts the discs added since the reset by a grid of the rectangle
  * (their order, not their set, changes; the path does not depend on the order they were added in).
  * Cost: O(discs log discs), then per node and per segment check the discs near it (see vp_path.c,
