@@ -7,7 +7,9 @@
  * For every size N (default 100,1000,10000): one random map of N obstacles (circles and convex
  * polygons, radius 0.1-0.5 m, workspace sized for constant density), the same map for every diagram
  * mode. Figures: build time, roadmap size, and over Q random free start/goal pairs the plan time with
- * each Dijkstra, both evaluation counters, the path length before and after the shortcut pass. All
+ * each Dijkstra, both evaluation counters, the path length before and after the shortcut pass (the
+ * shortcut path, asked for by name), and of the exact shortest path (--path shortest, the default) its
+ * median and largest plan time, its length over the shortcut path's and its fallbacks. All
  * times are wall-clock medians of this run on this machine (CLOCK_MONOTONIC); the counters are exact.
  * local_updates (each diagram mode): on the same maps, the median time of a full build (5 runs) and of one
  * local add and one local remove (R random circles, each added then removed), their ratio to the
@@ -254,7 +256,7 @@ static void bench_cold_warm(const map_t *m, vp_diagram_t d, int queries)
 static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
 {
     double t0, t_build, *t_imp, *t_cls, *t_sp;
-    double sum_raw = 0, sum_len = 0, sum_sp = 0, worst_sp = 0;
+    double sum_raw = 0, sum_len = 0, sum_sp = 0, worst_sp = 0, max_sp = 0;
     uint64_t ev_c = 0, ev_i = 0, pts = 0;
     int q, ok = 0, no_path = 0, n_t = 0, sp_other = 0;
     vp_err_t e;
@@ -318,6 +320,7 @@ static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
         t0 = now_s();
         e = vp_planner_plan(&g_planner, s, g, &o, &g_path);
         t_sp[n_t] = now_s() - t0;
+        max_sp = t_sp[n_t] > max_sp ? t_sp[n_t] : max_sp;
         if (e != VP_OK) {
             fprintf(stderr, "vp_bench: shortest: %s where the shortcut path exists\n", vp_strerror(e));
             exit(1);
@@ -339,9 +342,9 @@ static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
                "\"mean_length_raw_m\":%.3f,\"mean_length_m\":%.3f",
                (double)pts / ok, (double)ev_c / ok, (double)ev_i / ok, 1e3 * median(t_imp, n_t),
                1e3 * median(t_cls, n_t), sum_raw / ok, sum_len / ok);
-        printf(",\"plan_ms_shortest_median\":%.3f,\"shortest_over_shortcut_mean\":%.4f,"
+        printf(",\"plan_ms_shortest_median\":%.3f,\"plan_ms_shortest_max\":%.3f,\"shortest_over_shortcut_mean\":%.4f,"
                "\"shortest_over_shortcut_worst\":%.4f,\"shortest_fallbacks\":%d",
-               1e3 * median(t_sp, n_t), sum_sp / ok, worst_sp, sp_other);
+               1e3 * median(t_sp, n_t), 1e3 * max_sp, sum_sp / ok, worst_sp, sp_other);
     } else {
         printf("\"mean_path_points\":0");
     }
