@@ -864,6 +864,7 @@ typedef struct {
     uint32_t cid, qs, n;
     uint64_t work; /* candidates evaluated */
     vp_path_sb_t *e;
+    vp_cand_t *c; /* next_cand's candidate, the scratch of the scan (one on the stack along the calls) */
 } vp_scan_t;
 
 /* Keep candidate (f, at, id) of node x among b's least if it is after the cursor, before the last kept
@@ -901,7 +902,6 @@ static void scan_disc(const vp_path_ws_t *ws, vp_idx_t x, vp_idx_t m, vp_scan_t 
 {
     const vp_pnode_t *nd = &ws->node[x];
     uint32_t q;
-    vp_cand_t c;
     vp_real thr;
     thr = b->n == VP_MAX_PATH_SCAN && b->e[b->n - 1u].f < b->lim ? b->e[b->n - 1u].f : b->lim;
     if (thr < VP_REAL_INF) {
@@ -926,8 +926,8 @@ static void scan_disc(const vp_path_ws_t *ws, vp_idx_t x, vp_idx_t m, vp_scan_t 
             continue;
         }
         b->work++;
-        if (cand(ws, x, id, &c)) {
-            scan_keep(ws, b, nd->g + c.cost + dist(c.arr, ws->goal), c.arr, id, &c);
+        if (cand(ws, x, id, b->c)) {
+            scan_keep(ws, b, nd->g + b->c->cost + dist(b->c->arr, ws->goal), b->c->arr, id, b->c);
         }
     }
 }
@@ -1050,7 +1050,6 @@ static vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
     const uint32_t nd8 = 8u * (uint32_t)ws->n_disc, total = nd8 + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN;
     uint32_t id, lev, k;
     vp_real S = VP_REAL_INF, dl;
-    vp_cand_t c;
     bool more;
     b->n = 0;
     b->lim = VP_REAL_INF;
@@ -1106,8 +1105,8 @@ static vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
 #endif
     b->lim = VP_REAL_INF;
     for (id = nd8; id < total; ++id) {
-        if (cand(ws, x, id, &c)) {
-            scan_keep(ws, b, nd->g + c.cost + dist(c.arr, ws->goal), c.arr, id, &c);
+        if (cand(ws, x, id, b->c)) {
+            scan_keep(ws, b, nd->g + b->c->cost + dist(b->c->arr, ws->goal), b->c->arr, id, b->c);
         }
     }
     return S;
@@ -1130,6 +1129,7 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
     b.cid = nd->cid;
     b.cur = nd->pt;
     b.e = ws->sb;
+    b.c = &c;
     b.work = 0;
     /* on an arc (sense -1 or +1) only q 2, 3 or 4, 5, its sense; an entry point takes no disc's */
     b.qs = nd->kind == PN_ENTRY ? 0u : (nd->kind != PN_ARC ? 0x3Fu : 0x0Cu << (nd->orient + 1));
