@@ -17,7 +17,8 @@
  * of that cone, or along a tangent to another disc whose tangent point lies inside the start's discs,
  * leaves the last of them, the path may bend (and the same for the goal).
  *
- * Memory: all in vp_path_ws_t (caller-owned, see vp_config.h: VP_MAX_PATH_NODES).
+ * Memory: all in vp_path_ws_t (caller-owned, see vp_config.h: VP_MAX_PATH_NODES, VP_MAX_PATH_GRID,
+ * VP_MAX_PATH_SCAN).
  * No heap, no recursion, every loop bounded by a capacity.
  */
 #ifndef VP_PATH_H
@@ -72,7 +73,15 @@ typedef struct {
     int8_t orient;    /* turning sense on disc: +1 counter-clockwise, -1 clockwise, 0 none */
     int8_t dep_o;     /* turning sense of the arc on the parent's disc before the segment, 0 none */
     uint8_t kind;
+    uint8_t unchecked; /* the next candidate's segment is not checked yet (next_cand) */
 } vp_pnode_t;
+
+/* One candidate of a scan (next_cand): its f, where it ends, its id. */
+typedef struct {
+    vp_real f;
+    vp_vec2_t at;
+    uint32_t id;
+} vp_path_sb_t;
 
 /* Workspace of the shortest-path search. RAM: see VP_MAX_PATH_NODES in vp_config.h. */
 typedef struct {
@@ -93,9 +102,19 @@ typedef struct {
     vp_vec2_t ex[VP_PATH_MARGIN]; /* the exit points of the start's margin */
     vp_idx_t ex_disc[VP_PATH_MARGIN];
     uint8_t n_ex;
+    /* the grid (set up by vp_path_shortest, which sorts disc[] / tag[] by it): disc[cell[k] ..
+     * cell[k + 1]) have their centres in cell k (column k % gnx, row k / gnx, of side gs from gorg; the
+     * outer cells reach to infinity), disc[cell[gnx * gny] .. n_disc) are larger than gs (scanned by
+     * every check); grmax: the largest radius in a cell, with a margin for rounding */
+    vp_idx_t cell[VP_MAX_PATH_GRID + 1];
+    vp_vec2_t gorg;
+    vp_real gs, ginv, grmax;
+    uint32_t gnx, gny;
+    vp_path_sb_t sb[VP_MAX_PATH_SCAN]; /* the least candidates of the scan under way */
     vp_real tol, atol;       /* length and angle tolerances */
     uint32_t expanded;       /* nodes reached (statistics) */
     uint32_t refuted;        /* popped edges whose segment was blocked (statistics) */
+    uint64_t work, work_max; /* candidates the scans evaluated so far, and the most (VP_PATH_WORK) */
 } vp_path_ws_t;
 
 /* Make ws ready (once, before its first reset: clears the node table). */
@@ -113,9 +132,12 @@ void vp_path_set_margin(vp_path_ws_t *ws, vp_path_away_fn away, vp_path_seg_fn s
 /* The shortest path from start to goal (both inside [lo, hi], neither in a disc's interior except as
  * described above). pts[0..*n) receives the polyline (start first, goal last; arcs as vertices outside
  * their disc within max_dev of it, max_dev > 0), *len the exact length (arcs as arcs), *len_poly the
- * polyline's. Returns VP_OK, VP_ERR_NO_PATH, VP_ERR_CAPACITY (nodes, blocks, or more than cap points),
- * VP_ERR_INVALID (max_dev not > 0). Cost: O(nodes reached x discs) for the search plus O(discs) per
- * segment check; stack < 1 KiB. */
+ * polyline's. Returns VP_OK, VP_ERR_NO_PATH, VP_ERR_CAPACITY (nodes, more than cap points, or more work
+ * than VP_PATH_WORK allows: a deterministic count, not a time),
+ * VP_ERR_INVALID (max_dev not > 0). Sorts the discs added since the reset by a grid of the rectangle
+ * (their order, not their set, changes; the path does not depend on the order they were added in).
+ * Cost: O(discs log discs), then per node and per segment check the discs near it (see vp_path.c,
+ * "Locality"); stack < 1 KiB. */
 vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_real max_dev, vp_vec2_t *pts,
                           vp_idx_t cap, vp_idx_t *n, vp_real *len, vp_real *len_poly) VP_CHECK_RESULT;
 
