@@ -879,24 +879,39 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
          * the boundary still change there: record the crossing (no piece), or the gaps after it inherit
          * the cell of an earlier crossing and are cut by the wrong circle; a gap ran through a circle
          * (regress_vertex_on_border_crossing). */
-        int side = -1;
+        int side = -1, vend = -1; /* vend: the vertex at that point, 0 the lo one, 1 the hi one */
         vp_real t = thi;
         vp_idx_t *cr = &ve->cross[1];
         if (lo_side < 0 && hi_side >= 0 && !lo_inf && lo_v.x >= rm->lo.x && lo_v.x <= rm->hi.x &&
             lo_v.y >= rm->lo.y && lo_v.y <= rm->hi.y) {
             side = hi_side;
             t = tlo;
+            vend = 0;
         } else if (hi_side < 0 && lo_side >= 0 && !hi_inf && hi_v.x >= rm->lo.x && hi_v.x <= rm->hi.x &&
                    hi_v.y >= rm->lo.y && hi_v.y <= rm->hi.y) {
             side = lo_side;
             cr = &ve->cross[0];
+            vend = 1;
         } else if (lo_side >= 0 && hi_side >= 0 && tlo == thi) {
             side = hi_side;
         }
         if (side < 0) {
             return VP_OK;
         }
-        return make_end(rm, side, px + t * ux, py + t * uy, a, b, hi_tri, hi_v, &e0, cr);
+        err = make_end(rm, side, px + t * ux, py + t * uy, a, b, hi_tri, hi_v, &e0, cr);
+        if (err != VP_OK || vend < 0) {
+            return err; /* an error, or a corner touched: no vertex there */
+        }
+        /* the vertex and the crossing are one place: linked (an edge of length 0 or a hair more, as a
+         * piece of the edge would be had rounding put the clipped end past the vertex), or the map falls
+         * apart there when no other edge reaches both (fuzz api_f false-no-path,
+         * regress_vertex_on_border_link) */
+        e1.type = VP_END_TRI;
+        e1.ref = vend == 0 ? lo_tri : hi_tri;
+        e1.p = vend == 0 ? lo_v : hi_v;
+        set_discs(rm, &ds, a, b);
+        return vend == 0 ? emit_segment(rm, gen, &e1, &e0, &ds, a, b, &ve->head)
+                         : emit_segment(rm, gen, &e0, &e1, &ds, a, b, &ve->head);
     }
     err = make_end(rm, lo_side, px + tlo * ux, py + tlo * uy, a, b, lo_tri, lo_v, &e0, &ve->cross[0]);
     if (err == VP_OK) {

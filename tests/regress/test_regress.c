@@ -1054,6 +1054,89 @@ static void regress_huge_circle_cut_on_grid(void **state)
     plan_all_kinds_checked(v2(0.050003815442323685, 0.050003815442323685), v2(0.94999617338180542, 0.94999617338180542));
 }
 
+/* The roadmap points at place q (exactly) are all in one connected part of the roadmap. */
+static int points_at_linked(vp_vec2_t q)
+{
+    static vp_idx_t comp[VP_MAX_POINTS], stack[VP_MAX_POINTS];
+    const vp_roadmap_t *rm = &g_p.rm;
+    vp_idx_t i, first = VP_NONE;
+    for (i = 0; i < rm->n_pts; ++i) {
+        comp[i] = VP_NONE;
+    }
+    for (i = 0; i < rm->n_pts; ++i) {
+        vp_idx_t top = 0;
+        if (rm->kind[i] == VP_PT_FREE || comp[i] != VP_NONE) {
+            continue;
+        }
+        comp[i] = i;
+        stack[top++] = i;
+        while (top > 0) {
+            vp_idx_t x = stack[--top], e;
+            for (e = 0; e < rm->n_edges; ++e) {
+                vp_idx_t y;
+                if (rm->edge[e].a == VP_NONE || (rm->edge[e].a != x && rm->edge[e].b != x)) {
+                    continue;
+                }
+                y = rm->edge[e].a == x ? rm->edge[e].b : rm->edge[e].a;
+                if (comp[y] == VP_NONE) {
+                    comp[y] = i;
+                    stack[top++] = y;
+                }
+            }
+        }
+    }
+    for (i = 0; i < rm->n_pts; ++i) {
+        if (rm->kind[i] == VP_PT_FREE || rm->pt[i].x != q.x || rm->pt[i].y != q.y) {
+            continue;
+        }
+        if (first == VP_NONE) {
+            first = i;
+        } else if (comp[i] != comp[first]) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* Found by api_f (session 5) on a build that took every bisector from the exact power difference: a
+ * power vertex exactly on a side of the shrunk workspace, and a Voronoi edge leaving it outward, which
+ * meets the workspace in that point only; whether its clipped end falls before or after the vertex is
+ * rounding. After, the edge had a piece of length 0 from the vertex to its border crossing; before,
+ * only the crossing was recorded (regress_vertex_on_border_crossing), and the crossing's border point
+ * and the vertex point, at one place, were not linked: the map fell apart there (a false no_path on an
+ * ordinary 20 x 15 m map). The two are now linked. Here: three equal circles 65 s from a point of the
+ * bottom side (Pythagorean offsets, exact), their power vertex; every roadmap point there must be in
+ * one part of the roadmap. */
+static void regress_vertex_on_border_link(void **state)
+{
+    /* (a, h): two circles at (x0 -+ a, lo + h); (u, w): the third at (x0 + u, lo + w); all 65 s from
+     * (x0, lo), its Voronoi vertex, exactly */
+    static const int pair[3][2] = {{16, 63}, {25, 60}, {33, 56}};
+    static const int third[8][2] = {{-39, 52}, {-52, 39}, {-56, 33}, {-60, 25}, {39, 52}, {52, 39}, {56, 33}, {60, 25}};
+    int k, bad = 0, n = 0;
+    (void)state;
+    for (k = 0; k < 3 * 8 * 12; ++k) {
+        const int *pr = pair[k % 3], *th = third[(k / 3) % 8];
+        double sc = 0.0078125 * (double)(1 + (k / 24) % 3), x0 = 3.0 + 0.515625 * (double)(k / 72), lo = 0.25;
+        if (pr[0] == th[0] || pr[0] == -th[0]) {
+            continue;
+        }
+        init(0, 0, 12, 10, 0.25, 0, VP_DIAGRAM_POWER);
+        add_circle(1, x0 - pr[0] * sc, lo + pr[1] * sc, 0.25 * sc);
+        add_circle(2, x0 + pr[0] * sc, lo + pr[1] * sc, 0.25 * sc);
+        add_circle(3, x0 + th[0] * sc, lo + th[1] * sc, 0.25 * sc);
+        assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        n++;
+        if (!points_at_linked(v2(x0, lo))) {
+            print_error("(a, h) = (%d, %d), third (%d, %d), scale %g, x0 %g: the points at the vertex are not linked\n",
+                        pr[0], pr[1], th[0], th[1], sc, x0);
+            bad++;
+        }
+    }
+    assert_true(n > 200);
+    assert_int_equal(bad, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1076,6 +1159,7 @@ int main(void)
         cmocka_unit_test(regress_vertex_on_border_crossing),
         cmocka_unit_test(regress_bisector_foot_cancelling),
         cmocka_unit_test(regress_huge_circle_cut_on_grid),
+        cmocka_unit_test(regress_vertex_on_border_link),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
