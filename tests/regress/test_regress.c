@@ -1118,9 +1118,6 @@ static void regress_vertex_on_border_link(void **state)
     for (k = 0; k < 3 * 8 * 12; ++k) {
         const int *pr = pair[k % 3], *th = third[(k / 3) % 8];
         double sc = 0.0078125 * (double)(1 + (k / 24) % 3), x0 = 3.0 + 0.515625 * (double)(k / 72), lo = 0.25;
-        if (pr[0] == th[0] || pr[0] == -th[0]) {
-            continue;
-        }
         init(0, 0, 12, 10, 0.25, 0, VP_DIAGRAM_POWER);
         add_circle(1, x0 - pr[0] * sc, lo + pr[1] * sc, 0.25 * sc);
         add_circle(2, x0 + pr[0] * sc, lo + pr[1] * sc, 0.25 * sc);
@@ -1133,7 +1130,7 @@ static void regress_vertex_on_border_link(void **state)
             bad++;
         }
     }
-    assert_true(n > 200);
+    assert_int_equal(n, 288);
     assert_int_equal(bad, 0);
 }
 
