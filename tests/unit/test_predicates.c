@@ -12,6 +12,7 @@
 #include <voroplan/voroplan.h>
 #include "vp_test_support.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -376,6 +377,37 @@ static int oracle_power_cmp(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_
 {
     i128 ax = (i128)q.x - a.x, ay = (i128)q.y - a.y, bx = (i128)q.x - b.x, by = (i128)q.y - b.y;
     return sgn128(ax * ax + ay * ay - wa - (bx * bx + by * by - wb));
+}
+
+/* vp_power_diff against __int128: the same difference, rounded within 4 ulps of vp_real, its sign exact
+ * (0 only for 0) */
+static void test_power_diff_random(void **state)
+{
+    (void)state;
+    int n = vp_test_iters(100000);
+    const long double eps = (long double)(sizeof(vp_real) == sizeof(float) ? FLT_EPSILON : DBL_EPSILON);
+    for (int it = 0; it < n; it++) {
+        vp_ipoint_t p[4];
+        int64_t w[4];
+        i128 ax, ay, bx, by, d;
+        long double got, want;
+        switch (it % 3) {
+        case 0: rand_full(p, w, 1); break;
+        case 1: rand_extreme(p, w); break;
+        default: rand_degenerate(p, w, 1); break;
+        }
+        ax = (i128)p[0].x - p[1].x;
+        ay = (i128)p[0].y - p[1].y;
+        bx = (i128)p[0].x - p[2].x;
+        by = (i128)p[0].y - p[2].y;
+        d = ax * ax + ay * ay - w[1] - (bx * bx + by * by - w[2]);
+        got = (long double)vp_power_diff(p[0], p[1], w[1], p[2], w[2]);
+        want = (long double)d;
+        assert_int_equal(got > 0 ? 1 : (got < 0 ? -1 : 0), sgn128(d));
+        if (!(fabsl(got - want) <= 4.0L * eps * fabsl(want))) {
+            fail_msg("vp_power_diff %.21Lg, exact %.21Lg", got, want);
+        }
+    }
 }
 
 static void test_power_cmp_random(void **state)
@@ -1134,6 +1166,7 @@ int main(void)
         cmocka_unit_test(test_dot_random),
         cmocka_unit_test(test_orient_cases),
         cmocka_unit_test(test_power_cmp_random),
+        cmocka_unit_test(test_power_diff_random),
         cmocka_unit_test(test_power_random_full),
         cmocka_unit_test(test_power_random_extreme),
         cmocka_unit_test(test_power_random_small),
