@@ -585,14 +585,21 @@ int vp_power_cmp(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_
     return vp_limbs_sign(l.w, VP_FACTOR_LIMBS);
 }
 
-vp_real vp_power_diff(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb)
+vp_real vp_power_diff(const vp_ipoint_t *q, const vp_ipoint_t *a, const vp_ipoint_t *b, const int64_t w[2])
 {
-    /* the exact difference of vp_power_cmp, then rounded limb by limb */
+    /* the exact difference of vp_power_cmp (below 2^67 in magnitude), then rounded limb by limb; the
+     * terms added here, not through vp_lift, one call level less (Cortex-M0+'s worst stack runs through
+     * here: vp_roadmap.c's cuts beside huge circles) */
     vp_factor_t l;
-    uint32_t mx = vp_mag((int64_t)b.x - q.x), my = vp_mag((int64_t)b.y - q.y);
-    vp_lift(&l, &a, wa, &q, wb);
-    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)mx * mx, 0u, 1);
-    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)my * my, 0u, 1);
+    uint32_t ax = vp_mag((int64_t)a->x - q->x), ay = vp_mag((int64_t)a->y - q->y);
+    uint32_t bx = vp_mag((int64_t)b->x - q->x), by = vp_mag((int64_t)b->y - q->y);
+    vp_limbs_zero(l.w, VP_FACTOR_LIMBS);
+    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)ax * ax, 0u, 0);
+    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)ay * ay, 0u, 0);
+    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)w[0], w[0] < 0 ? 0xFFFFFFFFu : 0u, 1); /* vp_limbs_add_i64 */
+    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)w[1], w[1] < 0 ? 0xFFFFFFFFu : 0u, 0);
+    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)bx * bx, 0u, 1);
+    vp_limbs_addsub(l.w, VP_FACTOR_LIMBS, (uint64_t)by * by, 0u, 1);
     return vp_limbs_real(l.w, VP_FACTOR_LIMBS);
 }
 

@@ -60,8 +60,9 @@ static bool tri_centre(const vp_roadmap_t *rm, const vp_triangulation_t *t, cons
                        vp_vec2_t *out);
 static int tri_conflict(const vp_triangulation_t *t, vp_idx_t ti, vp_idx_t v);
 static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt);
-static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
-                          vp_real scale, vp_real *l0, vp_real *l1);
+static void grid_power(const vp_gen_t *gk, vp_vec2_t a, vp_real *e);
+static bool disc_roots(const vp_gen_t *gk, const vp_end_t *ea, const vp_end_t *eb, vp_real *e);
+static bool disc_interval(const vp_gen_t *gk, const vp_end_t *ea, const vp_end_t *eb, vp_real *lim);
 static vp_err_t piece_point(vp_roadmap_t *rm, const vp_end_t *a, const vp_end_t *b, vp_real lam, uint8_t kind,
                            vp_idx_t *pt);
 static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end_t *a, const vp_end_t *b,
@@ -79,6 +80,7 @@ static vp_idx_t border_at(const vp_roadmap_t *rm, vp_idx_t pos);
 static void border_dirty_prev(vp_roadmap_t *rm, vp_idx_t pos);
 static vp_err_t make_end(vp_roadmap_t *rm, int side, vp_real x, vp_real y, vp_idx_t a, vp_idx_t b, vp_idx_t tri,
                          vp_vec2_t v, vp_end_t *end, vp_idx_t *cross);
+static vp_vec2_t bisector_foot(const vp_roadmap_t *rm, const vp_gen_t *ga, const vp_gen_t *gb);
 static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t *ve, bool lo_inf, vp_vec2_t lo_v,
                               vp_idx_t lo_tri, bool hi_inf, vp_vec2_t hi_v, vp_idx_t hi_tri);
 static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t ti,
@@ -220,72 +222,43 @@ static vp_err_t resolve_end(vp_roadmap_t *rm, const vp_end_t *e, vp_idx_t *pt)
     return VP_OK;
 }
 
-/* The open interval (l0, l1) of the segment parameter inside circle k, false if the segment's line
- * misses the open disc; a segment of one point (alpha 0) is wholly inside or outside. The segment is
- * a + lam (dx, dy), alpha = dx^2 + dy^2; on it the power to the circle is alpha lam^2 + 2 beta lam + P,
- * beta = (dx, dy) . (a - c), P = |a - c|^2 - r^2. For a circle no larger than the segment's
- * coordinates (scale = |a.x| + |a.y| + |dx| + |dy|) it is solved in floating point as before (the discriminant as alpha r^2 - cross^2, see
- * below); for a larger one (beside a workspace, a circle of kilometres), the float cancellations it
- * avoids:
- *  - P is taken on the grid, where the circle is
- *    exact (its centre a grid point, its radius a grid value: gen_fill), from a's grid point ag: the
- *    exact power at ag (vp_power_diff) plus its change to a (a - ag exact, under half a grid step),
- *    and a - c as (ag - g) rounded once plus a - ag. In floating point |a - c|^2 - r^2 cancels to the
- *    resolution of r^2 (32 m^2 at 21 km in float): a 21 km circle's cut of a border side came 0.8 mm
- *    short, leaving a piece in its cell inside a 0.5 m circle (fuzz G40,
- *    regress_huge_circle_cut_on_grid);
- *  - the discriminant alpha (r^2 - h^2), h the centre's distance from the line, is taken as
- *    alpha r^2 - cross^2 when alpha r^2 <= beta^2 (a small circle seen from afar: beta^2 - alpha P has
- *    two terms growing with the square of the distance from a: a 24 km edge past a 1 m circle, 5e16
- *    against 6e8, fuzz G11; a 15 m border side past a 1 cm circle, fuzz G10), else as beta^2 - alpha P
- *    (a huge circle near a: r^2 and cross^2 agree to its float resolution, 32 m^2 at 21 km);
- *  - the root nearer lam = 0 is P / (alpha x the other one) (Vieta), not a difference of -beta and
- *    the square root, which agree near the circle's edge. */
-static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real dx, vp_real dy, vp_real alpha,
-                          vp_real scale, vp_real *l0, vp_real *l1)
+/* The power of a to gk's circle on the grid, e[2] (the grid cut's first stage): the exact power
+ * at a's grid point ag (vp_power_diff) plus its change to a; e[0], e[1] = a - c as (ag - g) rounded once
+ * plus a - ag (exact, under half a grid step). */
+static VP_NOINLINE void grid_power(const vp_gen_t *gk, vp_vec2_t a, vp_real *e)
 {
-    const vp_gen_t *gk = &gen[k];
-    const vp_real r2 = gk->c.r * gk->c.r;
-    vp_real ex = a.x - gk->c.c.x, ey = a.y - gk->c.c.y, pw, cross, beta, disc, sq, q, la, lb;
     vp_ipoint_t ag;
-    int64_t w = gk->w;
+    int64_t w[2];
     vp_real ox, oy;
-    if (gk->c.r <= scale) {
-        /* a radius no larger than the segment's coordinates: the roundings are of the size of the
-         * roadmap points' own (u r); the grid evaluation below cost a quarter of the build time when
-         * done for every circle */
-        cross = dx * ey - dy * ex;
-        if (!(alpha > VP_REAL(0.0))) {
-            *l0 = VP_REAL(-1.0);
-            *l1 = VP_REAL(2.0);
-            return ex * ex + ey * ey < r2;
-        }
-        disc = alpha * r2 - cross * cross;
-        if (!(disc > VP_REAL(0.0))) {
-            return false;
-        }
-        beta = dx * ex + dy * ey;
-        sq = VP_SQRT(disc);
-        *l0 = (-beta - sq) / alpha;
-        *l1 = (-beta + sq) / alpha;
-        return true;
-    }
     ag.x = grid_clamp(a.x);
     ag.y = grid_clamp(a.y);
-    if (w == 0 && vp_grid_weight(gk->c.r, &w) != VP_OK) {
-        w = 0; /* not reached: the radius is a grid value in range */
+    w[0] = gk->w;
+    w[1] = 0;
+    if (w[0] == 0 && vp_grid_weight(gk->c.r, &w[0]) != VP_OK) {
+        w[0] = 0; /* not reached: the radius is a grid value in range */
     }
-    ox = a.x - vp_grid_to_real(ag.x); /* exact: a and its grid point are within half a step */
+    ox = a.x - vp_grid_to_real(ag.x);
     oy = a.y - vp_grid_to_real(ag.y);
-    ex = (vp_real)((int64_t)ag.x - gk->g.x) / RM_GRID_SCALE;
-    ey = (vp_real)((int64_t)ag.y - gk->g.y) / RM_GRID_SCALE;
-    pw = vp_power_diff(ag, gk->g, w, ag, 0) / (RM_GRID_SCALE * RM_GRID_SCALE);
-    pw += VP_REAL(2.0) * (ex * ox + ey * oy) + (ox * ox + oy * oy);
-    ex += ox;
-    ey += oy;
+    e[0] = (vp_real)((int64_t)ag.x - gk->g.x) / RM_GRID_SCALE;
+    e[1] = (vp_real)((int64_t)ag.y - gk->g.y) / RM_GRID_SCALE;
+    e[2] = vp_power_diff(&ag, &gk->g, &ag, w) / (RM_GRID_SCALE * RM_GRID_SCALE);
+    e[2] += VP_REAL(2.0) * (e[0] * ox + e[1] * oy) + (ox * ox + oy * oy);
+    e[0] += ox;
+    e[1] += oy;
+}
+
+/* disc_interval for a circle larger than the segment's coordinates, on the grid (see there), of the
+ * segment ea-eb, its second stage: from e = grid_power's, e[0], e[1] = (l0, l1). The stages are apart
+ * and take few arguments, so that little is on the stack while vp_power_diff runs: Cortex-M0+'s worst
+ * stack runs through them. */
+static VP_NOINLINE bool disc_roots(const vp_gen_t *gk, const vp_end_t *ea, const vp_end_t *eb, vp_real *e)
+{
+    const vp_real dx = eb->p.x - ea->p.x, dy = eb->p.y - ea->p.y, alpha = dx * dx + dy * dy;
+    const vp_real r2 = gk->c.r * gk->c.r, ex = e[0], ey = e[1], pw = e[2];
+    vp_real cross, beta, disc, sq, q, la, lb;
     if (!(alpha > VP_REAL(0.0))) {
-        *l0 = VP_REAL(-1.0);
-        *l1 = VP_REAL(2.0);
+        e[0] = VP_REAL(-1.0);
+        e[1] = VP_REAL(2.0);
         return pw < VP_REAL(0.0);
     }
     cross = dx * ey - dy * ex;
@@ -298,8 +271,51 @@ static bool disc_interval(const vp_gen_t *gen, vp_idx_t k, vp_vec2_t a, vp_real 
     q = beta < VP_REAL(0.0) ? sq - beta : -(beta + sq); /* -(beta + sign(beta) sq), no cancellation */
     la = q / alpha;
     lb = pw / q;
-    *l0 = la < lb ? la : lb;
-    *l1 = la < lb ? lb : la;
+    e[0] = la < lb ? la : lb;
+    e[1] = la < lb ? lb : la;
+    return true;
+}
+
+/* The open interval (l0, l1) of the segment parameter inside circle k, false if the segment's line
+ * misses the open disc; a segment of one point (alpha 0) is wholly inside or outside. The segment is
+ * a + lam (dx, dy), alpha = dx^2 + dy^2; on it the power to the circle is alpha lam^2 + 2 beta lam + P,
+ * beta = (dx, dy) . (a - c), P = |a - c|^2 - r^2; lim[0], lim[1] = (l0, l1); in floating point, as
+ * before (the discriminant as alpha r^2 - cross^2, see below), for a circle no larger than the segment's
+ * coordinates (|a.x| + |a.y| + |dx| + |dy|: emit_segment chooses). For a larger one (beside a workspace,
+ * a circle of kilometres) grid_power and disc_roots, which avoid these float cancellations:
+ *  - P is taken on the grid, where the circle is exact (its centre a grid point, its radius a grid
+ *    value: gen_fill), from a's grid point ag: the
+ *    exact power at ag (vp_power_diff) plus its change to a (a - ag exact, under half a grid step),
+ *    and a - c as (ag - g) rounded once plus a - ag. In floating point |a - c|^2 - r^2 cancels to the
+ *    resolution of r^2 (32 m^2 at 21 km in float): a 21 km circle's cut of a border side came 0.8 mm
+ *    short, leaving a piece in its cell inside a 0.5 m circle (fuzz G40,
+ *    regress_huge_circle_cut_on_grid);
+ *  - the discriminant alpha (r^2 - h^2), h the centre's distance from the line, is taken as
+ *    alpha r^2 - cross^2 when alpha r^2 <= beta^2 (a small circle seen from afar: beta^2 - alpha P has
+ *    two terms growing with the square of the distance from a: a 24 km edge past a 1 m circle, 5e16
+ *    against 6e8, fuzz G11; a 15 m border side past a 1 cm circle, fuzz G10), else as beta^2 - alpha P
+ *    (a huge circle near a: r^2 and cross^2 agree to its float resolution, 32 m^2 at 21 km);
+ *  - the root nearer lam = 0 is P / (alpha x the other one) (Vieta), not a difference of -beta and
+ *    the square root, which agree near the circle's edge. */
+static VP_NOINLINE bool disc_interval(const vp_gen_t *gk, const vp_end_t *ea, const vp_end_t *eb, vp_real *lim)
+{
+    const vp_vec2_t a = ea->p;
+    const vp_real dx = eb->p.x - a.x, dy = eb->p.y - a.y, alpha = dx * dx + dy * dy;
+    const vp_real r2 = gk->c.r * gk->c.r;
+    vp_real ex = a.x - gk->c.c.x, ey = a.y - gk->c.c.y, cross = dx * ey - dy * ex, disc, sq, beta;
+    if (!(alpha > VP_REAL(0.0))) {
+        lim[0] = VP_REAL(-1.0);
+        lim[1] = VP_REAL(2.0);
+        return ex * ex + ey * ey < r2;
+    }
+    disc = alpha * r2 - cross * cross;
+    if (!(disc > VP_REAL(0.0))) {
+        return false;
+    }
+    beta = dx * ex + dy * ey;
+    sq = VP_SQRT(disc);
+    lim[0] = (-beta - sq) / alpha;
+    lim[1] = (-beta + sq) / alpha;
     return true;
 }
 
@@ -330,7 +346,6 @@ static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end
                              const vp_discs_t *ds, vp_idx_t g0, vp_idx_t g1, vp_idx_t *head)
 {
     vp_real dx = b->p.x - a->p.x, dy = b->p.y - a->p.y;
-    vp_real alpha = dx * dx + dy * dy;
     vp_real scale = VP_FABS(a->p.x) + VP_FABS(a->p.y) + VP_FABS(dx) + VP_FABS(dy);
     vp_real cur = VP_REAL(0.0);
     uint32_t step;
@@ -339,7 +354,7 @@ static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end
     for (step = 0; step < max_steps; ++step) {
         vp_disc_iter_t it;
         vp_idx_t k;
-        vp_real next = VP_REAL(1.0), l0, l1;
+        vp_real next = VP_REAL(1.0), lim[3];
         bool moved = true;
         uint32_t pass = 0;
         /* skip what covers cur (circles are open: a start exactly at cur counts as covering); the pass
@@ -349,14 +364,24 @@ static vp_err_t emit_segment(vp_roadmap_t *rm, const vp_gen_t *gen, const vp_end
             next = VP_REAL(1.0);
             disc_iter_start(&it, rm, ds);
             while ((k = disc_iter_next(&it)) != VP_NONE) {
-                if (!disc_interval(gen, k, a->p, dx, dy, alpha, scale, &l0, &l1)) {
-                    continue;
+                /* a radius no larger than the segment's coordinates: in floating point, its roundings of
+                 * the size of the roadmap points' own (u r); else on the grid (the grid evaluation cost a
+                 * quarter of the build time when done for every circle) */
+                if (gen[k].c.r <= scale) {
+                    if (!disc_interval(&gen[k], a, b, lim)) {
+                        continue;
+                    }
+                } else {
+                    grid_power(&gen[k], a->p, lim);
+                    if (!disc_roots(&gen[k], a, b, lim)) {
+                        continue;
+                    }
                 }
-                if (l0 <= cur && cur < l1) {
-                    cur = l1;
+                if (lim[0] <= cur && cur < lim[1]) {
+                    cur = lim[1];
                     moved = true;
-                } else if (l0 > cur && l0 < next) {
-                    next = l0;
+                } else if (lim[0] > cur && lim[0] < next) {
+                    next = lim[0];
                 }
             }
         }
@@ -769,6 +794,42 @@ static vp_err_t make_end(vp_roadmap_t *rm, int side, vp_real x, vp_real y, vp_id
     return VP_OK;
 }
 
+/* The foot point of the power bisector of ga and gb (emit_bisector, which holds the reasons; apart and
+ * with three arguments, so that its frame is not on the stack of every Voronoi edge: Cortex-M0+'s
+ * worst stack runs through emit_bisector). */
+static VP_NOINLINE vp_vec2_t bisector_foot(const vp_roadmap_t *rm, const vp_gen_t *ga, const vp_gen_t *gb)
+{
+    vp_real gdx = (vp_real)((int64_t)gb->g.x - ga->g.x), gdy = (vp_real)((int64_t)gb->g.y - ga->g.y);
+    vp_real dx = gdx / RM_GRID_SCALE, dy = gdy / RM_GRID_SCALE, s;
+    vp_ipoint_t qg;
+    vp_vec2_t p0;
+    if (VP_FABS(ga->c.c.x) + VP_FABS(ga->c.c.y) + ga->c.r + VP_FABS(gb->c.c.x) + VP_FABS(gb->c.c.y) + gb->c.r <=
+        VP_REAL(4.0) * (VP_FABS(rm->lo.x) + VP_FABS(rm->lo.y) + VP_FABS(rm->hi.x) + VP_FABS(rm->hi.y))) {
+        /* circles no larger or farther than the workspace's coordinates: from ga, every rounding of
+         * their size, as the roadmap points' own are (the exact difference cost 6 % of a build) */
+        vp_real wa = rm->weighted ? ga->c.r * ga->c.r : VP_REAL(0.0);
+        vp_real wb = rm->weighted ? gb->c.r * gb->c.r : VP_REAL(0.0);
+        s = VP_REAL(0.5) + (wa - wb) / (VP_REAL(2.0) * (dx * dx + dy * dy));
+        p0.x = ga->c.c.x + s * dx;
+        p0.y = ga->c.c.y + s * dy;
+    } else {
+        /* the workspace's centre on the grid: the truncated product is exact (mid x 2^16 is an integer
+         * already where vp_real cannot hold a finer one, |mid| >= 256 in float), and so is its value in
+         * metres; |mid| <= VP_COORD_MAX, in range */
+        vp_real mx = VP_REAL(0.5) * rm->lo.x + VP_REAL(0.5) * rm->hi.x;
+        vp_real my = VP_REAL(0.5) * rm->lo.y + VP_REAL(0.5) * rm->hi.y;
+        qg.x = (int32_t)(mx * RM_GRID_SCALE);
+        qg.y = (int32_t)(my * RM_GRID_SCALE);
+        int64_t w[2];
+        w[0] = rm->weighted ? ga->w : 0;
+        w[1] = rm->weighted ? gb->w : 0;
+        s = vp_power_diff(&qg, &ga->g, &gb->g, w) / (VP_REAL(2.0) * (gdx * gdx + gdy * gdy));
+        p0.x = (vp_real)qg.x / RM_GRID_SCALE - s * dx;
+        p0.y = (vp_real)qg.y / RM_GRID_SCALE - s * dy;
+    }
+    return p0;
+}
+
 /* The Voronoi edge ve = {a, b}, taken from a to b with a the lesser in grid order. Its line is the (power) bisector, parametrised as
  * P0 + tau*u with u pointing to the left of a->b. lo end: the vertex of the triangle on the right of
  * a->b (or -infinity), hi end: the one on the left (or +infinity). Clip to the shrunk workspace, then
@@ -789,8 +850,7 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
     vp_real gdx = (vp_real)((int64_t)gb->g.x - ga->g.x), gdy = (vp_real)((int64_t)gb->g.y - ga->g.y);
     vp_real gd2 = gdx * gdx + gdy * gdy;
     vp_real dx = gdx / RM_GRID_SCALE, dy = gdy / RM_GRID_SCALE;
-    vp_real len, s, ux, uy, px, py, tlo, thi;
-    vp_ipoint_t qg;
+    vp_real len, ux, uy, px, py, tlo, thi;
     int lo_side = -1, hi_side = -1;
     int axis;
     vp_end_t e0, e1;
@@ -800,26 +860,10 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
         return VP_OK;
     }
     len = VP_SQRT(dx * dx + dy * dy);
-    if (VP_FABS(ga->c.c.x) + VP_FABS(ga->c.c.y) + ga->c.r + VP_FABS(gb->c.c.x) + VP_FABS(gb->c.c.y) + gb->c.r <=
-        VP_REAL(4.0) * (VP_FABS(rm->lo.x) + VP_FABS(rm->lo.y) + VP_FABS(rm->hi.x) + VP_FABS(rm->hi.y))) {
-        /* circles no larger or farther than the workspace's coordinates: from ga, every rounding of
-         * their size, as the roadmap points' own are (the exact difference cost 6 % of a build) */
-        vp_real wa = rm->weighted ? ga->c.r * ga->c.r : VP_REAL(0.0);
-        vp_real wb = rm->weighted ? gb->c.r * gb->c.r : VP_REAL(0.0);
-        s = VP_REAL(0.5) + (wa - wb) / (VP_REAL(2.0) * (dx * dx + dy * dy));
-        px = ga->c.c.x + s * dx;
-        py = ga->c.c.y + s * dy;
-    } else {
-        /* the workspace's centre on the grid: the truncated product is exact (mid x 2^16 is an integer
-         * already where vp_real cannot hold a finer one, |mid| >= 256 in float), and so is its value in
-         * metres; |mid| <= VP_COORD_MAX, in range */
-        vp_real mx = VP_REAL(0.5) * rm->lo.x + VP_REAL(0.5) * rm->hi.x;
-        vp_real my = VP_REAL(0.5) * rm->lo.y + VP_REAL(0.5) * rm->hi.y;
-        qg.x = (int32_t)(mx * RM_GRID_SCALE);
-        qg.y = (int32_t)(my * RM_GRID_SCALE);
-        s = vp_power_diff(qg, ga->g, rm->weighted ? ga->w : 0, gb->g, rm->weighted ? gb->w : 0) / (VP_REAL(2.0) * gd2);
-        px = (vp_real)qg.x / RM_GRID_SCALE - s * dx;
-        py = (vp_real)qg.y / RM_GRID_SCALE - s * dy;
+    {
+        vp_vec2_t p0 = bisector_foot(rm, ga, gb);
+        px = p0.x;
+        py = p0.y;
     }
     ux = -dy / len;
     uy = dx / len;
@@ -898,27 +942,29 @@ static vp_err_t emit_bisector(vp_roadmap_t *rm, const vp_gen_t *gen, vp_vedge_t 
         if (side < 0) {
             return VP_OK;
         }
-        err = make_end(rm, side, px + t * ux, py + t * uy, a, b, hi_tri, hi_v, &e0, cr);
-        if (err != VP_OK || vend < 0) {
-            return err; /* an error, or a corner touched: no vertex there */
-        }
-        /* the vertex and the crossing are one place: linked (an edge of length 0 or a hair more, as a
-         * piece of the edge would be had rounding put the clipped end past the vertex), or the map falls
-         * apart there when no other edge reaches both (fuzz api_f false-no-path,
-         * regress_vertex_on_border_link) */
+        /* a vertex there: it and the crossing are one place, linked (an edge of length 0 or a hair more,
+         * as a piece of the edge would be had rounding put the clipped end past the vertex), or the map
+         * falls apart there when no other edge reaches both (fuzz G44, regress_vertex_on_border_link) */
         e1.type = VP_END_TRI;
         e1.ref = vend == 0 ? lo_tri : hi_tri;
         e1.p = vend == 0 ? lo_v : hi_v;
-        set_discs(rm, &ds, a, b);
-        return vend == 0 ? emit_segment(rm, gen, &e1, &e0, &ds, a, b, &ve->head)
-                         : emit_segment(rm, gen, &e0, &e1, &ds, a, b, &ve->head);
-    }
-    err = make_end(rm, lo_side, px + tlo * ux, py + tlo * uy, a, b, lo_tri, lo_v, &e0, &ve->cross[0]);
-    if (err == VP_OK) {
-        err = make_end(rm, hi_side, px + thi * ux, py + thi * uy, a, b, hi_tri, hi_v, &e1, &ve->cross[1]);
-    }
-    if (err != VP_OK) {
-        return err;
+        err = make_end(rm, side, px + t * ux, py + t * uy, a, b, hi_tri, hi_v, vend == 0 ? &e1 : &e0, cr);
+        if (vend < 0 || err != VP_OK) {
+            return err; /* a corner touched (no vertex: the crossing alone), or an error */
+        }
+        if (vend == 0) {
+            e0.type = VP_END_TRI;
+            e0.ref = lo_tri;
+            e0.p = lo_v;
+        }
+    } else {
+        err = make_end(rm, lo_side, px + tlo * ux, py + tlo * uy, a, b, lo_tri, lo_v, &e0, &ve->cross[0]);
+        if (err == VP_OK) {
+            err = make_end(rm, hi_side, px + thi * ux, py + thi * uy, a, b, hi_tri, hi_v, &e1, &ve->cross[1]);
+        }
+        if (err != VP_OK) {
+            return err;
+        }
     }
     set_discs(rm, &ds, a, b);
     return emit_segment(rm, gen, &e0, &e1, &ds, a, b, &ve->head);

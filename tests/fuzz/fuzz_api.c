@@ -762,7 +762,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     fz_finding(&g_w, "remove-unknown", "removing unknown id %ld succeeded", (long)id);
                 }
                 g_shape[k] = g_shape[--g_n];
-            } else if (e == VP_ERR_NOT_FOUND ? k >= 0 : e != VP_ERR_CAPACITY) {
+            } else if (e == VP_ERR_NOT_FOUND ? k >= 0
+                                              : e != VP_ERR_CAPACITY && !(e == VP_ERR_RANGE && g_w.voronoi && k >= 0)) {
+                /* VP_ERR_RANGE: voronoi mode, a merged circle of the rest beyond VP_COORD_MAX (the
+                 * contract of vp_planner_remove_obstacle; nothing changed), as an add may say (G47) */
                 fz_finding(&g_w, "remove-error", "remove id %ld (%s to the harness): %s", (long)id,
                            k >= 0 ? "known" : "unknown", vp_strerror(e));
             }

@@ -401,7 +401,7 @@ static void test_power_diff_random(void **state)
         bx = (i128)p[0].x - p[2].x;
         by = (i128)p[0].y - p[2].y;
         d = ax * ax + ay * ay - w[1] - (bx * bx + by * by - w[2]);
-        got = (long double)vp_power_diff(p[0], p[1], w[1], p[2], w[2]);
+        got = (long double)vp_power_diff(&p[0], &p[1], &p[2], &w[1]);
         want = (long double)d;
         assert_int_equal(got > 0 ? 1 : (got < 0 ? -1 : 0), sgn128(d));
         if (!(fabsl(got - want) <= 4.0L * eps * fabsl(want))) {

@@ -36,11 +36,12 @@ vp_err_t vp_grid_weight(vp_real r, int64_t *out) VP_CHECK_RESULT;
  * of any int64 value; 0 for the Euclidean distance). */
 int vp_power_cmp(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb);
 
-/* The same difference pow_a(q) - pow_b(q) in square grid units, its exact value rounded to vp_real
- * (within a few ulps: one rounding per 32-bit limb; 0 only when it is 0). The constructions that need the
- * power bisector near q take it from here: in floating point the two powers of a circle kilometres
- * away cancel (fuzz G41: a crossing 1 mm off in float, 21 km from the circle's centre). */
-vp_real vp_power_diff(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_t b, int64_t wb);
+/* The same difference pow_a(q) - pow_b(q), weights w[0] of a and w[1] of b, in square grid units: its
+ * exact value rounded to vp_real (within a few ulps: one rounding per 32-bit limb; 0 only when it is 0).
+ * The constructions that need a power bisector or a power near q take it from here: in floating point
+ * the powers of a circle kilometres away cancel (fuzz G41: a crossing 1 mm off in float, 21 km from the
+ * circle's centre). Arguments by pointer: it runs on the firmware's deepest stack. */
+vp_real vp_power_diff(const vp_ipoint_t *q, const vp_ipoint_t *a, const vp_ipoint_t *b, const int64_t w[2]);
 
 /* Orientation: +1 if a, b, c turn counter-clockwise, -1 clockwise, 0 collinear (or coincident). */
 int vp_orient(vp_ipoint_t a, vp_ipoint_t b, vp_ipoint_t c);
