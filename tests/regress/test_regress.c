@@ -1124,6 +1124,8 @@ static void regress_margin_goal_pocket_joins(void **state)
     static const int blocked = 1;
     *state = (void *)&blocked;
     margin_goal_pocket(state);
+}
+
 /* The roadmap points at place q (exactly) are all in one connected part of the roadmap. */
 static int points_at_linked(vp_vec2_t q)
 {
