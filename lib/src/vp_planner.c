@@ -1545,6 +1545,7 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
     vp_idx_t split[VP_PLAN_TMP_SPLITS];
     vp_idx_t n_split = 0, s_pt = VP_NONE, g_pt = VP_NONE, n_route = 0, i;
     vp_err_t err;
+    bool searched = false;
     VP_ASSERT(p != NULL && opts != NULL && out != NULL);
     out->n = 0;
     out->n_raw = 0;
@@ -1603,8 +1604,11 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
     }
     if (err == VP_OK) {
         err = search_route(p, opts, s_pt, g_pt, out, &n_route);
+        searched = err == VP_ERR_NO_PATH;
     }
-    if (err == VP_ERR_NO_PATH) {
+    if (searched) {
+        /* only after a search of this plan: its labels are what join_free(reached) reads (a join that
+         * failed leaves the last plan's labels, of another map state) */
         /* The joins ended where the roadmap does not connect start and goal; a start or goal in a
          * margin can still reach the other's part of the roadmap by a free segment (every join of a goal
          * in a margin can end in a pocket that circles close, regress_margin_goal_pocket_joins): one

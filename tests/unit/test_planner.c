@@ -1164,6 +1164,20 @@ static void test_update_capacity_midway(void **state)
     assert_true(tries >= 4); /* every run tried */
 }
 
+/* test_local_updates_equal_rebuild with VP_TEST_SEED=2815001669631: a plan whose joins failed went on
+ * to the retry joins into "the part of the roadmap the last search reached", but no search had run in that
+ * plan: the labels were the last plan's, different on the updated map and on the fresh build, so one
+ * map joined and found a 29.3 m roadmap route and the other took the straight segment (length_raw 29.30
+ * against 7.00). The retry now runs only after a search of the same plan. */
+static void regress_retry_join_stale_search_labels(void **state)
+{
+    /* the generator's state when that run reached test_local_updates_equal_rebuild (host: the target
+     * builds divide the iterations of the tests before it, so there the maps differ) */
+    vp_test_reseed(1252281106611665883ull);
+    test_local_updates_equal_rebuild(state);
+    vp_test_reseed(vp_test_seed());
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1186,6 +1200,7 @@ int main(void)
         cmocka_unit_test(test_vedge_table_grows_by_rebuild),
         cmocka_unit_test(test_id_table_grows),
         cmocka_unit_test(test_local_updates_equal_rebuild),
+        cmocka_unit_test(regress_retry_join_stale_search_labels),
         cmocka_unit_test(test_update_capacity_keeps_map),
         cmocka_unit_test(test_update_capacity_midway),
         cmocka_unit_test(regress_join_tie_by_slot),
