@@ -74,6 +74,10 @@ static bool real_ok(vp_real v);
 static bool real_in_range(vp_real v);
 static vp_err_t check_circle(const vp_circle_t *c);
 static vp_err_t check_polygon(const vp_vec2_t *v, size_t n);
+static vp_real poly_distance(const vp_obstacle_t *ob, vp_vec2_t p);
+static vp_real poly_segment_distance(const vp_obstacle_t *ob, vp_vec2_t a, vp_vec2_t b);
+static vp_real seg_seg_dist2(vp_vec2_t a, vp_vec2_t b, vp_vec2_t u, vp_vec2_t v);
+static vp_real seg_seg_dist(vp_vec2_t a, vp_vec2_t b, vp_vec2_t u, vp_vec2_t v);
 
 static bool mec_inside(const vp_circle_t *c, vp_vec2_t q);
 static vp_circle_t mec_two(vp_vec2_t a, vp_vec2_t b);
@@ -524,7 +528,16 @@ vp_err_t vp_obstacle_check(const vp_obstacle_t *ob)
     if (ob->shape == (uint8_t)VP_SHAPE_POLYGON) {
         return check_polygon(ob->verts, ob->n_verts);
     }
+    if (ob->shape == (uint8_t)VP_SHAPE_SEGMENT || ob->shape == (uint8_t)VP_SHAPE_CAPSULE) {
+        return vp_segment_check(ob); /* vp_cover.c; its rectangle is checked by vp_polygon_check */
+    }
     return VP_ERR_INVALID;
+}
+
+vp_err_t vp_polygon_check(const vp_vec2_t *verts, size_t n)
+{
+    VP_ASSERT(verts != NULL);
+    return check_polygon(verts, n);
 }
 
 /* Iterative Welzl (the three nested loops of the move-to-front formulation, taken in input order):
@@ -590,6 +603,27 @@ vp_circle_t vp_obstacle_circle(const vp_obstacle_t *ob)
     if (ob->shape == (uint8_t)VP_SHAPE_CIRCLE) {
         return ob->circle;
     }
+    if (ob->shape == (uint8_t)VP_SHAPE_CAPSULE) {
+        /* the axis' midpoint; the radius re-measured to both ends, plus the half-width, rounded up */
+        vp_real da, db;
+        c.c.x = ob->verts[0].x + (ob->verts[1].x - ob->verts[0].x) * VP_REAL(0.5);
+        c.c.y = ob->verts[0].y + (ob->verts[1].y - ob->verts[0].y) * VP_REAL(0.5);
+        da = dist2(c.c, ob->verts[0]);
+        db = dist2(c.c, ob->verts[1]);
+        c.r = (VP_SQRT(da > db ? da : db) + ob->circle.r) * (VP_REAL(1.0) + VP_REAL(4.0) * VP_REAL_EPS);
+        return c;
+    }
+    if (ob->shape == (uint8_t)VP_SHAPE_SEGMENT) {
+        /* the enclosing circle of its rectangle's corners (the polygon vp_cover covers) */
+        vp_obstacle_t rect;
+        vp_err_t e = vp_segment_polygon(ob, &rect); /* checked: vp_obstacle_check */
+        VP_ASSERT(e == VP_OK);
+        (void)e;
+        err = vp_enclosing_circle(rect.verts, 4u, &c);
+        VP_ASSERT(err == VP_OK);
+        (void)err;
+        return c;
+    }
     VP_ASSERT(ob->n_verts >= 3u && ob->n_verts <= VP_MAX_POLY_VERTS);
     n = ob->n_verts <= VP_MAX_POLY_VERTS ? ob->n_verts : (size_t)VP_MAX_POLY_VERTS;
     err = vp_enclosing_circle(ob->verts, n, &c);
@@ -628,13 +662,29 @@ vp_circle_t vp_circle_enclose2(vp_circle_t a, vp_circle_t b)
 
 vp_real vp_obstacle_distance(const vp_obstacle_t *ob, vp_vec2_t p)
 {
-    size_t i, n;
-    vp_real orient, seg2 = VP_REAL_INF, line2 = VP_REAL_INF;
-    bool inner = true;
     VP_ASSERT(ob != NULL);
     if (ob->shape == (uint8_t)VP_SHAPE_CIRCLE) {
         return VP_SQRT(dist2(ob->circle.c, p)) - ob->circle.r;
     }
+    if (ob->shape == (uint8_t)VP_SHAPE_CAPSULE) {
+        return vp_segment_point_distance(ob->verts[0], ob->verts[1], p) - ob->circle.r;
+    }
+    if (ob->shape == (uint8_t)VP_SHAPE_SEGMENT) {
+        vp_obstacle_t rect;
+        vp_err_t e = vp_segment_polygon(ob, &rect); /* checked: vp_obstacle_check */
+        VP_ASSERT(e == VP_OK);
+        (void)e;
+        return poly_distance(&rect, p);
+    }
+    return poly_distance(ob, p);
+}
+
+/* vp_obstacle_distance of a polygon. */
+static vp_real poly_distance(const vp_obstacle_t *ob, vp_vec2_t p)
+{
+    size_t i, n;
+    vp_real orient, seg2 = VP_REAL_INF, line2 = VP_REAL_INF;
+    bool inner = true;
     VP_ASSERT(ob->n_verts >= 3u && ob->n_verts <= VP_MAX_POLY_VERTS);
     n = ob->n_verts <= VP_MAX_POLY_VERTS ? ob->n_verts : (size_t)VP_MAX_POLY_VERTS;
     /* the orientation check_polygon accepted (every turn has its sign) */
@@ -661,37 +711,71 @@ vp_real vp_segment_point_distance(vp_vec2_t a, vp_vec2_t b, vp_vec2_t p)
     return VP_SQRT(edge_dist2(a, b, p, &side, &l2));
 }
 
+/* Squared distance between segments [a, b] and [u, v]: 0 if they cross or touch, else the least
+ * squared distance of an end of one to the other (each measured from its nearer end, edge_dist2). */
+static vp_real seg_seg_dist2(vp_vec2_t a, vp_vec2_t b, vp_vec2_t u, vp_vec2_t v)
+{
+    vp_real s1, s2, s3, s4, d, e, l2;
+    d = edge_dist2(a, b, u, &s1, &l2);
+    e = edge_dist2(a, b, v, &s2, &l2); /* (a polygon's next side measures it again: the same value) */
+    if (e < d) d = e;
+    e = edge_dist2(u, v, a, &s3, &l2);
+    if (e < d) d = e;
+    e = edge_dist2(u, v, b, &s4, &l2);
+    if (e < d) d = e;
+    if (!(s1 == VP_REAL(0.0) && s2 == VP_REAL(0.0)) && /* collinear: the end distances say it */
+        ((s1 <= VP_REAL(0.0) && s2 >= VP_REAL(0.0)) || (s1 >= VP_REAL(0.0) && s2 <= VP_REAL(0.0))) &&
+        ((s3 <= VP_REAL(0.0) && s4 >= VP_REAL(0.0)) || (s3 >= VP_REAL(0.0) && s4 <= VP_REAL(0.0)))) {
+        return VP_REAL(0.0);
+    }
+    return d;
+}
+
+static vp_real seg_seg_dist(vp_vec2_t a, vp_vec2_t b, vp_vec2_t u, vp_vec2_t v)
+{
+    return VP_SQRT(seg_seg_dist2(a, b, u, v));
+}
+
 vp_real vp_obstacle_segment_distance(const vp_obstacle_t *ob, vp_vec2_t a, vp_vec2_t b)
 {
-    size_t i, n;
-    vp_real dmin, l2;
+    vp_real dmin;
     VP_ASSERT(ob != NULL);
     if (ob->shape == (uint8_t)VP_SHAPE_CIRCLE) {
         dmin = vp_segment_point_distance(a, b, ob->circle.c) - ob->circle.r;
         return dmin > VP_REAL(0.0) ? dmin : VP_REAL(0.0);
     }
+    if (ob->shape == (uint8_t)VP_SHAPE_CAPSULE) {
+        dmin = seg_seg_dist(a, b, ob->verts[0], ob->verts[1]) - ob->circle.r;
+        return dmin > VP_REAL(0.0) ? dmin : VP_REAL(0.0);
+    }
+    if (ob->shape == (uint8_t)VP_SHAPE_SEGMENT) {
+        vp_obstacle_t rect;
+        vp_err_t e = vp_segment_polygon(ob, &rect); /* checked: vp_obstacle_check */
+        VP_ASSERT(e == VP_OK);
+        (void)e;
+        return poly_segment_distance(&rect, a, b);
+    }
+    return poly_segment_distance(ob, a, b);
+}
+
+/* vp_obstacle_segment_distance of a polygon. */
+static vp_real poly_segment_distance(const vp_obstacle_t *ob, vp_vec2_t a, vp_vec2_t b)
+{
+    size_t i, n;
+    vp_real dmin;
     /* a segment that starts inside the polygon, or crosses one of its sides, meets it; otherwise the
      * distance between two disjoint segments is that of an end of one to the other. Every side and
      * distance is computed from the end nearer the point (edge_dist2): from the far end, the side of a
      * point beyond a sliver's tip was 0, which the crossing test takes for a contact. */
-    if (vp_obstacle_distance(ob, a) <= VP_REAL(0.0)) {
+    if (poly_distance(ob, a) <= VP_REAL(0.0)) {
         return VP_REAL(0.0);
     }
     VP_ASSERT(ob->n_verts >= 3u && ob->n_verts <= VP_MAX_POLY_VERTS);
     n = ob->n_verts <= VP_MAX_POLY_VERTS ? ob->n_verts : (size_t)VP_MAX_POLY_VERTS;
     dmin = VP_REAL_INF;
     for (i = 0; i < n; ++i) {
-        vp_vec2_t u = ob->verts[i], v = ob->verts[(i + 1u) % n];
-        vp_real s1, s2, s3, s4, d, e;
-        d = edge_dist2(a, b, u, &s1, &l2);
-        (void)edge_dist2(a, b, v, &s2, &l2);
-        e = edge_dist2(u, v, a, &s3, &l2);
-        if (e < d) d = e;
-        e = edge_dist2(u, v, b, &s4, &l2);
-        if (e < d) d = e;
-        if (!(s1 == VP_REAL(0.0) && s2 == VP_REAL(0.0)) && /* collinear: the end distances say it */
-            ((s1 <= VP_REAL(0.0) && s2 >= VP_REAL(0.0)) || (s1 >= VP_REAL(0.0) && s2 <= VP_REAL(0.0))) &&
-            ((s3 <= VP_REAL(0.0) && s4 >= VP_REAL(0.0)) || (s3 >= VP_REAL(0.0) && s4 <= VP_REAL(0.0)))) {
+        vp_real d = seg_seg_dist2(a, b, ob->verts[i], ob->verts[(i + 1u) % n]);
+        if (!(d > VP_REAL(0.0))) {
             return VP_REAL(0.0); /* the segments cross or touch */
         }
         if (d < dmin) {

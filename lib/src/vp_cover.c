@@ -558,7 +558,7 @@ vp_err_t vp_segment_polygon(const vp_obstacle_t *seg, vp_obstacle_t *poly)
     poly->verts[2].y = b.y - wy;
     poly->verts[3].x = a.x - wx;
     poly->verts[3].y = a.y - wy;
-    return vp_obstacle_check(poly);
+    return vp_polygon_check(poly->verts, poly->n_verts); /* not vp_obstacle_check: it calls this file */
 }
 
 vp_err_t vp_cover(const vp_obstacle_t *ob, vp_real tolerance, vp_circle_t *out, size_t capacity, size_t *n_out)

@@ -82,11 +82,16 @@ static vp_vec2_t shrunk_hi(const vp_planner_t *p);
 static vp_err_t gen_fill(const vp_planner_t *p, vp_circle_t c, vp_gen_t *gn);
 static vp_err_t gen_set(vp_planner_t *p, vp_idx_t g, vp_circle_t c);
 static vp_err_t apply_log(vp_planner_t *p);
-static vp_err_t finish_update(vp_planner_t *p, vp_idx_t g, bool insert);
 static vp_idx_t gen_alloc(vp_planner_t *p);
 static void gen_release(vp_planner_t *p, vp_idx_t g);
 static VP_NOINLINE vp_err_t obst_put(vp_planner_t *p, const vp_obstacle_t *ob, vp_idx_t *i);
 static void obst_drop(vp_planner_t *p, vp_idx_t i);
+static bool cover_model(const vp_planner_t *p);
+static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t cap, vp_idx_t *k);
+static void gen_own(vp_planner_t *p, vp_idx_t g, vp_idx_t i);
+static vp_err_t power_add(vp_planner_t *p, vp_idx_t i, vp_idx_t k);
+static vp_err_t power_remove(vp_planner_t *p, vp_idx_t i);
+static vp_err_t tri_undo(vp_planner_t *p, vp_idx_t i, vp_idx_t n, bool insert);
 static void member_unlink(vp_planner_t *p, vp_idx_t i);
 static void member_link(vp_planner_t *p, vp_idx_t i, vp_idx_t g);
 #ifndef VP_NO_VORONOI_MODE
@@ -814,6 +819,8 @@ void vp_planner_cfg_default(vp_planner_cfg_t *cfg)
     cfg->robot_radius = VP_REAL(0.25);
     cfg->safety = VP_REAL(0.0);
     cfg->diagram = VP_DIAGRAM_POWER;
+    cfg->model = VP_MODEL_COVER;
+    cfg->tolerance = VP_REAL(0.05);
 }
 
 void vp_plan_opts_default(vp_plan_opts_t *opts)
@@ -847,15 +854,17 @@ vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg)
     vp_search_init(&p->search);
     vp_tri_init(&p->tri, true);
     if (!finite2(cfg->ws_min) || !finite2(cfg->ws_max) || !VP_ISFINITE(cfg->robot_radius) ||
-        !VP_ISFINITE(cfg->safety)) {
+        !VP_ISFINITE(cfg->safety) || !VP_ISFINITE(cfg->tolerance)) {
         return VP_ERR_INVALID;
     }
     if (VP_FABS(cfg->ws_min.x) > lim || VP_FABS(cfg->ws_min.y) > lim || VP_FABS(cfg->ws_max.x) > lim ||
-        VP_FABS(cfg->ws_max.y) > lim || cfg->robot_radius > lim || cfg->safety > lim) {
+        VP_FABS(cfg->ws_max.y) > lim || cfg->robot_radius > lim || cfg->safety > lim || cfg->tolerance > lim) {
         return VP_ERR_RANGE;
     }
     if (!(cfg->ws_min.x < cfg->ws_max.x && cfg->ws_min.y < cfg->ws_max.y) || !(cfg->robot_radius > VP_REAL(0.0)) ||
-        cfg->safety < VP_REAL(0.0) || (cfg->diagram != VP_DIAGRAM_POWER && cfg->diagram != VP_DIAGRAM_VORONOI)) {
+        cfg->safety < VP_REAL(0.0) || (cfg->diagram != VP_DIAGRAM_POWER && cfg->diagram != VP_DIAGRAM_VORONOI) ||
+        (cfg->model != VP_MODEL_COVER && cfg->model != VP_MODEL_CIRCUMSCRIBED) || cfg->tolerance < VP_REAL(0.0) ||
+        (cfg->diagram == VP_DIAGRAM_POWER && cfg->model == VP_MODEL_COVER && !(cfg->tolerance > VP_REAL(0.0)))) {
         return VP_ERR_INVALID;
     }
 #ifdef VP_NO_VORONOI_MODE
@@ -1033,23 +1042,6 @@ static vp_err_t apply_log(vp_planner_t *p)
     return err;
 }
 
-/* Power mode, built map: generator g has just been inserted into (insert) or removed from (!insert) the
- * triangulation, the log reset before. Update the roadmap; if it runs out of room on the way, undo
- * the change in the triangulation and build the roadmap of the previous map again (it fitted before),
- * so that no half-updated map is ever left. */
-static vp_err_t finish_update(vp_planner_t *p, vp_idx_t g, bool insert)
-{
-    vp_err_t err = apply_log(p);
-    if (err == VP_ERR_CAPACITY) {
-        err = insert ? vp_tri_remove(&p->tri, g) : vp_tri_insert(&p->tri, g, p->gen[g].g, p->gen[g].w);
-        if (err == VP_OK) {
-            err = vp_roadmap_build(&p->rm, &p->tri, p->gen, p->n_gen, shrunk_lo(p), shrunk_hi(p), true);
-        }
-        return err == VP_OK ? VP_ERR_CAPACITY : VP_ERR_INTERNAL;
-    }
-    return err;
-}
-
 static vp_idx_t gen_alloc(vp_planner_t *p)
 {
     vp_idx_t g = p->gen_free;
@@ -1105,10 +1097,30 @@ static void member_link(vp_planner_t *p, vp_idx_t i, vp_idx_t g)
     *link = i;
 }
 
-/* Obstacle i leaves the array (and its generator's members): the last one takes its place. */
+/* Obstacle i leaves the array (and its generator's members): the last one takes its place. Power mode:
+ * i's generators are gone already (obst_gen[i] == VP_NONE, or the map is not built); the last obstacle's
+ * generators are told its new index. */
 static void obst_drop(vp_planner_t *p, vp_idx_t i)
 {
     vp_idx_t last = (vp_idx_t)(p->n_obst - 1u);
+    if (p->cfg.diagram == VP_DIAGRAM_POWER) {
+        id_erase(p, id_probe(p, p->obst[i].id));
+        if (i != last) {
+            vp_idx_t g;
+            uint32_t guard = 0;
+            p->obst[i] = p->obst[last];
+            p->ocirc[i] = p->ocirc[last];
+            p->obst_gen[i] = p->built ? p->obst_gen[last] : VP_NONE;
+            p->obst_next[i] = VP_NONE;
+            for (g = p->obst_gen[i]; g != VP_NONE && g < p->n_gen && guard++ < VP_MAX_GENERATORS; g = p->gen_next[g]) {
+                p->gen_first[g] = i;
+                p->gen_obst[g] = i;
+            }
+            p->id_slot[id_probe(p, p->obst[i].id)] = i;
+        }
+        p->n_obst = last;
+        return;
+    }
     member_unlink(p, i);
     id_erase(p, id_probe(p, p->obst[i].id));
     if (i != last) {
@@ -1273,6 +1285,158 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
 }
 #endif /* VP_NO_VORONOI_MODE */
 
+/* ---- power mode: an obstacle's k generators -------------------------------------------------------- */
+
+/* Does obstacle i become its cover (else its circumscribed circle)? Power mode only: voronoi mode merges
+ * overlapping circles, which would merge a cover back into one circle. */
+static bool cover_model(const vp_planner_t *p)
+{
+    return p->cfg.diagram == VP_DIAGRAM_POWER && p->cfg.model == VP_MODEL_COVER;
+}
+
+/* The circles obstacle i stands for in the map, into p->merged[0..*k): its cover within the tolerance
+ * (vp_cover), or its circumscribed circle. VP_ERR_CAPACITY when more than cap (*k then says how many),
+ * VP_ERR_RANGE / VP_ERR_INVALID as vp_cover says. Out of line: vp_cover's frame stays out of the
+ * update's call chain. */
+static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t cap, vp_idx_t *k)
+{
+    size_t n = 0;
+    vp_err_t err;
+    if (!cover_model(p)) {
+        *k = 1;
+        if (cap < 1u) {
+            return VP_ERR_CAPACITY;
+        }
+        p->merged[0] = p->ocirc[i];
+        return VP_OK;
+    }
+    err = vp_cover(&p->obst[i], p->cfg.tolerance, p->merged, cap, &n);
+    *k = n < (size_t)VP_MAX_GENERATORS ? (vp_idx_t)n : (vp_idx_t)VP_MAX_GENERATORS;
+    if (err == VP_OK && n == 0u) {
+        err = VP_ERR_INTERNAL; /* vp_cover gives at least one circle */
+    }
+    return err;
+}
+
+/* Generator g (in use) stands for obstacle i: the head of i's list of generators. */
+static void gen_own(vp_planner_t *p, vp_idx_t g, vp_idx_t i)
+{
+    p->gen_first[g] = i;
+    p->gen_obst[g] = i;
+    p->gen_next[g] = p->obst_gen[i];
+    p->obst_gen[i] = g;
+}
+
+/* Undo a partial power_add (insert) or power_remove (!insert) of obstacle i: the first n generators of
+ * its list leave (insert) or enter again (!insert) the triangulation; after an insert, they are released
+ * and i has no generator. If the triangulation had changed (n > 0), the roadmap is built again from it
+ * (the previous map: it fitted before). Returns VP_OK, or VP_ERR_INTERNAL (the map is then not built). */
+static vp_err_t tri_undo(vp_planner_t *p, vp_idx_t i, vp_idx_t n, bool insert)
+{
+    vp_idx_t g = p->obst_gen[i], k;
+    vp_err_t err = VP_OK, e;
+    for (k = 0; k < n && g != VP_NONE; ++k) {
+        vp_idx_t next = p->gen_next[g];
+        e = insert ? vp_tri_remove(&p->tri, g) : vp_tri_insert(&p->tri, g, p->gen[g].g, p->gen[g].w);
+        if (e != VP_OK) {
+            err = VP_ERR_INTERNAL;
+        }
+        g = next;
+    }
+    if (insert) {
+        uint32_t guard = 0;
+        g = p->obst_gen[i];
+        while (g != VP_NONE && guard++ < VP_MAX_GENERATORS) {
+            vp_idx_t next = p->gen_next[g];
+            gen_release(p, g);
+            g = next;
+        }
+        p->obst_gen[i] = VP_NONE;
+    }
+    if (n > 0u && err == VP_OK) {
+        err = vp_roadmap_build(&p->rm, &p->tri, p->gen, p->n_gen, shrunk_lo(p), shrunk_hi(p), true);
+        err = err == VP_OK ? VP_OK : VP_ERR_INTERNAL;
+    }
+    if (err != VP_OK) {
+        p->built = false;
+    }
+    return err;
+}
+
+/* Power mode, built map: obstacle i (in the table, no generator) gets generators for its circles
+ * p->merged[0..k), which enter the triangulation, and the roadmap is updated once from the change log
+ * of all k (locally when the log allows it). On any error the map is put back as it was (tri_undo) and
+ * i has no generator: VP_ERR_CAPACITY (generator slots, triangles, roadmap), VP_ERR_RANGE; or
+ * VP_ERR_INTERNAL (not built). Cost O(k + the changed region). */
+static vp_err_t power_add(vp_planner_t *p, vp_idx_t i, vp_idx_t k)
+{
+    vp_idx_t j, n_in = 0;
+    vp_err_t err = VP_OK, e;
+    p->obst_gen[i] = VP_NONE;
+    p->obst_next[i] = VP_NONE;
+    vp_tri_log_reset(&p->tri);
+    for (j = 0; j < k && err == VP_OK; ++j) {
+        vp_idx_t g = gen_alloc(p);
+        if (g == VP_NONE) {
+            err = VP_ERR_CAPACITY;
+            break;
+        }
+        err = gen_set(p, g, p->merged[j]);
+        if (err == VP_OK) {
+            err = vp_tri_insert(&p->tri, g, p->gen[g].g, p->gen[g].w);
+        }
+        if (err != VP_OK) {
+            gen_release(p, g); /* a failed insertion changes nothing */
+            break;
+        }
+        gen_own(p, g, i);
+        n_in++;
+    }
+    if (err == VP_OK) {
+        err = apply_log(p);
+        if (err == VP_OK) {
+            return VP_OK;
+        }
+    }
+    e = tri_undo(p, i, n_in, true);
+    return e == VP_OK ? err : e;
+}
+
+/* Power mode, built map: obstacle i's generators leave the triangulation and the roadmap is updated
+ * once; on VP_OK they are released (i has none). On error the map is put back as it was (tri_undo):
+ * VP_ERR_CAPACITY (hidden circles that do not fit back, roadmap), or VP_ERR_INTERNAL (not built). */
+static vp_err_t power_remove(vp_planner_t *p, vp_idx_t i)
+{
+    vp_idx_t g = p->obst_gen[i], n_out = 0;
+    vp_err_t err = VP_OK, e;
+    uint32_t guard = 0;
+    vp_tri_log_reset(&p->tri);
+    while (g != VP_NONE && guard++ < VP_MAX_GENERATORS) {
+        err = vp_tri_remove(&p->tri, g);
+        if (err != VP_OK) {
+            break;
+        }
+        n_out++;
+        g = p->gen_next[g];
+    }
+    if (err == VP_OK) {
+        err = apply_log(p);
+    }
+    if (err == VP_OK) {
+        g = p->obst_gen[i];
+        guard = 0;
+        while (g != VP_NONE && guard++ < VP_MAX_GENERATORS) {
+            vp_idx_t next = p->gen_next[g];
+            gen_release(p, g);
+            g = next;
+        }
+        p->obst_gen[i] = VP_NONE;
+        return VP_OK;
+    }
+    e = tri_undo(p, i, n_out, false);
+    return e == VP_OK ? err : e;
+}
+
 /* Check obstacle ob and put it into the obstacle table as obstacle *i (no generator yet). Out of line:
  * its probe generator must not sit in the frame of vp_planner_add_obstacle, which goes on to the
  * deepest call chain of the library (voronoi_update; the 1 KiB stack budget, tools/budget). */
@@ -1338,32 +1502,13 @@ vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
         return VP_OK;
     }
 #endif
-    g = gen_alloc(p);
-    if (g == VP_NONE) {
-        obst_drop(p, i);
-        return VP_ERR_CAPACITY;
-    }
-    err = gen_set(p, g, p->ocirc[i]);
+    p->obst_gen[i] = VP_NONE;
+    err = obst_circles(p, i, (vp_idx_t)VP_MAX_GENERATORS, &g);
     if (err == VP_OK) {
-        vp_tri_log_reset(&p->tri);
-        err = vp_tri_insert(&p->tri, g, p->gen[g].g, p->gen[g].w);
+        err = power_add(p, i, g);
     }
     if (err != VP_OK) {
-        gen_release(p, g);
-        obst_drop(p, i);
-        return err;
-    }
-    p->gen_first[g] = VP_NONE;
-    member_link(p, i, g);
-    p->gen_obst[g] = i;
-    err = finish_update(p, g, true);
-    if (err != VP_OK) {
-        if (err == VP_ERR_CAPACITY) {
-            gen_release(p, g);
-            obst_drop(p, i);
-        } else {
-            p->built = false;
-        }
+        obst_drop(p, i); /* its generators are gone again (power_add) */
     }
     return err;
 }
@@ -1403,18 +1548,10 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id)
         return VP_OK;
     }
 #endif
-    g = p->obst_gen[i];
-    vp_tri_log_reset(&p->tri);
-    err = vp_tri_remove(&p->tri, g);
-    if (err != VP_OK) {
-        return err;
-    }
-    err = finish_update(p, g, false);
+    (void)g;
+    err = power_remove(p, i);
     if (err == VP_OK) {
-        gen_release(p, g);
         obst_drop(p, i);
-    } else if (err != VP_ERR_CAPACITY) {
-        p->built = false;
     }
     return err;
 }
@@ -1431,13 +1568,25 @@ vp_err_t vp_planner_build(vp_planner_t *p)
     infl = p->cfg.robot_radius + p->cfg.safety;
     weighted = p->cfg.diagram == VP_DIAGRAM_POWER;
     p->gen_free = VP_NONE;
-    circ = p->ocirc; /* power mode: one generator per obstacle, in its slot */
+    circ = p->ocirc;
+    vp_tri_init(&p->tri, weighted);
     if (weighted) {
-        for (i = 0; i < p->n_obst; ++i) {
-            p->obst_gen[i] = i;
-            p->gen_obst[i] = i;
+        /* power mode: obstacle i's k circles are the next k generator slots, staged in that order */
+        p->n_gen = 0;
+        for (i = 0; i < p->n_obst && err == VP_OK; ++i) {
+            vp_idx_t k = 0, j;
+            p->obst_gen[i] = VP_NONE;
+            p->obst_next[i] = VP_NONE;
+            err = obst_circles(p, i, (vp_idx_t)(VP_MAX_GENERATORS - p->n_gen), &k);
+            for (j = 0; j < k && err == VP_OK; ++j) {
+                vp_idx_t g = p->n_gen++;
+                err = gen_set(p, g, p->merged[j]);
+                if (err == VP_OK) {
+                    err = vp_tri_stage(&p->tri, g, p->gen[g].g, p->gen[g].w);
+                }
+                gen_own(p, g, i);
+            }
         }
-        p->n_gen = p->n_obst;
     } else {
 #ifndef VP_NO_VORONOI_MODE
         err = vp_merge_circles(p->ocirc, p->n_obst, infl, p->merged, &p->n_gen, p->obst_gen, p->scratch);
@@ -1450,8 +1599,7 @@ vp_err_t vp_planner_build(vp_planner_t *p)
         return VP_ERR_STATE; /* init refuses voronoi mode in this build */
 #endif
     }
-    vp_tri_init(&p->tri, weighted);
-    for (i = 0; i < p->n_gen && err == VP_OK; ++i) {
+    for (i = 0; i < p->n_gen && err == VP_OK && !weighted; ++i) {
         err = gen_set(p, i, circ[i]);
         if (err == VP_OK) {
             err = vp_tri_stage(&p->tri, i, p->gen[i].g, p->gen[i].w);
@@ -1463,7 +1611,7 @@ vp_err_t vp_planner_build(vp_planner_t *p)
 #ifndef VP_NO_VORONOI_MODE
     p->rmax = VP_REAL(0.0);
 #endif
-    for (i = 0; i < p->n_gen; ++i) {
+    for (i = 0; i < p->n_gen && !weighted; ++i) {
         p->gen_first[i] = VP_NONE;
 #ifndef VP_NO_VORONOI_MODE
         if (p->gen[i].c.r > p->rmax) {
@@ -1471,7 +1619,7 @@ vp_err_t vp_planner_build(vp_planner_t *p)
         }
 #endif
     }
-    for (i = 0; i < p->n_obst; ++i) {
+    for (i = 0; i < p->n_obst && !weighted; ++i) {
         vp_idx_t g = p->obst_gen[i];
         p->obst_gen[i] = VP_NONE;
         member_link(p, i, g);

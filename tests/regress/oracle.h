@@ -85,6 +85,23 @@ static int or_in_convex(const vp_obstacle_t *ob, or_pt_t p)
     return !(pos && neg);
 }
 
+/* A wall segment with flat ends as its rectangle (the oracle's own, in double): a polygon obstacle
+ * whose vertices are the rectangle's corners rounded to vp_real (so a corner may move by an ulp). */
+static vp_obstacle_t or_seg_rect(const vp_obstacle_t *ob)
+{
+    vp_obstacle_t r = *ob;
+    double ax = (double)ob->verts[0].x, ay = (double)ob->verts[0].y, bx = (double)ob->verts[1].x,
+           by = (double)ob->verts[1].y, l = hypot(bx - ax, by - ay), h = (double)ob->circle.r;
+    double wx = -(by - ay) / l * h, wy = (bx - ax) / l * h;
+    r.shape = VP_SHAPE_POLYGON;
+    r.n_verts = 4;
+    r.verts[0].x = (vp_real)(ax + wx); r.verts[0].y = (vp_real)(ay + wy);
+    r.verts[1].x = (vp_real)(bx + wx); r.verts[1].y = (vp_real)(by + wy);
+    r.verts[2].x = (vp_real)(bx - wx); r.verts[2].y = (vp_real)(by - wy);
+    r.verts[3].x = (vp_real)(ax - wx); r.verts[3].y = (vp_real)(ay - wy);
+    return r;
+}
+
 /* distance from p to the obstacle's shape, 0 inside */
 static double or_point_shape(const vp_obstacle_t *ob, or_pt_t p)
 {
@@ -92,6 +109,13 @@ static double or_point_shape(const vp_obstacle_t *ob, or_pt_t p)
     int i, n = (int)ob->n_verts;
     if (ob->shape == VP_SHAPE_CIRCLE) {
         return fmax(0.0, or_dist(p, or_pt(ob->circle.c)) - (double)ob->circle.r);
+    }
+    if (ob->shape == VP_SHAPE_CAPSULE) {
+        return fmax(0.0, or_point_seg(p, or_pt(ob->verts[0]), or_pt(ob->verts[1])) - (double)ob->circle.r);
+    }
+    if (ob->shape == VP_SHAPE_SEGMENT) {
+        vp_obstacle_t r = or_seg_rect(ob);
+        return or_point_shape(&r, p);
     }
     if (or_in_convex(ob, p)) {
         return 0.0;
@@ -109,6 +133,13 @@ static double or_seg_shape(const vp_obstacle_t *ob, or_pt_t a, or_pt_t b)
     int i, n = (int)ob->n_verts;
     if (ob->shape == VP_SHAPE_CIRCLE) {
         return fmax(0.0, or_point_seg(or_pt(ob->circle.c), a, b) - (double)ob->circle.r);
+    }
+    if (ob->shape == VP_SHAPE_CAPSULE) {
+        return fmax(0.0, or_seg_seg(a, b, or_pt(ob->verts[0]), or_pt(ob->verts[1])) - (double)ob->circle.r);
+    }
+    if (ob->shape == VP_SHAPE_SEGMENT) {
+        vp_obstacle_t r = or_seg_rect(ob);
+        return or_seg_shape(&r, a, b);
     }
     if (or_in_convex(ob, a) || or_in_convex(ob, b)) {
         return 0.0;

@@ -359,9 +359,10 @@ static void test_invalid(void **state)
     assert_int_equal(vp_segment_obstacle(&seg, V(0, 0), V(1, 1), (vp_real)0.2, true), VP_OK);
     seg.n_verts = 3;
     assert_int_equal(vp_cover(&seg, (vp_real)0.05, g_out, CAP, &k), VP_ERR_INVALID);
-    /* the planner does not take segments yet */
-    seg.n_verts = 2;
+    /* the planner takes segments (issue 11 step 4); a malformed one is refused as vp_segment_check says */
     assert_int_equal(vp_obstacle_check(&seg), VP_ERR_INVALID);
+    seg.n_verts = 2;
+    assert_int_equal(vp_obstacle_check(&seg), VP_OK);
     /* a rectangle as a polygon, same id */
     assert_int_equal(vp_segment_obstacle(&seg, V(0, 0), V(2, 0), (vp_real)0.5, false), VP_OK);
     seg.id = 42;

@@ -1057,6 +1057,7 @@ static void regress_margin_capacity_disc_order(void **state)
     cfg.robot_radius = (vp_real)0.25;
     cfg.safety = (vp_real)0.3;
     cfg.diagram = VP_DIAGRAM_POWER;
+    cfg.model = VP_MODEL_CIRCUMSCRIBED; /* the map of the finding: a 42 km triangle vp_cover refuses (range) */
     assert_int_equal(vp_planner_init(&fresh, &cfg), VP_OK);
     for (i = 0; i < 3; ++i) {
         assert_int_equal(vp_planner_add_obstacle(&fresh, &ob[i]), VP_OK);

@@ -1037,6 +1037,271 @@ static void regress_voronoi_add_merge_out_of_range(void **state)
     assert_int_equal(vp_planner_build(&g_rebuilt), VP_ERR_RANGE);
 }
 
+/* ---- the cover model (issue 11, step 4) ------------------------------------------------------- */
+
+/* A wall: a segment (flat ends) or a capsule of length [0.5, lmax) and thickness [0.05, 0.3), random
+ * direction, centred in [0, w) x [0, h). */
+static vp_obstacle_t random_wall(int32_t id, double w, double h, double lmax)
+{
+    vp_obstacle_t ob;
+    double x = vp_test_uniform(0, w), y = vp_test_uniform(0, h), l = vp_test_uniform(0.5, lmax);
+    double t = vp_test_uniform(0.0, 3.14159265358979), th = vp_test_uniform(0.05, 0.3);
+    bool round_ends = vp_test_rand() % 2 == 0;
+    vp_vec2_t a = v2(x - 0.5 * l * cos(t), y - 0.5 * l * sin(t)), b = v2(x + 0.5 * l * cos(t), y + 0.5 * l * sin(t));
+    memset(&ob, 0, sizeof ob);
+    assert_int_equal(vp_segment_obstacle(&ob, a, b, (vp_real)th, round_ends), VP_OK);
+    ob.id = id;
+    return ob;
+}
+
+/* One in three a wall, else random_obstacle (boxes and circles). */
+static vp_obstacle_t random_mixed(int32_t id, double w, double h)
+{
+    if (vp_test_rand() % 3 == 0) {
+        return random_wall(id, w, h, 4.0);
+    }
+    return random_obstacle(id, w, h, 0.7);
+}
+
+static void cover_cfg(vp_planner_cfg_t *cfg, double w, double h, double tol)
+{
+    vp_test_cfg(cfg, 0, 0, w, h, 0.2, vp_test_uniform(0.0, 0.15), VP_DIAGRAM_POWER);
+    cfg->model = VP_MODEL_COVER;
+    cfg->tolerance = (vp_real)tol;
+}
+
+/* The planner's generators are exactly the covers of its obstacles: obstacle i owns vp_cover's k circles
+ * (a list through gen_next), each generator is owned by one obstacle (gen_obst, gen_first), and the
+ * generators in use are the sum of the k. */
+static void check_cover_generators(const vp_planner_t *p)
+{
+    static vp_circle_t circ[VP_MAX_GENERATORS];
+    vp_idx_t i, used = 0, g;
+    for (g = 0; g < p->n_gen; ++g) {
+        if (vp_tri_vstate(&p->tri, g) != VP_TV_UNUSED) {
+            used++;
+            assert_true(p->gen_obst[g] < p->n_obst);
+            assert_int_equal(p->gen_first[g], p->gen_obst[g]);
+        }
+    }
+    for (i = 0; i < p->n_obst; ++i) {
+        size_t k = 0, n = 0;
+        assert_int_equal(vp_cover(&p->obst[i], p->cfg.tolerance, circ, VP_MAX_GENERATORS, &k), VP_OK);
+        for (g = p->obst_gen[i]; g != VP_NONE && n <= k; g = p->gen_next[g]) {
+            assert_int_equal(p->gen_obst[g], i);
+            n++;
+        }
+        assert_int_equal(n, k);
+        used = (vp_idx_t)(used - k);
+    }
+    assert_int_equal(used, 0);
+}
+
+/* Local updates with the cover model on maps of walls (segments, capsules), boxes and circles: after
+ * every add and remove the map equals a full build bit for bit (roadmap segments, plans), each obstacle
+ * holds its cover's circles, and every plan keeps robot radius + safety from the true shapes (the
+ * oracle). */
+static void test_cover_updates_equal_rebuild(void **state)
+{
+    int iters = vp_test_iters(8), it;
+    size_t most = 0;
+    (void)state;
+    for (it = 0; it < iters; ++it) {
+        vp_planner_cfg_t cfg;
+        int n0 = (int)vp_test_randint(0, 12), op, next_id = 1000, i;
+        cover_cfg(&cfg, 20, 15, it % 2 ? 0.05 : vp_test_uniform(0.04, 0.2));
+        assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+        for (i = 0; i < n0; ++i) {
+            vp_obstacle_t ob = random_mixed(i + 1, 20, 15);
+            assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+        }
+        assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+        check_cover_generators(&g_planner);
+        check_equals_rebuild(&g_planner);
+        for (op = 0; op < 16; ++op) {
+            bool add = g_planner.n_obst == 0 || vp_test_rand() % 5 < 3;
+            vp_err_t err;
+            if (add) {
+                vp_obstacle_t ob = random_mixed(next_id++, 20, 15);
+                err = vp_planner_add_obstacle(&g_planner, &ob);
+            } else {
+                vp_idx_t k = (vp_idx_t)vp_test_randint(0, (int64_t)g_planner.n_obst - 1);
+                err = vp_planner_remove_obstacle(&g_planner, g_planner.obst[k].id);
+            }
+            assert_int_equal(err, VP_OK);
+            check_cover_generators(&g_planner);
+            check_equals_rebuild(&g_planner);
+            if ((size_t)g_planner.tri.n_active > most) {
+                most = (size_t)g_planner.tri.n_active;
+            }
+        }
+    }
+    printf("# cover updates: up to %zu active generators\n", most);
+}
+
+/* An obstacle whose cover does not fit the generators left is refused (VP_ERR_CAPACITY) whole: no
+ * generator, no table entry, the map a full build's; then removing walls makes room and it fits. */
+static void test_cover_capacity_rollback(void **state)
+{
+    vp_planner_cfg_t cfg;
+    vp_obstacle_t big;
+    int i, refused = 0, id = 1;
+    (void)state;
+    cover_cfg(&cfg, 40, 40, 0.05);
+    cfg.safety = (vp_real)0.05;
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+    assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+    memset(&big, 0, sizeof big);
+    /* a 30 m wall: more circles than VP_MAX_GENERATORS holds once a few short walls are in */
+    assert_int_equal(vp_segment_obstacle(&big, v2(5, 35), v2(35, 35), (vp_real)0.2, false), VP_OK);
+    big.id = 9999;
+    for (i = 0; i < 40 && !refused; ++i) {
+        vp_obstacle_t w;
+        vp_idx_t n = g_planner.n_obst;
+        vp_err_t err;
+        memset(&w, 0, sizeof w);
+        assert_int_equal(vp_segment_obstacle(&w, v2(4 + 0.9 * i, 4), v2(4 + 0.9 * i, 8), (vp_real)0.1, true), VP_OK);
+        w.id = id++;
+        assert_int_equal(vp_planner_add_obstacle(&g_planner, &w), VP_OK);
+        err = vp_planner_add_obstacle(&g_planner, &big);
+        if (err == VP_ERR_CAPACITY) {
+            refused = 1;
+            assert_int_equal(g_planner.n_obst, n + 1u);
+            assert_int_equal(vp_planner_find_obstacle(&g_planner, big.id), VP_NONE);
+            check_cover_generators(&g_planner);
+            check_equals_rebuild(&g_planner);
+        } else {
+            assert_int_equal(err, VP_OK);
+            assert_int_equal(vp_planner_remove_obstacle(&g_planner, big.id), VP_OK);
+        }
+    }
+    assert_true(refused);
+    /* the same refusal from a full build */
+    assert_int_equal(vp_planner_init(&g_rebuilt, &g_planner.cfg), VP_OK);
+    for (i = 0; i < (int)g_planner.n_obst; ++i) {
+        assert_int_equal(vp_planner_add_obstacle(&g_rebuilt, &g_planner.obst[i]), VP_OK);
+    }
+    assert_int_equal(vp_planner_add_obstacle(&g_rebuilt, &big), VP_OK);
+    assert_int_equal(vp_planner_build(&g_rebuilt), VP_ERR_CAPACITY);
+    /* room made by removals: the wall fits, and the map is a full build's */
+    while (g_planner.n_obst > 2u) {
+        assert_int_equal(vp_planner_remove_obstacle(&g_planner, g_planner.obst[0].id), VP_OK);
+    }
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &big), VP_OK);
+    check_cover_generators(&g_planner);
+    check_equals_rebuild(&g_planner);
+}
+
+/* Segments and capsules are planner obstacles: checked, measured by hand, and planned around. */
+static void test_segment_shapes(void **state)
+{
+    vp_obstacle_t cap, seg;
+    vp_circle_t c;
+    (void)state;
+    memset(&cap, 0, sizeof cap);
+    memset(&seg, 0, sizeof seg);
+    assert_int_equal(vp_segment_obstacle(&cap, v2(0, 0), v2(4, 0), (vp_real)1.0, true), VP_OK);
+    assert_int_equal(vp_segment_obstacle(&seg, v2(0, 0), v2(4, 0), (vp_real)1.0, false), VP_OK);
+    assert_int_equal(vp_obstacle_check(&cap), VP_OK);
+    assert_int_equal(vp_obstacle_check(&seg), VP_OK);
+    /* capsule: the axis' distance less 0.5 */
+    assert_true(fabs((double)vp_obstacle_distance(&cap, v2(2, 2)) - 1.5) < 1e-6);
+    assert_true(fabs((double)vp_obstacle_distance(&cap, v2(5, 0)) - 0.5) < 1e-6);
+    assert_true(fabs((double)vp_obstacle_distance(&cap, v2(5, 1)) - (sqrt(2.0) - 0.5)) < 1e-6);
+    assert_true((double)vp_obstacle_distance(&cap, v2(2, 0.2)) < 0.0);
+    /* segment: the rectangle [0, 4] x [-0.5, 0.5] */
+    assert_true(fabs((double)vp_obstacle_distance(&seg, v2(5, 0)) - 1.0) < 1e-6);
+    assert_true(fabs((double)vp_obstacle_distance(&seg, v2(4.5, 1)) - sqrt(0.5)) < 1e-6);
+    assert_true(fabs((double)vp_obstacle_distance(&seg, v2(-1, 0.25)) - 1.0) < 1e-6);
+    assert_true((double)vp_obstacle_distance(&seg, v2(3.9, 0.4)) < 0.0);
+    assert_true(fabs((double)vp_obstacle_segment_distance(&cap, v2(2, 2), v2(2, 1)) - 0.5) < 1e-6);
+    assert_true(fabs((double)vp_obstacle_segment_distance(&seg, v2(5, 2), v2(5, -2)) - 1.0) < 1e-6);
+    assert_true(fabs((double)vp_obstacle_segment_distance(&cap, v2(5, 2), v2(5, -2)) - 0.5) < 1e-6);
+    assert_true((double)vp_obstacle_segment_distance(&seg, v2(2, 2), v2(2, -2)) == 0.0);
+    assert_true((double)vp_obstacle_segment_distance(&cap, v2(-2, 2), v2(6, -2)) == 0.0);
+    /* the circumscribed circles contain the shapes */
+    c = vp_obstacle_circle(&cap);
+    assert_true(fabs((double)c.c.x - 2.0) < 1e-6 && fabs((double)c.c.y) < 1e-6);
+    assert_true((double)c.r >= 2.5 && (double)c.r < 2.5 + 1e-5);
+    c = vp_obstacle_circle(&seg);
+    assert_true((double)c.r >= sqrt(4.25) * (1.0 - 1e-6) && (double)c.r < sqrt(4.25) + 1e-5);
+    /* malformed: the same answers as vp_segment_check */
+    seg.verts[1] = seg.verts[0];
+    assert_int_equal(vp_obstacle_check(&seg), VP_ERR_INVALID);
+    cap.circle.r = (vp_real)-1.0;
+    assert_int_equal(vp_obstacle_check(&cap), VP_ERR_INVALID);
+}
+
+/* Issue 11's corridor: 20 x 10 m, robot radius 0.3, safety 0.1, the wall [14, 14.3] x [3, 9]. From
+ * x = 11.5 (2.5 m from the wall, inside its circumscribed circle's margin) the circumscribed model may
+ * refuse; the cover model (26 circles) goes round below the wall, keeping the margin from the true
+ * rectangle (the oracle), in both path kinds. Both models plan from the far start. */
+static void test_cover_corridor_wall(void **state)
+{
+    static const vp_path_kind_t kinds[2] = {VP_PATH_SHORTCUT, VP_PATH_SHORTEST};
+    vp_planner_cfg_t cfg;
+    vp_obstacle_t wall;
+    vp_vec2_t s = v2(11.5, 6), far = v2(1, 5), g = v2(19, 5);
+    int m, k;
+    (void)state;
+    wall = box_ob(1, 14, 3, 14.3, 9);
+    for (m = 0; m < 2; ++m) {
+        vp_test_cfg(&cfg, 0, 0, 20, 10, 0.3, 0.1, VP_DIAGRAM_POWER);
+        cfg.model = m ? VP_MODEL_CIRCUMSCRIBED : VP_MODEL_COVER;
+        assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+        assert_int_equal(vp_planner_add_obstacle(&g_planner, &wall), VP_OK);
+        assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+        assert_int_equal(g_planner.tri.n_active, m ? 1 : 26);
+        for (k = 0; k < 2; ++k) {
+            vp_plan_opts_t opts;
+            vp_err_t err;
+            vp_plan_opts_default(&opts);
+            opts.path = kinds[k];
+            err = vp_planner_plan(&g_planner, far, g, &opts, &g_path);
+            assert_int_equal(err, VP_OK);
+            check_path(&g_planner, &g_path, far, g);
+            err = vp_planner_plan(&g_planner, s, g, &opts, &g_path);
+            if (m == 0) {
+                assert_int_equal(err, VP_OK);
+                check_path(&g_planner, &g_path, s, g);
+            } else {
+                printf("# corridor, circumscribed model, from (11.5, 6): %s\n", vp_strerror(err));
+            }
+        }
+    }
+}
+
+/* Init refuses a bad model or tolerance; voronoi mode ignores the model (circumscribed). */
+static void test_model_cfg(void **state)
+{
+    vp_planner_cfg_t cfg;
+    vp_obstacle_t wall = box_ob(1, 14, 3, 14.3, 9);
+    (void)state;
+    vp_planner_cfg_default(&cfg);
+    assert_int_equal(cfg.model, VP_MODEL_COVER);
+    assert_true(cfg.tolerance == (vp_real)0.05);
+    cfg.tolerance = (vp_real)0.0;
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_ERR_INVALID);
+    cfg.tolerance = (vp_real)NAN;
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_ERR_INVALID);
+    cfg.tolerance = (vp_real)0.05;
+    cfg.model = (vp_model_t)7;
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_ERR_INVALID);
+    cfg.model = VP_MODEL_CIRCUMSCRIBED;
+    cfg.tolerance = (vp_real)0.0; /* unused */
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+#ifndef VP_NO_VORONOI_MODE
+    vp_test_cfg(&cfg, 0, 0, 20, 10, 0.3, 0.1, VP_DIAGRAM_VORONOI);
+    cfg.model = VP_MODEL_COVER;
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &wall), VP_OK);
+    assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+    assert_int_equal(g_planner.tri.n_active, 1);
+#else
+    (void)wall;
+#endif
+}
+
 /* Running out of room in the middle of an update leaves the map as it was. */
 static void test_update_capacity_keeps_map(void **state)
 {
@@ -1186,6 +1451,11 @@ int main(void)
         cmocka_unit_test(test_vedge_table_grows_by_rebuild),
         cmocka_unit_test(test_id_table_grows),
         cmocka_unit_test(test_local_updates_equal_rebuild),
+        cmocka_unit_test(test_cover_updates_equal_rebuild),
+        cmocka_unit_test(test_cover_capacity_rollback),
+        cmocka_unit_test(test_segment_shapes),
+        cmocka_unit_test(test_cover_corridor_wall),
+        cmocka_unit_test(test_model_cfg),
         cmocka_unit_test(test_update_capacity_keeps_map),
         cmocka_unit_test(test_update_capacity_midway),
         cmocka_unit_test(regress_join_tie_by_slot),

@@ -26,6 +26,9 @@ static inline void vp_test_cfg(vp_planner_cfg_t *cfg, double x0, double y0, doub
     cfg->robot_radius = (vp_real)r;
     cfg->safety = (vp_real)s;
     cfg->diagram = d;
+    /* the unit tests' own models (free_in_model, the power_only witness) are the circumscribed circles;
+     * the cover model is tested where a test asks for it (test_planner.c: cover_cfg) */
+    cfg->model = VP_MODEL_CIRCUMSCRIBED;
 }
 
 static inline vp_obstacle_t circle_ob(int32_t id, double x, double y, double r)

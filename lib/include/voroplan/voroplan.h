@@ -35,6 +35,7 @@
 #include "vp_types.h"
 #include "vp_predicates.h"
 #include "vp_circles.h"
+#include "vp_cover.h"
 #include "vp_triangulation.h"
 #include "vp_search.h"
 #include "vp_roadmap.h"
@@ -47,7 +48,7 @@ extern "C" {
 /* Slots of the obstacle id table. RAM: VP_ID_SLOTS * I */
 #define VP_ID_SLOTS (2 * VP_MAX_OBSTACLES + 1)
 
-/* power mode has one generator per obstacle */
+/* every obstacle has at least one generator (power mode: k, its cover's circles) */
 VP_STATIC_ASSERT(VP_MAX_GENERATORS >= VP_MAX_OBSTACLES, generators_hold_obstacles);
 
 typedef enum {
@@ -57,11 +58,23 @@ typedef enum {
 
 /* vp_search_kind_t (which Dijkstra) is in vp_search.h. */
 
+/* How an obstacle becomes circles (the obstacle model). */
+typedef enum {
+    VP_MODEL_COVER = 0,        /* power mode default: the k circles of vp_cover (vp_cover.h) whose union
+                                  contains the true shape and lies within cfg.tolerance of it; a compact
+                                  shape stays one circle, a wall becomes a row of small ones */
+    VP_MODEL_CIRCUMSCRIBED = 1 /* the paper: one circumscribed circle per obstacle */
+} vp_model_t;
+
 typedef struct {
     vp_vec2_t ws_min, ws_max; /* workspace rectangle, ws_min < ws_max on both axes */
     vp_real robot_radius;     /* > 0 */
     vp_real safety;           /* >= 0: the paper's minimum safe distance */
     vp_diagram_t diagram;
+    vp_model_t model;         /* power mode only: voronoi mode always uses VP_MODEL_CIRCUMSCRIBED (its
+                                 merge of overlapping circles would merge a cover back into one circle) */
+    vp_real tolerance;        /* cover model: how far the circles may reach beyond the true shape, metres,
+                                 > 0 (default 0.05); finite and >= 0 otherwise (unused) */
 } vp_planner_cfg_t;
 
 typedef enum {
@@ -113,18 +126,22 @@ typedef struct {
     vp_obstacle_t obst[VP_MAX_OBSTACLES]; /* [0, n_obst), in no particular order after removals */
     vp_idx_t n_obst;
     vp_circle_t ocirc[VP_MAX_OBSTACLES];  /* circumscribed circle of each obstacle (not inflated) */
-    vp_idx_t obst_gen[VP_MAX_OBSTACLES];  /* generator that holds each obstacle */
+    vp_idx_t obst_gen[VP_MAX_OBSTACLES];  /* generator that holds each obstacle (power mode: the first
+                                             of its k generators, the others through gen_next) */
     vp_idx_t id_slot[VP_ID_SLOTS];        /* obstacle id -> index, open addressing, VP_NONE empty */
     uint32_t n_id_slots;                  /* slots in use: grows with the obstacles (rehashed from obst) */
     vp_gen_t gen[VP_MAX_GENERATORS];      /* slots [0, n_gen); a free one is UNUSED in the triangulation */
     vp_idx_t gen_obst[VP_MAX_GENERATORS]; /* power mode: the obstacle of each generator */
-    vp_idx_t gen_next[VP_MAX_GENERATORS]; /* free generator slots */
+    vp_idx_t gen_next[VP_MAX_GENERATORS]; /* a free slot: the next free one; power mode, a slot in use:
+                                             the next generator of the same obstacle (VP_NONE: last) */
     vp_idx_t n_gen, gen_free;
-    vp_idx_t gen_first[VP_MAX_GENERATORS]; /* first obstacle a generator holds (list through obst_next) */
+    vp_idx_t gen_first[VP_MAX_GENERATORS]; /* first obstacle a generator holds (list through obst_next;
+                                              power mode: its one obstacle, obst_next VP_NONE) */
     vp_idx_t obst_next[VP_MAX_OBSTACLES];
+    vp_circle_t merged[VP_MAX_GENERATORS]; /* voronoi mode: the merged circles; power mode: the circles
+                                              of the obstacle being added (its cover), scratch */
 #ifndef VP_NO_VORONOI_MODE
     vp_real rmax;                          /* at least every inflated radius (voronoi-mode searches) */
-    vp_circle_t merged[VP_MAX_GENERATORS]; /* voronoi mode: the merged circles */
     /* voronoi-mode update scratch: the obstacles to merge again, their circles and groups, the
      * generators that leave and come */
     vp_idx_t mobst[VP_MAX_OBSTACLES];
@@ -147,14 +164,16 @@ typedef struct {
     uint32_t updates_local, updates_rebuilt; /* map updates done locally / by a full build */
 } vp_planner_t;
 
-/* Fill cfg with defaults: workspace [0,10]^2, robot radius 0.25, safety 0, power diagram. */
+/* Fill cfg with defaults: workspace [0,10]^2, robot radius 0.25, safety 0, power diagram, cover model
+ * with tolerance 0.05 m. */
 void vp_planner_cfg_default(vp_planner_cfg_t *cfg);
 /* Fill opts with defaults: shortest path (max_dev 0.01, clearance 0), improved search, shortcut on,
  * count_both off. */
 void vp_plan_opts_default(vp_plan_opts_t *opts);
 
 /* Start an empty planner with cfg (copied). Returns VP_OK, VP_ERR_INVALID (a value not finite, an
- * inverted workspace, radius <= 0, safety < 0, unknown diagram, workspace not wider than the robot),
+ * inverted workspace, radius <= 0, safety < 0, unknown diagram or model, tolerance < 0 or, in the cover
+ * model of power mode, <= 0, workspace not wider than the robot),
  * VP_ERR_RANGE (beyond VP_COORD_MAX). On error the planner is left empty but usable after a new init. */
 vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg) VP_CHECK_RESULT;
 
@@ -163,10 +182,13 @@ vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg) VP_CHECK_
  * VP_ERR_DUPLICATE (id in use), VP_ERR_CAPACITY (VP_MAX_OBSTACLES, or the map has no room for the
  * change). On error nothing changes (the map is the same as before, its points and edges perhaps in
  * other slots).
- * Before the first build this only records the obstacle. On a built map it updates the map:
- * locally, at a cost proportional to the changed region (O(1) expected for a small obstacle):
- * power mode — the new circle goes into the triangulation (only the triangles in conflict with it
- * change) and the roadmap's Voronoi edges, vertices and boundary pieces of that region are replaced;
+ * Before the first build this only records the obstacle (its cover is made by the build). On a built map
+ * it updates the map locally, at a cost proportional to the changed region (O(1) expected for a small
+ * obstacle): power mode — the obstacle's k circles (its cover, or its circumscribed circle) go into the
+ * triangulation (only the triangles in conflict with them change) and the roadmap's Voronoi edges,
+ * vertices and boundary pieces of that region are replaced, once for the k circles; cost O(k) covering
+ * (vp_cover) plus O(k + region); VP_ERR_CAPACITY when the k circles do not fit VP_MAX_GENERATORS (or
+ * the triangulation, roadmap) — nothing changes then; VP_ERR_RANGE when vp_cover refuses the tolerance;
  * voronoi mode — the circles the new one overlaps are found by a search around it, merged with it
  * (repeating while the merged circle overlaps more), leave the triangulation, the merged circles enter
  * it, and the roadmap of the cells involved (and of cells that big circles reach) is re-made.
@@ -174,14 +196,15 @@ vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg) VP_CHECK_
 vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob) VP_CHECK_RESULT;
 
 /* Remove the obstacle with this id (a retracted detection), updating a built map as add does
- * (power mode: the generator leaves the triangulation, hidden circles it covered come back, the region
- * of its cell is re-made). Returns VP_OK, VP_ERR_NOT_FOUND, VP_ERR_CAPACITY (the map had no room for
+ * (power mode: its k generators leave the triangulation, hidden circles they covered come back, the
+ * region of their cells is re-made once). Returns VP_OK, VP_ERR_NOT_FOUND, VP_ERR_CAPACITY (the map had no room for
  * the change: nothing changed), VP_ERR_RANGE (voronoi mode: a merged circle beyond VP_COORD_MAX;
  * nothing changed). */
 vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id) VP_CHECK_RESULT;
 
 /* Build circles, diagram and roadmap from the obstacles added so far. Returns VP_OK, VP_ERR_CAPACITY
- * (generators, triangles, points, edges; the planner is then not built), VP_ERR_INTERNAL.
+ * (generators — the cover model needs k per obstacle —, triangles, points, edges; the planner is then not
+ * built), VP_ERR_RANGE (a circle beyond VP_COORD_MAX, a tolerance vp_cover refuses), VP_ERR_INTERNAL.
  * Cost: O(n log n) expected for n obstacles (plus the voronoi-mode merge), stack < 1 KiB. */
 vp_err_t vp_planner_build(vp_planner_t *p) VP_CHECK_RESULT;
 

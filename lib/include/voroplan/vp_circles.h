@@ -14,9 +14,12 @@ extern "C" {
 
 /* Check one obstacle's shape. Circle: finite centre, finite radius > 0. Polygon: 3..VP_MAX_POLY_VERTS
  * finite vertices forming a strictly convex polygon of non-zero area, either orientation (collinear
- * consecutive vertices are rejected). Coordinates and radius must be within VP_COORD_MAX.
- * Returns VP_OK, VP_ERR_INVALID or VP_ERR_RANGE. */
+ * consecutive vertices are rejected). Segment, capsule: as vp_segment_check (vp_cover.h).
+ * Coordinates and radius must be within VP_COORD_MAX. Returns VP_OK, VP_ERR_INVALID or VP_ERR_RANGE. */
 vp_err_t vp_obstacle_check(const vp_obstacle_t *ob) VP_CHECK_RESULT;
+
+/* The polygon part of vp_obstacle_check: verts[0..n) strictly convex, finite, within VP_COORD_MAX. */
+vp_err_t vp_polygon_check(const vp_vec2_t *verts, size_t n) VP_CHECK_RESULT;
 
 /* Smallest circle enclosing n >= 1 points (iterative Welzl / move-to-front, no recursion; the input
  * array is not modified). O(n^3) worst case, intended for polygon vertex counts.
@@ -24,13 +27,14 @@ vp_err_t vp_obstacle_check(const vp_obstacle_t *ob) VP_CHECK_RESULT;
 vp_err_t vp_enclosing_circle(const vp_vec2_t *pts, size_t n, vp_circle_t *out) VP_CHECK_RESULT;
 
 /* The circumscribed circle of an obstacle's shape: the circle itself, or the smallest circle enclosing
- * the polygon. The obstacle must have passed vp_obstacle_check. */
+ * the polygon (a segment: its rectangle's corners; a capsule: centred on the axis' midpoint). The obstacle must have passed vp_obstacle_check. */
 vp_circle_t vp_obstacle_circle(const vp_obstacle_t *ob);
 
 /* Smallest circle enclosing two circles (the larger one if it contains the other). */
 vp_circle_t vp_circle_enclose2(vp_circle_t a, vp_circle_t b);
 
-/* Signed distance from point p to the obstacle's shape: > 0 outside, <= 0 inside. */
+/* Signed distance from point p to the obstacle's shape: > 0 outside, <= 0 inside (a segment: its
+ * rectangle, vp_segment_polygon; a capsule: the distance to its axis less the half-width). */
 vp_real vp_obstacle_distance(const vp_obstacle_t *ob, vp_vec2_t p);
 
 /* Distance from the segment [a, b] to the obstacle's shape: 0 if they meet, else the least distance

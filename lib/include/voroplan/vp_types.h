@@ -47,8 +47,8 @@ typedef enum {
 /* One obstacle with a caller-chosen id: a circle, a convex polygon (either orientation), or a wall
  * segment. A segment (VP_SHAPE_SEGMENT, VP_SHAPE_CAPSULE) uses the same fields, so the struct is
  * unchanged: verts[0] and verts[1] are the two ends of its axis (distinct), n_verts = 2, circle.r is half
- * its thickness, circle.c is unused; vp_segment_obstacle (vp_cover.h) fills them. Segments are covered by
- * vp_cover (vp_cover.h); the planner does not take them yet (vp_obstacle_check: VP_ERR_INVALID). */
+ * its thickness, circle.c is unused; vp_segment_obstacle (vp_cover.h) fills them. The planner takes every
+ * shape; in its cover model (the default in power mode) each obstacle becomes the circles of vp_cover. */
 typedef struct {
     int32_t id;
     uint8_t shape;   /* vp_shape_t */
