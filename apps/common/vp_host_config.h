@@ -12,6 +12,7 @@
  * table sized per build, tables that grow by rehashing): with -DVP_HOST_MAX_OBSTACLES=1000000,
  * `vp_plan plan tests/data/default.json` takes 2.3 MB RSS and a 10,000-obstacle map 24 MB (measured
  * with /usr/bin/time -v on 2026-12-18). The default stays 12,000: the 10^6 struct reserves 1.37 GB.
+ * (2026-12-24: the generator-sized parts are now 8x, for the cover model: see VP_MAX_GENERATORS.)
  */
 #ifndef VP_HOST_CONFIG_H
 #define VP_HOST_CONFIG_H
@@ -19,10 +20,14 @@
 #define VP_HOST_MAX_OBSTACLES 12000
 #endif
 #define VP_MAX_OBSTACLES VP_HOST_MAX_OBSTACLES
+/* the cover model (power mode's default) makes k circles of each obstacle: room for 8 per obstacle on average
+ * (a 0.6 m box at tolerance 0.05 m takes 14, a 2 m box 63, a 6 m wall 26, a circle 1); points and edges follow the
+ * generators */
+#define VP_MAX_GENERATORS (8 * VP_HOST_MAX_OBSTACLES)
 #define VP_MAX_POLY_VERTS 16
-#define VP_MAX_POINTS (10 * VP_HOST_MAX_OBSTACLES / 3)
-#define VP_MAX_EDGES (20 * VP_HOST_MAX_OBSTACLES / 3)
+#define VP_MAX_POINTS (10 * VP_MAX_GENERATORS / 3)
+#define VP_MAX_EDGES (20 * VP_MAX_GENERATORS / 3)
 #define VP_MAX_CUTS (8 * VP_HOST_MAX_OBSTACLES)
 /* shortest-path search (vp_path.h): room for dense maps (vp_config.h's default is sized for firmware) */
-#define VP_MAX_PATH_NODES (2 * VP_MAX_OBSTACLES + 32)
+#define VP_MAX_PATH_NODES (2 * VP_MAX_GENERATORS + 32)
 #endif

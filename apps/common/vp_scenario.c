@@ -1503,6 +1503,13 @@ void vp_scenario_planner_cfg(const vp_scenario_t *scn, vp_diagram_t diagram, vp_
     cfg->robot_radius = scn->robot_radius;
     cfg->safety = scn->safety;
     cfg->diagram = diagram;
+    /* the file's model (the planner's default, cover, when it does not say; voronoi mode ignores it) */
+    if (scn->model == VP_SCN_MODEL_CIRCUMSCRIBED) {
+        cfg->model = VP_MODEL_CIRCUMSCRIBED;
+    } else {
+        cfg->model = VP_MODEL_COVER;
+    }
+    cfg->tolerance = scn->tolerance > (vp_real)0.0 ? scn->tolerance : (vp_real)VP_SCENARIO_DEFAULT_TOLERANCE;
 }
 
 static vp_scn_status_t check_position(ctx_t *c, const vp_scenario_t *scn, const vp_planner_t *p,
@@ -1537,6 +1544,22 @@ static vp_scn_status_t check_position(ctx_t *c, const vp_scenario_t *scn, const 
     return VP_SCN_OK;
 }
 
+bool vp_scenario_planner_obstacle(const vp_obstacle_t *ob, const vp_scn_piece_t *pm, const vp_planner_cfg_t *cfg,
+                                  vp_obstacle_t *out)
+{
+    if (pm != NULL && cfg->diagram == VP_DIAGRAM_POWER && cfg->model == VP_MODEL_COVER &&
+        (pm->file_shape == VP_SCN_SHAPE_SEGMENT || pm->file_shape == VP_SCN_SHAPE_CAPSULE)) {
+        if (pm->piece != 0) {
+            return false;
+        }
+        *out = pm->seg;
+        out->id = ob->id; /* the first piece's: the file's id */
+        return true;
+    }
+    *out = *ob;
+    return true;
+}
+
 vp_scn_status_t vp_scenario_setup_planner(const char *path, const vp_scenario_t *scn, vp_diagram_t diagram,
                                           vp_planner_t *p, vp_scn_error_t *err)
 {
@@ -1557,8 +1580,13 @@ vp_scn_status_t vp_scenario_setup_planner(const char *path, const vp_scenario_t 
     }
     for (size_t i = 0; i < scn->n_obst; i++) {
         char field[FIELD_MAX];
+        vp_obstacle_t ob;
         join_index(field, "obstacles", scn->obst_piece != NULL ? scn->obst_piece[i].file_index : i);
-        e = vp_planner_add_obstacle(p, &scn->obst[i]);
+        if (!vp_scenario_planner_obstacle(&scn->obst[i], scn->obst_piece != NULL ? &scn->obst_piece[i] : NULL, &cfg,
+                                          &ob)) {
+            continue;
+        }
+        e = vp_planner_add_obstacle(p, &ob);
         if (e == VP_ERR_CAPACITY) {
             return fail(&c, VP_SCN_CAPACITY, field, "planner full: %s", vp_strerror(e));
         }

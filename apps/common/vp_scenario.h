@@ -38,8 +38,9 @@ extern "C" {
 #define VP_SCENARIO_DEFAULT_TOLERANCE 0.05
 
 /* model.obstacles: how the planner is to replace each obstacle by circles. DEFAULT when the file does
- * not say (the planner's default). Read and validated here; the planner does not use it yet (issue 11,
- * step 4): every scenario is planned with circumscribed circles today. */
+ * not say (the planner's default: cover). vp_scenario_planner_cfg passes it and model.tolerance to the
+ * planner (vp_planner_cfg_t model, tolerance); in the cover model a wall reaches the planner whole, as
+ * VP_SHAPE_SEGMENT / VP_SHAPE_CAPSULE (vp_scenario_planner_obstacle), else as its pieces. */
 typedef enum {
     VP_SCN_MODEL_DEFAULT = 0,
     VP_SCN_MODEL_CIRCUMSCRIBED = 1, /* "circumscribed": one circumscribed circle each (the paper's) */
@@ -116,10 +117,18 @@ vp_scn_status_t vp_scenario_parse(const char *path, const char *text, size_t len
 /* Release what a load allocated and empty *scn. */
 void vp_scenario_free(vp_scenario_t *scn);
 
-/* Fill a planner configuration from the scenario (workspace, robot radius, safety) and `diagram`. */
+/* Fill a planner configuration from the scenario (workspace, robot radius, safety, model, tolerance)
+ * and `diagram`. */
 void vp_scenario_planner_cfg(const vp_scenario_t *scn, vp_diagram_t diagram, vp_planner_cfg_t *cfg);
 
-/* Start planner p for the scenario and add its known obstacles, then check start and goal against
+/* What the planner of configuration cfg is given for piece `ob` (its entry pm, may be NULL): in the
+ * cover model of power mode a wall (segment, capsule) goes in whole as the VP_SHAPE_SEGMENT /
+ * VP_SHAPE_CAPSULE obstacle pm->seg (the file's id) in place of its first piece, and its other pieces
+ * not at all (false); otherwise the piece itself. Returns whether *out is to be added. */
+bool vp_scenario_planner_obstacle(const vp_obstacle_t *ob, const vp_scn_piece_t *pm, const vp_planner_cfg_t *cfg,
+                                  vp_obstacle_t *out);
+
+/* Start planner p for the scenario and add its known obstacles (vp_scenario_planner_obstacle), then check start and goal against
  * the workspace and every obstacle (known through vp_planner_check_position, unknown through
  * vp_obstacle_distance). Returns VP_SCN_OK, VP_SCN_INVALID (message names the field, e.g.
  * `file: start: in collision with obstacle 3`) or VP_SCN_CAPACITY. The planner is not built. */

@@ -229,14 +229,24 @@ static vp_sim_status_t detect(sim_t *s, size_t i, double t)
     ev->circle = vp_obstacle_circle(&scn->unknown[i]);
     ev->clearance = distance(at, ev->circle.c) - (double)ev->circle.r - (double)scn->robot_radius;
 
-    /* what the paper's robot gives the planner: the circumscribed circle, with the obstacle's id */
+    /* what the paper's robot gives the planner: the circumscribed circle, with the obstacle's id; in the
+     * cover model (power mode) the true shape, a wall whole (vp_scenario_planner_obstacle: the first of
+     * its pieces seen adds it, with the file's id) */
     memset(&ob, 0, sizeof ob);
     ob.id = scn->unknown[i].id;
     ob.shape = VP_SHAPE_CIRCLE;
     ob.circle = ev->circle;
+    if (s->p->cfg.diagram == VP_DIAGRAM_POWER && s->p->cfg.model == VP_MODEL_COVER) {
+        const vp_scn_piece_t *pm = scn->unknown_piece != NULL ? &scn->unknown_piece[i] : NULL;
+        if (pm != NULL && (pm->file_shape == VP_SCN_SHAPE_SEGMENT || pm->file_shape == VP_SCN_SHAPE_CAPSULE)) {
+            ob = pm->seg; /* pm->seg.id: the file's id */
+        } else {
+            ob = scn->unknown[i];
+        }
+    }
 
     t0 = now_us();
-    e = vp_planner_add_obstacle(s->p, &ob);
+    e = vp_planner_find_obstacle(s->p, ob.id) != VP_NONE ? VP_OK : vp_planner_add_obstacle(s->p, &ob);
     if (e == VP_OK && !s->p->built) {
         /* a planner without local updates: rebuild */
         ev->rebuilt = true;

@@ -200,6 +200,34 @@ double vp_sim_segment_distance(const vp_obstacle_t *ob, vp_vec2_t a, vp_vec2_t b
         m = point_segment(v2(ob->circle.c), pa, pb) - (double)ob->circle.r;
         return m > 0.0 ? m : 0.0;
     }
+    if (ob->shape == VP_SHAPE_CAPSULE) {
+        /* the distance between the segment and the capsule's axis, less its half-width */
+        v2_t c = v2(ob->verts[0]), d = v2(ob->verts[1]);
+        if (segments_meet(pa, pb, c, d)) {
+            return 0.0;
+        }
+        m = fmin(fmin(point_segment(c, pa, pb), point_segment(d, pa, pb)),
+                 fmin(point_segment(pa, c, d), point_segment(pb, c, d))) - (double)ob->circle.r;
+        return m > 0.0 ? m : 0.0;
+    }
+    if (ob->shape == VP_SHAPE_SEGMENT) {
+        /* its rectangle, computed here in double (half-width circle.r either side of the axis) */
+        vp_obstacle_t rect = *ob;
+        double ax = (double)ob->verts[0].x, ay = (double)ob->verts[0].y, ex = (double)ob->verts[1].x - ax,
+               ey = (double)ob->verts[1].y - ay, l = hypot(ex, ey), h = (double)ob->circle.r;
+        double wx = -ey / l * h, wy = ex / l * h;
+        rect.shape = VP_SHAPE_POLYGON;
+        rect.n_verts = 4;
+        rect.verts[0].x = (vp_real)(ax + wx);
+        rect.verts[0].y = (vp_real)(ay + wy);
+        rect.verts[1].x = (vp_real)(ax + ex + wx);
+        rect.verts[1].y = (vp_real)(ay + ey + wy);
+        rect.verts[2].x = (vp_real)(ax + ex - wx);
+        rect.verts[2].y = (vp_real)(ay + ey - wy);
+        rect.verts[3].x = (vp_real)(ax - wx);
+        rect.verts[3].y = (vp_real)(ay - wy);
+        return vp_sim_segment_distance(&rect, a, b);
+    }
     if (in_convex(ob, pa) || in_convex(ob, pb)) {
         return 0.0;
     }

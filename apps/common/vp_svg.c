@@ -373,6 +373,17 @@ void vp_svg_obstacles(vp_svg_t *s, const vp_obstacle_t *obst, size_t n, const vp
     for (size_t i = 0; i < n; i++) {
         if (obst[i].shape == VP_SHAPE_CIRCLE) {
             vp_svg_circle(s, obst[i].circle.c, (double)obst[i].circle.r, st);
+        } else if (obst[i].shape == VP_SHAPE_SEGMENT || obst[i].shape == VP_SHAPE_CAPSULE) {
+            /* a wall: its rectangle, and for round ends the two end discs */
+            vp_obstacle_t flat = obst[i], rect;
+            flat.shape = VP_SHAPE_SEGMENT;
+            if (vp_segment_polygon(&flat, &rect) == VP_OK) {
+                vp_svg_polygon(s, rect.verts, rect.n_verts, st);
+            }
+            if (obst[i].shape == VP_SHAPE_CAPSULE) {
+                vp_svg_circle(s, obst[i].verts[0], (double)obst[i].circle.r, st);
+                vp_svg_circle(s, obst[i].verts[1], (double)obst[i].circle.r, st);
+            }
         } else {
             vp_svg_polygon(s, obst[i].verts, obst[i].n_verts, st);
         }

@@ -641,6 +641,9 @@ static int detect(fs_t *s, size_t i)
     circ.id = ev->id;
     circ.shape = VP_SHAPE_CIRCLE;
     circ.circle = ev->circle;
+    if (s->o.diagram == VP_DIAGRAM_POWER && scn->model != VP_SCN_MODEL_CIRCUMSCRIBED) {
+        circ = scn->unknown[i]; /* the cover model: the true shape (this piece), as vp_plan sim gives it */
+    }
     vp_lcm_obstacle_to_msg(&circ, &ob);
     memset(&m, 0, sizeof m);
     m.utime = vp_lcm_utime_now();

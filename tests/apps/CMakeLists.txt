@@ -100,7 +100,7 @@ endforeach()
 vp_app_test(dijkstra.default.voronoi ARGS plan|tests/data/default.json|--diagram|voronoi|--dijkstra|classical
             EXIT 0 STATUS ok COMPARE plan|tests/data/default.json|--diagram=voronoi|--dijkstra=improved)
 vp_app_test(default.output ARGS plan|tests/data/default.json EXIT 0 STATUS ok
-            STDOUT "{\"status\":\"ok\",\"scenario\":\"default\",\"diagram\":\"power\",\"length\":|\"path\":[[1.5,2],|[18.5,13]],\"length_raw\":|\"path_points\":|\"generators\":12,|\"dijkstra\":{\"classical\":")
+            STDOUT "{\"status\":\"ok\",\"scenario\":\"default\",\"diagram\":\"power\",\"length\":|\"path\":[[1.5,2],|[18.5,13]],\"length_raw\":|\"path_points\":|\"generators\":548,|\"dijkstra\":{\"classical\":")
 # issue 11: wall segments (flat and round ends), a non-convex polygon and the model field: the file
 # obstacles become 8 convex pieces (segment 1, capsule 3, L-shape 2, circle, triangle); check_path
 # measures the path against the walls as the file gives them (its own rectangle and capsule).
@@ -108,8 +108,11 @@ foreach(diagram power voronoi)
     vp_app_test(plan.walls_and_shapes.${diagram} ARGS plan|tests/data/walls_and_shapes.json|--diagram|${diagram}
                 EXIT 0 STATUS ok NO_STDERR PATH tests/data/walls_and_shapes.json PATH_ARGS --diagram|${diagram})
 endforeach()
+# In the cover model (the file's, tolerance 0.05) the walls go to the planner whole and each obstacle
+# is its cover's circles: segment 9, capsule 10, the L-shape's two pieces 42 + 42, circle 1, triangle 53
+# (the sum of vp_cover's k, counted by a separate program on 2026-12-24; the planner's generators).
 vp_app_test(walls_and_shapes.pieces ARGS plan|tests/data/walls_and_shapes.json EXIT 0 STATUS ok
-            STDOUT "\"generators\":8,")
+            STDOUT "\"generators\":157,")
 # UTF-8 in the name (2-, 3- and 4-byte sequences), an escaped backslash before "u0000" (text, not a
 # NUL) and a \u escape: accepted, and written back as the same characters
 vp_app_test(name_utf8 ARGS plan|tests/data/name_utf8.json EXIT 0 STATUS ok NO_STDERR
@@ -300,6 +303,21 @@ foreach(c IN LISTS VP_SIM_CASES)
                     SVG ${svg} SVG_LAYERS ${VP_SIM_LAYERS})
     endforeach()
 endforeach()
+# issue 11's corridor: the unknown wall [14, 14.3] x [3, 9] across the route, detected at x = 11.5.
+# Power mode (cover model, the default): the wall is 26 circles and the robot goes round it to the
+# goal, in both path kinds; voronoi mode keeps the circumscribed model (radius 3.0 at (14.15, 6)),
+# whose circle holds the robot: it stops with no_path, as the issue reports for the old default.
+foreach(kind shortcut shortest)
+    set(svg ${VP_APP_WORK}/sim_corridor_wall_${kind}.svg)
+    vp_app_test(sim.corridor_wall.power.${kind} ARGS sim|tests/data/corridor_wall.json|--path|${kind}|--svg|${svg}
+                EXIT 0 STATUS reached NO_STDERR
+                TRAJ tests/data/corridor_wall.json
+                TRAJ_ARGS --status|reached|--diagram|power|--replans|1|--detected|101
+                SVG ${svg} SVG_LAYERS ${VP_SIM_LAYERS})
+endforeach()
+vp_app_test(sim.corridor_wall.voronoi ARGS sim|tests/data/corridor_wall.json|--diagram|voronoi EXIT 3 STATUS no_path
+            STDERR "closer than robot.radius to the circumscribed circle of detected obstacle 101"
+            STDOUT "\"trajectory\":[[1,6],[11.5,6]],")
 # the unknown obstacle closes the only corridor: the robot stops where it detected it
 foreach(diagram power voronoi)
     set(svg ${VP_APP_WORK}/sim_no_path_${diagram}.svg)

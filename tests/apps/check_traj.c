@@ -346,6 +346,9 @@ static int check_trajectory(const scenario_t *sc, const char *out, const cJSON *
     return 0;
 }
 
+/* the sim ran voronoi mode (its model is always the circumscribed circles) */
+static int g_circle_model;
+
 static int read_events(const scenario_t *sc, const char *out, const cJSON *arr, const traj_t *tr, double dt,
                        event_t *ev, int *n_ev)
 {
@@ -427,7 +430,10 @@ static int read_events(const scenario_t *sc, const char *out, const cJSON *arr, 
                          out, n, x->cc.x, x->cc.y, x->cr, x->id, cc.x, cc.y, cr);
         }
         d = dist(x->at, cc) - cr;
-        if (d < sc->radius - TOL_POS) {
+        /* the circle model's rule (voronoi mode, or the circumscribed model): the robot may not be in the
+         * circle's collision zone; in the cover model only the true shape counts (checked along the
+         * trajectory) */
+        if ((g_circle_model || sc->circumscribed) && d < sc->radius - TOL_POS) {
             return failf("%s: events[%d]: the robot at the detection is %.9g from obstacle %ld's circle, less than "
                          "the robot radius",
                          out, n, d, x->id);
@@ -572,6 +578,7 @@ int check_traj(int argc, char **argv)
         failf("%s: diagram \"%s\", expected \"%s\"", out, dg->valuestring, want_diagram);
         goto done;
     }
+    g_circle_model = strcmp(dg->valuestring, "voronoi") == 0;
     if (!(dt > 0.0) || fabs(speed - sc.speed) > 1e-12 || fabs(tm - steps * dt) > 1e-6 * fmax(1.0, tm)) {
         failf("%s: dt %.9g, speed %.9g (scenario %.9g), time %.9g, steps %.0f are inconsistent", out, dt, speed,
               sc.speed, tm, steps);

@@ -323,6 +323,11 @@ int load_scenario(const char *path, scenario_t *sc)
     optional(robot, "speed", 0.5, &sc->speed);
     optional(sensor, "range", 2.0, &sc->range);
     optional(sensor, "fov_deg", 360.0, &sc->fov_deg);
+    {
+        const cJSON *model = cJSON_GetObjectItemCaseSensitive(j, "model");
+        const cJSON *mo = cJSON_GetObjectItemCaseSensitive(model, "obstacles");
+        sc->circumscribed = cJSON_IsString(mo) && strcmp(mo->valuestring, "circumscribed") == 0;
+    }
     obs = cJSON_GetObjectItemCaseSensitive(j, "obstacles");
     unk = cJSON_GetObjectItemCaseSensitive(j, "unknown");
     if (ok && cJSON_IsArray(obs)) {

@@ -30,6 +30,7 @@ typedef struct {
     pt_t lo, hi, start, goal;
     double radius, safety, speed;  /* robot; safety 0 and speed 0.5 when absent */
     double range, fov_deg;         /* sensor; 2 and 360 when absent */
+    int circumscribed;             /* model.obstacles is "circumscribed" (else the cover model) */
     shape_t *obst;                 /* `obstacles` */
     int n_obst;
     shape_t *unknown;              /* `unknown` */

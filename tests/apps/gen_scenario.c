@@ -2,6 +2,9 @@
  * gen_scenario — write a large voroplan-scenario/1 file for the app tests: N obstacles (alternating
  * circles and squares, 0.6 m across) on a square grid of 2 m cells, start and goal in opposite corners.
  *   gen_scenario N OUT.json
+ * The file asks for the circumscribed model: the test measures scale in obstacles, and in the cover
+ * model (tolerance 0.05) each 0.6 m square is 14 circles: 10,000 obstacles would be 75,000 generators,
+ * over the classical Dijkstra's 92,682-point matrix that vp_plan runs too.
  */
 #include <math.h>
 #include <stdio.h>
@@ -26,6 +29,7 @@ int main(int argc, char **argv)
     fprintf(f, "{\"format\": \"voroplan-scenario/1\", \"name\": \"grid_%ld\",\n", n);
     fprintf(f, " \"workspace\": {\"min\": [0, 0], \"max\": [%.1f, %.1f]},\n", size, size);
     fprintf(f, " \"robot\": {\"radius\": 0.2, \"safety\": 0.1},\n");
+    fprintf(f, " \"model\": {\"obstacles\": \"circumscribed\"},\n");
     fprintf(f, " \"start\": [0.8, 0.8], \"goal\": [%.1f, %.1f],\n", size - 0.8, size - 0.8);
     fprintf(f, " \"obstacles\": [\n");
     for (long i = 0; i < n; i++) {
