@@ -52,7 +52,7 @@ add_test(NAME unit.walk.float COMMAND test_walk_f)
 
 # Regression tests (tests/regress/: one CMocka test per bug, oracle.h independent geometry), in both
 # number types like the unit tests.
-foreach(m regress property)
+foreach(m regress property guarantee)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regress/test_${m}.c)
         foreach(variant d f)
             add_executable(test_${m}_${variant} regress/test_${m}.c)
@@ -103,5 +103,7 @@ add_custom_target(long_property_tests
     COMMAND ${CMAKE_COMMAND} -E env VP_TEST_ITERS=400 $<TARGET_FILE:test_planner_f>
     COMMAND ${CMAKE_COMMAND} -E env VP_TEST_ITERS=2000 $<TARGET_FILE:test_triangulation_d>
     COMMAND ${CMAKE_COMMAND} -E env VP_TEST_ITERS=400 $<TARGET_FILE:test_roadmap_d>
-    DEPENDS test_planner_d test_planner_f test_triangulation_d test_roadmap_d
+    COMMAND ${CMAKE_COMMAND} -E env VP_GUARANTEE_LONG=1 $<TARGET_FILE:test_guarantee_d>
+    COMMAND ${CMAKE_COMMAND} -E env VP_GUARANTEE_LONG=1 $<TARGET_FILE:test_guarantee_f>
+    DEPENDS test_planner_d test_planner_f test_triangulation_d test_roadmap_d test_guarantee_d test_guarantee_f
     USES_TERMINAL)
