@@ -77,6 +77,9 @@ int main(void)
     cfg.ws_max.y = 15.0f;
     cfg.robot_radius = 0.25f;
     cfg.safety = 0.15f;
+    /* the paper's model: the firmware capacities (64 generators) hold this map's circumscribed circles;
+     * its cover at the default 0.05 m is 548 circles (docs/model.md) */
+    cfg.model = VP_MODEL_CIRCUMSCRIBED;
     if (step("init", vp_planner_init(&g_planner, &cfg)) || load_map() ||
         step("build", vp_planner_build(&g_planner))) {
         return 1;

@@ -77,6 +77,9 @@ vp_err_t fw_workload_map(fw_workload_t *w, vp_planner_t *p, uint32_t seed, vp_id
     cfg.robot_radius = 0.25f;
     cfg.safety = 0.15f;
     cfg.diagram = diagram;
+    /* the budgeted workload is the circumscribed model's (64 obstacles = 64 generators at the firmware
+     * capacities; a cover makes k circles per polygon) */
+    cfg.model = VP_MODEL_CIRCUMSCRIBED;
     err = vp_planner_init(p, &cfg);
     while (grid * grid < n) {
         grid++;

@@ -89,8 +89,8 @@ static void obst_drop(vp_planner_t *p, vp_idx_t i);
 static bool cover_model(const vp_planner_t *p);
 static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t cap, vp_idx_t *k);
 static void gen_own(vp_planner_t *p, vp_idx_t g, vp_idx_t i);
-static vp_err_t power_add(vp_planner_t *p, vp_idx_t i, vp_idx_t k);
-static vp_err_t power_remove(vp_planner_t *p, vp_idx_t i);
+static VP_NOINLINE vp_err_t power_add(vp_planner_t *p, vp_idx_t i, vp_idx_t k);
+static VP_NOINLINE vp_err_t power_remove(vp_planner_t *p, vp_idx_t i);
 static vp_err_t tri_undo(vp_planner_t *p, vp_idx_t i, vp_idx_t n, bool insert);
 static void member_unlink(vp_planner_t *p, vp_idx_t i);
 static void member_link(vp_planner_t *p, vp_idx_t i, vp_idx_t g);
@@ -1368,7 +1368,7 @@ static vp_err_t tri_undo(vp_planner_t *p, vp_idx_t i, vp_idx_t n, bool insert)
  * of all k (locally when the log allows it). On any error the map is put back as it was (tri_undo) and
  * i has no generator: VP_ERR_CAPACITY (generator slots, triangles, roadmap), VP_ERR_RANGE; or
  * VP_ERR_INTERNAL (not built). Cost O(k + the changed region). */
-static vp_err_t power_add(vp_planner_t *p, vp_idx_t i, vp_idx_t k)
+static VP_NOINLINE vp_err_t power_add(vp_planner_t *p, vp_idx_t i, vp_idx_t k)
 {
     vp_idx_t j, n_in = 0;
     vp_err_t err = VP_OK, e;
@@ -1405,7 +1405,7 @@ static vp_err_t power_add(vp_planner_t *p, vp_idx_t i, vp_idx_t k)
 /* Power mode, built map: obstacle i's generators leave the triangulation and the roadmap is updated
  * once; on VP_OK they are released (i has none). On error the map is put back as it was (tri_undo):
  * VP_ERR_CAPACITY (hidden circles that do not fit back, roadmap), or VP_ERR_INTERNAL (not built). */
-static vp_err_t power_remove(vp_planner_t *p, vp_idx_t i)
+static VP_NOINLINE vp_err_t power_remove(vp_planner_t *p, vp_idx_t i)
 {
     vp_idx_t g = p->obst_gen[i], n_out = 0;
     vp_err_t err = VP_OK, e;

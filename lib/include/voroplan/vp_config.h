@@ -89,7 +89,14 @@ typedef double vp_real;
 #ifndef VP_MAX_POLY_VERTS
 #define VP_MAX_POLY_VERTS 6
 #endif
-/* Voronoi generators (inflated circles): one per obstacle in power mode, fewer after merging.
+/* Voronoi generators (inflated circles): in power mode k per obstacle (the cover model: k = 1 for a circle
+ * or a compact shape, more for walls), fewer than obstacles after voronoi mode's merging. The default
+ * (= VP_MAX_OBSTACLES, 64) is the budgeted firmware build (tools/budget); it fits 64 circles, or a few
+ * walls. A room-sized map with walls — 4 walls of 5-6 m x 0.15 m and 8 pieces of furniture of
+ * 0.8 x 0.5 m at tolerance 0.05 m — takes 4 x 27-32 + 8 x 8 = about 180 circles (vp_cover's k, counted
+ * on 2026-12-24; 145 at tolerance 0.1): build it with -DVP_MAX_OBSTACLES=16 -DVP_MAX_GENERATORS=192,
+ * sizeof(vp_planner_t) = 102,496 B in float on a 32-bit host build (43,392 B at the defaults on the
+ * same build; tools/budget measures 43,360 B on Cortex-M).
  * (generator, triangulation vertex, Voronoi-edge table of 4.5 slots each, update scratch)
  * RAM: VP_MAX_GENERATORS * (68 + 3*R + 16*I + 9*(5*I + 6)/2) */
 #ifndef VP_MAX_GENERATORS
