@@ -88,6 +88,7 @@ static VP_NOINLINE vp_err_t obst_put(vp_planner_t *p, const vp_obstacle_t *ob, v
 static void obst_drop(vp_planner_t *p, vp_idx_t i);
 static bool cover_model(const vp_planner_t *p);
 static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t cap, vp_idx_t *k);
+static vp_real cover_lower_bound(const vp_planner_t *p, vp_idx_t i);
 static void gen_own(vp_planner_t *p, vp_idx_t g, vp_idx_t i);
 static VP_NOINLINE vp_err_t power_add(vp_planner_t *p, vp_idx_t i, vp_idx_t k);
 static VP_NOINLINE vp_err_t power_remove(vp_planner_t *p, vp_idx_t i);
@@ -1294,9 +1295,36 @@ static bool cover_model(const vp_planner_t *p)
     return p->cfg.diagram == VP_DIAGRAM_POWER && p->cfg.model == VP_MODEL_COVER;
 }
 
+/* A lower bound of the circles any cover of obstacle i within the tolerance t needs (0 for a circle):
+ * the shape S is convex, so a point farther than t beyond the line of one of its sides is farther than t
+ * from S; a cover circle (radius rho <= R + t, R the circumscribed radius: it lies within t of S) thus
+ * reaches at most t beyond that line and covers a chord of it at most 2 sqrt(2 rho t) long. Every point
+ * of the longest straight side (length L: a polygon's side, a wall's length) is covered, so at least
+ * L / (2 sqrt(2 (R + t) t)) circles; computed with 1/2 of slack for the rounding. O(vertices). */
+static vp_real cover_lower_bound(const vp_planner_t *p, vp_idx_t i)
+{
+    const vp_obstacle_t *ob = &p->obst[i];
+    vp_real t = p->cfg.tolerance, lmax = VP_REAL(0.0), c;
+    uint8_t k, n = ob->n_verts <= VP_MAX_POLY_VERTS ? ob->n_verts : (uint8_t)VP_MAX_POLY_VERTS;
+    if (ob->shape == VP_SHAPE_CIRCLE) {
+        return VP_REAL(0.0);
+    }
+    for (k = 0; k < n; ++k) {
+        vp_real l = VP_SQRT(dist2(ob->verts[k], ob->verts[(uint8_t)(k + 1u) < n ? (uint8_t)(k + 1u) : 0u]));
+        if (ob->shape != VP_SHAPE_POLYGON) {
+            l = VP_SQRT(dist2(ob->verts[0], ob->verts[1]));
+        }
+        if (l > lmax) {
+            lmax = l;
+        }
+    }
+    c = VP_REAL(2.0) * VP_SQRT(VP_REAL(2.0) * (p->ocirc[i].r + t) * t);
+    return c > VP_REAL(0.0) ? VP_REAL(0.5) * lmax / c : VP_REAL(0.0);
+}
+
 /* The circles obstacle i stands for in the map, into p->merged[0..*k): its cover within the tolerance
- * (vp_cover), or its circumscribed circle. VP_ERR_CAPACITY when more than cap (*k then says how many),
- * VP_ERR_RANGE / VP_ERR_INVALID as vp_cover says. Out of line: vp_cover's frame stays out of the
+ * (vp_cover), or its circumscribed circle (the circumscribed model, or a shape vp_cover refuses as out of
+ * range for the tolerance). VP_ERR_CAPACITY when more than cap (*k then says how many). Out of line: vp_cover's frame stays out of the
  * update's call chain. */
 static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t cap, vp_idx_t *k)
 {
@@ -1310,7 +1338,22 @@ static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t c
         p->merged[0] = p->ocirc[i];
         return VP_OK;
     }
+    if (cover_lower_bound(p, i) > (vp_real)cap) {
+        *k = cap; /* at least cap + 1: vp_cover would count them all first (seconds for kilometres) */
+        return VP_ERR_CAPACITY;
+    }
     err = vp_cover(&p->obst[i], p->cfg.tolerance, p->merged, cap, &n);
+    if (err == VP_ERR_RANGE) {
+        /* a shape too large for the tolerance in vp_real (kilometres at 0.05 m in float) or needing more
+         * than 2^20 slabs: it stands as its circumscribed circle, which contains it (safe; the tolerance's
+         * completeness does not hold beside it) */
+        *k = 1;
+        if (cap < 1u) {
+            return VP_ERR_CAPACITY;
+        }
+        p->merged[0] = p->ocirc[i];
+        return VP_OK;
+    }
     *k = n < (size_t)VP_MAX_GENERATORS ? (vp_idx_t)n : (vp_idx_t)VP_MAX_GENERATORS;
     if (err == VP_OK && n == 0u) {
         err = VP_ERR_INTERNAL; /* vp_cover gives at least one circle */

@@ -1271,6 +1271,49 @@ static void test_cover_corridor_wall(void **state)
     }
 }
 
+/* Shapes too large for their cover: a 38 km quadrilateral (the API fuzz harness's slow unit: vp_cover
+ * counted its cells for 10 s before the planner's lower bound of k, cover_lower_bound) builds, as its
+ * cover or — when vp_cover refuses the tolerance at that size — as its circumscribed circle, or is
+ * refused for capacity; a 2 km wall (thousands of circles) is refused for capacity and leaves the map
+ * as it was (double), or stands as its circumscribed circle (float: vp_cover refuses the tolerance at
+ * that size). Nothing here asserts on time. */
+static void test_cover_huge_shapes(void **state)
+{
+    vp_planner_cfg_t cfg;
+    vp_obstacle_t ob, wall;
+    vp_err_t err;
+    (void)state;
+    vp_test_cfg(&cfg, 0, 0, 20, 15, 0.25, 0.0, VP_DIAGRAM_POWER);
+    cfg.model = VP_MODEL_COVER;
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+    memset(&ob, 0, sizeof ob);
+    ob.id = 2;
+    ob.shape = VP_SHAPE_POLYGON;
+    ob.n_verts = 4;
+    ob.verts[0] = v2(-1858.0032958984375, 18248.05078125);
+    ob.verts[1] = v2(-11856.458984375, 13995.2822265625);
+    ob.verts[2] = v2(-1865.8760986328125, -18247.248046875);
+    ob.verts[3] = v2(18251.142578125, -1827.3837890625);
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    err = vp_planner_build(&g_planner);
+    assert_true(err == VP_OK || err == VP_ERR_CAPACITY);
+    assert_int_equal(vp_planner_remove_obstacle(&g_planner, 2), VP_OK);
+    assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+    memset(&wall, 0, sizeof wall);
+    assert_int_equal(vp_segment_obstacle(&wall, v2(-1000, 7), v2(1000, 7.5), (vp_real)0.2, false), VP_OK);
+    wall.id = 3;
+    err = vp_planner_add_obstacle(&g_planner, &wall);
+    if (err == VP_OK) {
+        /* float: vp_cover refuses 0.05 m at 1 km coordinates (range): the circumscribed circle */
+        assert_int_equal(g_planner.n_obst, 1);
+        assert_int_equal(g_planner.tri.n_active, 1);
+    } else {
+        assert_int_equal(err, VP_ERR_CAPACITY);
+        assert_int_equal(g_planner.n_obst, 0);
+    }
+    check_equals_rebuild(&g_planner);
+}
+
 /* Init refuses a bad model or tolerance; voronoi mode ignores the model (circumscribed). */
 static void test_model_cfg(void **state)
 {
@@ -1456,6 +1499,7 @@ int main(void)
         cmocka_unit_test(test_segment_shapes),
         cmocka_unit_test(test_cover_corridor_wall),
         cmocka_unit_test(test_model_cfg),
+        cmocka_unit_test(test_cover_huge_shapes),
         cmocka_unit_test(test_update_capacity_keeps_map),
         cmocka_unit_test(test_update_capacity_midway),
         cmocka_unit_test(regress_join_tie_by_slot),

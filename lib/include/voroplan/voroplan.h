@@ -188,7 +188,8 @@ vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg) VP_CHECK_
  * triangulation (only the triangles in conflict with them change) and the roadmap's Voronoi edges,
  * vertices and boundary pieces of that region are replaced, once for the k circles; cost O(k) covering
  * (vp_cover) plus O(k + region); VP_ERR_CAPACITY when the k circles do not fit VP_MAX_GENERATORS (or
- * the triangulation, roadmap) — nothing changes then; VP_ERR_RANGE when vp_cover refuses the tolerance;
+ * the triangulation, roadmap) — nothing changes then (a shape whose cover vp_cover refuses as out of
+ * range for the tolerance, kilometres across, stands as its circumscribed circle);
  * voronoi mode — the circles the new one overlaps are found by a search around it, merged with it
  * (repeating while the merged circle overlaps more), leave the triangulation, the merged circles enter
  * it, and the roadmap of the cells involved (and of cells that big circles reach) is re-made.
@@ -204,7 +205,7 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id) VP_CHECK_RESULT
 
 /* Build circles, diagram and roadmap from the obstacles added so far. Returns VP_OK, VP_ERR_CAPACITY
  * (generators — the cover model needs k per obstacle —, triangles, points, edges; the planner is then not
- * built), VP_ERR_RANGE (a circle beyond VP_COORD_MAX, a tolerance vp_cover refuses), VP_ERR_INTERNAL.
+ * built), VP_ERR_RANGE (a circle beyond VP_COORD_MAX), VP_ERR_INTERNAL.
  * Cost: O(n log n) expected for n obstacles (plus the voronoi-mode merge), stack < 1 KiB. */
 vp_err_t vp_planner_build(vp_planner_t *p) VP_CHECK_RESULT;
 
