@@ -28,6 +28,8 @@
 #define VP_MAX_POINTS (10 * VP_MAX_GENERATORS / 3)
 #define VP_MAX_EDGES (20 * VP_MAX_GENERATORS / 3)
 #define VP_MAX_CUTS (8 * VP_HOST_MAX_OBSTACLES)
-/* shortest-path search (vp_path.h): room for dense maps (vp_config.h's default is sized for firmware) */
-#define VP_MAX_PATH_NODES (2 * VP_MAX_GENERATORS + 32)
+/* shortest-path search (vp_path.h): room for dense maps (vp_config.h's default is sized for firmware);
+ * kept per obstacle, not per generator: each node scans every circle, so 2 x generators nodes let a
+ * search on a covered map run for seconds before the roadmap decides */
+#define VP_MAX_PATH_NODES (2 * VP_MAX_OBSTACLES + 32)
 #endif
