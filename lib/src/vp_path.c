@@ -5,8 +5,9 @@
  * "taut": it consists of straight segments that are tangent to the discs where they meet them (or end at
  * start / goal) and of arcs along disc boundaries, entered and left tangentially in one turning sense.
  * The rectangle is convex, so its boundary is never a bend point; circle/circle and circle/wall crossings
- * are not either (a taut path does not bend there). Arcs whose interior would touch another disc or leave
- * the rectangle are not used (at a point where two discs touch no polyline can stay outside both).
+ * are not either (a taut path does not bend there). Arcs whose interior would touch another disc (deeper
+ * than tol: arc_block) or leave the rectangle are not used (at a point where two discs touch no polyline
+ * can stay outside both).
  * Start and goal may lie inside discs (the margin of an obstacle): a segment with an end inside a disc
  * obeys the disc's margin rule and ends (starts) outside it. Without vp_path_set_margin the disc is its
  * own shape: the segment moves straight away from its centre. With it (the planner), the disc stands
@@ -530,7 +531,14 @@ static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i)
  * of that cross and dot (Lagrange's identity), good to the rounding of p, not as the root of |p - c|^2 +
  * (d^2 - |p - c|^2): for centres that coincide that is the root of a rounding (1.5e-8 r in double, 3e-4 r
  * in float, or NaN), and a disc given twice blocked a quarter of its own circle either side of p (fuzz
- * shortest-longer, regress_concentric_discs). O(discs near the circle): see arc_limits below. */
+ * shortest-longer, regress_concentric_discs). The blocked part is where the circle lies deeper than tol
+ * in the other disc (a segment may enter a disc by tol too: disc_rule): where two equal discs nearly
+ * coincide, their circles cross at points that move by the radii's rounding over the centres' distance d
+ * (a float ulp of 1 m over d = 0.3 mm: 4e-4 rad), more than the top of one lies inside its free arc
+ * (d / 2r), and the arc to the bitangent between them was refused (fuzz G49, G50,
+ * regress_near_duplicate_discs); with tol the end moves by tol / d, far more than the rounding, and
+ * discs within tol of each other block none of each other's circle. Touching discs still block their
+ * point of contact. O(discs near the circle): see arc_limits below. */
 static bool arc_block(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, uint32_t j, vp_real *lim)
 {
     const vp_circle_t ci = ws->disc[i];
@@ -548,9 +556,11 @@ static bool arc_block(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, uint32_t 
             return false;
         }
         psi = VP_ATAN2(cr, dt);
-        /* 1 - cos(beta) = (rj^2 - e^2) / (2 m), m = lv d; at least 1 when all of i's circle is in j
-         * (rj >= d + lv): beta = pi, also for d = 0 (no division then) */
-        h = (cj.r - e) * (cj.r + e);
+        /* 1 - cos(beta) = (rs^2 - e^2) / (2 m), m = lv d, rs = rj - tol (deeper than tol); at least 1
+         * when all of i's circle is in that (rs >= d + lv): beta = pi, also for d = 0 (no division
+         * then); below 0 (rs <= |e|: at most touching) a point, beta = 0 */
+        h = cj.r > ws->tol ? cj.r - ws->tol : VP_REAL(0.0);
+        h = (h - e) * (h + e);
         m *= VP_REAL(4.0);
         h = h < m ? h / m : VP_REAL(1.0);
     } else {

@@ -1353,6 +1353,77 @@ static void test_grid(void **state)
     assert_int_equal(bad, 0);
 }
 
+/* regress_near_duplicate_discs (fuzz G49, G50, api_f: length_exact 22.40 m where the shortcut path is
+ * 19.28 m, 13.04 m for 11.14 m; two equal circles 0.3 mm / 0.5 mm / 0.02 mm apart): the circle of one of
+ * two near-coincident equal discs leaves the other at two points whose place along it moves by the
+ * rounding of the radii over the centres' distance (cos of the blocked part's half width = (lv^2 + d^2 -
+ * rj^2) / (2 lv d): a float ulp of 1.2 m over d = 0.3 mm, 4e-4 rad), while the top of the first circle,
+ * where the path leaves it for the bitangent to the other, lies only d / (2 r) = 1.3e-4 rad inside its
+ * free arc: arc_block put the end of the free arc 0.46 mm short of it, no arc reached the bitangent, and
+ * the search went round the far side. Now the blocked part is where the circle lies deeper than tol in
+ * the other disc (as a segment may enter a disc by tol, disc_rule): its end moves by tol / d, 700 times the
+ * rounding, and for discs within tol of each other there is none. The fuzz maps (their sliver triangles
+ * as small circles, inflated by 0.35 m here, not 0.25 m), then maps of sparse circles, each with an equal
+ * twin 1 to 64 grid steps (2^-16 m) away in a random direction, against the oracle. */
+static void regress_near_duplicate_discs(void **state)
+{
+    static ob_t ob[2 * MAX_OB];
+    cmp_t st;
+    int iters = vp_test_iters(150), it;
+    (void)state;
+    memset(&st, 0, sizeof st);
+    for (it = 0; it < iters; ++it) {
+        int n, k, q, nq = 4;
+        vp_vec2_t s0 = v2(0, 0), g0 = v2(0, 0);
+        if (it == 0) {
+            static const ob_t fz[3] = {{13.999847412109375, 6.7500572204589844, 0.85},
+                                       {13.999542236328125, 6.7500572204589844, 0.85},
+                                       {16.502437591552734, 12.369485855102539, 0.01}};
+            memcpy(ob, fz, sizeof fz);
+            n = 3;
+            s0 = v2(0.68757152557373047, 7.5587091445922852);
+            g0 = v2(18.999923706054688, 7.5001144409179688);
+            nq = 1;
+        } else if (it == 1) {
+            static const ob_t fz[7] = {{7.0002288818359375, 4.5000381469726562, 0.85},
+                                       {6.9997711181640625, 4.5000381469726562, 0.85},
+                                       {7.4310092926025391, 3.1984784603118896, 0.85},
+                                       {7.4310245513916016, 3.1984937191009521, 0.85},
+                                       {4.4313726425170898, 1.1110093593597412, 2.391692066192627},
+                                       {0.005614475, 9.987843, 0.01},
+                                       {8.2526162, 7.4399, 0.01}};
+            memcpy(ob, fz, sizeof fz);
+            n = 7;
+            s0 = v2(0.34378576278686523, 1.6015869379043579);
+            g0 = v2(9.4999618530273438, 5.0000762939453125);
+            nq = 1;
+        } else {
+            n = random_map(ob, 0);
+            n = n < 30 ? n : 30;
+            for (k = 0; k < n; ++k) {
+                double a = vp_test_uniform(0, 6.283185307), d = (double)vp_test_randint(1, 64) / 65536.0;
+                ob[n + k] = ob[k];
+                ob[n + k].x = floor((ob[k].x + d * cos(a)) * 65536.0 + 0.5) / 65536.0;
+                ob[n + k].y = floor((ob[k].y + d * sin(a)) * 65536.0 + 0.5) / 65536.0;
+            }
+            n *= 2;
+        }
+        build(VP_DIAGRAM_POWER, ob, n);
+        for (q = 0; q < nq; ++q) {
+            vp_vec2_t s = s0, g = g0;
+            if (it > 1 && (!random_point(ob, n, &s) || !random_point(ob, n, &g))) {
+                continue;
+            }
+            compare(ob, n, 0, near_touching(ob, n), s, g, &st);
+        }
+    }
+    print_message("near-duplicate: %d maps, %d paths, worst %.7f (%d above 1.001), unsafe %d, mismatch %d, fallbacks %d\n",
+                  iters, st.n_ratio, st.worst, st.over, st.unsafe, st.mismatch, st.fallback);
+    assert_int_equal(st.unsafe, 0);
+    assert_int_equal(st.mismatch, 0);
+    assert_int_equal(st.over, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1363,7 +1434,12 @@ int main(void)
         cmocka_unit_test(regress_margin_safety), cmocka_unit_test(regress_margin_dup_disc_order),
         cmocka_unit_test(regress_margin_capacity_disc_order), cmocka_unit_test(regress_huge_disc_arc),
         cmocka_unit_test(regress_tie_by_disc_index), cmocka_unit_test(regress_concentric_discs),
+        cmocka_unit_test(regress_near_duplicate_discs),
     };
+    const char *filter = getenv("VP_TEST_FILTER"); /* e.g. VP_TEST_FILTER='regress_*' */
+    if (filter != NULL && *filter != '\0') {
+        cmocka_set_test_filter(filter);
+    }
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
