@@ -670,6 +670,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     cfg.robot_radius = (vp_real)g.rr;
     cfg.safety = (vp_real)g.safety;
     cfg.diagram = (h1 & 2) ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
+    /* the circumscribed model, as every input here was decoded before the cover model existed (the
+     * no-path grid and the kept reproducers assume one circle per shape); the cover model is fuzzed by
+     * the scenario harnesses and checked by tests/regress/test_guarantee.c */
+    cfg.model = VP_MODEL_CIRCUMSCRIBED;
     decode_opts(h1, &g, &opts);
     g_opts = opts;
 
