@@ -172,9 +172,10 @@ static int vp_side(const vp_triangulation_t *t, const vp_idx_t *v, vp_ipoint_t p
         const vp_tvert_t *z = &t->vert[c];
         x = &t->vert[a];
         y = &t->vert[b];
-#if VP_PRED_FILTER
-        /* the filter inline (vp_filter.h), the exact test only when it is uncertain: this is the test
-         * a build runs most (about ten per insertion) */
+#if VP_PRED_FILTER == 1
+        /* the double filter inline (vp_filter.h), the exact test only when it is uncertain: this is the
+         * test a build runs most (about ten per insertion). Hosts only: on the Cortex-M4F (float filter)
+         * two inline copies cost 1.5 KB of flash, so it calls the public tests there */
         if (t->weighted) {
             o = vp_ft_weighted(&x->p, x->w, &y->p, y->w, &z->p, z->w, &p, w);
             return (o != 0) ? o : vp_power_test_exact(x->p, x->w, y->p, y->w, z->p, z->w, p, w);
