@@ -381,6 +381,16 @@ static int oracle_power_cmp(vp_ipoint_t q, vp_ipoint_t a, int64_t wa, vp_ipoint_
 
 /* vp_power_diff against __int128: the same difference, rounded within 4 ulps of vp_real, its sign exact
  * (0 only for 0) */
+/* v as a long double without the compiler's 128-bit conversion (__floattidf: the Cortex-M targets'
+ * libgcc has none): |v| < 2^67 here, so the high half is exact and the low half rounds once. */
+static long double i128_ld(i128 v)
+{
+    int neg = v < 0;
+    unsigned __int128 m = neg ? (unsigned __int128)0 - (unsigned __int128)v : (unsigned __int128)v;
+    long double r = (long double)(uint64_t)(m >> 64) * 18446744073709551616.0L + (long double)(uint64_t)m;
+    return neg ? -r : r;
+}
+
 static void test_power_diff_random(void **state)
 {
     (void)state;
@@ -402,7 +412,7 @@ static void test_power_diff_random(void **state)
         by = (i128)p[0].y - p[2].y;
         d = ax * ax + ay * ay - w[1] - (bx * bx + by * by - w[2]);
         got = (long double)vp_power_diff(&p[0], &p[1], &p[2], &w[1]);
-        want = (long double)d;
+        want = i128_ld(d);
         assert_int_equal(got > 0 ? 1 : (got < 0 ? -1 : 0), sgn128(d));
         if (!(fabsl(got - want) <= 4.0L * eps * fabsl(want))) {
             fail_msg("vp_power_diff %.21Lg, exact %.21Lg", got, want);
