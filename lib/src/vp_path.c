@@ -86,7 +86,11 @@
 #include "voroplan/vp_path.h"
 
 #ifdef VP_PATH_CHECK_SCAN
-#include <stdlib.h>
+/* The configuration that asks for the checks says what a mismatch does (tests/unit/vp_test_config.h:
+ * the test support's handler, which fails the test); the library itself neither stops nor prints. */
+#ifndef VP_PATH_CHECK_FAIL
+#define VP_PATH_CHECK_FAIL() VP_ASSERT(0)
+#endif
 #endif
 
 /* ---- declarations ------------------------------------------------------------------------------ */
@@ -350,7 +354,7 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
             all = seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb);
         }
         if (all != ok) {
-            abort();
+            VP_PATH_CHECK_FAIL();
         }
     }
 #endif
@@ -633,7 +637,7 @@ static void arc_limits(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_real 
             }
         }
         if (all[0] != lim[0] || all[1] != lim[1]) {
-            abort();
+            VP_PATH_CHECK_FAIL();
         }
     }
 #endif
@@ -1105,11 +1109,11 @@ static vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
         }
         for (i = 0; i < a.n && i < b->n && !(b->e[i].f - nd->g > S); ++i) {
             if (a.e[i].id != b->e[i].id || a.e[i].f != b->e[i].f) {
-                abort(); /* not VP_ASSERT: the test builds define NDEBUG (RelWithDebInfo) */
+                VP_PATH_CHECK_FAIL(); /* not VP_ASSERT: the test builds define NDEBUG (RelWithDebInfo) */
             }
         }
         if (i < b->n && !(b->e[i].f - nd->g > S)) {
-            abort();
+            VP_PATH_CHECK_FAIL();
         }
     }
 #endif

@@ -10,4 +10,8 @@
 #define VP_MAX_PATH_NODES (2 * VP_MAX_OBSTACLES + 32)
 /* vp_path.c checks every scan of the grid against a scan of all discs (the same candidates) */
 #define VP_PATH_CHECK_SCAN 1
+/* a mismatch: vp_test_support.c's handler names the place and aborts the test program (the library
+ * stops nothing itself; the unit tests build with NDEBUG, so VP_ASSERT would not) */
+void vp_test_check_fail(const char *file, int line);
+#define VP_PATH_CHECK_FAIL() vp_test_check_fail(__FILE__, __LINE__)
 #endif

@@ -88,3 +88,9 @@ int vp_test_iters(int def)
 #endif
     return def;
 }
+
+void vp_test_check_fail(const char *file, int line)
+{
+    fprintf(stderr, "%s:%d: the library's self-check failed (VP_PATH_CHECK_SCAN)\n", file, line);
+    abort();
+}

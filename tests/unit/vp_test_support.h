@@ -23,6 +23,8 @@ double vp_test_uniform(double lo, double hi);
 int64_t vp_test_randint(int64_t lo, int64_t hi);
 /* Iterations of property loops: VP_TEST_ITERS from the environment, else def. */
 int vp_test_iters(int def);
+/* The handler of the library's VP_PATH_CHECK_SCAN self-check (vp_test_config.h): prints and aborts. */
+void vp_test_check_fail(const char *file, int line);
 
 #ifdef VP_REAL_FLOAT
 #define VP_TEST_REL_TOL 1e-4
