@@ -26,6 +26,7 @@ static bool w_obstacle(walk_t *w, const char *field);
 static bool w_end(walk_t *w);
 static void w_init(walk_t *w, const void *buf, size_t len, const char *type, vp_lcm_error_t *err);
 static bool finite2(const double v[2]);
+static const char *shape_rule(uint8_t shape);
 static int cmp_id(const void *a, const void *b);
 
 /* ---- errors ---------------------------------------------------------------------------------- */
@@ -326,6 +327,17 @@ static bool finite2(const double v[2])
     return isfinite(v[0]) && isfinite(v[1]);
 }
 
+/* what vp_obstacle_check asks of a shape, for the message of a rejection */
+static const char *shape_rule(uint8_t shape)
+{
+    switch (shape) {
+    case VP_SHAPE_CIRCLE: return "circle";
+    case VP_SHAPE_POLYGON: return "polygon (convex, non-zero area)";
+    case VP_SHAPE_SEGMENT: return "wall, flat ends (a rectangle not too thin for the planner's numbers, in range)";
+    default: return "wall, round ends (in range)";
+    }
+}
+
 vp_lcm_reject_t vp_lcm_obstacle_from_msg(const voroplan_obstacle_t *m, const char *field, vp_obstacle_t *ob,
                                          vp_lcm_error_t *err)
 {
@@ -363,14 +375,41 @@ vp_lcm_reject_t vp_lcm_obstacle_from_msg(const voroplan_obstacle_t *m, const cha
             ob->verts[i].x = (vp_real)m->vertices[i][0];
             ob->verts[i].y = (vp_real)m->vertices[i][1];
         }
+    } else if (m->shape == VOROPLAN_OBSTACLE_T_SHAPE_SEGMENT || m->shape == VOROPLAN_OBSTACLE_T_SHAPE_CAPSULE) {
+        /* a wall: vertices[0], vertices[1] the ends of its axis, radius half its thickness */
+        if (m->n_vertices != 2) {
+            return vp_lcm_fail(err, VP_LCM_REJ_COUNT, "%s (id %ld): n_vertices: a wall has 2 (its two ends) (got %ld)",
+                               field, (long)m->id, (long)m->n_vertices);
+        }
+        for (int32_t i = 0; i < 2; i++) {
+            if (!finite2(m->vertices[i])) {
+                return vp_lcm_fail(err, VP_LCM_REJ_VALUE, "%s (id %ld): vertices[%ld]: not a finite number", field,
+                                   (long)m->id, (long)i);
+            }
+        }
+        if (!isfinite(m->radius) || !(m->radius > 0.0)) {
+            return vp_lcm_fail(err, VP_LCM_REJ_VALUE,
+                               "%s (id %ld): radius: half the wall's thickness, must be > 0 (got %.9g)", field,
+                               (long)m->id, m->radius);
+        }
+        ob->shape = m->shape == VOROPLAN_OBSTACLE_T_SHAPE_SEGMENT ? VP_SHAPE_SEGMENT : VP_SHAPE_CAPSULE;
+        ob->n_verts = 2;
+        for (int i = 0; i < 2; i++) {
+            ob->verts[i].x = (vp_real)m->vertices[i][0];
+            ob->verts[i].y = (vp_real)m->vertices[i][1];
+        }
+        ob->circle.r = (vp_real)m->radius;
+        if (ob->verts[0].x == ob->verts[1].x && ob->verts[0].y == ob->verts[1].y) {
+            return vp_lcm_fail(err, VP_LCM_REJ_VALUE, "%s (id %ld): vertices: the two ends of a wall must differ", field,
+                               (long)m->id);
+        }
     } else {
         return vp_lcm_fail(err, VP_LCM_REJ_VALUE, "%s (id %ld): shape: unknown value %d", field, (long)m->id,
                            (int)m->shape);
     }
     e = vp_obstacle_check(ob);
     if (e != VP_OK) {
-        return vp_lcm_fail(err, VP_LCM_REJ_VALUE, "%s (id %ld): %s: %s", field, (long)m->id,
-                           ob->shape == VP_SHAPE_CIRCLE ? "circle" : "polygon (convex, non-zero area)",
+        return vp_lcm_fail(err, VP_LCM_REJ_VALUE, "%s (id %ld): %s: %s", field, (long)m->id, shape_rule(ob->shape),
                            vp_strerror(e));
     }
     return VP_LCM_OK;
@@ -548,6 +587,14 @@ void vp_lcm_obstacle_to_msg(const vp_obstacle_t *ob, vp_lcm_obstacle_buf_t *b)
         b->msg.center[1] = (double)ob->circle.c.y;
         b->msg.radius = (double)ob->circle.r;
         b->msg.n_vertices = 0;
+    } else if (ob->shape == VP_SHAPE_SEGMENT || ob->shape == VP_SHAPE_CAPSULE) {
+        b->msg.shape = ob->shape == VP_SHAPE_SEGMENT ? VOROPLAN_OBSTACLE_T_SHAPE_SEGMENT : VOROPLAN_OBSTACLE_T_SHAPE_CAPSULE;
+        b->msg.radius = (double)ob->circle.r;
+        b->msg.n_vertices = 2;
+        for (int i = 0; i < 2; i++) {
+            b->xy[i][0] = (double)ob->verts[i].x;
+            b->xy[i][1] = (double)ob->verts[i].y;
+        }
     } else {
         b->msg.shape = VOROPLAN_OBSTACLE_T_SHAPE_POLYGON;
         b->msg.n_vertices = ob->n_verts;

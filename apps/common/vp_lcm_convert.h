@@ -7,7 +7,8 @@
  *      maximum (LCM's decoder accepts negative counts and mallocs what a count says), every string
  *      length, and the walk must end exactly at the end of the buffer (truncated or trailing bytes);
  *   2. LCM decodes it, and the decoded length must equal the buffer's;
- *   3. the values are checked: finite numbers, radius > 0, polygons through vp_obstacle_check, enum
+ *   3. the values are checked: finite numbers, radius > 0, polygons and walls (n_vertices 2, distinct
+ *      ends, half-thickness radius > 0) through vp_obstacle_check, enum
  *      values, workspace min < max, obstacle ids unique in a map.
  * A rejection fills a vp_lcm_error_t: its kind (for the daemon's counters) and one line naming the
  * field, e.g. `map: obstacles[3].radius: must be > 0 (got -1)`.

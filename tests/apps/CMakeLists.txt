@@ -20,6 +20,14 @@ add_executable(test_scenario_pieces test_scenario_pieces.c)
 target_link_libraries(test_scenario_pieces PRIVATE vp_app_common m)
 add_test(NAME app.scenario_pieces COMMAND test_scenario_pieces)
 
+# issue 11: the wall shapes of obstacle_t (SHAPE_SEGMENT, SHAPE_CAPSULE) through the LCM edge validation
+if(VP_HAVE_LCM AND TARGET vp_lcm_common)
+    add_executable(test_lcm_convert test_lcm_convert.c)
+    target_compile_options(test_lcm_convert PRIVATE -std=c99 -Wall -Wextra -Wshadow -Werror)
+    target_link_libraries(test_lcm_convert PRIVATE vp_lcm_common m)
+    add_test(NAME app.lcm_convert_walls COMMAND test_lcm_convert)
+endif()
+
 add_executable(gen_scenario gen_scenario.c)
 target_compile_options(gen_scenario PRIVATE -std=c99 -Wall -Wextra -Werror)
 target_link_libraries(gen_scenario PRIVATE m)
