@@ -13,7 +13,8 @@ typedef enum { SH_OBSTACLE, SH_SECTOR, SH_CAPSULE } shape_kind_t;
 
 typedef struct {
     shape_kind_t kind;
-    const vp_obstacle_t *ob;  /* SH_OBSTACLE */
+    const vp_obstacle_t *ob;  /* SH_OBSTACLE: a circle, a convex polygon, or a wall (segment, capsule) */
+    vp_obstacle_t rect;       /* SH_OBSTACLE, ob a VP_SHAPE_SEGMENT: its rectangle (vp_segment_polygon) */
     double ax, ay, bx, by;    /* SH_SECTOR: apex (a); SH_CAPSULE: segment a-b */
     double r;                 /* sector range, capsule radius */
     double heading, half;     /* SH_SECTOR: centre direction and half opening (<= pi/2, or pi: disc) */
@@ -45,6 +46,16 @@ static void support(const void *obj, const ccd_vec3_t *dir, ccd_vec3_t *out)
         if (s->ob->shape == VP_SHAPE_CIRCLE) {
             x = (double)s->ob->circle.c.x + (double)s->ob->circle.r * ux;
             y = (double)s->ob->circle.c.y + (double)s->ob->circle.r * uy;
+        } else if (s->ob->shape == VP_SHAPE_CAPSULE) {
+            /* the farther end of the axis, pushed out by the radius */
+            best(&x, &y, &bd, (double)s->ob->verts[0].x, (double)s->ob->verts[0].y, dx, dy);
+            best(&x, &y, &bd, (double)s->ob->verts[1].x, (double)s->ob->verts[1].y, dx, dy);
+            x += (double)s->ob->circle.r * ux;
+            y += (double)s->ob->circle.r * uy;
+        } else if (s->ob->shape == VP_SHAPE_SEGMENT) {
+            for (int i = 0; i < s->rect.n_verts; i++) {
+                best(&x, &y, &bd, (double)s->rect.verts[i].x, (double)s->rect.verts[i].y, dx, dy);
+            }
         } else {
             for (int i = 0; i < s->ob->n_verts; i++) {
                 best(&x, &y, &bd, (double)s->ob->verts[i].x, (double)s->ob->verts[i].y, dx, dy);
@@ -83,6 +94,18 @@ static void support(const void *obj, const ccd_vec3_t *dir, ccd_vec3_t *out)
     ccdVec3Set(out, x, y, ccdVec3Z(dir) >= 0.0 ? 1.0 : -1.0);
 }
 
+/* o is obstacle ob (its rectangle made when it is a flat wall); false for a wall with no rectangle */
+static bool obstacle_shape(shape_t *o, const vp_obstacle_t *ob)
+{
+    memset(o, 0, sizeof *o);
+    o->kind = SH_OBSTACLE;
+    o->ob = ob;
+    if (ob->shape == VP_SHAPE_SEGMENT) {
+        return vp_segment_polygon(ob, &o->rect) == VP_OK;
+    }
+    return true;
+}
+
 static bool meet(const shape_t *a, const shape_t *b)
 {
     ccd_t ccd;
@@ -100,10 +123,10 @@ bool vp_ccd_sector_sees(const vp_obstacle_t *ob, vp_vec2_t pos, double heading, 
     const double pi = 3.14159265358979323846;
     shape_t o, s;
     double half = fov_deg * pi / 360.0;
-    memset(&o, 0, sizeof o);
     memset(&s, 0, sizeof s);
-    o.kind = SH_OBSTACLE;
-    o.ob = ob;
+    if (!obstacle_shape(&o, ob)) {
+        return false;
+    }
     s.kind = SH_SECTOR;
     s.ax = (double)pos.x;
     s.ay = (double)pos.y;
@@ -131,10 +154,10 @@ bool vp_ccd_sector_sees(const vp_obstacle_t *ob, vp_vec2_t pos, double heading, 
 bool vp_ccd_capsule_hits(const vp_obstacle_t *ob, vp_vec2_t a, vp_vec2_t b, double r)
 {
     shape_t o, c;
-    memset(&o, 0, sizeof o);
     memset(&c, 0, sizeof c);
-    o.kind = SH_OBSTACLE;
-    o.ob = ob;
+    if (!obstacle_shape(&o, ob)) {
+        return true; /* a flat wall without a rectangle (never accepted by the checks): count it as a hit */
+    }
     c.kind = SH_CAPSULE;
     c.ax = (double)a.x;
     c.ay = (double)a.y;

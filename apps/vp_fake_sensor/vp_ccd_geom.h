@@ -1,7 +1,8 @@
 /*
  * vp_ccd_geom.h — the fake sensor's geometry through libccd (GJK on convex shapes): a circular sector
- * (the sensor's field of view) against an obstacle's true shape, and the robot disc swept along a
- * segment (a capsule) against it. 2-D shapes are extruded to prisms z in [-1, 1] for libccd's 3-D
+ * (the sensor's field of view) against an obstacle's true shape (a circle, a convex polygon, or a wall:
+ * VP_SHAPE_SEGMENT by its rectangle, VP_SHAPE_CAPSULE by its axis and radius), and the robot disc swept
+ * along a segment (a capsule) against it. 2-D shapes are extruded to prisms z in [-1, 1] for libccd's 3-D
  * GJK, so two prisms meet exactly when the 2-D shapes do. A sector wider than 180 degrees is not
  * convex: it is tested as two sectors of half its opening. Host code.
  */

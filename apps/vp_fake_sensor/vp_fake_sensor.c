@@ -2,9 +2,13 @@
  * vp_fake_sensor — the robot and its sensor as a separate LCM process, driven by a scenario file.
  * It publishes the known map and a plan request, follows each path it receives at robot.speed with a
  * fixed time step (the same motion as `vp_plan sim`: vp_sim_robot_*), publishes its pose, detects the
- * scenario's unknown obstacles with libccd (the sensor's sector against each true shape), stops,
- * publishes the detection (the obstacle's circumscribed circle, as the paper's robot reports it) and
- * waits for the new path. It ends at the goal or when the daemon reports no path, writes the
+ * scenario's unknown obstacles with libccd (the sensor's sector against each true shape, piece by
+ * piece as vp_plan sim), stops, publishes the detection and waits for the new path. The detection is
+ * what vp_plan sim gives its planner: in the cover model (power mode, the default) the true shape, a
+ * wall whole as a wall (obstacle_t SHAPE_SEGMENT / SHAPE_CAPSULE, the file's id; a later piece of
+ * the same wall sends it again, answered as a repeat with a replan), a non-convex polygon as its
+ * convex pieces; in the circumscribed model and in voronoi mode the circumscribed circle, as the
+ * paper's robot reports it. The known map is sent the same way. It ends at the goal or when the daemon reports no path, writes the
  * trajectory JSON (the fields of `vp_plan sim`, through vp_sim_write_json) and checks its own
  * trajectory against the true obstacles with libccd (the robot disc swept along each segment).
  * Each run numbers its map and its request with a run nonce and takes only a path that names both
@@ -118,6 +122,8 @@ static void track(fs_t *s, const char *what, double a, double b);
 static void on_fleet_change(const lcm_recv_buf_t *rb, const char *channel, void *user);
 static bool fleet_knows(const fs_t *s, int32_t id);
 static int fleet_replan(fs_t *s);
+static void detection_obstacle(const fs_t *s, size_t i, vp_obstacle_t *ob);
+static bool true_shape(const vp_scenario_t *scn, size_t j, vp_obstacle_t *ob);
 
 /* ---- helpers --------------------------------------------------------------------------------- */
 
@@ -140,7 +146,8 @@ static void usage(FILE *f)
           "follows each PATH at robot.speed in steps of --dt simulated seconds, publishes POSE every\n"
           "--pose-every steps, detects the unknown obstacles with libccd (the sensor's sector, range\n"
           "sensor.range and opening sensor.fov_deg centred on the heading, against each true shape),\n"
-          "stops, publishes DETECTION (the obstacle's circumscribed circle) and waits for the new PATH.\n"
+          "stops, publishes DETECTION (in the cover model the true shape, a wall as a segment; else the\n"
+          "circumscribed circle) and waits for the new PATH.\n"
           "At the end it writes the trajectory JSON (the fields of `vp_plan sim`) to stdout or --json and\n"
           "checks the trajectory against every true obstacle with libccd (the robot disc swept along\n"
           "each segment); a collision is reported on stderr.\n"
@@ -353,9 +360,17 @@ static void publish_map(fs_t *s)
         fprintf(stderr, PROG ": out of memory\n");
         return;
     }
+    size_t n = 0;
+    vp_planner_cfg_t cfg;
+    vp_scenario_planner_cfg(scn, s->o.diagram, &cfg);
     for (size_t i = 0; i < scn->n_obst; i++) {
-        vp_lcm_obstacle_to_msg(&scn->obst[i], &bufs[i]);
-        obs[i] = bufs[i].msg;
+        vp_obstacle_t ob; /* what vp_plan gives its planner: a wall whole in the cover model */
+        if (vp_scenario_planner_obstacle(&scn->obst[i], scn->obst_piece != NULL ? &scn->obst_piece[i] : NULL, &cfg,
+                                         &ob)) {
+            vp_lcm_obstacle_to_msg(&ob, &bufs[n]);
+            obs[n] = bufs[n].msg;
+            n++;
+        }
     }
     memset(&m, 0, sizeof m);
     m.utime = vp_lcm_utime_now();
@@ -366,7 +381,7 @@ static void publish_map(fs_t *s)
     m.ws_max[1] = (double)scn->ws_max.y;
     m.robot_radius = (double)scn->robot_radius;
     m.safety = (double)scn->safety;
-    m.n_obstacles = (int32_t)scn->n_obst;
+    m.n_obstacles = (int32_t)n;
     m.obstacles = obs;
     if (!drop_now(s) && voroplan_map_t_publish(s->lcm, s->ch.map, &m) != 0) {
         fprintf(stderr, PROG ": publishing %s failed\n", s->ch.map);
@@ -601,6 +616,46 @@ static void publish_pose(fs_t *s)
 
 /* ---- the robot ------------------------------------------------------------------------------- */
 
+/* What the detection of unknown piece i carries, as vp_plan sim gives it to its planner (vp_sim.c
+ * detect): in the cover model of power mode the true shape — a wall whole (the piece's wall, the
+ * file's id), else the piece —, otherwise the piece's circumscribed circle with its id. */
+static void detection_obstacle(const fs_t *s, size_t i, vp_obstacle_t *ob)
+{
+    const vp_scenario_t *scn = &s->scn;
+    const vp_scn_piece_t *pm = scn->unknown_piece != NULL ? &scn->unknown_piece[i] : NULL;
+    memset(ob, 0, sizeof *ob);
+    ob->id = scn->unknown[i].id;
+    ob->shape = VP_SHAPE_CIRCLE;
+    ob->circle = vp_obstacle_circle(&scn->unknown[i]);
+    if (s->o.diagram == VP_DIAGRAM_POWER && scn->model != VP_SCN_MODEL_CIRCUMSCRIBED) {
+        if (pm != NULL && (pm->file_shape == VP_SCN_SHAPE_SEGMENT || pm->file_shape == VP_SCN_SHAPE_CAPSULE)) {
+            *ob = pm->seg; /* pm->seg.id: the file's id */
+        } else {
+            *ob = scn->unknown[i];
+        }
+    }
+}
+
+/* The true shape of the file obstacle that piece j of obstacles (j < n_obst) or unknown (j - n_obst)
+ * belongs to, for the collision check: a wall whole; false for a wall's later pieces (the wall is checked
+ * with its first), else the piece itself (the pieces of a non-convex polygon tile it). */
+static bool true_shape(const vp_scenario_t *scn, size_t j, vp_obstacle_t *ob)
+{
+    bool known = j < scn->n_obst;
+    size_t k = known ? j : j - scn->n_obst;
+    const vp_scn_piece_t *pm = known ? (scn->obst_piece != NULL ? &scn->obst_piece[k] : NULL)
+                                     : (scn->unknown_piece != NULL ? &scn->unknown_piece[k] : NULL);
+    if (pm != NULL && (pm->file_shape == VP_SCN_SHAPE_SEGMENT || pm->file_shape == VP_SCN_SHAPE_CAPSULE)) {
+        if (pm->piece != 0) {
+            return false;
+        }
+        *ob = pm->seg;
+        return true;
+    }
+    *ob = known ? scn->obst[k] : scn->unknown[k];
+    return true;
+}
+
 /* Unknown obstacle i is seen: stop, publish the detection, wait for the new path, follow it. */
 static int detect(fs_t *s, size_t i)
 {
@@ -637,13 +692,7 @@ static int detect(fs_t *s, size_t i)
     ev->circle = vp_obstacle_circle(&scn->unknown[i]);
     ev->clearance = distance(at, ev->circle.c) - (double)ev->circle.r - (double)scn->robot_radius;
 
-    memset(&circ, 0, sizeof circ);
-    circ.id = ev->id;
-    circ.shape = VP_SHAPE_CIRCLE;
-    circ.circle = ev->circle;
-    if (s->o.diagram == VP_DIAGRAM_POWER && scn->model != VP_SCN_MODEL_CIRCUMSCRIBED) {
-        circ = scn->unknown[i]; /* the cover model: the true shape (this piece), as vp_plan sim gives it */
-    }
+    detection_obstacle(s, i, &circ);
     vp_lcm_obstacle_to_msg(&circ, &ob);
     memset(&m, 0, sizeof m);
     m.utime = vp_lcm_utime_now();
@@ -812,11 +861,11 @@ static size_t check_collisions(const fs_t *s)
     for (size_t k = 0; k + 1u < r->n_traj || (k == 0 && r->n_traj == 1); k++) {
         vp_vec2_t a = r->traj[k], b = r->n_traj > 1 ? r->traj[k + 1u] : a;
         for (size_t j = 0; j < scn->n_obst + scn->n_unknown; j++) {
-            const vp_obstacle_t *ob = j < scn->n_obst ? &scn->obst[j] : &scn->unknown[j - scn->n_obst];
-            if (vp_ccd_capsule_hits(ob, a, b, rad)) {
+            vp_obstacle_t ob; /* the true shape: a wall whole (libccd: its rectangle or capsule) */
+            if (true_shape(scn, j, &ob) && vp_ccd_capsule_hits(&ob, a, b, rad)) {
                 fprintf(stderr, PROG ": COLLISION: trajectory segment %zu [%.6f, %.6f]-[%.6f, %.6f] touches %s obstacle %ld\n",
                         k, (double)a.x, (double)a.y, (double)b.x, (double)b.y, j < scn->n_obst ? "known" : "unknown",
-                        (long)ob->id);
+                        (long)ob.id);
                 hits++;
             }
         }
@@ -1159,18 +1208,15 @@ done:
         }
     }
     if (svg != NULL && s.r.n_traj > 0) {
-        /* the map the daemon holds at the end: known obstacles and the detected circles (drawing only) */
+        /* the map the daemon holds at the end: the known map and what the detections carried (drawing only) */
         vp_planner_t *p = calloc(1, sizeof *p);
         FILE *f = fopen(svg, "w");
         vp_scn_error_t e2;
         bool ok = p != NULL && f != NULL && vp_scenario_setup_planner(s.file, &s.scn, s.o.diagram, p, &e2) == VP_SCN_OK;
         for (size_t i = 0; ok && i < s.r.n_events; i++) {
-            vp_obstacle_t c;
-            memset(&c, 0, sizeof c);
-            c.id = s.r.events[i].id;
-            c.shape = VP_SHAPE_CIRCLE;
-            c.circle = s.r.events[i].circle;
-            ok = vp_planner_add_obstacle(p, &c) == VP_OK;
+            vp_obstacle_t c; /* what the detection carried (a wall again for its later pieces: added once) */
+            detection_obstacle(&s, s.r.events[i].unknown_index, &c);
+            ok = vp_planner_find_obstacle(p, c.id) != VP_NONE || vp_planner_add_obstacle(p, &c) == VP_OK;
         }
         ok = ok && vp_planner_build(p) == VP_OK && vp_sim_write_svg(f, &s.scn, p, &s.o, &s.r) == 0;
         if (f != NULL && fclose(f) != 0) {

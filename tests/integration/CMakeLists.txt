@@ -257,3 +257,21 @@ foreach(c "path_bad|--path|bogus|--path: shortest, shortcut or roadmap \\(got 'b
              COMMAND sh -c "\"$0\" \"$1\" $2 2>&1; echo \"rc=$?\"" $<TARGET_FILE:vp_daemon> ${opt} "${val}")
     set_tests_properties(integration.daemon_cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${msg}\nrc=2" TIMEOUT 10)
 endforeach()
+
+# issue 11 (h-cover7): walls over LCM. tests/data/lcm_walls.json: known walls (a flat segment, a capsule,
+# a non-convex polygon) and two unknown walls across the route (a flat 6.8 m wall as in issue 11's
+# corridor, a capsule behind it). vp_fake_sensor sends the walls as walls (obstacle_t SHAPE_SEGMENT /
+# SHAPE_CAPSULE) in the map and in its detections; vp_daemon covers them (cover model); the robot goes
+# round both to the goal, with no collision with the true shapes (libccd, walls whole), and its
+# trajectory is vp_plan sim's to 1e-6 m (3 replans: the capsule's end disc is a piece of its own, seen
+# later and answered as a repeat). Sending the pieces instead (the old sensor) gives another trajectory.
+foreach(kind shortcut shortest)
+    vp_int_url(url)
+    add_test(NAME integration.sim.lcm_walls.power.${kind}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_sim.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                     $<TARGET_FILE:vp_plan> $<TARGET_FILE:lcm_compare> ${VP_INT_WORK} sim.lcm_walls.power.${kind}
+                     tests/data/lcm_walls.json power ${url} 0 3
+             WORKING_DIRECTORY ${VP_INT_SRC})
+    set_tests_properties(integration.sim.lcm_walls.power.${kind} PROPERTIES TIMEOUT 90
+                         ENVIRONMENT "VP_PLAN_OPTS=--path ${kind}")
+endforeach()
