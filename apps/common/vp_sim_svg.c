@@ -27,14 +27,38 @@ static size_t count_detected(const vp_sim_result_t *r, bool detected)
     return n;
 }
 
+/* The true shape piece i (of n, pieces pm, may be NULL) stands for: a wall whole (its first piece draws
+ * it, the others nothing), else the piece (the pieces of a non-convex polygon tile it). */
+static void true_shape(vp_svg_t *s, const vp_obstacle_t *ob, const vp_scn_piece_t *pm, const vp_svg_style_t *st)
+{
+    if (pm != NULL && (pm->file_shape == VP_SCN_SHAPE_SEGMENT || pm->file_shape == VP_SCN_SHAPE_CAPSULE)) {
+        if (pm->piece == 0) {
+            vp_svg_obstacles(s, &pm->seg, 1, st);
+        }
+        return;
+    }
+    vp_svg_obstacles(s, ob, 1, st);
+}
+
 /* the unknown obstacles, detected (true shape, and the circle the planner got) or never seen */
 static void layer_obstacles(vp_svg_t *s, const vp_scenario_t *scn, const vp_sim_result_t *r, bool detected)
 {
     for (size_t i = 0; i < scn->n_unknown && i < r->n_unknown; i++) {
-        if (r->detected[i] != detected) {
+        const vp_scn_piece_t *pm = scn->unknown_piece != NULL ? &scn->unknown_piece[i] : NULL;
+        bool seen = r->detected[i];
+        if (pm != NULL && (pm->file_shape == VP_SCN_SHAPE_SEGMENT || pm->file_shape == VP_SCN_SHAPE_CAPSULE)) {
+            /* a wall is drawn once, with its first piece: detected when any of its pieces was */
+            if (pm->piece != 0) {
+                continue;
+            }
+            for (size_t j = 0; j < scn->n_unknown && j < r->n_unknown; j++) {
+                seen = seen || (r->detected[j] && scn->unknown_piece[j].file_index == pm->file_index);
+            }
+        }
+        if (seen != detected) {
             continue;
         }
-        vp_svg_obstacles(s, &scn->unknown[i], 1, detected ? &VP_SVG_DETECTED : &VP_SVG_UNKNOWN);
+        true_shape(s, &scn->unknown[i], pm, detected ? &VP_SVG_DETECTED : &VP_SVG_UNKNOWN);
     }
     if (detected) {
         for (size_t k = 0; k < r->n_events; k++) {
@@ -76,6 +100,7 @@ static void legend(vp_svg_t *s, const vp_scenario_t *scn, const vp_sim_result_t 
     if (count_detected(r, false) > 0) {
         vp_svg_legend(s, "never seen", &VP_SVG_UNKNOWN, false);
     }
+    vp_svg_legend(s, "cover circle", &VP_SVG_COVER, true);
     vp_svg_legend(s, "inflated circle", &VP_SVG_INFLATED, true);
     vp_svg_legend(s, "roadmap", &VP_SVG_ROADMAP, true);
     if (r->n_paths > 1 || (r->n_paths == 1 && r->status != VP_SIM_REACHED)) {
@@ -119,7 +144,9 @@ int vp_sim_write_svg(FILE *f, const vp_scenario_t *scn, const vp_planner_t *p, c
 
     /* the known obstacles: the planner's list holds them first, then the detected circles */
     vp_svg_layer_begin(&s, "obstacles", true);
-    vp_svg_obstacles(&s, scn->obst, scn->n_obst, &VP_SVG_OBSTACLE);
+    for (size_t i = 0; i < scn->n_obst; i++) {
+        true_shape(&s, &scn->obst[i], scn->obst_piece != NULL ? &scn->obst_piece[i] : NULL, &VP_SVG_OBSTACLE);
+    }
     vp_svg_layer_end(&s);
 
     vp_svg_layer_begin(&s, "unknown", true);
@@ -130,7 +157,12 @@ int vp_sim_write_svg(FILE *f, const vp_scenario_t *scn, const vp_planner_t *p, c
     layer_obstacles(&s, scn, r, true);
     vp_svg_layer_end(&s);
 
-    /* the map after the last update */
+    /* the map after the last update: each obstacle's cover circles (the known and the detected ones,
+     * as the planner holds them), then the inflated circles */
+    vp_svg_layer_begin(&s, "cover", true);
+    vp_svg_cover(&s, p, &VP_SVG_COVER);
+    vp_svg_layer_end(&s);
+
     vp_svg_layer_begin(&s, "inflated", true);
     if (p->built) {
         vp_svg_inflated(&s, p, &VP_SVG_INFLATED);

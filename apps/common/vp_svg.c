@@ -2,6 +2,7 @@
 #include "vp_svg.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "vp_json_out.h"
@@ -22,6 +23,7 @@ const vp_svg_style_t VP_SVG_DETECTED = {"#7f2704", "#e6550d", 1.2, NULL, 0.85};
 const vp_svg_style_t VP_SVG_DETECTED_CIRCLE = {"#e6550d", "none", 1.5, "2 3", 0.0};
 const vp_svg_style_t VP_SVG_TRAJECTORY = {"#a1d99b", "none", 9.0, NULL, 0.0};
 const vp_svg_style_t VP_SVG_SENSOR = {"#3182bd", "#9ecae1", 0.8, NULL, 0.3};
+const vp_svg_style_t VP_SVG_COVER = {"#6a3d9a", "none", 0.8, NULL, 0.0};
 
 /* ---- helpers --------------------------------------------------------------------------------- */
 
@@ -368,22 +370,82 @@ void vp_svg_text(vp_svg_t *s, vp_vec2_t p, double dx_px, double dy_px, double si
 
 /* ---- map layers ------------------------------------------------------------------------------ */
 
+/* a wall with round ends as one outline: the two long sides and the two half circles round the ends */
+static void capsule(vp_svg_t *s, const vp_obstacle_t *ob, const vp_svg_style_t *st)
+{
+    double ax = (double)ob->verts[0].x, ay = (double)ob->verts[0].y, bx = (double)ob->verts[1].x,
+           by = (double)ob->verts[1].y, r = (double)ob->circle.r, l = hypot(bx - ax, by - ay);
+    double ux = l > 0.0 ? (bx - ax) / l : 1.0, uy = l > 0.0 ? (by - ay) / l : 0.0, wx = -uy * r, wy = ux * r;
+    /* corners a + w, b + w, b - w, a - w; the arcs b + w -> b - w round b (through b + u r) and
+     * a - w -> a + w round a (through a - u r) */
+    vp_vec2_t c[4];
+    c[0] = (vp_vec2_t){(vp_real)(ax + wx), (vp_real)(ay + wy)};
+    c[1] = (vp_vec2_t){(vp_real)(bx + wx), (vp_real)(by + wy)};
+    c[2] = (vp_vec2_t){(vp_real)(bx - wx), (vp_real)(by - wy)};
+    c[3] = (vp_vec2_t){(vp_real)(ax - wx), (vp_real)(ay - wy)};
+    fputs("<path d=\"M ", s->f);
+    point(s, c[0]);
+    for (int k = 1; k <= 3; k += 2) {
+        /* the end k rounds: its centre e, the arc's middle m = e + u r (b) or e - u r (a) */
+        double ex = k == 1 ? bx : ax, ey = k == 1 ? by : ay, sg = k == 1 ? 1.0 : -1.0;
+        double px = vp_svg_x(s, (double)c[k].x) - vp_svg_x(s, ex), py = vp_svg_y(s, (double)c[k].y) - vp_svg_y(s, ey);
+        double mx = vp_svg_x(s, ex + sg * ux * r) - vp_svg_x(s, ex), my = vp_svg_y(s, ey + sg * uy * r) - vp_svg_y(s, ey);
+        /* SVG's sweep flag 1 turns the positive way of the canvas (x to y): the way from p to m */
+        int sweep = px * my - py * mx > 0.0 ? 1 : 0;
+        fputs(" L ", s->f);
+        point(s, c[k]);
+        fputs(" A ", s->f);
+        num(s->f, r * s->scale);
+        fputc(' ', s->f);
+        num(s->f, r * s->scale);
+        fprintf(s->f, " 0 0 %d ", sweep);
+        point(s, c[(k + 1) % 4]);
+    }
+    fputs(" Z\"", s->f);
+    style(s->f, st);
+    fputs(" stroke-linejoin=\"round\"/>\n", s->f);
+}
+
+size_t vp_svg_cover(vp_svg_t *s, const vp_planner_t *p, const vp_svg_style_t *st)
+{
+    size_t cap = VP_MAX_GENERATORS, drawn = 0;
+    vp_circle_t *buf = malloc(cap * sizeof *buf);
+    bool cover = p->cfg.diagram == VP_DIAGRAM_POWER && p->cfg.model == VP_MODEL_COVER;
+    for (vp_idx_t i = 0; i < p->n_obst; i++) {
+        size_t n = 0;
+        vp_err_t e = VP_ERR_RANGE;
+        if (cover && buf != NULL) {
+            e = vp_cover(&p->obst[i], p->cfg.tolerance, buf, cap, &n);
+        }
+        if (e == VP_ERR_RANGE || n == 0) {
+            /* the circumscribed model, or a shape vp_cover refuses for the tolerance: the planner's
+             * circumscribed circle (vp_planner.c obst_circles) */
+            vp_svg_circle(s, p->ocirc[i].c, (double)p->ocirc[i].r, st);
+            drawn++;
+            continue;
+        }
+        for (size_t k = 0; k < n && k < cap; k++) {
+            vp_svg_circle(s, buf[k].c, (double)buf[k].r, st);
+            drawn++;
+        }
+    }
+    free(buf);
+    return drawn;
+}
+
 void vp_svg_obstacles(vp_svg_t *s, const vp_obstacle_t *obst, size_t n, const vp_svg_style_t *st)
 {
     for (size_t i = 0; i < n; i++) {
         if (obst[i].shape == VP_SHAPE_CIRCLE) {
             vp_svg_circle(s, obst[i].circle.c, (double)obst[i].circle.r, st);
-        } else if (obst[i].shape == VP_SHAPE_SEGMENT || obst[i].shape == VP_SHAPE_CAPSULE) {
-            /* a wall: its rectangle, and for round ends the two end discs */
-            vp_obstacle_t flat = obst[i], rect;
-            flat.shape = VP_SHAPE_SEGMENT;
-            if (vp_segment_polygon(&flat, &rect) == VP_OK) {
+        } else if (obst[i].shape == VP_SHAPE_SEGMENT) {
+            /* a wall with flat ends: its rectangle, as the library computes it */
+            vp_obstacle_t rect;
+            if (vp_segment_polygon(&obst[i], &rect) == VP_OK) {
                 vp_svg_polygon(s, rect.verts, rect.n_verts, st);
             }
-            if (obst[i].shape == VP_SHAPE_CAPSULE) {
-                vp_svg_circle(s, obst[i].verts[0], (double)obst[i].circle.r, st);
-                vp_svg_circle(s, obst[i].verts[1], (double)obst[i].circle.r, st);
-            }
+        } else if (obst[i].shape == VP_SHAPE_CAPSULE) {
+            capsule(s, &obst[i], st);
         } else {
             vp_svg_polygon(s, obst[i].verts, obst[i].n_verts, st);
         }
@@ -447,6 +509,10 @@ void vp_svg_draw_plan(vp_svg_t *s, const vp_planner_t *p, const vp_obstacle_t *u
     vp_svg_obstacles(s, unknown, n_unknown, &VP_SVG_UNKNOWN);
     vp_svg_layer_end(s);
 
+    vp_svg_layer_begin(s, "cover", true);
+    vp_svg_cover(s, p, &VP_SVG_COVER);
+    vp_svg_layer_end(s);
+
     vp_svg_layer_begin(s, "inflated", true);
     vp_svg_inflated(s, p, &VP_SVG_INFLATED);
     vp_svg_layer_end(s);
@@ -483,6 +549,7 @@ void vp_svg_draw_plan(vp_svg_t *s, const vp_planner_t *p, const vp_obstacle_t *u
     if (n_unknown > 0) {
         vp_svg_legend(s, "unknown", &VP_SVG_UNKNOWN, false);
     }
+    vp_svg_legend(s, "cover circle", &VP_SVG_COVER, true);
     vp_svg_legend(s, "inflated circle", &VP_SVG_INFLATED, true);
     vp_svg_legend(s, "roadmap", &VP_SVG_ROADMAP, true);
     if (raw != NULL && n_raw > 1) {

@@ -42,6 +42,8 @@ extern const vp_svg_style_t VP_SVG_WORKSPACE, VP_SVG_OBSTACLE, VP_SVG_UNKNOWN, V
 /* The simulation's layers (paper Figures 3-5): a detected obstacle's true shape and the circle the
  * planner was given, the driven trajectory, the sensor's sector at a stop point. */
 extern const vp_svg_style_t VP_SVG_DETECTED, VP_SVG_DETECTED_CIRCLE, VP_SVG_TRAJECTORY, VP_SVG_SENSOR;
+/* The circles each obstacle stands for, not inflated (vp_svg_cover). */
+extern const vp_svg_style_t VP_SVG_COVER;
 
 typedef struct {
     FILE *f;
@@ -92,8 +94,14 @@ void vp_svg_sector(vp_svg_t *s, vp_vec2_t c, double r, double heading, double fo
 void vp_svg_text(vp_svg_t *s, vp_vec2_t p, double dx_px, double dy_px, double size_px, const char *color,
                  const char *text);
 
-/* Shapes of obstacles (circles and polygons as they are). */
+/* The true shapes of obstacles, one element each: a circle, a polygon, a flat wall as its rectangle
+ * (vp_segment_polygon), a round-ended wall as one outline (<path>: two sides, two half circles). */
 void vp_svg_obstacles(vp_svg_t *s, const vp_obstacle_t *obst, size_t n, const vp_svg_style_t *st);
+/* The circles each of the planner's obstacles stands for, NOT inflated, one <circle> each: in the cover
+ * model of power mode its cover (vp_cover at cfg.tolerance: the circles of the planner's generators before
+ * the robot radius and safety are added), else (and for a shape vp_cover refuses for the tolerance) its
+ * circumscribed circle p->ocirc. Returns the number drawn: in power mode the planner's generators. */
+size_t vp_svg_cover(vp_svg_t *s, const vp_planner_t *p, const vp_svg_style_t *st);
 /* The planner's inflated circles (p->gen[].c, merged ones in voronoi mode). */
 void vp_svg_inflated(vp_svg_t *s, const vp_planner_t *p, const vp_svg_style_t *st);
 /* The roadmap: edges p->rm.edge[] between p->rm.pt[], and optionally its points as dots. */
@@ -102,9 +110,9 @@ void vp_svg_roadmap(vp_svg_t *s, const vp_planner_t *p, const vp_svg_style_t *ed
 /* A start (labelled B) and a goal (labelled E), as in the paper. */
 void vp_svg_endpoints(vp_svg_t *s, vp_vec2_t start, vp_vec2_t goal);
 
-/* Everything of the paper's Figure 2, each in its own layer: workspace, inflated circles, obstacles,
- * unknown obstacles (outlined), roadmap, path points, raw roadmap path (if raw != NULL and n_raw > 1),
- * path (if n > 1), B and E. p must be built. */
+/* Everything of the paper's Figure 2, each in its own layer: workspace, obstacles (true shapes),
+ * unknown obstacles (outlined), cover circles ("cover"), inflated circles, roadmap, path points, raw
+ * roadmap path (if raw != NULL and n_raw > 1), path (if n > 1), B and E. p must be built. */
 void vp_svg_draw_plan(vp_svg_t *s, const vp_planner_t *p, const vp_obstacle_t *unknown, size_t n_unknown,
                       const vp_vec2_t *path, size_t n, const vp_vec2_t *raw, size_t n_raw, vp_vec2_t start,
                       vp_vec2_t goal);

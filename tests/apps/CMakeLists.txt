@@ -154,6 +154,21 @@ vp_app_test(svg.far_origin ARGS plan|tests/data/far_origin.json|--svg=${VP_APP_W
             EXIT 0 STATUS ok SVG ${VP_APP_WORK}/far_origin.svg)
 vp_app_test(svg.no_path ARGS plan|tests/data/no_path.json|--svg|${VP_APP_WORK}/no_path.svg
             EXIT 3 STATUS no_path SVG ${VP_APP_WORK}/no_path.svg)
+# issue 11: the true shapes (one element each: a wall whole, the L-shape's two convex pieces) and each
+# obstacle's cover circles, as many as the planner's generators (157); in voronoi mode (circumscribed
+# model) one circle per obstacle (its pieces: the capsule's 3; 5 merged generators). The sim: known and detected walls drawn whole, the cover after the run.
+add_test(NAME app.svg.cover.walls_and_shapes.power
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/svg_cover.sh $<TARGET_FILE:vp_plan> ${VP_APP_WORK}
+                 svg_cover_ws_power plan tests/data/walls_and_shapes.json 6 0 generators
+         WORKING_DIRECTORY ${VP_APP_SRC})
+add_test(NAME app.svg.cover.walls_and_shapes.voronoi
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/svg_cover.sh $<TARGET_FILE:vp_plan> ${VP_APP_WORK}
+                 svg_cover_ws_voronoi plan tests/data/walls_and_shapes.json 8 0 8 --diagram voronoi
+         WORKING_DIRECTORY ${VP_APP_SRC})
+add_test(NAME app.svg.cover.lcm_walls.sim
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/svg_cover.sh $<TARGET_FILE:vp_plan> ${VP_APP_WORK}
+                 svg_cover_lcm_walls sim tests/data/lcm_walls.json 4 2 -
+         WORKING_DIRECTORY ${VP_APP_SRC})
 vp_app_test(svg.unwritable ARGS plan|tests/data/default.json|--svg|${VP_APP_WORK}/no/such/dir/x.svg
             EXIT 1 STATUS error STDERR "--svg: cannot write")
 
