@@ -944,6 +944,10 @@ vp_scn_status_t vp_gridmap_scenario(const vp_gridmap_args_t *g, vp_scenario_t *s
     scn->sensor_fov_deg = (vp_real)VP_SCENARIO_DEFAULT_FOV_DEG;
     scn->start = g->start;
     scn->goal = g->goal;
+    /* the cover model at the import's tolerance: each piece already lies within it of its cells, so the
+     * planner keeps it as one circle (a planner at another tolerance would cut the pieces again) */
+    scn->model = VP_SCN_MODEL_COVER;
+    scn->tolerance = (vp_real)g->tolerance;
     st = VP_SCN_OK;
 
 done:
@@ -973,6 +977,10 @@ int vp_gridmap_write_scenario(FILE *f, const vp_scenario_t *scn)
     vp_json_number(f, (double)scn->robot_radius);
     fputs(", \"safety\": ", f);
     vp_json_number(f, (double)scn->safety);
+    fputs("},\n  \"model\": {\"obstacles\": \"", f);
+    fputs(scn->model == VP_SCN_MODEL_CIRCUMSCRIBED ? "circumscribed" : "cover", f);
+    fputs("\", \"tolerance\": ", f);
+    vp_json_number(f, scn->tolerance > (vp_real)0.0 ? (double)scn->tolerance : VP_SCENARIO_DEFAULT_TOLERANCE);
     fputs("},\n  \"start\": ", f);
     vp_json_point(f, scn->start);
     fputs(",\n  \"goal\": ", f);

@@ -10,8 +10,9 @@
  * The import turns the blocked cells (occupied, and unknown unless told otherwise) into convex polygon
  * obstacles through their BOUNDARY only: the blocked cells with a free 4-neighbour are covered by
  * axis-aligned rectangles of blocked cells whose circumscribed circle stays within `tolerance` of the
- * rectangle (half-diagonal - half the shorter side <= tolerance), since the planner replaces each
- * polygon by its circumscribed circle.
+ * rectangle (half-diagonal - half the shorter side <= tolerance). The scenario asks for the cover model
+ * at that tolerance, in which vp_cover keeps each such piece as one circle (its circumscribed circle is
+ * within the tolerance), so the planner's generators are the pieces and a solid region costs its outline.
  */
 #ifndef VP_GRIDMAP_H
 #define VP_GRIDMAP_H
@@ -74,14 +75,15 @@ int vp_gridmap_option(int argc, char **argv, int *i, bool with_map, vp_gridmap_a
                       size_t msg_max);
 
 /* The map as a scenario (workspace = the map's extent, one polygon obstacle per boundary piece, ids
- * 1..n): load, check the robot options, check start and goal against every blocked CELL (not only the
+ * 1..n, model cover at g->tolerance): load, check the robot options, check start and goal against every blocked CELL (not only the
  * pieces: a point inside a solid region is rejected too), cut the boundary into pieces.
  * VP_SCN_CAPACITY when more pieces than VP_MAX_OBSTACLES are needed (the message gives the count).
  * stats may be NULL. Release *scn with vp_scenario_free. */
 vp_scn_status_t vp_gridmap_scenario(const vp_gridmap_args_t *g, vp_scenario_t *scn, vp_gridmap_stats_t *stats,
                                     vp_scn_error_t *err);
 
-/* Write a scenario as a voroplan-scenario/1 file (known obstacles only). Returns 0 or -1 (write error). */
+/* Write a scenario as a voroplan-scenario/1 file (known obstacles only, its model and tolerance).
+ * Returns 0 or -1 (write error). */
 int vp_gridmap_write_scenario(FILE *f, const vp_scenario_t *scn);
 
 #ifdef __cplusplus

@@ -466,6 +466,22 @@ set(VP_SMALL_TASK --start|2,4|--goal|6.5,4.5|--robot-radius|0.2|--safety|0.05)
 string(REPLACE ";" "|" VP_SMALL_TASK "${VP_SMALL_TASK}")
 set(VP_SMALL_CHECK --clearance|0.25|--radius|0.2|--start|2,4|--goal|6.5,4.5)
 string(REPLACE ";" "|" VP_SMALL_CHECK "${VP_SMALL_CHECK}")
+# issue 11 in the cover model: the import's tolerance is the planner's (regress_grid_tolerance_to_planner:
+# at --tolerance 0.1 the 16 pieces of small_p5 are 16 generators, one circle each; the planner kept its
+# own 0.05 m before and cut them again), and map2scenario writes the model with it.
+vp_grid_test(regress_grid_tolerance_to_planner
+             ARGS plan|--map|${VP_GRID_WORK}/small_p5.yaml|${VP_SMALL_TASK}|--tolerance|0.1 EXIT 0 STATUS ok
+             STDOUT "\"generators\":16," PATH ${VP_GRID_WORK}/small_p5.yaml PATH_ARGS ${VP_SMALL_CHECK}
+             FIXTURE grid_cases)
+vp_grid_test(m2s_model ARGS map2scenario|${VP_GRID_WORK}/small_p5.yaml|${VP_SMALL_TASK}|--tolerance|0.1 EXIT 0
+             STDOUT "\"model\": {\"obstacles\": \"cover\", \"tolerance\": 0.1}"
+             STDERR "boundary cells -> 16 obstacles (tolerance 0.1 m)" FIXTURE grid_cases)
+# a solid region costs its outline, not its area, in the cover model: blocks of side 40..320 cells
+add_executable(grid_cover grid_cover.c)
+target_compile_options(grid_cover PRIVATE -std=c99 -Wall -Wextra -Werror)
+target_link_libraries(grid_cover PRIVATE vp_app_common m)
+add_test(NAME app.grid.outline_cover COMMAND grid_cover outline ${VP_GRID_WORK})
+
 foreach(map small_p5 small_p2 small_16 small_p2_16 small_neg gray_free)
     vp_grid_test(${map} ARGS plan|--map|${VP_GRID_WORK}/${map}.yaml|${VP_SMALL_TASK}
                  EXIT 0 STATUS ok PATH ${VP_GRID_WORK}/${map}.yaml PATH_ARGS ${VP_SMALL_CHECK} FIXTURE grid_cases)
