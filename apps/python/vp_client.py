@@ -243,8 +243,19 @@ def load_scenario(path):
             m.radius = 0.0
             m.vertices = [point(v, "%s.polygon[%d]" % (where, j)) for j, v in enumerate(vs)]
             m.n_vertices = len(m.vertices)
+        elif "segment" in o:
+            g = o["segment"]
+            ends = g.get("ends", "flat") if isinstance(g, dict) else None
+            if ends not in ("flat", "round"):
+                raise InputError("%s.segment: expected an object, ends \"flat\" or \"round\"" % where)
+            m.shape = (voroplan.obstacle_t.SHAPE_CAPSULE if ends == "round"
+                       else voroplan.obstacle_t.SHAPE_SEGMENT)
+            m.center = [0.0, 0.0]
+            m.radius = number(field(g, "thickness", where + ".segment"), where + ".segment.thickness") / 2.0
+            m.vertices = [point(field(g, k, where + ".segment"), "%s.segment.%s" % (where, k)) for k in ("from", "to")]
+            m.n_vertices = 2
         else:
-            raise InputError("%s: neither \"circle\" nor \"polygon\"" % where)
+            raise InputError("%s: neither \"circle\", \"polygon\" nor \"segment\"" % where)
         sc["obstacles"].append(m)
     return sc
 
