@@ -347,6 +347,16 @@ foreach(kind shortcut shortest)
                 TRAJ_ARGS --status|reached|--diagram|power|--replans|1|--detected|101
                 SVG ${svg} SVG_LAYERS ${VP_SIM_LAYERS})
 endforeach()
+# issue 11, walls detected and known (tests/data/lcm_walls.json, also the LCM test's map): flat and round
+# walls whole, an L-shape; the trajectory checked against the true shapes (the events are the scenario's
+# pieces, a capsule's end disc a piece of its own: check_path traj --events no)
+foreach(kind shortcut shortest)
+    set(svg ${VP_APP_WORK}/sim_lcm_walls_${kind}.svg)
+    vp_app_test(sim.lcm_walls.power.${kind} ARGS sim|tests/data/lcm_walls.json|--path|${kind}|--svg|${svg}
+                EXIT 0 STATUS reached NO_STDERR
+                TRAJ tests/data/lcm_walls.json TRAJ_ARGS --status|reached|--diagram|power|--replans|3|--events|no
+                SVG ${svg} SVG_LAYERS ${VP_SIM_LAYERS}|cover)
+endforeach()
 vp_app_test(sim.corridor_wall.voronoi ARGS sim|tests/data/corridor_wall.json|--diagram|voronoi EXIT 3 STATUS no_path
             STDERR "closer than robot.radius to the circumscribed circle of detected obstacle 101"
             STDOUT "\"trajectory\":[[1,6],[11.5,6]],")

@@ -16,7 +16,7 @@
  *   check_path svg FILE.svg
  *       a well-formed-looking SVG: XML declaration, one <svg> root, balanced tags, closed at the end.
  *   check_path traj SCENARIO.json OUT.json [--status S] [--diagram D] [--replans K] [--detected IDS]
- *                   [--undetected IDS] [--inside ID]
+ *                   [--undetected IDS] [--inside ID] [--events no]
  *       vp_plan sim output against the true shapes of all obstacles, and the sensor replayed: see
  *       check_traj.c.
  * Exit 0 when the check holds; otherwise 1 with the reason on stderr.
@@ -296,6 +296,6 @@ int main(int argc, char **argv)
     fprintf(stderr, "usage: check_path path SCENARIO OUT [--raw] [--diagram D] | status OUT STATUS |\n"
                     "       same-length A B | svg FILE |\n"
                     "       traj SCENARIO OUT [--status S] [--diagram D] [--replans K] [--detected IDS]\n"
-                    "            [--undetected IDS] [--inside ID]\n");
+                    "            [--undetected IDS] [--inside ID] [--events no]\n");
     return 2;
 }

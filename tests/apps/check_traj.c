@@ -4,6 +4,7 @@
  *
  *   check_path traj SCENARIO.json OUT.json [--status S] [--diagram D] [--replans K]
  *                   [--detected ID,ID,...] [--undetected ID,...] [--inside ID] [--in-range ID,...]
+ *                   [--events no]
  *
  * The trajectory: starts at start; every point in the workspace shrunk by robot.radius; every segment at
  * least robot.radius from every obstacle's true shape, known and unknown (exact segment-circle and
@@ -23,6 +24,10 @@
  * was inside that obstacle's inflated circle (circle + robot.radius + robot.safety) at its detection;
  * --in-range: the trajectory came within sensor.range of these obstacles (so that a field of view, not
  * the distance, is what kept an undetected one unseen).
+ * --events no: only the trajectory is checked (start, workspace, clearance from every true shape, known
+ * and unknown, walls whole; length, goal and steps), not the events and the sensor: for runs whose
+ * detections are the scenario's convex pieces (a capsule's end discs are pieces with ids of their own,
+ * detected after the wall), which this checker, knowing the file's shapes only, does not model.
  * Exit 0 when everything holds; otherwise 1 with the reason on stderr.
  */
 #include <math.h>
@@ -509,7 +514,7 @@ int check_traj(int argc, char **argv)
 {
     const char *scn_path, *out, *want_status = NULL, *want_diagram = NULL;
     long want_replans = -1, det[MAX_IDS], undet[MAX_IDS], near[MAX_IDS], inside_id = 0;
-    int n_det = -1, n_undet = 0, n_near = 0, want_inside = 0, rc = 1, n_ev = 0;
+    int n_det = -1, n_undet = 0, n_near = 0, want_inside = 0, rc = 1, n_ev = 0, events_too = 1;
     scenario_t sc;
     cJSON *j = NULL;
     const cJSON *st, *name, *dg, *traj, *events;
@@ -547,6 +552,8 @@ int check_traj(int argc, char **argv)
         } else if (strcmp(argv[i], "--inside") == 0) {
             want_inside = 1;
             inside_id = strtol(argv[++i], NULL, 10);
+        } else if (strcmp(argv[i], "--events") == 0) {
+            events_too = strcmp(argv[++i], "no") != 0;
         } else {
             return failf("traj: unknown argument %s", argv[i]);
         }
@@ -600,6 +607,16 @@ int check_traj(int argc, char **argv)
         }
     } else if (!cJSON_IsString(cJSON_GetObjectItemCaseSensitive(j, "error"))) {
         failf("%s: status %s without an error message", out, st->valuestring);
+        goto done;
+    }
+    if (!events_too) {
+        if (want_replans >= 0 && replans != (double)want_replans) {
+            failf("%s: replans %.0f, expected %ld", out, replans, want_replans);
+            goto done;
+        }
+        printf("check_path: ok (the trajectory; events not checked): %s, %.0f replans, length %.6g\n",
+               st->valuestring, replans, length);
+        rc = 0;
         goto done;
     }
     if (read_events(&sc, out, events, &tr, dt, ev, &n_ev) != 0) {

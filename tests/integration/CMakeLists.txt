@@ -265,12 +265,15 @@ endforeach()
 # round both to the goal, with no collision with the true shapes (libccd, walls whole), and its
 # trajectory is vp_plan sim's to 1e-6 m (3 replans: the capsule's end disc is a piece of its own, seen
 # later and answered as a repeat). Sending the pieces instead (the old sensor) gives another trajectory.
+# The LCM run's trajectory is also checked by check_path traj (tests/apps) against the true shapes.
 foreach(kind shortcut shortest)
     vp_int_url(url)
     add_test(NAME integration.sim.lcm_walls.power.${kind}
-             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_sim.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+             COMMAND sh -c "sh \"$0\" \"$1\" \"$2\" \"$3\" \"$4\" \"$5\" \"$6\" \"$7\" power \"$8\" 0 3 && \
+\"$9\" traj \"$7\" \"$5/$6/lcm.json\" --status reached --diagram power --replans 3 --events no"
+                     ${CMAKE_CURRENT_SOURCE_DIR}/lcm_sim.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
                      $<TARGET_FILE:vp_plan> $<TARGET_FILE:lcm_compare> ${VP_INT_WORK} sim.lcm_walls.power.${kind}
-                     tests/data/lcm_walls.json power ${url} 0 3
+                     tests/data/lcm_walls.json ${url} $<TARGET_FILE:check_path>
              WORKING_DIRECTORY ${VP_INT_SRC})
     set_tests_properties(integration.sim.lcm_walls.power.${kind} PROPERTIES TIMEOUT 90
                          ENVIRONMENT "VP_PLAN_OPTS=--path ${kind}")
