@@ -382,8 +382,8 @@ bool same_obstacle(const vp_obstacle_t *a, const vp_obstacle_t *b)
     if (a->shape == VP_SHAPE_CIRCLE) {
         return a->circle.c.x == b->circle.c.x && a->circle.c.y == b->circle.c.y && a->circle.r == b->circle.r;
     }
-    if (a->n_verts != b->n_verts) {
-        return false;
+    if (a->n_verts != b->n_verts || (a->shape != VP_SHAPE_POLYGON && a->circle.r != b->circle.r)) {
+        return false; /* a wall (segment, capsule): its ends and its half-thickness circle.r */
     }
     for (int i = 0; i < a->n_verts; i++) {
         if (a->verts[i].x != b->verts[i].x || a->verts[i].y != b->verts[i].y) {

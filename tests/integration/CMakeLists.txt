@@ -278,3 +278,14 @@ foreach(kind shortcut shortest)
     set_tests_properties(integration.sim.lcm_walls.power.${kind} PROPERTIES TIMEOUT 90
                          ENVIRONMENT "VP_PLAN_OPTS=--path ${kind}")
 endforeach()
+# Walls through the daemon: maps and detections of walls planned as the library plans them, a repeat
+# answered, a thicker wall with the id in use rejected (regress_wall_thickness_repeat), a bad wall counted.
+add_executable(lcm_walls_daemon lcm_walls_daemon.c)
+target_compile_options(lcm_walls_daemon PRIVATE ${VP_LIGHT_FLAGS})
+target_link_libraries(lcm_walls_daemon PRIVATE vp_lcm_common)
+vp_int_url(url)
+add_test(NAME integration.walls_daemon
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_walls_daemon.sh $<TARGET_FILE:vp_daemon>
+                 $<TARGET_FILE:lcm_walls_daemon> ${VP_INT_WORK} ${url}
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.walls_daemon PROPERTIES TIMEOUT 60)
