@@ -258,7 +258,8 @@ foreach(c "path_bad|--path|bogus|--path: shortest, shortcut or roadmap \\(got 'b
     set_tests_properties(integration.daemon_cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${msg}\nrc=2" TIMEOUT 10)
 endforeach()
 
-# issue 11 (h-cover7): walls over LCM. tests/data/lcm_walls.json: known walls (a flat segment, a capsule,
+# ---- issue 11 (h-cover7): walls over LCM ---------------------------------------------------------------
+# (1) tests/data/lcm_walls.json: known walls (a flat segment, a capsule,
 # a non-convex polygon) and two unknown walls across the route (a flat 6.8 m wall as in issue 11's
 # corridor, a capsule behind it). vp_fake_sensor sends the walls as walls (obstacle_t SHAPE_SEGMENT /
 # SHAPE_CAPSULE) in the map and in its detections; vp_daemon covers them (cover model); the robot goes
@@ -278,7 +279,7 @@ foreach(kind shortcut shortest)
     set_tests_properties(integration.sim.lcm_walls.power.${kind} PROPERTIES TIMEOUT 90
                          ENVIRONMENT "VP_PLAN_OPTS=--path ${kind}")
 endforeach()
-# Walls through the daemon: maps and detections of walls planned as the library plans them, a repeat
+# (2) Walls through the daemon: maps and detections of walls planned as the library plans them, a repeat
 # answered, a thicker wall with the id in use rejected (regress_wall_thickness_repeat), a bad wall counted.
 add_executable(lcm_walls_daemon lcm_walls_daemon.c)
 target_compile_options(lcm_walls_daemon PRIVATE ${VP_LIGHT_FLAGS})
