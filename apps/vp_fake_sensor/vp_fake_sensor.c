@@ -636,6 +636,14 @@ static void detection_obstacle(const fs_t *s, size_t i, vp_obstacle_t *ob)
     }
 }
 
+/* The id the detection of unknown piece i carries (a wall's later pieces: the wall's, the file's id). */
+static int32_t detected_id(const fs_t *s, size_t i)
+{
+    vp_obstacle_t ob;
+    detection_obstacle(s, i, &ob);
+    return ob.id;
+}
+
 /* The true shape of the file obstacle that piece j of obstacles (j < n_obst) or unknown (j - n_obst)
  * belongs to, for the collision check: a wall whole; false for a wall's later pieces (the wall is checked
  * with its first), else the piece itself (the pieces of a non-convex polygon tile it). */
@@ -773,7 +781,7 @@ static int drive(fs_t *s)
                 if (ccd != exact) {
                     s->ccd_disagree++;
                 }
-                if (ccd && s->fleet_id > 0 && fleet_knows(s, scn->unknown[i].id)) {
+                if (ccd && s->fleet_id > 0 && fleet_knows(s, detected_id(s, i))) {
                     /* another robot reported it: the daemon holds it, no detection; replan now */
                     r->detected[i] = true;
                     s->shared_skipped++;
