@@ -304,6 +304,7 @@ void plan_and_publish(daemon_t *d, int32_t detection_seq, double t0)
     char reason[160];
     vp_err_t e;
     int8_t st;
+    int yield;
     if (!request_live(d)) {
         return;
     }
@@ -312,7 +313,14 @@ void plan_and_publish(daemon_t *d, int32_t detection_seq, double t0)
     if (d->replaying || d->lcm == NULL) {
         return; /* the path is published once, at the end of the replay */
     }
-    fleet_fit_discs(d);
+    yield = fleet_fit_discs(d);
+    if (yield != 0) {
+        d->fleet.n_yields++;
+        snprintf(reason, sizeof reason, "from [%.9g, %.9g]: yielding to robot %d (inside its disc while it moves)",
+                 (double)d->cur.x, (double)d->cur.y, yield);
+        publish_path(d, VOROPLAN_PATH_T_STATUS_NO_PATH, reason, detection_seq, t0);
+        return;
+    }
     e = vp_planner_plan(&g_planner, d->cur, d->goal, &d->opts, &g_path);
     if (e == VP_OK) {
         g_path.pts[0] = d->cur; /* the path starts where the robot stands, exactly */
@@ -1099,11 +1107,12 @@ int main(int argc, char **argv)
     fprintf(stderr,
             DAEMON_NAME ": exit: %lld handled, %lld rejected, %lld paths published, %lld duplicates answered, "
                         "%lld maps missed, %lld journal records written; fleet: %lld shared applied, %lld known, %lld clashes, "
-                        "%lld poses (update+replan mean %.0f us, max %.0f us), %lld timeouts, %lld poses received, %lld snapshots sent\n",
+                        "%lld poses (update+replan mean %.0f us, max %.0f us), %lld timeouts, %lld poses received, %lld snapshots sent, %lld yields\n",
             (long long)d.handled, (long long)rejected_total(&d), (long long)d.paths_published,
             (long long)d.duplicates, (long long)d.maps_missed, (long long)d.jn.written, (long long)d.fleet.n_applied,
             (long long)d.fleet.n_known, (long long)d.fleet.n_clashes, (long long)d.fleet.n_poses,
             d.fleet.n_poses > 0 ? d.fleet.pose_us_sum / (double)d.fleet.n_poses : 0.0, d.fleet.pose_us_max,
-            (long long)d.fleet.n_timeouts, (long long)d.fleet.n_pose_msgs, (long long)d.fleet.n_snapshots);
+            (long long)d.fleet.n_timeouts, (long long)d.fleet.n_pose_msgs, (long long)d.fleet.n_snapshots,
+            (long long)d.fleet.n_yields);
     return 0;
 }

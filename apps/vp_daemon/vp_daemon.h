@@ -30,6 +30,7 @@ typedef struct {
     double last_us;      /* monotonic time of its last pose */
     vp_vec2_t pos;
     vp_real r;           /* the disc's radius in the planner now (shrunk off our own position if need be) */
+    bool moving;         /* its last pose differed from the one before (a holding or parked robot: false) */
 } fleet_robot_t;
 
 typedef struct {
@@ -41,6 +42,7 @@ typedef struct {
     vp_obstacle_t shared[FLEET_MAX_SHARED]; /* learned from other robots (re-added after a new map) */
     size_t n_shared;
     int64_t n_applied, n_known, n_clashes, n_poses, n_timeouts, n_snapshots, n_pose_msgs;
+    int64_t n_yields;                /* plans not made: this robot inside a moving lower-id robot's disc */
     double pose_us_sum, pose_us_max;
 } fleet_t;
 
@@ -109,8 +111,10 @@ int fleet_subscribe(daemon_t *d);
 bool fleet_id_reserved(const daemon_t *d, int32_t id);
 /* after a new map was built: the shared obstacles and the live discs go back in */
 void fleet_after_map(daemon_t *d);
-/* before a plan: a disc that covers our own position is shrunk off it (never below the robot) */
-void fleet_fit_discs(daemon_t *d);
+/* before a plan: a disc that covers our own position is shrunk off it (never below the robot), except
+ * the disc of a moving robot with a lower id: then this robot yields (no plan). The robot to yield to,
+ * or 0. */
+int fleet_fit_discs(daemon_t *d);
 /* drop the discs of robots whose poses stopped (the main loop, every turn) */
 void fleet_tick(daemon_t *d, double now_us);
 

@@ -417,6 +417,7 @@ static void on_fleet_pose(const lcm_recv_buf_t *rb, const char *channel, void *u
     voroplan_pose_t_decode_cleanup(&m);
     d->fleet.n_pose_msgs++;
     r = &d->fleet.robots[k];
+    r->moving = r->live && (pos.x != r->pos.x || pos.y != r->pos.y);
     r->pos = pos;
     r->last_us = t0;
     if (!r->live) {
@@ -507,14 +508,23 @@ void fleet_after_map(daemon_t *d)
     }
 }
 
-void fleet_fit_discs(daemon_t *d)
+int fleet_fit_discs(daemon_t *d)
 {
     /* A disc that covers the robot's own position would leave it no start: shrink it just off the
      * robot (radius: distance - own robot radius - safety), never below the other robot's body
-     * (the robot radius: below that the two discs would overlap; then it waits, no path). */
+     * (the robot radius: below that the two discs would overlap; then it waits, no path).
+     * Shrinking alone ratchets when both robots move: each one's path keeps its distance from the
+     * other's last pose, but two robots that go round each other the same way (exact shortest
+     * paths hug the shrunk disc) close in by about step^2 / distance per pose, each plan accepting
+     * the smaller distance as the new radius, until both are inside each other's bodies and neither
+     * has a path (regress_fleet_orbit_ratchet). So of two robots inside each other's discs only one
+     * moves: this robot yields (no plan, it waits) while it is inside the disc of a lower-id robot
+     * that is moving; it goes on when that robot has left, stopped or parked (a robot that does not
+     * move cannot close in, and the shrunk disc keeps the moving one off it). */
     double own = (double)g_planner.cfg.robot_radius + (double)g_planner.cfg.safety;
+    int yield = 0;
     if (d->fleet.id == 0) {
-        return;
+        return 0;
     }
     for (int k = 1; k <= FLEET_MAX_ROBOTS; k++) {
         fleet_robot_t *r = &d->fleet.robots[k];
@@ -525,6 +535,9 @@ void fleet_fit_discs(daemon_t *d)
         dist = hypot((double)r->pos.x - (double)d->cur.x, (double)r->pos.y - (double)d->cur.y);
         want = (double)disc_radius(d);
         if (dist - own - 1e-3 < want) {
+            if (k < d->fleet.id && r->moving && yield == 0) {
+                yield = k;
+            }
             want = dist - own - 1e-3;
         }
         if (want < (double)g_planner.cfg.robot_radius) {
@@ -537,6 +550,7 @@ void fleet_fit_discs(daemon_t *d)
             }
         }
     }
+    return yield;
 }
 
 int fleet_subscribe(daemon_t *d)

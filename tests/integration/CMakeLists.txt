@@ -204,6 +204,18 @@ foreach(c IN LISTS fleet_cases)
              WORKING_DIRECTORY ${VP_INT_SRC})
     set_tests_properties(integration.fleet.${fname} PROPERTIES TIMEOUT 120)
 endforeach()
+# regress_fleet_orbit_ratchet: two robots meet in the open at right angles at the same time. With exact
+# shortest paths each one hugged the other's disc (shrunk off it at every pose) and both went round the
+# same way, closing in pose by pose until their bodies overlapped and neither had a path (vp_daemon_fleet.c
+# fleet_fit_discs: now the higher id yields while inside a moving lower-id robot's disc). No obstacle to
+# share here: --min-shared 0.
+add_test(NAME integration.fleet.regress_fleet_orbit_ratchet
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                 $<TARGET_FILE:fleet_check> ${VP_INT_WORK} orbit hosts tests/data/fleet_orbit_r1.json
+                 tests/data/fleet_orbit_r2.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.fleet.regress_fleet_orbit_ratchet PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "VP_FLEET_MIN_SHARED=0")
 # The soak: ten robots in one namespace (lo), five lanes with two robots head-on in each, for the
 # fixed trips of their scenarios (about 30 simulated seconds, at 2x: 16 s): all reached, no overlap,
 # every pose received by every other daemon (no loss, no backlog), the daemons' VmRSS flat.
