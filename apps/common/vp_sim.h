@@ -87,7 +87,7 @@ typedef enum {
 typedef struct {
     double dt;               /* seconds per step, > 0 */
     vp_diagram_t diagram;
-    vp_plan_opts_t plan;     /* options of every plan (default: improved Dijkstra, shortcut) */
+    vp_plan_opts_t plan;     /* options of every plan (default: vp_plan_opts_default, the shortest path) */
 } vp_sim_opts_t;
 
 /* One detection: the robot stopped at `at`, the planner got the circle, the map was updated and a

@@ -95,9 +95,9 @@ static void usage(FILE *f)
     vp_lcm_channels_usage(f);
     fputs("  --status-hz HZ       status messages per second, > 0 (default 5)\n"
           "  --diagram D          diagram of a map before any request asks for one (default power)\n"
-          "  --path K             the paths published, as vp_plan's --path: shortcut (default; the roadmap\n"
-          "                       path string-pulled), shortest (the exact shortest path around the inflated\n"
-          "                       circles, arcs as points outside them within 0.01 m) or roadmap\n"
+          "  --path K             the paths published, as vp_plan's --path: shortest (default; the exact\n"
+          "                       shortest path around the inflated circles, arcs as points outside them\n"
+          "                       within 0.01 m), shortcut (the roadmap path string-pulled) or roadmap\n"
           "  --clearance C        shortest: keep C metres more from every inflated circle where the map\n"
           "                       allows it, else the minimum (default 0)\n"
           "  --no-shortcut        publish roadmap paths (no string pulling; the same as --path roadmap)\n"

@@ -55,13 +55,13 @@ static const char help_text[] =
     "  --diagram power|voronoi   power: power diagram of the inflated circles (default, complete);\n"
     "                            voronoi: the paper's Voronoi diagram of merged inflated circles\n"
     "  --dijkstra improved|classical\n"
-    "                            which Dijkstra gives the path (default improved); both always run on\n"
+    "                            which Dijkstra gives the roadmap path (default improved); both always run on\n"
     "                            the same matrix so that both evaluation counts are reported\n"
     "  --path shortest|shortcut|roadmap\n"
-    "                            shortcut (default): the roadmap path string-pulled; shortest: the exact\n"
-    "                            shortest path around the inflated circles (tangent segments and arcs;\n"
-    "                            arcs as points outside the circles, within 0.01 m; slow on maps of\n"
-    "                            thousands of obstacles); roadmap: the paper's Dijkstra path as it is\n"
+    "                            shortest (default): the exact shortest path around the inflated circles\n"
+    "                            (tangent segments and arcs; arcs as points outside the circles, within\n"
+    "                            0.01 m); shortcut: the roadmap path string-pulled; roadmap: the paper's\n"
+    "                            Dijkstra path as it is\n"
     "  --clearance C             shortest: keep C metres more from every inflated circle where the map\n"
     "                            allows it; where it does not, the path keeps the minimum and the output\n"
     "                            says \"clearance_fallback\":true (default 0)\n"
@@ -88,7 +88,7 @@ static const char help_output_text[] =
     "   \"dijkstra\":{\"classical\":c,\"improved\":i},\"path_kind\":K,\"length_exact\":LE,\n"
     "   \"clearance\":C,\"clearance_fallback\":B}\n"
     "    scenario     the scenario's name (its file name without .json when it has none)\n"
-    "    length       metres along path; path runs from start to goal (after the shortcut pass)\n"
+    "    length       metres along path; path runs from start to goal (the polyline of the --path kind)\n"
     "    length_raw   metres along the roadmap path before shortcutting (the roadmap search runs for\n"
     "                 its counters with every --path; >= length_exact)\n"
     "    path_points  points of the matrix the search ran on (roadmap + start, goal and links)\n"
@@ -257,7 +257,7 @@ static int parse_args(int argc, char **argv, bool sim, args_t *a, char *msg)
     a->diagram = VP_DIAGRAM_POWER;
     a->search = VP_SEARCH_IMPROVED;
     a->shortcut = true;
-    a->path = VP_PATH_SHORTCUT;
+    a->path = VP_PATH_SHORTEST;
     a->clearance = 0.0;
     a->dt = VP_SIM_DEFAULT_DT;
     vp_gridmap_args_init(&a->map);

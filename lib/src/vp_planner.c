@@ -791,7 +791,7 @@ void vp_plan_opts_default(vp_plan_opts_t *opts)
     opts->search = VP_SEARCH_IMPROVED;
     opts->shortcut = true;
     opts->count_both = false;
-    opts->path = VP_PATH_SHORTCUT;
+    opts->path = VP_PATH_SHORTEST;
     opts->max_dev = VP_REAL(0.01);
     opts->clearance = VP_REAL(0.0);
 }

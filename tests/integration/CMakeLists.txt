@@ -65,24 +65,25 @@ foreach(c IN LISTS cases)
              WORKING_DIRECTORY ${VP_INT_SRC})
     set_tests_properties(integration.sim.${map}.${diagram} PROPERTIES TIMEOUT 90)
 endforeach()
-# The same runs with the exact shortest path (vp_daemon --path shortest, vp_plan sim --path shortest):
-# the robot follows the polyline with its arc points; power mode (voronoi's replans differ little).
-set(shortest_cases "default power 0 2" "sim_block power 0 1" "sim_inside power 0 1" "sim_two power 0 2"
+# The runs above follow the exact shortest path (the default: the polyline with its arc points); the
+# same runs with the string-pulled roadmap path (vp_daemon --path shortcut, vp_plan sim --path
+# shortcut), power mode (voronoi's replans differ little).
+set(shortcut_cases "default power 0 2" "sim_block power 0 1" "sim_inside power 0 1" "sim_two power 0 2"
     "sim_fov power 0 1")
-foreach(c IN LISTS shortest_cases)
+foreach(c IN LISTS shortcut_cases)
     separate_arguments(f UNIX_COMMAND "${c}")
     list(GET f 0 map)
     list(GET f 1 diagram)
     list(GET f 2 code)
     list(GET f 3 replans)
     vp_int_url(url)
-    add_test(NAME integration.sim.${map}.${diagram}.shortest
+    add_test(NAME integration.sim.${map}.${diagram}.shortcut
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_sim.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
-                     $<TARGET_FILE:vp_plan> $<TARGET_FILE:lcm_compare> ${VP_INT_WORK} sim.${map}.${diagram}.shortest
+                     $<TARGET_FILE:vp_plan> $<TARGET_FILE:lcm_compare> ${VP_INT_WORK} sim.${map}.${diagram}.shortcut
                      tests/data/${map}.json ${diagram} ${url} ${code} ${replans}
              WORKING_DIRECTORY ${VP_INT_SRC})
-    set_tests_properties(integration.sim.${map}.${diagram}.shortest PROPERTIES TIMEOUT 90
-                         ENVIRONMENT "VP_PLAN_OPTS=--path shortest")
+    set_tests_properties(integration.sim.${map}.${diagram}.shortcut PROPERTIES TIMEOUT 90
+                         ENVIRONMENT "VP_PLAN_OPTS=--path shortcut")
 endforeach()
 
 # The hostile publisher: bad messages of every kind, floods; the daemon stays up and counts them.

@@ -78,8 +78,8 @@ typedef struct {
 } vp_planner_cfg_t;
 
 typedef enum {
-    VP_PATH_SHORTEST = 0, /* the exact shortest path in the model: tangents and arcs (vp_path.h) */
-    VP_PATH_SHORTCUT = 1, /* the roadmap path, string-pulled against the inflated circles, default */
+    VP_PATH_SHORTEST = 0, /* the exact shortest path in the model: tangents and arcs (vp_path.h), default */
+    VP_PATH_SHORTCUT = 1, /* the roadmap path, string-pulled against the inflated circles */
     VP_PATH_ROADMAP = 2   /* the paper's path: Dijkstra on the Voronoi roadmap, as it is */
 } vp_path_kind_t;
 
@@ -88,8 +88,8 @@ typedef struct {
     bool shortcut;           /* false: the roadmap path whatever `path` says (the older switch) */
     bool count_both;         /* also run the other Dijkstra on the same matrix, for its counter;
                                 with path = shortest: run the roadmap search too, for its counters */
-    vp_path_kind_t path;     /* which path (default VP_PATH_SHORTCUT; VP_PATH_SHORTEST is not yet
-                                the default: see the README, "Path kinds") */
+    vp_path_kind_t path;     /* which path (default VP_PATH_SHORTEST; VP_PATH_SHORTCUT and
+                                VP_PATH_ROADMAP give the paper's roadmap path) */
     vp_real max_dev;         /* shortest: largest distance of the polyline from the true arcs, > 0 (0.01 m) */
     vp_real clearance;       /* shortest: preferred extra distance from every inflated circle, >= 0 (0):
                                 kept where the map allows it, else the path falls back to none */
@@ -216,8 +216,9 @@ vp_err_t vp_planner_build(vp_planner_t *p) VP_CHECK_RESULT;
  * workspace shrunk by the robot radius; arcs as polyline vertices outside the circles within
  * opts->max_dev; with opts->clearance > 0 the circles grow by it first, and when that leaves no path the
  * plan falls back to none (out->clearance_fallback). With count_both the roadmap search runs as well
- * (its counters, n_raw, length_raw). Cost: O(nodes reached x circles), no roadmap search by default.
- * Otherwise (VP_PATH_SHORTCUT, the default, / VP_PATH_ROADMAP, or shortcut false) the roadmap path: start and goal
+ * (its counters, n_raw, length_raw). Cost: per node reached the circles near it (vp_path.c, "Locality"),
+ * no roadmap search by default. This is the default.
+ * Otherwise (VP_PATH_SHORTCUT / VP_PATH_ROADMAP, or shortcut false) the roadmap path: start and goal
  * join the roadmap (voronoi mode: the nearest
  * Voronoi vertex or edge midpoint reachable by a free segment; power mode: straight away from the
  * centre of the circle whose cell holds them, to the cell boundary, a segment that cannot collide).
