@@ -86,6 +86,14 @@ foreach(c IN LISTS shortcut_cases)
                          ENVIRONMENT "VP_PLAN_OPTS=--path shortcut")
 endforeach()
 
+# Issue 10's length target on PythonRobotics' VoronoiRoadMap demo map (its 322 wall points as circles of
+# radius 0.05, robot radius 5, start (10, 10), goal (50, 50)): the default path, <= 112.4 m, checked.
+add_test(NAME integration.target.pythonrobotics_length
+         COMMAND ${CMAKE_COMMAND} -DVP_PLAN=$<TARGET_FILE:vp_plan> -DCHECK=$<TARGET_FILE:check_path>
+                 -DSCENARIO=tests/data/pythonrobotics_voronoi.json -DKIND=shortest -DMAX_LENGTH=112.4
+                 -DOUT=${VP_INT_WORK}/pythonrobotics_length.json -P ${CMAKE_CURRENT_SOURCE_DIR}/path_length_target.cmake
+         WORKING_DIRECTORY ${VP_INT_SRC})
+
 # The hostile publisher: bad messages of every kind, floods; the daemon stays up and counts them.
 add_executable(lcm_hostile lcm_hostile.c)
 target_compile_options(lcm_hostile PRIVATE ${VP_LIGHT_FLAGS})

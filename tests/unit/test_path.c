@@ -240,7 +240,7 @@ static void test_one_circle(void **state)
     (void)state;
     build(VP_DIAGRAM_POWER, &ob, 1);
     vp_plan_opts_default(&opts);
-    opts.path = VP_PATH_SHORTEST; /* the default is the shortcut path */
+    opts.path = VP_PATH_SHORTEST; /* the default, set explicitly: this test is about it */
     assert_int_equal(vp_planner_plan(&g_planner, v2(5, 7.5), v2(15, 7.5), &opts, &g_path), VP_OK);
     /* two tangents of length sqrt(D^2 - R^2) and the arc between the tangent points */
     expect = 2.0 * sqrt(D * D - R * R) + R * (3.14159265358979323846 - 2.0 * acos(R / D));
@@ -275,7 +275,7 @@ static void test_margin(void **state)
     (void)state;
     build(VP_DIAGRAM_POWER, &ob, 1);
     vp_plan_opts_default(&opts);
-    opts.path = VP_PATH_SHORTEST; /* the default is the shortcut path */
+    opts.path = VP_PATH_SHORTEST; /* the default, set explicitly: this test is about it */
     assert_int_equal(vp_planner_plan(&g_planner, v2(8.7, 7.5), v2(15, 7.5), &opts, &g_path), VP_OK);
     assert_int_equal(orc_shortest(&d, 1, &b, 8.7, 7.5, 15, 7.5, &orc), 0);
     assert_true(fabs((double)g_path.length_exact - orc) < 1e-4 * orc);
@@ -334,7 +334,7 @@ static void test_clearance(void **state)
     (void)state;
     build(VP_DIAGRAM_POWER, ob, 2);
     vp_plan_opts_default(&opts);
-    opts.path = VP_PATH_SHORTEST; /* the default is the shortcut path */
+    opts.path = VP_PATH_SHORTEST; /* the default, set explicitly: this test is about it */
     opts.clearance = (vp_real)0.5; /* 1.3 - 2 * 0.5 > 0: through the gap, 0.5 m more from both */
     assert_int_equal(vp_planner_plan(&g_planner, v2(1, 7.5), v2(19, 7.5), &opts, &g_path), VP_OK);
     assert_false(g_path.clearance_fallback);
@@ -420,7 +420,8 @@ typedef struct {
     unsigned max_nodes;
     double worst;
 } cmp_t;
-static double g_ratio[100000];
+#define MAX_RATIOS 400000 /* the long mode's paths (VP_ORACLE_LONG: 100,000 maps, about 155,000 paths) */
+static double g_ratio[MAX_RATIOS];
 
 /* One query on the built map ob[0..n) (map kind `kind`), against the oracle: the polyline safe, then
  * (unless touching: safety only) path / no path and the length as the oracle's (see GROWN_BY). */
@@ -432,7 +433,7 @@ static void compare(const ob_t *ob, int n, int kind, int touching, vp_vec2_t s, 
     int o, o1;
     const char *why;
     vp_plan_opts_default(&opts);
-    opts.path = VP_PATH_SHORTEST; /* the default is the shortcut path */
+    opts.path = VP_PATH_SHORTEST; /* the default, set explicitly: this test is about it */
     err = vp_planner_plan(&g_planner, s, g, &opts, &g_path);
     if (g_planner.path.n_node > st->max_nodes) st->max_nodes = g_planner.path.n_node;
     o = oracle(ob, n, 0.0, s, g, &orc);
@@ -487,17 +488,20 @@ static void compare(const ob_t *ob, int n, int kind, int touching, vp_vec2_t s, 
     }
     /* the polyline: longer than the exact path, by little */
     assert_true((double)g_path.length >= (double)g_path.length_exact * (1.0 - 1e-5));
-    if (st->n_ratio < 100000) g_ratio[st->n_ratio++] = r;
+    if (st->n_ratio < MAX_RATIOS) g_ratio[st->n_ratio++] = r;
     if (r > st->worst) st->worst = r;
     if (r > 1.001) st->over++;
     st->kinds[kind < 5 ? kind : 4]++;
 }
 
+/* 3,000 maps per number type in every ctest run (about 4,700 paths compared; 15-25 s on the 2-core
+ * test machine), VP_ORACLE_LONG=1 for 100,000 (VP_TEST_ITERS=N: N maps, as for every loop) */
 static void test_oracle(void **state)
 {
     static ob_t ob[MAX_OB + 64];
     cmp_t st;
-    int iters = vp_test_iters(1000), it;
+    const char *lng = getenv("VP_ORACLE_LONG");
+    int iters = vp_test_iters(lng != NULL && *lng != '\0' && strcmp(lng, "0") != 0 ? 100000 : 3000), it;
     double median;
     (void)state;
     memset(&st, 0, sizeof st);
