@@ -143,9 +143,9 @@ typedef double vp_real;
 /* Nodes of one shortest-path search (vp_path.h: tangent points reached or refuted; the search stops
  * with VP_ERR_CAPACITY when they run out): node, heap entry, two hash slots each; the discs of the
  * same workspace (one per generator and, in voronoi mode, per obstacle: circle and tag) are counted
- * here too. The default is sized for firmware RAM: a search that runs out of nodes gives the shortcut
- * path instead (vp_path_t.kind says so). A dense map
- * of G circles may need about 2 * G + 32 nodes; the host and unit-test configurations use that.
+ * here too. The default is sized for the firmware's memory: a search that runs out of nodes gives the
+ * shortcut path instead (vp_path_t.kind says so). A dense map of G circles may need about 2 * G + 32
+ * nodes; the host and unit-test configurations use that.
  * RAM: VP_MAX_PATH_NODES * (7*R + 16 + 7*I) + (VP_MAX_GENERATORS + VP_MAX_OBSTACLES) * (3*R + I) */
 #ifndef VP_MAX_PATH_NODES
 #define VP_MAX_PATH_NODES (VP_MAX_GENERATORS / 2 + 16)
