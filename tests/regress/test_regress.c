@@ -42,8 +42,9 @@ static vp_obstacle_t polygon(int32_t id, const double *xy, int n)
     return ob;
 }
 
-/* plan with the default options (shortcut on) and with the raw roadmap path; every path found must
- * keep the promise. Returns the error of the default plan. */
+/* plan with the shortcut path and with the raw roadmap path (the same roadmap: the same answer); every
+ * path found must keep the promise. Returns the error of the shortcut plan. (The default path, the
+ * shortest, is regress_shortest_margin_escape's: it may find a path where the roadmap has none.) */
 static vp_err_t plan_checked(vp_vec2_t s, vp_vec2_t g)
 {
     vp_plan_opts_t opts;
@@ -57,6 +58,7 @@ static vp_err_t plan_checked(vp_vec2_t s, vp_vec2_t g)
         fail();
     }
     vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTCUT;
     err = vp_planner_plan(&g_p, s, g, &opts, &g_path);
     assert_int_equal(err, err2);
     if (err == VP_OK && oracle_check_path(&g_p, &g_path, s, g, msg, sizeof(msg)) != 0) {
