@@ -65,25 +65,34 @@ foreach(c IN LISTS cases)
              WORKING_DIRECTORY ${VP_INT_SRC})
     set_tests_properties(integration.sim.${map}.${diagram} PROPERTIES TIMEOUT 90)
 endforeach()
-# The same runs with the exact shortest path (vp_daemon --path shortest, vp_plan sim --path shortest):
-# the robot follows the polyline with its arc points; power mode (voronoi's replans differ little).
-set(shortest_cases "default power 0 2" "sim_block power 0 1" "sim_inside power 0 1" "sim_two power 0 2"
+# The runs above follow the exact shortest path (the default: the polyline with its arc points); the
+# same runs with the string-pulled roadmap path (vp_daemon --path shortcut, vp_plan sim --path
+# shortcut), power mode (voronoi's replans differ little).
+set(shortcut_cases "default power 0 2" "sim_block power 0 1" "sim_inside power 0 1" "sim_two power 0 2"
     "sim_fov power 0 1")
-foreach(c IN LISTS shortest_cases)
+foreach(c IN LISTS shortcut_cases)
     separate_arguments(f UNIX_COMMAND "${c}")
     list(GET f 0 map)
     list(GET f 1 diagram)
     list(GET f 2 code)
     list(GET f 3 replans)
     vp_int_url(url)
-    add_test(NAME integration.sim.${map}.${diagram}.shortest
+    add_test(NAME integration.sim.${map}.${diagram}.shortcut
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_sim.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
-                     $<TARGET_FILE:vp_plan> $<TARGET_FILE:lcm_compare> ${VP_INT_WORK} sim.${map}.${diagram}.shortest
+                     $<TARGET_FILE:vp_plan> $<TARGET_FILE:lcm_compare> ${VP_INT_WORK} sim.${map}.${diagram}.shortcut
                      tests/data/${map}.json ${diagram} ${url} ${code} ${replans}
              WORKING_DIRECTORY ${VP_INT_SRC})
-    set_tests_properties(integration.sim.${map}.${diagram}.shortest PROPERTIES TIMEOUT 90
-                         ENVIRONMENT "VP_PLAN_OPTS=--path shortest")
+    set_tests_properties(integration.sim.${map}.${diagram}.shortcut PROPERTIES TIMEOUT 90
+                         ENVIRONMENT "VP_PLAN_OPTS=--path shortcut")
 endforeach()
+
+# Issue 10's length target on PythonRobotics' VoronoiRoadMap demo map (its 322 wall points as circles of
+# radius 0.05, robot radius 5, start (10, 10), goal (50, 50)): the default path, <= 112.4 m, checked.
+add_test(NAME integration.target.pythonrobotics_length
+         COMMAND ${CMAKE_COMMAND} -DVP_PLAN=$<TARGET_FILE:vp_plan> -DCHECK=$<TARGET_FILE:check_path>
+                 -DSCENARIO=tests/data/pythonrobotics_voronoi.json -DKIND=shortest -DMAX_LENGTH=112.4
+                 -DOUT=${VP_INT_WORK}/pythonrobotics_length.json -P ${CMAKE_CURRENT_SOURCE_DIR}/path_length_target.cmake
+         WORKING_DIRECTORY ${VP_INT_SRC})
 
 # The hostile publisher: bad messages of every kind, floods; the daemon stays up and counts them.
 add_executable(lcm_hostile lcm_hostile.c)
@@ -204,6 +213,18 @@ foreach(c IN LISTS fleet_cases)
              WORKING_DIRECTORY ${VP_INT_SRC})
     set_tests_properties(integration.fleet.${fname} PROPERTIES TIMEOUT 120)
 endforeach()
+# regress_fleet_orbit_ratchet: two robots meet in the open at right angles at the same time. With exact
+# shortest paths each one hugged the other's disc (shrunk off it at every pose) and both went round the
+# same way, closing in pose by pose until their bodies overlapped and neither had a path (vp_daemon_fleet.c
+# fleet_fit_discs: now the higher id yields while inside a moving lower-id robot's disc). No obstacle to
+# share here: --min-shared 0.
+add_test(NAME integration.fleet.regress_fleet_orbit_ratchet
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                 $<TARGET_FILE:fleet_check> ${VP_INT_WORK} orbit hosts tests/data/fleet_orbit_r1.json
+                 tests/data/fleet_orbit_r2.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.fleet.regress_fleet_orbit_ratchet PROPERTIES TIMEOUT 120
+                     ENVIRONMENT "VP_FLEET_MIN_SHARED=0")
 # The soak: ten robots in one namespace (lo), five lanes with two robots head-on in each, for the
 # fixed trips of their scenarios (about 30 simulated seconds, at 2x: 16 s): all reached, no overlap,
 # every pose received by every other daemon (no loss, no backlog), the daemons' VmRSS flat.
