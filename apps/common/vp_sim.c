@@ -521,7 +521,8 @@ void vp_sim_write_json(FILE *f, const vp_scenario_t *scn, const vp_sim_opts_t *o
     }
     fputs(",\"scenario\":", f);
     vp_json_string(f, scn->name);
-    fprintf(f, ",\"diagram\":\"%s\",\"dt\":", o->diagram == VP_DIAGRAM_VORONOI ? "voronoi" : "power");
+    fprintf(f, ",\"diagram\":\"%s\",\"path_kind\":\"%s\",\"dt\":", o->diagram == VP_DIAGRAM_VORONOI ? "voronoi" : "power",
+            o->plan.path == VP_PATH_SHORTEST ? "shortest" : (o->plan.path == VP_PATH_SHORTCUT ? "shortcut" : "roadmap"));
     vp_json_number(f, o->dt);
     fputs(",\"speed\":", f);
     vp_json_number(f, (double)scn->speed);

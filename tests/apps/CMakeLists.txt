@@ -642,3 +642,13 @@ echo \"$out\"; echo \"$out\" | grep -q '\"identical_to_rebuild\":false' && exit 
 test $(echo \"$out\" | grep -c '\"plan_ms_shortest_median\"') = 4 && \
 test $(echo \"$out\" | grep -c '\"identical_to_rebuild\":true') = 4"
                  $<TARGET_FILE:vp_bench>)
+
+# ---- the path kind in the JSON: the exact shortest path is the default of plan and sim --------------
+vp_app_test(path_kind.plan_default ARGS plan|tests/data/default.json STDOUT "\"path_kind\":\"shortest\""
+            PATH tests/data/default.json)
+vp_app_test(path_kind.plan_shortcut ARGS plan|tests/data/default.json|--path|shortcut
+            STDOUT "\"path_kind\":\"shortcut\"" PATH tests/data/default.json)
+vp_app_test(path_kind.sim_default ARGS sim|tests/data/sim_block.json STDOUT "\"path_kind\":\"shortest\""
+            TRAJ tests/data/sim_block.json)
+vp_app_test(path_kind.sim_roadmap ARGS sim|tests/data/sim_block.json|--path|roadmap
+            STDOUT "\"path_kind\":\"roadmap\"" TRAJ tests/data/sim_block.json)
