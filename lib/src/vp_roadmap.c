@@ -668,6 +668,22 @@ static uint32_t vedge_slots_for(vp_idx_t n_gen)
     return (n >= (uint32_t)VP_MAX_GENERATORS) ? (uint32_t)VP_VEDGE_SLOTS : (9u * n) / 2u + 1u;
 }
 
+/* The next pass (build or update): rm->stamp counts them, never 0 in its low 16 bits, which are what a
+ * Voronoi edge keeps (vp_vedge_t.stamp). When those wrap, every entry's stamp is set to 0 (once in 65535
+ * passes, n_vslots entries), so that an entry left untouched since the pass 65535 ago does not read as made
+ * in this one. */
+static void stamp_next(vp_roadmap_t *rm)
+{
+    ++rm->stamp;
+    if ((uint16_t)rm->stamp == 0u) {
+        uint32_t n;
+        for (n = 0; n < rm->n_vslots && n < (uint32_t)VP_VEDGE_SLOTS; ++n) {
+            rm->vedge[n].stamp = 0;
+        }
+        ++rm->stamp;
+    }
+}
+
 /* Voronoi edges the table holds at its size for this build. */
 static uint32_t vedge_cap(const vp_roadmap_t *rm)
 {
@@ -985,7 +1001,7 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
         return VP_OK;
     }
     ve = vedge_find(rm, a, b, false);
-    if (ve != NULL && ve->stamp == rm->stamp) {
+    if (ve != NULL && ve->stamp == (uint16_t)rm->stamp) {
         return VP_OK; /* made in this pass from the triangle on its other side */
     }
     if (ve != NULL) {
@@ -995,7 +1011,7 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
     if (ve == NULL) {
         return vedge_full(rm);
     }
-    ve->stamp = rm->stamp;
+    ve->stamp = (uint16_t)rm->stamp;
     /* ti holds a->b counter-clockwise, so ti is on the left of a->b */
     if (grid_less(gen, b, a)) {
         vp_idx_t tmp = left; /* canonical direction ga->gb: the sides swap */
@@ -1658,9 +1674,7 @@ vp_err_t vp_roadmap_update(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
         return VP_ERR_STATE;
     }
     use_entries(rm, t, n_gen);
-    if (++rm->stamp == 0u) {
-        rm->stamp = 1u;
-    }
+    stamp_next(rm);
     err = apply_log(rm, t, gen);
     if (err == VP_OK) {
         err = redo_gaps(rm, t, gen, false);
@@ -1684,9 +1698,7 @@ vp_err_t vp_roadmap_update_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, 
     if (n_born == 0u) {
         use_entries(rm, t, rm->n_gen_init);
     }
-    if (++rm->stamp == 0u) {
-        rm->stamp = 1u;
-    }
+    stamp_next(rm);
     rm->n_dcell = 0;
     /* the records of circles and cells that left */
     for (i = 0; i < n_gone; ++i) {
@@ -1770,13 +1782,11 @@ vp_err_t vp_roadmap_build(vp_roadmap_t *rm, const vp_triangulation_t *t, const v
     rm->lo = lo;
     rm->hi = hi;
     rm->weighted = weighted;
-    if (++rm->stamp == 0u) {
-        rm->stamp = 1u;
-    }
     rm->n_vslots = vedge_slots_for(n_gen);
     for (n = 0; n < rm->n_vslots; ++n) {
         rm->vedge[n].ga = VP_NONE;
     }
+    stamp_next(rm);
     rm->n_tri_init = 0; /* tri_pt of [0, t->n_slots) and the generator entries: build_cut_records */
     vp_adj_reset(&rm->adj, 0);
     err = build_cut_records(rm, t, gen, n_gen);

@@ -752,6 +752,46 @@ static void check_equals_rebuild(vp_planner_t *p)
     }
 }
 
+/* A Voronoi edge keeps the low 16 bits of the pass (build or update) that made it (vp_vedge_t.stamp: 12 B
+ * an entry instead of 16, issue 9). An edge left untouched since the pass 65536 passes ago would read as
+ * made in this one, and an update that re-makes it (voronoi mode: the edges around a cell whose cut
+ * records changed) would keep it as it was; stamp_next clears the entries' stamps when those 16 bits
+ * wrap. Here the built map's edges get the stamp of pass 1 and the counter is put 3 passes before the
+ * wrap, so the third update runs as pass 1 again; after every update the map equals a full build. (Without
+ * the clear this test still passes on the seeds tried: an update removes the edges of the triangles it
+ * destroys before it makes those of the new ones, so a stale stamp only matters for voronoi mode's
+ * re-made cells, and only where their pieces changed.) */
+static void test_vedge_stamp_wrap(void **state)
+{
+    int m, op;
+    uint32_t local = 0;
+    (void)state;
+    for (m = 0; m < 4; ++m) {
+        vp_diagram_t mode = (m % 2) ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
+        uint32_t n;
+        random_map(&g_planner, mode, 40, 20, 15, mode == VP_DIAGRAM_VORONOI ? 0.6 : 0.9);
+        for (n = 0; n < g_planner.rm.n_vslots; ++n) {
+            if (g_planner.rm.vedge[n].ga != VP_NONE) {
+                g_planner.rm.vedge[n].stamp = 1u;
+            }
+        }
+        g_planner.rm.stamp = (g_planner.rm.stamp | 0xFFFFu) - 2u;
+        for (op = 0; op < 8; ++op) {
+            if (op % 3 == 2 && g_planner.n_obst > 0) {
+                int32_t id = g_planner.obst[vp_test_randint(0, g_planner.n_obst - 1)].id;
+                assert_int_equal(vp_planner_remove_obstacle(&g_planner, id), VP_OK);
+            } else {
+                vp_obstacle_t ob = random_obstacle(900 + op, 20, 15, mode == VP_DIAGRAM_VORONOI ? 0.8 : 0.9);
+                assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+            }
+            check_equals_rebuild(&g_planner);
+        }
+        local += g_planner.updates_local;
+        assert_true((uint16_t)g_planner.rm.stamp > 1u && (uint16_t)g_planner.rm.stamp < 0xFFFDu); /* it wrapped */
+    }
+    assert_true(local > 16u);
+}
+
 /* A planner on memory full of garbage (reused, or never cleared: init costs what is used, issue 9)
  * plans as one on clean memory, through a build and local updates, in both modes. */
 static void test_garbage_memory_plans_as_clean(void **state)
@@ -1506,6 +1546,7 @@ int main(void)
         cmocka_unit_test(test_power_completeness),
         cmocka_unit_test(test_garbage_memory_plans_as_clean),
         cmocka_unit_test(test_vedge_table_grows_by_rebuild),
+        cmocka_unit_test(test_vedge_stamp_wrap),
         cmocka_unit_test(test_id_table_grows),
         cmocka_unit_test(test_local_updates_equal_rebuild),
         cmocka_unit_test(regress_retry_join_stale_search_labels),

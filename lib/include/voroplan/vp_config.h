@@ -98,7 +98,7 @@ typedef double vp_real;
  * sizeof(vp_planner_t) = 102,496 B in float on a 32-bit host build (43,392 B at the defaults on the
  * same build; tools/budget measures 43,360 B on Cortex-M).
  * (generator, triangulation vertex, Voronoi-edge table of 4.5 slots each, update scratch)
- * RAM: VP_MAX_GENERATORS * (68 + 3*R + 16*I + 9*(5*I + 6)/2) */
+ * RAM: VP_MAX_GENERATORS * (68 + 3*R + 16*I + 9*(5*I + 2)/2) */
 #ifndef VP_MAX_GENERATORS
 #define VP_MAX_GENERATORS VP_MAX_OBSTACLES
 #endif

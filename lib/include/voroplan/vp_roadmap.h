@@ -61,7 +61,8 @@ typedef struct {
     vp_idx_t ga, gb;   /* generators, ga < gb; ga == VP_NONE: empty slot */
     vp_idx_t head;     /* its first piece (a roadmap edge), the others chained through enext */
     vp_idx_t cross[2]; /* border entries it made where it leaves the workspace, VP_NONE */
-    uint32_t stamp;    /* last update that emitted it */
+    uint16_t stamp;    /* last pass (build or update) that emitted it: the low 16 bits of vp_roadmap_t.stamp
+                          (stamp_next clears these when those wrap) */
 } vp_vedge_t;
 
 /* A point where a Voronoi edge meets the shrunk workspace boundary, or a corner. Entries are kept in
