@@ -1380,6 +1380,25 @@ static vp_err_t redo_gaps(vp_roadmap_t *rm, const vp_triangulation_t *t, const v
     return VP_OK;
 }
 
+/* ---- point slots ------------------------------------------------------------------------------- */
+
+/* The free list of point slots lives in the free slots' own coordinates (no array of its own, issue 9):
+ * x holds the next free slot as a number (exact: VP_MAX_POINTS < 2^24), -1 for none; y is 0. A free slot's
+ * point is read by nothing else (no edge, no matrix entry, never reached by a search). */
+VP_STATIC_ASSERT(VP_MAX_POINTS < 16777216, free_link_exact_in_float);
+
+static vp_idx_t free_next(const vp_roadmap_t *rm, vp_idx_t i)
+{
+    vp_real x = rm->pt[i].x;
+    return (x < VP_REAL(0.0)) ? VP_NONE : (vp_idx_t)x;
+}
+
+static void set_free_next(vp_roadmap_t *rm, vp_idx_t i, vp_idx_t next)
+{
+    rm->pt[i].x = (next == VP_NONE) ? VP_REAL(-1.0) : (vp_real)next;
+    rm->pt[i].y = VP_REAL(0.0);
+}
+
 /* ---- public ------------------------------------------------------------------------------------ */
 
 vp_err_t vp_roadmap_add_point(vp_roadmap_t *rm, vp_vec2_t p, uint8_t kind, vp_idx_t *idx)
@@ -1388,7 +1407,7 @@ vp_err_t vp_roadmap_add_point(vp_roadmap_t *rm, vp_vec2_t p, uint8_t kind, vp_id
     VP_ASSERT(rm != NULL && idx != NULL);
     if (rm->pt_free != VP_NONE) {
         i = rm->pt_free;
-        rm->pt_free = rm->pt_next[i];
+        rm->pt_free = free_next(rm, i);
     } else {
         if (rm->n_pts >= VP_MAX_POINTS) {
             return VP_ERR_CAPACITY;
@@ -1408,7 +1427,8 @@ vp_err_t vp_roadmap_add_point(vp_roadmap_t *rm, vp_vec2_t p, uint8_t kind, vp_id
  * where it was taken from, and a slot taken at the end is given back by shrinking: freeing in the
  * reverse order of taking restores the exact previous state. Freeing the last slot therefore also
  * gives back the free slots before it (unlinked from the free list). Free slots hold canonical
- * content (point (0, 0), edge with no ends and no generators). */
+ * content: a free point slot's x is its successor on the free list (set_free_next) and its y 0, a slot
+ * past the end is (0, 0); a free edge has no ends and no generators. */
 void vp_roadmap_free_point(vp_roadmap_t *rm, vp_idx_t i)
 {
     VP_ASSERT(rm != NULL && i < rm->n_pts && rm->kind[i] != VP_PT_FREE);
@@ -1420,20 +1440,27 @@ void vp_roadmap_free_point(vp_roadmap_t *rm, vp_idx_t i)
     if (i + 1u == rm->n_pts) {
         rm->n_pts--;
         while (rm->n_pts > 0u && rm->kind[rm->n_pts - 1u] == VP_PT_FREE) {
-            vp_idx_t last = (vp_idx_t)(rm->n_pts - 1u), *link = &rm->pt_free;
+            vp_idx_t last = (vp_idx_t)(rm->n_pts - 1u), prev = VP_NONE, cur = rm->pt_free;
             uint32_t guard = 0;
-            while (*link != VP_NONE && *link != last && guard++ < VP_MAX_POINTS) {
-                link = &rm->pt_next[*link];
+            while (cur != VP_NONE && cur != last && guard++ < VP_MAX_POINTS) {
+                prev = cur;
+                cur = free_next(rm, cur);
             }
-            VP_ASSERT(*link == last);
-            if (*link == last) {
-                *link = rm->pt_next[last];
+            VP_ASSERT(cur == last);
+            if (cur == last) {
+                vp_idx_t after = free_next(rm, last);
+                if (prev == VP_NONE) {
+                    rm->pt_free = after;
+                } else {
+                    set_free_next(rm, prev, after);
+                }
             }
+            rm->pt[last].x = VP_REAL(0.0); /* past the end: (0, 0) again */
             rm->n_pts = last;
         }
         rm->adj.n = rm->n_pts;
     } else {
-        rm->pt_next[i] = rm->pt_free;
+        set_free_next(rm, i, rm->pt_free);
         rm->pt_free = i;
     }
 }

@@ -363,7 +363,6 @@ static void roadmap_equal(const vp_roadmap_t *a, const vp_roadmap_t *b)
     assert_int_equal(a->n_live_edges, b->n_live_edges);
     assert_memory_equal(a->pt, b->pt, sizeof(a->pt[0]) * a->n_pts);
     assert_memory_equal(a->kind, b->kind, sizeof(a->kind[0]) * a->n_pts);
-    assert_memory_equal(a->pt_next, b->pt_next, sizeof(a->pt_next[0]) * a->n_pts);
     assert_memory_equal(a->edge, b->edge, sizeof(a->edge[0]) * a->n_edges);
     assert_memory_equal(a->enext, b->enext, sizeof(a->enext[0]) * a->n_edges);
     for (i = 0; i < a->n_pts; ++i) {

@@ -109,8 +109,8 @@ typedef double vp_real;
 #define VP_MAX_TRIANGLES (2 * VP_MAX_GENERATORS + 2)
 #endif
 /* Roadmap path points (Voronoi vertices, cut and boundary points, start, goal, midpoints).
- * RAM: VP_MAX_POINTS * (3*R + 3 + 6*I)
- *      (point, kind, free list, search state and its generation mark, route, matrix row head) */
+ * RAM: VP_MAX_POINTS * (3*R + 3 + 5*I)
+ *      (point and its free-list link, kind, search state and its generation mark, route, matrix row head) */
 #ifndef VP_MAX_POINTS
 #define VP_MAX_POINTS (7 * VP_MAX_GENERATORS / 2 + 24)
 #endif

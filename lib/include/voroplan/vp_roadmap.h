@@ -80,10 +80,10 @@ typedef struct {
 } vp_border_t;
 
 typedef struct {
-    /* path points: slots [0, n_pts) of which the free ones have kind VP_PT_FREE */
+    /* path points: slots [0, n_pts) of which the free ones have kind VP_PT_FREE; a free slot's pt.x
+     * chains the free list (its next free slot as a number, -1 none: vp_roadmap.c free_next) */
     vp_vec2_t pt[VP_MAX_POINTS];
     uint8_t kind[VP_MAX_POINTS]; /* VP_PT_* */
-    vp_idx_t pt_next[VP_MAX_POINTS]; /* free list */
     vp_idx_t n_pts, pt_free, n_live_pts;
     /* roadmap edges: slots [0, n_edges), a free one has a == VP_NONE */
     vp_redge_t edge[VP_MAX_EDGES];
