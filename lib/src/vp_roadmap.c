@@ -89,6 +89,7 @@ static vp_vedge_t *vedge_find(vp_roadmap_t *rm, vp_idx_t a, vp_idx_t b, bool cre
 static void vedge_remove(vp_roadmap_t *rm, vp_idx_t a, vp_idx_t b);
 static vp_err_t build_cut_records(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen,
                                   vp_idx_t n_gen);
+#ifndef VP_NO_VORONOI_MODE
 static void mark_cell(vp_roadmap_t *rm, vp_idx_t x);
 static vp_err_t cut_add(vp_roadmap_t *rm, vp_idx_t cell, vp_idx_t circle);
 static void cut_unlink(vp_idx_t *head, vp_idx_t *next, vp_idx_t r);
@@ -96,8 +97,9 @@ static void cut_drop_circle(vp_roadmap_t *rm, vp_idx_t k);
 static void cut_drop_cell(vp_roadmap_t *rm, vp_idx_t x);
 static void search_start(vp_roadmap_t *rm);
 static vp_err_t reach_from(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t k);
-static vp_err_t apply_log(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen);
 static vp_err_t redo_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen);
+#endif
+static vp_err_t apply_log(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen);
 static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t pos);
 static vp_err_t redo_gaps(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, bool all);
 static void set_discs(const vp_roadmap_t *rm, vp_discs_t *ds, vp_idx_t a, vp_idx_t b);
@@ -145,7 +147,10 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it)
             }
             continue;
         }
-        /* stages 2 and 3: the cut records of a cell */
+        /* stages 2 and 3: the cut records of a cell (voronoi mode only: cells[] are VP_NONE in power mode) */
+#ifdef VP_NO_VORONOI_MODE
+        it->stage++;
+#else
         if (it->cur == VP_NONE) {
             vp_idx_t cell = it->ds->cells[it->stage - 2];
             it->cur = (cell == VP_NONE) ? VP_NONE : it->rm->cut_head[cell];
@@ -157,6 +162,7 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it)
             continue;
         }
         return it->rm->cut_circle[it->cur];
+#endif
     }
     return VP_NONE;
 }
@@ -707,12 +713,14 @@ static void use_entries(vp_roadmap_t *rm, const vp_triangulation_t *t, vp_idx_t 
     if (t->n_slots > rm->n_tri_init) {
         rm->n_tri_init = t->n_slots;
     }
+#ifndef VP_NO_VORONOI_MODE
     for (i = rm->n_gen_init; i < (uint32_t)n_gen; ++i) {
         rm->cut_head[i] = VP_NONE;
         rm->cut_chead[i] = VP_NONE;
         rm->dcell_mark[i] = 0;
         rm->seen[i] = 0;
     }
+#endif
     if (n_gen > rm->n_gen_init) {
         rm->n_gen_init = n_gen;
     }
@@ -1047,6 +1055,7 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
 }
 
 /* ---- voronoi mode: circles that reach beyond their own cell ------------------------------------ */
+#ifndef VP_NO_VORONOI_MODE
 
 /* Note that the cut records of cell x changed: its edges and boundary pieces are re-made. */
 static void mark_cell(vp_roadmap_t *rm, vp_idx_t x)
@@ -1219,9 +1228,17 @@ static vp_err_t reach_from(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
     return VP_OK;
 }
 
+#endif /* VP_NO_VORONOI_MODE */
+
 static vp_err_t build_cut_records(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen,
                                   vp_idx_t n_gen)
 {
+#ifdef VP_NO_VORONOI_MODE
+    (void)gen;
+    rm->n_gen_init = 0;
+    use_entries(rm, t, n_gen);
+    return rm->weighted ? VP_OK : VP_ERR_STATE;
+#else
     vp_idx_t k;
     rm->n_gen_init = 0;
     use_entries(rm, t, n_gen); /* cut_head, cut_chead, dcell_mark, seen of [0, n_gen) cleared */
@@ -1242,6 +1259,7 @@ static vp_err_t build_cut_records(vp_roadmap_t *rm, const vp_triangulation_t *t,
     }
     rm->n_dcell = 0;
     return VP_OK;
+#endif
 }
 
 /* ---- the workspace boundary -------------------------------------------------------------------- */
@@ -1639,6 +1657,7 @@ static vp_err_t apply_log(vp_roadmap_t *rm, const vp_triangulation_t *t, const v
     return err;
 }
 
+#ifndef VP_NO_VORONOI_MODE
 /* Voronoi mode: re-make the Voronoi edges around every marked cell and the boundary pieces in it. */
 static vp_err_t redo_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen)
 {
@@ -1692,6 +1711,7 @@ static vp_err_t redo_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
     rm->n_dcell = 0;
     return VP_OK;
 }
+#endif /* VP_NO_VORONOI_MODE */
 
 vp_err_t vp_roadmap_update(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t n_gen)
 {
@@ -1713,6 +1733,18 @@ vp_err_t vp_roadmap_update_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, 
                                  const vp_idx_t *gone, vp_idx_t n_gone, const vp_idx_t *born, vp_idx_t n_born,
                                  vp_real rmax)
 {
+#ifdef VP_NO_VORONOI_MODE
+    VP_ASSERT(rm != NULL && t != NULL && gen != NULL);
+    (void)rm;
+    (void)t;
+    (void)gen;
+    (void)gone;
+    (void)n_gone;
+    (void)born;
+    (void)n_born;
+    (void)rmax;
+    return VP_ERR_STATE;
+#else
     vp_idx_t i, n_cand = 0;
     vp_err_t err = VP_OK;
     VP_ASSERT(rm != NULL && t != NULL && gen != NULL);
@@ -1786,6 +1818,7 @@ vp_err_t vp_roadmap_update_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, 
         err = redo_gaps(rm, t, gen, false);
     }
     return err;
+#endif
 }
 
 vp_err_t vp_roadmap_build(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen,

@@ -106,8 +106,9 @@ typedef struct {
     vp_idx_t order[VP_MAX_BORDER]; /* live border entries by s */
     vp_idx_t n_border, border_hw, border_free;
     uint32_t stamp;
+#ifndef VP_NO_VORONOI_MODE
     /* voronoi mode: circles reaching into cells beyond their own ("cut records"), listed per cell
-     * and per circle */
+     * and per circle (compiled out with -DVP_NO_VORONOI_MODE, as the update scratch below) */
     vp_idx_t cut_head[VP_MAX_GENERATORS];  /* per cell */
     vp_idx_t cut_chead[VP_MAX_GENERATORS]; /* per circle */
     vp_idx_t cut_next[VP_MAX_CUTS];        /* next in its cell's list, or the free list */
@@ -122,6 +123,7 @@ typedef struct {
     vp_idx_t queue[VP_MAX_GENERATORS];
     uint32_t seen[VP_MAX_GENERATORS];
     uint32_t seen_stamp;
+#endif
 } vp_roadmap_t;
 
 /* Build the roadmap of triangulation t over generators gen[0..n_gen) inside the workspace [lo, hi]
