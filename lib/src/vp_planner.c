@@ -595,8 +595,9 @@ static vp_err_t join_free(vp_planner_t *p, vp_idx_t s, bool reached, vp_idx_t *s
             vp_real t;
             const vp_redge_t *ed = &rm->edge[k.id];
             if (!join_edge(p, (vp_idx_t)k.id, split, *n_split) ||
-                (reached && (ed->a >= p->search.n || ed->b >= p->search.n || !vp_search_labeled(&p->search, ed->a) ||
-                             !vp_search_labeled(&p->search, ed->b)))) {
+                (reached && (ed->a >= p->ws.road.search.n || ed->b >= p->ws.road.search.n ||
+                             !vp_search_labeled(&p->ws.road.search, ed->a) ||
+                             !vp_search_labeled(&p->ws.road.search, ed->b)))) {
                 continue;
             }
             nearest_on_edge(rm, (vp_idx_t)k.id, q, &k.c, &t);
@@ -811,9 +812,8 @@ vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg)
     p->updates_local = 0;
     p->updates_rebuilt = 0;
     id_resize(p, (VP_ID_SLOTS < 33) ? (uint32_t)VP_ID_SLOTS : 33u);
-    vp_path_init(&p->path);
+    p->ws_user = VP_WS_NONE; /* the searches make their part of ws ready when they start */
     vp_planner_cfg_default(&p->cfg);
-    vp_search_init(&p->search);
     vp_tri_init(&p->tri, true);
     if (!finite2(cfg->ws_min) || !finite2(cfg->ws_max) || !VP_ISFINITE(cfg->robot_radius) ||
         !VP_ISFINITE(cfg->safety) || !VP_ISFINITE(cfg->tolerance)) {
@@ -1662,7 +1662,7 @@ vp_err_t vp_planner_check_position(const vp_planner_t *p, vp_vec2_t q, int32_t *
 
 /* The roadmap path (the paper's; string-pulled when do_shortcut). */
 /* The roadmap search of the running plan from s_pt to g_pt (the selected kind, and the other one first
- * with count_both, whose path must be the same): the counters into out, the route into p->route. */
+ * with count_both, whose path must be the same): the counters into out, the route into ws.road.route. */
 static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx_t s_pt, vp_idx_t g_pt,
                              vp_path_t *out, vp_idx_t *n_route_out)
 {
@@ -1674,15 +1674,16 @@ static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx
         out->path_points = rm->n_pts;
         if (opts->count_both) {
             /* the other search first, on the same matrix; its path must be the same */
-            err = vp_search_run(other, &rm->adj, rm->pt, s_pt, g_pt, &p->search);
+            err = vp_search_run(other, &rm->adj, rm->pt, s_pt, g_pt, &p->ws.road.search);
             if (err == VP_OK || err == VP_ERR_NO_PATH) {
                 if (other == VP_SEARCH_CLASSICAL) {
-                    out->evals_classical = p->search.evaluations;
+                    out->evals_classical = p->ws.road.search.evaluations;
                 } else {
-                    out->evals_improved = p->search.evaluations;
+                    out->evals_improved = p->ws.road.search.evaluations;
                 }
                 if (err == VP_OK) {
-                    err = vp_search_path(&p->search, s_pt, g_pt, p->route, VP_MAX_POINTS, &n_route);
+                    err = vp_search_path(&p->ws.road.search, s_pt, g_pt, p->ws.road.route, VP_MAX_POINTS,
+                                         &n_route);
                 }
                 if (err == VP_ERR_NO_PATH) {
                     err = VP_OK; /* decided by the selected search below */
@@ -1693,11 +1694,11 @@ static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx
     }
     if (err == VP_OK) {
         vp_idx_t n_first = n_route;
-        err = vp_search_run(opts->search, &rm->adj, rm->pt, s_pt, g_pt, &p->search);
+        err = vp_search_run(opts->search, &rm->adj, rm->pt, s_pt, g_pt, &p->ws.road.search);
         if (opts->search == VP_SEARCH_CLASSICAL) {
-            out->evals_classical = p->search.evaluations;
+            out->evals_classical = p->ws.road.search.evaluations;
         } else {
-            out->evals_improved = p->search.evaluations;
+            out->evals_improved = p->ws.road.search.evaluations;
         }
         if (err == VP_OK && opts->count_both) {
             /* the two searches agree point for point, or something is wrong */
@@ -1707,7 +1708,7 @@ static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx
                 err = VP_ERR_INTERNAL;
             }
             while (err == VP_OK && guard++ < VP_MAX_POINTS) {
-                if (k >= n_first || p->route[n_first - 1u - k] != cur) {
+                if (k >= n_first || p->ws.road.route[n_first - 1u - k] != cur) {
                     err = VP_ERR_INTERNAL;
                     break;
                 }
@@ -1715,14 +1716,15 @@ static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx
                 if (cur == s_pt) {
                     break;
                 }
-                cur = p->search.prev[cur];
+                cur = p->ws.road.search.prev[cur];
             }
             if (err == VP_OK && k != n_first) {
                 err = VP_ERR_INTERNAL;
             }
         }
         if (err == VP_OK) {
-            err = vp_search_path(&p->search, s_pt, g_pt, p->route, VP_MAX_POINTS, &n_route);
+            err = vp_search_path(&p->ws.road.search, s_pt, g_pt, p->ws.road.route, VP_MAX_POINTS,
+                                 &n_route);
         }
     }
     *n_route_out = n_route;
@@ -1754,6 +1756,10 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
     }
     if (err != VP_OK) {
         return err;
+    }
+    if (p->ws_user != VP_WS_ROAD) {
+        vp_search_init(&p->ws.road.search); /* the shortest-path search used the memory since */
+        p->ws_user = VP_WS_ROAD;
     }
     p->base_pts = rm->n_pts;
     p->base_edges = rm->n_edges;
@@ -1812,7 +1818,7 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
             err = e2;
         }
         if (err == VP_ERR_NO_PATH) {
-            e2 = vp_search_run(VP_SEARCH_IMPROVED, &rm->adj, rm->pt, g_pt, s_pt, &p->search);
+            e2 = vp_search_run(VP_SEARCH_IMPROVED, &rm->adj, rm->pt, g_pt, s_pt, &p->ws.road.search);
             if (e2 == VP_ERR_NO_PATH) {
                 e2 = join_free(p, s_pt, true, split, &n_split);
                 if (e2 == VP_OK) {
@@ -1836,7 +1842,7 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
         vp_real len = VP_REAL(0.0);
         vp_idx_t n = 0;
         for (i = 0; i < n_route; ++i) {
-            vp_vec2_t q = rm->pt[p->route[i]];
+            vp_vec2_t q = rm->pt[p->ws.road.route[i]];
             if (n > 0u && out->pts[n - 1u].x == q.x && out->pts[n - 1u].y == q.y) {
                 if (n > 1u) {
                     n--; /* q replaces the point it repeats */
@@ -1975,10 +1981,14 @@ static bool sp_seg(const void *ctx, vp_idx_t tag, vp_vec2_t a, vp_vec2_t b)
 static vp_err_t plan_shortest(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, vp_real extra, vp_real max_dev,
                               vp_path_t *out)
 {
-    vp_path_ws_t *ws = &p->path;
+    vp_path_ws_t *ws = &p->ws.path;
     vp_real infl = p->cfg.robot_radius + p->cfg.safety;
     vp_idx_t g;
     vp_err_t err = VP_OK;
+    if (p->ws_user != VP_WS_PATH) {
+        vp_path_init(ws); /* the roadmap search used the memory since */
+        p->ws_user = VP_WS_PATH;
+    }
     vp_path_reset(ws, shrunk_lo(p), shrunk_hi(p));
     vp_path_set_margin(ws, sp_away, sp_seg, p);
     for (g = 0; g < p->n_gen && err == VP_OK; ++g) {

@@ -434,7 +434,10 @@ static void compare(const ob_t *ob, int n, int kind, int touching, vp_vec2_t s, 
     vp_plan_opts_default(&opts);
     opts.path = VP_PATH_SHORTEST; /* the default is the shortcut path */
     err = vp_planner_plan(&g_planner, s, g, &opts, &g_path);
-    if (g_planner.path.n_node > st->max_nodes) st->max_nodes = g_planner.path.n_node;
+    /* the nodes of the shortest-path search, unless the roadmap's fallback used the shared workspace since */
+    if (g_planner.ws_user == VP_WS_PATH && g_planner.ws.path.n_node > st->max_nodes) {
+        st->max_nodes = g_planner.ws.path.n_node;
+    }
     o = oracle(ob, n, 0.0, s, g, &orc);
     assert_true(o >= 0);
     if (err == VP_OK && polyline_unsafe(discs(ob, n, 0.0), n, &g_path, &why)) {

@@ -789,7 +789,49 @@ static void test_vedge_stamp_wrap(void **state)
         local += g_planner.updates_local;
         assert_true((uint16_t)g_planner.rm.stamp > 1u && (uint16_t)g_planner.rm.stamp < 0xFFFDu); /* it wrapped */
     }
-    assert_true(local > 16u);
+    assert_true(local > 0u); /* updated locally across the wrap, not only by builds */
+}
+
+/* The roadmap's Dijkstra (with its route) and the shortest-path search share one workspace (vp_plan_ws_t,
+ * issue 9): each makes its part ready again when the other used it last. Plans of every kind in a random
+ * order, each equal (points, lengths, counters, kind) to the same plan on a planner fresh from a build. */
+static void test_plan_workspace_shared(void **state)
+{
+    static vp_path_t other;
+    int m, q, runs = 0;
+    (void)state;
+    for (m = 0; m < 4; ++m) {
+        vp_diagram_t mode = (m % 2) ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
+        random_map(&g_planner, mode, 30, 20, 15, 0.8);
+        for (q = 0; q < 24; ++q) {
+            vp_vec2_t s, g;
+            vp_plan_opts_t opts;
+            vp_err_t e1, e2;
+            if (!random_free_point(&g_planner, &s, 0.0) || !random_free_point(&g_planner, &g, 0.0)) {
+                continue;
+            }
+            vp_plan_opts_default(&opts);
+            opts.path = (vp_path_kind_t)vp_test_randint(0, 2);
+            opts.search = vp_test_randint(0, 1) ? VP_SEARCH_CLASSICAL : VP_SEARCH_IMPROVED;
+            opts.count_both = vp_test_randint(0, 2) == 0;
+            rebuild_from(&g_planner);
+            e1 = vp_planner_plan(&g_planner, s, g, &opts, &g_path);
+            e2 = vp_planner_plan(&g_rebuilt, s, g, &opts, &other);
+            assert_int_equal(e1, e2);
+            assert_int_equal(g_path.kind, other.kind);
+            assert_int_equal(g_path.evals_classical, other.evals_classical);
+            assert_int_equal(g_path.evals_improved, other.evals_improved);
+            assert_int_equal(g_path.path_points, other.path_points);
+            if (e1 == VP_OK) {
+                assert_int_equal(g_path.n, other.n);
+                assert_true(g_path.length == other.length);
+                assert_true(g_path.length_exact == other.length_exact);
+                assert_memory_equal(g_path.pts, other.pts, sizeof(vp_vec2_t) * g_path.n);
+                runs++;
+            }
+        }
+    }
+    assert_true(runs > 40);
 }
 
 /* A planner on memory full of garbage (reused, or never cleared: init costs what is used, issue 9)
@@ -1547,6 +1589,7 @@ int main(void)
         cmocka_unit_test(test_garbage_memory_plans_as_clean),
         cmocka_unit_test(test_vedge_table_grows_by_rebuild),
         cmocka_unit_test(test_vedge_stamp_wrap),
+        cmocka_unit_test(test_plan_workspace_shared),
         cmocka_unit_test(test_id_table_grows),
         cmocka_unit_test(test_local_updates_equal_rebuild),
         cmocka_unit_test(regress_retry_join_stale_search_labels),

@@ -118,6 +118,23 @@ typedef struct {
 #define VP_PLAN_TMP_EDGES 24u
 #define VP_PLAN_TMP_SPLITS 8u
 
+/* The workspace of a plan's searches, which never run at once (issue 9: one memory for both): the
+ * roadmap's Dijkstra and the route it gives (plan_roadmap), or the shortest-path search (plan_shortest).
+ * vp_planner_t.ws_user says which one used it last; the other makes its part ready again before it
+ * starts (vp_search_init, O(1), then the first search clears the marks of the points in use once;
+ * vp_path_init, O(1)). */
+typedef struct {
+    vp_search_t search;
+    vp_idx_t route[VP_MAX_POINTS];
+} vp_plan_road_t;
+
+typedef union {
+    vp_plan_road_t road;
+    vp_path_ws_t path;
+} vp_plan_ws_t;
+
+enum { VP_WS_NONE = 0, VP_WS_ROAD = 1, VP_WS_PATH = 2 };
+
 /* One planner: every byte it uses. Fields are readable (the apps draw from them); change them only
  * through the functions below. */
 typedef struct {
@@ -154,9 +171,8 @@ typedef struct {
 #endif
     vp_triangulation_t tri;
     vp_roadmap_t rm;
-    vp_search_t search;
-    vp_path_ws_t path;                     /* the shortest-path search */
-    vp_idx_t route[VP_MAX_POINTS];
+    vp_plan_ws_t ws;                       /* the searches of a plan (ws.road or ws.path) */
+    uint8_t ws_user;                       /* VP_WS_*: which part of ws holds its state */
     vp_idx_t tmp_pts[VP_PLAN_TMP_PTS], tmp_edges[VP_PLAN_TMP_EDGES]; /* temporaries of the running plan,
                                                                        * in the order taken */
     vp_idx_t n_tmp_pts, n_tmp_edges;
