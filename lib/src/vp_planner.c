@@ -1113,7 +1113,7 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
     const vp_triangulation_t *t = &p->tri;
     vp_idx_t start = vp_roadmap_cell(t, p->gen, false, m.c), qh = 0, qt = 0, found = 0;
     vp_real lim = m.r + p->rmax;
-    vp_idx_t *queue = p->scratch;
+    vp_idx_t *queue = p->ws.upd.scratch;
     lim = lim * lim * VP_REAL(1.0001);
     if (start == VP_NONE) {
         return 0;
@@ -1133,14 +1133,14 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
             continue;
         }
         for (k = 0; k < *n_gone; ++k) {
-            gone_already = gone_already || p->gone[k] == h;
+            gone_already = gone_already || p->ws.upd.gone[k] == h;
         }
         if (!gone_already && d2 <= touch * touch) {
             vp_idx_t o;
             uint32_t guard = 0;
-            p->gone[(*n_gone)++] = h;
+            p->ws.upd.gone[(*n_gone)++] = h;
             for (o = p->gen_first[h]; o != VP_NONE && guard++ < VP_MAX_OBSTACLES; o = p->obst_next[o]) {
-                p->mobst[(*n_g)++] = o;
+                p->ws.upd.mobst[(*n_g)++] = o;
             }
             found++;
         }
@@ -1186,14 +1186,15 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
     for (round = 0; round <= VP_MAX_GENERATORS; ++round) {
         vp_idx_t found = 0;
         for (k = 0; k < n_g; ++k) {
-            p->mcirc[k] = p->ocirc[p->mobst[k]];
+            p->ws.upd.mcirc[k] = p->ocirc[p->ws.upd.mobst[k]];
         }
-        err = vp_merge_circles(p->mcirc, n_g, infl, p->merged, &n_out, p->mgroup, p->scratch);
+        err = vp_merge_circles(p->ws.upd.mcirc, n_g, infl, p->ws.upd.merged, &n_out, p->ws.upd.mgroup,
+                               p->ws.upd.scratch);
         if (err != VP_OK) {
             return err;
         }
         for (k = 0; k < n_out; ++k) {
-            vp_circle_t m = p->merged[k];
+            vp_circle_t m = p->ws.upd.merged[k];
             m.r += infl;
             found = (vp_idx_t)(found + absorb_overlaps(p, m, &n_g, &n_gone));
         }
@@ -1203,7 +1204,7 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
     }
     vp_tri_log_reset(&p->tri);
     for (k = 0; k < n_gone && err == VP_OK; ++k) {
-        vp_idx_t g = p->gone[k];
+        vp_idx_t g = p->ws.upd.gone[k];
         err = vp_tri_remove(&p->tri, g);
         while (p->gen_first[g] != VP_NONE) {
             member_unlink(p, p->gen_first[g]);
@@ -1211,7 +1212,7 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
         gen_release(p, g);
     }
     for (k = 0; k < n_g; ++k) {
-        p->obst_gen[p->mobst[k]] = VP_NONE;
+        p->obst_gen[p->ws.upd.mobst[k]] = VP_NONE;
     }
     for (k = 0; k < n_out && err == VP_OK; ++k) {
         vp_idx_t g = gen_alloc(p), o;
@@ -1219,7 +1220,7 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
             return VP_ERR_CAPACITY;
         }
         p->gen_first[g] = VP_NONE;
-        err = gen_set(p, g, p->merged[k]);
+        err = gen_set(p, g, p->ws.upd.merged[k]);
         if (err == VP_OK) {
             err = vp_tri_insert(&p->tri, g, p->gen[g].g, p->gen[g].w);
         }
@@ -1227,16 +1228,16 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
             p->rmax = p->gen[g].c.r;
         }
         for (o = 0; o < n_g; ++o) {
-            if (p->mgroup[o] == k) {
-                member_link(p, p->mobst[o], g);
+            if (p->ws.upd.mgroup[o] == k) {
+                member_link(p, p->ws.upd.mobst[o], g);
             }
         }
-        p->born[n_born++] = g;
+        p->ws.upd.born[n_born++] = g;
     }
     if (err != VP_OK) {
         return err;
     }
-    err = vp_roadmap_update_cells(&p->rm, &p->tri, p->gen, p->gone, n_gone, p->born, n_born, p->rmax);
+    err = vp_roadmap_update_cells(&p->rm, &p->tri, p->gen, p->ws.upd.gone, n_gone, p->ws.upd.born, n_born, p->rmax);
     if (err == VP_ERR_STATE) {
         err = vp_roadmap_build(&p->rm, &p->tri, p->gen, p->n_gen, shrunk_lo(p), shrunk_hi(p), false);
         p->updates_rebuilt++;
@@ -1283,10 +1284,10 @@ static vp_real cover_lower_bound(const vp_planner_t *p, vp_idx_t i)
     return c > VP_REAL(0.0) ? VP_REAL(0.5) * lmax / c : VP_REAL(0.0);
 }
 
-/* The circles obstacle i stands for in the map, into p->merged[0..*k): its cover within the tolerance
- * (vp_cover), or its circumscribed circle (the circumscribed model, or a shape vp_cover refuses as out of
- * range for the tolerance). VP_ERR_CAPACITY when more than cap (*k then says how many). Out of line: vp_cover's frame stays out of the
- * update's call chain. */
+/* The circles obstacle i stands for in the map, into p->ws.upd.merged[0..*k): its cover within the
+ * tolerance (vp_cover), or its circumscribed circle (the circumscribed model, or a shape vp_cover refuses
+ * as out of range for the tolerance). VP_ERR_CAPACITY when more than cap (*k then says how many). Out of
+ * line: vp_cover's frame stays out of the update's call chain. */
 static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t cap, vp_idx_t *k)
 {
     size_t n = 0;
@@ -1296,14 +1297,14 @@ static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t c
         if (cap < 1u) {
             return VP_ERR_CAPACITY;
         }
-        p->merged[0] = p->ocirc[i];
+        p->ws.upd.merged[0] = p->ocirc[i];
         return VP_OK;
     }
     if (cover_lower_bound(p, i) > (vp_real)cap) {
         *k = cap; /* at least cap + 1: vp_cover would count them all first (seconds for kilometres) */
         return VP_ERR_CAPACITY;
     }
-    err = vp_cover(&p->obst[i], p->cfg.tolerance, p->merged, cap, &n);
+    err = vp_cover(&p->obst[i], p->cfg.tolerance, p->ws.upd.merged, cap, &n);
     if (err == VP_ERR_RANGE) {
         /* a shape too large for the tolerance in vp_real (kilometres at 0.05 m in float) or needing more
          * than 2^20 slabs: it stands as its circumscribed circle, which contains it (safe; the tolerance's
@@ -1312,7 +1313,7 @@ static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t c
         if (cap < 1u) {
             return VP_ERR_CAPACITY;
         }
-        p->merged[0] = p->ocirc[i];
+        p->ws.upd.merged[0] = p->ocirc[i];
         return VP_OK;
     }
     *k = n < (size_t)VP_MAX_GENERATORS ? (vp_idx_t)n : (vp_idx_t)VP_MAX_GENERATORS;
@@ -1368,7 +1369,7 @@ static vp_err_t tri_undo(vp_planner_t *p, vp_idx_t i, vp_idx_t n, bool insert)
 }
 
 /* Power mode, built map: obstacle i (in the table, no generator) gets generators for its circles
- * p->merged[0..k), which enter the triangulation, and the roadmap is updated once from the change log
+ * p->ws.upd.merged[0..k), which enter the triangulation, and the roadmap is updated once from the change log
  * of all k (locally when the log allows it). On any error the map is put back as it was (tri_undo) and
  * i has no generator: VP_ERR_CAPACITY (generator slots, triangles, roadmap), VP_ERR_RANGE; or
  * VP_ERR_INTERNAL (not built). Cost O(k + the changed region). */
@@ -1385,7 +1386,7 @@ static VP_NOINLINE vp_err_t power_add(vp_planner_t *p, vp_idx_t i, vp_idx_t k)
             err = VP_ERR_CAPACITY;
             break;
         }
-        err = gen_set(p, g, p->merged[j]);
+        err = gen_set(p, g, p->ws.upd.merged[j]);
         if (err == VP_OK) {
             err = vp_tri_insert(&p->tri, g, p->gen[g].g, p->gen[g].w);
         }
@@ -1487,13 +1488,14 @@ vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
     vp_err_t err;
     vp_idx_t i, g;
     VP_ASSERT(p != NULL && ob != NULL);
+    p->ws_user = VP_WS_NONE; /* the change's scratch (ws.upd) takes the searches' memory */
     err = obst_put(p, ob, &i);
     if (err != VP_OK || !p->built) {
         return err;
     }
 #ifndef VP_NO_VORONOI_MODE
     if (p->cfg.diagram == VP_DIAGRAM_VORONOI) {
-        p->mobst[0] = i;
+        p->ws.upd.mobst[0] = i;
         err = voronoi_update(p, 1, 0);
         if (err != VP_OK) {
             /* put back the map as it was: a full build from the previous obstacles */
@@ -1522,6 +1524,7 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id)
     vp_idx_t i, g;
     vp_err_t err;
     VP_ASSERT(p != NULL);
+    p->ws_user = VP_WS_NONE; /* the change's scratch (ws.upd) takes the searches' memory */
     i = vp_planner_find_obstacle(p, id);
     if (i == VP_NONE) {
         return VP_ERR_NOT_FOUND;
@@ -1537,9 +1540,9 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id)
         g = p->obst_gen[i];
         member_unlink(p, i); /* out of its group; the update reads only the obstacles in mobst */
         for (o = p->gen_first[g]; o != VP_NONE && guard++ < VP_MAX_OBSTACLES; o = p->obst_next[o]) {
-            p->mobst[n_g++] = o;
+            p->ws.upd.mobst[n_g++] = o;
         }
-        p->gone[0] = g;
+        p->ws.upd.gone[0] = g;
         err = voronoi_update(p, n_g, 1);
         if (err != VP_OK) {
             p->built = false; /* the obstacle is still in the table: build the previous map */
@@ -1568,6 +1571,7 @@ vp_err_t vp_planner_build(vp_planner_t *p)
     bool weighted;
     const vp_circle_t *circ;
     VP_ASSERT(p != NULL);
+    p->ws_user = VP_WS_NONE; /* the build's scratch (ws.upd) takes the searches' memory */
     p->built = false;
     infl = p->cfg.robot_radius + p->cfg.safety;
     weighted = p->cfg.diagram == VP_DIAGRAM_POWER;
@@ -1584,7 +1588,7 @@ vp_err_t vp_planner_build(vp_planner_t *p)
             err = obst_circles(p, i, (vp_idx_t)(VP_MAX_GENERATORS - p->n_gen), &k);
             for (j = 0; j < k && err == VP_OK; ++j) {
                 vp_idx_t g = p->n_gen++;
-                err = gen_set(p, g, p->merged[j]);
+                err = gen_set(p, g, p->ws.upd.merged[j]);
                 if (err == VP_OK) {
                     err = vp_tri_stage(&p->tri, g, p->gen[g].g, p->gen[g].w);
                 }
@@ -1593,11 +1597,11 @@ vp_err_t vp_planner_build(vp_planner_t *p)
         }
     } else {
 #ifndef VP_NO_VORONOI_MODE
-        err = vp_merge_circles(p->ocirc, p->n_obst, infl, p->merged, &p->n_gen, p->obst_gen, p->scratch);
+        err = vp_merge_circles(p->ocirc, p->n_obst, infl, p->ws.upd.merged, &p->n_gen, p->obst_gen, p->ws.upd.scratch);
         if (err != VP_OK) {
             return err;
         }
-        circ = p->merged;
+        circ = p->ws.upd.merged;
 #else
         (void)infl;
         return VP_ERR_STATE; /* init refuses voronoi mode in this build */

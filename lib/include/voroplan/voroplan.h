@@ -118,19 +118,37 @@ typedef struct {
 #define VP_PLAN_TMP_EDGES 24u
 #define VP_PLAN_TMP_SPLITS 8u
 
-/* The workspace of a plan's searches, which never run at once (issue 9: one memory for both): the
- * roadmap's Dijkstra and the route it gives (plan_roadmap), or the shortest-path search (plan_shortest).
- * vp_planner_t.ws_user says which one used it last; the other makes its part ready again before it
- * starts (vp_search_init, O(1), then the first search clears the marks of the points in use once;
+/* The workspace of a plan's searches, which never run at once (issue 9: one memory for both, and for
+ * the scratch of map changes, vp_plan_upd_t): the roadmap's Dijkstra and the route it gives
+ * (plan_roadmap), or the shortest-path search (plan_shortest). vp_planner_t.ws_user says which one used
+ * it last (VP_WS_NONE after a map change); the other makes its part ready again before it starts
+ * (vp_search_init, O(1), then the first search clears the marks of the points in use once;
  * vp_path_init, O(1)). */
 typedef struct {
     vp_search_t search;
     vp_idx_t route[VP_MAX_POINTS];
 } vp_plan_road_t;
 
+/* The scratch of one map change (add, remove, build), in the same memory: a change never runs during a
+ * plan, and nothing in it outlives the call. */
+typedef struct {
+    vp_circle_t merged[VP_MAX_GENERATORS]; /* voronoi mode: the merged circles; power mode: the circles
+                                              of the obstacle being added (its cover) */
+#ifndef VP_NO_VORONOI_MODE
+    /* voronoi-mode update: the obstacles to merge again, their circles and groups, the generators that
+     * leave and come, the search queue */
+    vp_idx_t mobst[VP_MAX_OBSTACLES];
+    vp_circle_t mcirc[VP_MAX_OBSTACLES];
+    vp_idx_t mgroup[VP_MAX_OBSTACLES];
+    vp_idx_t gone[VP_MAX_GENERATORS], born[VP_MAX_GENERATORS];
+    vp_idx_t scratch[2 * VP_MAX_OBSTACLES];
+#endif
+} vp_plan_upd_t;
+
 typedef union {
     vp_plan_road_t road;
     vp_path_ws_t path;
+    vp_plan_upd_t upd;
 } vp_plan_ws_t;
 
 enum { VP_WS_NONE = 0, VP_WS_ROAD = 1, VP_WS_PATH = 2 };
@@ -155,23 +173,14 @@ typedef struct {
     vp_idx_t gen_first[VP_MAX_GENERATORS]; /* first obstacle a generator holds (list through obst_next;
                                               power mode: its one obstacle, obst_next VP_NONE) */
     vp_idx_t obst_next[VP_MAX_OBSTACLES];
-    vp_circle_t merged[VP_MAX_GENERATORS]; /* voronoi mode: the merged circles; power mode: the circles
-                                              of the obstacle being added (its cover), scratch */
 #ifndef VP_NO_VORONOI_MODE
     vp_real rmax;                          /* at least every inflated radius (voronoi-mode searches) */
-    /* voronoi-mode update scratch: the obstacles to merge again, their circles and groups, the
-     * generators that leave and come */
-    vp_idx_t mobst[VP_MAX_OBSTACLES];
-    vp_circle_t mcirc[VP_MAX_OBSTACLES];
-    vp_idx_t mgroup[VP_MAX_OBSTACLES];
-    vp_idx_t gone[VP_MAX_GENERATORS], born[VP_MAX_GENERATORS];
-    uint32_t gseen[VP_MAX_GENERATORS];
+    uint32_t gseen[VP_MAX_GENERATORS];     /* voronoi-mode update: generators seen by the search */
     uint32_t gseen_stamp;
-    vp_idx_t scratch[2 * VP_MAX_OBSTACLES];
 #endif
     vp_triangulation_t tri;
     vp_roadmap_t rm;
-    vp_plan_ws_t ws;                       /* the searches of a plan (ws.road or ws.path) */
+    vp_plan_ws_t ws;                       /* the searches of a plan (ws.road or ws.path), a change's ws.upd */
     uint8_t ws_user;                       /* VP_WS_*: which part of ws holds its state */
     vp_idx_t tmp_pts[VP_PLAN_TMP_PTS], tmp_edges[VP_PLAN_TMP_EDGES]; /* temporaries of the running plan,
                                                                        * in the order taken */
