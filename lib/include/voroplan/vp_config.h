@@ -5,7 +5,9 @@
  * header and build with -DVP_CONFIG_FILE='"my_config.h"' (it is included first, so it wins).
  * The RAM figure beside each capacity is what it costs inside vp_planner_t; the exact total is
  * sizeof(vp_planner_t) (tools/budget prints both). R = sizeof(vp_real), I = sizeof(vp_idx_t); the formulas
- * are exact for vp_real = float (double pads some structures a little more).
+ * are exact for vp_real = float (double pads some structures a little more). The workspace that a plan's
+ * searches and a map change's scratch share (vp_planner_t.ws, a union: they never run at once) costs its
+ * largest member: VP_RAM_WS, in the line of VP_MAX_PATH_NODES; the other lines count what lies outside it.
  *
  * The defaults are the firmware capacities (64 obstacles). Host programs use apps/common/vp_host_config.h.
  */
@@ -81,7 +83,8 @@ typedef double vp_real;
 
 /* ---- capacities ------------------------------------------------------------------------------ */
 /* Obstacles known to the planner (shape, circle, id table, merge scratch).
- * RAM: VP_MAX_OBSTACLES * (8 + R*(9 + 2*VP_MAX_POLY_VERTS) + 8*I) */
+ * (shape, circumscribed circle, generator and list links, id table; the plan workspace: VP_RAM_WS)
+ * RAM: VP_MAX_OBSTACLES * (8 + R*(6 + 2*VP_MAX_POLY_VERTS) + 4*I) */
 #ifndef VP_MAX_OBSTACLES
 #define VP_MAX_OBSTACLES 64
 #endif
@@ -95,10 +98,12 @@ typedef double vp_real;
  * walls. A room-sized map with walls — 4 walls of 5-6 m x 0.15 m and 8 pieces of furniture of
  * 0.8 x 0.5 m at tolerance 0.05 m — takes 4 x 27-32 + 8 x 8 = about 180 circles (vp_cover's k, counted
  * on 2026-12-24; 145 at tolerance 0.1): build it with -DVP_MAX_OBSTACLES=16 -DVP_MAX_GENERATORS=192,
- * sizeof(vp_planner_t) = 102,496 B in float on a 32-bit host build (43,392 B at the defaults on the
- * same build; tools/budget measures 43,360 B on Cortex-M).
- * (generator, triangulation vertex, Voronoi-edge table of 4.5 slots each, update scratch)
- * RAM: VP_MAX_GENERATORS * (68 + 3*R + 16*I + 9*(5*I + 2)/2) */
+ * sizeof(vp_planner_t) = 84,736 B on Cortex-M4F, float (tools/budget, "room configuration"; it was
+ * 102,496 B on a 32-bit host build before the shared workspace).
+ * (generator, its lists and voronoi-mode marks; triangulation vertex, line, hidden list, insertion and
+ * removal scratch; the roadmap's voronoi-mode cut heads and update scratch; the Voronoi-edge table of
+ * 4.5 slots each; the plan workspace: VP_RAM_WS)
+ * RAM: VP_MAX_GENERATORS * (56 + 3*R + 14*I + 9*(5*I + 2)/2) */
 #ifndef VP_MAX_GENERATORS
 #define VP_MAX_GENERATORS VP_MAX_OBSTACLES
 #endif
@@ -109,8 +114,8 @@ typedef double vp_real;
 #define VP_MAX_TRIANGLES (2 * VP_MAX_GENERATORS + 2)
 #endif
 /* Roadmap path points (Voronoi vertices, cut and boundary points, start, goal, midpoints).
- * RAM: VP_MAX_POINTS * (3*R + 3 + 5*I)
- *      (point and its free-list link, kind, search state and its generation mark, route, matrix row head) */
+ * (point and its free-list link, kind, matrix row head; the search state and the route: VP_RAM_WS)
+ * RAM: VP_MAX_POINTS * (2*R + 1 + I) */
 #ifndef VP_MAX_POINTS
 #define VP_MAX_POINTS (7 * VP_MAX_GENERATORS / 2 + 24)
 #endif
@@ -143,10 +148,12 @@ typedef double vp_real;
 /* Nodes of one shortest-path search (vp_path.h: tangent points reached or refuted; the search stops
  * with VP_ERR_CAPACITY when they run out): node, heap entry, two hash slots each; the discs of the
  * same workspace (one per generator and, in voronoi mode, per obstacle: circle and tag) are counted
- * here too. The default is sized for firmware RAM: a search that runs out of nodes gives the shortcut
+ * here too. The default is sized for firmware memory: a search that runs out of nodes gives the shortcut
  * path instead (vp_path_t.kind says so). A dense map
  * of G circles may need about 2 * G + 32 nodes; the host and unit-test configurations use that.
- * RAM: VP_MAX_PATH_NODES * (7*R + 16 + 7*I) + (VP_MAX_GENERATORS + VP_MAX_OBSTACLES) * (3*R + I) */
+ * The shortest-path workspace is one member of the plan workspace vp_planner_t.ws, which costs its
+ * largest member (VP_RAM_WS below: the shortest-path search's, the roadmap search's with its route, or a
+ * map change's scratch). RAM: VP_RAM_WS */
 #ifndef VP_MAX_PATH_NODES
 #define VP_MAX_PATH_NODES (VP_MAX_GENERATORS / 2 + 16)
 #endif
@@ -154,7 +161,7 @@ typedef double vp_real;
 /* Cells of the shortest-path search's grid (vp_path.c: the discs sorted by the cell of their centre,
  * so that a node's candidates, a segment check and a node's free arcs look at the discs near them, not
  * at every disc). A search uses at most one cell per disc; 1 makes every check scan all discs (the
- * same paths, the cost of a scan). RAM: (VP_MAX_PATH_GRID + 1) * I + 5*R + 8 */
+ * same paths, the cost of a scan). Memory: in the shortest-path workspace (VP_RAM_PATH_WS). */
 #ifndef VP_MAX_PATH_GRID
 #define VP_MAX_PATH_GRID ((VP_MAX_GENERATORS + VP_MAX_OBSTACLES) / 4 + 1)
 #endif
@@ -169,10 +176,29 @@ typedef double vp_real;
 #endif
 /* Candidates one scan of a node's tangents keeps in order (vp_path.c next_cand: the least ones, walked
  * with their segments checked until a free one, so that blocked tangents cost no scan of their own).
- * RAM: VP_MAX_PATH_SCAN * (3*R + 4) */
+ * Memory: in the shortest-path workspace (VP_RAM_PATH_WS). */
 #ifndef VP_MAX_PATH_SCAN
 #define VP_MAX_PATH_SCAN 8
 #endif
+
+/* ---- the plan workspace's RAM ------------------------------------------------------------------- */
+/* vp_planner_t.ws (voroplan.h vp_plan_ws_t) is a union; in bytes, exact for vp_real = float:
+ * the shortest-path search's (vp_path_ws_t: nodes with heap entry and two hash slots, discs with tags,
+ * the grid's cell offsets and frame, the scan buffer, its fixed fields), the roadmap search's with its
+ * route (vp_plan_road_t: distance, predecessor, heap entry and position, mark, route per point), a map
+ * change's scratch (vp_plan_upd_t: the cover / merged circles; voronoi mode: obstacles to merge, their
+ * circles and groups, generators gone and born, merge scratch). */
+#define VP_RAM_PATH_WS                                                                                      \
+    (VP_MAX_PATH_NODES * (7 * sizeof(vp_real) + 16 + 7 * sizeof(vp_idx_t)) +                                \
+     (VP_MAX_GENERATORS + VP_MAX_OBSTACLES) * (3 * sizeof(vp_real) + sizeof(vp_idx_t)) +                   \
+     (VP_MAX_PATH_GRID + 1) * sizeof(vp_idx_t) + VP_MAX_PATH_SCAN * (3 * sizeof(vp_real) + 4) +            \
+     33 * sizeof(vp_real) + 80)
+#define VP_RAM_ROAD_WS (VP_MAX_POINTS * (sizeof(vp_real) + 4 * sizeof(vp_idx_t) + 2) + 20)
+#define VP_RAM_UPD_WS                                                                                       \
+    (VP_MAX_GENERATORS * (3 * sizeof(vp_real) + 2 * sizeof(vp_idx_t)) +                                     \
+     VP_MAX_OBSTACLES * (3 * sizeof(vp_real) + 4 * sizeof(vp_idx_t)))
+#define VP_RAM_MAX(a, b) ((a) > (b) ? (a) : (b))
+#define VP_RAM_WS VP_RAM_MAX(VP_RAM_PATH_WS, VP_RAM_MAX(VP_RAM_ROAD_WS, VP_RAM_UPD_WS))
 
 /* ---- index type ------------------------------------------------------------------------------ */
 /* vp_idx_t follows the largest capacity; VP_NONE is its largest value and never a valid index. */
