@@ -1401,20 +1401,24 @@ static vp_err_t redo_gaps(vp_roadmap_t *rm, const vp_triangulation_t *t, const v
 /* ---- point slots ------------------------------------------------------------------------------- */
 
 /* The free list of point slots lives in the free slots' own coordinates (no array of its own, issue 9):
- * x holds the next free slot as a number (exact: VP_MAX_POINTS < 2^24), -1 for none; y is 0. A free slot's
- * point is read by nothing else (no edge, no matrix entry, never reached by a search). */
-VP_STATIC_ASSERT(VP_MAX_POINTS < 16777216, free_link_exact_in_float);
+ * the bytes of x hold the next free slot plus one (0: none) as a vp_idx_t, the rest of x and y are 0. The
+ * value is below 2^24, so the bytes never make a NaN whatever vp_real is. A free slot's point is read by
+ * nothing else (no edge, no matrix entry, never reached by a search). */
+VP_STATIC_ASSERT(VP_MAX_POINTS < 16777215 && sizeof(vp_idx_t) <= sizeof(vp_real), free_link_fits);
 
 static vp_idx_t free_next(const vp_roadmap_t *rm, vp_idx_t i)
 {
-    vp_real x = rm->pt[i].x;
-    return (x < VP_REAL(0.0)) ? VP_NONE : (vp_idx_t)x;
+    vp_idx_t n;
+    memcpy(&n, &rm->pt[i].x, sizeof n);
+    return (vp_idx_t)(n - 1u);
 }
 
 static void set_free_next(vp_roadmap_t *rm, vp_idx_t i, vp_idx_t next)
 {
-    rm->pt[i].x = (next == VP_NONE) ? VP_REAL(-1.0) : (vp_real)next;
+    vp_idx_t n = (vp_idx_t)(next + 1u); /* VP_NONE + 1 wraps to 0 */
+    rm->pt[i].x = VP_REAL(0.0);
     rm->pt[i].y = VP_REAL(0.0);
+    memcpy(&rm->pt[i].x, &n, sizeof n);
 }
 
 /* ---- public ------------------------------------------------------------------------------------ */
@@ -1445,7 +1449,7 @@ vp_err_t vp_roadmap_add_point(vp_roadmap_t *rm, vp_vec2_t p, uint8_t kind, vp_id
  * where it was taken from, and a slot taken at the end is given back by shrinking: freeing in the
  * reverse order of taking restores the exact previous state. Freeing the last slot therefore also
  * gives back the free slots before it (unlinked from the free list). Free slots hold canonical
- * content: a free point slot's x is its successor on the free list (set_free_next) and its y 0, a slot
+ * content: a free point slot's x holds its successor on the free list (set_free_next) and its y is 0, a slot
  * past the end is (0, 0); a free edge has no ends and no generators. */
 void vp_roadmap_free_point(vp_roadmap_t *rm, vp_idx_t i)
 {
