@@ -77,6 +77,8 @@ static void border_group_sync(vp_roadmap_t *rm, vp_idx_t b);
 static vp_err_t border_point(vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *pt);
 static void border_drop_pt(vp_roadmap_t *rm, vp_idx_t b);
 static vp_idx_t border_at(const vp_roadmap_t *rm, vp_idx_t pos);
+static vp_vec2_t border_p(const vp_roadmap_t *rm, const vp_border_t *bd);
+static vp_real border_s(const vp_roadmap_t *rm, const vp_border_t *bd);
 static void border_dirty_prev(vp_roadmap_t *rm, vp_idx_t pos);
 static vp_err_t make_end(vp_roadmap_t *rm, int side, vp_real x, vp_real y, vp_idx_t a, vp_idx_t b, vp_idx_t tri,
                          vp_vec2_t v, vp_end_t *end, vp_idx_t *cross);
@@ -456,6 +458,32 @@ static void border_dirty_prev(vp_roadmap_t *rm, vp_idx_t pos)
     rm->border[prev].dirty = 1;
 }
 
+/* Where border entry bd lies: its point (the side's fixed coordinate and t) and its position along the
+ * perimeter, counter-clockwise from the lower-left corner, by the formula border_insert decided with (the
+ * same operations on the same values: the same result). Neither is stored (issue 9: 8 B an entry). */
+static vp_vec2_t border_p(const vp_roadmap_t *rm, const vp_border_t *bd)
+{
+    vp_vec2_t p;
+    switch (bd->side) {
+    case 0: p.x = bd->t; p.y = rm->lo.y; break;
+    case 1: p.x = rm->hi.x; p.y = bd->t; break;
+    case 2: p.x = bd->t; p.y = rm->hi.y; break;
+    default: p.x = rm->lo.x; p.y = bd->t; break;
+    }
+    return p;
+}
+
+static vp_real border_s(const vp_roadmap_t *rm, const vp_border_t *bd)
+{
+    vp_real w = rm->hi.x - rm->lo.x, h = rm->hi.y - rm->lo.y;
+    switch (bd->side) {
+    case 0: return bd->t - rm->lo.x;
+    case 1: return w + (bd->t - rm->lo.y);
+    case 2: return w + h + (rm->hi.x - bd->t);
+    default: return w + h + w + (rm->hi.y - bd->t);
+    }
+}
+
 /* Add a border entry at point p of side (0 bottom, 1 right, 2 top, 3 left), in perimeter order. */
 static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t ga, vp_idx_t gb, vp_idx_t *idx)
 {
@@ -477,18 +505,23 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
     default: p.x = rm->lo.x; s = w + h + w + (rm->hi.y - p.y); break;
     }
     /* entries at one position share one path point (border_point): a position that rounds to a
-     * corner's is that corner, exactly, and the end of the left side is the start of the bottom */
+     * corner's is that corner, exactly, and the end of the left side is the start of the bottom; the
+     * corner is kept on the side whose formula gives that position again (border_s) */
     if (!(s < VP_REAL(2.0) * (w + h)) || s == VP_REAL(0.0)) {
         s = VP_REAL(0.0);
         p = rm->lo;
+        side = 0;
     } else if (s == w) {
         p.x = rm->hi.x;
         p.y = rm->lo.y;
+        side = 0;
     } else if (s == w + h) {
         p = rm->hi;
+        side = 1;
     } else if (s == w + h + w) {
         p.x = rm->lo.x;
         p.y = rm->hi.y;
+        side = 2;
     }
     if (rm->border_free != VP_NONE) {
         b = rm->border_free;
@@ -497,8 +530,8 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
         b = rm->border_hw++;
     }
     bd = &rm->border[b];
-    bd->s = s;
-    bd->p = p;
+    bd->side = (uint8_t)side;
+    bd->t = (side == 0 || side == 2) ? p.x : p.y;
     bd->pt = VP_NONE;
     bd->ga = ga;
     bd->gb = gb;
@@ -510,8 +543,10 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
     while (lo < hi) {
         vp_idx_t mid = (vp_idx_t)(lo + (hi - lo) / 2u);
         const vp_border_t *m = &rm->border[rm->order[mid]];
-        bool same = m->s == s && m->p.x == p.x && m->p.y == p.y;
-        bool before = m->s < s || (m->s == s && !same && border_before(rm, m->p, p)) ||
+        vp_real ms = border_s(rm, m);
+        vp_vec2_t mp = border_p(rm, m);
+        bool same = ms == s && mp.x == p.x && mp.y == p.y;
+        bool before = ms < s || (ms == s && !same && border_before(rm, mp, p)) ||
                       (same && (m->ga < ga || (m->ga == ga && m->gb < gb)));
         if (before) {
             lo = (vp_idx_t)(mid + 1u);
@@ -539,14 +574,14 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
  * The point of b's group: the first entry's (others: other than b) that has one, else VP_NONE. */
 static void border_group(const vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *lo, vp_idx_t *hi)
 {
-    const vp_real s = rm->border[b].s;
+    const vp_real s = border_s(rm, &rm->border[b]);
     vp_idx_t pos = rm->border[b].pos;
     *lo = pos;
     *hi = pos;
-    while (*lo > 0u && rm->border[rm->order[*lo - 1u]].s == s) {
+    while (*lo > 0u && border_s(rm, &rm->border[rm->order[*lo - 1u]]) == s) {
         --*lo;
     }
-    while (*hi + 1u < rm->n_border && rm->border[rm->order[*hi + 1u]].s == s) {
+    while (*hi + 1u < rm->n_border && border_s(rm, &rm->border[rm->order[*hi + 1u]]) == s) {
         ++*hi;
     }
 }
@@ -574,7 +609,7 @@ static void border_group_sync(vp_roadmap_t *rm, vp_idx_t b)
     vp_idx_t lo, hi, pt = border_group_pt(rm, b, false);
     if (pt != VP_NONE) {
         border_group(rm, b, &lo, &hi);
-        rm->pt[pt] = rm->border[rm->order[lo]].p;
+        rm->pt[pt] = border_p(rm, &rm->border[rm->order[lo]]);
     }
 }
 
@@ -608,7 +643,7 @@ static vp_err_t border_point(vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *pt)
             }
         }
         {
-            vp_err_t err = vp_roadmap_add_point(rm, rm->border[rm->order[lo]].p, kind, &shared);
+            vp_err_t err = vp_roadmap_add_point(rm, border_p(rm, &rm->border[rm->order[lo]]), kind, &shared);
             if (err != VP_OK) {
                 return err;
             }
@@ -653,7 +688,7 @@ static void border_remove(vp_roadmap_t *rm, vp_idx_t b)
     bd->pt = VP_NONE;
     bd->gap = rm->border_free;
     rm->border_free = b;
-    if (pos < rm->n_border && rm->border[rm->order[pos]].s == bd->s) {
+    if (pos < rm->n_border && border_s(rm, &rm->border[rm->order[pos]]) == border_s(rm, bd)) {
         border_group_sync(rm, rm->order[pos]); /* b may have been the first of its group */
     }
 }
@@ -807,7 +842,7 @@ static vp_err_t make_end(vp_roadmap_t *rm, int side, vp_real x, vp_real y, vp_id
         end->type = VP_END_BORDER;
         err = border_insert(rm, side, p, a, b, &end->ref);
         if (err == VP_OK) {
-            end->p = rm->border[end->ref].p;
+            end->p = border_p(rm, &rm->border[end->ref]);
             *cross = end->ref;
         }
         return err;
@@ -1274,8 +1309,9 @@ static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp
     vp_border_t *A = &rm->border[ia];
     const vp_border_t *B = &rm->border[ib];
     vp_real w = rm->hi.x - rm->lo.x, h = rm->hi.y - rm->lo.y;
-    vp_real len = B->s - A->s;
-    vp_real mx = VP_REAL(0.5) * (A->p.x + B->p.x), my = VP_REAL(0.5) * (A->p.y + B->p.y);
+    const vp_vec2_t ap = border_p(rm, A), bp = border_p(rm, B);
+    vp_real len = border_s(rm, B) - border_s(rm, A);
+    vp_real mx = VP_REAL(0.5) * (ap.x + bp.x), my = VP_REAL(0.5) * (ap.y + bp.y);
     vp_idx_t cell = VP_NONE, k, g = VP_NONE;
     vp_end_t e0, e1;
     vp_discs_t ds;
@@ -1305,7 +1341,7 @@ static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp
         /* every crossing of that group (same position) is a candidate: the least power at the midpoint,
          * decided exactly (float powers of two circles a grid step apart tie 30 km away, and a tie
          * broken by slot labelled the gap differently after an update: fuzz G24) */
-        vp_real s0 = rm->border[g].s;
+        vp_real s0 = border_s(rm, &rm->border[g]);
         vp_idx_t gp = rm->border[g].pos;
         vp_ipoint_t mg;
         mg.x = grid_clamp(mx);
@@ -1313,7 +1349,7 @@ static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp
         for (k = 0; k < n; ++k) {
             const vp_border_t *G = &rm->border[border_at(rm, (vp_idx_t)(gp + n - k))];
             int q;
-            if (G->ga == VP_NONE || G->s != s0) {
+            if (G->ga == VP_NONE || border_s(rm, G) != s0) {
                 break;
             }
             for (q = 0; q < 2; ++q) {
@@ -1327,10 +1363,10 @@ static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp
     A->cell = cell;
     e0.type = VP_END_BORDER;
     e0.ref = ia;
-    e0.p = A->p;
+    e0.p = ap;
     e1.type = VP_END_BORDER;
     e1.ref = ib;
-    e1.p = B->p;
+    e1.p = bp;
     if (cell == VP_NONE) {
         ds.first[0] = ds.first[1] = VP_NONE;
         ds.cells[0] = ds.cells[1] = VP_NONE;

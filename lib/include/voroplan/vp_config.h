@@ -140,7 +140,8 @@ typedef double vp_real;
 #endif
 
 /* Points where the Voronoi diagram crosses the shrunk workspace boundary, corners included.
- * RAM: VP_MAX_BORDER * (3*R + 7*I + 4) */
+ * (position along its side and side, path point, generators, gap, order; its point and perimeter position
+ * follow from those) RAM: VP_MAX_BORDER * (R + 7*I + 4) */
 #ifndef VP_MAX_BORDER
 #define VP_MAX_BORDER (VP_MAX_GENERATORS + 8)
 #endif

@@ -67,16 +67,18 @@ typedef struct {
 
 /* A point where a Voronoi edge meets the shrunk workspace boundary, or a corner. Entries are kept in
  * perimeter order in `order`; `gap` holds the roadmap pieces of the boundary from this entry to the
- * next one in that order. */
+ * next one in that order. Its point and its position along the perimeter follow from side and t
+ * (vp_roadmap.c border_p, border_s). */
 typedef struct {
-    vp_real s;       /* position along the perimeter, counter-clockwise from the lower-left corner */
-    vp_vec2_t p;
+    vp_real t;       /* its coordinate along its side (x on the bottom and the top, y on the sides) */
     vp_idx_t pt;     /* its path point once created, else VP_NONE */
     vp_idx_t ga, gb; /* generators of the crossing Voronoi edge; VP_NONE for a corner */
     vp_idx_t gap;    /* first piece of the boundary after it (chained through enext) */
     vp_idx_t pos;    /* its index in order[]; VP_NONE for a free slot */
     vp_idx_t cell;   /* the generator whose cell holds its gap (VP_NONE: none) */
     uint8_t dirty;   /* its gap must be made again */
+    uint8_t side;    /* 0 bottom, 1 right, 2 top, 3 left (a corner: the side whose start or end it is
+                        that gives its position again) */
 } vp_border_t;
 
 typedef struct {
