@@ -706,7 +706,7 @@ static uint32_t vedge_hash(const vp_roadmap_t *rm, vp_idx_t a, vp_idx_t b)
 static uint32_t vedge_slots_for(vp_idx_t n_gen)
 {
     uint32_t n = 2u * (uint32_t)n_gen + 16u;
-    return (n >= (uint32_t)VP_MAX_GENERATORS) ? (uint32_t)VP_VEDGE_SLOTS : (9u * n) / 2u + 1u;
+    return (n >= (uint32_t)VP_MAX_GENERATORS) ? (uint32_t)VP_VEDGE_SLOTS : (15u * n) / 4u + 1u;
 }
 
 /* The next pass (build or update): rm->stamp counts them, never 0 in its low 16 bits, which are what a
@@ -728,7 +728,7 @@ static void stamp_next(vp_roadmap_t *rm)
 /* Voronoi edges the table holds at its size for this build. */
 static uint32_t vedge_cap(const vp_roadmap_t *rm)
 {
-    return (rm->n_vslots >= (uint32_t)VP_VEDGE_SLOTS) ? (uint32_t)VP_MAX_VEDGES : 2u * (rm->n_vslots - 1u) / 3u;
+    return (rm->n_vslots >= (uint32_t)VP_VEDGE_SLOTS) ? (uint32_t)VP_MAX_VEDGES : 4u * (rm->n_vslots - 1u) / 5u;
 }
 
 /* No room for another Voronoi edge: a build sizes the table again unless it is at its capacity. */

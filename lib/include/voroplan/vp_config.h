@@ -102,8 +102,8 @@ typedef double vp_real;
  * 102,496 B on a 32-bit host build before the shared workspace).
  * (generator, its lists and voronoi-mode marks; triangulation vertex, line, hidden list, insertion and
  * removal scratch; the roadmap's voronoi-mode cut heads and update scratch; the Voronoi-edge table of
- * 4.5 slots each; the plan workspace: VP_RAM_WS)
- * RAM: VP_MAX_GENERATORS * (56 + 3*R + 14*I + 9*(5*I + 2)/2) */
+ * 3.75 slots each; the plan workspace: VP_RAM_WS)
+ * RAM: VP_MAX_GENERATORS * (56 + 3*R + 14*I + 15*(5*I + 2)/4) */
 #ifndef VP_MAX_GENERATORS
 #define VP_MAX_GENERATORS VP_MAX_OBSTACLES
 #endif

@@ -52,9 +52,10 @@ typedef struct {
 
 #define VP_PT_FREE 255 /* kind of a free point slot */
 
-/* Voronoi edges a diagram can have at once, and the slots of their table (open addressing). */
+/* Voronoi edges a diagram can have at once (a triangulation of G vertices has at most 3G - 6 edges), and
+ * the slots of their table (open addressing, linear probing, loaded to at most 4/5: issue 9, RAM). */
 #define VP_MAX_VEDGES (3 * VP_MAX_GENERATORS)
-#define VP_VEDGE_SLOTS ((3 * VP_MAX_VEDGES) / 2 + 1)
+#define VP_VEDGE_SLOTS ((5 * VP_MAX_VEDGES) / 4 + 1)
 
 /* A Voronoi edge of the current diagram and the roadmap pieces made from it. */
 typedef struct {
