@@ -243,7 +243,7 @@ static int walk_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b, vp_real to
     d.x = b.x - a.x;
     d.y = b.y - a.y;
     for (step = 0; step < 2u * VP_MAX_GENERATORS; ++step) {
-        vp_idx_t start = t->vert[g].tri, ti = start, next = VP_NONE;
+        vp_idx_t start = t->vtri[g], ti = start, next = VP_NONE;
         vp_real texit = VP_REAL_INF;
         uint32_t guard = 0;
         do {
@@ -652,7 +652,7 @@ static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_
     if (d.y < VP_REAL(0.0) && (rm->lo.y - q.y) / d.y < tmax) tmax = (rm->lo.y - q.y) / d.y;
     /* the cell's sides against its neighbours */
     if (t->dim == 2) {
-        vp_idx_t start = t->vert[g].tri, ti = start;
+        vp_idx_t start = t->vtri[g], ti = start;
         uint32_t guard = 0;
         do {
             vp_idx_t h = fan_step(t, g, &ti);
@@ -1146,7 +1146,7 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
         }
         /* walk on through the neighbours */
         if (t->dim == 2) {
-            vp_idx_t s0 = t->vert[h].tri, ti = s0;
+            vp_idx_t s0 = t->vtri[h], ti = s0;
             uint32_t guard = 0;
             do {
                 const vp_tri_t *tr = &t->tri[ti];

@@ -1189,7 +1189,7 @@ static void nb_start(vp_nb_iter_t *it, const vp_triangulation_t *t, vp_idx_t h)
     it->i = 0;
     it->n_ring = 0;
     it->done = false;
-    it->start = it->ti = (t->dim == 2) ? t->vert[h].tri : VP_NONE;
+    it->start = it->ti = (t->dim == 2) ? t->vtri[h] : VP_NONE;
     if (t->dim < 2 && vp_tri_ring(t, h, it->ring, 2, &it->n_ring) != VP_OK) {
         it->n_ring = 0;
     }
@@ -1641,7 +1641,7 @@ vp_idx_t vp_roadmap_cell(const vp_triangulation_t *t, const vp_gen_t *gen, bool 
     /* descend: the power function is linear on the lifted points, so a vertex with no better neighbour
      * is the minimum over the lower hull (ties broken by grid point: a linear order too) */
     for (step = 0; step < VP_MAX_GENERATORS; ++step) {
-        vp_idx_t start = t->vert[g].tri, ti = start, next = g;
+        vp_idx_t start = t->vtri[g], ti = start, next = g;
         uint32_t guard = 0;
         do {
             const vp_tri_t *tr = &t->tri[ti];
@@ -1715,7 +1715,7 @@ static vp_err_t redo_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
             }
         }
         {
-            vp_idx_t start = t->vert[x].tri, ti = start;
+            vp_idx_t start = t->vtri[x], ti = start;
             uint32_t guard = 0;
             do {
                 const vp_tri_t *tr = &t->tri[ti];
@@ -1737,7 +1737,7 @@ static vp_err_t redo_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
         if (vp_tri_vstate(t, x) != VP_TV_ACTIVE) {
             continue;
         }
-        start = ti = t->vert[x].tri;
+        start = ti = t->vtri[x];
         do {
             const vp_tri_t *tr = &t->tri[ti];
             int j = tr->v[0] == x ? 0 : (tr->v[1] == x ? 1 : 2);
@@ -1843,7 +1843,7 @@ vp_err_t vp_roadmap_update_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, 
         err = reach_from(rm, t, gen, born[i]);
     }
     for (i = 0; i < n_cand && err == VP_OK; ++i) {
-        if (t->vert[rm->cand[i]].state == VP_TV_ACTIVE) {
+        if (t->vstate[rm->cand[i]] == VP_TV_ACTIVE) {
             cut_drop_circle(rm, rm->cand[i]);
             err = reach_from(rm, t, gen, rm->cand[i]);
         }

@@ -237,8 +237,8 @@ static bool vp_contains(const vp_triangulation_t *t, const vp_tri_t *tr, vp_ipoi
 
 static void vp_hide(vp_triangulation_t *t, vp_idx_t v)
 {
-    t->vert[v].state = (uint8_t)VP_TV_HIDDEN;
-    t->vert[v].tri = VP_NONE;
+    t->vstate[v] = (uint8_t)VP_TV_HIDDEN;
+    t->vtri[v] = VP_NONE;
 }
 
 /* Back to UNUSED, as vp_tri_init leaves a vertex (in no list). */
@@ -248,8 +248,8 @@ static void vp_forget(vp_triangulation_t *t, vp_idx_t v)
     x->p.x = 0;
     x->p.y = 0;
     x->w = 0;
-    x->tri = VP_NONE;
-    x->state = (uint8_t)VP_TV_UNUSED;
+    t->vtri[v] = VP_NONE;
+    t->vstate[v] = (uint8_t)VP_TV_UNUSED;
     t->hid_tri[v] = VP_NONE;
     t->hid_next[v] = VP_NONE;
 }
@@ -482,7 +482,7 @@ static vp_err_t vp_line_insert(vp_triangulation_t *t, vp_idx_t v)
         }
         vp_hide(t, old);
         t->line[i] = v;
-        pv->state = (uint8_t)VP_TV_ACTIVE;
+        t->vstate[v] = (uint8_t)VP_TV_ACTIVE;
         vp_line_prune(t, i);
         return VP_OK;
     }
@@ -500,7 +500,7 @@ static vp_err_t vp_line_insert(vp_triangulation_t *t, vp_idx_t v)
     t->line[i] = v;
     t->n_line = (vp_idx_t)(n + 1u);
     t->n_active = (vp_idx_t)(t->n_active + 1u);
-    pv->state = (uint8_t)VP_TV_ACTIVE;
+    t->vstate[v] = (uint8_t)VP_TV_ACTIVE;
     t->dim = (int8_t)((t->n_line >= 2u) ? 1 : 0);
     vp_line_prune(t, i);
     return VP_OK;
@@ -538,8 +538,8 @@ static vp_err_t vp_lift_to_2d(vp_triangulation_t *t, vp_idx_t v)
                    VP_G(i));
         vp_tri_set(t, VP_G(i), qn, qi, VP_VINF, (i > 0u) ? VP_G(i - 1u) : g_left,
                    (i + 2u < m) ? VP_G(i + 1u) : g_top, VP_F(i));
-        t->vert[qi].tri = VP_F(i);
-        t->vert[qn].tri = VP_F(i);
+        t->vtri[qi] = VP_F(i);
+        t->vtri[qn] = VP_F(i);
     }
     vp_tri_set(t, g_top, v, VP_Q(m - 1u), VP_VINF, VP_G(m - 2u), g_left, VP_F(m - 2u));
     vp_tri_set(t, g_left, VP_Q(0u), v, VP_VINF, g_top, VP_G(0u), VP_F(0u));
@@ -549,15 +549,15 @@ static vp_err_t vp_lift_to_2d(vp_triangulation_t *t, vp_idx_t v)
     /* the hidden vertices (on the line: duplicates and dominated points) into the fan triangle over their
      * segment; a scan of all vertices, as the fan itself is O(n) */
     for (i = 0; i < (uint32_t)t->v_init; ++i) {
-        if (t->vert[i].state == (uint8_t)VP_TV_HIDDEN) {
+        if (t->vstate[i] == (uint8_t)VP_TV_HIDDEN) {
             uint32_t seg = vp_line_search(t, t->vert[i].p);
             seg = (seg > 0u) ? seg - 1u : 0u;
             seg = (seg > m - 2u) ? m - 2u : seg;
             vp_hid_attach(t, (vp_idx_t)i, s[fwd ? seg : m - 2u - seg]);
         }
     }
-    t->vert[v].tri = s[0];
-    t->vert[v].state = (uint8_t)VP_TV_ACTIVE;
+    t->vtri[v] = s[0];
+    t->vstate[v] = (uint8_t)VP_TV_ACTIVE;
     t->n_tri = (vp_idx_t)(2u * m);
     t->n_active = (vp_idx_t)(m + 1u);
     t->n_line = 0;
@@ -619,7 +619,7 @@ static void vp_jump(vp_triangulation_t *t, vp_ipoint_t p)
         vp_idx_t v;
         t->rng = t->rng * 1664525u + 1013904223u;
         v = (vp_idx_t)(((uint64_t)t->rng * t->v_end) >> 32);
-        if (t->vert[v].state == (uint8_t)VP_TV_ACTIVE && vp_slot_live(t, t->vert[v].tri)) {
+        if (t->vstate[v] == (uint8_t)VP_TV_ACTIVE && vp_slot_live(t, t->vtri[v])) {
             const vp_ipoint_t *q = &t->vert[v].p;
             uint64_t dd = (uint64_t)vp_l1(q->x, p.x) + vp_l1(q->y, p.y);
             if (dd < best) {
@@ -628,8 +628,8 @@ static void vp_jump(vp_triangulation_t *t, vp_ipoint_t p)
             }
         }
     }
-    if (pick != VP_NONE && vp_slot_live(t, t->vert[pick].tri)) {
-        t->hint = t->vert[pick].tri;
+    if (pick != VP_NONE && vp_slot_live(t, t->vtri[pick])) {
+        t->hint = t->vtri[pick];
     }
 }
 
@@ -919,7 +919,7 @@ static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint3
         t->tri[s_next].n[1] = s;
         t->tri[o].n[j] = s;
         if (u != VP_VINF) {
-            t->vert[u].tri = s;
+            t->vtri[u] = s;
         }
         last = s;
     }
@@ -933,8 +933,8 @@ static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint3
     for (k = 0; k < nb; ++k) {
         t->link[vp_link_index(t->tri[t->bnd[k]].v[vp_prev3[t->bnd_edge[k]]])] = VP_NONE;
     }
-    t->vert[v].tri = last;
-    t->vert[v].state = (uint8_t)VP_TV_ACTIVE;
+    t->vtri[v] = last;
+    t->vstate[v] = (uint8_t)VP_TV_ACTIVE;
     t->n_active = (vp_idx_t)(t->n_active + 1u - nk);
     t->n_tri = (vp_idx_t)(t->n_tri + nb - nc);
     t->hint = last;
@@ -1184,7 +1184,7 @@ static void vp_dup_canonical(vp_triangulation_t *t, vp_idx_t n)
         vp_idx_t s = t->hid_tri[h], a = VP_NONE, cur, start;
         const vp_tri_t *tr;
         uint32_t k, guard;
-        if (t->vert[h].state != (uint8_t)VP_TV_HIDDEN || s == VP_NONE || !vp_slot_live(t, s)) {
+        if (t->vstate[h] != (uint8_t)VP_TV_HIDDEN || s == VP_NONE || !vp_slot_live(t, s)) {
             continue;
         }
         tr = &t->tri[s];
@@ -1197,13 +1197,13 @@ static void vp_dup_canonical(vp_triangulation_t *t, vp_idx_t n)
         if (a == VP_NONE || a < h || t->vert[a].w != t->vert[h].w) {
             continue;
         }
-        start = t->vert[a].tri;
+        start = t->vtri[a];
         cur = start;
         for (guard = 0; guard < (uint32_t)VP_MAX_TRIANGLES; ++guard) {
             vp_tri_t *q = &t->tri[cur];
             uint32_t i = vp_index_in(q, a);
             if (i == 3u) {
-                break; /* cannot happen: vert[a].tri is in a's star */
+                break; /* cannot happen: vtri[a] is in a's star */
             }
             q->v[i] = h;
             cur = q->n[vp_next3[i]];
@@ -1212,8 +1212,8 @@ static void vp_dup_canonical(vp_triangulation_t *t, vp_idx_t n)
             }
         }
         vp_hid_detach(t, h);
-        t->vert[h].state = (uint8_t)VP_TV_ACTIVE;
-        t->vert[h].tri = start;
+        t->vstate[h] = (uint8_t)VP_TV_ACTIVE;
+        t->vtri[h] = start;
         vp_hide(t, a);
         vp_hid_attach(t, a, s);
     }
@@ -1254,7 +1254,7 @@ static vp_err_t vp_remove_line(vp_triangulation_t *t, vp_idx_t v)
     /* line[i - 1] and line[i] are now the neighbours v had (either may be missing) */
     for (h = 0; h < (uint32_t)t->v_init; ++h) {
         vp_ipoint_t q = t->vert[h].p;
-        if (t->vert[h].state != (uint8_t)VP_TV_HIDDEN) {
+        if (t->vstate[h] != (uint8_t)VP_TV_HIDDEN) {
             continue;
         }
         if (n >= 2u && ((i > 0u && vp_line_cmp(t, i - 1u, q) <= 0) || (i < n && vp_line_cmp(t, i, q) >= 0))) {
@@ -1270,7 +1270,7 @@ static vp_err_t vp_remove_line(vp_triangulation_t *t, vp_idx_t v)
     for (x = head, h = 0; x != VP_NONE && h < (uint32_t)VP_MAX_GENERATORS && err == VP_OK; ++h) {
         vp_idx_t next = t->hid_next[x];
         t->hid_next[x] = VP_NONE;
-        t->vert[x].state = (uint8_t)VP_TV_UNUSED;
+        t->vstate[x] = (uint8_t)VP_TV_UNUSED;
         err = vp_line_insert(t, x);
         x = next;
     }
@@ -1293,7 +1293,7 @@ static void vp_hole_unmark(vp_triangulation_t *t, uint32_t m)
  * caller resets); *pd = size, *pnfin = finite vertices of the polygon. Nothing else changes. */
 static vp_err_t vp_star_collect(vp_triangulation_t *t, vp_idx_t v, uint32_t *pd, uint32_t *pnfin)
 {
-    vp_idx_t start = t->vert[v].tri, begin = VP_NONE, cur;
+    vp_idx_t start = t->vtri[v], begin = VP_NONE, cur;
     uint32_t count = 0, d = 0, nfin = 0;
     if (!vp_ring_walk(t, v, start, NULL, 0, &count, &begin) || count < 3u ||
         count > (uint32_t)VP_MAX_GENERATORS + 1u) {
@@ -1454,7 +1454,7 @@ static vp_idx_t vp_hole_commit(vp_triangulation_t *t, vp_idx_t v, uint32_t d)
         (void)vp_hid_take(t, t->cavity[k], &head, &tail);
     }
     for (h = head, k = 0; h != VP_NONE && k < (uint32_t)VP_MAX_GENERATORS; ++k) {
-        t->vert[h].state = (uint8_t)VP_TV_UNUSED;
+        t->vstate[h] = (uint8_t)VP_TV_UNUSED;
         h = t->hid_next[h];
     }
     for (k = 0; k + 2u < d; ++k) {
@@ -1499,7 +1499,7 @@ static vp_idx_t vp_hole_commit(vp_triangulation_t *t, vp_idx_t v, uint32_t d)
         }
         for (i = 0; i < 3u; ++i) {
             if (tr->v[i] != VP_VINF) {
-                t->vert[tr->v[i]].tri = s;
+                t->vtri[tr->v[i]] = s;
             }
         }
     }
@@ -1556,12 +1556,12 @@ static vp_err_t vp_remove_rebuild(vp_triangulation_t *t, vp_idx_t v, uint32_t d,
         if (t->hole[k] == VP_VINF) {
             start = k + 1u;
         } else {
-            t->vert[t->hole[k]].state = (uint8_t)VP_TV_UNUSED;
-            t->vert[t->hole[k]].tri = VP_NONE;
+            t->vstate[t->hole[k]] = (uint8_t)VP_TV_UNUSED;
+            t->vtri[t->hole[k]] = VP_NONE;
         }
     }
     for (h = head, k = 0; h != VP_NONE && k < (uint32_t)VP_MAX_GENERATORS; ++k) {
-        t->vert[h].state = (uint8_t)VP_TV_UNUSED;
+        t->vstate[h] = (uint8_t)VP_TV_UNUSED;
         h = t->hid_next[h];
     }
     vp_forget(t, v);
@@ -1706,20 +1706,22 @@ static bool vp_check_vertices(const vp_triangulation_t *t)
     uint32_t v, active = 0;
     for (v = 0; v < (uint32_t)t->v_init; ++v) {
         const vp_tvert_t *x = &t->vert[v];
-        if (x->state > (uint8_t)VP_TV_HIDDEN) {
+        const uint8_t state = t->vstate[v];
+        const vp_idx_t xt = t->vtri[v];
+        if (state > (uint8_t)VP_TV_HIDDEN) {
             return false;
         }
-        if (x->state == (uint8_t)VP_TV_ACTIVE) {
+        if (state == (uint8_t)VP_TV_ACTIVE) {
             ++active;
         }
-        if (x->state == (uint8_t)VP_TV_ACTIVE && t->dim == 2) {
-            if (!vp_slot_live(t, x->tri) || vp_index_in(&t->tri[x->tri], (vp_idx_t)v) == 3u) {
+        if (state == (uint8_t)VP_TV_ACTIVE && t->dim == 2) {
+            if (!vp_slot_live(t, xt) || vp_index_in(&t->tri[xt], (vp_idx_t)v) == 3u) {
                 return false;
             }
-        } else if (x->tri != VP_NONE) {
+        } else if (xt != VP_NONE) {
             return false;
         }
-        if (t->weighted && x->state != (uint8_t)VP_TV_UNUSED && (x->w < 0 || x->w >= VP_WEIGHT_LIMIT)) {
+        if (t->weighted && state != (uint8_t)VP_TV_UNUSED && (x->w < 0 || x->w >= VP_WEIGHT_LIMIT)) {
             return false;
         }
         if (!t->weighted && x->w != 0) {
@@ -1741,7 +1743,7 @@ static bool vp_check_line(const vp_triangulation_t *t)
         return false;
     }
     for (i = 0; i < n; ++i) {
-        if (t->line[i] >= VP_MAX_GENERATORS || t->vert[t->line[i]].state != (uint8_t)VP_TV_ACTIVE) {
+        if (t->line[i] >= VP_MAX_GENERATORS || t->vstate[t->line[i]] != (uint8_t)VP_TV_ACTIVE) {
             return false;
         }
     }
@@ -1760,7 +1762,7 @@ static bool vp_check_line(const vp_triangulation_t *t)
     }
     for (v = 0; v < (uint32_t)t->v_init; ++v) {
         const vp_tvert_t *h = &t->vert[v];
-        if (h->state != (uint8_t)VP_TV_HIDDEN) {
+        if (t->vstate[v] != (uint8_t)VP_TV_HIDDEN) {
             continue;
         }
         if (n == 0u) {
@@ -1803,7 +1805,7 @@ static bool vp_check_triangle(const vp_triangulation_t *t, vp_idx_t s)
         vp_idx_t x = tr->v[i];
         if (x == VP_VINF) {
             ++inf;
-        } else if (x >= VP_MAX_GENERATORS || t->vert[x].state != (uint8_t)VP_TV_ACTIVE) {
+        } else if (x >= VP_MAX_GENERATORS || t->vstate[x] != (uint8_t)VP_TV_ACTIVE) {
             return false;
         }
     }
@@ -1891,10 +1893,10 @@ static bool vp_check_rings(const vp_triangulation_t *t)
     uint32_t v, s, rings = 0, incidences = 0;
     for (v = 0; v < (uint32_t)t->v_init; ++v) {
         uint32_t ring = 0;
-        if (t->vert[v].state != (uint8_t)VP_TV_ACTIVE) {
+        if (t->vstate[v] != (uint8_t)VP_TV_ACTIVE) {
             continue;
         }
-        if (!vp_ring_walk(t, (vp_idx_t)v, t->vert[v].tri, NULL, 0, &ring, NULL) || ring < 2u) {
+        if (!vp_ring_walk(t, (vp_idx_t)v, t->vtri[v], NULL, 0, &ring, NULL) || ring < 2u) {
             return false;
         }
         rings += ring;
@@ -1916,7 +1918,7 @@ static bool vp_check_hidden_2d(const vp_triangulation_t *t)
     for (v = 0; v < (uint32_t)t->v_init; ++v) {
         const vp_tvert_t *h = &t->vert[v];
         vp_idx_t cur = t->hint, found = VP_NONE;
-        if (h->state != (uint8_t)VP_TV_HIDDEN) {
+        if (t->vstate[v] != (uint8_t)VP_TV_HIDDEN) {
             continue;
         }
         for (steps = 0; steps < t->n_tri && vp_slot_live(t, cur) && found == VP_NONE; ++steps) {
@@ -1956,7 +1958,7 @@ static bool vp_check_hidden_lists(const vp_triangulation_t *t)
 {
     uint32_t s, v, listed = 0, hidden = 0;
     for (v = 0; v < (uint32_t)t->v_init; ++v) {
-        bool is_hidden = t->vert[v].state == (uint8_t)VP_TV_HIDDEN;
+        bool is_hidden = t->vstate[v] == (uint8_t)VP_TV_HIDDEN;
         hidden += is_hidden ? 1u : 0u;
         if ((t->dim < 2 || !is_hidden) && (t->hid_tri[v] != VP_NONE || t->hid_next[v] != VP_NONE)) {
             return false;
@@ -1977,7 +1979,7 @@ static bool vp_check_hidden_lists(const vp_triangulation_t *t)
                 return false;
             }
             x = &t->vert[h];
-            if (x->state != (uint8_t)VP_TV_HIDDEN || t->hid_tri[h] != s || !vp_contains(t, tr, x->p) ||
+            if (t->vstate[h] != (uint8_t)VP_TV_HIDDEN || t->hid_tri[h] != s || !vp_contains(t, tr, x->p) ||
                 vp_conflict(t, tr, x->p, x->w)) {
                 return false;
             }
@@ -2053,7 +2055,8 @@ vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t
     vp_tvert_t saved;
     vp_err_t err;
     uint32_t rng;
-    vp_idx_t hint, v_init;
+    vp_idx_t hint, v_init, saved_tri;
+    uint8_t saved_state;
     VP_ASSERT(t != NULL);
     VP_ASSERT(v < VP_MAX_GENERATORS && vp_tri_vstate(t, v) == (uint8_t)VP_TV_UNUSED);
     if (v >= VP_MAX_GENERATORS || vp_tri_vstate(t, v) != (uint8_t)VP_TV_UNUSED) {
@@ -2065,11 +2068,13 @@ vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t
     v_init = t->v_init;
     vp_vert_grow(t, v);
     saved = t->vert[v];
+    saved_tri = t->vtri[v];
+    saved_state = t->vstate[v];
     rng = t->rng;
     hint = t->hint;
     t->vert[v].p = p;
     t->vert[v].w = t->weighted ? w : 0;
-    t->vert[v].tri = VP_NONE;
+    t->vtri[v] = VP_NONE;
     if (t->dim == 2) {
         if (!t->bulk) {
             vp_jump(t, p);
@@ -2083,6 +2088,8 @@ vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t
     }
     if (err != VP_OK) {
         t->vert[v] = saved;
+        t->vtri[v] = saved_tri;
+        t->vstate[v] = saved_state;
         t->rng = rng;
         t->hint = hint;
         t->v_init = v_init; /* the entries grown for v read as unused again */
@@ -2105,8 +2112,8 @@ vp_err_t vp_tri_stage(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t 
     vp_vert_grow(t, v);
     t->vert[v].p = p;
     t->vert[v].w = t->weighted ? w : 0;
-    t->vert[v].tri = VP_NONE;
-    t->vert[v].state = (uint8_t)VP_TV_STAGED;
+    t->vtri[v] = VP_NONE;
+    t->vstate[v] = (uint8_t)VP_TV_STAGED;
     return VP_OK;
 }
 
@@ -2129,10 +2136,10 @@ vp_err_t vp_tri_insert_all(vp_triangulation_t *t, vp_idx_t n)
     t->bulk = true; /* Hilbert neighbours: the walk from the last insertion is short, no jump */
     for (i = 0; i < n && err == VP_OK; ++i) {
         vp_idx_t v = o[i];
-        t->vert[v].state = (uint8_t)VP_TV_UNUSED;
+        t->vstate[v] = (uint8_t)VP_TV_UNUSED;
         err = vp_tri_insert(t, v, t->vert[v].p, t->vert[v].w);
         if (err != VP_OK) {
-            t->vert[v].state = (uint8_t)VP_TV_STAGED;
+            t->vstate[v] = (uint8_t)VP_TV_STAGED;
         }
     }
     t->bulk = false;
@@ -2152,7 +2159,7 @@ vp_err_t vp_tri_remove(vp_triangulation_t *t, vp_idx_t v)
     if (v >= VP_MAX_GENERATORS || vp_tri_vstate(t, v) == (uint8_t)VP_TV_UNUSED) {
         return VP_ERR_INVALID;
     }
-    if (t->vert[v].state == (uint8_t)VP_TV_HIDDEN) {
+    if (t->vstate[v] == (uint8_t)VP_TV_HIDDEN) {
         vp_hid_detach(t, v);
         vp_forget(t, v);
         if (t->dim < 2) {
@@ -2207,11 +2214,11 @@ vp_err_t vp_tri_ring(const vp_triangulation_t *t, vp_idx_t v, vp_idx_t *out, vp_
         return VP_OK;
     }
     /* start after VP_VINF, so that a hull vertex lists VP_VINF last */
-    if (!vp_ring_walk(t, v, t->vert[v].tri, NULL, 0, &count, &begin)) {
+    if (!vp_ring_walk(t, v, t->vtri[v], NULL, 0, &count, &begin)) {
         return VP_ERR_INTERNAL;
     }
     if (begin == VP_NONE) {
-        begin = t->vert[v].tri;
+        begin = t->vtri[v];
     }
     if (!vp_ring_walk(t, v, begin, out, cap, &count, NULL)) {
         return VP_ERR_INTERNAL;

@@ -1244,8 +1244,8 @@ static void assert_unchanged(const vp_triangulation_t *a, const vp_triangulation
         assert_int_equal(a->vert[i].p.x, b->vert[i].p.x);
         assert_int_equal(a->vert[i].p.y, b->vert[i].p.y);
         assert_int_equal(a->vert[i].w, b->vert[i].w);
-        assert_int_equal(a->vert[i].tri, b->vert[i].tri);
-        assert_int_equal(a->vert[i].state, b->vert[i].state);
+        assert_int_equal(a->vtri[i], b->vtri[i]);
+        assert_int_equal(a->vstate[i], b->vstate[i]);
     }
     assert_memory_equal(a->tri, b->tri, ns * sizeof a->tri[0]);
     assert_memory_equal(a->line, b->line, (size_t)b->n_line * sizeof a->line[0]);
@@ -1452,7 +1452,7 @@ static int flip(vp_triangulation_t *t, vp_idx_t s, int i)
         if (t->tri[x1].n[k] == u) t->tri[x1].n[k] = s;
         if (t->tri[nb].n[k] == s) t->tri[nb].n[k] = u;
     }
-    t->vert[a].tri = s, t->vert[b].tri = s, t->vert[d].tri = s, t->vert[c].tri = u;
+    t->vtri[a] = s, t->vtri[b] = s, t->vtri[d] = s, t->vtri[c] = u;
     return 1;
 }
 
@@ -1496,8 +1496,8 @@ static void test_validate_rejects(void **state)
     BREAK_AND_CHECK(g_t.n_tri--);
     BREAK_AND_CHECK(g_t.tri[s].n[0] = g_t.tri[s].n[1]);
     BREAK_AND_CHECK({ vp_idx_t x = g_t.tri[s].v[0]; g_t.tri[s].v[0] = g_t.tri[s].v[1]; g_t.tri[s].v[1] = x; });
-    BREAK_AND_CHECK(g_t.vert[g_t.tri[s].v[0] == VP_VINF ? g_t.tri[s].v[1] : g_t.tri[s].v[0]].state = VP_TV_HIDDEN);
-    BREAK_AND_CHECK(g_t.vert[0].tri = VP_NONE);
+    BREAK_AND_CHECK(g_t.vstate[g_t.tri[s].v[0] == VP_VINF ? g_t.tri[s].v[1] : g_t.tri[s].v[0]] = VP_TV_HIDDEN);
+    BREAK_AND_CHECK(g_t.vtri[0] = VP_NONE);
     BREAK_AND_CHECK(g_t.mark[3] = 1);
     BREAK_AND_CHECK(g_t.link[7] = 0);
     BREAK_AND_CHECK(g_t.free_head = (vp_idx_t)s);
@@ -1517,12 +1517,12 @@ static void test_validate_rejects(void **state)
         memcpy(&g_t, &g_copy, sizeof g_t);
         g_t.vert[n].p = P(1, 1);
         g_t.vert[n].w = 0;
-        g_t.vert[n].tri = VP_NONE;
+        g_t.vtri[n] = VP_NONE;
         g_t.hid_tri[n] = g_t.hid_next[n] = g_t.link[n] = VP_NONE;
         g_t.v_init = (vp_idx_t)(n + 1); /* vertex n comes into use (vp_tri_vstate) */
-        g_t.vert[n].state = VP_TV_HIDDEN;
+        g_t.vstate[n] = VP_TV_HIDDEN;
         assert_int_equal(vp_tri_validate(&g_t), VP_ERR_INTERNAL);
-        g_t.vert[n].state = VP_TV_UNUSED;
+        g_t.vstate[n] = VP_TV_UNUSED;
         assert_int_equal(vp_tri_validate(&g_t), VP_OK);
     }
     /* regular: a hidden vertex made heavy is in conflict */
@@ -1767,11 +1767,11 @@ static int check_log(const vp_triangulation_t *t, const vp_triangulation_t *befo
         const vp_idx_t *v = &t->log_dead_v[3 * i];
         int j, ok = 1;
         for (j = 0; j < 3; ++j) {
-            ok &= v[j] == VP_VINF || (v[j] < NMAX && before->vert[v[j]].state != VP_TV_UNUSED) ||
-                  (v[j] < NMAX && t->vert[v[j]].state != VP_TV_UNUSED);
+            ok &= v[j] == VP_VINF || (v[j] < NMAX && before->vstate[v[j]] != VP_TV_UNUSED) ||
+                  (v[j] < NMAX && t->vstate[v[j]] != VP_TV_UNUSED);
         }
         assert_true(ok);
-        g_keys_c[n_dead++] = key_of(before->vert[v[0] == VP_VINF ? v[1] : v[0]].state != VP_TV_UNUSED ? before : t, v);
+        g_keys_c[n_dead++] = key_of(before->vstate[v[0] == VP_VINF ? v[1] : v[0]] != VP_TV_UNUSED ? before : t, v);
     }
     qsort(g_keys_c, (size_t)n_dead, sizeof g_keys_c[0], tkey_cmp);
     {
@@ -2486,7 +2486,7 @@ static void test_remove_internal_unchanged(void **state)
     insert_all(&g_t, g_pts, n, 1);
     for (i = 0; i < n; ++i) {
         if (vp_tri_vstate(&g_t, i) == VP_TV_ACTIVE) {
-            vp_idx_t st = g_t.vert[i].tri, o;
+            vp_idx_t st = g_t.vtri[i], o;
             const vp_tri_t *tr = &g_t.tri[st];
             int k = tr->v[0] == i ? 0 : tr->v[1] == i ? 1 : 2, j;
             o = tr->n[k];
@@ -2498,11 +2498,11 @@ static void test_remove_internal_unchanged(void **state)
             assert_int_equal(vp_tri_remove(&g_t, (vp_idx_t)i), VP_ERR_INTERNAL);
             assert_unchanged(&g_t, &g_copy);
             g_t.tri[o].n[j] = st;
-            g_t.vert[i].tri = o;
+            g_t.vtri[i] = o;
             memcpy(&g_copy, &g_t, sizeof g_t);
             assert_int_equal(vp_tri_remove(&g_t, (vp_idx_t)i), VP_ERR_INTERNAL);
             assert_unchanged(&g_t, &g_copy);
-            g_t.vert[i].tri = st;
+            g_t.vtri[i] = st;
             assert_int_equal(vp_tri_validate(&g_t), VP_OK);
             break;
         }

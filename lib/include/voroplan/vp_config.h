@@ -103,7 +103,7 @@ typedef double vp_real;
  * (generator, its lists and voronoi-mode marks; triangulation vertex, line, hidden list, insertion and
  * removal scratch; the roadmap's voronoi-mode cut heads and update scratch; the Voronoi-edge table of
  * 3.75 slots each; the plan workspace: VP_RAM_WS)
- * RAM: VP_MAX_GENERATORS * (56 + 3*R + 14*I + 15*(5*I + 2)/4) */
+ * RAM: VP_MAX_GENERATORS * (49 + 3*R + 15*I + 15*(5*I + 2)/4) */
 #ifndef VP_MAX_GENERATORS
 #define VP_MAX_GENERATORS VP_MAX_OBSTACLES
 #endif

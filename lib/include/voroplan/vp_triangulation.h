@@ -41,11 +41,11 @@ typedef struct {
 
 enum { VP_TV_UNUSED = 0, VP_TV_ACTIVE = 1, VP_TV_HIDDEN = 2, VP_TV_STAGED = 3 /* vp_tri_stage */ };
 
+/* A vertex's point and weight; its triangle and state are in vp_triangulation_t.vtri / vstate (apart, so
+ * that no entry is padded to the weight's alignment: 16 + I + 1 bytes a vertex, not 24). */
 typedef struct {
     vp_ipoint_t p;
     int64_t w;     /* weight (0 in Delaunay mode) */
-    vp_idx_t tri;  /* dim == 2 and active: one incident triangle (may be a ghost); otherwise VP_NONE */
-    uint8_t state; /* VP_TV_* */
 } vp_tvert_t;
 
 /* Entries of the change log (each kind). RAM: 5 * VP_TRI_LOG * I */
@@ -53,6 +53,9 @@ typedef struct {
 
 typedef struct {
     vp_tvert_t vert[VP_MAX_GENERATORS];
+    vp_idx_t vtri[VP_MAX_GENERATORS];  /* dim == 2 and active: one incident triangle of the vertex (may be
+                                          a ghost); otherwise VP_NONE */
+    uint8_t vstate[VP_MAX_GENERATORS]; /* VP_TV_* (read it through vp_tri_vstate) */
     vp_tri_t tri[VP_MAX_TRIANGLES];
     vp_idx_t n_slots;   /* slots [0, n_slots) have been handed out at least once */
     vp_idx_t free_head; /* first free slot below n_slots, VP_NONE if none */
@@ -99,14 +102,14 @@ typedef struct {
 void vp_tri_init(vp_triangulation_t *t, bool weighted);
 
 /* The state (VP_TV_*) of vertex v: VP_TV_UNUSED for every index not yet in use. Read vertex states
- * through this, never t->vert[v].state directly: entries at and above v_init are not initialised. */
+ * through this, never t->vstate[v] directly: entries at and above v_init are not initialised. */
 static inline uint8_t vp_tri_vstate(const vp_triangulation_t *t, vp_idx_t v)
 {
-    return (v < t->v_init) ? t->vert[v].state : (uint8_t)VP_TV_UNUSED;
+    return (v < t->v_init) ? t->vstate[v] : (uint8_t)VP_TV_UNUSED;
 }
 
 /* Insert vertex v (v < VP_MAX_GENERATORS, state UNUSED) at grid point p with weight w (w >= 0, < 2^62;
- * ignored unless weighted). Afterwards vert[v].state is ACTIVE, or HIDDEN when v duplicates an active
+ * ignored unless weighted). Afterwards vstate[v] is ACTIVE, or HIDDEN when v duplicates an active
  * point (Delaunay: always; regular: when its weight is not larger) or is dominated; an insertion may
  * also turn other vertices HIDDEN. Returns VP_OK; VP_ERR_CAPACITY when the triangles would not fit
  * (nothing changed); VP_ERR_INTERNAL if a consistency check fails (nothing changed); VP_ERR_INVALID
@@ -121,7 +124,7 @@ static inline uint8_t vp_tri_vstate(const vp_triangulation_t *t, vp_idx_t v)
 vp_err_t vp_tri_insert(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t w) VP_CHECK_RESULT;
 
 /* Bulk build, step 1: record point p and weight w of vertex v (v < VP_MAX_GENERATORS, state UNUSED)
- * for vp_tri_insert_all; vert[v].state becomes STAGED, the triangulation does not change. Returns VP_OK,
+ * for vp_tri_insert_all; vstate[v] becomes STAGED, the triangulation does not change. Returns VP_OK,
  * VP_ERR_INVALID as vp_tri_insert (v out of range or not UNUSED: also an assert; weight out of range). */
 vp_err_t vp_tri_stage(vp_triangulation_t *t, vp_idx_t v, vp_ipoint_t p, int64_t w) VP_CHECK_RESULT;
 
@@ -146,7 +149,7 @@ vp_err_t vp_tri_insert_all(vp_triangulation_t *t, vp_idx_t n) VP_CHECK_RESULT;
  *   ear elimination: an ear is cut when no vertex of the polygon is in conflict with it, by the exact
  *   in-circle / power test (ghost ears by the half-plane and 1D tests). The hidden vertices listed in the
  *   star's triangles, the only ones the removal can uncover, are then inserted again (each becomes active
- *   or stays hidden). vert[].tri of the polygon's vertices and the hint are set to new live triangles.
+ *   or stays hidden). vtri[] of the polygon's vertices and the hint are set to new live triangles.
  * - ACTIVE, dim 2, the other active vertices collinear or fewer than 3: then every triangle is in v's star
  *   or next to it; all are freed and the remaining vertices inserted again into an empty line, by the
  *   line's rules (which may hide some; a hidden vertex off the line makes it two-dimensional again).
