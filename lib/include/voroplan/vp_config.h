@@ -98,7 +98,7 @@ typedef double vp_real;
  * walls. A room-sized map with walls — 4 walls of 5-6 m x 0.15 m and 8 pieces of furniture of
  * 0.8 x 0.5 m at tolerance 0.05 m — takes 4 x 27-32 + 8 x 8 = about 180 circles (vp_cover's k, counted
  * on 2026-12-24; 145 at tolerance 0.1): build it with -DVP_MAX_OBSTACLES=16 -DVP_MAX_GENERATORS=192,
- * sizeof(vp_planner_t) = 81,408 B on Cortex-M4F and M0+, float (tools/budget, "room configuration",
+ * sizeof(vp_planner_t) = 80,448 B on Cortex-M4F and M0+, float (tools/budget, "room configuration",
  * 2026-12-24; 102,496 B on a 32-bit host build before the shared workspace and the smaller tables).
  * (generator, its lists and voronoi-mode marks; triangulation vertex, line, hidden list, insertion and
  * removal scratch; the roadmap's voronoi-mode cut heads and update scratch; the Voronoi-edge table of
