@@ -243,7 +243,7 @@ static int walk_free(const vp_planner_t *p, vp_vec2_t a, vp_vec2_t b, vp_real to
     d.x = b.x - a.x;
     d.y = b.y - a.y;
     for (step = 0; step < 2u * VP_MAX_GENERATORS; ++step) {
-        vp_idx_t start = t->vert[g].tri, ti = start, next = VP_NONE;
+        vp_idx_t start = t->vtri[g], ti = start, next = VP_NONE;
         vp_real texit = VP_REAL_INF;
         uint32_t guard = 0;
         do {
@@ -595,8 +595,9 @@ static vp_err_t join_free(vp_planner_t *p, vp_idx_t s, bool reached, vp_idx_t *s
             vp_real t;
             const vp_redge_t *ed = &rm->edge[k.id];
             if (!join_edge(p, (vp_idx_t)k.id, split, *n_split) ||
-                (reached && (ed->a >= p->search.n || ed->b >= p->search.n || !vp_search_labeled(&p->search, ed->a) ||
-                             !vp_search_labeled(&p->search, ed->b)))) {
+                (reached && (ed->a >= p->ws.road.search.n || ed->b >= p->ws.road.search.n ||
+                             !vp_search_labeled(&p->ws.road.search, ed->a) ||
+                             !vp_search_labeled(&p->ws.road.search, ed->b)))) {
                 continue;
             }
             nearest_on_edge(rm, (vp_idx_t)k.id, q, &k.c, &t);
@@ -651,7 +652,7 @@ static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_
     if (d.y < VP_REAL(0.0) && (rm->lo.y - q.y) / d.y < tmax) tmax = (rm->lo.y - q.y) / d.y;
     /* the cell's sides against its neighbours */
     if (t->dim == 2) {
-        vp_idx_t start = t->vert[g].tri, ti = start;
+        vp_idx_t start = t->vtri[g], ti = start;
         uint32_t guard = 0;
         do {
             vp_idx_t h = fan_step(t, g, &ti);
@@ -811,9 +812,8 @@ vp_err_t vp_planner_init(vp_planner_t *p, const vp_planner_cfg_t *cfg)
     p->updates_local = 0;
     p->updates_rebuilt = 0;
     id_resize(p, (VP_ID_SLOTS < 33) ? (uint32_t)VP_ID_SLOTS : 33u);
-    vp_path_init(&p->path);
+    p->ws_user = VP_WS_NONE; /* the searches make their part of ws ready when they start */
     vp_planner_cfg_default(&p->cfg);
-    vp_search_init(&p->search);
     vp_tri_init(&p->tri, true);
     if (!finite2(cfg->ws_min) || !finite2(cfg->ws_max) || !VP_ISFINITE(cfg->robot_radius) ||
         !VP_ISFINITE(cfg->safety) || !VP_ISFINITE(cfg->tolerance)) {
@@ -1113,7 +1113,7 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
     const vp_triangulation_t *t = &p->tri;
     vp_idx_t start = vp_roadmap_cell(t, p->gen, false, m.c), qh = 0, qt = 0, found = 0;
     vp_real lim = m.r + p->rmax;
-    vp_idx_t *queue = p->scratch;
+    vp_idx_t *queue = p->ws.upd.scratch;
     lim = lim * lim * VP_REAL(1.0001);
     if (start == VP_NONE) {
         return 0;
@@ -1133,20 +1133,20 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
             continue;
         }
         for (k = 0; k < *n_gone; ++k) {
-            gone_already = gone_already || p->gone[k] == h;
+            gone_already = gone_already || p->ws.upd.gone[k] == h;
         }
         if (!gone_already && d2 <= touch * touch) {
             vp_idx_t o;
             uint32_t guard = 0;
-            p->gone[(*n_gone)++] = h;
+            p->ws.upd.gone[(*n_gone)++] = h;
             for (o = p->gen_first[h]; o != VP_NONE && guard++ < VP_MAX_OBSTACLES; o = p->obst_next[o]) {
-                p->mobst[(*n_g)++] = o;
+                p->ws.upd.mobst[(*n_g)++] = o;
             }
             found++;
         }
         /* walk on through the neighbours */
         if (t->dim == 2) {
-            vp_idx_t s0 = t->vert[h].tri, ti = s0;
+            vp_idx_t s0 = t->vtri[h], ti = s0;
             uint32_t guard = 0;
             do {
                 const vp_tri_t *tr = &t->tri[ti];
@@ -1186,14 +1186,15 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
     for (round = 0; round <= VP_MAX_GENERATORS; ++round) {
         vp_idx_t found = 0;
         for (k = 0; k < n_g; ++k) {
-            p->mcirc[k] = p->ocirc[p->mobst[k]];
+            p->ws.upd.mcirc[k] = p->ocirc[p->ws.upd.mobst[k]];
         }
-        err = vp_merge_circles(p->mcirc, n_g, infl, p->merged, &n_out, p->mgroup, p->scratch);
+        err = vp_merge_circles(p->ws.upd.mcirc, n_g, infl, p->ws.upd.merged, &n_out, p->ws.upd.mgroup,
+                               p->ws.upd.scratch);
         if (err != VP_OK) {
             return err;
         }
         for (k = 0; k < n_out; ++k) {
-            vp_circle_t m = p->merged[k];
+            vp_circle_t m = p->ws.upd.merged[k];
             m.r += infl;
             found = (vp_idx_t)(found + absorb_overlaps(p, m, &n_g, &n_gone));
         }
@@ -1203,7 +1204,7 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
     }
     vp_tri_log_reset(&p->tri);
     for (k = 0; k < n_gone && err == VP_OK; ++k) {
-        vp_idx_t g = p->gone[k];
+        vp_idx_t g = p->ws.upd.gone[k];
         err = vp_tri_remove(&p->tri, g);
         while (p->gen_first[g] != VP_NONE) {
             member_unlink(p, p->gen_first[g]);
@@ -1211,7 +1212,7 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
         gen_release(p, g);
     }
     for (k = 0; k < n_g; ++k) {
-        p->obst_gen[p->mobst[k]] = VP_NONE;
+        p->obst_gen[p->ws.upd.mobst[k]] = VP_NONE;
     }
     for (k = 0; k < n_out && err == VP_OK; ++k) {
         vp_idx_t g = gen_alloc(p), o;
@@ -1219,7 +1220,7 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
             return VP_ERR_CAPACITY;
         }
         p->gen_first[g] = VP_NONE;
-        err = gen_set(p, g, p->merged[k]);
+        err = gen_set(p, g, p->ws.upd.merged[k]);
         if (err == VP_OK) {
             err = vp_tri_insert(&p->tri, g, p->gen[g].g, p->gen[g].w);
         }
@@ -1227,16 +1228,16 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
             p->rmax = p->gen[g].c.r;
         }
         for (o = 0; o < n_g; ++o) {
-            if (p->mgroup[o] == k) {
-                member_link(p, p->mobst[o], g);
+            if (p->ws.upd.mgroup[o] == k) {
+                member_link(p, p->ws.upd.mobst[o], g);
             }
         }
-        p->born[n_born++] = g;
+        p->ws.upd.born[n_born++] = g;
     }
     if (err != VP_OK) {
         return err;
     }
-    err = vp_roadmap_update_cells(&p->rm, &p->tri, p->gen, p->gone, n_gone, p->born, n_born, p->rmax);
+    err = vp_roadmap_update_cells(&p->rm, &p->tri, p->gen, p->ws.upd.gone, n_gone, p->ws.upd.born, n_born, p->rmax);
     if (err == VP_ERR_STATE) {
         err = vp_roadmap_build(&p->rm, &p->tri, p->gen, p->n_gen, shrunk_lo(p), shrunk_hi(p), false);
         p->updates_rebuilt++;
@@ -1283,10 +1284,10 @@ static vp_real cover_lower_bound(const vp_planner_t *p, vp_idx_t i)
     return c > VP_REAL(0.0) ? VP_REAL(0.5) * lmax / c : VP_REAL(0.0);
 }
 
-/* The circles obstacle i stands for in the map, into p->merged[0..*k): its cover within the tolerance
- * (vp_cover), or its circumscribed circle (the circumscribed model, or a shape vp_cover refuses as out of
- * range for the tolerance). VP_ERR_CAPACITY when more than cap (*k then says how many). Out of line: vp_cover's frame stays out of the
- * update's call chain. */
+/* The circles obstacle i stands for in the map, into p->ws.upd.merged[0..*k): its cover within the
+ * tolerance (vp_cover), or its circumscribed circle (the circumscribed model, or a shape vp_cover refuses
+ * as out of range for the tolerance). VP_ERR_CAPACITY when more than cap (*k then says how many). Out of
+ * line: vp_cover's frame stays out of the update's call chain. */
 static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t cap, vp_idx_t *k)
 {
     size_t n = 0;
@@ -1296,14 +1297,14 @@ static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t c
         if (cap < 1u) {
             return VP_ERR_CAPACITY;
         }
-        p->merged[0] = p->ocirc[i];
+        p->ws.upd.merged[0] = p->ocirc[i];
         return VP_OK;
     }
     if (cover_lower_bound(p, i) > (vp_real)cap) {
         *k = cap; /* at least cap + 1: vp_cover would count them all first (seconds for kilometres) */
         return VP_ERR_CAPACITY;
     }
-    err = vp_cover(&p->obst[i], p->cfg.tolerance, p->merged, cap, &n);
+    err = vp_cover(&p->obst[i], p->cfg.tolerance, p->ws.upd.merged, cap, &n);
     if (err == VP_ERR_RANGE) {
         /* a shape too large for the tolerance in vp_real (kilometres at 0.05 m in float) or needing more
          * than 2^20 slabs: it stands as its circumscribed circle, which contains it (safe; the tolerance's
@@ -1312,7 +1313,7 @@ static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t c
         if (cap < 1u) {
             return VP_ERR_CAPACITY;
         }
-        p->merged[0] = p->ocirc[i];
+        p->ws.upd.merged[0] = p->ocirc[i];
         return VP_OK;
     }
     *k = n < (size_t)VP_MAX_GENERATORS ? (vp_idx_t)n : (vp_idx_t)VP_MAX_GENERATORS;
@@ -1368,7 +1369,7 @@ static vp_err_t tri_undo(vp_planner_t *p, vp_idx_t i, vp_idx_t n, bool insert)
 }
 
 /* Power mode, built map: obstacle i (in the table, no generator) gets generators for its circles
- * p->merged[0..k), which enter the triangulation, and the roadmap is updated once from the change log
+ * p->ws.upd.merged[0..k), which enter the triangulation, and the roadmap is updated once from the change log
  * of all k (locally when the log allows it). On any error the map is put back as it was (tri_undo) and
  * i has no generator: VP_ERR_CAPACITY (generator slots, triangles, roadmap), VP_ERR_RANGE; or
  * VP_ERR_INTERNAL (not built). Cost O(k + the changed region). */
@@ -1385,7 +1386,7 @@ static VP_NOINLINE vp_err_t power_add(vp_planner_t *p, vp_idx_t i, vp_idx_t k)
             err = VP_ERR_CAPACITY;
             break;
         }
-        err = gen_set(p, g, p->merged[j]);
+        err = gen_set(p, g, p->ws.upd.merged[j]);
         if (err == VP_OK) {
             err = vp_tri_insert(&p->tri, g, p->gen[g].g, p->gen[g].w);
         }
@@ -1487,13 +1488,14 @@ vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
     vp_err_t err;
     vp_idx_t i, g;
     VP_ASSERT(p != NULL && ob != NULL);
+    p->ws_user = VP_WS_NONE; /* the change's scratch (ws.upd) takes the searches' memory */
     err = obst_put(p, ob, &i);
     if (err != VP_OK || !p->built) {
         return err;
     }
 #ifndef VP_NO_VORONOI_MODE
     if (p->cfg.diagram == VP_DIAGRAM_VORONOI) {
-        p->mobst[0] = i;
+        p->ws.upd.mobst[0] = i;
         err = voronoi_update(p, 1, 0);
         if (err != VP_OK) {
             /* put back the map as it was: a full build from the previous obstacles */
@@ -1522,6 +1524,7 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id)
     vp_idx_t i, g;
     vp_err_t err;
     VP_ASSERT(p != NULL);
+    p->ws_user = VP_WS_NONE; /* the change's scratch (ws.upd) takes the searches' memory */
     i = vp_planner_find_obstacle(p, id);
     if (i == VP_NONE) {
         return VP_ERR_NOT_FOUND;
@@ -1537,9 +1540,9 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id)
         g = p->obst_gen[i];
         member_unlink(p, i); /* out of its group; the update reads only the obstacles in mobst */
         for (o = p->gen_first[g]; o != VP_NONE && guard++ < VP_MAX_OBSTACLES; o = p->obst_next[o]) {
-            p->mobst[n_g++] = o;
+            p->ws.upd.mobst[n_g++] = o;
         }
-        p->gone[0] = g;
+        p->ws.upd.gone[0] = g;
         err = voronoi_update(p, n_g, 1);
         if (err != VP_OK) {
             p->built = false; /* the obstacle is still in the table: build the previous map */
@@ -1568,6 +1571,7 @@ vp_err_t vp_planner_build(vp_planner_t *p)
     bool weighted;
     const vp_circle_t *circ;
     VP_ASSERT(p != NULL);
+    p->ws_user = VP_WS_NONE; /* the build's scratch (ws.upd) takes the searches' memory */
     p->built = false;
     infl = p->cfg.robot_radius + p->cfg.safety;
     weighted = p->cfg.diagram == VP_DIAGRAM_POWER;
@@ -1584,7 +1588,7 @@ vp_err_t vp_planner_build(vp_planner_t *p)
             err = obst_circles(p, i, (vp_idx_t)(VP_MAX_GENERATORS - p->n_gen), &k);
             for (j = 0; j < k && err == VP_OK; ++j) {
                 vp_idx_t g = p->n_gen++;
-                err = gen_set(p, g, p->merged[j]);
+                err = gen_set(p, g, p->ws.upd.merged[j]);
                 if (err == VP_OK) {
                     err = vp_tri_stage(&p->tri, g, p->gen[g].g, p->gen[g].w);
                 }
@@ -1593,11 +1597,11 @@ vp_err_t vp_planner_build(vp_planner_t *p)
         }
     } else {
 #ifndef VP_NO_VORONOI_MODE
-        err = vp_merge_circles(p->ocirc, p->n_obst, infl, p->merged, &p->n_gen, p->obst_gen, p->scratch);
+        err = vp_merge_circles(p->ocirc, p->n_obst, infl, p->ws.upd.merged, &p->n_gen, p->obst_gen, p->ws.upd.scratch);
         if (err != VP_OK) {
             return err;
         }
-        circ = p->merged;
+        circ = p->ws.upd.merged;
 #else
         (void)infl;
         return VP_ERR_STATE; /* init refuses voronoi mode in this build */
@@ -1662,7 +1666,7 @@ vp_err_t vp_planner_check_position(const vp_planner_t *p, vp_vec2_t q, int32_t *
 
 /* The roadmap path (the paper's; string-pulled when do_shortcut). */
 /* The roadmap search of the running plan from s_pt to g_pt (the selected kind, and the other one first
- * with count_both, whose path must be the same): the counters into out, the route into p->route. */
+ * with count_both, whose path must be the same): the counters into out, the route into ws.road.route. */
 static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx_t s_pt, vp_idx_t g_pt,
                              vp_path_t *out, vp_idx_t *n_route_out)
 {
@@ -1674,15 +1678,16 @@ static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx
         out->path_points = rm->n_pts;
         if (opts->count_both) {
             /* the other search first, on the same matrix; its path must be the same */
-            err = vp_search_run(other, &rm->adj, rm->pt, s_pt, g_pt, &p->search);
+            err = vp_search_run(other, &rm->adj, rm->pt, s_pt, g_pt, &p->ws.road.search);
             if (err == VP_OK || err == VP_ERR_NO_PATH) {
                 if (other == VP_SEARCH_CLASSICAL) {
-                    out->evals_classical = p->search.evaluations;
+                    out->evals_classical = p->ws.road.search.evaluations;
                 } else {
-                    out->evals_improved = p->search.evaluations;
+                    out->evals_improved = p->ws.road.search.evaluations;
                 }
                 if (err == VP_OK) {
-                    err = vp_search_path(&p->search, s_pt, g_pt, p->route, VP_MAX_POINTS, &n_route);
+                    err = vp_search_path(&p->ws.road.search, s_pt, g_pt, p->ws.road.route, VP_MAX_POINTS,
+                                         &n_route);
                 }
                 if (err == VP_ERR_NO_PATH) {
                     err = VP_OK; /* decided by the selected search below */
@@ -1693,11 +1698,11 @@ static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx
     }
     if (err == VP_OK) {
         vp_idx_t n_first = n_route;
-        err = vp_search_run(opts->search, &rm->adj, rm->pt, s_pt, g_pt, &p->search);
+        err = vp_search_run(opts->search, &rm->adj, rm->pt, s_pt, g_pt, &p->ws.road.search);
         if (opts->search == VP_SEARCH_CLASSICAL) {
-            out->evals_classical = p->search.evaluations;
+            out->evals_classical = p->ws.road.search.evaluations;
         } else {
-            out->evals_improved = p->search.evaluations;
+            out->evals_improved = p->ws.road.search.evaluations;
         }
         if (err == VP_OK && opts->count_both) {
             /* the two searches agree point for point, or something is wrong */
@@ -1707,7 +1712,7 @@ static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx
                 err = VP_ERR_INTERNAL;
             }
             while (err == VP_OK && guard++ < VP_MAX_POINTS) {
-                if (k >= n_first || p->route[n_first - 1u - k] != cur) {
+                if (k >= n_first || p->ws.road.route[n_first - 1u - k] != cur) {
                     err = VP_ERR_INTERNAL;
                     break;
                 }
@@ -1715,14 +1720,15 @@ static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx
                 if (cur == s_pt) {
                     break;
                 }
-                cur = p->search.prev[cur];
+                cur = p->ws.road.search.prev[cur];
             }
             if (err == VP_OK && k != n_first) {
                 err = VP_ERR_INTERNAL;
             }
         }
         if (err == VP_OK) {
-            err = vp_search_path(&p->search, s_pt, g_pt, p->route, VP_MAX_POINTS, &n_route);
+            err = vp_search_path(&p->ws.road.search, s_pt, g_pt, p->ws.road.route, VP_MAX_POINTS,
+                                 &n_route);
         }
     }
     *n_route_out = n_route;
@@ -1754,6 +1760,10 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
     }
     if (err != VP_OK) {
         return err;
+    }
+    if (p->ws_user != VP_WS_ROAD) {
+        vp_search_init(&p->ws.road.search); /* the shortest-path search used the memory since */
+        p->ws_user = VP_WS_ROAD;
     }
     p->base_pts = rm->n_pts;
     p->base_edges = rm->n_edges;
@@ -1812,7 +1822,7 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
             err = e2;
         }
         if (err == VP_ERR_NO_PATH) {
-            e2 = vp_search_run(VP_SEARCH_IMPROVED, &rm->adj, rm->pt, g_pt, s_pt, &p->search);
+            e2 = vp_search_run(VP_SEARCH_IMPROVED, &rm->adj, rm->pt, g_pt, s_pt, &p->ws.road.search);
             if (e2 == VP_ERR_NO_PATH) {
                 e2 = join_free(p, s_pt, true, split, &n_split);
                 if (e2 == VP_OK) {
@@ -1836,7 +1846,7 @@ static vp_err_t plan_roadmap(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, c
         vp_real len = VP_REAL(0.0);
         vp_idx_t n = 0;
         for (i = 0; i < n_route; ++i) {
-            vp_vec2_t q = rm->pt[p->route[i]];
+            vp_vec2_t q = rm->pt[p->ws.road.route[i]];
             if (n > 0u && out->pts[n - 1u].x == q.x && out->pts[n - 1u].y == q.y) {
                 if (n > 1u) {
                     n--; /* q replaces the point it repeats */
@@ -1975,10 +1985,14 @@ static bool sp_seg(const void *ctx, vp_idx_t tag, vp_vec2_t a, vp_vec2_t b)
 static vp_err_t plan_shortest(vp_planner_t *p, vp_vec2_t start, vp_vec2_t goal, vp_real extra, vp_real max_dev,
                               vp_path_t *out)
 {
-    vp_path_ws_t *ws = &p->path;
+    vp_path_ws_t *ws = &p->ws.path;
     vp_real infl = p->cfg.robot_radius + p->cfg.safety;
     vp_idx_t g;
     vp_err_t err = VP_OK;
+    if (p->ws_user != VP_WS_PATH) {
+        vp_path_init(ws); /* the roadmap search used the memory since */
+        p->ws_user = VP_WS_PATH;
+    }
     vp_path_reset(ws, shrunk_lo(p), shrunk_hi(p));
     vp_path_set_margin(ws, sp_away, sp_seg, p);
     for (g = 0; g < p->n_gen && err == VP_OK; ++g) {

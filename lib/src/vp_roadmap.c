@@ -77,6 +77,8 @@ static void border_group_sync(vp_roadmap_t *rm, vp_idx_t b);
 static vp_err_t border_point(vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *pt);
 static void border_drop_pt(vp_roadmap_t *rm, vp_idx_t b);
 static vp_idx_t border_at(const vp_roadmap_t *rm, vp_idx_t pos);
+static vp_vec2_t border_p(const vp_roadmap_t *rm, const vp_border_t *bd);
+static vp_real border_s(const vp_roadmap_t *rm, const vp_border_t *bd);
 static void border_dirty_prev(vp_roadmap_t *rm, vp_idx_t pos);
 static vp_err_t make_end(vp_roadmap_t *rm, int side, vp_real x, vp_real y, vp_idx_t a, vp_idx_t b, vp_idx_t tri,
                          vp_vec2_t v, vp_end_t *end, vp_idx_t *cross);
@@ -89,6 +91,7 @@ static vp_vedge_t *vedge_find(vp_roadmap_t *rm, vp_idx_t a, vp_idx_t b, bool cre
 static void vedge_remove(vp_roadmap_t *rm, vp_idx_t a, vp_idx_t b);
 static vp_err_t build_cut_records(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen,
                                   vp_idx_t n_gen);
+#ifndef VP_NO_VORONOI_MODE
 static void mark_cell(vp_roadmap_t *rm, vp_idx_t x);
 static vp_err_t cut_add(vp_roadmap_t *rm, vp_idx_t cell, vp_idx_t circle);
 static void cut_unlink(vp_idx_t *head, vp_idx_t *next, vp_idx_t r);
@@ -96,8 +99,9 @@ static void cut_drop_circle(vp_roadmap_t *rm, vp_idx_t k);
 static void cut_drop_cell(vp_roadmap_t *rm, vp_idx_t x);
 static void search_start(vp_roadmap_t *rm);
 static vp_err_t reach_from(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t k);
-static vp_err_t apply_log(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen);
 static vp_err_t redo_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen);
+#endif
+static vp_err_t apply_log(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen);
 static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t pos);
 static vp_err_t redo_gaps(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, bool all);
 static void set_discs(const vp_roadmap_t *rm, vp_discs_t *ds, vp_idx_t a, vp_idx_t b);
@@ -145,7 +149,10 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it)
             }
             continue;
         }
-        /* stages 2 and 3: the cut records of a cell */
+        /* stages 2 and 3: the cut records of a cell (voronoi mode only: cells[] are VP_NONE in power mode) */
+#ifdef VP_NO_VORONOI_MODE
+        it->stage++;
+#else
         if (it->cur == VP_NONE) {
             vp_idx_t cell = it->ds->cells[it->stage - 2];
             it->cur = (cell == VP_NONE) ? VP_NONE : it->rm->cut_head[cell];
@@ -157,6 +164,7 @@ static vp_idx_t disc_iter_next(vp_disc_iter_t *it)
             continue;
         }
         return it->rm->cut_circle[it->cur];
+#endif
     }
     return VP_NONE;
 }
@@ -450,6 +458,32 @@ static void border_dirty_prev(vp_roadmap_t *rm, vp_idx_t pos)
     rm->border[prev].dirty = 1;
 }
 
+/* Where border entry bd lies: its point (the side's fixed coordinate and t) and its position along the
+ * perimeter, counter-clockwise from the lower-left corner, by the formula border_insert decided with (the
+ * same operations on the same values: the same result). Neither is stored (issue 9: 8 B an entry). */
+static vp_vec2_t border_p(const vp_roadmap_t *rm, const vp_border_t *bd)
+{
+    vp_vec2_t p;
+    switch (bd->side) {
+    case 0: p.x = bd->t; p.y = rm->lo.y; break;
+    case 1: p.x = rm->hi.x; p.y = bd->t; break;
+    case 2: p.x = bd->t; p.y = rm->hi.y; break;
+    default: p.x = rm->lo.x; p.y = bd->t; break;
+    }
+    return p;
+}
+
+static vp_real border_s(const vp_roadmap_t *rm, const vp_border_t *bd)
+{
+    vp_real w = rm->hi.x - rm->lo.x, h = rm->hi.y - rm->lo.y;
+    switch (bd->side) {
+    case 0: return bd->t - rm->lo.x;
+    case 1: return w + (bd->t - rm->lo.y);
+    case 2: return w + h + (rm->hi.x - bd->t);
+    default: return w + h + w + (rm->hi.y - bd->t);
+    }
+}
+
 /* Add a border entry at point p of side (0 bottom, 1 right, 2 top, 3 left), in perimeter order. */
 static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t ga, vp_idx_t gb, vp_idx_t *idx)
 {
@@ -471,18 +505,23 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
     default: p.x = rm->lo.x; s = w + h + w + (rm->hi.y - p.y); break;
     }
     /* entries at one position share one path point (border_point): a position that rounds to a
-     * corner's is that corner, exactly, and the end of the left side is the start of the bottom */
+     * corner's is that corner, exactly, and the end of the left side is the start of the bottom; the
+     * corner is kept on the side whose formula gives that position again (border_s) */
     if (!(s < VP_REAL(2.0) * (w + h)) || s == VP_REAL(0.0)) {
         s = VP_REAL(0.0);
         p = rm->lo;
+        side = 0;
     } else if (s == w) {
         p.x = rm->hi.x;
         p.y = rm->lo.y;
+        side = 0;
     } else if (s == w + h) {
         p = rm->hi;
+        side = 1;
     } else if (s == w + h + w) {
         p.x = rm->lo.x;
         p.y = rm->hi.y;
+        side = 2;
     }
     if (rm->border_free != VP_NONE) {
         b = rm->border_free;
@@ -491,8 +530,8 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
         b = rm->border_hw++;
     }
     bd = &rm->border[b];
-    bd->s = s;
-    bd->p = p;
+    bd->side = (uint8_t)side;
+    bd->t = (side == 0 || side == 2) ? p.x : p.y;
     bd->pt = VP_NONE;
     bd->ga = ga;
     bd->gb = gb;
@@ -504,8 +543,10 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
     while (lo < hi) {
         vp_idx_t mid = (vp_idx_t)(lo + (hi - lo) / 2u);
         const vp_border_t *m = &rm->border[rm->order[mid]];
-        bool same = m->s == s && m->p.x == p.x && m->p.y == p.y;
-        bool before = m->s < s || (m->s == s && !same && border_before(rm, m->p, p)) ||
+        vp_real ms = border_s(rm, m);
+        vp_vec2_t mp = border_p(rm, m);
+        bool same = ms == s && mp.x == p.x && mp.y == p.y;
+        bool before = ms < s || (ms == s && !same && border_before(rm, mp, p)) ||
                       (same && (m->ga < ga || (m->ga == ga && m->gb < gb)));
         if (before) {
             lo = (vp_idx_t)(mid + 1u);
@@ -533,14 +574,14 @@ static vp_err_t border_insert(vp_roadmap_t *rm, int side, vp_vec2_t p, vp_idx_t 
  * The point of b's group: the first entry's (others: other than b) that has one, else VP_NONE. */
 static void border_group(const vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *lo, vp_idx_t *hi)
 {
-    const vp_real s = rm->border[b].s;
+    const vp_real s = border_s(rm, &rm->border[b]);
     vp_idx_t pos = rm->border[b].pos;
     *lo = pos;
     *hi = pos;
-    while (*lo > 0u && rm->border[rm->order[*lo - 1u]].s == s) {
+    while (*lo > 0u && border_s(rm, &rm->border[rm->order[*lo - 1u]]) == s) {
         --*lo;
     }
-    while (*hi + 1u < rm->n_border && rm->border[rm->order[*hi + 1u]].s == s) {
+    while (*hi + 1u < rm->n_border && border_s(rm, &rm->border[rm->order[*hi + 1u]]) == s) {
         ++*hi;
     }
 }
@@ -568,7 +609,7 @@ static void border_group_sync(vp_roadmap_t *rm, vp_idx_t b)
     vp_idx_t lo, hi, pt = border_group_pt(rm, b, false);
     if (pt != VP_NONE) {
         border_group(rm, b, &lo, &hi);
-        rm->pt[pt] = rm->border[rm->order[lo]].p;
+        rm->pt[pt] = border_p(rm, &rm->border[rm->order[lo]]);
     }
 }
 
@@ -602,7 +643,7 @@ static vp_err_t border_point(vp_roadmap_t *rm, vp_idx_t b, vp_idx_t *pt)
             }
         }
         {
-            vp_err_t err = vp_roadmap_add_point(rm, rm->border[rm->order[lo]].p, kind, &shared);
+            vp_err_t err = vp_roadmap_add_point(rm, border_p(rm, &rm->border[rm->order[lo]]), kind, &shared);
             if (err != VP_OK) {
                 return err;
             }
@@ -647,7 +688,7 @@ static void border_remove(vp_roadmap_t *rm, vp_idx_t b)
     bd->pt = VP_NONE;
     bd->gap = rm->border_free;
     rm->border_free = b;
-    if (pos < rm->n_border && rm->border[rm->order[pos]].s == bd->s) {
+    if (pos < rm->n_border && border_s(rm, &rm->border[rm->order[pos]]) == border_s(rm, bd)) {
         border_group_sync(rm, rm->order[pos]); /* b may have been the first of its group */
     }
 }
@@ -665,13 +706,29 @@ static uint32_t vedge_hash(const vp_roadmap_t *rm, vp_idx_t a, vp_idx_t b)
 static uint32_t vedge_slots_for(vp_idx_t n_gen)
 {
     uint32_t n = 2u * (uint32_t)n_gen + 16u;
-    return (n >= (uint32_t)VP_MAX_GENERATORS) ? (uint32_t)VP_VEDGE_SLOTS : (9u * n) / 2u + 1u;
+    return (n >= (uint32_t)VP_MAX_GENERATORS) ? (uint32_t)VP_VEDGE_SLOTS : (15u * n) / 4u + 1u;
+}
+
+/* The next pass (build or update): rm->stamp counts them, never 0 in its low 16 bits, which are what a
+ * Voronoi edge keeps (vp_vedge_t.stamp). When those wrap, every entry's stamp is set to 0 (once in 65535
+ * passes, n_vslots entries), so that an entry left untouched since the pass 65535 ago does not read as made
+ * in this one. */
+static void stamp_next(vp_roadmap_t *rm)
+{
+    ++rm->stamp;
+    if ((uint16_t)rm->stamp == 0u) {
+        uint32_t n;
+        for (n = 0; n < rm->n_vslots && n < (uint32_t)VP_VEDGE_SLOTS; ++n) {
+            rm->vedge[n].stamp = 0;
+        }
+        ++rm->stamp;
+    }
 }
 
 /* Voronoi edges the table holds at its size for this build. */
 static uint32_t vedge_cap(const vp_roadmap_t *rm)
 {
-    return (rm->n_vslots >= (uint32_t)VP_VEDGE_SLOTS) ? (uint32_t)VP_MAX_VEDGES : 2u * (rm->n_vslots - 1u) / 3u;
+    return (rm->n_vslots >= (uint32_t)VP_VEDGE_SLOTS) ? (uint32_t)VP_MAX_VEDGES : 4u * (rm->n_vslots - 1u) / 5u;
 }
 
 /* No room for another Voronoi edge: a build sizes the table again unless it is at its capacity. */
@@ -691,12 +748,14 @@ static void use_entries(vp_roadmap_t *rm, const vp_triangulation_t *t, vp_idx_t 
     if (t->n_slots > rm->n_tri_init) {
         rm->n_tri_init = t->n_slots;
     }
+#ifndef VP_NO_VORONOI_MODE
     for (i = rm->n_gen_init; i < (uint32_t)n_gen; ++i) {
         rm->cut_head[i] = VP_NONE;
         rm->cut_chead[i] = VP_NONE;
         rm->dcell_mark[i] = 0;
         rm->seen[i] = 0;
     }
+#endif
     if (n_gen > rm->n_gen_init) {
         rm->n_gen_init = n_gen;
     }
@@ -783,7 +842,7 @@ static vp_err_t make_end(vp_roadmap_t *rm, int side, vp_real x, vp_real y, vp_id
         end->type = VP_END_BORDER;
         err = border_insert(rm, side, p, a, b, &end->ref);
         if (err == VP_OK) {
-            end->p = rm->border[end->ref].p;
+            end->p = border_p(rm, &rm->border[end->ref]);
             *cross = end->ref;
         }
         return err;
@@ -985,7 +1044,7 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
         return VP_OK;
     }
     ve = vedge_find(rm, a, b, false);
-    if (ve != NULL && ve->stamp == rm->stamp) {
+    if (ve != NULL && ve->stamp == (uint16_t)rm->stamp) {
         return VP_OK; /* made in this pass from the triangle on its other side */
     }
     if (ve != NULL) {
@@ -995,7 +1054,7 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
     if (ve == NULL) {
         return vedge_full(rm);
     }
-    ve->stamp = rm->stamp;
+    ve->stamp = (uint16_t)rm->stamp;
     /* ti holds a->b counter-clockwise, so ti is on the left of a->b */
     if (grid_less(gen, b, a)) {
         vp_idx_t tmp = left; /* canonical direction ga->gb: the sides swap */
@@ -1031,6 +1090,7 @@ static vp_err_t emit_tri_edge(vp_roadmap_t *rm, const vp_triangulation_t *t, con
 }
 
 /* ---- voronoi mode: circles that reach beyond their own cell ------------------------------------ */
+#ifndef VP_NO_VORONOI_MODE
 
 /* Note that the cut records of cell x changed: its edges and boundary pieces are re-made. */
 static void mark_cell(vp_roadmap_t *rm, vp_idx_t x)
@@ -1129,7 +1189,7 @@ static void nb_start(vp_nb_iter_t *it, const vp_triangulation_t *t, vp_idx_t h)
     it->i = 0;
     it->n_ring = 0;
     it->done = false;
-    it->start = it->ti = (t->dim == 2) ? t->vert[h].tri : VP_NONE;
+    it->start = it->ti = (t->dim == 2) ? t->vtri[h] : VP_NONE;
     if (t->dim < 2 && vp_tri_ring(t, h, it->ring, 2, &it->n_ring) != VP_OK) {
         it->n_ring = 0;
     }
@@ -1203,9 +1263,17 @@ static vp_err_t reach_from(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
     return VP_OK;
 }
 
+#endif /* VP_NO_VORONOI_MODE */
+
 static vp_err_t build_cut_records(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen,
                                   vp_idx_t n_gen)
 {
+#ifdef VP_NO_VORONOI_MODE
+    (void)gen;
+    rm->n_gen_init = 0;
+    use_entries(rm, t, n_gen);
+    return rm->weighted ? VP_OK : VP_ERR_STATE;
+#else
     vp_idx_t k;
     rm->n_gen_init = 0;
     use_entries(rm, t, n_gen); /* cut_head, cut_chead, dcell_mark, seen of [0, n_gen) cleared */
@@ -1226,6 +1294,7 @@ static vp_err_t build_cut_records(vp_roadmap_t *rm, const vp_triangulation_t *t,
     }
     rm->n_dcell = 0;
     return VP_OK;
+#endif
 }
 
 /* ---- the workspace boundary -------------------------------------------------------------------- */
@@ -1240,8 +1309,9 @@ static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp
     vp_border_t *A = &rm->border[ia];
     const vp_border_t *B = &rm->border[ib];
     vp_real w = rm->hi.x - rm->lo.x, h = rm->hi.y - rm->lo.y;
-    vp_real len = B->s - A->s;
-    vp_real mx = VP_REAL(0.5) * (A->p.x + B->p.x), my = VP_REAL(0.5) * (A->p.y + B->p.y);
+    const vp_vec2_t ap = border_p(rm, A), bp = border_p(rm, B);
+    vp_real len = border_s(rm, B) - border_s(rm, A);
+    vp_real mx = VP_REAL(0.5) * (ap.x + bp.x), my = VP_REAL(0.5) * (ap.y + bp.y);
     vp_idx_t cell = VP_NONE, k, g = VP_NONE;
     vp_end_t e0, e1;
     vp_discs_t ds;
@@ -1271,7 +1341,7 @@ static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp
         /* every crossing of that group (same position) is a candidate: the least power at the midpoint,
          * decided exactly (float powers of two circles a grid step apart tie 30 km away, and a tie
          * broken by slot labelled the gap differently after an update: fuzz G24) */
-        vp_real s0 = rm->border[g].s;
+        vp_real s0 = border_s(rm, &rm->border[g]);
         vp_idx_t gp = rm->border[g].pos;
         vp_ipoint_t mg;
         mg.x = grid_clamp(mx);
@@ -1279,7 +1349,7 @@ static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp
         for (k = 0; k < n; ++k) {
             const vp_border_t *G = &rm->border[border_at(rm, (vp_idx_t)(gp + n - k))];
             int q;
-            if (G->ga == VP_NONE || G->s != s0) {
+            if (G->ga == VP_NONE || border_s(rm, G) != s0) {
                 break;
             }
             for (q = 0; q < 2; ++q) {
@@ -1293,10 +1363,10 @@ static vp_err_t emit_gap(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp
     A->cell = cell;
     e0.type = VP_END_BORDER;
     e0.ref = ia;
-    e0.p = A->p;
+    e0.p = ap;
     e1.type = VP_END_BORDER;
     e1.ref = ib;
-    e1.p = B->p;
+    e1.p = bp;
     if (cell == VP_NONE) {
         ds.first[0] = ds.first[1] = VP_NONE;
         ds.cells[0] = ds.cells[1] = VP_NONE;
@@ -1364,6 +1434,29 @@ static vp_err_t redo_gaps(vp_roadmap_t *rm, const vp_triangulation_t *t, const v
     return VP_OK;
 }
 
+/* ---- point slots ------------------------------------------------------------------------------- */
+
+/* The free list of point slots lives in the free slots' own coordinates (no array of its own, issue 9):
+ * the bytes of x hold the next free slot plus one (0: none) as a vp_idx_t, the rest of x and y are 0. The
+ * value is below 2^24, so the bytes never make a NaN whatever vp_real is. A free slot's point is read by
+ * nothing else (no edge, no matrix entry, never reached by a search). */
+VP_STATIC_ASSERT(VP_MAX_POINTS < 16777215 && sizeof(vp_idx_t) <= sizeof(vp_real), free_link_fits);
+
+static vp_idx_t free_next(const vp_roadmap_t *rm, vp_idx_t i)
+{
+    vp_idx_t n;
+    memcpy(&n, &rm->pt[i].x, sizeof n);
+    return (vp_idx_t)(n - 1u);
+}
+
+static void set_free_next(vp_roadmap_t *rm, vp_idx_t i, vp_idx_t next)
+{
+    vp_idx_t n = (vp_idx_t)(next + 1u); /* VP_NONE + 1 wraps to 0 */
+    rm->pt[i].x = VP_REAL(0.0);
+    rm->pt[i].y = VP_REAL(0.0);
+    memcpy(&rm->pt[i].x, &n, sizeof n);
+}
+
 /* ---- public ------------------------------------------------------------------------------------ */
 
 vp_err_t vp_roadmap_add_point(vp_roadmap_t *rm, vp_vec2_t p, uint8_t kind, vp_idx_t *idx)
@@ -1372,7 +1465,7 @@ vp_err_t vp_roadmap_add_point(vp_roadmap_t *rm, vp_vec2_t p, uint8_t kind, vp_id
     VP_ASSERT(rm != NULL && idx != NULL);
     if (rm->pt_free != VP_NONE) {
         i = rm->pt_free;
-        rm->pt_free = rm->pt_next[i];
+        rm->pt_free = free_next(rm, i);
     } else {
         if (rm->n_pts >= VP_MAX_POINTS) {
             return VP_ERR_CAPACITY;
@@ -1392,7 +1485,8 @@ vp_err_t vp_roadmap_add_point(vp_roadmap_t *rm, vp_vec2_t p, uint8_t kind, vp_id
  * where it was taken from, and a slot taken at the end is given back by shrinking: freeing in the
  * reverse order of taking restores the exact previous state. Freeing the last slot therefore also
  * gives back the free slots before it (unlinked from the free list). Free slots hold canonical
- * content (point (0, 0), edge with no ends and no generators). */
+ * content: a free point slot's x holds its successor on the free list (set_free_next) and its y is 0, a slot
+ * past the end is (0, 0); a free edge has no ends and no generators. */
 void vp_roadmap_free_point(vp_roadmap_t *rm, vp_idx_t i)
 {
     VP_ASSERT(rm != NULL && i < rm->n_pts && rm->kind[i] != VP_PT_FREE);
@@ -1404,20 +1498,27 @@ void vp_roadmap_free_point(vp_roadmap_t *rm, vp_idx_t i)
     if (i + 1u == rm->n_pts) {
         rm->n_pts--;
         while (rm->n_pts > 0u && rm->kind[rm->n_pts - 1u] == VP_PT_FREE) {
-            vp_idx_t last = (vp_idx_t)(rm->n_pts - 1u), *link = &rm->pt_free;
+            vp_idx_t last = (vp_idx_t)(rm->n_pts - 1u), prev = VP_NONE, cur = rm->pt_free;
             uint32_t guard = 0;
-            while (*link != VP_NONE && *link != last && guard++ < VP_MAX_POINTS) {
-                link = &rm->pt_next[*link];
+            while (cur != VP_NONE && cur != last && guard++ < VP_MAX_POINTS) {
+                prev = cur;
+                cur = free_next(rm, cur);
             }
-            VP_ASSERT(*link == last);
-            if (*link == last) {
-                *link = rm->pt_next[last];
+            VP_ASSERT(cur == last);
+            if (cur == last) {
+                vp_idx_t after = free_next(rm, last);
+                if (prev == VP_NONE) {
+                    rm->pt_free = after;
+                } else {
+                    set_free_next(rm, prev, after);
+                }
             }
+            rm->pt[last].x = VP_REAL(0.0); /* past the end: (0, 0) again */
             rm->n_pts = last;
         }
         rm->adj.n = rm->n_pts;
     } else {
-        rm->pt_next[i] = rm->pt_free;
+        set_free_next(rm, i, rm->pt_free);
         rm->pt_free = i;
     }
 }
@@ -1540,7 +1641,7 @@ vp_idx_t vp_roadmap_cell(const vp_triangulation_t *t, const vp_gen_t *gen, bool 
     /* descend: the power function is linear on the lifted points, so a vertex with no better neighbour
      * is the minimum over the lower hull (ties broken by grid point: a linear order too) */
     for (step = 0; step < VP_MAX_GENERATORS; ++step) {
-        vp_idx_t start = t->vert[g].tri, ti = start, next = g;
+        vp_idx_t start = t->vtri[g], ti = start, next = g;
         uint32_t guard = 0;
         do {
             const vp_tri_t *tr = &t->tri[ti];
@@ -1596,6 +1697,7 @@ static vp_err_t apply_log(vp_roadmap_t *rm, const vp_triangulation_t *t, const v
     return err;
 }
 
+#ifndef VP_NO_VORONOI_MODE
 /* Voronoi mode: re-make the Voronoi edges around every marked cell and the boundary pieces in it. */
 static vp_err_t redo_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen)
 {
@@ -1613,7 +1715,7 @@ static vp_err_t redo_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
             }
         }
         {
-            vp_idx_t start = t->vert[x].tri, ti = start;
+            vp_idx_t start = t->vtri[x], ti = start;
             uint32_t guard = 0;
             do {
                 const vp_tri_t *tr = &t->tri[ti];
@@ -1635,7 +1737,7 @@ static vp_err_t redo_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
         if (vp_tri_vstate(t, x) != VP_TV_ACTIVE) {
             continue;
         }
-        start = ti = t->vert[x].tri;
+        start = ti = t->vtri[x];
         do {
             const vp_tri_t *tr = &t->tri[ti];
             int j = tr->v[0] == x ? 0 : (tr->v[1] == x ? 1 : 2);
@@ -1649,6 +1751,7 @@ static vp_err_t redo_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
     rm->n_dcell = 0;
     return VP_OK;
 }
+#endif /* VP_NO_VORONOI_MODE */
 
 vp_err_t vp_roadmap_update(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen, vp_idx_t n_gen)
 {
@@ -1658,9 +1761,7 @@ vp_err_t vp_roadmap_update(vp_roadmap_t *rm, const vp_triangulation_t *t, const 
         return VP_ERR_STATE;
     }
     use_entries(rm, t, n_gen);
-    if (++rm->stamp == 0u) {
-        rm->stamp = 1u;
-    }
+    stamp_next(rm);
     err = apply_log(rm, t, gen);
     if (err == VP_OK) {
         err = redo_gaps(rm, t, gen, false);
@@ -1672,6 +1773,18 @@ vp_err_t vp_roadmap_update_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, 
                                  const vp_idx_t *gone, vp_idx_t n_gone, const vp_idx_t *born, vp_idx_t n_born,
                                  vp_real rmax)
 {
+#ifdef VP_NO_VORONOI_MODE
+    VP_ASSERT(rm != NULL && t != NULL && gen != NULL);
+    (void)rm;
+    (void)t;
+    (void)gen;
+    (void)gone;
+    (void)n_gone;
+    (void)born;
+    (void)n_born;
+    (void)rmax;
+    return VP_ERR_STATE;
+#else
     vp_idx_t i, n_cand = 0;
     vp_err_t err = VP_OK;
     VP_ASSERT(rm != NULL && t != NULL && gen != NULL);
@@ -1684,9 +1797,7 @@ vp_err_t vp_roadmap_update_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, 
     if (n_born == 0u) {
         use_entries(rm, t, rm->n_gen_init);
     }
-    if (++rm->stamp == 0u) {
-        rm->stamp = 1u;
-    }
+    stamp_next(rm);
     rm->n_dcell = 0;
     /* the records of circles and cells that left */
     for (i = 0; i < n_gone; ++i) {
@@ -1732,7 +1843,7 @@ vp_err_t vp_roadmap_update_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, 
         err = reach_from(rm, t, gen, born[i]);
     }
     for (i = 0; i < n_cand && err == VP_OK; ++i) {
-        if (t->vert[rm->cand[i]].state == VP_TV_ACTIVE) {
+        if (t->vstate[rm->cand[i]] == VP_TV_ACTIVE) {
             cut_drop_circle(rm, rm->cand[i]);
             err = reach_from(rm, t, gen, rm->cand[i]);
         }
@@ -1747,6 +1858,7 @@ vp_err_t vp_roadmap_update_cells(vp_roadmap_t *rm, const vp_triangulation_t *t, 
         err = redo_gaps(rm, t, gen, false);
     }
     return err;
+#endif
 }
 
 vp_err_t vp_roadmap_build(vp_roadmap_t *rm, const vp_triangulation_t *t, const vp_gen_t *gen,
@@ -1770,13 +1882,11 @@ vp_err_t vp_roadmap_build(vp_roadmap_t *rm, const vp_triangulation_t *t, const v
     rm->lo = lo;
     rm->hi = hi;
     rm->weighted = weighted;
-    if (++rm->stamp == 0u) {
-        rm->stamp = 1u;
-    }
     rm->n_vslots = vedge_slots_for(n_gen);
     for (n = 0; n < rm->n_vslots; ++n) {
         rm->vedge[n].ga = VP_NONE;
     }
+    stamp_next(rm);
     rm->n_tri_init = 0; /* tri_pt of [0, t->n_slots) and the generator entries: build_cut_records */
     vp_adj_reset(&rm->adj, 0);
     err = build_cut_records(rm, t, gen, n_gen);

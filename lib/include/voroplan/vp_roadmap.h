@@ -52,37 +52,41 @@ typedef struct {
 
 #define VP_PT_FREE 255 /* kind of a free point slot */
 
-/* Voronoi edges a diagram can have at once, and the slots of their table (open addressing). */
+/* Voronoi edges a diagram can have at once (a triangulation of G vertices has at most 3G - 6 edges), and
+ * the slots of their table (open addressing, linear probing, loaded to at most 4/5: issue 9, RAM). */
 #define VP_MAX_VEDGES (3 * VP_MAX_GENERATORS)
-#define VP_VEDGE_SLOTS ((3 * VP_MAX_VEDGES) / 2 + 1)
+#define VP_VEDGE_SLOTS ((5 * VP_MAX_VEDGES) / 4 + 1)
 
 /* A Voronoi edge of the current diagram and the roadmap pieces made from it. */
 typedef struct {
     vp_idx_t ga, gb;   /* generators, ga < gb; ga == VP_NONE: empty slot */
     vp_idx_t head;     /* its first piece (a roadmap edge), the others chained through enext */
     vp_idx_t cross[2]; /* border entries it made where it leaves the workspace, VP_NONE */
-    uint32_t stamp;    /* last update that emitted it */
+    uint16_t stamp;    /* last pass (build or update) that emitted it: the low 16 bits of vp_roadmap_t.stamp
+                          (stamp_next clears these when those wrap) */
 } vp_vedge_t;
 
 /* A point where a Voronoi edge meets the shrunk workspace boundary, or a corner. Entries are kept in
  * perimeter order in `order`; `gap` holds the roadmap pieces of the boundary from this entry to the
- * next one in that order. */
+ * next one in that order. Its point and its position along the perimeter follow from side and t
+ * (vp_roadmap.c border_p, border_s). */
 typedef struct {
-    vp_real s;       /* position along the perimeter, counter-clockwise from the lower-left corner */
-    vp_vec2_t p;
+    vp_real t;       /* its coordinate along its side (x on the bottom and the top, y on the sides) */
     vp_idx_t pt;     /* its path point once created, else VP_NONE */
     vp_idx_t ga, gb; /* generators of the crossing Voronoi edge; VP_NONE for a corner */
     vp_idx_t gap;    /* first piece of the boundary after it (chained through enext) */
     vp_idx_t pos;    /* its index in order[]; VP_NONE for a free slot */
     vp_idx_t cell;   /* the generator whose cell holds its gap (VP_NONE: none) */
     uint8_t dirty;   /* its gap must be made again */
+    uint8_t side;    /* 0 bottom, 1 right, 2 top, 3 left (a corner: the side whose start or end it is
+                        that gives its position again) */
 } vp_border_t;
 
 typedef struct {
-    /* path points: slots [0, n_pts) of which the free ones have kind VP_PT_FREE */
+    /* path points: slots [0, n_pts) of which the free ones have kind VP_PT_FREE; a free slot's pt.x
+     * chains the free list (its next free slot as a number, -1 none: vp_roadmap.c free_next) */
     vp_vec2_t pt[VP_MAX_POINTS];
     uint8_t kind[VP_MAX_POINTS]; /* VP_PT_* */
-    vp_idx_t pt_next[VP_MAX_POINTS]; /* free list */
     vp_idx_t n_pts, pt_free, n_live_pts;
     /* roadmap edges: slots [0, n_edges), a free one has a == VP_NONE */
     vp_redge_t edge[VP_MAX_EDGES];
@@ -105,8 +109,9 @@ typedef struct {
     vp_idx_t order[VP_MAX_BORDER]; /* live border entries by s */
     vp_idx_t n_border, border_hw, border_free;
     uint32_t stamp;
+#ifndef VP_NO_VORONOI_MODE
     /* voronoi mode: circles reaching into cells beyond their own ("cut records"), listed per cell
-     * and per circle */
+     * and per circle (compiled out with -DVP_NO_VORONOI_MODE, as the update scratch below) */
     vp_idx_t cut_head[VP_MAX_GENERATORS];  /* per cell */
     vp_idx_t cut_chead[VP_MAX_GENERATORS]; /* per circle */
     vp_idx_t cut_next[VP_MAX_CUTS];        /* next in its cell's list, or the free list */
@@ -121,6 +126,7 @@ typedef struct {
     vp_idx_t queue[VP_MAX_GENERATORS];
     uint32_t seen[VP_MAX_GENERATORS];
     uint32_t seen_stamp;
+#endif
 } vp_roadmap_t;
 
 /* Build the roadmap of triangulation t over generators gen[0..n_gen) inside the workspace [lo, hi]
