@@ -77,7 +77,8 @@ static void usage(FILE *f)
 {
     fputs("usage: vp_daemon [--lcm-url URL] [--recv-buf BYTES] [--prefix P] [--channel KIND=NAME]...\n"
           "                 [--status-hz HZ] [--diagram power|voronoi] [--path shortest|shortcut|roadmap]\n"
-          "                 [--clearance C] [--no-shortcut] [--exit-after SECONDS]\n"
+          "                 [--clearance C] [--no-shortcut] [--model cover|circumscribed] [--tolerance T]\n"
+          "                 [--exit-after SECONDS]\n"
           "                 [--journal FILE [--journal-batch N] [--journal-max-bytes B] [--journal-check]]\n"
           "                 [--fleet K [--fleet-base B] [--fleet-margin M] [--fleet-timeout S]] [--quiet]\n"
           "\n"
@@ -101,6 +102,12 @@ static void usage(FILE *f)
           "  --clearance C        shortest: keep C metres more from every inflated circle where the map\n"
           "                       allows it, else the minimum (default 0)\n"
           "  --no-shortcut        publish roadmap paths (no string pulling; the same as --path roadmap)\n"
+          "  --model M            the obstacle model of power-mode maps, as a scenario's model.obstacles:\n"
+          "                       cover (default: each obstacle the circles of vp_cover within --tolerance\n"
+          "                       of its true shape) or circumscribed (one circle each, the paper's; voronoi\n"
+          "                       mode always). map_t carries no model: give the scenario's, so that the\n"
+          "                       daemon plans what vp_plan sim plans on it\n"
+          "  --tolerance T        the cover model's tolerance, metres in (0, 1000] (default 0.05)\n"
           "  --exit-after S       exit after S seconds (a guard for scripts; default never)\n"
           "  --journal FILE       append every accepted map, detection, removal, move and request to FILE\n"
           "                       before acting on it; at start replay FILE and publish its path again\n"
@@ -434,6 +441,8 @@ void on_map(const lcm_recv_buf_t *rb, const char *channel, void *user)
     }
     vp_planner_cfg_default(&cfg);
     cfg.diagram = d->diagram;
+    cfg.model = d->model;
+    cfg.tolerance = d->tolerance;
     if (vp_lcm_map_from_msg(&m, &cfg, g_obst, VP_MAX_OBSTACLES, &n, &err) != VP_LCM_OK) {
         voroplan_map_t_decode_cleanup(&m);
         reject(d, channel, &err);
@@ -843,6 +852,12 @@ int main(int argc, char **argv)
     memset(&d, 0, sizeof d);
     vp_plan_opts_default(&d.opts);
     d.diagram = VP_DIAGRAM_POWER;
+    {
+        vp_planner_cfg_t c0;
+        vp_planner_cfg_default(&c0);
+        d.model = c0.model;
+        d.tolerance = c0.tolerance;
+    }
     d.last_det_seq = -1;
     d.last_answer = -1;
     d.journal_batch = 1;
@@ -975,6 +990,28 @@ int main(int argc, char **argv)
                 d.opts.path = VP_PATH_ROADMAP;
             } else {
                 fprintf(stderr, DAEMON_NAME ": --path: shortest, shortcut or roadmap (got '%s')\n", v);
+                return 2;
+            }
+        } else if (strcmp(a, "--model") == 0 || strcmp(a, "--tolerance") == 0) {
+            if (v == NULL) {
+                fprintf(stderr, DAEMON_NAME ": %s needs a value (see --help)\n", a);
+                return 2;
+            }
+            i++;
+            if (strcmp(a, "--tolerance") == 0) {
+                char *end;
+                double x = strtod(v, &end);
+                if (end == v || *end != '\0' || !isfinite(x) || !(x > 0.0) || x > 1000.0) {
+                    fprintf(stderr, DAEMON_NAME ": --tolerance: metres in (0, 1000] (got '%s')\n", v);
+                    return 2;
+                }
+                d.tolerance = (vp_real)x;
+            } else if (strcmp(v, "cover") == 0) {
+                d.model = VP_MODEL_COVER;
+            } else if (strcmp(v, "circumscribed") == 0) {
+                d.model = VP_MODEL_CIRCUMSCRIBED;
+            } else {
+                fprintf(stderr, DAEMON_NAME ": --model: cover or circumscribed (got '%s')\n", v);
                 return 2;
             }
         } else if (strcmp(a, "--diagram") == 0) {

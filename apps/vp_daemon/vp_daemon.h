@@ -57,6 +57,8 @@ typedef struct {
     bool have_map;
     int32_t map_seq;
     vp_diagram_t diagram;  /* of the map held (or of the next one) */
+    vp_model_t model;      /* --model: how the maps' obstacles become circles (power mode) */
+    vp_real tolerance;     /* --tolerance: the cover model's */
     bool have_request;
     int32_t request_id;
     int32_t req_map_seq;   /* the map the request names, or MAP_ANY */

@@ -268,7 +268,11 @@ set_tests_properties(integration.fleet.late_join PROPERTIES TIMEOUT 90)
 foreach(c "path_bad|--path|bogus|--path: shortest, shortcut or roadmap \\(got 'bogus'\\)"
           "path_missing|--path||--path needs a value \\(see --help\\)"
           "clearance_negative|--clearance|-1|--clearance: metres in 0..1e6 \\(got '-1'\\)"
-          "clearance_nan|--clearance|nan|--clearance: metres in 0..1e6 \\(got 'nan'\\)")
+          "clearance_nan|--clearance|nan|--clearance: metres in 0..1e6 \\(got 'nan'\\)"
+          "model_bad|--model|disc|--model: cover or circumscribed \\(got 'disc'\\)"
+          "model_missing|--model||--model needs a value \\(see --help\\)"
+          "tolerance_zero|--tolerance|0|--tolerance: metres in \\(0, 1000\\] \\(got '0'\\)"
+          "tolerance_junk|--tolerance|0.1m|--tolerance: metres in \\(0, 1000\\] \\(got '0.1m'\\)")
     string(REPLACE "|" ";" f "${c}")
     list(GET f 0 name)
     list(GET f 1 opt)
@@ -311,3 +315,23 @@ add_test(NAME integration.walls_daemon
                  $<TARGET_FILE:lcm_walls_daemon> ${VP_INT_WORK} ${url}
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.walls_daemon PROPERTIES TIMEOUT 60)
+
+# The obstacle model of the daemon's maps (vp_daemon --model, --tolerance; map_t carries none): a scenario
+# with its own model field, the daemon given the same, plans what vp_plan sim plans (the trajectories to
+# 1e-6 m). regress_daemon_model: before the options the daemon planned every map in the default cover
+# model at 0.05 m, so both runs differed from vp_plan sim's (lcm_compare: DIFFERENT).
+foreach(c "lcm_walls_tol|--model cover --tolerance 0.15|0|3" "lcm_walls_circumscribed|--model circumscribed|3|1")
+    string(REPLACE "|" ";" f "${c}")
+    list(GET f 0 map)
+    list(GET f 1 dopts)
+    list(GET f 2 want)
+    list(GET f 3 replans)
+    vp_int_url(url)
+    add_test(NAME integration.sim.regress_daemon_model.${map}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_sim.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
+                     $<TARGET_FILE:vp_plan> $<TARGET_FILE:lcm_compare> ${VP_INT_WORK} sim.regress_daemon_model.${map}
+                     tests/data/${map}.json power ${url} ${want} ${replans}
+             WORKING_DIRECTORY ${VP_INT_SRC})
+    set_tests_properties(integration.sim.regress_daemon_model.${map} PROPERTIES TIMEOUT 90
+                         ENVIRONMENT "VP_DAEMON_OPTS=${dopts}")
+endforeach()

@@ -5,7 +5,8 @@
 #   EXIT: the fake sensor's expected exit code (0 goal, 3 no path, 5 collision);
 #   REPLANS: the expected number of replans (compared with vp_plan sim's run too, unless EXIT is 5).
 # VP_PLAN_OPTS (environment, optional): planner options given to vp_daemon and to vp_plan sim alike,
-# e.g. "--path shortest".
+# e.g. "--path shortest". VP_DAEMON_OPTS (optional): options of vp_daemon alone (e.g. "--model
+# circumscribed", which vp_plan sim takes from the scenario's model field).
 # Every process runs under `timeout` and is killed on every exit path (trap); without a multicast
 # route LCM cannot start and the test fails within seconds.
 set -u
@@ -19,9 +20,9 @@ cleanup() { if [ -n "$dpid" ]; then kill "$dpid" 2>/dev/null; wait "$dpid" 2>/de
 trap cleanup EXIT
 trap 'exit 1' INT TERM HUP
 
-opts=${VP_PLAN_OPTS:-}
-# shellcheck disable=SC2086 # opts is a list of options
-timeout -k 2 60 "$daemon" --lcm-url "$url" --exit-after 55 --status-hz 20 $opts 2>"$dir/daemon.log" &
+opts=${VP_PLAN_OPTS:-} dopts=${VP_DAEMON_OPTS:-}
+# shellcheck disable=SC2086 # opts, dopts are lists of options
+timeout -k 2 60 "$daemon" --lcm-url "$url" --exit-after 55 --status-hz 20 $opts $dopts 2>"$dir/daemon.log" &
 dpid=$!
 rc=0
 timeout -k 2 50 "$fake" "$scn" --lcm-url "$url" --diagram "$diagram" --timeout 5 --progress \
