@@ -88,7 +88,6 @@ static vp_circle_t mec_best(const vp_vec2_t *pts, size_t n, vp_circle_t c);
 
 static vp_real win_lo(const vp_circle_t *c);
 static vp_real win_hi(const vp_circle_t *c, vp_real inflate);
-static bool circles_touch(const vp_circle_t *a, const vp_circle_t *b, vp_real inflate);
 static bool key_less(const vp_circle_t *c, vp_idx_t a, vp_idx_t b, int key);
 static void sift_down(vp_idx_t *idx, size_t root, size_t end, const vp_circle_t *c, int key);
 static void sort_idx(vp_idx_t *idx, vp_idx_t m, const vp_circle_t *c, int key);
@@ -344,7 +343,7 @@ static vp_real win_hi(const vp_circle_t *c, vp_real inflate)
 }
 
 /* The contract's touch test: |c1 - c2| <= r1 + r2 + 2*inflate, squared. Symmetric in a and b. */
-static bool circles_touch(const vp_circle_t *a, const vp_circle_t *b, vp_real inflate)
+bool vp_circles_touch(const vp_circle_t *a, const vp_circle_t *b, vp_real inflate)
 {
     vp_real s = (a->r + b->r) + VP_REAL(2.0) * inflate;
     return dist2(a->c, b->c) <= s * s;
@@ -445,7 +444,7 @@ static bool merge_sweep(const vp_idx_t *act, vp_idx_t m, const vp_circle_t *out,
             if (win_lo(b) > hi) {
                 break;
             }
-            if (circles_touch(a, b, inflate) && uf_union(parent, act[s], act[t], n)) {
+            if (vp_circles_touch(a, b, inflate) && uf_union(parent, act[s], act[t], n)) {
                 joined = true;
             }
         }

@@ -1105,14 +1105,20 @@ static void obst_drop(vp_planner_t *p, vp_idx_t i)
 #ifndef VP_NO_VORONOI_MODE
 /* ---- voronoi mode: local merge -------------------------------------------------------------------- */
 
-/* Absorb into the group every generator whose inflated circle overlaps or touches circle m (inflated):
- * a search over the triangulation from the generator nearest to m's centre, through generators within
- * r_m + rmax of it (they induce a connected part of the Delaunay graph). Returns how many it found. */
+/* Absorb into the group every generator whose merged circle the merge rule joins with the merged
+ * circle m (not inflated): vp_circles_touch on m and the generator's merged circle as the merge computed
+ * it (p->merged[h]), the very test of vp_merge_circles, so that the update joins exactly what a build
+ * joins (fuzz G51: a test on the generator's grid circle, whose radius sums round otherwise, kept apart
+ * in float two circles a build merges). A search over the triangulation from the generator nearest to
+ * m's centre, through generators whose grid centre is within r_m + inflation + rmax of it (they induce
+ * a connected part of the Delaunay graph; a generator the rule joins is within it: its grid circle holds
+ * its inflated merged circle grown by the snapping distance). Returns how many it found. */
 static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_idx_t *n_g, vp_idx_t *n_gone)
 {
     const vp_triangulation_t *t = &p->tri;
     vp_idx_t start = vp_roadmap_cell(t, p->gen, false, m.c), qh = 0, qt = 0, found = 0;
-    vp_real lim = m.r + p->rmax;
+    vp_real infl = p->cfg.robot_radius + p->cfg.safety;
+    vp_real lim = m.r + infl + p->rmax;
     vp_idx_t *queue = p->scratch;
     lim = lim * lim * VP_REAL(1.0001);
     if (start == VP_NONE) {
@@ -1127,7 +1133,6 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
     while (qh < qt) {
         vp_idx_t h = queue[qh++], k;
         vp_real dx = p->gen[h].c.c.x - m.c.x, dy = p->gen[h].c.c.y - m.c.y, d2 = dx * dx + dy * dy;
-        vp_real touch = m.r + p->gen[h].c.r;
         bool gone_already = false;
         if (d2 > lim && h != start) {
             continue;
@@ -1135,7 +1140,7 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
         for (k = 0; k < *n_gone; ++k) {
             gone_already = gone_already || p->gone[k] == h;
         }
-        if (!gone_already && d2 <= touch * touch) {
+        if (!gone_already && vp_circles_touch(&m, &p->merged[h], infl)) {
             vp_idx_t o;
             uint32_t guard = 0;
             p->gone[(*n_gone)++] = h;
@@ -1175,8 +1180,9 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
 
 /* Voronoi mode, built map: obstacles mobst[0..n_g) (without a generator) and generators gone[0..n_gone)
  * (already absorbed, their members in mobst) are merged again until no merged circle overlaps another
- * generator; then the gone generators leave the triangulation, the merged ones enter it, and the
- * roadmap is updated. On VP_ERR_CAPACITY the caller rebuilds the previous map. */
+ * generator; then the gone generators leave the triangulation, the merged ones enter it (each keeps its
+ * merged circle in p->merged[g], as a build leaves them), and the roadmap is updated. On
+ * VP_ERR_CAPACITY the caller rebuilds the previous map. */
 static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
 {
     vp_real infl = p->cfg.robot_radius + p->cfg.safety;
@@ -1188,14 +1194,13 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
         for (k = 0; k < n_g; ++k) {
             p->mcirc[k] = p->ocirc[p->mobst[k]];
         }
-        err = vp_merge_circles(p->mcirc, n_g, infl, p->merged, &n_out, p->mgroup, p->scratch);
+        /* in place: p->merged holds the merged circle of every generator (absorb_overlaps reads them) */
+        err = vp_merge_circles(p->mcirc, n_g, infl, p->mcirc, &n_out, p->mgroup, p->scratch);
         if (err != VP_OK) {
             return err;
         }
         for (k = 0; k < n_out; ++k) {
-            vp_circle_t m = p->merged[k];
-            m.r += infl;
-            found = (vp_idx_t)(found + absorb_overlaps(p, m, &n_g, &n_gone));
+            found = (vp_idx_t)(found + absorb_overlaps(p, p->mcirc[k], &n_g, &n_gone));
         }
         if (found == 0u) {
             break;
@@ -1219,7 +1224,8 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
             return VP_ERR_CAPACITY;
         }
         p->gen_first[g] = VP_NONE;
-        err = gen_set(p, g, p->merged[k]);
+        p->merged[g] = p->mcirc[k];
+        err = gen_set(p, g, p->merged[g]);
         if (err == VP_OK) {
             err = vp_tri_insert(&p->tri, g, p->gen[g].g, p->gen[g].w);
         }

@@ -1206,6 +1206,72 @@ static void regress_vertex_on_border_link(void **state)
     assert_int_equal(bad, 0);
 }
 
+/* Plan s -> g with opts on g_p (updated) and on a fresh build of its obstacles in g_ref: the same
+ * generators (count, circles) and the same answer, bit for bit. */
+static void assert_fresh_equal(vp_vec2_t s, vp_vec2_t g, const vp_plan_opts_t *opts)
+{
+    vp_err_t e1, e2;
+    vp_idx_t i;
+    assert_int_equal(vp_planner_init(&g_ref, &g_p.cfg), VP_OK);
+    for (i = 0; i < g_p.n_obst; ++i) {
+        assert_int_equal(vp_planner_add_obstacle(&g_ref, &g_p.obst[i]), VP_OK);
+    }
+    assert_int_equal(vp_planner_build(&g_ref), VP_OK);
+    assert_int_equal(g_p.tri.n_active, g_ref.tri.n_active);
+    e1 = vp_planner_plan(&g_p, s, g, opts, &g_path);
+    e2 = vp_planner_plan(&g_ref, s, g, opts, &g_path_ref);
+    assert_int_equal(e1, e2);
+    if (e1 == VP_OK) {
+        assert_int_equal(g_path.n, g_path_ref.n);
+        assert_true(g_path.length == g_path_ref.length);
+        assert_memory_equal(g_path.pts, g_path_ref.pts, sizeof(vp_vec2_t) * g_path.n);
+    }
+}
+
+/* Fuzz G51 (voronoi mode, float, 20 x 15 m, shortest path with clearance 0.1 m): a circle of 2.09 m at
+ * (3.5, 12.375), built, then a 30 km triangle added (its inflated circle 21,197.6 m round, centre
+ * 21,200.614 m from the circle's). The merge rule (vp_merge_circles) joins two circles when |c1 - c2|
+ * <= (r1 + r2) + 2 (radius + safety), from the circles as given: 21200.6152 in float, so a fresh build
+ * merges them into one circle. The local update's search for generators its merged circle overlaps
+ * (absorb_overlaps) tested another sum, (r1 + radius + safety) + the generator's grid circle's radius
+ * (its inflated radius rounded up and grown by the snapping distance): 21200.6133, not touching; the
+ * updated map kept two circles and planned 14.64 m round the small one where the fresh build goes
+ * straight (5.13 m). (The grid radius is a grid step or so above the true one, so elsewhere that test
+ * took in more than the rule, which the update's merge then undid: harmless.) The search now applies
+ * the merge rule itself to each generator's merged circle as the merge made it (kept per generator in
+ * voronoi mode). The test fails without the fix in float. */
+static void regress_voronoi_absorb_merge_rule(void **state)
+{
+    static const double tri[] = {30000, -29950, 12, 15.375, 834.59002685546875, -807.8143310546875};
+    vp_plan_opts_t opts;
+    vp_obstacle_t ob;
+    int k;
+    (void)state;
+    init(0, 0, 20, 15, 0.10000000149011612, 0.80091553926467896, VP_DIAGRAM_VORONOI);
+    add_circle(2, 3.5, 12.375, 2.0912570953369141);
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    ob = polygon(3, tri, 3);
+    assert_int_equal(vp_planner_add_obstacle(&g_p, &ob), VP_OK);
+    vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTEST;
+    opts.clearance = (vp_real)0.10000000149011612;
+    opts.search = VP_SEARCH_CLASSICAL;
+    assert_fresh_equal(v2(15, 7.5), v2(9.8670940399169922, 7.5), &opts);
+    /* two circles of 1 m, inflated by 0.5 m, 3 + 2^-16 m apart (both centres on the grid): not merged,
+     * whichever is added to the built map of the other; 3 m apart (touching): merged */
+    vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTCUT;
+    for (k = 0; k < 4; ++k) {
+        double gap = k < 2 ? 0x1p-16 : 0.0; /* and exactly touching: merged */
+        init(0, 0, 10, 10, 0.25, 0.25, VP_DIAGRAM_VORONOI);
+        add_circle(1, k % 2 ? 6 + gap : 3, 5, 1);
+        assert_int_equal(vp_planner_build(&g_p), VP_OK);
+        add_circle(2, k % 2 ? 3 : 6 + gap, 5, 1);
+        assert_int_equal(g_p.tri.n_active, k < 2 ? 2 : 1);
+        assert_fresh_equal(v2(4.5, 1), v2(4.5, 9), &opts);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1231,6 +1297,7 @@ int main(void)
         cmocka_unit_test(regress_margin_goal_pocket_straight_free),
         cmocka_unit_test(regress_margin_goal_pocket_joins),
         cmocka_unit_test(regress_vertex_on_border_link),
+        cmocka_unit_test(regress_voronoi_absorb_merge_rule),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);

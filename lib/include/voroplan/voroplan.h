@@ -138,8 +138,9 @@ typedef struct {
     vp_idx_t gen_first[VP_MAX_GENERATORS]; /* first obstacle a generator holds (list through obst_next;
                                               power mode: its one obstacle, obst_next VP_NONE) */
     vp_idx_t obst_next[VP_MAX_OBSTACLES];
-    vp_circle_t merged[VP_MAX_GENERATORS]; /* voronoi mode: the merged circles; power mode: the circles
-                                              of the obstacle being added (its cover), scratch */
+    vp_circle_t merged[VP_MAX_GENERATORS]; /* voronoi mode: each generator's merged circle (not
+                                              inflated, as vp_merge_circles made it); power mode: the
+                                              circles of the obstacle being added (its cover), scratch */
 #ifndef VP_NO_VORONOI_MODE
     vp_real rmax;                          /* at least every inflated radius (voronoi-mode searches) */
     /* voronoi-mode update scratch: the obstacles to merge again, their circles and groups, the
