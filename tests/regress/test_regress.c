@@ -42,7 +42,7 @@ static vp_obstacle_t polygon(int32_t id, const double *xy, int n)
     return ob;
 }
 
-/* plan with the default options (shortcut on) and with the raw roadmap path; every path found must
+/* plan the shortcut path (the default options otherwise) and the raw roadmap path; every path found must
  * keep the promise. Returns the error of the default plan. */
 static vp_err_t plan_checked(vp_vec2_t s, vp_vec2_t g)
 {
@@ -50,6 +50,7 @@ static vp_err_t plan_checked(vp_vec2_t s, vp_vec2_t g)
     vp_err_t err, err2;
     char msg[256];
     vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTCUT; /* (explicit: the library's default may change) */
     opts.shortcut = false;
     err2 = vp_planner_plan(&g_p, s, g, &opts, &g_path);
     if (err2 == VP_OK && oracle_check_path(&g_p, &g_path, s, g, msg, sizeof(msg)) != 0) {
@@ -57,6 +58,7 @@ static vp_err_t plan_checked(vp_vec2_t s, vp_vec2_t g)
         fail();
     }
     vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTCUT;
     err = vp_planner_plan(&g_p, s, g, &opts, &g_path);
     assert_int_equal(err, err2);
     if (err == VP_OK && oracle_check_path(&g_p, &g_path, s, g, msg, sizeof(msg)) != 0) {
@@ -136,6 +138,7 @@ static vp_err_t plan_shortest_checked(vp_vec2_t s, vp_vec2_t g, int *no_path_mis
         vp_vec2_t a = dir ? g : s, b = dir ? s : g;
         vp_err_t e;
         vp_plan_opts_default(&opts);
+        opts.path = VP_PATH_SHORTCUT;
         err_rm = vp_planner_plan(&g_p, a, b, &opts, &g_path);
         opts.path = VP_PATH_SHORTEST;
         e = vp_planner_plan(&g_p, a, b, &opts, &g_path);
@@ -407,6 +410,7 @@ static void regress_plan_restores_slots(void **state)
             }
             memcpy(&g_before, &g_p.rm, sizeof(g_before));
             vp_plan_opts_default(&opts);
+            opts.path = VP_PATH_SHORTCUT;
             opts.shortcut = q % 2 == 0;
             err = vp_planner_plan(&g_p, s, g, &opts, &g_path);
             (void)err;
@@ -743,6 +747,7 @@ static void regress_cocircular_vertex_path_points(void **state)
             vp_plan_opts_t opts;
             vp_idx_t k;
             vp_plan_opts_default(&opts);
+            opts.path = VP_PATH_SHORTCUT;
             opts.shortcut = sc == 1;
             assert_int_equal(vp_planner_plan(&g_p, s, g, &opts, &paths[local][sc]), VP_OK);
             for (k = 1; k < paths[local][sc].n; ++k) {
@@ -937,6 +942,7 @@ static void regress_vertex_on_border_crossing(void **state)
     int k;
     (void)state;
     vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTCUT;
     init(0, 0, 20, 10, 1.25, 0.15, VP_DIAGRAM_POWER);
     add_circle(1, 10, 1, 1);
     add_circle(2, 26, 3, 1);
