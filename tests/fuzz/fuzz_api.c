@@ -77,6 +77,18 @@ static int suppressed(const char *id)
 }
 #define FZ_GRID_MAX_SHAPES 16
 
+/* FZ_TRACE=1 in the environment: print each operation and its result on stderr (replaying a finding) */
+static int trace_on(void)
+{
+    static int t = -1;
+    if (t < 0) {
+        const char *e = getenv("FZ_TRACE");
+        t = e != NULL && *e != '\0' && *e != '0';
+    }
+    return t;
+}
+#define TRACE(...) (trace_on() ? (void)fprintf(stderr, __VA_ARGS__) : (void)0)
+
 typedef struct {
     const uint8_t *d;
     size_t n, i;
@@ -85,7 +97,7 @@ typedef struct {
 static vp_planner_t g_p, g_ref;
 static vp_path_t g_path, g_path_ref, g_path_cmp;
 static vp_plan_opts_t g_opts;
-static char g_note[96];
+static char g_note[160];
 
 /* the harness's own record of the obstacles */
 static shape_t g_shape[VP_MAX_OBSTACLES];
@@ -289,6 +301,24 @@ static int gen_polygon(rd_t *r, gen_t *g, vp_obstacle_t *ob)
     }
     ob->n_verts = (uint8_t)n;
     return n;
+}
+
+static void trace_ob(const char *what, const vp_obstacle_t *ob, vp_err_t e)
+{
+    if (!trace_on()) {
+        return;
+    }
+    fprintf(stderr, "op %s id %ld ", what, (long)ob->id);
+    if (ob->shape == VP_SHAPE_CIRCLE) {
+        fprintf(stderr, "circle (%.17g, %.17g) r %.17g", (double)ob->circle.c.x, (double)ob->circle.c.y,
+                (double)ob->circle.r);
+    } else {
+        fprintf(stderr, "polygon");
+        for (int i = 0; i < (int)ob->n_verts; i++) {
+            fprintf(stderr, " (%.17g, %.17g)", (double)ob->verts[i].x, (double)ob->verts[i].y);
+        }
+    }
+    fprintf(stderr, ": %s\n", vp_strerror(e));
 }
 
 static shape_t to_shape(const vp_obstacle_t *ob)
@@ -533,6 +563,8 @@ static void check_fresh(vp_vec2_t s, vp_vec2_t gl, const vp_plan_opts_t *opts)
     }
     e1 = vp_planner_plan(&g_p, s, gl, opts, &g_path);
     e2 = vp_planner_plan(&g_ref, s, gl, opts, &g_path_ref);
+    TRACE("  plan (local / fresh): %s %u pts len %.17g / %s %u pts len %.17g\n", vp_strerror(e1),
+          (unsigned)g_path.n, (double)g_path.length, vp_strerror(e2), (unsigned)g_path_ref.n, (double)g_path_ref.length);
     check_result(e1, &g_path, s, gl);
     if (g_opts.path == VP_PATH_SHORTEST && g_opts.shortcut &&
         ((suppressed("G13") && g_opts.clearance > 0) ||
@@ -699,6 +731,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         s = (vp_vec2_t){(vp_real)a.x, (vp_real)a.y};
         gl = (vp_vec2_t){(vp_real)b.x, (vp_real)b.y};
     }
+    TRACE("init ws [%.17g, %.17g]-[%.17g, %.17g] radius %.17g safety %.17g %s, %s; query (%.17g, %.17g) -> "
+          "(%.17g, %.17g)\n", g.lx, g.ly, g.hx, g.hy, (double)cfg.robot_radius, (double)cfg.safety,
+          g_w.voronoi ? "voronoi" : "power", g_note, (double)s.x, (double)s.y, (double)gl.x, (double)gl.y);
 
     while (more(&r) && ops++ < FZ_MAX_OPS) {
         uint8_t op = u8(&r);
@@ -721,6 +756,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             ob.circle.r = (vp_real)rad;
             remember(&g, c, rad);
             e = vp_planner_add_obstacle(&g_p, &ob);
+            trace_ob("add circle", &ob, e);
             if (e == VP_OK) {
                 g_shape[g_n++] = to_shape(&ob);
             } else if (e == VP_ERR_DUPLICATE ||
@@ -742,6 +778,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             ob.id = g.next_id++;
             gen_polygon(&r, &g, &ob);
             e = vp_planner_add_obstacle(&g_p, &ob);
+            trace_ob("add polygon", &ob, e);
             if (e == VP_OK) {
                 g_shape[g_n++] = to_shape(&ob);
             } else if (e == VP_ERR_DUPLICATE ||
@@ -761,6 +798,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             int32_t id = g_n > 0 && (b & 0x80) == 0 ? (int32_t)g_shape[b % g_n].id : (int32_t)(b & 0x7f) + 1000;
             int k = shadow_find(id);
             vp_err_t e = vp_planner_remove_obstacle(&g_p, id);
+            TRACE("op remove id %ld: %s\n", (long)id, vp_strerror(e));
             if (e == VP_OK) {
                 if (k < 0) {
                     fz_finding(&g_w, "remove-unknown", "removing unknown id %ld succeeded", (long)id);
@@ -778,6 +816,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         case 5: { /* build */
             vp_err_t e = vp_planner_build(&g_p);
+            TRACE("op build: %s\n", vp_strerror(e));
             if (e != VP_OK && e != VP_ERR_CAPACITY && !(e == VP_ERR_RANGE && g_w.voronoi && suppressed("G4"))) {
                 fz_finding(&g_w, "build-error", "build: %s", vp_strerror(e));
             }
@@ -803,6 +842,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 gl = (vp_vec2_t){(vp_real)a.x, (vp_real)a.y};
                 s = (vp_vec2_t){(vp_real)b.x, (vp_real)b.y};
             }
+            TRACE("op query (%.17g, %.17g) -> (%.17g, %.17g)\n", (double)s.x, (double)s.y, (double)gl.x, (double)gl.y);
             break;
         }
         case 7: { /* add with a used or extreme id */
@@ -817,6 +857,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             ob.circle.c = (vp_vec2_t){(vp_real)c.x, (vp_real)c.y};
             ob.circle.r = (vp_real)gen_radius(&r, &g, c);
             e = vp_planner_add_obstacle(&g_p, &ob);
+            trace_ob("add extreme id", &ob, e);
             if (e == VP_OK) {
                 if (shadow_find(ob.id) >= 0) {
                     fz_finding(&g_w, "duplicate-accepted", "id %ld added twice", (long)ob.id);
@@ -841,6 +882,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             check_fresh(s, gl, &opts);
         } else {
             vp_err_t e = vp_planner_plan(&g_p, s, gl, &opts, &g_path);
+            TRACE("  plan: %s %u pts len %.17g\n", vp_strerror(e), (unsigned)g_path.n, (double)g_path.length);
             check_result(e, &g_path, s, gl);
         }
     }
