@@ -1,10 +1,15 @@
 /*
  * fuzz_api.c — libFuzzer harness: the library API as an operation sequence decoded from the bytes.
  *
- * Bytes: a header (workspace, robot radius, safety, diagram, plan options: search, count_both, the path
- * kind — shortest, shortcut, roadmap — with max_dev and clearance, decode_opts) and then operations until
- * the bytes run out (at most FZ_MAX_OPS): add a circle, add a polygon, remove, build, plan, add with a
- * used or extreme id. Values are drawn from adversarial families: near-collinear and cocircular centres
+ * Bytes: a header of three bytes (h0, h1: workspace, robot radius, safety, diagram, plan options:
+ * search, count_both, the path kind — shortest, shortcut, roadmap, always set explicitly — with max_dev
+ * and clearance, decode_opts; h2: the obstacle model — bit 0 the cover model (power mode's default),
+ * else the circumscribed one; bits 1-3 the cover's tolerance, k_cover_tol; bit 4 the extended shapes:
+ * walls with flat and round ends and non-convex polygons in the polygon operation, gen_extended) and
+ * then operations until the bytes run out (at most FZ_MAX_OPS): add a circle, add a polygon (or wall),
+ * remove, build, plan, add with a used or extreme id. The inputs kept from before h2 existed were
+ * rewritten with h2 = 0 inserted (the circumscribed model, no extended shapes: they decode as they did).
+ * Values are drawn from adversarial families: near-collinear and cocircular centres
  * (exactly cocircular: Pythagorean points on a circle of 65 grid-power units), duplicates, touching and
  * nested circles, tiny and huge radii, coordinates near VP_COORD_MAX, start/goal in the safety margin
  * of the last obstacle and near the workspace edge.
@@ -13,16 +18,21 @@
  * lib/):
  *   - the planner holds exactly the obstacles the harness thinks it added (count and ids);
  *   - once built: the current query is planned; VP_OK paths start at start, end at goal, stay in the
- *     workspace shrunk by the robot radius and keep the robot radius from every true shape (within the
- *     tolerance of fuzz_check.h); VP_ERR_COLLISION / VP_ERR_OUTSIDE must be true of start or goal;
+ *     workspace shrunk by the robot radius and keep the robot radius from every true shape (the circle,
+ *     polygon, wall's rectangle or capsule as given; within the tolerance of fuzz_check.h), in either
+ *     model; VP_ERR_COLLISION / VP_ERR_OUTSIDE must be true of start or goal;
  *     VP_ERR_NO_PATH in power mode is cross-checked by the straight segment and, on maps of at most
- *     FZ_GRID_MAX_SHAPES shapes, by a conservative grid (fuzz_check.h);
+ *     FZ_GRID_MAX_SHAPES shapes, by a conservative grid (fuzz_check.h) in the planner's model: a shape
+ *     the planner holds as its cover (k > 1 circles, read from the planner) blocks the points within
+ *     robot radius + safety + tolerance of the true shape, any other its inflated circumscribed circle;
+ *   - a non-convex polygon must be refused;
  *   - the path kind (check_kind): out->kind is the one asked for (VP_PATH_ROADMAP when opts.shortcut is
  *     false; a shortest request may fall back to VP_PATH_SHORTCUT, and its path is then the shortcut
  *     path bit for bit); lengths: length is the polyline's, length_exact == length except for the
  *     shortest path, whose exact length lies between |start - goal| and its polyline's. Power mode only
  *     (voronoi mode's shortest path also avoids the merged circles, which the harness does not know):
- *     each bend of a shortest path lies within max_dev (+ clearance) of an inflated circle; with start and
+ *     each bend of a shortest path lies within max_dev (+ clearance) of an inflated circle (cover model:
+ *     of a true shape grown by the inflation and the tolerance); with start and
  *     goal outside every inflated circle, the shortest path is not longer than the shortcut path when that
  *     one keeps a margin (np_margin) from the circles (so it is a path of the shortest search's model
  *     too), and a shortest path means the roadmap must find one (completeness);
@@ -30,9 +40,10 @@
  *     from the same obstacles and must answer the same query bit for bit (error, points, lengths).
  * Any failure prints "FINDING <kind>: ..." and aborts.
  *
- * Capacities: tests/fuzz/fuzz_config.h (24 obstacles); planners in static memory.
+ * Capacities: tests/fuzz/fuzz_config.h (24 obstacles, 64 generators); planners in static memory.
  */
 #include "fuzz_check.h"
+#include "fuzz_shape.h"
 #include "voroplan/voroplan.h"
 
 #include <math.h>
@@ -57,6 +68,10 @@
  *   G9  a locally updated map's path has the same length as a fresh build's, one point more or less
  *   G13 the shortest path with a clearance: a locally updated map's path differs from a fresh build's
  *   G14 the shortest path with start or goal in an inflated circle (a margin): the same
+ *   G53 the cover model: adding a shape whose cover needs far more circles than the capacity takes
+ *       seconds (vp_cover counts them all before it says VP_ERR_CAPACITY); with G53 suppressed the
+ *       harness does not add a shape whose boundary needs more than 4 x VP_MAX_GENERATORS chords of
+ *       2 sqrt(2 R t) (big_cover)
  * (FZ_KNOWN_RANGE_SUM, F6, was removed when h-safety 2dbe369 fixed it.) */
 static int suppressed(const char *id)
 {
@@ -99,13 +114,20 @@ static vp_path_t g_path, g_path_ref, g_path_cmp;
 static vp_plan_opts_t g_opts;
 static char g_note[160];
 
-/* the harness's own record of the obstacles */
+/* the harness's own record of the obstacles: true shapes, delta (fuzz_check.h), walls as given, and
+ * whether the planner holds each as its cover (world_update) */
 static shape_t g_shape[VP_MAX_OBSTACLES];
+static double g_delta[VP_MAX_OBSTACLES];
+static fz_wall_t g_wall[VP_MAX_OBSTACLES];
+static unsigned char g_cov[VP_MAX_OBSTACLES];
 static int g_n;
 static pt_t g_enc_c[VP_MAX_OBSTACLES];
 static double g_enc_r[VP_MAX_OBSTACLES];
 static fz_world_t g_w;
 static char g_what[256];
+static char g_model_json[96];
+static int g_cover;         /* power mode in the cover model */
+static double g_cover_tol;  /* cfg.tolerance */
 
 static uint8_t u8(rd_t *r)
 {
@@ -131,6 +153,7 @@ typedef struct {
     double prev_r;
     int n_prev;
     int32_t next_id;
+    int ext; /* the header's extended shapes: walls and non-convex polygons in gen_polygon */
 } gen_t;
 
 static const double k_tiny[8] = {0.0, 0x1p-16, 0x1p-17, 1e-6, 1e-9, 0x1p-20, 1e-4, 0x1p-30};
@@ -258,11 +281,115 @@ static void remember(gen_t *g, pt_t c, double rad)
     }
 }
 
+/* a wall's half-width */
+static double gen_half_width(rd_t *r, gen_t *g)
+{
+    uint8_t b = u8(r);
+    switch (b & 7) {
+    default:
+    case 0: return 0.005;
+    case 1: return 0.05;
+    case 2: return 0.1;
+    case 3: return 0.15;
+    case 4: return g->rr * (0.25 + frac(r));                  /* robot-sized */
+    case 5: return fabs(k_tiny[u8(r) & 7]) + 1e-6;            /* thin */
+    case 6: return 1e-4 + frac(r) * g->S / 16;                /* up to a sixteenth of the workspace */
+    case 7: return 0.3;
+    }
+}
+
+/* Extended shapes (gen_polygon, m & 4 with the header's ext bit): m & 3 = 0 a flat-ended wall, 1 a
+ * round-ended one, from c at a length of two gen_radius, at an angle (m & 8: axis-aligned, (m >> 4) & 3
+ * quarter turns); 2 a wall from c to a second point (m & 8: round ends); 3 a non-convex polygon (a dart:
+ * a tip, two wings and a notch between them at 0.2-0.8 of the radius), which the API must refuse.
+ * Returns 2 for a wall, -1 for the dart. */
+static int gen_extended(rd_t *r, gen_t *g, vp_obstacle_t *ob, uint8_t m, pt_t c)
+{
+    pt_t b;
+    double hw;
+    if ((m & 3) == 3) {
+        double R = gen_radius(r, g, c), a0 = frac(r) * 6.283185307179586, depth = 0.2 + 0.6 * frac(r);
+        static const double ang[4] = {0.0, 2.4, 3.141592653589793, -2.4};
+        ob->shape = VP_SHAPE_POLYGON;
+        ob->n_verts = 4;
+        for (int i = 0; i < 4; i++) {
+            double rr = i == 2 ? depth * R : R;
+            ob->verts[i].x = (vp_real)(c.x + rr * cos(a0 + ang[i]));
+            ob->verts[i].y = (vp_real)(c.y + rr * sin(a0 + ang[i]));
+        }
+        remember(g, c, R);
+        return -1;
+    }
+    if ((m & 3) == 2) {
+        b = gen_point(r, g);
+    } else {
+        double L = 2.0 * gen_radius(r, g, c), a = (m & 8) ? 1.5707963267948966 * ((m >> 4) & 3) : frac(r) * 6.283185307179586;
+        b.x = c.x + L * cos(a);
+        b.y = c.y + L * sin(a);
+    }
+    hw = gen_half_width(r, g);
+    ob->shape = ((m & 3) == 1 || ((m & 3) == 2 && (m & 8))) ? VP_SHAPE_CAPSULE : VP_SHAPE_SEGMENT;
+    ob->n_verts = 2;
+    ob->verts[0] = (vp_vec2_t){(vp_real)c.x, (vp_real)c.y};
+    ob->verts[1] = (vp_vec2_t){(vp_real)b.x, (vp_real)b.y};
+    ob->circle.r = (vp_real)hw;
+    remember(g, (pt_t){(c.x + b.x) / 2, (c.y + b.y) / 2}, dist(c, b) / 2 + hw);
+    return 2;
+}
+
+/* Would the cover of ob at the tolerance take far more circles than the planner can hold (G53)? Its
+ * boundary's length over the longest chord a circle of radius R + t within t of it covers, 2 sqrt(2 (R +
+ * t) t) (R the circumscribed radius), against 4 x VP_MAX_GENERATORS. Circles never. */
+static int big_cover(const vp_obstacle_t *ob)
+{
+    double P = 0.0, delta, R, t = g_cover_tol;
+    pt_t c;
+    shape_t sh;
+    if (!g_cover || ob->shape == VP_SHAPE_CIRCLE) {
+        return 0;
+    }
+    sh = fz_to_shape(ob, &delta);
+    fz_shape_enclosing(&sh, &c, &R);
+    if (sh.is_capsule) {
+        P = 2.0 * dist(sh.c, sh.d) + 6.283185307179586 * sh.r;
+    }
+    for (int i = 0; !sh.is_capsule && i < sh.n; i++) {
+        P += dist(sh.v[i], sh.v[(i + 1) % sh.n]);
+    }
+    return P / (2.0 * sqrt(2.0 * (R + t) * t)) > 4.0 * VP_MAX_GENERATORS;
+}
+
+/* a polygon whose turns have both signs, each of at least 1e-3 of the largest (in double) */
+static int clearly_nonconvex(const vp_obstacle_t *ob)
+{
+    double tmax = 0.0, pos = 0.0, neg = 0.0;
+    int n = ob->n_verts;
+    if (ob->shape != VP_SHAPE_POLYGON) {
+        return 0;
+    }
+    for (int i = 0; i < n; i++) {
+        pt_t a = {(double)ob->verts[(i + n - 1) % n].x, (double)ob->verts[(i + n - 1) % n].y};
+        pt_t b = {(double)ob->verts[i].x, (double)ob->verts[i].y};
+        pt_t c = {(double)ob->verts[(i + 1) % n].x, (double)ob->verts[(i + 1) % n].y};
+        double t = cross(a, b, c);
+        tmax = fmax(tmax, fabs(t));
+        pos = fmax(pos, t);
+        neg = fmax(neg, -t);
+    }
+    return pos > 1e-3 * tmax && neg > 1e-3 * tmax;
+}
+
+/* an obstacle other than a circle: a convex polygon of a family chosen by m (below), or, with the
+ * header's extended shapes and m & 4, gen_extended's. Returns its vertex count, -1 for a non-convex
+ * polygon. */
 static int gen_polygon(rd_t *r, gen_t *g, vp_obstacle_t *ob)
 {
     uint8_t m = u8(r);
     pt_t c = gen_point(r, g);
     int n = 3 + (m >> 4) % (VP_MAX_POLY_VERTS - 2);
+    if (g->ext && (m & 4)) {
+        return gen_extended(r, g, ob, m, c);
+    }
     ob->shape = VP_SHAPE_POLYGON;
     switch (m % 4) {
     default:
@@ -309,7 +436,11 @@ static void trace_ob(const char *what, const vp_obstacle_t *ob, vp_err_t e)
         return;
     }
     fprintf(stderr, "op %s id %ld ", what, (long)ob->id);
-    if (ob->shape == VP_SHAPE_CIRCLE) {
+    if (ob->shape == VP_SHAPE_SEGMENT || ob->shape == VP_SHAPE_CAPSULE) {
+        fprintf(stderr, "%s (%.17g, %.17g)-(%.17g, %.17g) half-width %.17g",
+                ob->shape == VP_SHAPE_SEGMENT ? "flat wall" : "round wall", (double)ob->verts[0].x,
+                (double)ob->verts[0].y, (double)ob->verts[1].x, (double)ob->verts[1].y, (double)ob->circle.r);
+    } else if (ob->shape == VP_SHAPE_CIRCLE) {
         fprintf(stderr, "circle (%.17g, %.17g) r %.17g", (double)ob->circle.c.x, (double)ob->circle.c.y,
                 (double)ob->circle.r);
     } else {
@@ -321,24 +452,49 @@ static void trace_ob(const char *what, const vp_obstacle_t *ob, vp_err_t e)
     fprintf(stderr, ": %s\n", vp_strerror(e));
 }
 
-static shape_t to_shape(const vp_obstacle_t *ob)
+/* the record of ob (into *sh, *delta, *wall) */
+static void record(const vp_obstacle_t *ob, shape_t *sh, double *delta, fz_wall_t *wall)
 {
-    shape_t s;
-    memset(&s, 0, sizeof s);
-    s.id = ob->id;
-    if (ob->shape == VP_SHAPE_CIRCLE) {
-        s.is_circle = 1;
-        s.c.x = (double)ob->circle.c.x;
-        s.c.y = (double)ob->circle.c.y;
-        s.r = (double)ob->circle.r;
-    } else {
-        s.n = ob->n_verts;
-        for (int i = 0; i < s.n; i++) {
-            s.v[i].x = (double)ob->verts[i].x;
-            s.v[i].y = (double)ob->verts[i].y;
-        }
+    *sh = fz_to_shape(ob, delta);
+    memset(wall, 0, sizeof *wall);
+    if (ob->shape == VP_SHAPE_SEGMENT || ob->shape == VP_SHAPE_CAPSULE) {
+        wall->kind = ob->shape == VP_SHAPE_SEGMENT ? 1 : 2;
+        wall->a = (pt_t){(double)ob->verts[0].x, (double)ob->verts[0].y};
+        wall->b = (pt_t){(double)ob->verts[1].x, (double)ob->verts[1].y};
+        wall->half_width = (double)ob->circle.r;
     }
-    return s;
+}
+
+static void shadow_add(const vp_obstacle_t *ob)
+{
+    record(ob, &g_shape[g_n], &g_delta[g_n], &g_wall[g_n]);
+    g_cov[g_n] = 0;
+    g_n++;
+}
+
+static void shadow_del(int k)
+{
+    g_n--;
+    g_shape[k] = g_shape[g_n];
+    g_delta[k] = g_delta[g_n];
+    g_wall[k] = g_wall[g_n];
+    g_cov[k] = g_cov[g_n];
+}
+
+/* a finding about an obstacle the planner refused: printed as the scenario's "unknown" obstacle */
+static void pending_finding(const vp_obstacle_t *ob, vp_vec2_t s, vp_vec2_t gl, const char *kind, const char *what,
+                            vp_err_t e)
+{
+    static shape_t sh;
+    static fz_wall_t wall;
+    double delta;
+    record(ob, &sh, &delta, &wall);
+    g_w.pending = &sh;
+    g_w.pending_wall = &wall;
+    g_w.has_query = 1;
+    g_w.qs = (pt_t){(double)s.x, (double)s.y};
+    g_w.qg = (pt_t){(double)gl.x, (double)gl.y};
+    fz_finding(&g_w, kind, "%s id %ld: %s", what, (long)ob->id, vp_strerror(e));
 }
 
 static int shadow_find(int32_t id)
@@ -355,7 +511,23 @@ static void world_update(void)
 {
     g_w.shape = g_shape;
     g_w.n = g_n;
+    g_w.delta = g_delta;
+    g_w.wall = g_wall;
+    g_w.pending = NULL;
+    g_w.pending_wall = NULL;
     fz_world_prepare(&g_w, FZ_IS_FLOAT, g_enc_c, g_enc_r);
+    g_w.covered = g_cover ? g_cov : NULL;
+    g_w.cover_tol = g_cover_tol;
+    if (!g_cover || !g_p.built) {
+        return;
+    }
+    /* which shapes the planner holds as their cover (k circles within the tolerance, fuzz_check.h), as
+     * their circle (a circle), or as one circle that may be either (vp_cover may have refused it) */
+    for (int i = 0; i < g_n; i++) {
+        int k = fz_obstacle_circles(&g_p, (int32_t)g_shape[i].id);
+        g_cov[i] = g_shape[i].is_circle ? 0
+                   : (k > 1 || fz_cover_in_range(&g_shape[i], g_enc_r[i], g_cover_tol, FZ_REAL_EPS)) ? 1 : 2;
+    }
 }
 
 static pt_t pt_of(vp_vec2_t v)
@@ -364,8 +536,9 @@ static pt_t pt_of(vp_vec2_t v)
     return q;
 }
 
-/* the least distance of the point a (seg = 0) or the segment a-b from the inflated enclosing circles,
- * less their radius and a slack (INFINITY when there is none): > 0 is outside every inflated circle
+/* the least distance of the point a (seg = 0) or the segment a-b from what the planner blocks
+ * (fz_shape_gap: the inflated enclosing circles; in the cover model, the shapes grown by the inflation
+ * and the tolerance), less a slack (INFINITY when there is none): > 0 is outside every inflated circle
  * by more than the slack. The slack is np_margin plus k x (|centre| + radius), k = 4e-5 (float) or 1e-9
  * (double), 10x VP_CLEAR_EPS / 100x: the library's circle of a polygon tens of kilometres across, and
  * its grid circle grown to contain it, may be larger than the harness's by that much, which
@@ -376,7 +549,7 @@ static double infl_gap(pt_t a, pt_t b, int seg)
     for (int i = 0; i < g_n; i++) {
         pt_t c = g_w.enc_c[i];
         double R = g_w.enc_r[i] + infl, slack = g_w.np_margin + k * (fabs(c.x) + fabs(c.y) + R);
-        double d = (seg ? point_seg(c, a, b) : dist(c, a)) - R - slack;
+        double d = fz_shape_gap(&g_w, i, a, seg ? b : a) - slack;
         m = d < m ? d : m;
     }
     return m;
@@ -613,6 +786,7 @@ static void decode_opts(uint8_t h1, const gen_t *g, vp_plan_opts_t *o)
     o->count_both = (h1 & 16) != 0;
     switch ((h1 >> 5) & 7) {
     default: /* 0, 5, 7 */
+        o->path = VP_PATH_SHORTCUT; /* (explicit: the library's default may change) */
         o->shortcut = !alt;
         break;
     case 1:
@@ -654,6 +828,8 @@ static void note_opts(const vp_plan_opts_t *o)
 }
 
 static const double k_rad[8] = {0.25, 0.1, 0.01, 0.5, 1.0, 1e-3, 0.3, -1};
+/* the cover model's tolerance (header byte h2, bits 1-3); negative: that fraction of the workspace size */
+static const double k_cover_tol[8] = {0.05, 0.1, 0.2, 0.5, -0.01, -0.02, -0.05, 0.01};
 static const double k_saf[8] = {0.0, 0.0, 0.15, 0.3, 1e-6, 0.05, -1, 0.0};
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -665,7 +841,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     vp_planner_cfg_t cfg;
     vp_plan_opts_t opts;
     vp_vec2_t s, gl;
-    uint8_t h0 = u8(&r), h1 = u8(&r);
+    uint8_t h0 = u8(&r), h1 = u8(&r), h2 = u8(&r);
     int ops = 0;
 
     memset(&g, 0, sizeof g);
@@ -695,6 +871,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         g.safety = frac(&r);
     }
     g.next_id = 1;
+    g.ext = (h2 & 16) != 0;
+    g_cover_tol = k_cover_tol[(h2 >> 1) & 7];
+    g_cover_tol = g_cover_tol < 0 ? -g_cover_tol * g.S : g_cover_tol;
 
     vp_planner_cfg_default(&cfg);
     cfg.ws_min = (vp_vec2_t){(vp_real)g.lx, (vp_real)g.ly};
@@ -702,10 +881,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     cfg.robot_radius = (vp_real)g.rr;
     cfg.safety = (vp_real)g.safety;
     cfg.diagram = (h1 & 2) ? VP_DIAGRAM_VORONOI : VP_DIAGRAM_POWER;
-    /* the circumscribed model, as every input here was decoded before the cover model existed (the
-     * no-path grid and the kept reproducers assume one circle per shape); the cover model is fuzzed by
-     * the scenario harnesses and checked by tests/regress/test_guarantee.c */
-    cfg.model = VP_MODEL_CIRCUMSCRIBED;
+    /* the obstacle model (h2 bit 0): the cover model (power mode's default; voronoi mode ignores it and
+     * holds circumscribed circles) at the tolerance of bits 1-3, or the circumscribed model */
+    cfg.model = (h2 & 1) ? VP_MODEL_COVER : VP_MODEL_CIRCUMSCRIBED;
+    cfg.tolerance = (vp_real)g_cover_tol;
+    g_cover = (h2 & 1) && cfg.diagram == VP_DIAGRAM_POWER;
     decode_opts(h1, &g, &opts);
     g_opts = opts;
 
@@ -718,8 +898,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     g_w.voronoi = cfg.diagram == VP_DIAGRAM_VORONOI;
     note_opts(&opts);
     g_w.plan_note = g_note;
-    snprintf(g_what, sizeof g_what, "api harness, %s mode, %s", cfg.diagram == VP_DIAGRAM_POWER ? "power" : "voronoi",
-             FZ_IS_FLOAT ? "float" : "double");
+    snprintf(g_what, sizeof g_what, "api harness, %s mode, %s, %s model", cfg.diagram == VP_DIAGRAM_POWER ? "power" : "voronoi",
+             FZ_IS_FLOAT ? "float" : "double", (h2 & 1) ? "cover" : "circumscribed");
+    if (h2 & 1) {
+        snprintf(g_model_json, sizeof g_model_json, "\"model\": {\"obstacles\": \"cover\", \"tolerance\": %.17g}",
+                 (double)cfg.tolerance);
+    } else {
+        snprintf(g_model_json, sizeof g_model_json, "\"model\": {\"obstacles\": \"circumscribed\"}");
+    }
+    g_w.model_json = g_model_json;
     g_n = 0;
     world_update();
 
@@ -731,9 +918,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         s = (vp_vec2_t){(vp_real)a.x, (vp_real)a.y};
         gl = (vp_vec2_t){(vp_real)b.x, (vp_real)b.y};
     }
-    TRACE("init ws [%.17g, %.17g]-[%.17g, %.17g] radius %.17g safety %.17g %s, %s; query (%.17g, %.17g) -> "
-          "(%.17g, %.17g)\n", g.lx, g.ly, g.hx, g.hy, (double)cfg.robot_radius, (double)cfg.safety,
-          g_w.voronoi ? "voronoi" : "power", g_note, (double)s.x, (double)s.y, (double)gl.x, (double)gl.y);
+    TRACE("init ws [%.17g, %.17g]-[%.17g, %.17g] radius %.17g safety %.17g, %s%s; %s; query (%.17g, %.17g) -> "
+          "(%.17g, %.17g)\n", g.lx, g.ly, g.hx, g.hy, (double)cfg.robot_radius, (double)cfg.safety, g_what,
+          g.ext ? ", extended shapes" : "", g_note, (double)s.x, (double)s.y, (double)gl.x, (double)gl.y);
 
     while (more(&r) && ops++ < FZ_MAX_OPS) {
         uint8_t op = u8(&r);
@@ -758,37 +945,34 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             e = vp_planner_add_obstacle(&g_p, &ob);
             trace_ob("add circle", &ob, e);
             if (e == VP_OK) {
-                g_shape[g_n++] = to_shape(&ob);
+                shadow_add(&ob);
             } else if (e == VP_ERR_DUPLICATE ||
                        (e == VP_ERR_INTERNAL && !(g_w.voronoi && suppressed("G1")))) {
-                shape_t sh = to_shape(&ob);
-                g_w.pending = &sh;
-                g_w.has_query = 1;
-                g_w.qs = pt_of(s);
-                g_w.qg = pt_of(gl);
-                fz_finding(&g_w, "add-error", "add circle id %ld: %s", (long)ob.id, vp_strerror(e));
+                pending_finding(&ob, s, gl, "add-error", "add circle", e);
             }
             mutated = 1;
             break;
         }
-        case 3: { /* add a polygon */
+        case 3: { /* add a polygon (with the header's extended shapes: or a wall, or a non-convex polygon) */
             vp_obstacle_t ob;
             vp_err_t e;
+            int nonconvex;
             memset(&ob, 0, sizeof ob);
             ob.id = g.next_id++;
-            gen_polygon(&r, &g, &ob);
+            nonconvex = gen_polygon(&r, &g, &ob) < 0;
+            if (big_cover(&ob) && suppressed("G53")) {
+                TRACE("op add polygon or wall id %ld: skipped (G53: a cover far beyond the capacity)\n", (long)ob.id);
+                break;
+            }
             e = vp_planner_add_obstacle(&g_p, &ob);
-            trace_ob("add polygon", &ob, e);
-            if (e == VP_OK) {
-                g_shape[g_n++] = to_shape(&ob);
+            trace_ob(ob.shape == VP_SHAPE_POLYGON ? "add polygon" : "add wall", &ob, e);
+            if (e == VP_OK && nonconvex && clearly_nonconvex(&ob)) {
+                pending_finding(&ob, s, gl, "nonconvex-accepted", "a non-convex polygon", e);
+            } else if (e == VP_OK) {
+                shadow_add(&ob);
             } else if (e == VP_ERR_DUPLICATE ||
                        (e == VP_ERR_INTERNAL && !(g_w.voronoi && suppressed("G1")))) {
-                shape_t sh = to_shape(&ob);
-                g_w.pending = &sh;
-                g_w.has_query = 1;
-                g_w.qs = pt_of(s);
-                g_w.qg = pt_of(gl);
-                fz_finding(&g_w, "add-error", "add polygon id %ld: %s", (long)ob.id, vp_strerror(e));
+                pending_finding(&ob, s, gl, "add-error", ob.shape == VP_SHAPE_POLYGON ? "add polygon" : "add wall", e);
             }
             mutated = 1;
             break;
@@ -803,7 +987,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 if (k < 0) {
                     fz_finding(&g_w, "remove-unknown", "removing unknown id %ld succeeded", (long)id);
                 }
-                g_shape[k] = g_shape[--g_n];
+                shadow_del(k);
             } else if (e == VP_ERR_NOT_FOUND ? k >= 0
                                               : e != VP_ERR_CAPACITY && !(e == VP_ERR_RANGE && g_w.voronoi && k >= 0)) {
                 /* VP_ERR_RANGE: voronoi mode, a merged circle of the rest beyond VP_COORD_MAX (the
@@ -828,8 +1012,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 if (g_n > 0) {
                     const shape_t *sh = &g_shape[g_n - 1];
                     double ang = frac(&r) * 6.283185307179586, d = g.rr + frac(&r) * g.safety + fabs(tiny(&r));
-                    pt_t base = sh->is_circle ? sh->c : sh->v[u8(&r) % sh->n];
-                    double br = sh->is_circle ? sh->r : 0.0;
+                    pt_t base = sh->is_capsule ? ((u8(&r) & 1) ? sh->d : sh->c)
+                                               : (sh->is_circle ? sh->c : sh->v[u8(&r) % sh->n]);
+                    double br = sh->is_circle || sh->is_capsule ? sh->r : 0.0;
                     a.x = base.x + (br + d) * cos(ang);
                     a.y = base.y + (br + d) * sin(ang);
                 }
@@ -862,7 +1047,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 if (shadow_find(ob.id) >= 0) {
                     fz_finding(&g_w, "duplicate-accepted", "id %ld added twice", (long)ob.id);
                 }
-                g_shape[g_n++] = to_shape(&ob);
+                shadow_add(&ob);
             } else if ((e == VP_ERR_DUPLICATE) != (shadow_find(ob.id) >= 0) && e != VP_ERR_INVALID &&
                        e != VP_ERR_RANGE && e != VP_ERR_CAPACITY) {
                 fz_finding(&g_w, "add-error", "add id %ld: %s", (long)ob.id, vp_strerror(e));

@@ -7,6 +7,28 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* one obstacle of the reproducer's JSON */
+static void print_obstacle(const shape_t *s, const fz_wall_t *wall)
+{
+    fprintf(stderr, "{\"id\": %ld, ", s->id);
+    if (wall != NULL && wall->kind != 0) {
+        fprintf(stderr, "\"segment\": {\"from\": [%.17g, %.17g], \"to\": [%.17g, %.17g], \"thickness\": %.17g%s}}",
+                wall->a.x, wall->a.y, wall->b.x, wall->b.y, 2 * wall->half_width,
+                wall->kind == 2 ? ", \"ends\": \"round\"" : "");
+    } else if (s->is_capsule) {
+        fprintf(stderr, "\"segment\": {\"from\": [%.17g, %.17g], \"to\": [%.17g, %.17g], \"thickness\": %.17g, "
+                "\"ends\": \"round\"}}", s->c.x, s->c.y, s->d.x, s->d.y, 2 * s->r);
+    } else if (s->is_circle) {
+        fprintf(stderr, "\"circle\": {\"center\": [%.17g, %.17g], \"radius\": %.17g}}", s->c.x, s->c.y, s->r);
+    } else {
+        fprintf(stderr, "\"polygon\": [");
+        for (int k = 0; k < s->n; k++) {
+            fprintf(stderr, "%s[%.17g, %.17g]", k > 0 ? ", " : "", s->v[k].x, s->v[k].y);
+        }
+        fprintf(stderr, "]}");
+    }
+}
+
 void fz_finding(const fz_world_t *w, const char *kind, const char *fmt, ...)
 {
     va_list ap;
@@ -19,9 +41,21 @@ void fz_finding(const fz_world_t *w, const char *kind, const char *fmt, ...)
         fprintf(stderr, "  world: ws [%.17g,%.17g]-[%.17g,%.17g] radius %.17g safety %.17g, %d shapes, tol %.3g (%s)\n",
                 w->lo.x, w->lo.y, w->hi.x, w->hi.y, w->radius, w->safety, w->n, w->tol,
                 w->what != NULL ? w->what : "");
+        if (w->covered != NULL) {
+            fprintf(stderr, "  cover model, tolerance %.17g; held as covers:", w->cover_tol);
+            for (int i = 0; i < w->n; i++) {
+                if (w->covered[i]) {
+                    fprintf(stderr, " %d", i);
+                }
+            }
+            fputc('\n', stderr);
+        }
         for (int i = 0; i < w->n && i < 64; i++) {
             const shape_t *s = &w->shape[i];
-            if (s->is_circle) {
+            if (s->is_capsule) {
+                fprintf(stderr, "  shape %d id %ld capsule (%.17g, %.17g)-(%.17g, %.17g) r %.17g\n", i, s->id, s->c.x,
+                        s->c.y, s->d.x, s->d.y, s->r);
+            } else if (s->is_circle) {
                 fprintf(stderr, "  shape %d id %ld circle (%.17g, %.17g) r %.17g\n", i, s->id, s->c.x, s->c.y, s->r);
             } else {
                 fprintf(stderr, "  shape %d id %ld polygon", i, s->id);
@@ -37,36 +71,19 @@ void fz_finding(const fz_world_t *w, const char *kind, const char *fmt, ...)
         fprintf(stderr, "REPRODUCER (%s mode%s%s): {\"format\": \"voroplan-scenario/1\", \"name\": \"%s\", "
                 "\"workspace\": {\"min\": [%.17g, %.17g], \"max\": [%.17g, %.17g]}, "
                 "\"robot\": {\"radius\": %.17g, \"safety\": %.17g}, \"start\": [%.17g, %.17g], "
-                "\"goal\": [%.17g, %.17g], \"obstacles\": [",
+                "\"goal\": [%.17g, %.17g], %s%s\"obstacles\": [",
                 w->voronoi ? "voronoi" : "power", w->plan_note != NULL ? ", " : "",
                 w->plan_note != NULL ? w->plan_note : "", kind, w->lo.x, w->lo.y, w->hi.x, w->hi.y, w->radius, w->safety,
-                w->qs.x, w->qs.y, w->qg.x, w->qg.y);
+                w->qs.x, w->qs.y, w->qg.x, w->qg.y, w->model_json != NULL ? w->model_json : "",
+                w->model_json != NULL ? ", " : "");
         for (int i = 0; i < w->n; i++) {
-            const shape_t *s = &w->shape[i];
-            fprintf(stderr, "%s{\"id\": %ld, ", i > 0 ? ", " : "", s->id);
-            if (s->is_circle) {
-                fprintf(stderr, "\"circle\": {\"center\": [%.17g, %.17g], \"radius\": %.17g}}", s->c.x, s->c.y, s->r);
-            } else {
-                fprintf(stderr, "\"polygon\": [");
-                for (int k = 0; k < s->n; k++) {
-                    fprintf(stderr, "%s[%.17g, %.17g]", k > 0 ? ", " : "", s->v[k].x, s->v[k].y);
-                }
-                fprintf(stderr, "]}");
-            }
+            fprintf(stderr, "%s", i > 0 ? ", " : "");
+            print_obstacle(&w->shape[i], w->wall != NULL ? &w->wall[i] : NULL);
         }
         fprintf(stderr, "]");
         if (w->pending != NULL) {
-            const shape_t *s = w->pending;
-            fprintf(stderr, ", \"unknown\": [{\"id\": %ld, ", s->id);
-            if (s->is_circle) {
-                fprintf(stderr, "\"circle\": {\"center\": [%.17g, %.17g], \"radius\": %.17g}}", s->c.x, s->c.y, s->r);
-            } else {
-                fprintf(stderr, "\"polygon\": [");
-                for (int k = 0; k < s->n; k++) {
-                    fprintf(stderr, "%s[%.17g, %.17g]", k > 0 ? ", " : "", s->v[k].x, s->v[k].y);
-                }
-                fprintf(stderr, "]}");
-            }
+            fprintf(stderr, ", \"unknown\": [");
+            print_obstacle(w->pending, w->pending_wall);
             fprintf(stderr, "]");
         }
         fprintf(stderr, "}\n");
@@ -146,14 +163,56 @@ void fz_world_prepare(fz_world_t *w, int is_float, pt_t *enc_c, double *enc_r)
     w->enc_c = enc_c;
     w->enc_r = enc_r;
     for (int i = 0; i < w->n; i++) {
-        const shape_t *sh = &w->shape[i];
-        if (sh->is_circle) {
-            enc_c[i] = sh->c;
-            enc_r[i] = sh->r;
-        } else {
-            fz_enclosing_circle(sh->v, sh->n, &enc_c[i], &enc_r[i]);
-        }
+        fz_shape_enclosing(&w->shape[i], &enc_c[i], &enc_r[i]);
     }
+}
+
+void fz_shape_enclosing(const shape_t *sh, pt_t *c, double *r)
+{
+    if (sh->is_capsule) {
+        *c = (pt_t){(sh->c.x + sh->d.x) / 2, (sh->c.y + sh->d.y) / 2};
+        *r = dist(sh->c, sh->d) / 2 + sh->r;
+    } else if (sh->is_circle) {
+        *c = sh->c;
+        *r = sh->r;
+    } else {
+        fz_enclosing_circle(sh->v, sh->n, c, r);
+    }
+}
+
+int fz_cover_in_range(const shape_t *sh, double r, double t, double eps)
+{
+    double M = 0.0, size = 2.0 * r;
+    if (sh->is_capsule || sh->is_circle) {
+        M = fmax(fmax(fabs(sh->c.x), fabs(sh->c.y)), fmax(fabs(sh->d.x), fabs(sh->d.y)));
+    }
+    for (int k = 0; !sh->is_capsule && !sh->is_circle && k < sh->n; k++) {
+        M = fmax(M, fmax(fabs(sh->v[k].x), fabs(sh->v[k].y)));
+    }
+    return t >= 4.0 * (32.0 * eps * (M + size) + 1024.0 * eps * (size + t)) && size <= 1024.0 * t;
+}
+
+static double delta_of(const fz_world_t *w, int i)
+{
+    return w->delta != NULL ? w->delta[i] : 0.0;
+}
+
+static int covered(const fz_world_t *w, int i)
+{
+    return w->covered != NULL ? w->covered[i] : 0;
+}
+
+double fz_shape_gap(const fz_world_t *w, int i, pt_t a, pt_t b)
+{
+    double infl = w->radius + w->safety, gc = INFINITY, gs = INFINITY;
+    int m = covered(w, i);
+    if (m != 0) {
+        gs = seg_shape(a, b, &w->shape[i]) - (infl + w->cover_tol + delta_of(w, i));
+    }
+    if (m != 1) {
+        gc = point_seg(w->enc_c[i], a, b) - (w->enc_r[i] + infl);
+    }
+    return gs < gc ? gs : gc;
 }
 
 double fz_point_clearance(const fz_world_t *w, pt_t q, int *which)
@@ -161,7 +220,7 @@ double fz_point_clearance(const fz_world_t *w, pt_t q, int *which)
     double m = INFINITY;
     int k = -1;
     for (int i = 0; i < w->n; i++) {
-        double d = point_shape(q, &w->shape[i]);
+        double d = point_shape(q, &w->shape[i]) - delta_of(w, i);
         if (d < m) {
             m = d;
             k = i;
@@ -206,8 +265,9 @@ void fz_check_path(const fz_world_t *w, const pt_t *pts, int n, pt_t start, pt_t
     for (int i = 0; i + 1 < n; i++) {
         for (int k = 0; k < w->n; k++) {
             double d = seg_shape(pts[i], pts[i + 1], &w->shape[k]);
-            if (d < w->radius - w->tol) {
-                fz_finding(w, w->shape[k].is_circle ? "collision-circle" : "collision-polygon",
+            if (d < w->radius - w->tol - delta_of(w, k)) {
+                fz_finding(w, w->shape[k].is_capsule ? "collision-capsule"
+                              : w->shape[k].is_circle ? "collision-circle" : "collision-polygon",
                            "segment %d of %d (%.17g, %.17g)-(%.17g, %.17g) is %.17g from shape %d (id %ld), robot "
                            "radius %.17g (start (%.17g, %.17g), goal (%.17g, %.17g))",
                            i, n - 1, pts[i].x, pts[i].y, pts[i + 1].x, pts[i + 1].y, d, k, w->shape[k].id, w->radius,
@@ -217,16 +277,48 @@ void fz_check_path(const fz_world_t *w, const pt_t *pts, int n, pt_t start, pt_t
     }
 }
 
-/* the closed square [q - h, q + h] keeps at least the margin from every inflated disc (squared
- * distances: the margin dwarfs their rounding) */
+/* a point of the shape (inside it) */
+static pt_t shape_point(const shape_t *s)
+{
+    return s->is_circle || s->is_capsule ? s->c : s->v[0];
+}
+
+/* the closed square [q - h, q + h] keeps more than R from the true shape s (convex: the two meet or
+ * come within R exactly when the shape comes within R of a side of the square, or one holds the other) */
+static int square_clear_of_shape(const shape_t *s, pt_t q, double h, double R)
+{
+    pt_t c[4] = {{q.x - h, q.y - h}, {q.x + h, q.y - h}, {q.x + h, q.y + h}, {q.x - h, q.y + h}};
+    pt_t p = shape_point(s);
+    if (p.x >= q.x - h && p.x <= q.x + h && p.y >= q.y - h && p.y <= q.y + h) {
+        return 0;
+    }
+    for (int k = 0; k < 4; k++) {
+        if (!(seg_shape(c[k], c[(k + 1) % 4], s) > R)) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* the closed square [q - h, q + h] keeps at least the margin from what the planner blocks for every
+ * shape (circles: squared distances, the margin dwarfs their rounding) */
 static int square_free(const fz_world_t *w, pt_t q, double h)
 {
     double infl = w->radius + w->safety + w->np_margin;
     for (int i = 0; i < w->n; i++) {
         double dx = fmax(fabs(w->enc_c[i].x - q.x) - h, 0.0), dy = fmax(fabs(w->enc_c[i].y - q.y) - h, 0.0);
         double R = w->enc_r[i] + infl;
-        if (dx * dx + dy * dy <= R * R) {
-            return 0;
+        int m = covered(w, i);
+        if (m != 1 && dx * dx + dy * dy <= R * R) {
+            return 0; /* in the inflated circle */
+        }
+        if (m != 0) {
+            /* the shape grown by the tolerance lies inside its enclosing circle grown by as much: clear
+             * of that (grown by the rest), the square is clear; else ask the shape itself */
+            double Rs = infl + w->cover_tol + delta_of(w, i), Rc = w->enc_r[i] + Rs;
+            if (dx * dx + dy * dy <= Rc * Rc && !square_clear_of_shape(&w->shape[i], q, h, Rs)) {
+                return 0;
+            }
         }
     }
     return 1;
@@ -243,13 +335,12 @@ static unsigned char cell_state(const fz_world_t *w, double x0, double y0, doubl
 
 int fz_path_exists(const fz_world_t *w, pt_t start, pt_t goal, int use_grid, const char **how)
 {
-    double infl = w->radius + w->safety + w->np_margin;
     int i, free_seg = 1;
-    if (!fz_in_shrunk(w, start, -w->np_margin) || !fz_in_shrunk(w, goal, -w->np_margin)) {
+    if (w->np_off || !fz_in_shrunk(w, start, -w->np_margin) || !fz_in_shrunk(w, goal, -w->np_margin)) {
         return 0;
     }
     for (i = 0; i < w->n && free_seg; i++) {
-        free_seg = point_seg(w->enc_c[i], start, goal) > w->enc_r[i] + infl;
+        free_seg = fz_shape_gap(w, i, start, goal) > w->np_margin;
     }
     if (free_seg) {
         *how = "the straight start-goal segment is free";

@@ -13,10 +13,26 @@
  * and 2.5x (float) / 10x (double) the relative tolerance the library itself grants its clearance checks
  * (VP_CLEAR_EPS in lib/src/vp_planner.c). Anything beyond that is a real collision.
  *
- * No-path cross-checks (power mode, which promises completeness in the circle model): the model is the
- * workspace shrunk by the robot radius minus the open discs of radius (smallest enclosing circle of the
- * shape + robot radius + safety). Both checks are conservative — they only claim a path exists when it
- * does with a margin of `np_margin` (1e-4 * (scale + 1) + 1e-3 m) — so a claim is a finding:
+ * A wall with flat ends (VP_SHAPE_SEGMENT) is its rectangle, computed here in double; the library's is
+ * computed in vp_real (vp_cover.h: within 4 eps (|a| + |b| + half-width) of the exact one), so a path may
+ * come closer to this one by delta[i] = 8 eps (|a.x| + |a.y| + |b.x| + |b.y| + half-width) more (eps the
+ * vp_real machine epsilon; delta 0 for other shapes).
+ *
+ * No-path cross-checks (power mode, which promises completeness in its model): the model is the
+ * workspace shrunk by the robot radius minus, per shape, what the planner blocks:
+ *   - a shape held as its circumscribed circle (covered[i] == 0: the circumscribed model, voronoi mode,
+ *     a circle, or a shape the cover fell back from): the open disc of radius (smallest enclosing circle
+ *     of the shape + robot radius + safety);
+ *   - a shape held as its cover (covered[i] == 1: the cover model, k circles within cover_tol of the
+ *     shape, vp_cover.h; k = 1 too, a circle within the tolerance, not always the circumscribed one):
+ *     every point closer than robot radius + safety + cover_tol (+ delta[i]) to the true shape (the
+ *     cover's circles lie within cover_tol of it: README "Two diagram modes", completeness up to the
+ *     tolerance);
+ *   - covered[i] == 2: one circle that may be either (the cover model, where vp_cover may have refused
+ *     the shape as out of range, fz_cover_in_range, and the planner then holds its circumscribed
+ *     circle): both regions.
+ * Both checks are conservative — they only claim a path exists when it does with a margin of
+ * `np_margin` (1e-4 * (scale + 1) + 1e-3 m) — so a claim is a finding:
  *   - the straight start-goal segment is free with that margin;
  *   - a grid of cells over the shrunk workspace, a cell free when its whole square is (every disc at
  *     least the margin away from the square); start and goal each in a free cell, and the free cells
@@ -29,6 +45,13 @@
 
 #define FZ_MAX_SHAPES 12100
 #define FZ_GRID 48
+
+/* a wall as given (for the reproducer's JSON: its shape_t is a rectangle or a capsule) */
+typedef struct {
+    int kind; /* 0 not a wall, 1 flat ends, 2 round ends */
+    pt_t a, b;
+    double half_width;
+} fz_wall_t;
 
 typedef struct {
     pt_t lo, hi;           /* workspace */
@@ -44,6 +67,13 @@ typedef struct {
     int voronoi;           /* the diagram (for the reproducer's note) */
     const char *plan_note; /* the plan options as vp_plan arguments (e.g. "--path shortest"), or NULL */
     const shape_t *pending; /* an obstacle being added to the built map (printed as "unknown"), or NULL */
+    const double *delta;   /* per shape: how much closer than the radius a path may come (above), or NULL */
+    const unsigned char *covered; /* per shape: 0 its circle, 1 its cover within cover_tol, 2 either; NULL: 0 */
+    double cover_tol;      /* the cover model's tolerance (metres) */
+    const fz_wall_t *wall; /* per shape (and pending_wall for pending): walls as given, or NULL */
+    const fz_wall_t *pending_wall;
+    const char *model_json; /* the reproducer's "model" member ("\"model\": {...}"), or NULL */
+    int np_off;            /* the planner's model is not known well enough: no no-path claims */
 } fz_world_t;
 
 /* print "FINDING kind: ..." (and the context) on stderr and abort */
@@ -56,10 +86,24 @@ void fz_finding(const fz_world_t *w, const char *kind, const char *fmt, ...)
 /* tolerances (above) and the enclosing circles; is_float: the library's vp_real is float */
 void fz_world_prepare(fz_world_t *w, int is_float, pt_t *enc_c, double *enc_r);
 
+/* the least distance from the point a (a == b) or the segment [a, b] to what the planner blocks for
+ * shape i (above: its inflated circle, or the true shape grown by radius + safety + cover_tol + delta):
+ * > 0 outside it, <= 0 in it (a lower bound of the distance to that region's boundary from outside) */
+double fz_shape_gap(const fz_world_t *w, int i, pt_t a, pt_t b);
+
+/* May vp_cover not refuse the shape (enclosing radius r) as out of range at the tolerance t (vp_cover.h:
+ * VP_ERR_RANGE for a tolerance below 32 eps (|coordinates| + size) + 1024 eps (size + tolerance), eps
+ * the vp_real machine epsilon, or for more than 2^20 slabs or cells)? 1 with a factor of 4 on the first
+ * and a size of at most 1024 tolerances (slabs and cells then number far below 2^20); 0 when it may. */
+int fz_cover_in_range(const shape_t *sh, double r, double t, double eps);
+
+/* the smallest circle enclosing the shape (a capsule: its axis' midpoint) */
+void fz_shape_enclosing(const shape_t *sh, pt_t *c, double *r);
+
 /* smallest circle enclosing pts[0..n), n <= MAX_VERTS (brute force: exact enough for a check) */
 void fz_enclosing_circle(const pt_t *pts, int n, pt_t *c, double *r);
 
-/* least distance from q to any shape (INFINITY when none) and the index of that shape */
+/* least distance from q to any shape, less its delta (INFINITY when none), and the index of that shape */
 double fz_point_clearance(const fz_world_t *w, pt_t q, int *which);
 
 /* q in the workspace shrunk by the robot radius, within tol (sign > 0) or with margin m inside */

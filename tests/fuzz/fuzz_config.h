@@ -5,4 +5,7 @@
 #define VP_FUZZ_CONFIG_H
 #define VP_MAX_OBSTACLES 24
 #define VP_MAX_POLY_VERTS 6
+/* the cover model holds an obstacle as k circles (a 2 m square at 0.05 m: 63); the default, one per
+ * obstacle, would refuse most covers as VP_ERR_CAPACITY */
+#define VP_MAX_GENERATORS 64
 #endif

@@ -14,6 +14,7 @@
  * maps of at most FZ_GRID_MAX_SHAPES shapes). Errors other than the documented ones are findings.
  */
 #include "fuzz_check.h"
+#include "fuzz_shape.h"
 #include "vp_scenario.h"
 
 #include <math.h>
@@ -34,24 +35,49 @@ static vp_planner_t g_p;
 static vp_path_t g_path;
 static size_t g_size; /* of the input */
 
-static shape_t to_shape(const vp_obstacle_t *ob)
+/* the pieces' records (fuzz_shape.h) and what the planner holds each as (model_update) */
+static shape_t g_shapes[2 * VP_MAX_OBSTACLES < FZ_MAX_SHAPES ? 2 * VP_MAX_OBSTACLES : FZ_MAX_SHAPES];
+static double g_delta[sizeof g_shapes / sizeof g_shapes[0]];
+static unsigned char g_cov[sizeof g_shapes / sizeof g_shapes[0]];
+
+static void add_shape(fz_world_t *w, const vp_obstacle_t *ob)
 {
-    shape_t s;
-    memset(&s, 0, sizeof s);
-    s.id = ob->id;
-    if (ob->shape == VP_SHAPE_CIRCLE) {
-        s.is_circle = 1;
-        s.c.x = (double)ob->circle.c.x;
-        s.c.y = (double)ob->circle.c.y;
-        s.r = (double)ob->circle.r;
-    } else {
-        s.n = ob->n_verts;
-        for (int i = 0; i < s.n && i < MAX_VERTS; i++) {
-            s.v[i].x = (double)ob->verts[i].x;
-            s.v[i].y = (double)ob->verts[i].y;
+    g_shapes[w->n] = fz_to_shape(ob, &g_delta[w->n]);
+    g_cov[w->n] = 0;
+    w->n++;
+}
+
+/* The planner's model of the pieces, for the no-path checks (fuzz_check.h): in the cover model of power
+ * mode a piece the planner holds as k > 1 circles is blocked as its true shape grown by the tolerance,
+ * and so is a piece it does not hold (a wall's end discs and rectangle: the wall went in whole, under the
+ * file's id, which its first piece keeps); a piece held as one circle, as such a shape too, unless
+ * vp_cover may have refused it (fz_cover_in_range): then as either that or its circumscribed circle. A
+ * wall held as one circle that vp_cover may have refused blocks its circumscribed circle, which the
+ * pieces do not tell: no no-path claims then. */
+static void model_update(fz_world_t *w)
+{
+    w->covered = NULL;
+    w->np_off = 0;
+    if (g_p.cfg.diagram != VP_DIAGRAM_POWER || g_p.cfg.model != VP_MODEL_COVER || !g_p.built) {
+        return;
+    }
+    w->covered = g_cov;
+    w->cover_tol = (double)g_p.cfg.tolerance;
+    for (int i = 0; i < w->n; i++) {
+        int k = fz_obstacle_circles(&g_p, (int32_t)g_shapes[i].id);
+        g_cov[i] = g_shapes[i].is_circle && k == 1 ? 0
+                   : (k != 1 || fz_cover_in_range(&g_shapes[i], w->enc_r[i], w->cover_tol, FZ_REAL_EPS)) ? 1 : 2;
+    }
+    for (vp_idx_t i = 0; i < g_p.n_obst; i++) {
+        const vp_obstacle_t *ob = &g_p.obst[i];
+        if ((ob->shape == VP_SHAPE_SEGMENT || ob->shape == VP_SHAPE_CAPSULE) && fz_obstacle_circles(&g_p, ob->id) == 1) {
+            double delta, r;
+            pt_t c;
+            shape_t sh = fz_to_shape(ob, &delta);
+            fz_shape_enclosing(&sh, &c, &r);
+            w->np_off |= !fz_cover_in_range(&sh, r, w->cover_tol, FZ_REAL_EPS);
         }
     }
-    return s;
 }
 
 /* one plan with the given path kind (vp_plan --path KIND [--clearance C]) and its checks */
@@ -120,9 +146,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    static shape_t shapes[2 * VP_MAX_OBSTACLES < FZ_MAX_SHAPES ? 2 * VP_MAX_OBSTACLES : FZ_MAX_SHAPES];
-    static pt_t enc_c[sizeof shapes / sizeof shapes[0]];
-    static double enc_r[sizeof shapes / sizeof shapes[0]];
+    static pt_t enc_c[sizeof g_shapes / sizeof g_shapes[0]];
+    static double enc_r[sizeof g_shapes / sizeof g_shapes[0]];
     vp_scenario_t scn;
     vp_scn_error_t err;
     vp_scn_status_t st = vp_scenario_parse("fuzz.json", (const char *)data, size, &scn, &err, NULL);
@@ -161,10 +186,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         w.hi = (pt_t){(double)scn.ws_max.x, (double)scn.ws_max.y};
         w.radius = (double)scn.robot_radius;
         w.safety = (double)scn.safety;
-        w.shape = shapes;
+        w.shape = g_shapes;
+        w.delta = g_delta;
         w.n = 0;
         for (size_t i = 0; i < scn.n_obst; i++) {
-            shapes[w.n++] = to_shape(&scn.obst[i]);
+            add_shape(&w, &scn.obst[i]);
         }
         snprintf(what, sizeof what, "scenario harness, %s mode, %s, capacity %d",
                  diagram == VP_DIAGRAM_POWER ? "power" : "voronoi", FZ_IS_FLOAT ? "float" : "double",
@@ -178,15 +204,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (e != VP_OK) {
             fz_finding(&w, "build-error", "build: %s", vp_strerror(e));
         }
+        model_update(&w);
         plan_and_check(&w, &scn, diagram);
         /* the unknown obstacles, one local update each */
         for (size_t i = 0; i < scn.n_unknown; i++) {
             e = vp_planner_add_obstacle(&g_p, &scn.unknown[i]);
             if (e == VP_OK) {
-                shapes[w.n++] = to_shape(&scn.unknown[i]);
+                add_shape(&w, &scn.unknown[i]);
                 fz_world_prepare(&w, FZ_IS_FLOAT, enc_c, enc_r);
             } else if (e != VP_ERR_CAPACITY) {
-                shape_t sh = to_shape(&scn.unknown[i]);
+                double delta;
+                shape_t sh = fz_to_shape(&scn.unknown[i], &delta);
                 w.pending = &sh;
                 fz_finding(&w, "add-error", "adding unknown[%zu] (id %ld) to the built map: %s", i,
                            (long)scn.unknown[i].id, vp_strerror(e));
@@ -194,6 +222,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (!g_p.built) {
                 fz_finding(&w, "update-unbuilt", "the map is not built after adding unknown[%zu]", i);
             }
+            model_update(&w);
             plan_and_check(&w, &scn, diagram);
         }
     }

@@ -14,11 +14,16 @@ def frac(f):
 K_SHORTCUT, K_SHORTEST, K_SHORTEST_CLEAR, K_ROADMAP, K_SHORTEST_DEV, K_SHORTEST_REL = 0, 1, 2, 3, 4, 6
 
 
-def header(ws=0, rad=0, saf=0, voronoi=False, classical=False, no_shortcut=False, kind=K_SHORTCUT, count_both=False):
+# h2: bit 0 the cover model (else circumscribed), bits 1-3 its tolerance (fuzz_api.c, k_cover_tol: 0.05,
+# 0.1, 0.2, 0.5, 0.01 x, 0.02 x, 0.05 x the workspace size, 0.01), bit 4 the extended shapes (walls,
+# non-convex polygons in the polygon operation)
+def header(ws=0, rad=0, saf=0, voronoi=False, classical=False, no_shortcut=False, kind=K_SHORTCUT, count_both=False,
+           cover=False, tol=0, ext=False):
     h0 = ws | (rad << 3) | ((saf & 3) << 6)
     h1 = (saf >> 2) | (2 if voronoi else 0) | (4 if no_shortcut else 0) | (8 if classical else 0)
     h1 |= (16 if count_both else 0) | (kind << 5)
-    return bytes([h0, h1])
+    h2 = (1 if cover else 0) | (tol << 1) | (16 if ext else 0)
+    return bytes([h0, h1, h2])
 
 
 def p_uniform(x, y):
@@ -57,12 +62,35 @@ def circle(pt, rad):
     return bytes([0]) + pt + rad
 
 
+OP_POLYGON = bytes([3])
+
+
 def polygon_box(pt, w, h, slant=False):
-    return bytes([2 | (8 if slant else 0) | (1 << 4)]) + pt + w + h + (frac(0.5) if slant else b"")
+    return OP_POLYGON + bytes([2 | (8 if slant else 0) | (1 << 4)]) + pt + w + h + (frac(0.5) if slant else b"")
 
 
 def polygon_round(n, pt, rad):
-    return bytes([0 | ((n - 3) << 4)]) + pt + rad + frac(0.1) + b"".join(frac(0.3) for _ in range(n))
+    return OP_POLYGON + bytes([0 | ((n - 3) << 4)]) + pt + rad + frac(0.1) + b"".join(frac(0.3) for _ in range(n))
+
+
+# extended shapes (header ext=True): walls and the non-convex dart (fuzz_api.c, gen_extended)
+HW = {0.005: 0, 0.05: 1, 0.1: 2, 0.15: 3, 0.3: 7}
+
+
+def wall_at(pt, half_len, angle, hw=0.1, round_ends=False):  # angle: a fraction of a turn
+    return OP_POLYGON + bytes([(1 if round_ends else 0) | 4]) + pt + half_len + frac(angle) + bytes([HW[hw]])
+
+
+def wall_axis(pt, half_len, quarter, hw=0.1, round_ends=False):
+    return OP_POLYGON + bytes([(1 if round_ends else 0) | 4 | 8 | (quarter << 4)]) + pt + half_len + bytes([HW[hw]])
+
+
+def wall_between(a, b, hw=0.1, round_ends=False):
+    return OP_POLYGON + bytes([2 | 4 | (8 if round_ends else 0)]) + a + b + bytes([HW[hw]])
+
+
+def dart(pt, rad, angle, depth):
+    return OP_POLYGON + bytes([3 | 4]) + pt + rad + frac(angle) + frac(depth)
 
 
 BUILD = bytes([5])
@@ -109,6 +137,10 @@ seeds = {
 }
 
 # the same maps with the other path kinds (the shortest path, its options, the roadmap path by opts.path)
+def remodel(data, cover=True, tol=0, ext=False):
+    return data[:2] + bytes([(1 if cover else 0) | (tol << 1) | (16 if ext else 0)]) + data[3:]
+
+
 def rekind(data, kind, alt=False, count_both=False):
     h1 = (data[1] & ~(4 | 16 | 0xe0)) | (4 if alt else 0) | (16 if count_both else 0) | (kind << 5)
     return data[:1] + bytes([h1]) + data[2:]
@@ -125,6 +157,34 @@ seeds.update({
     "shortest_polygons": rekind(seeds["polygons"], K_SHORTEST_CLEAR, alt=True),
     "shortest_no_shortcut": rekind(seeds["nested_dup"], K_SHORTEST, alt=True),
     "roadmap_by_path": rekind(seeds["edge_queries"], K_ROADMAP),
+})
+
+# the cover model (power mode's default) and the extended shapes
+seeds.update({
+    "cover_two_circles_update": remodel(seeds["two_circles_update"]),
+    "cover_polygon_margin": remodel(seeds["polygon_margin"], tol=2),
+    "cover_polygons": remodel(seeds["polygons"], tol=5),
+    "cover_walls": header(ws=1, cover=True, ext=True) + p_uniform(0.05, 0.5) + p_uniform(0.95, 0.5)
+    + wall_axis(p_uniform(0.5, 0.2), r_frac(0.05), 1, hw=0.15) + wall_between(p_uniform(0.2, 0.8), p_uniform(0.8, 0.7))
+    + BUILD + wall_at(p_uniform(0.3, 0.5), r_frac(0.03), 0.1, hw=0.05, round_ends=True) + remove(0)
+    + query(p_uniform(0.1, 0.1), p_uniform(0.9, 0.9)),
+    "cover_corridor": header(ws=1, rad=0, cover=True, tol=1, ext=True) + p_uniform(0.1, 0.5) + p_uniform(0.9, 0.5)
+    + wall_between(p_uniform(0.5, 0.05), p_uniform(0.5, 0.45), hw=0.15)
+    + wall_between(p_uniform(0.5, 0.55), p_uniform(0.5, 0.95), hw=0.15, round_ends=True) + BUILD
+    + circle(p_uniform(0.5, 0.5), r_frac(0.02)) + remove(2),
+    "cover_shortest_walls": rekind(header(ws=5, cover=True, tol=4, ext=True) + p_uniform(0.1, 0.1) + p_uniform(0.9, 0.9)
+                                   + wall_at(p_uniform(0.5, 0.5), r_frac(0.1), 0.125, hw=0.05)
+                                   + polygon_box(p_uniform(0.3, 0.7), r_frac(0.2), r_frac(0.05)) + BUILD
+                                   + wall_axis(p_uniform(0.7, 0.3), r_frac(0.05), 0, hw=0.005, round_ends=True),
+                                   K_SHORTEST),
+    "circumscribed_walls": header(ws=1, ext=True) + p_uniform(0.05, 0.5) + p_uniform(0.95, 0.5)
+    + wall_axis(p_uniform(0.5, 0.5), r_frac(0.08), 1, hw=0.1) + BUILD
+    + wall_at(p_uniform(0.2, 0.3), r_frac(0.05), 0.3, hw=0.3, round_ends=True),
+    "voronoi_walls": header(ws=1, voronoi=True, cover=True, ext=True) + p_uniform(0.05, 0.5) + p_uniform(0.95, 0.5)
+    + wall_axis(p_uniform(0.5, 0.5), r_frac(0.08), 1, hw=0.1) + BUILD
+    + wall_between(p_uniform(0.2, 0.2), p_uniform(0.3, 0.8), hw=0.05),
+    "nonconvex": header(ws=0, cover=True, ext=True) + p_uniform(0.05, 0.5) + p_uniform(0.95, 0.5)
+    + dart(p_uniform(0.5, 0.5), r_frac(0.5), 0.2, 0.5) + circle(p_uniform(0.5, 0.8), r_frac(0.1)) + BUILD,
 })
 
 out = sys.argv[1]
