@@ -70,8 +70,8 @@
  *   G14 the shortest path with start or goal in an inflated circle (a margin): the same
  *   G53 the cover model: adding a shape whose cover needs far more circles than the capacity takes
  *       seconds (vp_cover counts them all before it says VP_ERR_CAPACITY); with G53 suppressed the
- *       harness does not add a shape whose boundary needs more than 4 x VP_MAX_GENERATORS chords of
- *       2 sqrt(2 R t) (big_cover)
+ *       harness does not add a shape whose cover it estimates at more than 8 x VP_MAX_GENERATORS
+ *       circles (big_cover)
  * (FZ_KNOWN_RANGE_SUM, F6, was removed when h-safety 2dbe369 fixed it.) */
 static int suppressed(const char *id)
 {
@@ -337,12 +337,14 @@ static int gen_extended(rd_t *r, gen_t *g, vp_obstacle_t *ob, uint8_t m, pt_t c)
     return 2;
 }
 
-/* Would the cover of ob at the tolerance take far more circles than the planner can hold (G53)? Its
- * boundary's length over the longest chord a circle of radius R + t within t of it covers, 2 sqrt(2 (R +
- * t) t) (R the circumscribed radius), against 4 x VP_MAX_GENERATORS. Circles never. */
+/* Would the cover of ob at the tolerance t take far more circles than the planner can hold (G53)? An
+ * estimate, not a bound: the boundary's length over the longest chord a circle within t of it covers,
+ * 2 sqrt(2 (R + t) t) (R the circumscribed radius), and the area over 8 t sqrt((R + t) t) (fitted to
+ * vp_cover's counts: a 12 km triangle at 0.1, 0.2, 0.5 m takes 1.0 M, 464 k, 173 k circles; estimated
+ * 2.4 M, 847 k, 211 k; a 2 m square at 0.05 m 63, estimated 38), against 8 x VP_MAX_GENERATORS. */
 static int big_cover(const vp_obstacle_t *ob)
 {
-    double P = 0.0, delta, R, t = g_cover_tol;
+    double P = 0.0, A = 0.0, delta, R, t = g_cover_tol, k;
     pt_t c;
     shape_t sh;
     if (!g_cover || ob->shape == VP_SHAPE_CIRCLE) {
@@ -352,11 +354,14 @@ static int big_cover(const vp_obstacle_t *ob)
     fz_shape_enclosing(&sh, &c, &R);
     if (sh.is_capsule) {
         P = 2.0 * dist(sh.c, sh.d) + 6.283185307179586 * sh.r;
+        A = 2.0 * sh.r * dist(sh.c, sh.d) + 3.141592653589793 * sh.r * sh.r;
     }
     for (int i = 0; !sh.is_capsule && i < sh.n; i++) {
         P += dist(sh.v[i], sh.v[(i + 1) % sh.n]);
+        A += 0.5 * cross(sh.v[0], sh.v[i], sh.v[(i + 1) % sh.n]);
     }
-    return P / (2.0 * sqrt(2.0 * (R + t) * t)) > 4.0 * VP_MAX_GENERATORS;
+    k = fmax(P / (2.0 * sqrt(2.0 * (R + t) * t)), fabs(A) / (8.0 * t * sqrt((R + t) * t)));
+    return k > 8.0 * VP_MAX_GENERATORS;
 }
 
 /* a polygon whose turns have both signs, each of at least 1e-3 of the largest (in double) */
