@@ -342,7 +342,7 @@ static vp_real win_hi(const vp_circle_t *c, vp_real inflate)
     return (c->c.x + c->r + two_inf) + VP_SWEEP_WIDEN * (VP_FABS(c->c.x) + c->r + two_inf);
 }
 
-/* The contract's touch test: |c1 - c2| <= r1 + r2 + 2*inflate, squared. Symmetric in a and b. */
+/* The contract's touch test (vp_circles.h): |c1 - c2| <= r1 + r2 + 2*inflate, squared. */
 bool vp_circles_touch(const vp_circle_t *a, const vp_circle_t *b, vp_real inflate)
 {
     vp_real s = (a->r + b->r) + VP_REAL(2.0) * inflate;

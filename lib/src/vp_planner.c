@@ -95,8 +95,10 @@ static vp_err_t tri_undo(vp_planner_t *p, vp_idx_t i, vp_idx_t n, bool insert);
 static void member_unlink(vp_planner_t *p, vp_idx_t i);
 static void member_link(vp_planner_t *p, vp_idx_t i, vp_idx_t g);
 #ifndef VP_NO_VORONOI_MODE
-static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_idx_t *n_g, vp_idx_t *n_gone);
+static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, const vp_circle_t *m, vp_real infl, vp_idx_t *n_g,
+                                            vp_idx_t *n_gone);
 static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone);
+static VP_NOINLINE vp_err_t voronoi_rebuild(vp_planner_t *p, vp_err_t err);
 #endif
 static void shortcut(const vp_planner_t *p, vp_path_t *out);
 static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx_t s_pt, vp_idx_t g_pt,
@@ -1106,19 +1108,20 @@ static void obst_drop(vp_planner_t *p, vp_idx_t i)
 /* ---- voronoi mode: local merge -------------------------------------------------------------------- */
 
 /* Absorb into the group every generator whose merged circle the merge rule joins with the merged
- * circle m (not inflated): vp_circles_touch on m and the generator's merged circle as the merge computed
- * it (p->merged[h]), the very test of vp_merge_circles, so that the update joins exactly what a build
+ * circle m (not inflated; infl the robot radius + safety): vp_circles_touch on m and the generator's
+ * merged circle as the merge computed it (p->merged[h]), the very test of vp_merge_circles, so that the
+ * update joins exactly what a build
  * joins (fuzz G51: a test on the generator's grid circle, whose radius sums round otherwise, kept apart
  * in float two circles a build merges). A search over the triangulation from the generator nearest to
  * m's centre, through generators whose grid centre is within r_m + inflation + rmax of it (they induce
  * a connected part of the Delaunay graph; a generator the rule joins is within it: its grid circle holds
  * its inflated merged circle grown by the snapping distance). Returns how many it found. */
-static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_idx_t *n_g, vp_idx_t *n_gone)
+static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, const vp_circle_t *m, vp_real infl, vp_idx_t *n_g,
+                                            vp_idx_t *n_gone)
 {
     const vp_triangulation_t *t = &p->tri;
-    vp_idx_t start = vp_roadmap_cell(t, p->gen, false, m.c), qh = 0, qt = 0, found = 0;
-    vp_real infl = p->cfg.robot_radius + p->cfg.safety;
-    vp_real lim = m.r + infl + p->rmax;
+    vp_idx_t start = vp_roadmap_cell(t, p->gen, false, m->c), qh = 0, qt = 0, found = 0;
+    vp_real lim = m->r + infl + p->rmax;
     vp_idx_t *queue = p->scratch;
     lim = lim * lim * VP_REAL(1.0001);
     if (start == VP_NONE) {
@@ -1132,7 +1135,7 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
     queue[qt++] = start;
     while (qh < qt) {
         vp_idx_t h = queue[qh++], k;
-        vp_real dx = p->gen[h].c.c.x - m.c.x, dy = p->gen[h].c.c.y - m.c.y, d2 = dx * dx + dy * dy;
+        vp_real dx = p->gen[h].c.c.x - m->c.x, dy = p->gen[h].c.c.y - m->c.y, d2 = dx * dx + dy * dy;
         bool gone_already = false;
         if (d2 > lim && h != start) {
             continue;
@@ -1140,7 +1143,7 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
         for (k = 0; k < *n_gone; ++k) {
             gone_already = gone_already || p->gone[k] == h;
         }
-        if (!gone_already && vp_circles_touch(&m, &p->merged[h], infl)) {
+        if (!gone_already && vp_circles_touch(m, &p->merged[h], infl)) {
             vp_idx_t o;
             uint32_t guard = 0;
             p->gone[(*n_gone)++] = h;
@@ -1200,7 +1203,7 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
             return err;
         }
         for (k = 0; k < n_out; ++k) {
-            found = (vp_idx_t)(found + absorb_overlaps(p, p->mcirc[k], &n_g, &n_gone));
+            found = (vp_idx_t)(found + absorb_overlaps(p, &p->mcirc[k], infl, &n_g, &n_gone));
         }
         if (found == 0u) {
             break;
@@ -1250,6 +1253,16 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
         p->updates_local++;
     }
     return err;
+}
+
+/* After a voronoi update that failed with err: build the map of the obstacles in the table again;
+ * err passed on when it is VP_ERR_CAPACITY or VP_ERR_RANGE (documented refusals), else VP_ERR_INTERNAL. */
+static VP_NOINLINE vp_err_t voronoi_rebuild(vp_planner_t *p, vp_err_t err)
+{
+    if (vp_planner_build(p) != VP_OK) {
+        return VP_ERR_INTERNAL;
+    }
+    return (err == VP_ERR_CAPACITY || err == VP_ERR_RANGE) ? err : VP_ERR_INTERNAL;
 }
 #endif /* VP_NO_VORONOI_MODE */
 
@@ -1504,10 +1517,7 @@ vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
         if (err != VP_OK) {
             /* put back the map as it was: a full build from the previous obstacles */
             obst_drop(p, i);
-            if (vp_planner_build(p) != VP_OK) {
-                return VP_ERR_INTERNAL;
-            }
-            return (err == VP_ERR_CAPACITY || err == VP_ERR_RANGE) ? err : VP_ERR_INTERNAL;
+            return voronoi_rebuild(p, err);
         }
         return VP_OK;
     }
@@ -1549,10 +1559,7 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id)
         err = voronoi_update(p, n_g, 1);
         if (err != VP_OK) {
             p->built = false; /* the obstacle is still in the table: build the previous map */
-            if (vp_planner_build(p) != VP_OK) {
-                return VP_ERR_INTERNAL;
-            }
-            return (err == VP_ERR_CAPACITY || err == VP_ERR_RANGE) ? err : VP_ERR_INTERNAL;
+            return voronoi_rebuild(p, err);
         }
         obst_drop(p, i); /* only now: it may move the last obstacle into slot i */
         return VP_OK;

@@ -54,8 +54,9 @@ vp_real vp_segment_point_distance(vp_vec2_t a, vp_vec2_t b, vp_vec2_t p);
  * merge in place); scratch must hold at least 2*n entries. A non-finite circle or a negative radius is VP_ERR_INVALID. The result does not depend on the order of the input other than
  * through the output order. Returns VP_OK, VP_ERR_INVALID (inflate < 0 or not finite).
  * Cost: O(n log n) per pass (sort and sweep on x), passes until nothing merges (at most n). */
-/* The merge's touch test, exactly as vp_merge_circles evaluates it: |a.c - b.c|^2 <= ((a.r + b.r) +
- * 2*inflate)^2 in vp_real, a and b not inflated. Symmetric in a and b. A local update that looks for the
+/* The merge's touch test, exactly as vp_merge_circles evaluates it (this function): |a.c - b.c|^2 <=
+ * ((a.r + b.r) + 2*inflate)^2 in vp_real, a and b not inflated. Symmetric in a and b (the sums and the
+ * squared differences do not depend on the order). A local update that looks for the
  * merged circles a new one touches must decide with this test (and on the merged circles as the merge
  * computed them), so that it joins exactly what a merge of all the circles joins. */
 bool vp_circles_touch(const vp_circle_t *a, const vp_circle_t *b, vp_real inflate);
