@@ -95,8 +95,10 @@ static vp_err_t tri_undo(vp_planner_t *p, vp_idx_t i, vp_idx_t n, bool insert);
 static void member_unlink(vp_planner_t *p, vp_idx_t i);
 static void member_link(vp_planner_t *p, vp_idx_t i, vp_idx_t g);
 #ifndef VP_NO_VORONOI_MODE
-static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_idx_t *n_g, vp_idx_t *n_gone);
+static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, const vp_circle_t *m, vp_real infl, vp_idx_t *n_g,
+                                            vp_idx_t *n_gone);
 static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone);
+static VP_NOINLINE vp_err_t voronoi_rebuild(vp_planner_t *p, vp_err_t err);
 #endif
 static void shortcut(const vp_planner_t *p, vp_path_t *out);
 static vp_err_t search_route(vp_planner_t *p, const vp_plan_opts_t *opts, vp_idx_t s_pt, vp_idx_t g_pt,
@@ -1105,14 +1107,21 @@ static void obst_drop(vp_planner_t *p, vp_idx_t i)
 #ifndef VP_NO_VORONOI_MODE
 /* ---- voronoi mode: local merge -------------------------------------------------------------------- */
 
-/* Absorb into the group every generator whose inflated circle overlaps or touches circle m (inflated):
- * a search over the triangulation from the generator nearest to m's centre, through generators within
- * r_m + rmax of it (they induce a connected part of the Delaunay graph). Returns how many it found. */
-static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_idx_t *n_g, vp_idx_t *n_gone)
+/* Absorb into the group every generator whose merged circle the merge rule joins with the merged
+ * circle m (not inflated; infl the robot radius + safety): vp_circles_touch on m and the generator's
+ * merged circle as the merge computed it (p->gmerged[h]), the very test of vp_merge_circles, so that the
+ * update joins exactly what a build
+ * joins (fuzz G51: a test on the generator's grid circle, whose radius sums round otherwise, kept apart
+ * in float two circles a build merges). A search over the triangulation from the generator nearest to
+ * m's centre, through generators whose grid centre is within r_m + inflation + rmax of it (they induce
+ * a connected part of the Delaunay graph; a generator the rule joins is within it: its grid circle holds
+ * its inflated merged circle grown by the snapping distance). Returns how many it found. */
+static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, const vp_circle_t *m, vp_real infl, vp_idx_t *n_g,
+                                            vp_idx_t *n_gone)
 {
     const vp_triangulation_t *t = &p->tri;
-    vp_idx_t start = vp_roadmap_cell(t, p->gen, false, m.c), qh = 0, qt = 0, found = 0;
-    vp_real lim = m.r + p->rmax;
+    vp_idx_t start = vp_roadmap_cell(t, p->gen, false, m->c), qh = 0, qt = 0, found = 0;
+    vp_real lim = m->r + infl + p->rmax;
     vp_idx_t *queue = p->ws.upd.scratch;
     lim = lim * lim * VP_REAL(1.0001);
     if (start == VP_NONE) {
@@ -1126,8 +1135,7 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
     queue[qt++] = start;
     while (qh < qt) {
         vp_idx_t h = queue[qh++], k;
-        vp_real dx = p->gen[h].c.c.x - m.c.x, dy = p->gen[h].c.c.y - m.c.y, d2 = dx * dx + dy * dy;
-        vp_real touch = m.r + p->gen[h].c.r;
+        vp_real dx = p->gen[h].c.c.x - m->c.x, dy = p->gen[h].c.c.y - m->c.y, d2 = dx * dx + dy * dy;
         bool gone_already = false;
         if (d2 > lim && h != start) {
             continue;
@@ -1135,7 +1143,7 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
         for (k = 0; k < *n_gone; ++k) {
             gone_already = gone_already || p->ws.upd.gone[k] == h;
         }
-        if (!gone_already && d2 <= touch * touch) {
+        if (!gone_already && vp_circles_touch(m, &p->gmerged[h], infl)) {
             vp_idx_t o;
             uint32_t guard = 0;
             p->ws.upd.gone[(*n_gone)++] = h;
@@ -1175,8 +1183,9 @@ static VP_NOINLINE vp_idx_t absorb_overlaps(vp_planner_t *p, vp_circle_t m, vp_i
 
 /* Voronoi mode, built map: obstacles mobst[0..n_g) (without a generator) and generators gone[0..n_gone)
  * (already absorbed, their members in mobst) are merged again until no merged circle overlaps another
- * generator; then the gone generators leave the triangulation, the merged ones enter it, and the
- * roadmap is updated. On VP_ERR_CAPACITY the caller rebuilds the previous map. */
+ * generator; then the gone generators leave the triangulation, the merged ones enter it (each keeps its
+ * merged circle in p->gmerged[g], as a build leaves them), and the roadmap is updated. On
+ * VP_ERR_CAPACITY the caller rebuilds the previous map. */
 static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
 {
     vp_real infl = p->cfg.robot_radius + p->cfg.safety;
@@ -1194,9 +1203,7 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
             return err;
         }
         for (k = 0; k < n_out; ++k) {
-            vp_circle_t m = p->ws.upd.merged[k];
-            m.r += infl;
-            found = (vp_idx_t)(found + absorb_overlaps(p, m, &n_g, &n_gone));
+            found = (vp_idx_t)(found + absorb_overlaps(p, &p->ws.upd.merged[k], infl, &n_g, &n_gone));
         }
         if (found == 0u) {
             break;
@@ -1220,6 +1227,7 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
             return VP_ERR_CAPACITY;
         }
         p->gen_first[g] = VP_NONE;
+        p->gmerged[g] = p->ws.upd.merged[k];
         err = gen_set(p, g, p->ws.upd.merged[k]);
         if (err == VP_OK) {
             err = vp_tri_insert(&p->tri, g, p->gen[g].g, p->gen[g].w);
@@ -1245,6 +1253,16 @@ static vp_err_t voronoi_update(vp_planner_t *p, vp_idx_t n_g, vp_idx_t n_gone)
         p->updates_local++;
     }
     return err;
+}
+
+/* After a voronoi update that failed with err: build the map of the obstacles in the table again;
+ * err passed on when it is VP_ERR_CAPACITY or VP_ERR_RANGE (documented refusals), else VP_ERR_INTERNAL. */
+static VP_NOINLINE vp_err_t voronoi_rebuild(vp_planner_t *p, vp_err_t err)
+{
+    if (vp_planner_build(p) != VP_OK) {
+        return VP_ERR_INTERNAL;
+    }
+    return (err == VP_ERR_CAPACITY || err == VP_ERR_RANGE) ? err : VP_ERR_INTERNAL;
 }
 #endif /* VP_NO_VORONOI_MODE */
 
@@ -1500,10 +1518,7 @@ vp_err_t vp_planner_add_obstacle(vp_planner_t *p, const vp_obstacle_t *ob)
         if (err != VP_OK) {
             /* put back the map as it was: a full build from the previous obstacles */
             obst_drop(p, i);
-            if (vp_planner_build(p) != VP_OK) {
-                return VP_ERR_INTERNAL;
-            }
-            return (err == VP_ERR_CAPACITY || err == VP_ERR_RANGE) ? err : VP_ERR_INTERNAL;
+            return voronoi_rebuild(p, err);
         }
         return VP_OK;
     }
@@ -1546,10 +1561,7 @@ vp_err_t vp_planner_remove_obstacle(vp_planner_t *p, int32_t id)
         err = voronoi_update(p, n_g, 1);
         if (err != VP_OK) {
             p->built = false; /* the obstacle is still in the table: build the previous map */
-            if (vp_planner_build(p) != VP_OK) {
-                return VP_ERR_INTERNAL;
-            }
-            return (err == VP_ERR_CAPACITY || err == VP_ERR_RANGE) ? err : VP_ERR_INTERNAL;
+            return voronoi_rebuild(p, err);
         }
         obst_drop(p, i); /* only now: it may move the last obstacle into slot i */
         return VP_OK;
@@ -1597,11 +1609,12 @@ vp_err_t vp_planner_build(vp_planner_t *p)
         }
     } else {
 #ifndef VP_NO_VORONOI_MODE
-        err = vp_merge_circles(p->ocirc, p->n_obst, infl, p->ws.upd.merged, &p->n_gen, p->obst_gen, p->ws.upd.scratch);
+        /* each generator keeps its merged circle (gmerged): a local update tests the merge rule on it */
+        err = vp_merge_circles(p->ocirc, p->n_obst, infl, p->gmerged, &p->n_gen, p->obst_gen, p->ws.upd.scratch);
         if (err != VP_OK) {
             return err;
         }
-        circ = p->ws.upd.merged;
+        circ = p->gmerged;
 #else
         (void)infl;
         return VP_ERR_STATE; /* init refuses voronoi mode in this build */

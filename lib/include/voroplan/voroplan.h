@@ -175,6 +175,9 @@ typedef struct {
     vp_idx_t obst_next[VP_MAX_OBSTACLES];
 #ifndef VP_NO_VORONOI_MODE
     vp_real rmax;                          /* at least every inflated radius (voronoi-mode searches) */
+    vp_circle_t gmerged[VP_MAX_GENERATORS]; /* each generator's merged circle (not inflated) as
+                                               vp_merge_circles made it: a local update joins a generator
+                                               by the merge's own rule on it (fuzz G51) */
     uint32_t gseen[VP_MAX_GENERATORS];     /* voronoi-mode update: generators seen by the search */
     uint32_t gseen_stamp;
 #endif
