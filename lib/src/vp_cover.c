@@ -110,7 +110,12 @@ typedef struct {
     vp_circle_t *out;
     size_t cap;
     size_t count;                    /* circles counted so far (written while < cap) */
+    size_t limit;                    /* stop once more than this many are needed: cap when out is
+                                        given, SIZE_MAX when only counting (out NULL) (fuzz G53) */
 } cover_ctx_t;
+
+/* slab_cells: the slab needs more circles than the limit leaves (the count stopped there) */
+#define VP_CV_TOO_MANY (-2L)
 
 enum { VP_CELL_FAIL = 0, VP_CELL_KEEP = 1, VP_CELL_SKIP = 2 };
 
@@ -126,6 +131,7 @@ static void cell_circle(const cover_ctx_t *cx, vp_real sa, vp_real sb, vp_real t
 static bool slab_trange(const cover_ctx_t *cx, vp_real sa, vp_real sb, vp_real *tlo, vp_real *thi);
 static long slab_cells(cover_ctx_t *cx, vp_real sa, vp_real sb, bool write);
 static void emit(cover_ctx_t *cx, const vp_circle_t *c);
+static bool too_many(const cover_ctx_t *cx, long k, bool write);
 static vp_err_t frame_init(cover_ctx_t *cx);
 static vp_err_t cover_polygon(cover_ctx_t *cx);
 static vp_err_t cover_capsule(const vp_obstacle_t *ob, vp_real tol, vp_circle_t *out, size_t cap,
@@ -248,10 +254,19 @@ static void emit(cover_ctx_t *cx, const vp_circle_t *c)
     cx->count++;
 }
 
+/* More circles than the limit: the count so far (write: it includes the slab's k) and a trial's k. */
+static bool too_many(const cover_ctx_t *cx, long k, bool write)
+{
+    size_t n = write ? cx->count : cx->count + (size_t)k;
+    return n > cx->limit;
+}
+
 /* The cells of slab [sa, sb], greedy from tlo: each cell is the tallest the bisection finds that keeps
  * its circle within the tolerance (or is skipped), at least tau/4 tall. Returns the number of circles,
- * or -1 when a tau/4-tall cell fails (a slab too wide); write: emit them. Loop: at most max_cells cells
- * (each but the last at least tau/4 tall), VP_CV_BISECT tests each. */
+ * or -1 when a tau/4-tall cell fails (a slab too wide), or VP_CV_TOO_MANY as soon as the circles so far
+ * and the slab's would be more than cx->limit (the count stops there: a refusal costs the limit's work,
+ * not the whole cover's); write: emit them. Loop: at most max_cells cells (each but the last at least
+ * tau/4 tall), VP_CV_BISECT tests each. */
 static long slab_cells(cover_ctx_t *cx, vp_real sa, vp_real sb, bool write)
 {
     vp_real tlo, thi, t;
@@ -275,7 +290,7 @@ static long slab_cells(cover_ctx_t *cx, vp_real sa, vp_real sb, bool write)
                 }
                 k++;
             }
-            return k;
+            return too_many(cx, k, write) ? VP_CV_TOO_MANY : k;
         }
         lo = t + cx->quarter;
         if (!(lo < thi)) {
@@ -307,6 +322,9 @@ static long slab_cells(cover_ctx_t *cx, vp_real sa, vp_real sb, bool write)
                 emit(cx, &best);
             }
             k++;
+            if (too_many(cx, k, write)) {
+                return VP_CV_TOO_MANY;
+            }
         }
         t = lo;
     }
@@ -384,12 +402,18 @@ static vp_err_t cover_polygon(cover_ctx_t *cx)
         vp_real l = lmax, best_l = VP_REAL(0.0), best_rate = VP_REAL(0.0), sb;
         long best_k = -1;
         size_t ci, best_ci = 0, r;
+        bool truncated = false;
         for (ci = 0; ci < VP_CV_CANDIDATES && l >= cx->quarter; ++ci) {
             long k;
             if (best_k >= 0 && l <= best_rate) {
                 break; /* l / k <= l: no narrower slab beats the best */
             }
             k = slab_cells(cx, s, l >= rest ? cx->s1 : s + l, false);
+            /* a width whose cells pass the limit is no candidate: a cover that chose it has more
+             * circles than the limit. So with a limit at least the size of the unlimited cover, every
+             * choice is the unlimited one (the widths it chose never pass the limit, and those left out
+             * could not have beaten them); with less, the cover fits the limit or VP_ERR_CAPACITY. */
+            truncated = truncated || k == VP_CV_TOO_MANY;
             if (k == 0) {
                 best_k = 0;
                 best_l = l;
@@ -403,6 +427,9 @@ static vp_err_t cover_polygon(cover_ctx_t *cx)
                 best_ci = ci;
             }
             l *= VP_CV_SHRINK;
+        }
+        if (best_k < 0 && truncated) {
+            return VP_ERR_CAPACITY; /* every width that works needs more circles than the limit leaves */
         }
         if (best_k < 0) { /* the fallback (section 3: progress) */
             best_l = minr(rest, cx->quarter);
@@ -421,8 +448,16 @@ static vp_err_t cover_polygon(cover_ctx_t *cx)
             best_l = lo;
         }
         sb = best_l >= rest ? cx->s1 : s + best_l;
-        if (!(sb > s) || slab_cells(cx, s, sb, true) < 0) {
-            return VP_ERR_INTERNAL; /* excluded by cover_check's bounds (section 3: progress) */
+        if (sb > s) {
+            long kw = slab_cells(cx, s, sb, true);
+            if (kw == VP_CV_TOO_MANY) {
+                return VP_ERR_CAPACITY; /* the fallback slab's cells pass the limit */
+            }
+            if (kw < 0) {
+                return VP_ERR_INTERNAL; /* excluded by cover_check's bounds (section 3: progress) */
+            }
+        } else {
+            return VP_ERR_INTERNAL;
         }
         s = sb;
     }
@@ -609,6 +644,7 @@ vp_err_t vp_cover(const vp_obstacle_t *ob, vp_real tolerance, vp_circle_t *out, 
     cx.out = out;
     cx.cap = capacity;
     cx.count = 0;
+    cx.limit = out != NULL ? capacity : SIZE_MAX;
     err = frame_init(&cx);
     if (err != VP_OK) {
         return err;
@@ -623,6 +659,9 @@ vp_err_t vp_cover(const vp_obstacle_t *ob, vp_real tolerance, vp_circle_t *out, 
         emit(&cx, &mec);
     } else {
         err = cover_polygon(&cx);
+        if (err == VP_ERR_CAPACITY) {
+            *n_out = cx.count > capacity ? cx.count : capacity + 1u; /* more than capacity: at least this */
+        }
         if (err != VP_OK) {
             return err;
         }

@@ -1322,7 +1322,13 @@ static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t c
         *k = cap; /* at least cap + 1: vp_cover would count them all first (seconds for kilometres) */
         return VP_ERR_CAPACITY;
     }
-    err = vp_cover(&p->obst[i], p->cfg.tolerance, p->ws.upd.merged, cap, &n);
+    /* always at the generator capacity, not at what is left (cap): vp_cover stops once it needs more
+     * circles than it may write, and a cover that fits is the same for every capacity at least its
+     * size, so a build (obstacles in turn, less and less left) and a local add make the same cover */
+    err = vp_cover(&p->obst[i], p->cfg.tolerance, p->ws.upd.merged, (size_t)VP_MAX_GENERATORS, &n);
+    if (err == VP_OK && n > (size_t)cap) {
+        err = VP_ERR_CAPACITY;
+    }
     if (err == VP_ERR_RANGE) {
         /* a shape too large for the tolerance in vp_real (kilometres at 0.05 m in float) or needing more
          * than 2^20 slabs: it stands as its circumscribed circle, which contains it (safe; the tolerance's

@@ -68,10 +68,10 @@
  *   G9  a locally updated map's path has the same length as a fresh build's, one point more or less
  *   G13 the shortest path with a clearance: a locally updated map's path differs from a fresh build's
  *   G14 the shortest path with start or goal in an inflated circle (a margin): the same
- *   G53 the cover model: adding a shape whose cover needs far more circles than the capacity takes
- *       seconds (vp_cover counts them all before it says VP_ERR_CAPACITY); with G53 suppressed the
- *       harness does not add a shape whose cover it estimates at more than 8 x VP_MAX_GENERATORS
- *       circles (big_cover)
+ *   G53 the cover model: adding a shape whose cover needs far more circles than the capacity took
+ *       seconds (vp_cover counted them all before it said VP_ERR_CAPACITY; fixed: it stops at
+ *       capacity + 1, regress_cover_refusal_stops_at_capacity); with G53 suppressed the harness does not
+ *       add a shape whose cover it estimates at more than 8 x VP_MAX_GENERATORS circles (big_cover)
  * (FZ_KNOWN_RANGE_SUM, F6, was removed when h-safety 2dbe369 fixed it.) */
 static int suppressed(const char *id)
 {

@@ -94,18 +94,28 @@ static long double shape_scale(const orc_shape_t *s)
     return m;
 }
 
+static void check_circles(const vp_obstacle_t *ob, double tol, size_t k, const char *what);
+
 /* Cover ob at tol, check it with the oracle; returns k. */
 static size_t check_cover(const vp_obstacle_t *ob, double tol, const char *what)
 {
-    orc_shape_t s;
-    orc_cover_report_t rep;
-    long double extra, slack;
-    size_t k = 0, i;
+    size_t k = 0;
     vp_err_t err = vp_cover(ob, (vp_real)tol, g_out, CAP, &k);
     if (err != VP_OK) {
         fprintf(stderr, "%s: vp_cover: %s (k = %zu)\n", what, vp_strerror(err), k);
     }
     assert_int_equal(err, VP_OK);
+    check_circles(ob, tol, k, what);
+    return k;
+}
+
+/* g_out[0..k) must be a cover of ob within tol (the oracle's checks). */
+static void check_circles(const vp_obstacle_t *ob, double tol, size_t k, const char *what)
+{
+    orc_shape_t s;
+    orc_cover_report_t rep;
+    long double extra, slack;
+    size_t i;
     assert_true(k >= 1u && k <= CAP);
     for (i = 0; i < k; ++i) {
         g_orc[i].x = g_out[i].c.x;
@@ -123,7 +133,6 @@ static size_t check_cover(const vp_obstacle_t *ob, double tol, const char *what)
                 rep.uncov_y, slack);
         fail();
     }
-    return k;
 }
 
 /* ---- tests ----------------------------------------------------------------------------------- */
@@ -316,8 +325,9 @@ static void test_capacity(void **state)
     assert_int_equal(vp_cover(&ob, (vp_real)0.05, g_out, CAP, &k), VP_OK);
     assert_int_equal(vp_cover(&ob, (vp_real)0.05, NULL, 0, &k2), VP_ERR_CAPACITY);
     assert_int_equal(k2, k);
+    /* with out given it stops once more than the capacity are needed: *n_out = capacity + 1 */
     assert_int_equal(vp_cover(&ob, (vp_real)0.05, g_out, 1, &k2), VP_ERR_CAPACITY);
-    assert_int_equal(k2, k);
+    assert_int_equal(k2, 2);
     assert_int_equal(vp_cover(&ob, (vp_real)0.05, g_out, k - 1, &k2), VP_ERR_CAPACITY);
     assert_int_equal(k2, k);
     assert_int_equal(vp_cover(&ob, (vp_real)0.05, g_out, k, &k2), VP_OK);
@@ -331,6 +341,68 @@ static void test_capacity(void **state)
     ob.circle.r = 1;
     assert_int_equal(vp_cover(&ob, (vp_real)0.05, NULL, 0, &k2), VP_ERR_CAPACITY);
     assert_int_equal(k2, 1);
+}
+
+/* A cover is the same at every capacity of at least its size (circles bit for bit), and below it either
+ * VP_ERR_CAPACITY with *n_out > capacity or a cover of at most capacity circles that the oracle accepts:
+ * a build (less and less capacity left) and a local add must make the same cover. Random walls and
+ * polygons. */
+static void test_capacity_same_cover(void **state)
+{
+    static vp_circle_t full[CAP];
+    int it, iters = vp_test_iters(60), done = 0, below_ok = 0;
+    (void)state;
+    for (it = 0; it < iters; ++it) {
+        vp_obstacle_t ob;
+        double a = vp_test_uniform(0.3, 4.0), ratio = it % 2 == 0 ? vp_test_uniform(0.01, 0.08) : vp_test_uniform(0.2, 1.0);
+        double tol = vp_test_uniform(0.02, 0.2);
+        size_t k = 0, k2 = 0, c;
+        char what[64];
+        if (!random_polygon(&ob, vp_test_uniform(-20, 20), vp_test_uniform(-20, 20), a, ratio)) {
+            continue;
+        }
+        snprintf(what, sizeof what, "capacity polygon %d", it);
+        k = check_cover(&ob, tol, what);
+        memcpy(full, g_out, k * sizeof full[0]);
+        for (c = k; c <= k + 3u && c <= CAP; ++c) {
+            assert_int_equal(vp_cover(&ob, (vp_real)tol, g_out, c, &k2), VP_OK);
+            assert_int_equal(k2, k);
+            assert_memory_equal(g_out, full, k * sizeof full[0]);
+        }
+        for (c = 1; c < k; c += 1u + k / 8u) {
+            vp_err_t err = vp_cover(&ob, (vp_real)tol, g_out, c, &k2);
+            if (err == VP_OK) {
+                assert_true(k2 <= c);
+                check_circles(&ob, tol, k2, what);
+                below_ok++;
+            } else {
+                assert_int_equal(err, VP_ERR_CAPACITY);
+                assert_true(k2 > c);
+            }
+        }
+        done++;
+    }
+    printf("# capacity: %d shapes, %d covers that fit below the unlimited size\n", done, below_ok);
+    assert_true(done >= iters / 2);
+}
+
+/* Fuzz G53: a cover far beyond the capacity was counted to the end before VP_ERR_CAPACITY (a 9 km
+ * hexagon at 0.1 m: 30 s). Now the count stops at capacity + 1. A 3 km hexagon at 0.5 m (within the
+ * float rounding bound), capacity 64. */
+static void regress_cover_refusal_stops_at_capacity(void **state)
+{
+    double v[6][2];
+    vp_obstacle_t ob;
+    size_t k = 0;
+    int i;
+    (void)state;
+    for (i = 0; i < 6; ++i) {
+        v[i][0] = 1500.0 * cos(1.0471975511965976 * i);
+        v[i][1] = 1500.0 * sin(1.0471975511965976 * i);
+    }
+    ob = poly_ob(v, 6);
+    assert_int_equal(vp_cover(&ob, (vp_real)0.5, g_out, 64, &k), VP_ERR_CAPACITY);
+    assert_int_equal(k, 65);
 }
 
 static void test_invalid(void **state)
@@ -383,6 +455,8 @@ int main(void)
         cmocka_unit_test(test_shapes_and_scales),
         cmocka_unit_test(test_capsules),
         cmocka_unit_test(test_capacity),
+        cmocka_unit_test(test_capacity_same_cover),
+        cmocka_unit_test(regress_cover_refusal_stops_at_capacity),
         cmocka_unit_test(test_invalid),
     };
     (void)vp_test_seed();

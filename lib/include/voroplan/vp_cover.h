@@ -46,8 +46,14 @@ vp_err_t vp_segment_polygon(const vp_obstacle_t *seg, vp_obstacle_t *poly) VP_CH
  *    slab cut into the fewest cells the greedy search finds, one circle per cell (k is near the least
  *    possible for walls: a 6 m x 0.3 m wall at tolerance 0.05 needs 26; any cover of it within 0.05
  *    needs at least 23, since no circle of radius above 0.2 fits and one of 0.2 covers 0.265 m of it).
- * `capacity` is the length of out. When k > capacity: VP_ERR_CAPACITY, *n_out = k (the capacity
- * needed), out[0..capacity) overwritten with the first circles. ob must not alias out.
+ * `capacity` is the length of out. With out NULL (capacity 0) vp_cover only counts: VP_ERR_CAPACITY
+ * (VP_OK for no shape) and *n_out = k, the capacity needed. With out given it stops as soon as it would
+ * need more than `capacity` circles: VP_ERR_CAPACITY, *n_out > capacity (at least capacity + 1, not k),
+ * out[0..capacity) overwritten; so a refusal costs about the capacity's work, not the whole cover's (fuzz
+ * G53: a 9 km hexagon at 0.1 m took 30 s to refuse). The cover given is the same for every capacity of
+ * at least its size (slab widths whose cells would pass the capacity are not tried; the widths such a
+ * cover chooses never do); with less, VP_ERR_CAPACITY or a cover of at most `capacity` circles. ob must
+ * not alias out.
  * Returns VP_OK, VP_ERR_CAPACITY, VP_ERR_INVALID (malformed shape as vp_obstacle_check or
  * vp_segment_check say, tolerance not finite or <= 0), VP_ERR_RANGE (coordinates beyond VP_COORD_MAX,
  * or a tolerance too small for vp_real at the shape's coordinates and size: the tolerance must be at
