@@ -18,6 +18,9 @@
 
 /* Candidates a join tries, nearest first, before it gives up (each try costs O(points + edges)). */
 #define VP_JOIN_ATTEMPTS 256u
+/* Voronoi mode: further roadmap points at the very place a join ends that it joins too (each one
+ * temporary edge: two joins of 3 edges and 4 more each stay within VP_PLAN_TMP_EDGES with the retries). */
+#define VP_JOIN_SAME_PLACE 4u
 
 #ifdef VP_REAL_FLOAT
 #define VP_CLEAR_EPS VP_REAL(4e-6)
@@ -556,7 +559,20 @@ static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_id
             continue;
         }
         if (best.id < p->base_pts) {
-            return tmp_edge(p, s, (vp_idx_t)best.id, VP_NONE, VP_NONE);
+            vp_err_t err = tmp_edge(p, s, (vp_idx_t)best.id, VP_NONE, VP_NONE);
+            uint32_t i, more = 0;
+            /* and every other roadmap point at that very place (a workspace corner or a Voronoi vertex
+             * held by points of different edges): the place is the nearest vertex, not one of its slots,
+             * which a local update numbers otherwise than a fresh build (fuzz G52: two equal routes round
+             * a corner, one from each point there). The same segment: free. */
+            for (i = 0; i < p->base_pts && err == VP_OK && more < VP_JOIN_SAME_PLACE; ++i) {
+                if (i != best.id && map_point(p, (vp_idx_t)i) && rm->pt[i].x == best.c.x &&
+                    rm->pt[i].y == best.c.y) {
+                    err = tmp_edge(p, s, (vp_idx_t)i, VP_NONE, VP_NONE);
+                    more++;
+                }
+            }
+            return err;
         }
         return link_at(p, s, (vp_idx_t)(best.id - p->base_pts), best.c, VP_REAL(0.5), VP_PT_MIDPOINT, split, n_split);
     }

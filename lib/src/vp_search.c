@@ -159,17 +159,42 @@ static void vp_search_start(vp_search_t *s, vp_idx_t n, vp_idx_t src)
     s->dist[src] = VP_REAL(0.0);
 }
 
-/* Of two points at the same distance, the one first in (x, y) order; the index only for points at one
- * place. Not the index alone: a locally updated roadmap holds its points in other slots than a fresh
- * build, and both must take the same path when two routes have the same float length. */
+/* Of two points at the same distance, the one first in (x, y) order; of two at one place, the one whose
+ * route back (prev, prev of prev, ...) first reaches a point first in (x, y) order, where the routes
+ * part; the index only when the routes meet (or are the same places back to the source): then either
+ * gives the same path. Not the index alone: a locally updated roadmap holds its points in other slots
+ * than a fresh build, and both must take the same path when two routes have the same float length
+ * (fuzz G52: equal routes round a workspace corner through two points at the corner). The points of a
+ * route back are labeled (their prev final), so the order does not change while a and b wait in the
+ * heap. At most n steps back. */
 static bool vp_tie_before(const vp_search_t *s, vp_idx_t a, vp_idx_t b)
 {
     vp_vec2_t pa = s->pts[a], pb = s->pts[b];
+    vp_idx_t ra = a, rb = b;
+    uint32_t guard;
     if (pa.x != pb.x) {
         return pa.x < pb.x;
     }
     if (pa.y != pb.y) {
         return pa.y < pb.y;
+    }
+    for (guard = 0u; guard < (uint32_t)s->n; ++guard) {
+        ra = s->prev[ra];
+        rb = s->prev[rb];
+        if (ra == rb) {
+            break; /* the routes meet (or both start here): the same path either way */
+        }
+        if (ra == VP_NONE || rb == VP_NONE) {
+            return ra == VP_NONE; /* the source first */
+        }
+        pa = s->pts[ra];
+        pb = s->pts[rb];
+        if (pa.x != pb.x) {
+            return pa.x < pb.x;
+        }
+        if (pa.y != pb.y) {
+            return pa.y < pb.y;
+        }
     }
     return a < b;
 }

@@ -1278,6 +1278,54 @@ static void regress_voronoi_absorb_merge_rule(void **state)
     }
 }
 
+/* Fuzz G52 (voronoi, float, +-30 km): two routes of exactly equal length round a workspace corner, by
+ * its left or its bottom side. The start's join ended at the corner, where two roadmap points lie (of
+ * different edges), and took the one first by slot, which a local update numbers otherwise than a fresh
+ * build: the two maps went round different sides. The join now takes every point at that place. */
+static void regress_voronoi_join_same_place(void **state)
+{
+    vp_plan_opts_t opts;
+    (void)state;
+    init(-30000, -30000, 30000, 30000, 0.25, 9.9999999747524271e-07, VP_DIAGRAM_VORONOI);
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    add_circle(1, 30000, 30000, 1.2453306913375854);
+    add_circle(2, -30000, 30000, 13294.1181640625);
+    add_circle(3, -30000, 30000, 7.6303949754219502e-06);
+    add_circle(4, 30000, -30000, 1.1031966096197721e-06);
+    add_circle(6, -30000, -30000, 0.10367646813392639);
+    vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTCUT;
+    opts.shortcut = false;
+    opts.search = VP_SEARCH_CLASSICAL;
+    assert_fresh_equal(v2(-22500, -22500), v2(0, 15000), &opts);
+    opts.search = VP_SEARCH_IMPROVED;
+    assert_fresh_equal(v2(-22500, -22500), v2(0, 15000), &opts);
+}
+
+/* Fuzz G52b (the same class): the routes meet again at two points at one place with the same distance;
+ * the search ordered such points by slot. vp_search.c's tie now follows their routes back to where they
+ * part (the point first in (x, y) order there). */
+static void regress_search_tie_same_place(void **state)
+{
+    vp_plan_opts_t opts;
+    (void)state;
+    init(-30000, -30000, 30000, 30000, 0.25, 9.9999999747524271e-07, VP_DIAGRAM_VORONOI);
+    assert_int_equal(vp_planner_build(&g_p), VP_OK);
+    add_circle(1, 30000, 30000, 1.2453306913375854);
+    add_circle(2, -30000, 30000, 1.9313226573558495e-09);
+    add_circle(3, -30000, -30000, 10022.4306640625);
+    add_circle(4, 30000, -30000, 0.26686885952949524);
+    add_circle(5, 30000, -30000, 0.80122452974319458);
+    add_circle(6, -29782.1015625, -29882.810546875, 175.78492736816406);
+    vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTCUT;
+    opts.shortcut = false;
+    opts.search = VP_SEARCH_CLASSICAL;
+    assert_fresh_equal(v2(-22500, 22500), v2(-7430.07568359375, 0), &opts);
+    opts.search = VP_SEARCH_IMPROVED;
+    assert_fresh_equal(v2(-22500, 22500), v2(-7430.07568359375, 0), &opts);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1304,6 +1352,8 @@ int main(void)
         cmocka_unit_test(regress_margin_goal_pocket_joins),
         cmocka_unit_test(regress_vertex_on_border_link),
         cmocka_unit_test(regress_voronoi_absorb_merge_rule),
+        cmocka_unit_test(regress_voronoi_join_same_place),
+        cmocka_unit_test(regress_search_tie_same_place),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
