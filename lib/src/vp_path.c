@@ -113,16 +113,8 @@
 
 enum { PN_START = 0, PN_ARC = 1, PN_EXIT = 2, PN_ENTRY = 3, PN_GOAL = 4 };
 
-/* One candidate edge out of a node. */
-typedef struct {
-    vp_vec2_t from, arr;
-    vp_real cost, dep;
-    uint32_t ksrc, kdst;
-    vp_idx_t disc;
-    int8_t orient, dep_o;
-    uint8_t kind;
-    bool seg;
-} vp_cand_t;
+/* One candidate edge out of a node (vp_path.h). */
+typedef vp_path_cand_t vp_cand_t;
 
 /* The discs whose centres may lie in a box of cells (columns i0..i1 of rows j..j1), then the large
  * discs: gq_start, then gq_next until VP_NONE. */
@@ -244,6 +236,22 @@ static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p)
            p.y <= ws->hi.y + ws->tol;
 }
 
+/* The segment q -> o from inside disc i (a margin) in the cone the caller's rule gives at q (edges:
+ * within tol), as the exit and entry rays are. Out of seg_disc's frame: its directions are not on the
+ * stack while the caller's segment rule runs (the deepest calls of a plan). */
+static VP_NOINLINE bool in_cone(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t o)
+{
+    vp_vec2_t u[VP_PATH_AWAY];
+    vp_real vx = o.x - q.x, vy = o.y - q.y, vl = VP_SQRT(vx * vx + vy * vy);
+    uint8_t nu = away_dirs(ws, i, q, u), k;
+    for (k = 0; k < nu; ++k) {
+        if (vx * u[k].x + vy * u[k].y < -ws->tol * vl) {
+            return false;
+        }
+    }
+    return true;
+}
+
 /* Segment check of disc i (the rule below for a -> b; x0..y1 the segment's bounding box). */
 static bool seg_disc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t a, vp_vec2_t b, bool a_may, bool b_may,
                      const vp_real *bb)
@@ -258,18 +266,12 @@ static bool seg_disc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t a, vp_vec2_t 
     if (ws->seg_ok != NULL && ((a_may && a_in) || (b_may && b_in))) {
         /* an end inside (the start or the goal): the other end outside (the model: no bend point
          * in a disc), the segment in the cone, and the caller's rule for the true shapes */
-        vp_vec2_t u[VP_PATH_AWAY], q = a_may && a_in ? a : b, o = a_may && a_in ? b : a;
-        vp_real vx = o.x - q.x, vy = o.y - q.y, vl = VP_SQRT(vx * vx + vy * vy);
-        uint8_t nu, k;
+        bool from_a = a_may && a_in;
         if (a_in && b_in) {
             return false;
         }
-        /* in the cone the caller gives (edges: within tol), as the exit and entry rays are */
-        nu = away_dirs(ws, i, q, u);
-        for (k = 0; k < nu; ++k) {
-            if (vx * u[k].x + vy * u[k].y < -ws->tol * vl) {
-                return false;
-            }
+        if (!in_cone(ws, i, from_a ? a : b, from_a ? b : a)) {
+            return false;
         }
         return ws->seg_ok(ws->mctx, ws->tag[i], a, b);
     }
@@ -870,16 +872,8 @@ static bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec
     return pa.y != pb.y ? pa.y < pb.y : ia < ib;
 }
 
-/* A node's cursor (cf, cur, cid: its current candidate) and the least candidates after it found so far
- * (e[0 .. n), in key order, at most VP_MAX_PATH_SCAN: ws->sb), for next_cand. */
-typedef struct {
-    vp_real cf, lim;
-    vp_vec2_t cur;
-    uint32_t cid, qs, n;
-    uint64_t work; /* candidates evaluated */
-    vp_path_sb_t *e;
-    vp_cand_t *c; /* next_cand's candidate, the scratch of the scan (one on the stack along the calls) */
-} vp_scan_t;
+/* A node's cursor and the least candidates after it (vp_path.h: vp_path_scan_t), for next_cand. */
+typedef vp_path_scan_t vp_scan_t;
 
 /* Keep candidate (f, at, id) of node x among b's least if it is after the cursor, before the last kept
  * (or there is room) and its key is not taken. */
@@ -1137,40 +1131,40 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
 {
     vp_pnode_t *nd = &ws->node[x];
     uint32_t round, i;
-    vp_scan_t b;
-    vp_cand_t c;
-    b.cf = nd->cf;
-    b.cid = nd->cid;
-    b.cur = nd->pt;
-    b.e = ws->sb;
-    b.c = &c;
-    b.work = 0;
+    vp_scan_t *b = &ws->ns; /* in the workspace, as the candidate: not on the stack below (seg_free) */
+    vp_cand_t *c = &ws->nc;
+    b->cf = nd->cf;
+    b->cid = nd->cid;
+    b->cur = nd->pt;
+    b->e = ws->sb;
+    b->c = c;
+    b->work = 0;
     /* on an arc (sense -1 or +1) only q 2, 3 or 4, 5, its sense; an entry point takes no disc's */
-    b.qs = nd->kind == PN_ENTRY ? 0u : (nd->kind != PN_ARC ? 0x3Fu : 0x0Cu << (nd->orient + 1));
-    if (nd->cf > -VP_REAL_INF && cand(ws, x, nd->cid, &c)) {
-        b.cur = c.arr; /* the cursor's end, its tie key */
+    b->qs = nd->kind == PN_ENTRY ? 0u : (nd->kind != PN_ARC ? 0x3Fu : 0x0Cu << (nd->orient + 1));
+    if (nd->cf > -VP_REAL_INF && cand(ws, x, nd->cid, c)) {
+        b->cur = c->arr; /* the cursor's end, its tie key */
     }
     for (round = 0; round < 2u && ws->work <= ws->work_max; ++round) {
-        vp_real S = scan(ws, x, &b);
-        ws->work += b.work;
-        b.work = 0;
-        for (i = 0; i < b.n && !(b.e[i].f - nd->g > S); ++i) {
-            b.cf = b.e[i].f;
-            b.cid = b.e[i].id;
-            b.cur = b.e[i].at;
+        vp_real S = scan(ws, x, b);
+        ws->work += b->work;
+        b->work = 0;
+        for (i = 0; i < b->n && !(b->e[i].f - nd->g > S); ++i) {
+            b->cf = b->e[i].f;
+            b->cid = b->e[i].id;
+            b->cur = b->e[i].at;
             if (round > 0u) {
                 nd->unchecked = 1u;
                 break;
             }
-            if (cand(ws, x, b.cid, &c) && (!c.seg || seg_free(ws, c.from, c.arr))) {
+            if (cand(ws, x, b->cid, c) && (!c->seg || seg_free(ws, c->from, c->arr))) {
                 nd->unchecked = 0u;
                 break;
             }
             ws->refuted++; /* blocked (the same segment may come up again from another node on the disc) */
         }
-        if (i < b.n && !(b.e[i].f - nd->g > S)) {
-            nd->cf = b.cf;
-            nd->cid = b.cid;
+        if (i < b->n && !(b->e[i].f - nd->g > S)) {
+            nd->cf = b->cf;
+            nd->cid = b->cid;
             return true;
         }
         if (i == 0u) {
@@ -1610,20 +1604,20 @@ void vp_path_set_margin(vp_path_ws_t *ws, vp_path_away_fn away, vp_path_seg_fn s
  * trace emits an arc (emit_arc > sinf: libm's argument reduction is deep on Cortex-M0+). */
 static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
 {
-    vp_cand_t c;
+    vp_cand_t *c = &ws->sc; /* in the workspace: not on the stack below (next_cand, seg_free) */
     vp_idx_t y = VP_NONE;
     vp_err_t err;
     uint64_t guard = 0, limit;
     /* the start node (new_node takes arr, dep, the key, disc, orient, dep_o and kind) */
-    c.arr = ws->start;
-    c.dep = VP_REAL(0.0);
-    c.ksrc = UINT32_MAX;
-    c.kdst = UINT32_MAX;
-    c.disc = VP_NONE;
-    c.orient = 0;
-    c.dep_o = 0;
-    c.kind = PN_START;
-    err = new_node(ws, &c, VP_NONE, VP_REAL(0.0), &y);
+    c->arr = ws->start;
+    c->dep = VP_REAL(0.0);
+    c->ksrc = UINT32_MAX;
+    c->kdst = UINT32_MAX;
+    c->disc = VP_NONE;
+    c->orient = 0;
+    c->dep_o = 0;
+    c->kind = PN_START;
+    err = new_node(ws, c, VP_NONE, VP_REAL(0.0), &y);
     if (err == VP_OK && next_cand(ws, y)) {
         heap_push(ws, y);
     }
@@ -1632,29 +1626,29 @@ static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
         vp_idx_t x = ws->heap[0];
         vp_real g;
         bool unchecked;
-        if (!cand(ws, x, ws->node[x].cid, &c)) {
+        if (!cand(ws, x, ws->node[x].cid, c)) {
             return VP_ERR_INTERNAL;
         }
-        g = ws->node[x].g + c.cost;
+        g = ws->node[x].g + c->cost;
         unchecked = ws->node[x].unchecked != 0u;
         if (next_cand(ws, x)) {
             heap_down(ws, 0);
         } else {
             heap_remove_top(ws);
         }
-        if (lookup(ws, c.ksrc, c.kdst) != VP_NONE) {
+        if (lookup(ws, c->ksrc, c->kdst) != VP_NONE) {
             continue; /* taken since x's cursor moved there */
         }
-        if (unchecked && c.seg && !seg_free(ws, c.from, c.arr)) {
+        if (unchecked && c->seg && !seg_free(ws, c->from, c->arr)) {
             ws->refuted++; /* blocked (next_cand checks the first ones of a scan, not this one) */
             continue;
         }
-        err = ws->work > ws->work_max ? VP_ERR_CAPACITY : new_node(ws, &c, x, g, &y);
+        err = ws->work > ws->work_max ? VP_ERR_CAPACITY : new_node(ws, c, x, g, &y);
         if (err != VP_OK) {
             break;
         }
         ws->expanded++;
-        if (c.kind == PN_GOAL) {
+        if (c->kind == PN_GOAL) {
             *goal_node = y;
             return VP_OK;
         }

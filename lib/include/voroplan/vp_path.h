@@ -84,6 +84,28 @@ typedef struct {
 } vp_path_sb_t;
 
 /* Workspace of the shortest-path search. RAM: see VP_MAX_PATH_NODES in vp_config.h. */
+/* One candidate edge out of a node (vp_path.c). */
+typedef struct {
+    vp_vec2_t from, arr;
+    vp_real cost, dep;
+    uint32_t ksrc, kdst;
+    vp_idx_t disc;
+    int8_t orient, dep_o;
+    uint8_t kind;
+    bool seg;
+} vp_path_cand_t;
+
+/* A node's cursor (cf, cur, cid: its current candidate) and the least candidates after it found so far
+ * (e[0 .. n), in key order, at most VP_MAX_PATH_SCAN: the workspace's sb), for vp_path.c next_cand. */
+typedef struct {
+    vp_real cf, lim;
+    vp_vec2_t cur;
+    uint32_t cid, qs, n;
+    uint64_t work; /* candidates evaluated */
+    vp_path_sb_t *e;
+    vp_path_cand_t *c; /* next_cand's candidate, the scratch of the scan */
+} vp_path_scan_t;
+
 typedef struct {
     vp_circle_t disc[VP_PATH_MAX_DISCS];
     vp_idx_t tag[VP_PATH_MAX_DISCS];       /* the caller's tag of a disc (vp_path_add_disc_tag) */
@@ -111,6 +133,10 @@ typedef struct {
     vp_real gs, ginv, grmax;
     uint32_t gnx, gny;
     vp_path_sb_t sb[VP_MAX_PATH_SCAN]; /* the least candidates of the scan under way */
+    /* off the stack (vp_path.c): the search's popped candidate, next_cand's scan and candidate; the
+     * segment checks and the margin rule run below both (the worst stack of a plan) */
+    vp_path_cand_t sc, nc;
+    vp_path_scan_t ns;
     vp_real tol, atol;       /* length and angle tolerances */
     uint32_t expanded;       /* nodes reached (statistics) */
     uint32_t refuted;        /* popped edges whose segment was blocked (statistics) */
