@@ -147,6 +147,7 @@ static void heap_push(vp_path_ws_t *ws, vp_idx_t x);
 static void heap_remove_top(vp_path_ws_t *ws);
 static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t *u);
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
+static VP_NOINLINE uint8_t bounce(const vp_path_ws_t *ws, vp_vec2_t *pt, vp_idx_t *pd);
 static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len);
 static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real max_dev, vp_vec2_t *pts,
                                      vp_idx_t cap, vp_idx_t *n, vp_real *len);
@@ -1055,7 +1056,7 @@ static bool scan_level(const vp_path_ws_t *ws, vp_idx_t x, vp_real sp, vp_scan_t
 static vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
 {
     const vp_pnode_t *nd = &ws->node[x];
-    const uint32_t nd8 = 8u * (uint32_t)ws->n_disc, total = nd8 + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN;
+    const uint32_t nd8 = 8u * (uint32_t)ws->n_disc, total = nd8 + 8u * VP_PATH_TARGETS + VP_PATH_EXITS;
     uint32_t id, lev, k;
     vp_real S = VP_REAL_INF, dl;
     bool more;
@@ -1418,6 +1419,75 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
     return n;
 }
 
+/* Start and goal inside one disc k (a margin): no segment may both start and end inside it, so the
+ * path leaves k and comes back. Where neither margin's exit or entry points serve (they lie inside
+ * other discs, or far round), the shortest such path bends once, at a point x of k's circle: start ->
+ * x -> goal, the least |start - x| + |x - goal| over the points of k's circle from which both segments
+ * are allowed (free, in the cones, the caller's rule) — a reflection point (Alhazen's problem on the
+ * circle), or the end of that allowed set (where a segment grazes another disc, a cone edge, or k's
+ * circle enters another disc). Without it the search went round a disc far away to turn (18.02x the
+ * oracle, VP_ORACLE_LONG=1 with VP_TEST_SEED=5881608328203, float: regress_shortest_bounce). Found
+ * by VP_PATH_BOUNCE_SAMPLES angles around the circle, then a pattern search from the best allowed one
+ * (the step halved while no neighbour is better; 48 tries, the step down to 2^-48 of a sample's at most): a local optimum
+ * of the allowed set, within rounding of it. Of several such discs, the best point. The point (an
+ * exit point on disc k: pt, pd) and 1, or 0. O(discs near start and goal x samples). */
+static vp_real bounce_len(const vp_path_ws_t *ws, vp_idx_t k, vp_real th, vp_vec2_t *x)
+{
+    const vp_circle_t ck = ws->disc[k];
+    x->x = ck.c.x + ck.r * VP_COS(th);
+    x->y = ck.c.y + ck.r * VP_SIN(th);
+    if (!seg_free(ws, ws->start, *x) || !seg_free(ws, *x, ws->goal)) {
+        return VP_REAL_INF;
+    }
+    return dist(ws->start, *x) + dist(*x, ws->goal);
+}
+
+static VP_NOINLINE uint8_t bounce(const vp_path_ws_t *ws, vp_vec2_t *pt, vp_idx_t *pd)
+{
+    const vp_real R = ws->grmax, h0 = VP_TWO_PI / (vp_real)VP_PATH_BOUNCE_SAMPLES;
+    vp_real best = VP_REAL_INF;
+    vp_gq_t gk;
+    vp_idx_t k;
+    gq_start(ws, &gk, ws->start.x - R, ws->start.y - R, ws->start.x + R, ws->start.y + R);
+    while ((k = gq_next(ws, &gk)) != VP_NONE) {
+        const vp_circle_t ck = ws->disc[k];
+        vp_real th = VP_REAL(0.0), f = VP_REAL_INF, h = h0;
+        vp_vec2_t x;
+        uint32_t m;
+        if (!(dist(ws->start, ck.c) < ck.r - ws->tol) || !(dist(ws->goal, ck.c) < ck.r - ws->tol)) {
+            continue;
+        }
+        for (m = 0; m < VP_PATH_BOUNCE_SAMPLES; ++m) {
+            vp_real a = (vp_real)m * h0, fa = bounce_len(ws, k, a, &x);
+            if (fa < f) {
+                f = fa;
+                th = a;
+            }
+        }
+        if (!(f < VP_REAL_INF)) {
+            continue; /* no allowed point on k's circle */
+        }
+        for (m = 0; m < 48u; ++m) {
+            vp_real fl = bounce_len(ws, k, th - h, &x), fr = bounce_len(ws, k, th + h, &x);
+            if (fl < f && !(fr < fl)) {
+                f = fl;
+                th -= h;
+            } else if (fr < f) {
+                f = fr;
+                th += h;
+            } else {
+                h *= VP_REAL(0.5);
+            }
+        }
+        if (f < best || (f == best && k < *pd)) {
+            best = f;
+            (void)bounce_len(ws, k, th, pt);
+            *pd = k;
+        }
+    }
+    return best < VP_REAL_INF ? 1u : 0u;
+}
+
 /* ---- output ----------------------------------------------------------------------------------------- */
 
 static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len)
@@ -1621,7 +1691,7 @@ static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
     if (err == VP_OK && next_cand(ws, y)) {
         heap_push(ws, y);
     }
-    limit = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN);
+    limit = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_EXITS);
     while (err == VP_OK && ws->n_heap > 0u && guard++ < limit) {
         vp_idx_t x = ws->heap[0];
         vp_real g;
@@ -1728,6 +1798,7 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
     ws->tgt_disc[0] = VP_NONE;
     ws->n_tgt = (uint8_t)(1u + margin_points(ws, goal, &ws->tgt[1], &ws->tgt_disc[1]));
     ws->n_ex = margin_points(ws, start, ws->ex, ws->ex_disc);
+    ws->n_ex = (uint8_t)(ws->n_ex + bounce(ws, &ws->ex[ws->n_ex], &ws->ex_disc[ws->n_ex]));
     err = search(ws, &goal_node);
     if (err == VP_OK) {
         *len = ws->node[goal_node].g;

@@ -228,6 +228,66 @@ static void exit_points(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t
     }
 }
 
+/* Start and goal inside one disc k: no segment both starts and ends inside it, so the path leaves k
+ * and comes back; the shortest such turn is one bend at a point x of k's circle, start -> x -> goal,
+ * the least |start - x| + |x - goal| over the points of the circle from which both segments are
+ * allowed. Here: 20,000 angles around every such circle, then a pattern search from the best allowed
+ * one (the step halved while neither neighbour is better). The best point becomes a node (on disc k),
+ * with edges from the start and to the goal. */
+static double bounce_at(const orc_disc_t *d, int n, const orc_box_t *box, int k, double a, double sx, double sy,
+                        double gx, double gy, double *x, double *y)
+{
+    *x = d[k].x + d[k].r * cos(a);
+    *y = d[k].y + d[k].r * sin(a);
+    if (!point_free(d, n, box, *x, *y, k) || !seg_ok(d, n, box, sx, sy, *x, *y, 1, 0) ||
+        !seg_ok(d, n, box, *x, *y, gx, gy, 0, 1)) {
+        return INFINITY;
+    }
+    return hypot(*x - sx, *y - sy) + hypot(gx - *x, gy - *y);
+}
+
+static void bounce_node(ograph_t *g, const orc_disc_t *d, int n, const orc_box_t *box, int s, int t)
+{
+    double sx = g->node[s].x, sy = g->node[s].y, gx = g->node[t].x, gy = g->node[t].y, best = INFINITY, bx = 0.0,
+           by = 0.0, x, y;
+    int k, m, bk = -1;
+    for (k = 0; k < n; ++k) {
+        double a = 0.0, f = INFINITY, h = 2.0 * ORC_PI / 20000.0;
+        if (!(hypot(sx - d[k].x, sy - d[k].y) < d[k].r - box->tol) || !(hypot(gx - d[k].x, gy - d[k].y) < d[k].r - box->tol)) {
+            continue;
+        }
+        for (m = 0; m < 20000; ++m) {
+            double fa = bounce_at(d, n, box, k, 2.0 * ORC_PI * m / 20000.0, sx, sy, gx, gy, &x, &y);
+            if (fa < f) {
+                f = fa;
+                a = 2.0 * ORC_PI * m / 20000.0;
+            }
+        }
+        for (m = 0; m < 100 && f < INFINITY; ++m) {
+            double fl = bounce_at(d, n, box, k, a - h, sx, sy, gx, gy, &x, &y);
+            double fr = bounce_at(d, n, box, k, a + h, sx, sy, gx, gy, &x, &y);
+            if (fl < f && !(fr < fl)) {
+                f = fl;
+                a -= h;
+            } else if (fr < f) {
+                f = fr;
+                a += h;
+            } else {
+                h *= 0.5;
+            }
+        }
+        if (f < best) {
+            best = bounce_at(d, n, box, k, a, sx, sy, gx, gy, &bx, &by);
+            bk = k;
+        }
+    }
+    if (bk >= 0) {
+        int b = add_circle_node(g, d, bk, bx, by);
+        add_edge(g, s, b, hypot(bx - sx, by - sy));
+        add_edge(g, b, t, hypot(gx - bx, gy - by));
+    }
+}
+
 
 /* ---- Dijkstra -------------------------------------------------------------------------------- */
 
@@ -460,6 +520,7 @@ int orc_shortest(const orc_disc_t *d, int n, const orc_box_t *box0, double sx, d
     if (seg_ok(d, n, &box, sx, sy, gx, gy, 1, 1)) add_edge(&g, s, t, hypot(gx - sx, gy - sy));
     exit_points(&g, d, n, &box, s, ex, &n_ex);
     exit_points(&g, d, n, &box, t, fx, &n_fx);
+    bounce_node(&g, d, n, &box, s, t);
     point_tangents(&g, d, n, &box, s, 1);
     point_tangents(&g, d, n, &box, t, 1);
     for (k = 0; k < n_ex; ++k) {

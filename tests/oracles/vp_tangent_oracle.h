@@ -13,7 +13,9 @@
  *   a segment that ends inside a disc (the goal) likewise, read backwards; no segment both starts and
  *   ends inside the same disc; no other point of the path is inside a disc. Where a segment leaving the start along the boundary of the allowed
  *   cone of directions leaves the last of the start's discs, the path may bend (the exit point on
- *   that disc), and the same for the goal.
+ *   that disc), and the same for the goal; where start and goal lie inside one disc, the path may bend
+ *   at a point of that disc's circle between a segment from the start and one to the goal (the
+ *   bounce: it leaves the disc and comes back; the best such point over the circle).
  */
 #ifndef VP_TANGENT_ORACLE_H
 #define VP_TANGENT_ORACLE_H

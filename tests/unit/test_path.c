@@ -1435,6 +1435,95 @@ static void regress_near_duplicate_discs(void **state)
     assert_int_equal(st.over, 0);
 }
 
+/* regress_same_margin_bounce (VP_ORACLE_LONG=1 with VP_TEST_SEED=5881608328203, float: one path 18.02x
+ * the oracle, one 0.9983x): start and goal inside one inflated circle (the margin of one obstacle). No
+ * segment may both start and end inside a disc, so the path must leave the disc and come back; the
+ * graphs (the library's and the oracle's) let it bend on that circle only where a cone edge or a
+ * grazing tangent leaves it. On the ring map those points lay inside the neighbouring circles: the
+ * library turned round a circle 6 m away (15.44 m), the oracle went round a neighbour and back along
+ * its own tangent, a cusp its undirected arcs allow (0.857 m). On the dense map both bent where the
+ * tangent to a circle the start is 1.5e-4 m outside of leaves the shared circle: the library's tangent
+ * (its circles grown by the float tolerance) a little off the oracle's, a legal point the oracle's
+ * graph lacked (0.3776 m, 0.3783 m). Neither was the optimum: one bend at the point of the shared
+ * circle that minimises |start - x| + |x - goal| with both segments allowed (a reflection point),
+ * 0.1493 m and 0.1899 m. Both now have that bend (vp_path.c "bounce", the oracle's bounce_node). */
+static void regress_same_margin_bounce(void **state)
+{
+    static const ob_t ring[32] = {
+    {0x1.cfd8p+3, 0x1.052p+3, 0x1.7p-2}, {0x1.ccb8p+3, 0x1.1bf8p+3, 0x1.7p-2},
+    {0x1.c388p+3, 0x1.312p+3, 0x1.7p-2}, {0x1.b4f8p+3, 0x1.43p+3, 0x1.7p-2},
+    {0x1.a22p+3, 0x1.5048p+3, 0x1.7p-2}, {0x1.8c68p+3, 0x1.58p+3, 0x1.7p-2},
+    {0x1.7568p+3, 0x1.5998p+3, 0x1.7p-2}, {0x1.5ed8p+3, 0x1.54e8p+3, 0x1.7p-2},
+    {0x1.4a6p+3, 0x1.4a48p+3, 0x1.7p-2}, {0x1.3988p+3, 0x1.3a9p+3, 0x1.7p-2},
+    {0x1.2d88p+3, 0x1.26d8p+3, 0x1.7p-2}, {0x1.275p+3, 0x1.10a8p+3, 0x1.7p-2},
+    {0x1.275p+3, 0x1.f33p+2, 0x1.7p-2}, {0x1.2d88p+3, 0x1.c6dp+2, 0x1.7p-2},
+    {0x1.3988p+3, 0x1.9f6p+2, 0x1.7p-2}, {0x1.4a6p+3, 0x1.7ffp+2, 0x1.7p-2},
+    {0x1.5ed8p+3, 0x1.6abp+2, 0x1.7p-2}, {0x1.7568p+3, 0x1.615p+2, 0x1.7p-2},
+    {0x1.8c68p+3, 0x1.648p+2, 0x1.7p-2}, {0x1.a22p+3, 0x1.73fp+2, 0x1.7p-2},
+    {0x1.b4f8p+3, 0x1.8e8p+2, 0x1.7p-2}, {0x1.c388p+3, 0x1.b24p+2, 0x1.7p-2},
+    {0x1.ccb8p+3, 0x1.dc9p+2, 0x1.7p-2}, {0x1.0f78p+3, 0x1.f74p+2, 0x1.f4p-3},
+    {0x1.1e2cp+4, 0x1.703p+3, 0x1.1dp-1}, {0x1.c44p+0, 0x1.c01p+2, 0x1.1fp-1},
+    {0x1.f148p+3, 0x1.6bd8p+3, 0x1.f4p-2}, {0x1.7a9p+2, 0x1.1acp+3, 0x1.4p-3},
+    {0x1.757p+3, 0x1.077p+2, 0x1.8cp-2}, {0x1.e09p+2, 0x1.039p+3, 0x1.fdp-2},
+    {0x1.0084p+4, 0x1.6808p+3, 0x1.aep-2}, {0x1.f2e8p+3, 0x1.d278p+3, 0x1.268p-1}};
+    static const ob_t dense[72] = {
+    {0x1.8448p+3, 0x1.818p+1, 0x1.458p-1}, {0x1.d33p+2, 0x1.a4cp+2, 0x1.ccp-2},
+    {0x1.16fp+3, 0x1.bccp+2, 0x1.4cp-1}, {0x1.05cp+3, 0x1.2f88p+3, 0x1.c38p-1},
+    {0x1.db1p+2, 0x1.4558p+3, 0x1.85p-1}, {0x1.ac58p+3, 0x1.3b8p+2, 0x1.7c8p-1},
+    {0x1.d7a8p+3, 0x1.123p+3, 0x1.4b8p-1}, {0x1.ca8p+2, 0x1.4aap+2, 0x1.f68p-1},
+    {0x1.914p+3, 0x1.38bp+2, 0x1.c68p-1}, {0x1.c6ap+3, 0x1.aafp+2, 0x1.b3p-1},
+    {0x1.842p+3, 0x1.4fb8p+3, 0x1.7dp-1}, {0x1.944p+3, 0x1.523p+2, 0x1.d1p-2},
+    {0x1.74b8p+3, 0x1.e58p+1, 0x1.ba8p-1}, {0x1.9p+3, 0x1.438p+2, 0x1.dd8p-1},
+    {0x1.0c6p+3, 0x1.10bp+3, 0x1.39p-1}, {0x1.b67p+2, 0x1.c96p+1, 0x1.ebp-1},
+    {0x1.61e8p+3, 0x1.5b1p+3, 0x1.48p-1}, {0x1.132p+3, 0x1.0d08p+3, 0x1.ff8p-1},
+    {0x1.ccp+3, 0x1.7d9p+2, 0x1.36p-2}, {0x1.6f6p+3, 0x1.9238p+3, 0x1.048p-1},
+    {0x1.7d8p+3, 0x1.a0cp+1, 0x1.0f8p-1}, {0x1.a538p+3, 0x1.8fep+2, 0x1.dcp-3},
+    {0x1.4d5p+3, 0x1.94ap+1, 0x1.ep-1}, {0x1.1efp+2, 0x1.233p+2, 0x1.2cp-1},
+    {0x1.a72p+2, 0x1.7dap+3, 0x1.67p-1}, {0x1.ed7p+3, 0x1.c0dp+2, 0x1.d2p-3},
+    {0x1.a72p+3, 0x1.126p+1, 0x1.838p-1}, {0x1.eff8p+3, 0x1.81dp+3, 0x1.008p-1},
+    {0x1.225p+2, 0x1.313p+3, 0x1.d78p-1}, {0x1.b1ep+3, 0x1.0be8p+3, 0x1.8cp-3},
+    {0x1.042p+2, 0x1.ed1p+2, 0x1.e2p-3}, {0x1.0cc8p+3, 0x1.6f8p+3, 0x1.d5p-2},
+    {0x1.dc28p+3, 0x1.4bf8p+3, 0x1.c1p-2}, {0x1.f05p+2, 0x1.7d68p+3, 0x1.bfp-1},
+    {0x1.49ap+2, 0x1.7df8p+3, 0x1.12p-3}, {0x1.fd7p+2, 0x1.3cap+2, 0x1.5ep-1},
+    {0x1.4808p+3, 0x1.1528p+3, 0x1.c7p-1}, {0x1.dea8p+3, 0x1.b1bp+2, 0x1.af8p-1},
+    {0x1.c4ap+3, 0x1.2d8p+3, 0x1.7p-2}, {0x1.dd1p+2, 0x1.672p+2, 0x1.868p-1},
+    {0x1.a89p+2, 0x1.5c9p+2, 0x1.8bp-2}, {0x1.1888p+3, 0x1.47p+3, 0x1.94p-3},
+    {0x1.607p+3, 0x1.21fp+3, 0x1.a7p-1}, {0x1.bfep+2, 0x1.87cp+3, 0x1.bd8p-1},
+    {0x1.f188p+3, 0x1.6efp+2, 0x1.c1p-1}, {0x1.aa8p+2, 0x1.3b7p+3, 0x1.38p-1},
+    {0x1.68bp+2, 0x1.a04p+1, 0x1.4bp-1}, {0x1.f618p+3, 0x1.ee2p+2, 0x1.5bp-2},
+    {0x1.22a8p+3, 0x1.b23p+2, 0x1.92p-3}, {0x1.e56p+2, 0x1.5d9p+2, 0x1.ebp-2},
+    {0x1.c05p+2, 0x1.49ep+3, 0x1.9p-2}, {0x1.5088p+3, 0x1.21bp+2, 0x1.84p-1},
+    {0x1.474p+3, 0x1.7188p+3, 0x1.828p-1}, {0x1.f3dp+3, 0x1.81p+3, 0x1.3cp-1},
+    {0x1.3bep+3, 0x1.9a48p+3, 0x1.3c8p-1}, {0x1.6fa8p+3, 0x1.837p+3, 0x1.f98p-1},
+    {0x1.967p+3, 0x1.633p+2, 0x1.b7p-1}, {0x1.7d2p+3, 0x1.6dfp+3, 0x1.54p-1},
+    {0x1.282p+3, 0x1.6038p+3, 0x1.43p-2}, {0x1.6c88p+3, 0x1.89c8p+3, 0x1.ap-4},
+    {0x1.f49p+2, 0x1.d0ep+1, 0x1.488p-1}, {0x1.e688p+3, 0x1.a6fp+2, 0x1.a48p-1},
+    {0x1.346p+3, 0x1.2fap+2, 0x1.a8p-3}, {0x1.e32p+2, 0x1.0afp+2, 0x1.91p-1},
+    {0x1.ec4p+3, 0x1.c05p+2, 0x1.91p-2}, {0x1.c18p+3, 0x1.a3p+1, 0x1.568p-1},
+    {0x1.23bp+2, 0x1.8408p+3, 0x1.e8p-2}, {0x1.40e8p+3, 0x1.f9ep+1, 0x1.6p-2},
+    {0x1.90a8p+3, 0x1.78bp+2, 0x1.63p-2}, {0x1.8fb8p+3, 0x1.794p+3, 0x1.ff8p-1},
+    {0x1.3b4p+2, 0x1.ee2p+2, 0x1.f6p-3}, {0x1.599p+3, 0x1.338p+2, 0x1.7ap-1}};
+    cmp_t st;
+    double len;
+    (void)state;
+    memset(&st, 0, sizeof st);
+    build(VP_DIAGRAM_POWER, ring, 32);
+    compare(ring, 32, 2, 0, v2(0x1.694daap+3, 0x1.40dd0cp+2), v2(0x1.6b4338p+3, 0x1.3aba22p+2), &st);
+    assert_int_equal(oracle(ring, 32, 0.0, v2(0x1.694daap+3, 0x1.40dd0cp+2), v2(0x1.6b4338p+3, 0x1.3aba22p+2), &len), 0);
+    assert_true(len < 0.15);
+    build(VP_DIAGRAM_POWER, dense, 72);
+    compare(dense, 72, 1, 0, v2(0x1.80a11p+2, 0x1.9937aep+3), v2(0x1.811dd6p+2, 0x1.99291ap+3), &st);
+    assert_int_equal(oracle(dense, 72, 0.0, v2(0x1.80a11p+2, 0x1.9937aep+3), v2(0x1.811dd6p+2, 0x1.99291ap+3), &len), 0);
+    assert_true(len < 0.19);
+    print_message("same margin: worst %.7f (%d above 1.001), unsafe %d, mismatch %d, fallbacks %d\n", st.worst, st.over,
+                  st.unsafe, st.mismatch, st.fallback);
+    assert_int_equal(st.n_ratio, 2);
+    assert_int_equal(st.over, 0);
+    assert_int_equal(st.unsafe, 0);
+    assert_int_equal(st.mismatch, 0);
+    assert_true(st.worst <= 1.001);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1445,7 +1534,7 @@ int main(void)
         cmocka_unit_test(regress_margin_safety), cmocka_unit_test(regress_margin_dup_disc_order),
         cmocka_unit_test(regress_margin_capacity_disc_order), cmocka_unit_test(regress_huge_disc_arc),
         cmocka_unit_test(regress_tie_by_disc_index), cmocka_unit_test(regress_concentric_discs),
-        cmocka_unit_test(regress_near_duplicate_discs),
+        cmocka_unit_test(regress_near_duplicate_discs), cmocka_unit_test(regress_same_margin_bounce),
     };
     const char *filter = getenv("VP_TEST_FILTER"); /* e.g. VP_TEST_FILTER='regress_*' */
     if (filter != NULL && *filter != '\0') {

@@ -37,6 +37,11 @@ extern "C" {
  * the margin: 0-2 in the unit tests' maps; of more, the nearest, whatever the order of the discs). */
 #define VP_PATH_MARGIN 4u
 #define VP_PATH_TARGETS (1u + VP_PATH_MARGIN)
+/* The start's bend points: its margin's exit points, and one bounce point (start and goal inside one
+ * disc: where the path leaves that disc and comes back, vp_path.c "bounce"). */
+#define VP_PATH_EXITS (VP_PATH_MARGIN + 1u)
+/* Angles a bounce point's search samples around a disc's circle. */
+#define VP_PATH_BOUNCE_SAMPLES 128u
 /* Directions one disc's margin rule may give at a point (vp_path_away_fn). */
 #define VP_PATH_AWAY 4u
 /* Hash slots of the node table (keys of reached / refuted tangents). */
@@ -121,8 +126,8 @@ typedef struct {
     vp_vec2_t tgt[VP_PATH_TARGETS]; /* the goal and the entry points of its margin */
     vp_idx_t tgt_disc[VP_PATH_TARGETS];
     uint8_t n_tgt;
-    vp_vec2_t ex[VP_PATH_MARGIN]; /* the exit points of the start's margin */
-    vp_idx_t ex_disc[VP_PATH_MARGIN];
+    vp_vec2_t ex[VP_PATH_EXITS]; /* the exit points of the start's margin, then the bounce point */
+    vp_idx_t ex_disc[VP_PATH_EXITS];
     uint8_t n_ex;
     /* the grid (set up by vp_path_shortest, which sorts disc[] / tag[] by it): disc[cell[k] ..
      * cell[k + 1]) have their centres in cell k (column k % gnx, row k / gnx, of side gs from gorg; the
