@@ -19,9 +19,13 @@
  * the segment leaves the last of those discs (an "exit" point on that disc; "entry" points for the goal, read backwards)
  * when it cannot turn further: along an edge of that cone, or along a tangent to another disc whose
  * tangent point lies inside those discs (it grazes that disc, and goes on to where it leaves them).
+ * Start and goal inside one disc (no segment may start and end inside it): the path must leave the disc
+ * and come back, and the shortest way to do so bends once on its circle, start -> x -> goal, at the
+ * point x where both segments are allowed and |start - x| + |x - goal| is least (a reflection point,
+ * or the end of the allowed part: "bounce", below); that point is one more exit point.
  * What is optimal, then: the search is exact over its graph, and the graph holds every taut path whose
  * part inside the start's (goal's) discs is one straight segment that goes straight to a tangent point
- * or the other end or bends only where a cone edge or such a tangent leaves the discs. With the disc as its own shape
+ * or the other end or bends only where a cone edge or such a tangent leaves the discs, and the bounce. With the disc as its own shape
  * that is every taut path of the model. With true shapes it is every taut path of the model "cone and
  * rule", but not of the planner's rule alone: that rule also allows segments outside the cone (from a
  * point beyond a shape's margin, whose cone is the nearest shape's, narrower than the rule; segments
@@ -118,17 +122,16 @@ typedef vp_path_cand_t vp_cand_t;
 
 /* The discs whose centres may lie in a box of cells (columns i0..i1 of rows j..j1), then the large
  * discs: gq_start, then gq_next until VP_NONE. */
-typedef struct {
-    uint32_t i0, i1, j, j1, k, end;
-    bool big;
-} vp_gq_t;
+typedef vp_path_gq_t vp_gq_t;
 
 static vp_real dist(vp_vec2_t a, vp_vec2_t b);
 static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec2_t q, int o);
 static bool tangent(const vp_circle_t *a, int oa, const vp_circle_t *b, int ob, vp_vec2_t *ta, vp_vec2_t *tb);
 static bool disc_rule(const vp_circle_t *c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may);
-static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b);
-static void grid_build(vp_path_ws_t *ws);
+static bool seg_free(vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b);
+static VP_NOINLINE void grid_build(vp_path_ws_t *ws);
+static void gq_start(const vp_path_ws_t *ws, vp_gq_t *q, vp_real x0, vp_real y0, vp_real x1, vp_real y1);
+static vp_idx_t gq_next(const vp_path_ws_t *ws, vp_gq_t *q);
 static uint32_t grid_ix(vp_real v, vp_real o, vp_real inv, uint32_t n);
 static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p);
 static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i);
@@ -147,12 +150,69 @@ static void heap_push(vp_path_ws_t *ws, vp_idx_t x);
 static void heap_remove_top(vp_path_ws_t *ws);
 static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t *u);
 static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
-static VP_NOINLINE uint8_t bounce(const vp_path_ws_t *ws, vp_vec2_t *pt, vp_idx_t *pd);
+static VP_NOINLINE uint8_t bounce(vp_path_ws_t *ws, vp_vec2_t *pt, vp_idx_t *pd);
 static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len);
 static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real max_dev, vp_vec2_t *pts,
                                      vp_idx_t cap, vp_idx_t *n, vp_real *len);
 
 /* ---- geometry ---------------------------------------------------------------------------------- */
+
+/* sin and cos of x for |x| <= 64 (the path's angles: sweeps and steps of at most a turn, a bounce
+ * point's angle), without libm's: its argument reduction for huge arguments (newlib's
+ * __kernel_rem_pio2f) takes 552 B of stack on the Cortex-M0+, more than the rest of the plan's deepest
+ * call. x = n pi/2 + t, |t| <= pi/4 (Cody and Waite: pi/2 as a short hi, so n hi is exact for |n| <
+ * 128, and the rest lo), then the Taylor series of sin and cos of t to below the rounding of vp_real.
+ * Leaf function, bounded (no loop). */
+#ifdef VP_REAL_FLOAT
+#define VP_PIO2_HI VP_REAL(0x1.921fp+0)
+#define VP_PIO2_LO VP_REAL(0x1.6a8886p-17)
+#else
+#define VP_PIO2_HI VP_REAL(0x1.921fb544p+0)
+#define VP_PIO2_LO VP_REAL(0x1.0b4611a626331p-34)
+#endif
+static void sin_cos(vp_real x, vp_real *sn, vp_real *cs)
+{
+    vp_real q = x * (VP_REAL(2.0) / VP_PI), t, t2, s, c;
+    int32_t n;
+    q = q < VP_REAL(0.0) ? q - VP_REAL(0.5) : q + VP_REAL(0.5);
+    q = q < VP_REAL(-100.0) ? VP_REAL(-100.0) : (q > VP_REAL(100.0) ? VP_REAL(100.0) : q);
+    n = (int32_t)q; /* rounded to nearest (truncation of q +- 1/2); NaN: the clamp keeps it NaN, n any */
+    t = (x - (vp_real)n * VP_PIO2_HI) - (vp_real)n * VP_PIO2_LO;
+    t2 = t * t;
+#ifdef VP_REAL_FLOAT
+    s = t * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(6.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(20.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(42.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(72.0))))));
+    c = (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(2.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(12.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(30.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(56.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(90.0)))))));
+#else
+    s = t * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(6.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(20.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(42.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(72.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(110.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(156.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(210.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(272.0))))))))));
+    c = (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(2.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(12.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(30.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(56.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(90.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(132.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(182.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(240.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(306.0)))))))))));
+#endif
+    switch (n & 3) {
+    case 0:
+        *sn = s;
+        *cs = c;
+        break;
+    case 1:
+        *sn = c;
+        *cs = -s;
+        break;
+    case 2:
+        *sn = -s;
+        *cs = -c;
+        break;
+    default:
+        *sn = -c;
+        *cs = s;
+        break;
+    }
+}
+
+static vp_real sin_small(vp_real x)
+{
+    vp_real s, c;
+    sin_cos(x, &s, &c);
+    return s;
+}
+
 
 static vp_real dist(vp_vec2_t a, vp_vec2_t b)
 {
@@ -244,7 +304,10 @@ static VP_NOINLINE bool in_cone(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q,
 {
     vp_vec2_t u[VP_PATH_AWAY];
     vp_real vx = o.x - q.x, vy = o.y - q.y, vl = VP_SQRT(vx * vx + vy * vy);
-    uint8_t nu = away_dirs(ws, i, q, u), k;
+    /* the caller's directions (installed with its segment rule, the only case that comes here) called
+     * directly, not through away_dirs: one frame less below the caller's rule */
+    uint8_t nu = ws->away(ws->mctx, ws->tag[i], q, u, (uint8_t)VP_PATH_AWAY), k;
+    nu = nu > VP_PATH_AWAY ? (uint8_t)VP_PATH_AWAY : nu;
     for (k = 0; k < nu; ++k) {
         if (vx * u[k].x + vy * u[k].y < -ws->tol * vl) {
             return false;
@@ -253,9 +316,13 @@ static VP_NOINLINE bool in_cone(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q,
     return true;
 }
 
-/* Segment check of disc i (the rule below for a -> b; x0..y1 the segment's bounding box). */
+/* Segment check of disc i (the rule below for a -> b; bb the segment's bounding box). An end inside
+ * (the start or the goal) with the caller's rule installed: the other end must lie outside (the model:
+ * no bend point in a disc), and the cone and the caller's rule decide, which seg_free asks after the
+ * geometric checks (margin_rule, *rule set here): not below this frame and the grid walk's, the deepest
+ * calls of a plan (the caller's rule measures distances to true shapes). */
 static bool seg_disc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t a, vp_vec2_t b, bool a_may, bool b_may,
-                     const vp_real *bb)
+                     const vp_real *bb, bool *rule)
 {
     const vp_circle_t *c = &ws->disc[i];
     bool a_in, b_in;
@@ -265,26 +332,80 @@ static bool seg_disc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t a, vp_vec2_t 
     a_in = dist(a, c->c) < c->r - ws->tol;
     b_in = dist(b, c->c) < c->r - ws->tol;
     if (ws->seg_ok != NULL && ((a_may && a_in) || (b_may && b_in))) {
-        /* an end inside (the start or the goal): the other end outside (the model: no bend point
-         * in a disc), the segment in the cone, and the caller's rule for the true shapes */
-        bool from_a = a_may && a_in;
-        if (a_in && b_in) {
-            return false;
-        }
-        if (!in_cone(ws, i, from_a ? a : b, from_a ? b : a)) {
-            return false;
-        }
-        return ws->seg_ok(ws->mctx, ws->tag[i], a, b);
+        *rule = true;
+        return !(a_in && b_in);
     }
     return disc_rule(c, a, b, ws->tol, a_may, b_may);
+}
+
+/* The caller's rule for disc i and segment a -> b with an end inside it (seg_disc): in the cone at the
+ * end inside (the start's when both may be), then the caller's segment rule. */
+static bool margin_disc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t a, vp_vec2_t b, bool from_a)
+{
+    return in_cone(ws, i, from_a ? a : b, from_a ? b : a) && ws->seg_ok(ws->mctx, ws->tag[i], a, b);
+}
+
+/* The discs that hold an end of a -> b that may lie inside one (a_may: the start, b_may: the goal), for
+ * margin_rule (ws->mr, vp_path_mr_t): those whose centres lie within grmax of that end, then the large
+ * ones (gq), each once (the goal's pass skips the start's). st: 0 / 2 the start's / goal's pass to
+ * begin, 1 / 3 under way, 4 done. */
+typedef vp_path_mr_t vp_mr_t;
+
+/* The next such disc (m->from_a: it holds a), VP_NONE at the end. Out of margin_rule's frame: the grid
+ * walk's state is not on the stack while the caller's rule runs. */
+static VP_NOINLINE vp_idx_t mr_next(const vp_path_ws_t *ws, vp_mr_t *m)
+{
+    const vp_real R = ws->grmax;
+    uint32_t guard = 0;
+    while (m->st < 4u && guard++ < 4u) {
+        const bool pb = m->st >= 2u;
+        vp_idx_t i;
+        if ((m->st & 1u) == 0u) {
+            vp_vec2_t q = pb ? m->b : m->a;
+            if (!(pb ? m->b_may : m->a_may)) {
+                m->st = (uint8_t)(m->st + 2u);
+                continue;
+            }
+            gq_start(ws, &m->q, q.x - R, q.y - R, q.x + R, q.y + R);
+            m->st++;
+        }
+        while ((i = gq_next(ws, &m->q)) != VP_NONE) {
+            const vp_circle_t *c = &ws->disc[i];
+            bool a_in = m->a_may && dist(m->a, c->c) < c->r - ws->tol;
+            if (pb ? (!a_in && dist(m->b, c->c) < c->r - ws->tol) : a_in) {
+                m->from_a = a_in;
+                return i;
+            }
+        }
+        m->st++;
+    }
+    return VP_NONE;
+}
+
+/* The caller's rule for every disc that holds an end of a -> b that may lie inside one (seg_disc): in
+ * the cone at the end inside (the start's when both may be), then the caller's segment rule, for the
+ * segment seg_free put in ws->mr. Called by seg_free once the geometric checks passed. */
+static VP_NOINLINE bool margin_rule(vp_path_ws_t *ws)
+{
+    const vp_mr_t *m = &ws->mr; /* in the workspace (seg_free sets a, b, a_may, b_may): the frame below
+                                 * the caller's rule stays small */
+    vp_idx_t i;
+    ws->mr.st = 0;
+    while ((i = mr_next(ws, &ws->mr)) != VP_NONE) {
+        if (!margin_disc(ws, i, m->a, m->b, m->from_a)) {
+            return false;
+        }
+    }
+    return true;
 }
 
 /* Segment check: endpoints in the rectangle (convex: then all of it), every disc's rule. Only a disc
  * whose centre lies within its radius of the segment can refuse it (an end inside, or the segment
  * through its interior): per row of cells, the cells within grmax of the segment's part in the row's
  * band (grown by grmax), then the large discs. O(discs near the segment). */
-static bool seg_free_grid(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
+static VP_NOINLINE bool seg_free_grid(const vp_path_ws_t *ws, bool *rule)
 {
+    const vp_vec2_t a = ws->mr.a, b = ws->mr.b;
     bool a_may = a.x == ws->start.x && a.y == ws->start.y, b_may = b.x == ws->goal.x && b.y == ws->goal.y;
     vp_real bb[4], R = ws->grmax, dx = b.x - a.x, dy = b.y - a.y;
     uint32_t j, j0, j1, k;
@@ -326,22 +447,30 @@ static bool seg_free_grid(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
         i0 = grid_ix(xa - R, ws->gorg.x, ws->ginv, ws->gnx);
         i1 = grid_ix(xb + R, ws->gorg.x, ws->ginv, ws->gnx);
         for (k = ws->cell[j * ws->gnx + i0]; k < ws->cell[j * ws->gnx + i1 + 1u]; ++k) {
-            if (!seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb)) {
+            if (!seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb, rule)) {
                 return false;
             }
         }
     }
     for (k = ws->cell[ws->gnx * ws->gny]; k < ws->n_disc; ++k) {
-        if (!seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb)) {
+        if (!seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb, rule)) {
             return false;
         }
     }
     return true;
 }
 
-static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
+static bool seg_free(vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
 {
-    bool ok = seg_free_grid(ws, a, b);
+    bool rule = false, ok;
+    ws->mr.a = a; /* the segment in the workspace: seg_free_grid and margin_rule read it from there */
+    ws->mr.b = b;
+    ok = seg_free_grid(ws, &rule);
+    if (ok && rule) {
+        ws->mr.a_may = a.x == ws->start.x && a.y == ws->start.y;
+        ws->mr.b_may = b.x == ws->goal.x && b.y == ws->goal.y;
+        ok = margin_rule(ws);
+    }
 #ifdef VP_PATH_CHECK_SCAN
     {
         /* every disc, as before the grid: the same answer */
@@ -354,7 +483,11 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
         bb[3] = a.y < b.y ? b.y : a.y;
         all = in_box(ws, a) && in_box(ws, b);
         for (k = 0; k < ws->n_disc && all; ++k) {
-            all = seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb);
+            bool r = false;
+            all = seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb, &r);
+            if (all && r) {
+                all = margin_disc(ws, (vp_idx_t)k, a, b, a_may && dist(a, ws->disc[k].c) < ws->disc[k].r - ws->tol);
+            }
         }
         if (all != ok) {
             VP_PATH_CHECK_FAIL();
@@ -438,7 +571,7 @@ static void disc_sift(vp_path_ws_t *ws, uint32_t k, uint32_t n)
  * VP_MAX_PATH_GRID), gs grown while more than an eighth of the discs are larger than a cell (those are
  * scanned by every check); disc[] and tag[] sorted by cell (heap sort, in place) and cell[] set. O(discs
  * log discs). */
-static void grid_build(vp_path_ws_t *ws)
+static VP_NOINLINE void grid_build(vp_path_ws_t *ws)
 {
     const uint32_t n = ws->n_disc;
     vp_real w = ws->hi.x - ws->lo.x, h = ws->hi.y - ws->lo.y, s, rm = VP_REAL(0.0);
@@ -1053,7 +1186,7 @@ static bool scan_level(const vp_path_ws_t *ws, vp_idx_t x, vp_real sp, vp_scan_t
  * ones returned: those with f - g <= it are exact (VP_REAL_INF: all). A node looks at the discs of the
  * ellipse {q : |p - q| + |q - goal| <= S + 2 grmax} of its next candidates, not at every disc (unless
  * the candidates left are far out). */
-static vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
+static VP_NOINLINE vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
 {
     const vp_pnode_t *nd = &ws->node[x];
     const uint32_t nd8 = 8u * (uint32_t)ws->n_disc, total = nd8 + 8u * VP_PATH_TARGETS + VP_PATH_EXITS;
@@ -1431,18 +1564,20 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
  * (the step halved while no neighbour is better; 48 tries, the step down to 2^-48 of a sample's at most): a local optimum
  * of the allowed set, within rounding of it. Of several such discs, the best point. The point (an
  * exit point on disc k: pt, pd) and 1, or 0. O(discs near start and goal x samples). */
-static vp_real bounce_len(const vp_path_ws_t *ws, vp_idx_t k, vp_real th, vp_vec2_t *x)
+static vp_real bounce_len(vp_path_ws_t *ws, vp_idx_t k, vp_real th, vp_vec2_t *x)
 {
     const vp_circle_t ck = ws->disc[k];
-    x->x = ck.c.x + ck.r * VP_COS(th);
-    x->y = ck.c.y + ck.r * VP_SIN(th);
+    vp_real sn, cs;
+    sin_cos(th, &sn, &cs);
+    x->x = ck.c.x + ck.r * cs;
+    x->y = ck.c.y + ck.r * sn;
     if (!seg_free(ws, ws->start, *x) || !seg_free(ws, *x, ws->goal)) {
         return VP_REAL_INF;
     }
     return dist(ws->start, *x) + dist(*x, ws->goal);
 }
 
-static VP_NOINLINE uint8_t bounce(const vp_path_ws_t *ws, vp_vec2_t *pt, vp_idx_t *pd)
+static VP_NOINLINE uint8_t bounce(vp_path_ws_t *ws, vp_vec2_t *pt, vp_idx_t *pd)
 {
     const vp_real R = ws->grmax, h0 = VP_TWO_PI / (vp_real)VP_PATH_BOUNCE_SAMPLES;
     vp_real best = VP_REAL_INF;
@@ -1511,7 +1646,7 @@ static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_
  * radius at p0 is u: p0 + (rr cos phi - |p0 - c|) u + rr sin phi (u turned by o). */
 static vp_vec2_t arc_vertex(vp_vec2_t p0, const vp_real *u, int o, vp_real off, vp_real rr, vp_real phi)
 {
-    vp_real s2 = VP_SIN(VP_REAL(0.5) * phi), a = off - VP_REAL(2.0) * rr * s2 * s2, b = (vp_real)o * rr * VP_SIN(phi);
+    vp_real s2 = sin_small(VP_REAL(0.5) * phi), a = off - VP_REAL(2.0) * rr * s2 * s2, b = (vp_real)o * rr * sin_small(phi);
     vp_vec2_t v;
     v.x = p0.x + a * u[0] - b * u[1];
     v.y = p0.y + a * u[1] + b * u[0];
@@ -1573,7 +1708,7 @@ static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real
         vp_real len0 = *len;
         bool ok = true;
         th = sweep / (vp_real)k;
-        h = VP_SIN(VP_REAL(0.25) * th);
+        h = sin_small(VP_REAL(0.25) * th);
         /* rr - l0 = (r - l0) + r (1 / cos(th / 2) - 1) + tol, the middle term without cancellation:
          * 2 r h^2 / (1 - 2 h^2), h = sin(th / 4) */
         h = VP_REAL(2.0) * h * h;

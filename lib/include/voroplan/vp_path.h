@@ -111,6 +111,22 @@ typedef struct {
     vp_path_cand_t *c; /* next_cand's candidate, the scratch of the scan */
 } vp_path_scan_t;
 
+/* The discs whose centres may lie in a box of grid cells, then the large ones (vp_path.c gq_start /
+ * gq_next). */
+typedef struct {
+    uint32_t i0, i1, j, j1, k, end;
+    bool big;
+} vp_path_gq_t;
+
+/* A segment check's walk over the discs that hold its start or goal end, for the caller's margin rule
+ * (vp_path.c margin_rule / mr_next). */
+typedef struct {
+    vp_path_gq_t q;
+    vp_vec2_t a, b;
+    uint8_t st;
+    bool a_may, b_may, from_a;
+} vp_path_mr_t;
+
 typedef struct {
     vp_circle_t disc[VP_PATH_MAX_DISCS];
     vp_idx_t tag[VP_PATH_MAX_DISCS];       /* the caller's tag of a disc (vp_path_add_disc_tag) */
@@ -142,6 +158,7 @@ typedef struct {
      * segment checks and the margin rule run below both (the worst stack of a plan) */
     vp_path_cand_t sc, nc;
     vp_path_scan_t ns;
+    vp_path_mr_t mr; /* the margin rule's walk (seg_free): not on the stack while the caller's rule runs */
     vp_real tol, atol;       /* length and angle tolerances */
     uint32_t expanded;       /* nodes reached (statistics) */
     uint32_t refuted;        /* popped edges whose segment was blocked (statistics) */
