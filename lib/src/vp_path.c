@@ -149,7 +149,7 @@ static void heap_down(vp_path_ws_t *ws, vp_idx_t k);
 static void heap_push(vp_path_ws_t *ws, vp_idx_t x);
 static void heap_remove_top(vp_path_ws_t *ws);
 static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t *u);
-static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
+static uint8_t margin_points(vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
 static VP_NOINLINE uint8_t bounce(vp_path_ws_t *ws, vp_vec2_t *pt, vp_idx_t *pd);
 static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len);
 static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real max_dev, vp_vec2_t *pts,
@@ -170,7 +170,7 @@ static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real
 #define VP_PIO2_HI VP_REAL(0x1.921fb544p+0)
 #define VP_PIO2_LO VP_REAL(0x1.0b4611a626331p-34)
 #endif
-static void sin_cos(vp_real x, vp_real *sn, vp_real *cs)
+static VP_NOINLINE void sin_cos(vp_real x, vp_real *sn, vp_real *cs)
 {
     vp_real q = x * (VP_REAL(2.0) / VP_PI), t, t2, s, c;
     int32_t n;
@@ -297,19 +297,21 @@ static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p)
            p.y <= ws->hi.y + ws->tol;
 }
 
-/* The segment q -> o from inside disc i (a margin) in the cone the caller's rule gives at q (edges:
- * within tol), as the exit and entry rays are. Out of seg_disc's frame: its directions are not on the
- * stack while the caller's segment rule runs (the deepest calls of a plan). */
-static VP_NOINLINE bool in_cone(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t o)
+/* The segment in ws->mr (seg_free) from inside disc i (a margin) in the cone the caller's rule gives at
+ * its end inside (from_a: a, else b; edges within tol), as the exit and entry rays are. Out of
+ * seg_disc's and margin_rule's frames, and its arguments in the workspace: its directions are not on
+ * the stack while the caller's segment rule runs, nor much of anything while its own runs (the
+ * deepest calls of a plan). */
+static VP_NOINLINE bool in_cone(vp_path_ws_t *ws, vp_idx_t i, bool from_a)
 {
-    vp_vec2_t u[VP_PATH_AWAY];
+    /* the directions in the workspace (cone_u), the segment's vector computed after the call: nothing
+     * of this frame is live while the caller's rule runs but ws, i and from_a */
+    uint8_t nu = ws->away(ws->mctx, ws->tag[i], from_a ? ws->mr.a : ws->mr.b, ws->cone_u, (uint8_t)VP_PATH_AWAY), k;
+    const vp_vec2_t q = from_a ? ws->mr.a : ws->mr.b, o = from_a ? ws->mr.b : ws->mr.a;
     vp_real vx = o.x - q.x, vy = o.y - q.y, vl = VP_SQRT(vx * vx + vy * vy);
-    /* the caller's directions (installed with its segment rule, the only case that comes here) called
-     * directly, not through away_dirs: one frame less below the caller's rule */
-    uint8_t nu = ws->away(ws->mctx, ws->tag[i], q, u, (uint8_t)VP_PATH_AWAY), k;
     nu = nu > VP_PATH_AWAY ? (uint8_t)VP_PATH_AWAY : nu;
     for (k = 0; k < nu; ++k) {
-        if (vx * u[k].x + vy * u[k].y < -ws->tol * vl) {
+        if (vx * ws->cone_u[k].x + vy * ws->cone_u[k].y < -ws->tol * vl) {
             return false;
         }
     }
@@ -338,11 +340,11 @@ static bool seg_disc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t a, vp_vec2_t 
     return disc_rule(c, a, b, ws->tol, a_may, b_may);
 }
 
-/* The caller's rule for disc i and segment a -> b with an end inside it (seg_disc): in the cone at the
- * end inside (the start's when both may be), then the caller's segment rule. */
-static bool margin_disc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t a, vp_vec2_t b, bool from_a)
+/* The caller's rule for disc i and the segment in ws->mr, which has an end inside it (seg_disc): in the
+ * cone at the end inside (from_a: a, the start's when both may be), then the caller's segment rule. */
+static bool margin_disc(vp_path_ws_t *ws, vp_idx_t i, bool from_a)
 {
-    return in_cone(ws, i, from_a ? a : b, from_a ? b : a) && ws->seg_ok(ws->mctx, ws->tag[i], a, b);
+    return in_cone(ws, i, from_a) && ws->seg_ok(ws->mctx, ws->tag[i], ws->mr.a, ws->mr.b);
 }
 
 /* The discs that hold an end of a -> b that may lie inside one (a_may: the start, b_may: the goal), for
@@ -392,7 +394,7 @@ static VP_NOINLINE bool margin_rule(vp_path_ws_t *ws)
     vp_idx_t i;
     ws->mr.st = 0;
     while ((i = mr_next(ws, &ws->mr)) != VP_NONE) {
-        if (!margin_disc(ws, i, m->a, m->b, m->from_a)) {
+        if (!margin_disc(ws, i, m->from_a)) {
             return false;
         }
     }
@@ -486,7 +488,7 @@ static bool seg_free(vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
             bool r = false;
             all = seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb, &r);
             if (all && r) {
-                all = margin_disc(ws, (vp_idx_t)k, a, b, a_may && dist(a, ws->disc[k].c) < ws->disc[k].r - ws->tol);
+                all = margin_disc(ws, (vp_idx_t)k, a_may && dist(a, ws->disc[k].c) < ws->disc[k].r - ws->tol);
             }
         }
         if (all != ok) {
@@ -1460,13 +1462,15 @@ static uint8_t margin_keep(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, v
  * route where a tangent point crosses a disc's boundary). Two cone edges in exact arithmetic when the
  * cone is a proper cone, rounding can accept a few more, kept too; at most VP_PATH_MARGIN points in the
  * rectangle, the nearest q (margin_keep), written to pt / pd. O(discs^2 x VP_PATH_AWAY^2). */
-static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd)
+static uint8_t margin_points(vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd)
 {
     uint8_t n = 0;
     vp_idx_t k, i;
-    vp_vec2_t uk[VP_PATH_AWAY], ui[VP_PATH_AWAY];
+    /* the cones' directions and the grid walks in the workspace, not in this frame (the caller's
+     * margin rule runs below it, away_dirs) */
+    vp_vec2_t *uk = ws->mp_u[0], *ui = ws->mp_u[1];
     vp_real R = ws->grmax, ub[4];
-    vp_gq_t gk, gi;
+    vp_gq_t *gk = &ws->mp_q[0], *gi = &ws->mp_q[1];
     int s;
     /* q's discs (centres within their radius of q) and the box around them: a disc that holds q, or
      * whose tangent point from q lies in one of them, has its centre within its radius of that box */
@@ -1474,8 +1478,8 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
     ub[1] = -VP_REAL_INF;
     ub[2] = VP_REAL_INF;
     ub[3] = -VP_REAL_INF;
-    gq_start(ws, &gi, q.x - R, q.y - R, q.x + R, q.y + R);
-    while ((i = gq_next(ws, &gi)) != VP_NONE) {
+    gq_start(ws, gi, q.x - R, q.y - R, q.x + R, q.y + R);
+    while ((i = gq_next(ws, gi)) != VP_NONE) {
         const vp_circle_t *ci = &ws->disc[i];
         if (dist(q, ci->c) < ci->r - ws->tol) {
             ub[0] = ci->c.x - ci->r < ub[0] ? ci->c.x - ci->r : ub[0];
@@ -1487,8 +1491,8 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
     if (!(ub[0] <= ub[1])) {
         return 0; /* q is in no disc */
     }
-    gq_start(ws, &gk, ub[0] - R, ub[2] - R, ub[1] + R, ub[3] + R);
-    while ((k = gq_next(ws, &gk)) != VP_NONE) {
+    gq_start(ws, gk, ub[0] - R, ub[2] - R, ub[1] + R, ub[3] + R);
+    while ((k = gq_next(ws, gk)) != VP_NONE) {
         const vp_circle_t ck = ws->disc[k];
         vp_real dk = dist(q, ck.c);
         uint8_t nk = 1, a;
@@ -1516,8 +1520,8 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
                     rx = (x.x - q.x) / tmin;
                     ry = (x.y - q.y) / tmin;
                 }
-                gq_start(ws, &gi, q.x - R, q.y - R, q.x + R, q.y + R);
-                while (ok && (i = gq_next(ws, &gi)) != VP_NONE) {
+                gq_start(ws, gi, q.x - R, q.y - R, q.x + R, q.y + R);
+                while (ok && (i = gq_next(ws, gi)) != VP_NONE) {
                     const vp_circle_t ci = ws->disc[i];
                     vp_real vx = q.x - ci.c.x, vy = q.y - ci.c.y, vl = VP_SQRT(vx * vx + vy * vy);
                     if (vl < ci.r - ws->tol) {
@@ -1812,7 +1816,8 @@ static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
     vp_cand_t *c = &ws->sc; /* in the workspace: not on the stack below (next_cand, seg_free) */
     vp_idx_t y = VP_NONE;
     vp_err_t err;
-    uint64_t guard = 0, limit;
+    uint32_t guard = 0, limit; /* 32 bits: a smaller frame (the loop ends far earlier, by work_max) */
+    uint64_t lim64;
     /* the start node (new_node takes arr, dep, the key, disc, orient, dep_o and kind) */
     c->arr = ws->start;
     c->dep = VP_REAL(0.0);
@@ -1826,7 +1831,8 @@ static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
     if (err == VP_OK && next_cand(ws, y)) {
         heap_push(ws, y);
     }
-    limit = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_EXITS);
+    lim64 = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_EXITS);
+    limit = lim64 < (uint64_t)UINT32_MAX ? (uint32_t)lim64 : UINT32_MAX;
     while (err == VP_OK && ws->n_heap > 0u && guard++ < limit) {
         vp_idx_t x = ws->heap[0];
         vp_real g;

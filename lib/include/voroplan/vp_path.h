@@ -15,7 +15,9 @@
  * stands for (never closer to a shape than the segment's ends, the cone of allowed directions given by
  * the shapes' outward normals) — and end (start) outside it; where a ray from the start along an edge
  * of that cone, or along a tangent to another disc whose tangent point lies inside the start's discs,
- * leaves the last of them, the path may bend (and the same for the goal).
+ * leaves the last of them, the path may bend (and the same for the goal). Start and goal inside one
+ * disc: the path may bend once on its circle between a segment from the start and one to the goal, at
+ * the allowed point of least total length (the bounce: it leaves the disc and comes back).
  *
  * Memory: all in vp_path_ws_t (caller-owned, see vp_config.h: VP_MAX_PATH_NODES, VP_MAX_PATH_GRID,
  * VP_MAX_PATH_SCAN).
@@ -159,6 +161,9 @@ typedef struct {
     vp_path_cand_t sc, nc;
     vp_path_scan_t ns;
     vp_path_mr_t mr; /* the margin rule's walk (seg_free): not on the stack while the caller's rule runs */
+    vp_vec2_t mp_u[2][VP_PATH_AWAY]; /* margin_points' cone directions and grid walks, likewise */
+    vp_path_gq_t mp_q[2];
+    vp_vec2_t cone_u[VP_PATH_AWAY]; /* the caller's directions of a cone test (vp_path.c in_cone) */
     vp_real tol, atol;       /* length and angle tolerances */
     uint32_t expanded;       /* nodes reached (statistics) */
     uint32_t refuted;        /* popped edges whose segment was blocked (statistics) */
