@@ -525,8 +525,10 @@ static void test_oracle(void **state)
     assert_int_equal(st.unsafe, 0);
     assert_int_equal(st.mismatch, 0);
     assert_true(median <= 1.0001);
-    /* issue 10's "worst <= 1.001": at most 1 path in 1000 above it (each printed) */
-    assert_true(st.over * 1000 <= st.n_ratio);
+    /* issue 10's "worst <= 1.001", every path (was: 1 in 1,000 allowed; the long run with
+     * VP_TEST_SEED=5881608328203, after regress_same_margin_bounce: float 152,623 paths, worst
+     * 1.00082x, double 154,646, worst 1.00060x, none above) */
+    assert_int_equal(st.over, 0);
 }
 
 /* ---- regressions of the oracle test (issue 10) ------------------------------------------------- */
