@@ -19,9 +19,13 @@
  * the segment leaves the last of those discs (an "exit" point on that disc; "entry" points for the goal, read backwards)
  * when it cannot turn further: along an edge of that cone, or along a tangent to another disc whose
  * tangent point lies inside those discs (it grazes that disc, and goes on to where it leaves them).
+ * Start and goal inside one disc (no segment may start and end inside it): the path must leave the disc
+ * and come back, and the shortest way to do so bends once on its circle, start -> x -> goal, at the
+ * point x where both segments are allowed and |start - x| + |x - goal| is least (a reflection point,
+ * or the end of the allowed part: "bounce", below); that point is one more exit point.
  * What is optimal, then: the search is exact over its graph, and the graph holds every taut path whose
  * part inside the start's (goal's) discs is one straight segment that goes straight to a tangent point
- * or the other end or bends only where a cone edge or such a tangent leaves the discs. With the disc as its own shape
+ * or the other end or bends only where a cone edge or such a tangent leaves the discs, and the bounce. With the disc as its own shape
  * that is every taut path of the model. With true shapes it is every taut path of the model "cone and
  * rule", but not of the planner's rule alone: that rule also allows segments outside the cone (from a
  * point beyond a shape's margin, whose cone is the nearest shape's, narrower than the rule; segments
@@ -113,30 +117,21 @@
 
 enum { PN_START = 0, PN_ARC = 1, PN_EXIT = 2, PN_ENTRY = 3, PN_GOAL = 4 };
 
-/* One candidate edge out of a node. */
-typedef struct {
-    vp_vec2_t from, arr;
-    vp_real cost, dep;
-    uint32_t ksrc, kdst;
-    vp_idx_t disc;
-    int8_t orient, dep_o;
-    uint8_t kind;
-    bool seg;
-} vp_cand_t;
+/* One candidate edge out of a node (vp_path.h). */
+typedef vp_path_cand_t vp_cand_t;
 
 /* The discs whose centres may lie in a box of cells (columns i0..i1 of rows j..j1), then the large
  * discs: gq_start, then gq_next until VP_NONE. */
-typedef struct {
-    uint32_t i0, i1, j, j1, k, end;
-    bool big;
-} vp_gq_t;
+typedef vp_path_gq_t vp_gq_t;
 
 static vp_real dist(vp_vec2_t a, vp_vec2_t b);
 static vp_real arc_sweep(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t p, vp_vec2_t q, int o);
 static bool tangent(const vp_circle_t *a, int oa, const vp_circle_t *b, int ob, vp_vec2_t *ta, vp_vec2_t *tb);
 static bool disc_rule(const vp_circle_t *c, vp_vec2_t a, vp_vec2_t b, vp_real tol, bool a_may, bool b_may);
-static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b);
-static void grid_build(vp_path_ws_t *ws);
+static bool seg_free(vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b);
+static VP_NOINLINE void grid_build(vp_path_ws_t *ws);
+static void gq_start(const vp_path_ws_t *ws, vp_gq_t *q, vp_real x0, vp_real y0, vp_real x1, vp_real y1);
+static vp_idx_t gq_next(const vp_path_ws_t *ws, vp_gq_t *q);
 static uint32_t grid_ix(vp_real v, vp_real o, vp_real inv, uint32_t n);
 static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p);
 static vp_real arc_tol(const vp_path_ws_t *ws, vp_idx_t i);
@@ -154,12 +149,70 @@ static void heap_down(vp_path_ws_t *ws, vp_idx_t k);
 static void heap_push(vp_path_ws_t *ws, vp_idx_t x);
 static void heap_remove_top(vp_path_ws_t *ws);
 static uint8_t away_dirs(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t q, vp_vec2_t *u);
-static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
+static uint8_t margin_points(vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd);
+static VP_NOINLINE uint8_t bounce(vp_path_ws_t *ws, vp_vec2_t *pt, vp_idx_t *pd);
 static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len);
 static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real max_dev, vp_vec2_t *pts,
                                      vp_idx_t cap, vp_idx_t *n, vp_real *len);
 
 /* ---- geometry ---------------------------------------------------------------------------------- */
+
+/* sin and cos of x for |x| <= 64 (the path's angles: sweeps and steps of at most a turn, a bounce
+ * point's angle), without libm's: its argument reduction for huge arguments (newlib's
+ * __kernel_rem_pio2f) takes 552 B of stack on the Cortex-M0+, more than the rest of the plan's deepest
+ * call. x = n pi/2 + t, |t| <= pi/4 (Cody and Waite: pi/2 as a short hi, so n hi is exact for |n| <
+ * 128, and the rest lo), then the Taylor series of sin and cos of t to below the rounding of vp_real.
+ * Leaf function, bounded (no loop). */
+#ifdef VP_REAL_FLOAT
+#define VP_PIO2_HI VP_REAL(0x1.921fp+0)
+#define VP_PIO2_LO VP_REAL(0x1.6a8886p-17)
+#else
+#define VP_PIO2_HI VP_REAL(0x1.921fb544p+0)
+#define VP_PIO2_LO VP_REAL(0x1.0b4611a626331p-34)
+#endif
+static VP_NOINLINE void sin_cos(vp_real x, vp_real *sn, vp_real *cs)
+{
+    vp_real q = x * (VP_REAL(2.0) / VP_PI), t, t2, s, c;
+    int32_t n;
+    q = q < VP_REAL(0.0) ? q - VP_REAL(0.5) : q + VP_REAL(0.5);
+    q = q < VP_REAL(-100.0) ? VP_REAL(-100.0) : (q > VP_REAL(100.0) ? VP_REAL(100.0) : q);
+    n = (int32_t)q; /* rounded to nearest (truncation of q +- 1/2); NaN: the clamp keeps it NaN, n any */
+    t = (x - (vp_real)n * VP_PIO2_HI) - (vp_real)n * VP_PIO2_LO;
+    t2 = t * t;
+#ifdef VP_REAL_FLOAT
+    s = t * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(6.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(20.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(42.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(72.0))))));
+    c = (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(2.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(12.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(30.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(56.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(90.0)))))));
+#else
+    s = t * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(6.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(20.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(42.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(72.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(110.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(156.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(210.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(272.0))))))))));
+    c = (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(2.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(12.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(30.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(56.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(90.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(132.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(182.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(240.0)) * (VP_REAL(1.0) - t2 * (VP_REAL(1.0) / VP_REAL(306.0)))))))))));
+#endif
+    switch (n & 3) {
+    case 0:
+        *sn = s;
+        *cs = c;
+        break;
+    case 1:
+        *sn = c;
+        *cs = -s;
+        break;
+    case 2:
+        *sn = -s;
+        *cs = -c;
+        break;
+    default:
+        *sn = -c;
+        *cs = s;
+        break;
+    }
+}
+
+static vp_real sin_small(vp_real x)
+{
+    vp_real s, c;
+    sin_cos(x, &s, &c);
+    return s;
+}
+
 
 static vp_real dist(vp_vec2_t a, vp_vec2_t b)
 {
@@ -244,9 +297,34 @@ static bool in_box(const vp_path_ws_t *ws, vp_vec2_t p)
            p.y <= ws->hi.y + ws->tol;
 }
 
-/* Segment check of disc i (the rule below for a -> b; x0..y1 the segment's bounding box). */
+/* The segment in ws->mr (seg_free) from inside disc i (a margin) in the cone the caller's rule gives at
+ * its end inside (from_a: a, else b; edges within tol), as the exit and entry rays are. Out of
+ * seg_disc's and margin_rule's frames, and its arguments in the workspace: its directions are not on
+ * the stack while the caller's segment rule runs, nor much of anything while its own runs (the
+ * deepest calls of a plan). */
+static VP_NOINLINE bool in_cone(vp_path_ws_t *ws, vp_idx_t i, bool from_a)
+{
+    /* the directions in the workspace (cone_u), the segment's vector computed after the call: nothing
+     * of this frame is live while the caller's rule runs but ws, i and from_a */
+    uint8_t nu = ws->away(ws->mctx, ws->tag[i], from_a ? ws->mr.a : ws->mr.b, ws->cone_u, (uint8_t)VP_PATH_AWAY), k;
+    const vp_vec2_t q = from_a ? ws->mr.a : ws->mr.b, o = from_a ? ws->mr.b : ws->mr.a;
+    vp_real vx = o.x - q.x, vy = o.y - q.y, vl = VP_SQRT(vx * vx + vy * vy);
+    nu = nu > VP_PATH_AWAY ? (uint8_t)VP_PATH_AWAY : nu;
+    for (k = 0; k < nu; ++k) {
+        if (vx * ws->cone_u[k].x + vy * ws->cone_u[k].y < -ws->tol * vl) {
+            return false;
+        }
+    }
+    return true;
+}
+
+/* Segment check of disc i (the rule below for a -> b; bb the segment's bounding box). An end inside
+ * (the start or the goal) with the caller's rule installed: the other end must lie outside (the model:
+ * no bend point in a disc), and the cone and the caller's rule decide, which seg_free asks after the
+ * geometric checks (margin_rule, *rule set here): not below this frame and the grid walk's, the deepest
+ * calls of a plan (the caller's rule measures distances to true shapes). */
 static bool seg_disc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t a, vp_vec2_t b, bool a_may, bool b_may,
-                     const vp_real *bb)
+                     const vp_real *bb, bool *rule)
 {
     const vp_circle_t *c = &ws->disc[i];
     bool a_in, b_in;
@@ -256,32 +334,80 @@ static bool seg_disc(const vp_path_ws_t *ws, vp_idx_t i, vp_vec2_t a, vp_vec2_t 
     a_in = dist(a, c->c) < c->r - ws->tol;
     b_in = dist(b, c->c) < c->r - ws->tol;
     if (ws->seg_ok != NULL && ((a_may && a_in) || (b_may && b_in))) {
-        /* an end inside (the start or the goal): the other end outside (the model: no bend point
-         * in a disc), the segment in the cone, and the caller's rule for the true shapes */
-        vp_vec2_t u[VP_PATH_AWAY], q = a_may && a_in ? a : b, o = a_may && a_in ? b : a;
-        vp_real vx = o.x - q.x, vy = o.y - q.y, vl = VP_SQRT(vx * vx + vy * vy);
-        uint8_t nu, k;
-        if (a_in && b_in) {
-            return false;
-        }
-        /* in the cone the caller gives (edges: within tol), as the exit and entry rays are */
-        nu = away_dirs(ws, i, q, u);
-        for (k = 0; k < nu; ++k) {
-            if (vx * u[k].x + vy * u[k].y < -ws->tol * vl) {
-                return false;
-            }
-        }
-        return ws->seg_ok(ws->mctx, ws->tag[i], a, b);
+        *rule = true;
+        return !(a_in && b_in);
     }
     return disc_rule(c, a, b, ws->tol, a_may, b_may);
+}
+
+/* The caller's rule for disc i and the segment in ws->mr, which has an end inside it (seg_disc): in the
+ * cone at the end inside (from_a: a, the start's when both may be), then the caller's segment rule. */
+static bool margin_disc(vp_path_ws_t *ws, vp_idx_t i, bool from_a)
+{
+    return in_cone(ws, i, from_a) && ws->seg_ok(ws->mctx, ws->tag[i], ws->mr.a, ws->mr.b);
+}
+
+/* The discs that hold an end of a -> b that may lie inside one (a_may: the start, b_may: the goal), for
+ * margin_rule (ws->mr, vp_path_mr_t): those whose centres lie within grmax of that end, then the large
+ * ones (gq), each once (the goal's pass skips the start's). st: 0 / 2 the start's / goal's pass to
+ * begin, 1 / 3 under way, 4 done. */
+typedef vp_path_mr_t vp_mr_t;
+
+/* The next such disc (m->from_a: it holds a), VP_NONE at the end. Out of margin_rule's frame: the grid
+ * walk's state is not on the stack while the caller's rule runs. */
+static VP_NOINLINE vp_idx_t mr_next(const vp_path_ws_t *ws, vp_mr_t *m)
+{
+    const vp_real R = ws->grmax;
+    uint32_t guard = 0;
+    while (m->st < 4u && guard++ < 4u) {
+        const bool pb = m->st >= 2u;
+        vp_idx_t i;
+        if ((m->st & 1u) == 0u) {
+            vp_vec2_t q = pb ? m->b : m->a;
+            if (!(pb ? m->b_may : m->a_may)) {
+                m->st = (uint8_t)(m->st + 2u);
+                continue;
+            }
+            gq_start(ws, &m->q, q.x - R, q.y - R, q.x + R, q.y + R);
+            m->st++;
+        }
+        while ((i = gq_next(ws, &m->q)) != VP_NONE) {
+            const vp_circle_t *c = &ws->disc[i];
+            bool a_in = m->a_may && dist(m->a, c->c) < c->r - ws->tol;
+            if (pb ? (!a_in && dist(m->b, c->c) < c->r - ws->tol) : a_in) {
+                m->from_a = a_in;
+                return i;
+            }
+        }
+        m->st++;
+    }
+    return VP_NONE;
+}
+
+/* The caller's rule for every disc that holds an end of a -> b that may lie inside one (seg_disc): in
+ * the cone at the end inside (the start's when both may be), then the caller's segment rule, for the
+ * segment seg_free put in ws->mr. Called by seg_free once the geometric checks passed. */
+static VP_NOINLINE bool margin_rule(vp_path_ws_t *ws)
+{
+    const vp_mr_t *m = &ws->mr; /* in the workspace (seg_free sets a, b, a_may, b_may): the frame below
+                                 * the caller's rule stays small */
+    vp_idx_t i;
+    ws->mr.st = 0;
+    while ((i = mr_next(ws, &ws->mr)) != VP_NONE) {
+        if (!margin_disc(ws, i, m->from_a)) {
+            return false;
+        }
+    }
+    return true;
 }
 
 /* Segment check: endpoints in the rectangle (convex: then all of it), every disc's rule. Only a disc
  * whose centre lies within its radius of the segment can refuse it (an end inside, or the segment
  * through its interior): per row of cells, the cells within grmax of the segment's part in the row's
  * band (grown by grmax), then the large discs. O(discs near the segment). */
-static bool seg_free_grid(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
+static VP_NOINLINE bool seg_free_grid(const vp_path_ws_t *ws, bool *rule)
 {
+    const vp_vec2_t a = ws->mr.a, b = ws->mr.b;
     bool a_may = a.x == ws->start.x && a.y == ws->start.y, b_may = b.x == ws->goal.x && b.y == ws->goal.y;
     vp_real bb[4], R = ws->grmax, dx = b.x - a.x, dy = b.y - a.y;
     uint32_t j, j0, j1, k;
@@ -323,22 +449,30 @@ static bool seg_free_grid(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
         i0 = grid_ix(xa - R, ws->gorg.x, ws->ginv, ws->gnx);
         i1 = grid_ix(xb + R, ws->gorg.x, ws->ginv, ws->gnx);
         for (k = ws->cell[j * ws->gnx + i0]; k < ws->cell[j * ws->gnx + i1 + 1u]; ++k) {
-            if (!seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb)) {
+            if (!seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb, rule)) {
                 return false;
             }
         }
     }
     for (k = ws->cell[ws->gnx * ws->gny]; k < ws->n_disc; ++k) {
-        if (!seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb)) {
+        if (!seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb, rule)) {
             return false;
         }
     }
     return true;
 }
 
-static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
+static bool seg_free(vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
 {
-    bool ok = seg_free_grid(ws, a, b);
+    bool rule = false, ok;
+    ws->mr.a = a; /* the segment in the workspace: seg_free_grid and margin_rule read it from there */
+    ws->mr.b = b;
+    ok = seg_free_grid(ws, &rule);
+    if (ok && rule) {
+        ws->mr.a_may = a.x == ws->start.x && a.y == ws->start.y;
+        ws->mr.b_may = b.x == ws->goal.x && b.y == ws->goal.y;
+        ok = margin_rule(ws);
+    }
 #ifdef VP_PATH_CHECK_SCAN
     {
         /* every disc, as before the grid: the same answer */
@@ -351,7 +485,11 @@ static bool seg_free(const vp_path_ws_t *ws, vp_vec2_t a, vp_vec2_t b)
         bb[3] = a.y < b.y ? b.y : a.y;
         all = in_box(ws, a) && in_box(ws, b);
         for (k = 0; k < ws->n_disc && all; ++k) {
-            all = seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb);
+            bool r = false;
+            all = seg_disc(ws, (vp_idx_t)k, a, b, a_may, b_may, bb, &r);
+            if (all && r) {
+                all = margin_disc(ws, (vp_idx_t)k, a_may && dist(a, ws->disc[k].c) < ws->disc[k].r - ws->tol);
+            }
         }
         if (all != ok) {
             VP_PATH_CHECK_FAIL();
@@ -435,7 +573,7 @@ static void disc_sift(vp_path_ws_t *ws, uint32_t k, uint32_t n)
  * VP_MAX_PATH_GRID), gs grown while more than an eighth of the discs are larger than a cell (those are
  * scanned by every check); disc[] and tag[] sorted by cell (heap sort, in place) and cell[] set. O(discs
  * log discs). */
-static void grid_build(vp_path_ws_t *ws)
+static VP_NOINLINE void grid_build(vp_path_ws_t *ws)
 {
     const uint32_t n = ws->n_disc;
     vp_real w = ws->hi.x - ws->lo.x, h = ws->hi.y - ws->lo.y, s, rm = VP_REAL(0.0);
@@ -870,16 +1008,8 @@ static bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec
     return pa.y != pb.y ? pa.y < pb.y : ia < ib;
 }
 
-/* A node's cursor (cf, cur, cid: its current candidate) and the least candidates after it found so far
- * (e[0 .. n), in key order, at most VP_MAX_PATH_SCAN: ws->sb), for next_cand. */
-typedef struct {
-    vp_real cf, lim;
-    vp_vec2_t cur;
-    uint32_t cid, qs, n;
-    uint64_t work; /* candidates evaluated */
-    vp_path_sb_t *e;
-    vp_cand_t *c; /* next_cand's candidate, the scratch of the scan (one on the stack along the calls) */
-} vp_scan_t;
+/* A node's cursor and the least candidates after it (vp_path.h: vp_path_scan_t), for next_cand. */
+typedef vp_path_scan_t vp_scan_t;
 
 /* Keep candidate (f, at, id) of node x among b's least if it is after the cursor, before the last kept
  * (or there is room) and its key is not taken. */
@@ -1058,10 +1188,10 @@ static bool scan_level(const vp_path_ws_t *ws, vp_idx_t x, vp_real sp, vp_scan_t
  * ones returned: those with f - g <= it are exact (VP_REAL_INF: all). A node looks at the discs of the
  * ellipse {q : |p - q| + |q - goal| <= S + 2 grmax} of its next candidates, not at every disc (unless
  * the candidates left are far out). */
-static vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
+static VP_NOINLINE vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
 {
     const vp_pnode_t *nd = &ws->node[x];
-    const uint32_t nd8 = 8u * (uint32_t)ws->n_disc, total = nd8 + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN;
+    const uint32_t nd8 = 8u * (uint32_t)ws->n_disc, total = nd8 + 8u * VP_PATH_TARGETS + VP_PATH_EXITS;
     uint32_t id, lev, k;
     vp_real S = VP_REAL_INF, dl;
     bool more;
@@ -1137,40 +1267,40 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
 {
     vp_pnode_t *nd = &ws->node[x];
     uint32_t round, i;
-    vp_scan_t b;
-    vp_cand_t c;
-    b.cf = nd->cf;
-    b.cid = nd->cid;
-    b.cur = nd->pt;
-    b.e = ws->sb;
-    b.c = &c;
-    b.work = 0;
+    vp_scan_t *b = &ws->ns; /* in the workspace, as the candidate: not on the stack below (seg_free) */
+    vp_cand_t *c = &ws->nc;
+    b->cf = nd->cf;
+    b->cid = nd->cid;
+    b->cur = nd->pt;
+    b->e = ws->sb;
+    b->c = c;
+    b->work = 0;
     /* on an arc (sense -1 or +1) only q 2, 3 or 4, 5, its sense; an entry point takes no disc's */
-    b.qs = nd->kind == PN_ENTRY ? 0u : (nd->kind != PN_ARC ? 0x3Fu : 0x0Cu << (nd->orient + 1));
-    if (nd->cf > -VP_REAL_INF && cand(ws, x, nd->cid, &c)) {
-        b.cur = c.arr; /* the cursor's end, its tie key */
+    b->qs = nd->kind == PN_ENTRY ? 0u : (nd->kind != PN_ARC ? 0x3Fu : 0x0Cu << (nd->orient + 1));
+    if (nd->cf > -VP_REAL_INF && cand(ws, x, nd->cid, c)) {
+        b->cur = c->arr; /* the cursor's end, its tie key */
     }
     for (round = 0; round < 2u && ws->work <= ws->work_max; ++round) {
-        vp_real S = scan(ws, x, &b);
-        ws->work += b.work;
-        b.work = 0;
-        for (i = 0; i < b.n && !(b.e[i].f - nd->g > S); ++i) {
-            b.cf = b.e[i].f;
-            b.cid = b.e[i].id;
-            b.cur = b.e[i].at;
+        vp_real S = scan(ws, x, b);
+        ws->work += b->work;
+        b->work = 0;
+        for (i = 0; i < b->n && !(b->e[i].f - nd->g > S); ++i) {
+            b->cf = b->e[i].f;
+            b->cid = b->e[i].id;
+            b->cur = b->e[i].at;
             if (round > 0u) {
                 nd->unchecked = 1u;
                 break;
             }
-            if (cand(ws, x, b.cid, &c) && (!c.seg || seg_free(ws, c.from, c.arr))) {
+            if (cand(ws, x, b->cid, c) && (!c->seg || seg_free(ws, c->from, c->arr))) {
                 nd->unchecked = 0u;
                 break;
             }
             ws->refuted++; /* blocked (the same segment may come up again from another node on the disc) */
         }
-        if (i < b.n && !(b.e[i].f - nd->g > S)) {
-            nd->cf = b.cf;
-            nd->cid = b.cid;
+        if (i < b->n && !(b->e[i].f - nd->g > S)) {
+            nd->cf = b->cf;
+            nd->cid = b->cid;
             return true;
         }
         if (i == 0u) {
@@ -1332,13 +1462,15 @@ static uint8_t margin_keep(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, v
  * route where a tangent point crosses a disc's boundary). Two cone edges in exact arithmetic when the
  * cone is a proper cone, rounding can accept a few more, kept too; at most VP_PATH_MARGIN points in the
  * rectangle, the nearest q (margin_keep), written to pt / pd. O(discs^2 x VP_PATH_AWAY^2). */
-static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd)
+static uint8_t margin_points(vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt, vp_idx_t *pd)
 {
     uint8_t n = 0;
     vp_idx_t k, i;
-    vp_vec2_t uk[VP_PATH_AWAY], ui[VP_PATH_AWAY];
+    /* the cones' directions and the grid walks in the workspace, not in this frame (the caller's
+     * margin rule runs below it, away_dirs) */
+    vp_vec2_t *uk = ws->mp_u[0], *ui = ws->mp_u[1];
     vp_real R = ws->grmax, ub[4];
-    vp_gq_t gk, gi;
+    vp_gq_t *gk = &ws->mp_q[0], *gi = &ws->mp_q[1];
     int s;
     /* q's discs (centres within their radius of q) and the box around them: a disc that holds q, or
      * whose tangent point from q lies in one of them, has its centre within its radius of that box */
@@ -1346,8 +1478,8 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
     ub[1] = -VP_REAL_INF;
     ub[2] = VP_REAL_INF;
     ub[3] = -VP_REAL_INF;
-    gq_start(ws, &gi, q.x - R, q.y - R, q.x + R, q.y + R);
-    while ((i = gq_next(ws, &gi)) != VP_NONE) {
+    gq_start(ws, gi, q.x - R, q.y - R, q.x + R, q.y + R);
+    while ((i = gq_next(ws, gi)) != VP_NONE) {
         const vp_circle_t *ci = &ws->disc[i];
         if (dist(q, ci->c) < ci->r - ws->tol) {
             ub[0] = ci->c.x - ci->r < ub[0] ? ci->c.x - ci->r : ub[0];
@@ -1359,8 +1491,8 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
     if (!(ub[0] <= ub[1])) {
         return 0; /* q is in no disc */
     }
-    gq_start(ws, &gk, ub[0] - R, ub[2] - R, ub[1] + R, ub[3] + R);
-    while ((k = gq_next(ws, &gk)) != VP_NONE) {
+    gq_start(ws, gk, ub[0] - R, ub[2] - R, ub[1] + R, ub[3] + R);
+    while ((k = gq_next(ws, gk)) != VP_NONE) {
         const vp_circle_t ck = ws->disc[k];
         vp_real dk = dist(q, ck.c);
         uint8_t nk = 1, a;
@@ -1388,8 +1520,8 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
                     rx = (x.x - q.x) / tmin;
                     ry = (x.y - q.y) / tmin;
                 }
-                gq_start(ws, &gi, q.x - R, q.y - R, q.x + R, q.y + R);
-                while (ok && (i = gq_next(ws, &gi)) != VP_NONE) {
+                gq_start(ws, gi, q.x - R, q.y - R, q.x + R, q.y + R);
+                while (ok && (i = gq_next(ws, gi)) != VP_NONE) {
                     const vp_circle_t ci = ws->disc[i];
                     vp_real vx = q.x - ci.c.x, vy = q.y - ci.c.y, vl = VP_SQRT(vx * vx + vy * vy);
                     if (vl < ci.r - ws->tol) {
@@ -1424,6 +1556,77 @@ static uint8_t margin_points(const vp_path_ws_t *ws, vp_vec2_t q, vp_vec2_t *pt,
     return n;
 }
 
+/* Start and goal inside one disc k (a margin): no segment may both start and end inside it, so the
+ * path leaves k and comes back. Where neither margin's exit or entry points serve (they lie inside
+ * other discs, or far round), the shortest such path bends once, at a point x of k's circle: start ->
+ * x -> goal, the least |start - x| + |x - goal| over the points of k's circle from which both segments
+ * are allowed (free, in the cones, the caller's rule) — a reflection point (Alhazen's problem on the
+ * circle), or the end of that allowed set (where a segment grazes another disc, a cone edge, or k's
+ * circle enters another disc). Without it the search went round a disc far away to turn (18.02x the
+ * oracle, VP_ORACLE_LONG=1 with VP_TEST_SEED=5881608328203, float: regress_shortest_bounce). Found
+ * by VP_PATH_BOUNCE_SAMPLES angles around the circle, then a pattern search from the best allowed one
+ * (the step halved while no neighbour is better; 48 tries, the step down to 2^-48 of a sample's at most): a local optimum
+ * of the allowed set, within rounding of it. Of several such discs, the best point. The point (an
+ * exit point on disc k: pt, pd) and 1, or 0. O(discs near start and goal x samples). */
+static vp_real bounce_len(vp_path_ws_t *ws, vp_idx_t k, vp_real th, vp_vec2_t *x)
+{
+    const vp_circle_t ck = ws->disc[k];
+    vp_real sn, cs;
+    sin_cos(th, &sn, &cs);
+    x->x = ck.c.x + ck.r * cs;
+    x->y = ck.c.y + ck.r * sn;
+    if (!seg_free(ws, ws->start, *x) || !seg_free(ws, *x, ws->goal)) {
+        return VP_REAL_INF;
+    }
+    return dist(ws->start, *x) + dist(*x, ws->goal);
+}
+
+static VP_NOINLINE uint8_t bounce(vp_path_ws_t *ws, vp_vec2_t *pt, vp_idx_t *pd)
+{
+    const vp_real R = ws->grmax, h0 = VP_TWO_PI / (vp_real)VP_PATH_BOUNCE_SAMPLES;
+    vp_real best = VP_REAL_INF;
+    vp_gq_t gk;
+    vp_idx_t k;
+    gq_start(ws, &gk, ws->start.x - R, ws->start.y - R, ws->start.x + R, ws->start.y + R);
+    while ((k = gq_next(ws, &gk)) != VP_NONE) {
+        const vp_circle_t ck = ws->disc[k];
+        vp_real th = VP_REAL(0.0), f = VP_REAL_INF, h = h0;
+        vp_vec2_t x;
+        uint32_t m;
+        if (!(dist(ws->start, ck.c) < ck.r - ws->tol) || !(dist(ws->goal, ck.c) < ck.r - ws->tol)) {
+            continue;
+        }
+        for (m = 0; m < VP_PATH_BOUNCE_SAMPLES; ++m) {
+            vp_real a = (vp_real)m * h0, fa = bounce_len(ws, k, a, &x);
+            if (fa < f) {
+                f = fa;
+                th = a;
+            }
+        }
+        if (!(f < VP_REAL_INF)) {
+            continue; /* no allowed point on k's circle */
+        }
+        for (m = 0; m < 48u; ++m) {
+            vp_real fl = bounce_len(ws, k, th - h, &x), fr = bounce_len(ws, k, th + h, &x);
+            if (fl < f && !(fr < fl)) {
+                f = fl;
+                th -= h;
+            } else if (fr < f) {
+                f = fr;
+                th += h;
+            } else {
+                h *= VP_REAL(0.5);
+            }
+        }
+        if (f < best || (f == best && k < *pd)) {
+            best = f;
+            (void)bounce_len(ws, k, th, pt);
+            *pd = k;
+        }
+    }
+    return best < VP_REAL_INF ? 1u : 0u;
+}
+
 /* ---- output ----------------------------------------------------------------------------------------- */
 
 static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_real *len)
@@ -1447,7 +1650,7 @@ static vp_err_t emit(vp_vec2_t *pts, vp_idx_t cap, vp_idx_t *n, vp_vec2_t p, vp_
  * radius at p0 is u: p0 + (rr cos phi - |p0 - c|) u + rr sin phi (u turned by o). */
 static vp_vec2_t arc_vertex(vp_vec2_t p0, const vp_real *u, int o, vp_real off, vp_real rr, vp_real phi)
 {
-    vp_real s2 = VP_SIN(VP_REAL(0.5) * phi), a = off - VP_REAL(2.0) * rr * s2 * s2, b = (vp_real)o * rr * VP_SIN(phi);
+    vp_real s2 = sin_small(VP_REAL(0.5) * phi), a = off - VP_REAL(2.0) * rr * s2 * s2, b = (vp_real)o * rr * sin_small(phi);
     vp_vec2_t v;
     v.x = p0.x + a * u[0] - b * u[1];
     v.y = p0.y + a * u[1] + b * u[0];
@@ -1509,7 +1712,7 @@ static VP_NOINLINE vp_err_t emit_arc(const vp_path_ws_t *ws, vp_idx_t x, vp_real
         vp_real len0 = *len;
         bool ok = true;
         th = sweep / (vp_real)k;
-        h = VP_SIN(VP_REAL(0.25) * th);
+        h = sin_small(VP_REAL(0.25) * th);
         /* rr - l0 = (r - l0) + r (1 / cos(th / 2) - 1) + tol, the middle term without cancellation:
          * 2 r h^2 / (1 - 2 h^2), h = sin(th / 4) */
         h = VP_REAL(2.0) * h * h;
@@ -1610,51 +1813,53 @@ void vp_path_set_margin(vp_path_ws_t *ws, vp_path_away_fn away, vp_path_seg_fn s
  * trace emits an arc (emit_arc > sinf: libm's argument reduction is deep on Cortex-M0+). */
 static VP_NOINLINE vp_err_t search(vp_path_ws_t *ws, vp_idx_t *goal_node)
 {
-    vp_cand_t c;
+    vp_cand_t *c = &ws->sc; /* in the workspace: not on the stack below (next_cand, seg_free) */
     vp_idx_t y = VP_NONE;
     vp_err_t err;
-    uint64_t guard = 0, limit;
+    uint32_t guard = 0, limit; /* 32 bits: a smaller frame (the loop ends far earlier, by work_max) */
+    uint64_t lim64;
     /* the start node (new_node takes arr, dep, the key, disc, orient, dep_o and kind) */
-    c.arr = ws->start;
-    c.dep = VP_REAL(0.0);
-    c.ksrc = UINT32_MAX;
-    c.kdst = UINT32_MAX;
-    c.disc = VP_NONE;
-    c.orient = 0;
-    c.dep_o = 0;
-    c.kind = PN_START;
-    err = new_node(ws, &c, VP_NONE, VP_REAL(0.0), &y);
+    c->arr = ws->start;
+    c->dep = VP_REAL(0.0);
+    c->ksrc = UINT32_MAX;
+    c->kdst = UINT32_MAX;
+    c->disc = VP_NONE;
+    c->orient = 0;
+    c->dep_o = 0;
+    c->kind = PN_START;
+    err = new_node(ws, c, VP_NONE, VP_REAL(0.0), &y);
     if (err == VP_OK && next_cand(ws, y)) {
         heap_push(ws, y);
     }
-    limit = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_MARGIN);
+    lim64 = (uint64_t)VP_MAX_PATH_NODES * (8u * (uint64_t)ws->n_disc + 8u * VP_PATH_TARGETS + VP_PATH_EXITS);
+    limit = lim64 < (uint64_t)UINT32_MAX ? (uint32_t)lim64 : UINT32_MAX;
     while (err == VP_OK && ws->n_heap > 0u && guard++ < limit) {
         vp_idx_t x = ws->heap[0];
         vp_real g;
         bool unchecked;
-        if (!cand(ws, x, ws->node[x].cid, &c)) {
+        if (!cand(ws, x, ws->node[x].cid, c)) {
             return VP_ERR_INTERNAL;
         }
-        g = ws->node[x].g + c.cost;
+        g = ws->node[x].g + c->cost;
         unchecked = ws->node[x].unchecked != 0u;
         if (next_cand(ws, x)) {
             heap_down(ws, 0);
         } else {
             heap_remove_top(ws);
         }
-        if (lookup(ws, c.ksrc, c.kdst) != VP_NONE) {
+        if (lookup(ws, c->ksrc, c->kdst) != VP_NONE) {
             continue; /* taken since x's cursor moved there */
         }
-        if (unchecked && c.seg && !seg_free(ws, c.from, c.arr)) {
+        if (unchecked && c->seg && !seg_free(ws, c->from, c->arr)) {
             ws->refuted++; /* blocked (next_cand checks the first ones of a scan, not this one) */
             continue;
         }
-        err = ws->work > ws->work_max ? VP_ERR_CAPACITY : new_node(ws, &c, x, g, &y);
+        err = ws->work > ws->work_max ? VP_ERR_CAPACITY : new_node(ws, c, x, g, &y);
         if (err != VP_OK) {
             break;
         }
         ws->expanded++;
-        if (c.kind == PN_GOAL) {
+        if (c->kind == PN_GOAL) {
             *goal_node = y;
             return VP_OK;
         }
@@ -1734,6 +1939,7 @@ vp_err_t vp_path_shortest(vp_path_ws_t *ws, vp_vec2_t start, vp_vec2_t goal, vp_
     ws->tgt_disc[0] = VP_NONE;
     ws->n_tgt = (uint8_t)(1u + margin_points(ws, goal, &ws->tgt[1], &ws->tgt_disc[1]));
     ws->n_ex = margin_points(ws, start, ws->ex, ws->ex_disc);
+    ws->n_ex = (uint8_t)(ws->n_ex + bounce(ws, &ws->ex[ws->n_ex], &ws->ex_disc[ws->n_ex]));
     err = search(ws, &goal_node);
     if (err == VP_OK) {
         *len = ws->node[goal_node].g;

@@ -15,7 +15,9 @@
  * stands for (never closer to a shape than the segment's ends, the cone of allowed directions given by
  * the shapes' outward normals) — and end (start) outside it; where a ray from the start along an edge
  * of that cone, or along a tangent to another disc whose tangent point lies inside the start's discs,
- * leaves the last of them, the path may bend (and the same for the goal).
+ * leaves the last of them, the path may bend (and the same for the goal). Start and goal inside one
+ * disc: the path may bend once on its circle between a segment from the start and one to the goal, at
+ * the allowed point of least total length (the bounce: it leaves the disc and comes back).
  *
  * Memory: all in vp_path_ws_t (caller-owned, see vp_config.h: VP_MAX_PATH_NODES, VP_MAX_PATH_GRID,
  * VP_MAX_PATH_SCAN).
@@ -37,6 +39,11 @@ extern "C" {
  * the margin: 0-2 in the unit tests' maps; of more, the nearest, whatever the order of the discs). */
 #define VP_PATH_MARGIN 4u
 #define VP_PATH_TARGETS (1u + VP_PATH_MARGIN)
+/* The start's bend points: its margin's exit points, and one bounce point (start and goal inside one
+ * disc: where the path leaves that disc and comes back, vp_path.c "bounce"). */
+#define VP_PATH_EXITS (VP_PATH_MARGIN + 1u)
+/* Angles a bounce point's search samples around a disc's circle. */
+#define VP_PATH_BOUNCE_SAMPLES 128u
 /* Directions one disc's margin rule may give at a point (vp_path_away_fn). */
 #define VP_PATH_AWAY 4u
 /* Hash slots of the node table (keys of reached / refuted tangents). */
@@ -84,6 +91,44 @@ typedef struct {
 } vp_path_sb_t;
 
 /* Workspace of the shortest-path search. RAM: see VP_MAX_PATH_NODES in vp_config.h. */
+/* One candidate edge out of a node (vp_path.c). */
+typedef struct {
+    vp_vec2_t from, arr;
+    vp_real cost, dep;
+    uint32_t ksrc, kdst;
+    vp_idx_t disc;
+    int8_t orient, dep_o;
+    uint8_t kind;
+    bool seg;
+} vp_path_cand_t;
+
+/* A node's cursor (cf, cur, cid: its current candidate) and the least candidates after it found so far
+ * (e[0 .. n), in key order, at most VP_MAX_PATH_SCAN: the workspace's sb), for vp_path.c next_cand. */
+typedef struct {
+    vp_real cf, lim;
+    vp_vec2_t cur;
+    uint32_t cid, qs, n;
+    uint64_t work; /* candidates evaluated */
+    vp_path_sb_t *e;
+    vp_path_cand_t *c; /* next_cand's candidate, the scratch of the scan */
+} vp_path_scan_t;
+
+/* The discs whose centres may lie in a box of grid cells, then the large ones (vp_path.c gq_start /
+ * gq_next). */
+typedef struct {
+    uint32_t i0, i1, j, j1, k, end;
+    bool big;
+} vp_path_gq_t;
+
+/* A segment check's walk over the discs that hold its start or goal end, for the caller's margin rule
+ * (vp_path.c margin_rule / mr_next). */
+typedef struct {
+    vp_path_gq_t q;
+    vp_vec2_t a, b;
+    uint8_t st;
+    bool a_may, b_may, from_a;
+} vp_path_mr_t;
+
 typedef struct {
     vp_circle_t disc[VP_PATH_MAX_DISCS];
     vp_idx_t tag[VP_PATH_MAX_DISCS];       /* the caller's tag of a disc (vp_path_add_disc_tag) */
@@ -99,8 +144,8 @@ typedef struct {
     vp_vec2_t tgt[VP_PATH_TARGETS]; /* the goal and the entry points of its margin */
     vp_idx_t tgt_disc[VP_PATH_TARGETS];
     uint8_t n_tgt;
-    vp_vec2_t ex[VP_PATH_MARGIN]; /* the exit points of the start's margin */
-    vp_idx_t ex_disc[VP_PATH_MARGIN];
+    vp_vec2_t ex[VP_PATH_EXITS]; /* the exit points of the start's margin, then the bounce point */
+    vp_idx_t ex_disc[VP_PATH_EXITS];
     uint8_t n_ex;
     /* the grid (set up by vp_path_shortest, which sorts disc[] / tag[] by it): disc[cell[k] ..
      * cell[k + 1]) have their centres in cell k (column k % gnx, row k / gnx, of side gs from gorg; the
@@ -111,6 +156,14 @@ typedef struct {
     vp_real gs, ginv, grmax;
     uint32_t gnx, gny;
     vp_path_sb_t sb[VP_MAX_PATH_SCAN]; /* the least candidates of the scan under way */
+    /* off the stack (vp_path.c): the search's popped candidate, next_cand's scan and candidate; the
+     * segment checks and the margin rule run below both (the worst stack of a plan) */
+    vp_path_cand_t sc, nc;
+    vp_path_scan_t ns;
+    vp_path_mr_t mr; /* the margin rule's walk (seg_free): not on the stack while the caller's rule runs */
+    vp_vec2_t mp_u[2][VP_PATH_AWAY]; /* margin_points' cone directions and grid walks, likewise */
+    vp_path_gq_t mp_q[2];
+    vp_vec2_t cone_u[VP_PATH_AWAY]; /* the caller's directions of a cone test (vp_path.c in_cone) */
     vp_real tol, atol;       /* length and angle tolerances */
     uint32_t expanded;       /* nodes reached (statistics) */
     uint32_t refuted;        /* popped edges whose segment was blocked (statistics) */
