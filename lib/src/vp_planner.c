@@ -641,8 +641,9 @@ static vp_err_t join_free(vp_planner_t *p, vp_idx_t s, bool reached, vp_idx_t *s
  * at least as far (in power) from other circles as from this one, and the power to this one grows
  * along the ray, so the segment cannot enter any circle when q is outside them all. Where that join
  * cannot be made (q in overlapping circles, a rounding corner case) *general is set: the caller then
- * runs join_free (not from here, so that the two frames are never on the stack at once). */
-static vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split, bool *general)
+ * runs join_free (not from here, so that the two frames are never on the stack at once). Out of line:
+ * inlined, its frame was in plan_roadmap's below every later join and search (M0+ stack). */
+static VP_NOINLINE vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_idx_t *n_split, bool *general)
 {
     vp_roadmap_t *rm = &p->rm;
     const vp_triangulation_t *t = &p->tri;

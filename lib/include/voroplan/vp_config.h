@@ -98,12 +98,12 @@ typedef double vp_real;
  * walls. A room-sized map with walls — 4 walls of 5-6 m x 0.15 m and 8 pieces of furniture of
  * 0.8 x 0.5 m at tolerance 0.05 m — takes 4 x 27-32 + 8 x 8 = about 180 circles (vp_cover's k, counted
  * on 2026-12-24; 145 at tolerance 0.1): build it with -DVP_MAX_OBSTACLES=16 -DVP_MAX_GENERATORS=192,
- * sizeof(vp_planner_t) = 80,448 B on Cortex-M4F and M0+, float (tools/budget, "room configuration",
+ * sizeof(vp_planner_t) = 83,088 B on Cortex-M4F and M0+, float (tools/budget, "room configuration",
  * 2026-12-24; 102,496 B on a 32-bit host build before the shared workspace and the smaller tables).
- * (generator, its lists and voronoi-mode marks; triangulation vertex, line, hidden list, insertion and
+ * (generator, its lists, voronoi-mode marks and merged circle; triangulation vertex, line, hidden list, insertion and
  * removal scratch; the roadmap's voronoi-mode cut heads and update scratch; the Voronoi-edge table of
  * 3.75 slots each; the plan workspace: VP_RAM_WS)
- * RAM: VP_MAX_GENERATORS * (49 + 3*R + 15*I + 15*(5*I + 2)/4) */
+ * RAM: VP_MAX_GENERATORS * (49 + 6*R + 15*I + 15*(5*I + 2)/4) */
 #ifndef VP_MAX_GENERATORS
 #define VP_MAX_GENERATORS VP_MAX_OBSTACLES
 #endif
@@ -193,7 +193,7 @@ typedef double vp_real;
     (VP_MAX_PATH_NODES * (7 * sizeof(vp_real) + 16 + 7 * sizeof(vp_idx_t)) +                                \
      (VP_MAX_GENERATORS + VP_MAX_OBSTACLES) * (3 * sizeof(vp_real) + sizeof(vp_idx_t)) +                   \
      (VP_MAX_PATH_GRID + 1) * sizeof(vp_idx_t) + VP_MAX_PATH_SCAN * (3 * sizeof(vp_real) + 4) +            \
-     33 * sizeof(vp_real) + 80)
+     33 * sizeof(vp_real) + 416)
 #define VP_RAM_ROAD_WS (VP_MAX_POINTS * (sizeof(vp_real) + 4 * sizeof(vp_idx_t) + 2) + 20)
 #define VP_RAM_UPD_WS                                                                                       \
     (VP_MAX_GENERATORS * (3 * sizeof(vp_real) + 2 * sizeof(vp_idx_t)) +                                     \
