@@ -106,13 +106,54 @@ static bool obstacle_shape(shape_t *o, const vp_obstacle_t *ob)
     return true;
 }
 
+/* A point inside the shape (MPR starts from the segment between the two shapes' inner points). */
+static void center(const void *obj, ccd_vec3_t *out)
+{
+    const shape_t *s = obj;
+    double x = 0.0, y = 0.0;
+    if (s->kind == SH_OBSTACLE) {
+        const vp_obstacle_t *ob = s->ob->shape == VP_SHAPE_SEGMENT ? &s->rect : s->ob;
+        if (ob->shape == VP_SHAPE_CIRCLE) {
+            x = (double)ob->circle.c.x;
+            y = (double)ob->circle.c.y;
+        } else {
+            int n = ob->shape == VP_SHAPE_CAPSULE ? 2 : ob->n_verts;
+            for (int i = 0; i < n; i++) {
+                x += (double)ob->verts[i].x / n;
+                y += (double)ob->verts[i].y / n;
+            }
+        }
+    } else if (s->kind == SH_CAPSULE) {
+        x = 0.5 * (s->ax + s->bx);
+        y = 0.5 * (s->ay + s->by);
+    } else if (s->half >= 3.14159) {
+        x = s->ax;
+        y = s->ay;
+    } else {
+        x = s->ax + 0.5 * s->r * cos(s->heading);
+        y = s->ay + 0.5 * s->r * sin(s->heading);
+    }
+    ccdVec3Set(out, x, y, 0.0);
+}
+
+/* Do the two shapes meet? libccd (the shapes as prisms: support z = +-1, centres z = 0): GJK, and where
+ * it says no, MPR. GJK alone missed a disc reaching 5e-5 m into a capsule (app.ccd_walls,
+ * VP_TEST_SEED=1); MPR alone saw a wall 1.7 cm beyond a 90-degree sector (VP_TEST_SEED=5). For the disc
+ * (the sensing range, a sweep's end) MPR decides; for sectors GJK. */
 static bool meet(const shape_t *a, const shape_t *b)
 {
     ccd_t ccd;
+    bool disc = (a->kind == SH_SECTOR && a->half >= 3.14159) || (b->kind == SH_SECTOR && b->half >= 3.14159);
     CCD_INIT(&ccd);
     ccd.support1 = support;
     ccd.support2 = support;
+    ccd.center1 = center;
+    ccd.center2 = center;
     ccd.max_iterations = 200;
+    ccd.mpr_tolerance = 1e-12;
+    if (disc) {
+        return ccdMPRIntersect(a, b, &ccd) != 0;
+    }
     return ccdGJKIntersect(a, b, &ccd) != 0;
 }
 

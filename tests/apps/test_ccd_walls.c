@@ -87,11 +87,39 @@ static ld wall_dist(const ld p[2], const ld q[2], const ld a[2], const ld b[2], 
     return m;
 }
 
+/* regress_ccd_disc_gjk_miss (VP_TEST_SEED=1 of the loop below): libccd's GJK intersection test said a
+ * sensing disc 5.2e-5 m into a round wall does not meet it (the fake sensor then misses the wall); the
+ * disc is now decided by MPR. The same wall and place; ranges 5e-5 m beyond and short of its distance. */
+static long regress_ccd_disc_gjk_miss(void)
+{
+    vp_obstacle_t ob;
+    ld a[2], b[2], p[2] = {3.81085L, 8.46616L}, d;
+    long bad = 0;
+    if (vp_segment_obstacle(&ob, (vp_vec2_t){5.29321, 8.27141}, (vp_vec2_t){6.99775, 8.42963}, 2.0 * 0.154721,
+                            true) != VP_OK) {
+        return 1;
+    }
+    a[0] = (ld)ob.verts[0].x;
+    a[1] = (ld)ob.verts[0].y;
+    b[0] = (ld)ob.verts[1].x;
+    b[1] = (ld)ob.verts[1].y;
+    d = wall_dist(p, p, a, b, (ld)ob.circle.r, 1);
+    for (int k = 0; k < 8; k++) {
+        double range = (double)d + (k < 4 ? 1.0 : -1.0) * 5.2e-5 * (1.0 + 0.25 * k);
+        bool got = vp_ccd_sector_sees(&ob, (vp_vec2_t){3.81085, 8.46616}, 0.1 * k, range, 360.0);
+        if (got != (k < 4)) {
+            printf("FAIL regress_ccd_disc_gjk_miss: range %.9f, distance %.9Lf: seen %d\n", range, d, got);
+            bad++;
+        }
+    }
+    return bad;
+}
+
 int main(void)
 {
     const char *env = getenv("VP_TEST_SEED");
     uint64_t seed = env != NULL ? strtoull(env, NULL, 10) : (uint64_t)time(NULL);
-    long checked = 0, skipped = 0, bad = 0;
+    long checked = 0, skipped = 0, bad = regress_ccd_disc_gjk_miss();
     g_rng = seed * 2654435761u + 1u;
     printf("test_ccd_walls: seed %llu (VP_TEST_SEED to replay)\n", (unsigned long long)seed);
     for (int it = 0; it < 20000; it++) {
