@@ -130,3 +130,29 @@ void vp_json_point(FILE *f, vp_vec2_t p)
     vp_json_number(f, (double)p.y);
     fputc(']', f);
 }
+
+const char *vp_path_kind_name(vp_path_kind_t kind)
+{
+    switch (kind) {
+    case VP_PATH_SHORTEST:
+        return "shortest";
+    case VP_PATH_SHORTCUT:
+        return "shortcut";
+    case VP_PATH_ROADMAP:
+        return "roadmap";
+    }
+    return "unknown";
+}
+
+bool vp_path_kind_parse(const char *name, vp_path_kind_t *kind)
+{
+    static const vp_path_kind_t kinds[] = {VP_PATH_SHORTEST, VP_PATH_SHORTCUT, VP_PATH_ROADMAP};
+    size_t i;
+    for (i = 0; i < sizeof kinds / sizeof kinds[0]; i++) {
+        if (strcmp(name, vp_path_kind_name(kinds[i])) == 0) {
+            *kind = kinds[i];
+            return true;
+        }
+    }
+    return false;
+}

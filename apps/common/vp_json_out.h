@@ -31,6 +31,13 @@ void vp_json_point(FILE *f, vp_vec2_t p);
  * or cut short by n). */
 size_t vp_utf8_seq(const char *s, size_t n);
 
+/* The name of a path kind as the programs write it in JSON and take it on their command lines
+ * ("shortest", "shortcut", "roadmap"), and back: vp_path_kind_parse returns false (and leaves *kind)
+ * for any other name. One mapping for vp_plan, vp_sim and vp_daemon. */
+#define VP_PATH_KIND_NAMES "shortest, shortcut or roadmap"
+const char *vp_path_kind_name(vp_path_kind_t kind);
+bool vp_path_kind_parse(const char *name, vp_path_kind_t *kind);
+
 #ifdef __cplusplus
 }
 #endif

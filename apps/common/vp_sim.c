@@ -522,7 +522,7 @@ void vp_sim_write_json(FILE *f, const vp_scenario_t *scn, const vp_sim_opts_t *o
     fputs(",\"scenario\":", f);
     vp_json_string(f, scn->name);
     fprintf(f, ",\"diagram\":\"%s\",\"path_kind\":\"%s\",\"dt\":", o->diagram == VP_DIAGRAM_VORONOI ? "voronoi" : "power",
-            o->plan.path == VP_PATH_SHORTEST ? "shortest" : (o->plan.path == VP_PATH_SHORTCUT ? "shortcut" : "roadmap"));
+            vp_path_kind_name(o->plan.path));
     vp_json_number(f, o->dt);
     fputs(",\"speed\":", f);
     vp_json_number(f, (double)scn->speed);

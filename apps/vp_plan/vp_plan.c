@@ -208,7 +208,7 @@ static void print_path(const vp_scenario_t *scn, const args_t *a, const vp_plann
             (unsigned long)path->path_points, (unsigned long)p->n_gen, (unsigned long)path->evals_classical,
             (unsigned long)path->evals_improved);
     fprintf(stdout, ",\"path_kind\":\"%s\",\"length_exact\":",
-            path->kind == VP_PATH_SHORTEST ? "shortest" : (path->kind == VP_PATH_SHORTCUT ? "shortcut" : "roadmap"));
+            vp_path_kind_name(path->kind));
     vp_json_number(stdout, (double)path->length_exact);
     fputs(",\"clearance\":", stdout);
     vp_json_number(stdout, a->clearance);
@@ -300,14 +300,8 @@ static int parse_args(int argc, char **argv, bool sim, args_t *a, char *msg)
             if ((v = option_value(argc, argv, &i, "--path", msg)) == NULL) {
                 return -1;
             }
-            if (strcmp(v, "shortest") == 0) {
-                a->path = VP_PATH_SHORTEST;
-            } else if (strcmp(v, "shortcut") == 0) {
-                a->path = VP_PATH_SHORTCUT;
-            } else if (strcmp(v, "roadmap") == 0) {
-                a->path = VP_PATH_ROADMAP;
-            } else {
-                snprintf(msg, MSG_MAX, PROG ": --path: unknown value '%.64s' (shortest, shortcut or roadmap)", v);
+            if (!vp_path_kind_parse(v, &a->path)) {
+                snprintf(msg, MSG_MAX, PROG ": --path: unknown value '%.64s' (" VP_PATH_KIND_NAMES ")", v);
                 return -1;
             }
         } else if (is_option(arg, "--clearance")) {
