@@ -3,7 +3,10 @@
 
 Reads a voroplan-scenario/1 file (docs/scenario.md), sends its known obstacles as a map_t on
 <prefix>MAP and a plan_request_t (start, goal) on <prefix>PLAN_REQUEST, waits for the path_t that
-answers the request on <prefix>PATH and prints it.
+answers the request on <prefix>PATH and prints it. The map holds what vp_plan plans on for the same
+file (a non-convex polygon as its convex pieces, a wall whole or as its rectangle and end discs,
+depending on the file's model.obstacles and --diagram), so the daemon's path is vp_plan's; map_t
+carries no model: run vp_daemon with the file's --model (and --tolerance), as for vp_fake_sensor.
 
 The message classes are the ones lcm-gen -p makes from lcmtypes/ (the Python package `voroplan`,
 installed into /usr/lib/python3/dist-packages by the Debian package; in a build tree it is
@@ -14,8 +17,8 @@ library's socket module.
 
 usage: vp_client.py SCENARIO.json [--lcm-url URL] [--prefix P] [--diagram power|voronoi]
                     [--timeout SECONDS] [--request-id N] [--json]
-Exit: 0 a path, 3 no path, 2 invalid input (file, command line, or the daemon says invalid),
-      4 capacity, 1 error or timeout (no daemon answered).
+Exit: 0 a path, 3 no path, 2 invalid input (file, command line, or the daemon says invalid or
+      rejects the map), 4 capacity, 1 error or timeout (no daemon answered).
 """
 
 import argparse
@@ -173,6 +176,24 @@ class Udpm:
 
 
 # ---- the scenario file ---------------------------------------------------------------------------
+# The map is what vp_plan gives its planner for the same file (apps/common/vp_scenario.c, the
+# pieces; vp_scenario_planner_obstacle, the walls), so that the daemon plans vp_plan's path:
+#   - a convex polygon (the library's strict-convexity test, in doubles) is sent whole; a simple
+#     non-convex one is cut into the same convex pieces (ear clipping, then Hertel-Mehlhorn merges,
+#     every decision the exact orientation test on the planner's grid), in the same order;
+#   - a wall is sent whole (SHAPE_SEGMENT / SHAPE_CAPSULE) in the cover model of power mode; in the
+#     circumscribed model and in voronoi mode it is its rectangle (and, round ends, the two end discs);
+#   - the pieces after the first of an obstacle get the ids vp_plan gives them: counting up from the
+#     largest id of the file (known and unknown obstacles), or down from the smallest.
+# The model is the file's model.obstacles (cover when absent), as vp_plan and vp_fake_sensor take it;
+# map_t carries none, so the daemon must run with the same --model and --tolerance.
+# These constants are the host build's (apps/common/vp_host_config.h, lib/include/voroplan/vp_config.h).
+
+GRID_BITS = 16            # VP_GRID_BITS: the planner's grid is 2^-16 m
+COORD_MAX = 30000.0       # VP_COORD_MAX: coordinates within +-30000 m
+MAX_POLY_VERTS = 16       # VP_MAX_POLY_VERTS
+PIECES_MAX = MAX_POLY_VERTS + 2
+
 
 def number(v, where):
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
@@ -192,9 +213,248 @@ def field(obj, key, where):
     return obj[key]
 
 
-def load_scenario(path):
-    """The parts a map_t and a plan_request_t need. The daemon validates the rest (radius, polygon
-    convexity, duplicate ids ...) and answers with a path_t of STATUS_INVALID and a reason."""
+def grid(v, where):
+    """vp_grid_from_real: round(v * 2^GRID_BITS), ties toward +infinity, exactly."""
+    if abs(v) > COORD_MAX:
+        raise InputError("%s: beyond the planner's coordinate range" % where)
+    x = v * float(1 << GRID_BITS)  # a power of two: exact
+    f = float(math.floor(x))
+    if x - f >= 0.5:
+        f += 1.0
+    return int(f)
+
+
+def orient(a, b, c):
+    """vp_orient: the sign of (b - a) x (c - a) on grid points (Python integers: exact)."""
+    s = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    return (s > 0) - (s < 0)
+
+
+def polygon_ok(v):
+    """The library's check_polygon (lib/src/vp_circles.c) in the same double arithmetic: 'ok',
+    'range' or 'invalid' (not strictly convex, or a star)."""
+    n = len(v)
+    if n < 3 or n > MAX_POLY_VERTS:
+        return "invalid"
+    if any(abs(q[0]) > COORD_MAX or abs(q[1]) > COORD_MAX for q in v):
+        return "range"
+    sign = 0
+    for i in range(n):
+        a, b, c = v[i], v[(i + 1) % n], v[(i + 2) % n]
+        t = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0])
+        s = (t > 0.0) - (t < 0.0)
+        if s == 0 or (sign != 0 and s != sign):
+            return "invalid"
+        sign = s
+    for i in range(n):
+        a, b = v[i], v[(i + 1) % n]
+        for j in range(n):
+            if j == i or j == (i + 1) % n:
+                continue
+            side = (b[0] - a[0]) * (v[j][1] - a[1]) - (b[1] - a[1]) * (v[j][0] - a[0])
+            if not (side > 0.0 if sign > 0 else side < 0.0):
+                return "invalid"
+    return "ok"
+
+
+def segments_meet(a, b, p, q):
+    def on(a, b, p):
+        return min(a[0], b[0]) <= p[0] <= max(a[0], b[0]) and min(a[1], b[1]) <= p[1] <= max(a[1], b[1])
+    o1, o2, o3, o4 = orient(a, b, p), orient(a, b, q), orient(p, q, a), orient(p, q, b)
+    if o1 * o2 < 0 and o3 * o4 < 0:
+        return True
+    return ((o1 == 0 and on(a, b, p)) or (o2 == 0 and on(a, b, q)) or
+            (o3 == 0 and on(p, q, a)) or (o4 == 0 and on(p, q, b)))
+
+
+def convex_pieces(v, where):
+    """A simple non-convex polygon cut into convex pieces as vp_scenario.c's decompose_polygon does
+    (same pieces, same vertex order, same piece order): lists of vertices."""
+    n = len(v)
+    g = [(grid(q[0], where), grid(q[1], where)) for q in v]
+    for i in range(n):
+        for j in range(i + 1, n):
+            if g[i] == g[j]:
+                raise InputError("%s: vertices %d and %d are the same point (on the planner's grid)" % (where, i, j))
+    for i in range(n):
+        if orient(g[(i + n - 1) % n], g[i], g[(i + 1) % n]) == 0:
+            raise InputError("%s: vertices %d, %d, %d lie on one line (a non-convex polygon may not have three "
+                             "consecutive vertices on a line)" % (where, (i + n - 1) % n, i, (i + 1) % n))
+    for i in range(n):
+        for j in range(i + 1, n):
+            if j == i + 1 or (i == 0 and j == n - 1):
+                continue
+            if segments_meet(g[i], g[(i + 1) % n], g[j], g[(j + 1) % n]):
+                raise InputError("%s: not a simple polygon: edges %d-%d and %d-%d cross or touch"
+                                 % (where, i, (i + 1) % n, j, (j + 1) % n))
+    low = 0
+    for i in range(1, n):
+        if g[i][1] < g[low][1] or (g[i][1] == g[low][1] and g[i][0] < g[low][0]):
+            low = i
+    ccw = orient(g[(low + n - 1) % n], g[low], g[(low + 1) % n]) > 0
+    ring = list(range(n)) if ccw else list(range(n - 1, -1, -1))
+    pieces = []
+    for _ in range(n):  # ear clipping: one ear per pass
+        nl = len(ring)
+        if nl <= 3:
+            break
+        ear = -1
+        for k in range(nl):
+            p, w0, q = ring[(k + nl - 1) % nl], ring[k], ring[(k + 1) % nl]
+            if orient(g[p], g[w0], g[q]) <= 0:
+                continue
+            empty = True
+            for w in ring:
+                if w in (p, w0, q):
+                    continue
+                if orient(g[p], g[w0], g[w]) >= 0 and orient(g[w0], g[q], g[w]) >= 0 and orient(g[q], g[p], g[w]) >= 0:
+                    empty = False
+                    break
+            if empty:
+                ear = k
+                break
+        if ear < 0:
+            raise InputError("%s: could not be cut into convex pieces (no ear found)" % where)
+        pieces.append([ring[(ear + nl - 1) % nl], ring[ear], ring[(ear + 1) % nl]])
+        del ring[ear]
+    if len(ring) != 3 or orient(g[ring[0]], g[ring[1]], g[ring[2]]) <= 0:
+        raise InputError("%s: could not be cut into convex pieces (a degenerate triangle is left)" % where)
+    pieces.append(list(ring))
+    for _ in range(PIECES_MAX):  # Hertel-Mehlhorn: merge across a common edge while strictly convex
+        merged = False
+        for a in range(len(pieces)):
+            for bb in range(a + 1, len(pieces)):
+                pa, pb = pieces[a], pieces[bb]
+                for i in range(len(pa)):
+                    u, w = pa[i], pa[(i + 1) % len(pa)]
+                    for j in range(len(pb)):
+                        if pb[j] != w or pb[(j + 1) % len(pb)] != u or len(pa) + len(pb) - 2 > MAX_POLY_VERTS:
+                            continue
+                        m = [pa[(i + 1 + k) % len(pa)] for k in range(len(pa))]
+                        m += [pb[(j + k) % len(pb)] for k in range(2, len(pb))]
+                        if all(orient(g[m[(k + len(m) - 1) % len(m)]], g[m[k]], g[m[(k + 1) % len(m)]]) > 0
+                               for k in range(len(m))):
+                            pieces[a] = m
+                            del pieces[bb]
+                            merged = True
+                            break
+                    if merged:
+                        break
+                if merged:
+                    break
+            if merged:
+                break
+        if not merged:
+            break
+    out = []
+    for k, pc in enumerate(pieces):
+        verts = [v[i] for i in pc]
+        if polygon_ok(verts) != "ok":
+            raise InputError("%s: its convex piece %d (of %d) is rejected by the planner (vertices too close to a "
+                             "line for its numbers)" % (where, k, len(pieces)))
+        out.append(verts)
+    return out
+
+
+def obstacle_id(o, where):
+    oid = field(o, "id", where)
+    if (isinstance(oid, bool) or not isinstance(oid, (int, float)) or
+            (isinstance(oid, float) and not oid.is_integer()) or not -2**31 <= oid < 2**31):
+        raise InputError("%s.id: expected an integer in the 32-bit range" % where)
+    return int(oid)
+
+
+def msg_circle(oid, c, r):
+    m = voroplan.obstacle_t()
+    m.id, m.shape = oid, voroplan.obstacle_t.SHAPE_CIRCLE
+    m.center, m.radius, m.n_vertices, m.vertices = list(c), r, 0, []
+    return m
+
+
+def msg_polygon(oid, verts):
+    m = voroplan.obstacle_t()
+    m.id, m.shape = oid, voroplan.obstacle_t.SHAPE_POLYGON
+    m.center, m.radius = [0.0, 0.0], 0.0
+    m.vertices = [list(q) for q in verts]
+    m.n_vertices = len(m.vertices)
+    return m
+
+
+def obstacle_pieces(o, where):
+    """One obstacle of the file -> (its kind, its pieces as obstacle_t with the file's id, and for a
+    wall the whole wall as obstacle_t)."""
+    if not isinstance(o, dict):
+        raise InputError("%s: expected an object" % where)
+    oid = obstacle_id(o, where)
+    shapes = [k for k in ("circle", "polygon", "segment") if k in o]
+    if len(shapes) != 1:
+        raise InputError("%s: needs exactly one of \"circle\", \"polygon\", \"segment\"" % where)
+    if "circle" in o:
+        c = o["circle"]
+        center = point(field(c, "center", where + ".circle"), where + ".circle.center")
+        r = number(field(c, "radius", where + ".circle"), where + ".circle.radius")
+        if not 0.0 < r <= COORD_MAX or abs(center[0]) > COORD_MAX or abs(center[1]) > COORD_MAX:
+            raise InputError("%s.circle: radius must be > 0, and the circle within the planner's range" % where)
+        return "circle", [msg_circle(oid, center, r)], None
+    if "polygon" in o:
+        vs = o["polygon"]
+        w = where + ".polygon"
+        if not isinstance(vs, list):
+            raise InputError("%s: expected an array of [x, y]" % w)
+        if len(vs) < 3 or len(vs) > MAX_POLY_VERTS:
+            raise InputError("%s: needs 3..%d vertices (got %d)" % (w, MAX_POLY_VERTS, len(vs)))
+        verts = [point(q, "%s[%d]" % (w, j)) for j, q in enumerate(vs)]
+        st = polygon_ok(verts)
+        if st == "ok":
+            return "polygon", [msg_polygon(oid, verts)], None
+        if st == "range":
+            raise InputError("%s: beyond the planner's coordinate range" % w)
+        g = [(grid(q[0], w), grid(q[1], w)) for q in verts]
+        k = 1
+        while k < len(g) and g[k] == g[0]:
+            k += 1
+        if all(orient(g[0], g[k], q) == 0 for q in g[1:]) if k < len(g) else True:
+            raise InputError("%s: zero area: all %d vertices lie on one line" % (w, len(g)))
+        return "nonconvex", [msg_polygon(oid, p) for p in convex_pieces(verts, w)], None
+    g = o["segment"]
+    w = where + ".segment"
+    ends = g.get("ends", "flat") if isinstance(g, dict) else None
+    if ends not in ("flat", "round"):
+        raise InputError("%s: expected an object, ends \"flat\" or \"round\"" % w)
+    a = point(field(g, "from", w), w + ".from")
+    b = point(field(g, "to", w), w + ".to")
+    t = number(field(g, "thickness", w), w + ".thickness")
+    if not 0.0 < t <= COORD_MAX:
+        raise InputError("%s.thickness: must be > 0 and at most %g" % (w, COORD_MAX))
+    if a == b:
+        raise InputError("%s: \"from\" and \"to\" are the same point" % w)
+    if max(abs(a[0]), abs(a[1]), abs(b[0]), abs(b[1])) > COORD_MAX:
+        raise InputError("%s: beyond the planner's coordinate range" % w)
+    r = t * 0.5
+    whole = voroplan.obstacle_t()
+    whole.id = oid
+    whole.shape = voroplan.obstacle_t.SHAPE_CAPSULE if ends == "round" else voroplan.obstacle_t.SHAPE_SEGMENT
+    whole.center, whole.radius = [0.0, 0.0], r
+    whole.vertices, whole.n_vertices = [a, b], 2
+    # its rectangle, as vp_segment_polygon computes it (the same double operations, in order)
+    ex, ey = b[0] - a[0], b[1] - a[1]
+    ln = math.sqrt(ex * ex + ey * ey)
+    wx, wy = -ey / ln * r, ex / ln * r
+    rect = [[a[0] + wx, a[1] + wy], [b[0] + wx, b[1] + wy], [b[0] - wx, b[1] - wy], [a[0] - wx, a[1] - wy]]
+    st = polygon_ok(rect)
+    if st != "ok":
+        raise InputError("%s: %s" % (w, "beyond the planner's coordinate range" if st == "range" else
+                                     "too thin for the planner's numbers: its rectangle is not a valid polygon"))
+    pieces = [msg_polygon(oid, rect)]
+    if ends == "round":
+        pieces += [msg_circle(oid, a, r), msg_circle(oid, b, r)]
+    return ("capsule" if ends == "round" else "segment"), pieces, whole
+
+
+def load_scenario(path, diagram):
+    """The map_t's obstacles and the plan_request_t's start and goal from a scenario file, as vp_plan
+    gives them to its planner (above). The daemon validates the rest (start and goal, capacity ...)
+    and answers with a path_t of STATUS_INVALID and a reason."""
     try:
         with open(path, "r", encoding="utf-8") as f:
             doc = json.load(f)
@@ -208,6 +468,9 @@ def load_scenario(path):
         raise InputError("%s: format is not \"voroplan-scenario/1\"" % path)
     ws = field(doc, "workspace", path)
     robot = field(doc, "robot", path)
+    model = doc.get("model", {})
+    if not isinstance(model, dict) or model.get("obstacles", "cover") not in ("cover", "circumscribed"):
+        raise InputError("%s: model.obstacles: must be \"cover\" or \"circumscribed\"" % path)
     sc = {
         "ws_min": point(field(ws, "min", path + ": workspace"), path + ": workspace.min"),
         "ws_max": point(field(ws, "max", path + ": workspace"), path + ": workspace.max"),
@@ -215,48 +478,47 @@ def load_scenario(path):
         "safety": number(robot.get("safety", 0.0), path + ": robot.safety"),
         "start": point(field(doc, "start", path), path + ": start"),
         "goal": point(field(doc, "goal", path), path + ": goal"),
+        "model": model.get("obstacles", "cover"),
         "obstacles": [],
     }
-    obs = field(doc, "obstacles", path)
-    if not isinstance(obs, list):
-        raise InputError("%s: obstacles is not an array" % path)
-    for k, o in enumerate(obs):
-        where = "%s: obstacles[%d]" % (path, k)
-        oid = field(o, "id", where)
-        if isinstance(oid, bool) or not isinstance(oid, int) or not -2**31 <= oid < 2**31:
-            raise InputError("%s.id: expected a 32-bit integer" % where)
-        m = voroplan.obstacle_t()
-        m.id = oid
-        if "circle" in o:
-            c = o["circle"]
-            m.shape = voroplan.obstacle_t.SHAPE_CIRCLE
-            m.center = point(field(c, "center", where + ".circle"), where + ".circle.center")
-            m.radius = number(field(c, "radius", where + ".circle"), where + ".circle.radius")
-            m.n_vertices = 0
-            m.vertices = []
-        elif "polygon" in o:
-            vs = o["polygon"]
-            if not isinstance(vs, list):
-                raise InputError("%s.polygon: expected an array of [x, y]" % where)
-            m.shape = voroplan.obstacle_t.SHAPE_POLYGON
-            m.center = [0.0, 0.0]
-            m.radius = 0.0
-            m.vertices = [point(v, "%s.polygon[%d]" % (where, j)) for j, v in enumerate(vs)]
-            m.n_vertices = len(m.vertices)
-        elif "segment" in o:
-            g = o["segment"]
-            ends = g.get("ends", "flat") if isinstance(g, dict) else None
-            if ends not in ("flat", "round"):
-                raise InputError("%s.segment: expected an object, ends \"flat\" or \"round\"" % where)
-            m.shape = (voroplan.obstacle_t.SHAPE_CAPSULE if ends == "round"
-                       else voroplan.obstacle_t.SHAPE_SEGMENT)
-            m.center = [0.0, 0.0]
-            m.radius = number(field(g, "thickness", where + ".segment"), where + ".segment.thickness") / 2.0
-            m.vertices = [point(field(g, k, where + ".segment"), "%s.segment.%s" % (where, k)) for k in ("from", "to")]
-            m.n_vertices = 2
+    whole_walls = diagram == "power" and sc["model"] == "cover"
+    pieces = []  # (known?, file id, piece index, obstacle_t or None when not sent)
+    file_ids = {}
+    for key in ("obstacles", "unknown"):
+        obs = doc.get(key, [])
+        if key == "obstacles" and "obstacles" not in doc:
+            raise InputError("%s: missing \"obstacles\"" % path)
+        if not isinstance(obs, list):
+            raise InputError("%s: %s is not an array" % (path, key))
+        for k, o in enumerate(obs):
+            where = "%s: %s[%d]" % (path, key, k)
+            kind, ps, whole = obstacle_pieces(o, where)
+            oid = ps[0].id
+            if oid in file_ids:
+                raise InputError("%s.id: duplicate id %d (already used by %s)" % (where, oid, file_ids[oid]))
+            file_ids[oid] = "%s[%d]" % (key, k)
+            for i, m in enumerate(ps):
+                if key == "unknown":
+                    m = None  # not in the map: only its pieces' ids count
+                elif whole is not None and whole_walls:
+                    m = whole if i == 0 else None
+                pieces.append((i, m))
+    # the ids of the pieces after the first (vp_scenario.c assign_piece_ids)
+    extra = sum(1 for i, _ in pieces if i != 0)
+    if extra:
+        lo, hi = min(file_ids), max(file_ids)
+        if hi + extra < 2**31:
+            nxt, step = hi + 1, 1
+        elif lo - extra >= -2**31:
+            nxt, step = lo - 1, -1
         else:
-            raise InputError("%s: neither \"circle\", \"polygon\" nor \"segment\"" % where)
-        sc["obstacles"].append(m)
+            raise InputError("%s: obstacles: no free ids left for the %d extra convex pieces" % (path, extra))
+        for i, m in pieces:
+            if i != 0:
+                if m is not None:
+                    m.id = nxt
+                nxt += step
+    sc["obstacles"] = [m for _, m in pieces if m is not None]
     return sc
 
 
@@ -276,7 +538,7 @@ def main(argv):
         raise InputError("--timeout %g: outside (0, 3600]" % a.timeout)
     if not -2**31 <= a.request_id < 2**31:
         raise InputError("--request-id: not a 32-bit integer")
-    sc = load_scenario(a.scenario)
+    sc = load_scenario(a.scenario, a.diagram)
     lcm = Udpm(a.lcm_url)
     ch_map, ch_req = a.prefix + "MAP", a.prefix + "PLAN_REQUEST"
     ch_path, ch_status = a.prefix + "PATH", a.prefix + "STATUS"
@@ -292,7 +554,7 @@ def main(argv):
             return 1
         if msg[0] == ch_status:
             try:
-                voroplan.status_t.decode(msg[1])
+                rejected = voroplan.status_t.decode(msg[1]).rejected
                 break
             except ValueError:
                 continue
@@ -325,6 +587,17 @@ def main(argv):
             sys.stderr.write("vp_client.py: no path_t for request %d on %s within %g s\n"
                              % (a.request_id, ch_path, a.timeout))
             return 1
+        if msg[0] == ch_status:
+            # a rejected map is never answered: the daemon's next status_t counts it and says why
+            try:
+                st = voroplan.status_t.decode(msg[1])
+            except ValueError:
+                continue
+            if st.rejected > rejected and st.last_error.startswith(ch_map + ":"):
+                sys.stderr.write("vp_client.py: vp_daemon rejected the map: %s\n" % st.last_error)
+                return 2
+            rejected = st.rejected
+            continue
         if msg[0] != ch_path:
             continue
         try:

@@ -51,6 +51,18 @@ if(VP_HAVE_LCM AND TARGET vp_daemon AND TARGET vp_plan AND VP_PYTHON3 AND TARGET
                      $<TARGET_FILE:vp_plan> ${VP_LCM_PY_DIR} ${PROJECT_SOURCE_DIR} ${VP_INSTALL_WORK}
                      "udpm://239.255.76.81:17951?ttl=0")
     set_tests_properties(integration.python_client PROPERTIES TIMEOUT 180)
+    # regress_client_pieces: the client's map is vp_plan's (non-convex polygons as convex pieces, walls
+    # whole or cut as the model and diagram say), the daemon in the default cover model and in the
+    # circumscribed one (python_client.sh)
+    set(port 17952)
+    foreach(m cover circumscribed)
+        add_test(NAME integration.python_client.regress_client_pieces.${m}
+                 COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python_client.sh $<TARGET_FILE:vp_daemon>
+                         $<TARGET_FILE:vp_plan> ${VP_LCM_PY_DIR} ${PROJECT_SOURCE_DIR} ${VP_INSTALL_WORK}
+                         "udpm://239.255.76.81:${port}?ttl=0" pieces-${m})
+        set_tests_properties(integration.python_client.regress_client_pieces.${m} PROPERTIES TIMEOUT 180)
+        math(EXPR port "${port} + 1")
+    endforeach()
 endif()
 
 # tools/lcm-spy: the type jar of this build on lcm-spy's class path, every message type discovered

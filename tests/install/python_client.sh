@@ -6,9 +6,16 @@
 # far_origin.json, a generated map of 3000 circles (its map_t is ~100 kB: sent in LCM fragments), and a start outside the workspace (the daemon's STATUS_INVALID
 # relayed, exit 2). Needs the private namespace's multicast route (tools/test); processes are killed
 # on every exit path.
+#
+# python_client.sh ... URL pieces-cover | pieces-circumscribed — regress_client_pieces: maps whose
+# obstacles vp_plan does not plan whole, the daemon run with the file's model (default cover, or
+# --model circumscribed): a simple non-convex polygon (its convex pieces, ids counted from the file's
+# largest), flat and round walls (whole in the cover model of power mode, else the rectangle and end
+# discs), in both diagrams; every answer vp_plan's. Before vp_client.py cut them as vp_plan does, it
+# sent the polygon whole: the daemon rejected the map and the client timed out (exit 1, vp_plan 0).
 set -u
-daemon=$1 vpplan=$2 pydir=$3 src=$4 work=$5 url=$6
-dir=$work/python_client
+daemon=$1 vpplan=$2 pydir=$3 src=$4 work=$5 url=$6 mode=${7:-main}
+dir=$work/python_client.$mode
 rm -rf "$dir" && mkdir -p "$dir" || exit 1
 dpid=""
 cleanup() { if [ -n "$dpid" ]; then kill "$dpid" 2>/dev/null; wait "$dpid" 2>/dev/null; fi; }
@@ -16,12 +23,22 @@ trap cleanup EXIT
 trap 'exit 1' INT TERM HUP
 fail() { echo "FAIL: $*"; tail -n 5 "$dir/daemon.log"; exit 1; }
 
-timeout -k 2 170 "$daemon" --lcm-url "$url" --exit-after 165 --quiet 2>"$dir/daemon.log" &
+case "$mode" in
+main) dopts="" cases="$src/tests/data/default.json:power $src/tests/data/narrow_polygons.json:power \
+    $src/tests/data/narrow_polygons.json:voronoi $src/tests/data/far_origin.json:voronoi $dir/big.json:power" ;;
+pieces-cover) dopts="" cases="$src/tests/data/poly_nonconvex.json:power $src/tests/data/poly_nonconvex.json:voronoi \
+    $src/tests/data/lcm_walls.json:power $src/tests/data/lcm_walls.json:voronoi" ;;
+pieces-circumscribed) dopts="--model circumscribed" cases="$src/tests/data/lcm_walls_circumscribed.json:power \
+    $src/tests/data/lcm_walls_circumscribed.json:voronoi" ;;
+*) echo "python_client.sh: unknown mode $mode"; exit 2 ;;
+esac
+# shellcheck disable=SC2086
+timeout -k 2 170 "$daemon" --lcm-url "$url" --exit-after 165 --quiet $dopts 2>"$dir/daemon.log" &
 dpid=$!
 export PYTHONPATH="$pydir"
 client="$src/apps/python/vp_client.py"
 
-python3 - "$dir/big.json" <<'PY' || fail "cannot write the generated scenario"
+[ "$mode" != main ] || python3 - "$dir/big.json" <<'PY' || fail "cannot write the generated scenario"
 import json, sys
 obs = [{"id": 1 + i * 50 + j, "circle": {"center": [5 + i * 3.0 + (j % 2) * 1.5, 5 + j * 3.0], "radius": 0.5}}
        for i in range(60) for j in range(50)]
@@ -31,10 +48,8 @@ json.dump({"format": "voroplan-scenario/1", "name": "big", "workspace": {"min": 
 PY
 
 n=0
-for c in "$src/tests/data/default.json power" "$src/tests/data/narrow_polygons.json power" \
-         "$src/tests/data/narrow_polygons.json voronoi" "$src/tests/data/far_origin.json voronoi" \
-         "$dir/big.json power"; do
-    set -- $c
+for c in $cases; do
+    set -- "${c%:*}" "${c##*:}"
     n=$((n + 1))
     crc=0 prc=0
     timeout -k 2 30 python3 "$client" "$1" --lcm-url "$url" --diagram "$2" --request-id "$n" --timeout 10 \
@@ -56,6 +71,13 @@ else:
     print("%s, as vp_plan: %s" % (c["status"], c.get("reason")))
 PY
 done
+
+if [ "$mode" != main ]; then
+    [ "$n" -gt 0 ] || fail "no cases"
+    kill -0 "$dpid" 2>/dev/null || fail "vp_daemon is not running any more"
+    echo "PASS"
+    exit 0
+fi
 
 # the daemon's rejection is relayed: exit 2 and its reason
 rc=0
