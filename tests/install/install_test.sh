@@ -6,8 +6,10 @@
 #   m4f           tests/install/consumer cross-compiled for the Cortex-M4F (vp_add_library from the
 #                 installed sources), the ELF checked: ARM, hard-float, the planner linked in
 #   subdir        tests/install/subdir (add_subdirectory of SOURCE): only the library is built
-#   deb           cpack -G DEB: voroplan_VERSION_ARCH.deb, its listing checked, unpacked into a
-#                 clean root (dpkg -x), vp_plan from there run, the Python classes imported
+#   deb           cpack -G DEB: voroplan_VERSION_ARCH.deb, its listing checked, installed by dpkg into
+#                 a clean root (its own empty database, dpkg --root), dpkg -L checked against what a
+#                 user expects, the Depends against the programs' libraries, vp_plan and the Python
+#                 classes run from there, then removed (dpkg -r) without a trace
 # Every step prints what it runs; the first failure exits 1.
 set -eu
 mode=$1 build=$2 src=$3 work=$4 version=$5
@@ -126,19 +128,62 @@ deb)
     if grep -v '^/usr' "$b/list" | grep -v '^/$'; then fail "files outside /usr"; fi
     if grep -E 'CMakeFiles|\.o$|/build/' "$b/list"; then fail "build-tree files in the package"; fi
     [ "$missing" = 0 ] || fail "the package lacks what a user expects"
-    run dpkg -x "$deb" "$b/root"
-    # regression (docs/README.md once overwrote the top-level README.md in the doc directory)
-    cmp -s "$b/root/usr/share/doc/voroplan/README.md" "$src/README.md" || fail "the packaged README.md is not the top-level one"
-    for f in "$src"/docs/*.md; do
-        cmp -s "$b/root/usr/share/doc/voroplan/docs/$(basename "$f")" "$f" || fail "packaged docs/$(basename "$f") differs"
+    # installed by dpkg into a clean root: an empty package database of its own (dpkg --root: the
+    # files under ROOT, the database in ROOT/var/lib/dpkg). The root holds no libc6 & co., so their
+    # absence is forced (--force-depends); that the Depends name the right packages is checked below.
+    root=$b/root
+    mkdir -p "$root/var/lib/dpkg/info" "$root/var/lib/dpkg/updates" "$root/var/lib/dpkg/triggers" || fail "mkdir"
+    : > "$root/var/lib/dpkg/status"; : > "$root/var/lib/dpkg/available"
+    run dpkg --root="$root" --force-depends --install "$deb"
+    st=$(dpkg --root="$root" -s voroplan | sed -n 's/^Status: //p')
+    [ "$st" = "install ok installed" ] || fail "dpkg -s voroplan in the clean root: Status '$st'"
+    echo "dpkg -s voroplan: $st"
+    dpkg --root="$root" -L voroplan > "$b/installed" || fail "dpkg -L voroplan"
+    echo "dpkg -L voroplan: $(wc -l < "$b/installed") paths"
+    for f in $expect; do
+        grep -qx "$f" "$b/installed" || fail "dpkg -L does not list $f"
+        [ -f "$root$f" ] || fail "dpkg -L lists $f, not in the root"
     done
-    out=$("$b/root/usr/bin/vp_plan" --version) || fail "vp_plan --version from the package"
+    # dpkg -L is the package's listing, and nothing else is in the root's /usr
+    sort -u "$b/list" | grep -v '^/$' | sed 's|/$||' > "$b/list.sorted"
+    sort -u "$b/installed" | grep -v '^/\.$' > "$b/installed.sorted"
+    cmp -s "$b/list.sorted" "$b/installed.sorted" || { diff "$b/list.sorted" "$b/installed.sorted"; fail "dpkg -L differs from the package's listing"; }
+    (cd "$root" && find usr | sed 's|^|/|' | sort) > "$b/root.files"
+    grep -vxF -f "$b/installed.sorted" "$b/root.files" && fail "files in the root that dpkg -L does not list"
+    # Depends: every shared library the packaged programs need (NEEDED) is in a package it names
+    deps=$(dpkg-deb -f "$deb" Depends | tr ',' '\n' | sed 's/[[:space:]]//g; s/(.*//')
+    for prog in "$root"/usr/bin/*; do
+        [ "$(head -c 4 "$prog" | od -An -c | tr -d ' ')" = "177ELF" ] || continue
+        for lib in $(readelf -d "$prog" | sed -n 's/.*Shared library: \[\(.*\)\]/\1/p'); do
+            path=$(ldconfig -p | awk -v l="$lib" '$1 == l && /x86-64|64bit|AArch64/ {print $NF; exit}')
+            [ -n "$path" ] || path=$(ldconfig -p | awk -v l="$lib" '$1 == l {print $NF; exit}')
+            [ -n "$path" ] || fail "$(basename "$prog") needs $lib, not found by ldconfig"
+            pkg=$(dpkg -S "$(readlink -f "$path")" 2>/dev/null | head -n 1 | sed 's/[:,].*//')
+            [ -n "$pkg" ] || pkg=$(dpkg -S "$path" 2>/dev/null | head -n 1 | sed 's/[:,].*//')
+            [ -n "$pkg" ] || fail "$(basename "$prog") needs $lib ($path), which no Debian package of this host holds"
+            echo "$deps" | grep -qx "$pkg" || fail "$(basename "$prog") needs $lib from $pkg, not in Depends: $deps"
+        done
+    done
+    echo "Depends covers every library the programs need: $(echo $deps)"
+    # regression (docs/README.md once overwrote the top-level README.md in the doc directory)
+    cmp -s "$root/usr/share/doc/voroplan/README.md" "$src/README.md" || fail "the packaged README.md is not the top-level one"
+    for f in "$src"/docs/*.md; do
+        cmp -s "$root/usr/share/doc/voroplan/docs/$(basename "$f")" "$f" || fail "packaged docs/$(basename "$f") differs"
+    done
+    out=$("$root/usr/bin/vp_plan" --version) || fail "vp_plan --version from the package"
     [ "$out" = "vp_plan (voroplan) $version" ] || fail "packaged vp_plan --version: $out"
     echo "$out"
+    out=$("$root/usr/bin/vp_plan" plan "$src/tests/data/default.json") || fail "packaged vp_plan plan default.json"
+    echo "$out" | grep -q '"status":"ok"' || fail "packaged vp_plan: $out"
     if [ -n "${VP_EXPECT_LCM:-}" ]; then
-        run env PYTHONPATH="$b/root/usr/lib/python3/dist-packages" python3 -c \
+        run env PYTHONPATH="$root/usr/lib/python3/dist-packages" python3 -c \
             'import voroplan; m = voroplan.plan_request_t(); m.request_id = 7; d = voroplan.plan_request_t.decode(m.encode()); assert d.request_id == 7; print("python: voroplan.plan_request_t round trip ok")'
+        run env PYTHONPATH="$root/usr/lib/python3/dist-packages" python3 "$root/usr/share/voroplan/examples/vp_client.py" --help
     fi
+    # and removed: nothing of it is left
+    run dpkg --root="$root" --remove voroplan
+    left=$(cd "$root" && { [ ! -d usr ] || find usr -type f; } | head -n 5)
+    [ -z "$left" ] || fail "dpkg -r left files behind: $left"
     echo "deb: $deb ok"
     ;;
 *) echo "install_test.sh: unknown mode $mode" >&2; exit 2 ;;
