@@ -5,7 +5,10 @@
 #   pkg_config    consumer.c compiled with `cc $(pkg-config --cflags --libs voroplan)`, run
 #   m4f           tests/install/consumer cross-compiled for the Cortex-M4F (vp_add_library from the
 #                 installed sources), the ELF checked: ARM, hard-float, the planner linked in
+#   m4f_install   voroplan itself configured for the M4F and installed (a firmware install): the
+#                 consumer imports its libvoroplan.a (voroplan::voroplan), and builds vp_add_library too
 #   subdir        tests/install/subdir (add_subdirectory of SOURCE): only the library is built
+#   fetchcontent  the same project taking voroplan with FetchContent from an archive of SOURCE
 #   deb           cpack -G DEB: voroplan_VERSION_ARCH.deb, its listing checked, installed by dpkg into
 #                 a clean root (its own empty database, dpkg --root), dpkg -L checked against what a
 #                 user expects, the Depends against the programs' libraries, vp_plan and the Python
@@ -51,28 +54,65 @@ pkg_config)
     echo "$out"
     echo "$out" | grep -q "consumer: OK" || fail "no OK"
     ;;
-m4f)
-    b=$work/m4f
+m4f|m4f_install)
+    b=$work/$mode
     rm -rf "$b"
     command -v arm-none-eabi-gcc >/dev/null || fail "arm-none-eabi-gcc not installed (tools/setup --firmware)"
-    run cmake -S "$src/tests/install/consumer" -B "$b" \
-        -DCMAKE_TOOLCHAIN_FILE="$src/tools/toolchains/arm-none-eabi-m4f.cmake" \
-        -Dvoroplan_DIR="$prefix/lib/cmake/voroplan" -DVP_EXPECT_VERSION="$version" -DCMAKE_BUILD_TYPE=MinSizeRel
-    run cmake --build "$b"
-    elf=$b/consumer_fw.elf
-    arm-none-eabi-readelf -h "$elf" | grep -q "Machine:.*ARM" || fail "$elf is not an ARM ELF"
-    arm-none-eabi-readelf -A "$elf" | grep -q "Tag_ABI_VFP_args: VFP registers" || fail "$elf is not hard-float"
-    for s in vp_planner_init vp_planner_build vp_planner_plan; do
-        arm-none-eabi-nm "$elf" | grep -q " T $s\$" || fail "$s not linked into $elf"
+    tc=$src/tools/toolchains/arm-none-eabi-m4f.cmake
+    if [ "$mode" = m4f ]; then
+        # the host install: vp_add_library builds the installed sources for the target
+        dir=$prefix elfs=consumer_fw imported=OFF
+    else
+        # a firmware install (voroplan configured with the M4F toolchain, cmake --install): its
+        # libvoroplan.a (float, no asserts, the M4F's flags) is imported as voroplan::voroplan
+        dir=$b/prefix elfs="consumer_fw consumer_fw_imported" imported=ON
+        run cmake -S "$src" -B "$b/voroplan" -DCMAKE_TOOLCHAIN_FILE="$tc" -DVP_FW_EXAMPLE=OFF -DCMAKE_BUILD_TYPE=MinSizeRel
+        run cmake --build "$b/voroplan"
+        run cmake --install "$b/voroplan" --prefix "$dir"
+        [ -f "$dir/lib/libvoroplan.a" ] && [ ! -e "$dir/lib/libvoroplan_host.a" ] || fail "firmware install: libraries"
+        [ ! -d "$dir/bin" ] || fail "firmware install: programs installed"
+        arm-none-eabi-readelf -h "$dir/lib/libvoroplan.a" | grep -q "Machine:.*ARM" || fail "installed libvoroplan.a is not ARM code"
+        pcf=$(PKG_CONFIG_PATH="$dir/lib/pkgconfig" pkg-config --cflags voroplan) || fail "pkg-config (firmware install)"
+        case "$pcf" in *-DVP_REAL_FLOAT*-DVP_NO_ASSERT*) ;; *) fail "firmware voroplan.pc Cflags: $pcf" ;; esac
+        echo "firmware voroplan.pc: $pcf"
+    fi
+    run cmake -S "$src/tests/install/consumer" -B "$b/consumer" -DCMAKE_TOOLCHAIN_FILE="$tc" \
+        -Dvoroplan_DIR="$dir/lib/cmake/voroplan" -DVP_EXPECT_VERSION="$version" -DVP_EXPECT_IMPORTED=$imported \
+        -DCMAKE_BUILD_TYPE=MinSizeRel
+    run cmake --build "$b/consumer"
+    for e in $elfs; do
+        elf=$b/consumer/$e.elf
+        arm-none-eabi-readelf -h "$elf" | grep -q "Machine:.*ARM" || fail "$elf is not an ARM ELF"
+        arm-none-eabi-readelf -A "$elf" | grep -q "Tag_ABI_VFP_args: VFP registers" || fail "$elf is not hard-float"
+        for s in vp_planner_init vp_planner_build vp_planner_plan; do
+            arm-none-eabi-nm "$elf" | grep -q " T $s\$" || fail "$s not linked into $elf"
+        done
+        arm-none-eabi-size "$elf"
+        if grep -E '^ \.text\.(malloc|free|_malloc_r|_free_r|_sbrk|_sbrk_r)([[:space:]]|$)' "$b/consumer/$e.map"; then
+            fail "heap in $e"
+        fi
     done
-    arm-none-eabi-size "$elf"
-    if grep -E '^ \.text\.(malloc|free|_malloc_r|_free_r|_sbrk|_sbrk_r)([[:space:]]|$)' "$b/consumer_fw.map"; then fail "heap in the firmware consumer"; fi
-    echo "m4f consumer: $elf links the installed sources for the Cortex-M4F"
+    if [ "$mode" = m4f_install ]; then
+        grep -q "$dir/lib/libvoroplan.a(vp_planner.c" "$b/consumer/consumer_fw_imported.map" ||
+            fail "consumer_fw_imported does not take vp_planner from the installed libvoroplan.a"
+        echo "m4f_install: the firmware install's voroplan::voroplan links for the Cortex-M4F"
+    else
+        echo "m4f consumer: consumer_fw links the installed sources for the Cortex-M4F"
+    fi
     ;;
-subdir)
-    b=$work/subdir
-    rm -rf "$b"
-    run cmake -S "$src/tests/install/subdir" -B "$b" -DVOROPLAN_SOURCE_DIR="$src" \
+subdir|fetchcontent)
+    b=$work/$mode
+    rm -rf "$b"; mkdir -p "$b"
+    if [ "$mode" = subdir ]; then
+        how="-DVOROPLAN_SOURCE_DIR=$src"
+    else
+        # the source tree as a release archive would hold it (no build trees, no .git)
+        run tar -czf "$b/voroplan-src.tar.gz" -C "$src" --exclude=./build --exclude=./.git --exclude='./build-*' \
+            --transform 's|^\.|voroplan-'"$version"'|' .
+        how="-DVOROPLAN_URL=file://$b/voroplan-src.tar.gz"
+        b=$b/build
+    fi
+    run cmake -S "$src/tests/install/subdir" -B "$b" "$how" \
         -DVP_EXPECT_VERSION="$version" -DCMAKE_BUILD_TYPE=
     run cmake --build "$b"
     out=$("$b/consumer") || fail "consumer: $out"
@@ -81,12 +121,16 @@ subdir)
     out=$("$b/consumer_small") || fail "consumer_small: $out"
     echo "$out"
     echo "$out" | grep -q "VP_MAX_OBSTACLES 8, sizeof(vp_real) 4" || fail "consumer_small: not its own configuration"
-    extra=$(find "$b" -type f -perm -u+x \( -name 'vp_*' -o -name 'test_*' -o -name 'check_*' \) | head -n 5)
+    extra=$(find "$b" -path "$b/_deps/voroplan-src" -prune -o -type f -perm -u+x \
+        \( -name 'vp_*' -o -name 'test_*' -o -name 'check_*' \) -print | head -n 5)
     [ -z "$extra" ] || fail "add_subdirectory built voroplan's programs or tests: $extra"
-    [ ! -d "$b/voroplan/apps" ] && [ ! -d "$b/voroplan/tests" ] || fail "apps/ or tests/ configured"
+    for d in "$b/voroplan" "$b/_deps/voroplan-build"; do
+        [ ! -d "$d/apps" ] && [ ! -d "$d/tests" ] || fail "apps/ or tests/ configured in $d"
+    done
+    [ "$mode" = subdir ] || [ -f "$b/_deps/voroplan-src/lib/voroplan.cmake" ] || fail "no FetchContent source tree"
     n=$(cd "$b" && ctest -N | sed -n 's/^Total Tests: //p')
     [ "$n" = 0 ] || fail "$n voroplan tests registered in the consumer"
-    echo "subdir: only the library was built"
+    echo "$mode: only the library was built"
     ;;
 deb)
     b=$work/deb

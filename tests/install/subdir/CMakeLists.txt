@@ -1,9 +1,23 @@
-# A project that takes voroplan in with add_subdirectory (as FetchContent does): it must get the
-# library targets and vp_add_library, and none of voroplan's programs or tests.
+# A project that takes voroplan in with add_subdirectory (-DVOROPLAN_SOURCE_DIR=...) or with
+# FetchContent from a source archive (-DVOROPLAN_URL=file://...tar.gz): it must get the library
+# targets and vp_add_library, and none of voroplan's programs or tests.
 cmake_minimum_required(VERSION 3.21)
 project(voroplan_subdir_consumer LANGUAGES C)
 enable_testing()
-add_subdirectory(${VOROPLAN_SOURCE_DIR} voroplan)
+if(VOROPLAN_URL)
+    include(FetchContent)
+    if(POLICY CMP0135)
+        cmake_policy(SET CMP0135 NEW) # the archive's files get the extraction time
+    endif()
+    FetchContent_Declare(voroplan URL ${VOROPLAN_URL})
+    FetchContent_MakeAvailable(voroplan)
+    if(NOT voroplan_POPULATED OR NOT EXISTS ${voroplan_SOURCE_DIR}/lib/voroplan.cmake)
+        message(FATAL_ERROR "FetchContent did not populate voroplan from ${VOROPLAN_URL}")
+    endif()
+    message(STATUS "voroplan fetched into ${voroplan_SOURCE_DIR}, built in ${voroplan_BINARY_DIR}")
+else()
+    add_subdirectory(${VOROPLAN_SOURCE_DIR} voroplan)
+endif()
 foreach(v VP_BUILD_APPS VP_BUILD_TESTS VP_INSTALL)
     if(${v})
         message(FATAL_ERROR "${v} is ON in a voroplan that is not the top-level project")
