@@ -102,4 +102,13 @@ if(VP_LCM_TYPES_JAR AND VP_JAVA AND EXISTS /usr/share/java/jchart2d.jar)
     add_test(NAME tools.lcm_spy COMMAND ${CMAKE_COMMAND} -E env VP_LCM_TYPES_JAR=${VP_LCM_TYPES_JAR}
              sh ${PROJECT_SOURCE_DIR}/tools/lcm-spy --check)
     set_tests_properties(tools.lcm_spy PROPERTIES TIMEOUT 60)
+    # what lcm-spy shows: a logged exchange with the daemon decoded by lcm-spy's type database
+    find_program(VP_LCM_LOGGER lcm-logger)
+    if(VP_HAVE_LCM AND TARGET vp_daemon AND VP_PYTHON3 AND VP_LCM_LOGGER AND TARGET voroplan_lcmtypes_py)
+        add_test(NAME integration.lcm_spy_decode
+                 COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_spy_decode.sh $<TARGET_FILE:vp_daemon> ${VP_LCM_LOGGER}
+                         ${VP_LCM_PY_DIR} ${PROJECT_SOURCE_DIR} ${VP_INSTALL_WORK}
+                         "udpm://239.255.76.81:17960?ttl=0" ${VP_LCM_TYPES_JAR})
+        set_tests_properties(integration.lcm_spy_decode PROPERTIES TIMEOUT 90)
+    endif()
 endif()
