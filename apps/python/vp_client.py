@@ -471,6 +471,9 @@ def load_scenario(path, diagram):
     model = doc.get("model", {})
     if not isinstance(model, dict) or model.get("obstacles", "cover") not in ("cover", "circumscribed"):
         raise InputError("%s: model.obstacles: must be \"cover\" or \"circumscribed\"" % path)
+    tol = number(model.get("tolerance", 0.05), path + ": model.tolerance")
+    if not 0.0 < tol <= COORD_MAX:
+        raise InputError("%s: model.tolerance: must be > 0 and at most %g (got %g)" % (path, COORD_MAX, tol))
     sc = {
         "ws_min": point(field(ws, "min", path + ": workspace"), path + ": workspace.min"),
         "ws_max": point(field(ws, "max", path + ": workspace"), path + ": workspace.max"),
@@ -485,9 +488,7 @@ def load_scenario(path, diagram):
     pieces = []  # (known?, file id, piece index, obstacle_t or None when not sent)
     file_ids = {}
     for key in ("obstacles", "unknown"):
-        obs = doc.get(key, [])
-        if key == "obstacles" and "obstacles" not in doc:
-            raise InputError("%s: missing \"obstacles\"" % path)
+        obs = doc.get(key, [])  # both optional, as in vp_plan
         if not isinstance(obs, list):
             raise InputError("%s: %s is not an array" % (path, key))
         for k, o in enumerate(obs):

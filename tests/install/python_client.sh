@@ -3,7 +3,8 @@
 # process, apps/python/vp_client.py (with the lcm-gen -p classes from PYDIR) sends it maps and plan
 # requests; every answer must be vp_plan's for the same scenario (status, exit code, points, length).
 # Cases: default.json, narrow_polygons.json (both diagrams: a path, and no path in voronoi),
-# far_origin.json, a generated map of 3000 circles (its map_t is ~100 kB: sent in LCM fragments), and a start outside the workspace (the daemon's STATUS_INVALID
+# far_origin.json, a generated map of 3000 circles (its map_t is ~100 kB: sent in LCM fragments), a
+# file without "obstacles", and a start outside the workspace (the daemon's STATUS_INVALID
 # relayed, exit 2). Needs the private namespace's multicast route (tools/test); processes are killed
 # on every exit path.
 #
@@ -25,7 +26,8 @@ fail() { echo "FAIL: $*"; tail -n 5 "$dir/daemon.log"; exit 1; }
 
 case "$mode" in
 main) dopts="" cases="$src/tests/data/default.json:power $src/tests/data/narrow_polygons.json:power \
-    $src/tests/data/narrow_polygons.json:voronoi $src/tests/data/far_origin.json:voronoi $dir/big.json:power" ;;
+    $src/tests/data/narrow_polygons.json:voronoi $src/tests/data/far_origin.json:voronoi $dir/big.json:power \
+    $dir/no_obstacles.json:power" ;;
 pieces-cover) dopts="" cases="$src/tests/data/poly_nonconvex.json:power $src/tests/data/poly_nonconvex.json:voronoi \
     $src/tests/data/lcm_walls.json:power $src/tests/data/lcm_walls.json:voronoi" ;;
 pieces-circumscribed) dopts="--model circumscribed" cases="$src/tests/data/lcm_walls_circumscribed.json:power \
@@ -38,6 +40,9 @@ dpid=$!
 export PYTHONPATH="$pydir"
 client="$src/apps/python/vp_client.py"
 
+# regress_client_no_obstacles: "obstacles" is optional (docs/scenario.md); the client required it (exit 2)
+[ "$mode" != main ] || printf '%s\n' '{"format": "voroplan-scenario/1", "workspace": {"min": [0, 0], "max": [5, 5]},' \
+    '"robot": {"radius": 0.2}, "start": [1, 1], "goal": [4, 4]}' > "$dir/no_obstacles.json" || fail "cannot write"
 [ "$mode" != main ] || python3 - "$dir/big.json" <<'PY' || fail "cannot write the generated scenario"
 import json, sys
 obs = [{"id": 1 + i * 50 + j, "circle": {"center": [5 + i * 3.0 + (j % 2) * 1.5, 5 + j * 3.0], "radius": 0.5}}
