@@ -196,13 +196,21 @@ set_tests_properties(integration.faults.kill_batch PROPERTIES TIMEOUT 120)
 add_executable(fleet_check fleet_check.c)
 target_compile_options(fleet_check PRIVATE ${VP_LIGHT_FLAGS})
 target_link_libraries(fleet_check PRIVATE m)
-# name mode scenarios...: "hosts": one network namespace per robot on a bridge; "one": one namespace
+add_test(NAME integration.fleet.checker
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_checker.sh $<TARGET_FILE:fleet_check> ${VP_INT_WORK})
+set_tests_properties(integration.fleet.checker PROPERTIES TIMEOUT 30)
+# name mode min-shared scenarios...: "hosts": one network namespace per robot on a bridge; "one": one
+# namespace. min-shared: the sightings of an obstacle another robot had reported that the routes make
+# certain (fleet_check --min-shared; every other sighting of a reported obstacle is a rediscovery and
+# fails): in the corridor robots 1 and 2 both drive its whole length past both unknown obstacles (each
+# detects one and takes the other from the fleet: 2; robot 3 usually adds 2), in the crossing the two
+# robots of each street pass that street's obstacle (2).
 set(fleet_cases
-    "corridor hosts fleet_corridor_r1 fleet_corridor_r2 fleet_corridor_r3"
-    "crossing hosts fleet_crossing_r1 fleet_crossing_r2 fleet_crossing_r3 fleet_crossing_r4")
+    "corridor hosts 2 fleet_corridor_r1 fleet_corridor_r2 fleet_corridor_r3"
+    "crossing hosts 2 fleet_crossing_r1 fleet_crossing_r2 fleet_crossing_r3 fleet_crossing_r4")
 foreach(c IN LISTS fleet_cases)
     separate_arguments(f UNIX_COMMAND "${c}")
-    list(POP_FRONT f fname fmode)
+    list(POP_FRONT f fname fmode fmin)
     set(files "")
     foreach(s IN LISTS f)
         list(APPEND files tests/data/${s}.json)
@@ -211,7 +219,7 @@ foreach(c IN LISTS fleet_cases)
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
                      $<TARGET_FILE:fleet_check> ${VP_INT_WORK} ${fname} ${fmode} ${files}
              WORKING_DIRECTORY ${VP_INT_SRC})
-    set_tests_properties(integration.fleet.${fname} PROPERTIES TIMEOUT 120)
+    set_tests_properties(integration.fleet.${fname} PROPERTIES TIMEOUT 120 ENVIRONMENT "VP_FLEET_MIN_SHARED=${fmin}")
 endforeach()
 # regress_fleet_orbit_ratchet: two robots meet in the open at right angles at the same time. With exact
 # shortest paths each one hugged the other's disc (shrunk off it at every pose) and both went round the
@@ -227,7 +235,8 @@ set_tests_properties(integration.fleet.regress_fleet_orbit_ratchet PROPERTIES TI
                      ENVIRONMENT "VP_FLEET_MIN_SHARED=0")
 # The soak: ten robots in one namespace (lo), five lanes with two robots head-on in each, for the
 # fixed trips of their scenarios (about 30 simulated seconds, at 2x: 16 s): all reached, no overlap,
-# every pose received by every other daemon (no loss, no backlog), the daemons' VmRSS flat.
+# every pose received by every other daemon (no loss, nothing left queued), no replan waiting 1 s for
+# its path (no backlog), the daemons' VmRSS sampled every 0.5 s flat (lcm_fleet.sh).
 set(files "")
 foreach(i RANGE 1 10)
     list(APPEND files tests/data/fleet_soak_r${i}.json)
@@ -236,7 +245,8 @@ add_test(NAME integration.fleet.soak
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
                  $<TARGET_FILE:fleet_check> ${VP_INT_WORK} soak one ${files}
          WORKING_DIRECTORY ${VP_INT_SRC})
-set_tests_properties(integration.fleet.soak PROPERTIES TIMEOUT 180 ENVIRONMENT "VP_FLEET_SPEEDUP=2")
+# min-shared 5: the two robots of each lane both pass its one unknown obstacle.
+set_tests_properties(integration.fleet.soak PROPERTIES TIMEOUT 180 ENVIRONMENT "VP_FLEET_SPEEDUP=2;VP_FLEET_MIN_SHARED=5")
 # Bad and good messages on the fleet channels, the daemon's counters checked exactly.
 add_executable(lcm_fleet_hostile lcm_fleet_hostile.c)
 target_compile_options(lcm_fleet_hostile PRIVATE ${VP_LIGHT_FLAGS})
@@ -263,6 +273,16 @@ add_test(NAME integration.fleet.late_join
                  tests/data/fleet_corridor_r1.json tests/data/fleet_corridor_r3.json
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.fleet.late_join PROPERTIES TIMEOUT 90)
+# Every robot's detections, moves and forgets reach every daemon's map (two daemons, exact contents).
+add_executable(lcm_fleet_spread lcm_fleet_spread.c)
+target_compile_options(lcm_fleet_spread PRIVATE ${VP_LIGHT_FLAGS})
+target_link_libraries(lcm_fleet_spread PRIVATE vp_lcm_common m)
+vp_int_url(url)
+add_test(NAME integration.fleet.spread
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_spread.sh $<TARGET_FILE:vp_daemon>
+                 $<TARGET_FILE:lcm_fleet_spread> ${VP_INT_WORK} ${url}
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.fleet.spread PROPERTIES TIMEOUT 60)
 
 # vp_daemon's planner options on the command line: a bad value is one line naming the option, exit 2.
 foreach(c "path_bad|--path|bogus|--path: shortest, shortcut or roadmap \\(got 'bogus'\\)"

@@ -8,7 +8,8 @@
  *     distance >= 2 * radius;
  *   - no rediscovery: no robot detected (D) an obstacle that another robot had detected before;
  *   - at least --min-shared obstacles were seen by a robot after another had reported them (S): the
- *     sharing was exercised.
+ *     sharing was exercised; and each such S follows a detection (D) of that obstacle by another
+ *     robot (a robot that skips an obstacle nobody has reported is an error, "unreported").
  * usage: fleet_check --radius R [--min-shared N] TRACK...   Exit 0 when all hold, 1 otherwise.
  */
 #include <math.h>
@@ -37,7 +38,7 @@ static int cmp_ev(const void *pa, const void *pb)
 int main(int argc, char **argv)
 {
     double radius = -1.0, min_dist = INFINITY, t_min_dist = 0.0;
-    long min_shared = 0, shared = 0, rediscoveries = 0, overlaps = 0;
+    long min_shared = 0, shared = 0, rediscoveries = 0, overlaps = 0, unreported = 0;
     const char *files[MAX_ROBOTS];
     int n = 0, fails = 0, pair_a = -1, pair_b = -1;
     ev_t *ev = NULL;
@@ -125,6 +126,15 @@ int main(int argc, char **argv)
             continue;
         }
         if (e->kind == 'S') {
+            int reported = 0;
+            for (int j = 0; j < n_det && !reported; j++) {
+                reported = det_id[j] == (long)e->a && det_robot[j] != r;
+            }
+            if (!reported) {
+                fprintf(stderr, "fleet_check: UNREPORTED: %s took obstacle %ld as reported by another robot, which none "
+                        "had detected before\n", files[r], (long)e->a);
+                unreported++;
+            }
             shared++;
             continue;
         }
@@ -155,14 +165,15 @@ int main(int argc, char **argv)
         }
     }
     printf("fleet_check: %d robots, %zu events; %d reached; closest approach %.4f m (robots %d and %d, t=%.0f us; "
-           "discs touch at %.4f); %ld overlaps; %ld rediscoveries; %ld obstacles seen after another robot reported them\n",
+           "discs touch at %.4f); %ld overlaps; %ld rediscoveries; %ld obstacles seen after another robot reported them "
+           "(%ld of them unreported)\n",
            n, n_ev, n - fails, min_dist, pair_a + 1, pair_b + 1, t_min_dist, 2.0 * radius, overlaps, rediscoveries,
-           shared);
+           shared, unreported);
     if (shared < min_shared) {
         fprintf(stderr, "fleet_check: only %ld shared obstacles seen, %ld expected: the sharing was not exercised\n",
                 shared, min_shared);
         fails++;
     }
     free(ev);
-    return fails == 0 && overlaps == 0 && rediscoveries == 0 ? 0 : 1;
+    return fails == 0 && overlaps == 0 && rediscoveries == 0 && unreported == 0 ? 0 : 1;
 }

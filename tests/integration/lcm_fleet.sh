@@ -13,7 +13,9 @@
 # Then: every sensor exited 0 (goal reached, no collision with an obstacle), fleet_check on the
 # tracks (no two discs overlap, no rediscovery, sharing exercised), no daemon rejected anything,
 # every daemon applied other robots' poses (its update + replan cost per pose printed), and in
-# MODE one the daemons' VmRSS at start and end (flat: grows by less than 512 kB).
+# MODE one: every daemon received every pose the others published (no loss, nothing left queued), no
+# replan waited 1 s or more for its path (no backlog), the daemons' VmRSS sampled every 0.5 s flat
+# (below).
 set -u
 if [ "${VP_FLEET_INNER:-}" = host ]; then
     # ---- inside one host: wait for our veth end, configure it, run the robot ----
@@ -114,11 +116,20 @@ else
         fps="$fps $!"
     done
     sleep 3 # maps built, first paths, the fleet moving: the RSS at start
-    k=0
-    for p in $dps; do k=$((k + 1)); awk '/VmRSS/ {print $2}' "/proc/$p/status" >"$dir/rss0.$k"; done
+    # every daemon's VmRSS every 0.5 s until the last robot is done (one line per sample)
+    ( while [ ! -f "$dir/done" ]; do
+          k=0 line=""
+          for p in $dps; do k=$((k + 1)); line="$line $(awk '/VmRSS/ {print $2}' "/proc/$p/status" 2>/dev/null || echo 0)"; done
+          echo "$line" >>"$dir/rss.samples"
+          sleep 0.5
+      done ) &
+    sampler=$!
     for p in $fps; do wait "$p"; done
-    k=0
-    for p in $dps; do k=$((k + 1)); awk '/VmRSS/ {print $2}' "/proc/$p/status" >"$dir/rss1.$k"; done
+    touch "$dir/done"
+    wait "$sampler"
+    k=0 line=""
+    for p in $dps; do k=$((k + 1)); line="$line $(awk '/VmRSS/ {print $2}' "/proc/$p/status" 2>/dev/null || echo 0)"; done
+    echo "$line" >>"$dir/rss.samples"
     for p in $dps; do kill "$p" 2>/dev/null; done
     for p in $dps; do wait "$p" 2>/dev/null; done
     pids=""
@@ -155,19 +166,42 @@ for k in $(seq 1 $n); do
     fi
 done
 [ "$mode" = one ] && echo "poses: every daemon received every pose the others published ($total in all: no loss, no backlog left)"
+# No backlog during the run either: a daemon handles its messages in the order they arrive, so each
+# robot's replan request (one per pose) waits behind every pose queued before it; the longest
+# request -> path over the run bounds that daemon's backlog. It must stay under 1 s, the fleet
+# timeout (a daemon further behind would take live robots for gone).
+lat_max=0
+for k in $(seq 1 $n); do
+    l=$(sed -n 's/.*replans (request -> path mean [0-9]* us, max \([0-9]*\) us).*/\1/p' "$dir/s$k.log")
+    [ -n "$l" ] || { echo "FAIL: robot $k: no request -> path latency in its log"; fail=1; continue; }
+    [ "$l" -gt "$lat_max" ] && lat_max=$l
+    if [ "$mode" = one ] && [ "$l" -ge 1000000 ]; then
+        echo "FAIL: robot $k: a replan waited $l us for its path (a backlog of at least that)"; fail=1
+    fi
+done
+echo "backlog: the longest request -> path of any robot: $lat_max us"
 "$check" --radius 0.25 --min-shared "${VP_FLEET_MIN_SHARED:-1}" $tracks || fail=1
 if [ "$mode" = one ]; then
     # Under AddressSanitizer (the asan preset) the RSS is the sanitizer's allocator (its quarantine
     # keeps every freed LCM message buffer for a while): printed, not checked; LeakSanitizer checks leaks.
+    # Flat: from the first sample (3 s in) to the last (after the last robot), growing by less than
+    # 128 kB in all and by less than 64 kB over the second half of the samples (about 2600 poses per
+    # daemon: a leak of 50 bytes a pose would show; the runs grow by 0-20 kB).
     asan=0
     grep -q -a __asan_init "$daemon" && asan=1
+    ns=$(wc -l <"$dir/rss.samples")
     for k in $(seq 1 $n); do
-        a=$(cat "$dir/rss0.$k") b=$(cat "$dir/rss1.$k")
-        echo "robot $k daemon VmRSS: $a kB at start, $b kB at the end"
+        col=$(awk -v k="$k" '{print $k}' "$dir/rss.samples")
+        a=$(echo "$col" | head -n 1) b=$(echo "$col" | tail -n 1)
+        mid=$(echo "$col" | sed -n "$(( (ns + 1) / 2 ))p") hi=$(echo "$col" | sort -n | tail -n 1)
+        hi2=$(echo "$col" | tail -n $(( ns - (ns + 1) / 2 + 1 )) | sort -n | tail -n 1)
+        echo "robot $k daemon VmRSS ($ns samples, 0.5 s apart): $a kB at start, $mid kB half way, $b kB at the end, $hi kB at most"
         if [ $asan = 0 ]; then
-            [ $((b - a)) -lt 512 ] || { echo "FAIL: robot $k: the daemon's RSS grew by $((b - a)) kB"; fail=1; }
+            [ $((b - a)) -lt 128 ] || { echo "FAIL: robot $k: the daemon's RSS grew by $((b - a)) kB"; fail=1; }
+            [ $((hi2 - mid)) -lt 64 ] || { echo "FAIL: robot $k: the daemon's RSS grew by $((hi2 - mid)) kB in the second half"; fail=1; }
         fi
     done
+    [ "$ns" -ge 4 ] || { echo "FAIL: only $ns RSS samples"; fail=1; }
     [ $asan = 1 ] && echo "note: an AddressSanitizer build: the RSS is printed, not checked"
 fi
 echo "fleet $name: $n robots ($mode), $(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }') s wall"
