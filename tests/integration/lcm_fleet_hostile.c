@@ -3,8 +3,9 @@
  * and good messages on the other robots' channels (robot 2) and on its own, the daemon's status
  * checked exactly after each: garbage, a reserved (disc) id, a clash of ids, a known obstacle, a
  * new one, a NaN pose, a pose (a disc), its own pose (no disc), snapshots (garbage, reserved id,
- * a new obstacle), a forget, the disc's timeout, channels of no robot (ignored). Exit 0 when every
- * counter is as expected.
+ * a new obstacle), moves (applied, known, a clash that keeps the old one, a disc id), a forget, the
+ * disc's timeout, channels of no robot (ignored), and a last snapshot naming exactly what is left.
+ * Exit 0 when every counter is as expected.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -17,6 +18,7 @@
 #include "voroplan_detection_t.h"
 #include "voroplan_forget_t.h"
 #include "voroplan_map_t.h"
+#include "voroplan_move_t.h"
 #include "voroplan_plan_request_t.h"
 #include "voroplan_pose_t.h"
 #include "voroplan_status_t.h"
@@ -105,6 +107,18 @@ static void pose(lcm_t *lcm, const char *ch, double x, double y)
     m.x = x;
     m.y = y;
     voroplan_pose_t_publish(lcm, ch, &m);
+}
+
+static void move(lcm_t *lcm, int32_t seq, int32_t old_id, voroplan_obstacle_t o)
+{
+    voroplan_move_t m;
+    memset(&m, 0, sizeof m);
+    m.seq = seq;
+    m.pose.x = 5.0;
+    m.pose.y = 1.5;
+    m.old_id = old_id;
+    m.obstacle = o;
+    voroplan_move_t_publish(lcm, "VOROPLAN_R2_MOVE", &m);
 }
 
 static void snapshot(lcm_t *lcm, const char *ch, voroplan_obstacle_t *obs, int32_t n)
@@ -239,7 +253,32 @@ int main(int argc, char **argv)
     EXPECT(fleet_shared, 2);
     EXPECT(n_obstacles, 5);
 
+    step = "robot 2 moves 60 -> 61";
+    move(lcm, 6, 60, circle(61, 2.0, 8.5, 0.3));
+    fresh_status(lcm, &c);
+    EXPECT(fleet_shared, 3);
+    EXPECT(n_obstacles, 5);
+    step = "robot 2's move again (held already: known)";
+    move(lcm, 7, 60, circle(61, 2.0, 8.5, 0.3));
+    fresh_status(lcm, &c);
+    EXPECT(fleet_known, 2);
+    EXPECT(fleet_shared, 3);
+    EXPECT(n_obstacles, 5);
+    step = "robot 2 moves 61 onto id 2 with another shape (a clash: 61 stays)";
+    move(lcm, 8, 61, circle(2, 2.0, 8.5, 0.3));
+    fresh_status(lcm, &c);
+    EXPECT(rejected_duplicate, 2);
+    EXPECT(fleet_clashes, 2);
+    EXPECT(fleet_shared, 3);
+    EXPECT(n_obstacles, 5);
+    step = "robot 2 moves 61 to a disc id";
+    move(lcm, 9, 61, circle(2000000003, 2.0, 8.5, 0.3));
+    fresh_status(lcm, &c);
+    EXPECT(rejected_value, 5);
+    EXPECT(n_obstacles, 5);
+
     step = "robot 2 forgets obstacle 50; then its disc times out";
+    pose(lcm, "VOROPLAN_R2_POSE", 5.0, 1.5); /* its disc lives on (the steps above took about 2 s) */
     {
         voroplan_forget_t f;
         memset(&f, 0, sizeof f);
@@ -250,7 +289,7 @@ int main(int argc, char **argv)
         voroplan_forget_t_publish(lcm, "VOROPLAN_R2_FORGET", &f);
     }
     fresh_status(lcm, &c);
-    EXPECT(fleet_shared, 3);
+    EXPECT(fleet_shared, 4);
     EXPECT(n_obstacles, 4);
     {
         double t_end = vp_lcm_mono_us() + 3.5e6;
@@ -262,7 +301,23 @@ int main(int argc, char **argv)
     EXPECT(fleet_discs, 0);
     EXPECT(fleet_timeouts, 1);
     EXPECT(n_obstacles, 3);
-    EXPECT(rejected, 7);
+    EXPECT(rejected, 9);
+    /* exactly 1, 2 and 61 are left (50 forgotten, 60 moved, 61 kept through the clash): robot 4
+     * appears, robot 1's daemon publishes them */
+    step = "what is left (robot 4 appears: a snapshot)";
+    pose(lcm, "VOROPLAN_R4_POSE", 9.0, 1.0);
+    fresh_status(lcm, &c);
+    {
+        int seen = 0;
+        for (int32_t i = 0; i < c.snap_n && i < 8; i++) {
+            seen += c.snap_ids[i] == 1 || c.snap_ids[i] == 2 || c.snap_ids[i] == 61;
+        }
+        if (c.snapshots != 2 || c.snap_n != 3 || seen != 3) {
+            fprintf(stderr, "FAIL: %s: %d snapshot(s), the last with %ld obstacles (%d of 1, 2, 61); expected a second "
+                    "one with exactly 1, 2, 61\n", step, c.snapshots, (long)c.snap_n, seen);
+            fails++;
+        }
+    }
     printf("lcm_fleet_hostile: %s (status: %lld rejected, %lld shared, %lld known, %lld clashes, %lld poses, %lld "
            "timeouts)\n",
            fails == 0 ? "all counters as expected" : "MISMATCH", (long long)c.st.rejected,

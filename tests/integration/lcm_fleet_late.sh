@@ -4,7 +4,7 @@
 # (--linger: its pose goes on). Only then robot 3 (LATE) starts, its daemon and its sensor new: its
 # first pose makes robot 1's daemon publish its snapshot (VOROPLAN_R1_SHARED); robot 3 must see every
 # obstacle robot 1 found as already reported (none detected again), reach its goal, and never touch
-# robot 1's disc (fleet_check).
+# robot 1's disc (fleet_check); its daemon must have applied them (its exit line).
 set -u
 daemon=$1 fake=$2 check=$3 work=$4 url=$5 first=$6 late=$7
 dir=$work/fleet_late
@@ -38,6 +38,10 @@ grep 'exit:' "$dir/d3.log" | sed 's/^vp_daemon: exit:/robot 3 daemon:/'
 fail=0
 [ "$rc" = 0 ] || { echo "FAIL: robot 3: vp_fake_sensor exited $rc"; tail -n 5 "$dir/s3.log"; fail=1; }
 [ "$found" -ge 1 ] || { echo "FAIL: robot 1 detected nothing: the test tests nothing"; fail=1; }
+# robot 3's daemon itself took them in (from robot 1's snapshot: its only source, robot 1's
+# detections were sent before it started), not only robot 3's sensor
+got=$(sed -n 's/.*fleet: \([0-9]*\) shared applied.*/\1/p' "$dir/d3.log")
+[ "${got:-0}" -ge "$found" ] || { echo "FAIL: robot 3's daemon applied ${got:-no} shared obstacle(s), expected $found"; fail=1; }
 "$check" --radius 0.25 --min-shared "$found" "$dir/t1.txt" "$dir/t3.txt" || fail=1
 [ $fail = 0 ] && echo "PASS: the late robot got all $found obstacle(s) from the snapshot and rediscovered none"
 exit $fail
