@@ -283,6 +283,17 @@ add_test(NAME integration.fleet.spread
                  $<TARGET_FILE:lcm_fleet_spread> ${VP_INT_WORK} ${url}
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.fleet.spread PROPERTIES TIMEOUT 60)
+# Another robot's pose on a map of 841 circles: every pose applied and answered (checked); the daemon's
+# update + replan per pose and a full build + plan of the same map printed (docs/lcm-protocol.md).
+add_executable(lcm_fleet_cost lcm_fleet_cost.c)
+target_compile_options(lcm_fleet_cost PRIVATE ${VP_LIGHT_FLAGS})
+target_link_libraries(lcm_fleet_cost PRIVATE vp_lcm_common)
+vp_int_url(url)
+add_test(NAME integration.fleet.pose_cost
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_cost.sh $<TARGET_FILE:vp_daemon>
+                 $<TARGET_FILE:lcm_fleet_cost> ${VP_INT_WORK} ${url} 30
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.fleet.pose_cost PROPERTIES TIMEOUT 90)
 
 # vp_daemon's planner options on the command line: a bad value is one line naming the option, exit 2.
 foreach(c "path_bad|--path|bogus|--path: shortest, shortcut or roadmap \\(got 'bogus'\\)"

@@ -65,7 +65,7 @@ pids=""
 cleanup() { for p in $pids; do kill "$p" 2>/dev/null; done; wait 2>/dev/null; }
 trap cleanup EXIT
 trap 'exit 1' INT TERM HUP
-ip link set lo up || exit 1
+ip link set lo up || { echo "FAIL: ip link set lo up failed (iproute2 missing, or no network namespace)"; exit 1; }
 t0=$(date +%s.%N)
 if [ "$mode" = hosts ]; then
     if ! ip link add br0 type bridge 2>"$dir/ip.err"; then
@@ -95,7 +95,7 @@ if [ "$mode" = hosts ]; then
     done
     echo "$n hosts (network namespaces) on a bridge: $(cat "$dir"/addr* | tr '\n' ' ')"
 else
-    ip route add 224.0.0.0/4 dev lo || exit 1
+    ip route add 224.0.0.0/4 dev lo || { echo "FAIL: no multicast route on lo"; exit 1; }
     url="udpm://239.255.77.1:$port?ttl=0"
     k=0
     dps=""
