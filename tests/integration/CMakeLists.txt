@@ -236,7 +236,8 @@ set_tests_properties(integration.fleet.regress_fleet_orbit_ratchet PROPERTIES TI
 # The soak: ten robots in one namespace (lo), five lanes with two robots head-on in each, for the
 # fixed trips of their scenarios (about 30 simulated seconds, at 2x: 16 s): all reached, no overlap,
 # every pose received by every other daemon (no loss, nothing left queued), no replan waiting 1 s for
-# its path (no backlog), the daemons' VmRSS sampled every 0.5 s flat (lcm_fleet.sh).
+# its path (no backlog), the daemons' VmRSS sampled every 0.5 s flat (lcm_fleet.sh; these two not
+# checked under AddressSanitizer).
 set(files "")
 foreach(i RANGE 1 10)
     list(APPEND files tests/data/fleet_soak_r${i}.json)

@@ -169,17 +169,21 @@ done
 # No backlog during the run either: a daemon handles its messages in the order they arrive, so each
 # robot's replan request (one per pose) waits behind every pose queued before it; the longest
 # request -> path over the run bounds that daemon's backlog. It must stay under 1 s, the fleet
-# timeout (a daemon further behind would take live robots for gone).
+# timeout (a daemon further behind would take live robots for gone). Seen: up to 120 ms (host preset,
+# ctest -j2). Under AddressSanitizer every handler is several times slower and ten daemons on two
+# cores fall behind (up to 0.9 s seen): there it is printed, not checked.
+asan=0
+grep -q -a __asan_init "$daemon" && asan=1
 lat_max=0
 for k in $(seq 1 $n); do
     l=$(sed -n 's/.*replans (request -> path mean [0-9]* us, max \([0-9]*\) us).*/\1/p' "$dir/s$k.log")
     [ -n "$l" ] || { echo "FAIL: robot $k: no request -> path latency in its log"; fail=1; continue; }
     [ "$l" -gt "$lat_max" ] && lat_max=$l
-    if [ "$mode" = one ] && [ "$l" -ge 1000000 ]; then
+    if [ "$mode" = one ] && [ $asan = 0 ] && [ "$l" -ge 1000000 ]; then
         echo "FAIL: robot $k: a replan waited $l us for its path (a backlog of at least that)"; fail=1
     fi
 done
-echo "backlog: the longest request -> path of any robot: $lat_max us"
+echo "backlog: the longest request -> path of any robot: $lat_max us$([ $asan = 1 ] && echo ' (AddressSanitizer build: printed, not checked)')"
 "$check" --radius 0.25 --min-shared "${VP_FLEET_MIN_SHARED:-1}" $tracks || fail=1
 if [ "$mode" = one ]; then
     # Under AddressSanitizer (the asan preset) the RSS is the sanitizer's allocator (its quarantine
@@ -187,8 +191,6 @@ if [ "$mode" = one ]; then
     # Flat: from the first sample (3 s in) to the last (after the last robot), growing by less than
     # 128 kB in all and by less than 64 kB over the second half of the samples (about 2600 poses per
     # daemon: a leak of 50 bytes a pose would show; the runs grow by 0-20 kB).
-    asan=0
-    grep -q -a __asan_init "$daemon" && asan=1
     ns=$(wc -l <"$dir/rss.samples")
     for k in $(seq 1 $n); do
         col=$(awk -v k="$k" '{print $k}' "$dir/rss.samples")
