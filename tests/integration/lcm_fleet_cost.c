@@ -5,9 +5,10 @@
  * along its street; then robot 2 drives down the other street, one pose every 20 ms, 0.5 m apart
  * (POSES of them, default 150), through robot 1's path. Each pose is one local remove + add of robot
  * 2's disc and one replan of robot 1's request. Then the same map is sent again 3 times (a full build
- * + plan each: what the pose would cost without local updates).
+ * + plan each: what the pose would cost without local updates). Between the two, robot 1 sends POSES
+ * plan requests from its start (a replan with no update: path_t.plan_us).
  * Checked (the functional part only, no timing): every pose applied (status_t.fleet_poses), a path
- * published for each, nothing rejected. Printed, not checked: status_t.fleet_pose_us_mean / _max
+ * published for each, every request answered, nothing rejected. Printed, not checked: status_t.fleet_pose_us_mean / _max
  * (the daemon's update + replan + publish per pose) and the daemon's build + plan of the same map
  * (path_t.plan_us of the map's path: decode, build, plan, publish).
  */
@@ -29,6 +30,8 @@ typedef struct {
     int32_t last_map_seq;
     double last_plan_us;
     int8_t last_status;
+    int replans;                 /* paths answering the replan-only requests (request_id >= 100) */
+    double replan_sum, replan_max;
 } ctx_t;
 
 static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *user)
@@ -56,6 +59,11 @@ static void on_path(const lcm_recv_buf_t *rb, const char *ch, void *user)
         c->last_map_seq = m.map_seq;
         c->last_plan_us = m.plan_us;
         c->last_status = m.status;
+        if (m.request_id >= 100) {
+            c->replans++;
+            c->replan_sum += m.plan_us;
+            c->replan_max = m.plan_us > c->replan_max ? m.plan_us : c->replan_max;
+        }
         voroplan_path_t_decode_cleanup(&m);
     }
 }
@@ -178,6 +186,19 @@ int main(int argc, char **argv)
     }
     printf("lcm_fleet_cost: %d obstacles: another robot's pose: update + replan mean %.0f us, max %.0f us (%lld poses)\n",
            n, c.st.fleet_pose_us_mean, c.st.fleet_pose_us_max, (long long)c.st.fleet_poses);
+    /* a replan alone: robot 1 asks again from its start (new request ids), no update */
+    for (int q = 0; q < poses; q++) {
+        req.request_id = 100 + q;
+        voroplan_plan_request_t_publish(lcm, "VOROPLAN_R1_PLAN_REQUEST", &req);
+        spin(lcm, 0.02);
+    }
+    fresh_status(lcm, &c);
+    if (c.replans != poses) {
+        fprintf(stderr, "FAIL: %d of %d replan requests answered\n", c.replans, poses);
+        fails++;
+    }
+    printf("lcm_fleet_cost: %d obstacles: a plan request alone (no update): plan mean %.0f us, max %.0f us (%d requests)\n",
+           n, c.replans > 0 ? c.replan_sum / c.replans : 0.0, c.replan_max, c.replans);
     /* the same map again: a full build + plan, three times */
     for (int k = 0; k < 3; k++) {
         map.seq = 2 + k;
