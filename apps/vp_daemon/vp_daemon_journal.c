@@ -64,11 +64,32 @@ static double get_f64(const uint8_t *p)
  *   u32 n, map_t bytes [n] (the map held: its config and obstacles, seq = map_seq), u32 n,
  *   plan_request_t bytes [n] (the request: id, map it names, start = cur, goal, diagram; n = 0 if none)
  * Returns a malloc'ed buffer, or NULL. */
-static uint8_t *snapshot_payload(daemon_t *d, uint32_t *len)
+/* In a fleet the planner also holds what this robot did not learn itself: the other robots' discs
+ * and the obstacles they reported (d->fleet.shared). Neither is journaled (a disc is stale after a
+ * restart, the shared ones come again from the others' snapshots), and a disc id in a snapshot would
+ * be refused on replay (fleet_id_reserved), which once stopped the whole replay
+ * (regress_fleet_journal_snapshot). True: the obstacle is this robot's own. */
+static bool own_obstacle(const daemon_t *d, const vp_obstacle_t *ob)
 {
-    size_t n = g_planner.n_obst, pos;
-    vp_lcm_obstacle_buf_t *bufs = calloc(n > 0 ? n : 1u, sizeof *bufs);
-    voroplan_obstacle_t *obs = calloc(n > 0 ? n : 1u, sizeof *obs);
+    if (d->fleet.id == 0) {
+        return true;
+    }
+    if (fleet_id_reserved(d, ob->id)) {
+        return false;
+    }
+    for (size_t i = 0; i < d->fleet.n_shared; i++) {
+        if (d->fleet.shared[i].id == ob->id) {
+            return false;
+        }
+    }
+    return true;
+}
+
+static uint8_t *snapshot_payload(daemon_t *d, uint32_t *len, size_t *n_own)
+{
+    size_t n_all = g_planner.n_obst, n = 0, pos;
+    vp_lcm_obstacle_buf_t *bufs = calloc(n_all > 0 ? n_all : 1u, sizeof *bufs);
+    voroplan_obstacle_t *obs = calloc(n_all > 0 ? n_all : 1u, sizeof *obs);
     voroplan_map_t m;
     voroplan_plan_request_t r;
     int map_len = 0, req_len = 0;
@@ -76,10 +97,14 @@ static uint8_t *snapshot_payload(daemon_t *d, uint32_t *len)
     if (bufs == NULL || obs == NULL) {
         goto done;
     }
-    for (size_t i = 0; i < n; i++) {
-        vp_lcm_obstacle_to_msg(&g_planner.obst[i], &bufs[i]);
-        obs[i] = bufs[i].msg;
-        obs[i].vertices = bufs[i].rows;
+    for (size_t i = 0; i < n_all; i++) {
+        if (!own_obstacle(d, &g_planner.obst[i])) {
+            continue;
+        }
+        vp_lcm_obstacle_to_msg(&g_planner.obst[i], &bufs[n]);
+        obs[n] = bufs[n].msg;
+        obs[n].vertices = bufs[n].rows;
+        n++;
     }
     memset(&m, 0, sizeof m);
     m.seq = d->map_seq;
@@ -139,6 +164,7 @@ static uint8_t *snapshot_payload(daemon_t *d, uint32_t *len)
     }
     pos += (size_t)req_len;
     *len = (uint32_t)pos;
+    *n_own = n;
 done:
     free(bufs);
     free(obs);
@@ -208,12 +234,13 @@ void journal_after(daemon_t *d)
 {
     char msg[VP_LCM_REASON_MAX];
     uint32_t len = 0;
+    size_t n_own = 0;
     uint8_t *snap;
     vp_jrec_t rec;
     if (!d->journal_on || d->replaying || d->jn.size <= d->journal_max) {
         return;
     }
-    snap = snapshot_payload(d, &len);
+    snap = snapshot_payload(d, &len, &n_own);
     if (snap == NULL) {
         fprintf(stderr, DAEMON_NAME ": journal: out of memory for a snapshot; the journal keeps growing\n");
         return;
@@ -225,7 +252,7 @@ void journal_after(daemon_t *d)
         fprintf(stderr, DAEMON_NAME ": journal: snapshot failed: %s\n", msg);
     } else if (!d->quiet) {
         fprintf(stderr, DAEMON_NAME ": journal: snapshot of %u bytes (%u obstacles) into a new %s\n", (unsigned)len,
-                (unsigned)(d->have_map ? g_planner.n_obst : 0), d->jn.path);
+                (unsigned)(d->have_map ? n_own : 0), d->jn.path);
     }
     free(snap);
 }
@@ -282,13 +309,22 @@ int journal_start(daemon_t *d, bool check_only)
         fprintf(stderr, DAEMON_NAME ": warning: %s: %s\n", d->journal_path, sc.msg);
     }
     if (check_only) {
+        /* the state replayed, as one number: the CRC-32 of the snapshot it would write (0: nothing) */
+        uint32_t state_len = 0, state_crc = 0;
+        size_t n_own = 0;
+        uint8_t *state = d->have_map || d->have_request ? snapshot_payload(d, &state_len, &n_own) : NULL;
+        if (state != NULL) {
+            state_crc = vp_crc32(state, state_len);
+            free(state);
+        }
         printf("journal %s: %zu bytes, %s, %lld records replayed (seq %lu..%lu), %lld dropped; map %s (seq %ld, %u "
-               "obstacles), request %s\n",
+               "obstacles), request %s, state crc %08lx\n",
                d->journal_path, len,
                sc.status == VP_JSCAN_OK ? "ok" : sc.status == VP_JSCAN_EMPTY ? "empty" : sc.status == VP_JSCAN_TORN ? "torn tail" : "corrupt",
                (long long)d->journal_replayed, (unsigned long)sc.first_seq, (unsigned long)sc.last_seq,
                (long long)d->journal_dropped, d->have_map ? "built" : "none", (long)d->map_seq,
-               (unsigned)(d->have_map ? g_planner.n_obst : 0), d->have_request ? "held" : "none");
+               (unsigned)(d->have_map ? g_planner.n_obst : 0), d->have_request ? "held" : "none",
+               (unsigned long)state_crc);
         free(buf);
         return 0;
     }

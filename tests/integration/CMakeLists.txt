@@ -190,6 +190,15 @@ add_test(NAME integration.faults.kill_batch
                  15 20 2 8
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.faults.kill_batch PROPERTIES TIMEOUT 120)
+# regress_fleet_journal_snapshot: a fleet daemon's snapshot held the other robots' discs, which its
+# own replay refuses: restarted, it lost its whole journal. Two robots, snapshots, both journals replayed.
+vp_int_url(url)
+add_test(NAME integration.regress_fleet_journal_snapshot
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_journal.sh $<TARGET_FILE:vp_daemon>
+                 $<TARGET_FILE:vp_fake_sensor> ${VP_INT_WORK} ${url}
+                 tests/data/fleet_corridor_r1.json tests/data/fleet_corridor_r2.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.regress_fleet_journal_snapshot PROPERTIES TIMEOUT 90)
 
 # The fleet (issue 14): robots sharing detections and avoiding each other's discs. fleet_check is
 # the independent checker of the tracks (no two discs overlap, no rediscovery, all reached).
