@@ -168,8 +168,8 @@ add_test(NAME integration.big_map
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.big_map PROPERTIES TIMEOUT 180)
 
-# Packet loss (netem in the test's own namespace, else the fake sensor's --drop) and a fake sensor
-# killed mid-run and resumed.
+# Packet loss (20%: netem in the test's own namespace, or nftables' random drop where the kernel has
+# no netem; neither: the test fails) and a fake sensor killed mid-run and resumed.
 vp_int_url(url)
 add_test(NAME integration.faults.packet_loss
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_loss.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
