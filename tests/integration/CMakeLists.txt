@@ -143,9 +143,10 @@ target_compile_options(test_vp_journal PRIVATE ${VP_APP_FLAGS})
 target_link_libraries(test_vp_journal PRIVATE vp_journal PkgConfig::CMOCKA)
 add_test(NAME unit.vp_journal COMMAND test_vp_journal)
 
-# Fault tests (issue 13): the daemon killed with SIGKILL 50 times during an LCM run, restarted on
-# its journal (map and paths checked against the library's own plan), then 100 truncated or
-# bit-flipped copies of the journal replayed (no crash, exactly the valid prefix).
+# Fault tests (issue 13): the daemon killed with SIGKILL 50 times during an LCM run (and again during
+# some restarts), restarted on its journal (map and paths checked against the library's fresh build,
+# status_t's journal counters), then 100 truncated or bit-flipped copies of the journal replayed (no
+# crash, exactly the valid prefix and its state), then the daemon on a torn and on corrupt journals.
 add_executable(lcm_faults lcm_faults.c)
 target_compile_options(lcm_faults PRIVATE ${VP_LIGHT_FLAGS})
 target_link_libraries(lcm_faults PRIVATE vp_lcm_common)
