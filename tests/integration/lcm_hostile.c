@@ -310,6 +310,9 @@ int main(int argc, char **argv)
     voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &req);
     check(wait_path(1, -1, 5.0), "no path for the first request");
     check(same_as_reference(), "first path differs from the library's plan");
+    pump_ms(150);
+    /* the daemon runs with --journal (lcm_hostile.sh): one record each for the map and the request */
+    check(g_st.journal_written == 2, "status_t.journal_written is not 2 after a map and a request");
 
     /* 2. the hostile messages */
     for (int k = 0; k < 40; k++) { /* garbage on every input channel */
@@ -495,6 +498,7 @@ int main(int argc, char **argv)
                   g_st.rejected_state == g_expect[5],
               "status counters differ from what was sent");
         check(g_st.n_obstacles == (int32_t)g_scn.n_obst && g_st.map_seq == 1, "the map changed");
+        check(g_st.journal_written == 2, "a rejected message was written to the journal");
     }
     make_request(&req, 2);
     voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &req);
@@ -507,6 +511,8 @@ int main(int argc, char **argv)
         vp_lcm_obstacle_buf_t b;
         voroplan_move_t mv;
         voroplan_forget_t fg;
+        int64_t jw, dup;
+        long paths;
         memset(&moved, 0, sizeof moved);
         moved.id = orig.id;
         moved.shape = VP_SHAPE_CIRCLE;
@@ -520,9 +526,18 @@ int main(int argc, char **argv)
         mv.old_id = orig.id;
         vp_lcm_obstacle_to_msg(&moved, &b);
         mv.obstacle = b.msg;
+        pump_ms(100);
+        jw = g_st.journal_written;
+        dup = g_st.duplicates;
+        paths = g_paths;
         voroplan_move_t_publish(g_lcm, g_ch.move, &mv);
         check(wait_path(2, 400, 5.0) && reference2(orig.id, &moved) && same_as(&g_ref2),
               "move: no path, or not the library's plan on the moved map");
+        pump_ms(150);
+        check(g_paths - paths == 1 && g_st.journal_written == jw + 1,
+              "move: not one change (one path, one journal record)");
+        voroplan_move_t_publish(g_lcm, g_ch.move, &mv); /* sent again: answered, not applied twice */
+        check(wait_path(2, 400, 5.0) && same_as(&g_ref2), "move sent again: no path or another one");
         memset(&fg, 0, sizeof fg);
         fg.seq = 401;
         fg.pose = mv.pose;
@@ -532,6 +547,9 @@ int main(int argc, char **argv)
               "forget: no path, or not the library's plan without the obstacle");
         voroplan_forget_t_publish(g_lcm, g_ch.forget, &fg); /* sent again: answered, not applied twice */
         check(wait_path(2, 401, 5.0) && same_as(&g_ref2), "forget sent again: no path or another one");
+        pump_ms(150);
+        check(g_st.duplicates == dup + 2 && g_st.journal_written == jw + 2,
+              "move and forget sent again: not counted as duplicates, or journaled again");
         make_detection(&det, 402, orig.id, 0, 0, 1);
         vp_lcm_obstacle_to_msg(&orig, &g_dob);
         det.obstacle = g_dob.msg;
@@ -540,7 +558,10 @@ int main(int argc, char **argv)
         pump_ms(150);
         check(g_st.rejected == rejected_before_2b && g_st.n_obstacles == (int32_t)g_scn.n_obst,
               "move / forget / detection: something was rejected or the map differs");
-        printf("lcm_hostile: move, forget (twice) and detection back: each answered by the library's plan\n");
+        check(g_st.journal_written == jw + 3, "move, forget and detection: not one journal record each");
+        printf("lcm_hostile: move, forget (each twice) and detection back: each answered by the library's plan, the "
+               "move by one path; the repeats counted as duplicates (%lld), not journaled; journal_written %lld\n",
+               (long long)(g_st.duplicates - dup), (long long)g_st.journal_written);
     }
 
     /* 3. a flood of duplicate detections */
