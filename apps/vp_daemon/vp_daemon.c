@@ -556,9 +556,20 @@ void on_detection(const lcm_recv_buf_t *rb, const char *channel, void *user)
         return;
     }
     k = vp_planner_find_obstacle(&g_planner, ob.id);
-    if (change_is_repeat(d, VP_JREC_DETECTION, m.seq, ob.id) ||
-        (k != VP_NONE && same_obstacle(&g_planner.obst[k], &ob))) {
-        answer_repeat(d, m.seq, pos, t0); /* an obstacle known exactly so: answered, not added twice */
+    if (change_is_repeat(d, VP_JREC_DETECTION, m.seq, ob.id)) {
+        answer_repeat(d, m.seq, pos, t0); /* sent again (its path was lost): answered, not journaled again */
+        return;
+    }
+    if (k != VP_NONE && same_obstacle(&g_planner.obst[k], &ob)) {
+        /* an obstacle known exactly so, in a new detection: nothing added, but its pose and its path are
+         * new, so it is journaled like a change (regress_journal_known_detection: before, a daemon
+         * killed after answering one published, once restarted, the older path from the older pose) */
+        if (!journal_log(d, VP_JREC_DETECTION, rb->data, rb->data_size, channel)) {
+            return;
+        }
+        change_seen(d, VP_JREC_DETECTION, m.seq, ob.id);
+        answer_repeat(d, m.seq, pos, t0);
+        journal_after(d);
         return;
     }
     if (k != VP_NONE) {

@@ -191,6 +191,15 @@ add_test(NAME integration.faults.kill_batch
                  15 20 2 8
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.faults.kill_batch PROPERTIES TIMEOUT 120)
+# regress_journal_known_detection: a detection of an obstacle the map held exactly so (a new seq and
+# pose) was answered but not journaled: killed after it, the restarted daemon published the older
+# path. 20 kills with 40% of the changes such detections.
+vp_int_url(url)
+add_test(NAME integration.regress_journal_known_detection
+         COMMAND $<TARGET_FILE:lcm_faults> $<TARGET_FILE:vp_daemon> ${url} tests/data/default.json ${VP_INT_WORK}
+                 20 10 3 1 0.4
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.regress_journal_known_detection PROPERTIES TIMEOUT 120)
 # regress_fleet_journal_snapshot: a fleet daemon's snapshot held the other robots' discs, which its
 # own replay refuses: restarted, it lost its whole journal. Two robots, snapshots, both journals replayed.
 vp_int_url(url)

@@ -1,8 +1,11 @@
 /* lcm_faults: vp_daemon --journal under kill -9, and its journal under truncation and bit flips.
- * Usage: lcm_faults DAEMON URL SCENARIO.json WORKDIR KILLS CORRUPTIONS SEED [BATCH]
- * (BATCH: the daemon's --journal-batch, default 1; a process kill loses nothing with any batch)
+ * Usage: lcm_faults DAEMON URL SCENARIO.json WORKDIR KILLS CORRUPTIONS SEED [BATCH [KNOWN]]
+ * (BATCH: the daemon's --journal-batch, default 1; a process kill loses nothing with any batch.
+ * KNOWN: the share of the changes that are detections of an obstacle the map holds exactly so, with
+ * a new seq and pose, default 0.15: nothing to add, answered by a path from the new pose)
  *
- * Phase 1 (kills): one client (a map, one request, then detections, removals and moves, each from a
+ * Phase 1 (kills): one client (a map, one request, then detections, removals, moves and detections of
+ * obstacles known already, each from a
  * pose on the last answered path, as a robot that follows it) against a daemon with a journal (small
  * --journal-max-bytes, so that snapshots and new journal files happen during the run). KILLS times:
  * a few changes are sent and answered, one more is sent and the daemon is killed with SIGKILL at
@@ -80,6 +83,8 @@ static const char *g_daemon, *g_url, *g_work;
 static char g_journal[1024];
 static unsigned g_seed;
 static const char *g_batch = "1";
+static char g_tag[40] = "1"; /* in the file names: the batch, + "k" with KNOWN (tests run in parallel) */
+static double g_known = 0.15; /* share of the changes that are detections of an obstacle known already */
 /* the last roadmap_t received (the daemon's whole map: circles and diagram points) */
 static double (*g_rm_circ)[3], (*g_rm_pts)[2];
 static int32_t g_rm_nc, g_rm_np, g_rm_ne;
@@ -223,7 +228,7 @@ static pid_t spawn_daemon(void)
 {
     char log[1100];
     pid_t pid;
-    snprintf(log, sizeof log, "%s/faults_daemon%s.log", g_work, g_batch);
+    snprintf(log, sizeof log, "%s/faults_daemon%s.log", g_work, g_tag);
     pid = fork();
     if (pid == 0) {
         int fd = open(log, O_WRONLY | O_CREAT | O_APPEND, 0644);
@@ -378,7 +383,7 @@ static bool same_path(const got_path_t *p, vp_err_t ref_e)
 /* ---- changes --------------------------------------------------------------------------------- */
 
 struct change_s {
-    int kind; /* 0 detection, 1 forget, 2 move */
+    int kind; /* 0 detection, 1 forget, 2 move, 3 detection of an obstacle known exactly so (a new seq) */
     int32_t seq;
     vp_vec2_t pose; /* where the robot is: on the last answered path (the midpoint of one of its legs) */
     int32_t id;     /* detection/move: the (new) obstacle id; forget: the id removed */
@@ -427,7 +432,12 @@ static void make_change(change_t *c, int32_t seq)
         c->pose.x = (g_lastref[i].x + g_lastref[i + 1].x) / 2;
         c->pose.y = (g_lastref[i].y + g_lastref[i + 1].y) / 2;
     }
-    if (n_learned == 0 || u < 0.6) {
+    if (n_learned > 0 && urand() < g_known) {
+        /* seen again from here: nothing to add, a new seq and pose: answered by a path from the pose */
+        c->kind = 3;
+        c->ob = g_model[g_scn.n_obst + (size_t)(urand() * (double)n_learned) % n_learned];
+        c->id = c->ob.id;
+    } else if (n_learned == 0 || u < 0.6) {
         c->kind = 0;
         c->id = g_next_id++;
         random_circle(&c->ob, c->id);
@@ -443,6 +453,9 @@ static void make_change(change_t *c, int32_t seq)
 
 static vp_err_t change_reference(const change_t *c)
 {
+    if (c->kind == 3) {
+        return reference(NULL, INT32_MIN, c->pose);
+    }
     return reference(c->kind == 1 ? NULL : &c->ob, c->kind == 0 ? INT32_MIN : c->id, c->pose);
 }
 
@@ -459,6 +472,9 @@ static void answered_at(vp_vec2_t pose, vp_err_t re)
 
 static void apply_change(const change_t *c)
 {
+    if (c->kind == 3) {
+        return;
+    }
     if (c->kind != 0) {
         for (size_t i = 0; i < g_nmodel; i++) {
             if (g_model[i].id == c->id) {
@@ -480,7 +496,7 @@ static void send_change(const change_t *c)
     memset(&pose, 0, sizeof pose);
     pose.x = (double)c->pose.x;
     pose.y = (double)c->pose.y;
-    if (c->kind == 0) {
+    if (c->kind == 0 || c->kind == 3) {
         voroplan_detection_t m;
         memset(&m, 0, sizeof m);
         vp_lcm_obstacle_to_msg(&c->ob, &b);
@@ -815,8 +831,8 @@ static int phase_corrupt(int count)
         }
         bound[nb++] = pos;
     }
-    snprintf(copy, sizeof copy, "%s/corrupt%s.jnl", g_work, g_batch);
-    snprintf(clean, sizeof clean, "%s/prefix%s.jnl", g_work, g_batch);
+    snprintf(copy, sizeof copy, "%s/corrupt%s.jnl", g_work, g_tag);
+    snprintf(clean, sizeof clean, "%s/prefix%s.jnl", g_work, g_tag);
     for (int it = 0; it < count && g_fail < 5; it++) {
         uint8_t *b = malloc(len);
         size_t n = len, first_bad = len;
@@ -1022,9 +1038,9 @@ static void phase_recovery(void)
         }
         bound[nb++] = pos;
     }
-    snprintf(path, sizeof path, "%s/recover%s.jnl", g_work, g_batch);
+    snprintf(path, sizeof path, "%s/recover%s.jnl", g_work, g_tag);
     snprintf(bad, sizeof bad, "%s.bad", path);
-    snprintf(log, sizeof log, "%s/recover%s.log", g_work, g_batch);
+    snprintf(log, sizeof log, "%s/recover%s.log", g_work, g_tag);
     /* a torn tail: 5 bytes cut off the last record */
     write_file(path, orig, len - 5);
     unlink(bad);
@@ -1055,8 +1071,8 @@ int main(int argc, char **argv)
 {
     vp_scn_error_t serr;
     int kills, corruptions;
-    if (argc != 8 && argc != 9) {
-        fprintf(stderr, "usage: lcm_faults DAEMON URL SCENARIO.json WORKDIR KILLS CORRUPTIONS SEED [BATCH]\n");
+    if (argc < 8 || argc > 10) {
+        fprintf(stderr, "usage: lcm_faults DAEMON URL SCENARIO.json WORKDIR KILLS CORRUPTIONS SEED [BATCH [KNOWN]]\n");
         return 2;
     }
     g_daemon = argv[1];
@@ -1065,16 +1081,22 @@ int main(int argc, char **argv)
     kills = atoi(argv[5]);
     corruptions = atoi(argv[6]);
     g_seed = (unsigned)strtoul(argv[7], NULL, 10);
-    if (argc == 9) {
+    if (argc >= 9) {
         g_batch = argv[8];
     }
+    snprintf(g_tag, sizeof g_tag, "%s", g_batch);
+    if (argc == 10) {
+        g_known = atof(argv[9]);
+        snprintf(g_tag, sizeof g_tag, "%sk", g_batch);
+    }
     setvbuf(stdout, NULL, _IOLBF, 0);
-    printf("lcm_faults: seed %u, daemon --journal-batch %s\n", g_seed, g_batch);
+    printf("lcm_faults: seed %u, daemon --journal-batch %s, %.0f%% of the changes detections of a known obstacle\n",
+           g_seed, g_batch, g_known * 100.0);
     if (vp_scenario_load(argv[3], &g_scn, &serr, NULL) != VP_SCN_OK) {
         fprintf(stderr, "%s\n", serr.msg);
         return 2;
     }
-    snprintf(g_journal, sizeof g_journal, "%s/faults%s.jnl", g_work, g_batch);
+    snprintf(g_journal, sizeof g_journal, "%s/faults%s.jnl", g_work, g_tag);
     unlink(g_journal);
     g_lcm = lcm_create(g_url);
     if (g_lcm == NULL) {
