@@ -249,7 +249,7 @@ void journal_after(daemon_t *d)
     rec.payload = snap;
     rec.len = len;
     if (vp_journal_replace(&d->jn, &rec, 1, msg, sizeof msg) != 0) {
-        fprintf(stderr, DAEMON_NAME ": journal: snapshot failed: %s\n", msg);
+        fprintf(stderr, DAEMON_NAME ": journal: snapshot: %s\n", msg);
     } else if (!d->quiet) {
         fprintf(stderr, DAEMON_NAME ": journal: snapshot of %u bytes (%u obstacles) into a new %s\n", (unsigned)len,
                 (unsigned)(d->have_map ? n_own : 0), d->jn.path);

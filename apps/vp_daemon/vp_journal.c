@@ -389,25 +389,39 @@ int vp_journal_replace(vp_journal_t *j, const vp_jrec_t *recs, size_t n, char *e
         seq++;
         size += need;
     }
-    if (fsync(fd) != 0 || close(fd) != 0) {
+    if (fsync(fd) != 0) {
+        goto fail; /* fd closed there (regress_journal_replace_fsync_fails: it was leaked) */
+    }
+    if (close(fd) != 0) {
         fd = -1;
         goto fail;
     }
     fd = -1;
-    if (rename(tmp, j->path) != 0 || sync_dir(j->path) != 0) {
+    if (rename(tmp, j->path) != 0) {
         goto fail;
     }
-    /* the new file is in place: append to it from now on */
-    close(j->fd);
-    j->fd = open(j->path, O_WRONLY | O_APPEND);
-    if (j->fd < 0) {
-        snprintf(err, errlen, "%s: cannot reopen the new journal: %s", j->path, strerror(errno));
-        return -1;
+    /* The new file is in place, whatever follows: append to it from now on (before, a failing fsync of
+     * the directory left j on the old file, unlinked by the rename: every later record was lost,
+     * regress_journal_replace_dirsync_fails). */
+    {
+        int e = sync_dir(j->path) != 0 ? errno : 0;
+        int nfd = open(j->path, O_WRONLY | O_APPEND);
+        if (nfd < 0) {
+            snprintf(err, errlen, "%s: cannot reopen the new journal: %s", j->path, strerror(errno));
+            return -1;
+        }
+        close(j->fd);
+        j->fd = nfd;
+        j->size = size;
+        j->next_seq = seq;
+        j->written += n;
+        j->unsynced = 0;
+        if (e != 0) {
+            snprintf(err, errlen, "%s: the new journal is in place and in use, but the fsync of its directory "
+                     "failed (%s): after a power loss the old one may come back", j->path, strerror(e));
+            return -1;
+        }
     }
-    j->size = size;
-    j->next_seq = seq;
-    j->written += n;
-    j->unsynced = 0;
     return 0;
 fail:
     snprintf(err, errlen, "%s: writing the new journal failed: %s; the old one is kept", tmp, strerror(errno));

@@ -105,7 +105,9 @@ int vp_journal_append(vp_journal_t *j, uint8_t type, const void *payload, uint32
 int vp_journal_sync(vp_journal_t *j, char *err, size_t errlen);
 
 /* Replace the file by a new one holding exactly these records (atomically, see above), and keep
- * appending to it. 0 or -1 (err; the old file and j are still in use). */
+ * appending to it. 0, or -1 with err: before the rename (writing or fsync of FILE.tmp failed) the old
+ * file and j are still in use and FILE.tmp is gone; if only the fsync of the directory after the
+ * rename failed, the new file is in place and j appends to it (a power loss may bring the old back). */
 typedef struct {
     uint8_t type;
     const void *payload;

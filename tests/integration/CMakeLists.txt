@@ -135,12 +135,15 @@ add_test(NAME integration.regress_stale_request_new_map
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.regress_stale_request_new_map PROPERTIES TIMEOUT 90)
 
-# The journal on its own (CMocka): CRC-32 vectors, truncation at every byte, every bit flipped.
+# The journal on its own (CMocka): CRC-32 vectors, truncation at every byte, every bit flipped, the
+# order of a replace (write, fsync, rename, fsync of the directory) and replaces whose fsync fails.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 add_executable(test_vp_journal test_vp_journal.c)
 target_compile_options(test_vp_journal PRIVATE ${VP_APP_FLAGS})
 target_link_libraries(test_vp_journal PRIVATE vp_journal PkgConfig::CMOCKA)
+# fsync and rename wrapped: the order of a replace, and replaces whose fsync fails
+target_link_options(test_vp_journal PRIVATE -Wl,--wrap=fsync -Wl,--wrap=rename)
 add_test(NAME unit.vp_journal COMMAND test_vp_journal)
 
 # Fault tests (issue 13): the daemon killed with SIGKILL 50 times during an LCM run (and again during

@@ -1,8 +1,11 @@
 /* test_vp_journal: the daemon's journal (apps/vp_daemon/vp_journal.c) on its own, CMocka.
  * CRC-32 against published check values; a journal of records scanned whole, truncated at every byte,
  * with every single bit flipped, with a corrupt record in the middle, records out of order, a
- * zero-filled tail; the file functions (open, append, replace) in a temporary directory. */
+ * zero-filled tail; the file functions (open, append, replace) in a temporary directory; the order
+ * of a replace's writes, fsyncs and rename, and a replace whose fsync fails (fsync and rename are
+ * wrapped: -Wl,--wrap=fsync,--wrap=rename, tests/integration/CMakeLists.txt). */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -10,6 +13,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmocka.h>
@@ -293,6 +298,180 @@ static void test_files(void **state)
     rmdir(dir);
 }
 
+/* ---- the order of a replace, and its failures (fsync and rename wrapped) --------------------- */
+
+int __real_fsync(int fd);
+int __real_rename(const char *from, const char *to);
+int __wrap_fsync(int fd);
+int __wrap_rename(const char *from, const char *to);
+
+static char g_events[64][300]; /* "fsync FILE" / "fsync dir PATH" / "rename FROM TO" */
+static int g_nev;
+static int g_fail_fsync;       /* 1: fsync of a regular file fails, 2: fsync of a directory fails */
+
+static void event(const char *what, const char *a, const char *b)
+{
+    if (g_nev < 64) {
+        snprintf(g_events[g_nev++], sizeof g_events[0], "%s %s%s%s", what, a, b[0] != '\0' ? " " : "", b);
+    }
+}
+
+int __wrap_fsync(int fd)
+{
+    char link[64], target[256];
+    struct stat st;
+    ssize_t n;
+    snprintf(link, sizeof link, "/proc/self/fd/%d", fd);
+    n = readlink(link, target, sizeof target - 1);
+    target[n > 0 ? n : 0] = '\0';
+    if (fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+        event("fsync dir", target, "");
+        if (g_fail_fsync == 2) {
+            errno = EIO;
+            return -1;
+        }
+    } else {
+        event("fsync", target, "");
+        if (g_fail_fsync == 1) {
+            errno = EIO;
+            return -1;
+        }
+    }
+    return __real_fsync(fd);
+}
+
+int __wrap_rename(const char *from, const char *to)
+{
+    event("rename", from, to);
+    return __real_rename(from, to);
+}
+
+static int open_fds(void)
+{
+    int n = 0;
+    DIR *d = opendir("/proc/self/fd");
+    assert_non_null(d);
+    while (readdir(d) != NULL) {
+        n++;
+    }
+    closedir(d);
+    return n;
+}
+
+static int find_event(const char *ev, int from)
+{
+    for (int i = from; i < g_nev; i++) {
+        if (strcmp(g_events[i], ev) == 0) {
+            return i;
+        }
+    }
+    return -1;
+}
+
+/* a journal in a new directory with records 1..3; returns its path in path */
+static void three_records(vp_journal_t *jn, char *dir, char *path, size_t len)
+{
+    char err[256];
+    assert_non_null(mkdtemp(dir));
+    snprintf(path, len, "%s/journal", dir);
+    assert_int_equal(vp_journal_open(jn, path, 0, 1, 1, err, sizeof err), 0);
+    assert_int_equal(vp_journal_append(jn, VP_JREC_MAP, "map", 3, err, sizeof err), 0);
+    assert_int_equal(vp_journal_append(jn, VP_JREC_DETECTION, "det", 3, err, sizeof err), 0);
+    assert_int_equal(vp_journal_append(jn, VP_JREC_FORGET, "fg", 2, err, sizeof err), 0);
+}
+
+/* the records the file at path holds now */
+static uint64_t records_in(const char *path, uint32_t *last_seq)
+{
+    char err[256];
+    uint8_t *buf;
+    size_t len;
+    vp_jscan_t sc;
+    assert_int_equal(vp_journal_read_file(path, &buf, &len, err, sizeof err), 0);
+    assert_int_equal(vp_journal_scan(buf, len, NULL, NULL, &sc), VP_JSCAN_OK);
+    free(buf);
+    *last_seq = sc.last_seq;
+    return sc.records;
+}
+
+/* write FILE.tmp, fsync it, rename it over FILE, fsync the directory: in that order */
+static void test_replace_order(void **state)
+{
+    char dir[] = "/tmp/vp_journal_testXXXXXX", path[256], tmp[300], err[256], ev[700];
+    vp_journal_t jn;
+    vp_jrec_t snap = {VP_JREC_SNAPSHOT, "snapshot", 8};
+    int f, r, s;
+    uint32_t last;
+    (void)state;
+    three_records(&jn, dir, path, sizeof path);
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    g_nev = 0;
+    assert_int_equal(vp_journal_replace(&jn, &snap, 1, err, sizeof err), 0);
+    snprintf(ev, sizeof ev, "fsync %s", tmp);
+    f = find_event(ev, 0);
+    snprintf(ev, sizeof ev, "rename %s %s", tmp, path);
+    r = find_event(ev, 0);
+    snprintf(ev, sizeof ev, "fsync dir %s", dir);
+    s = find_event(ev, r < 0 ? 0 : r);
+    assert_true(f >= 0 && r > f && s > r);
+    assert_int_equal(records_in(path, &last), 1);
+    assert_int_equal(last, 4);
+    vp_journal_close(&jn);
+    unlink(path);
+    rmdir(dir);
+}
+
+/* regress_journal_replace_fsync_fails: FILE.tmp's fsync fails: -1, the old journal kept and still
+ * appended to, no FILE.tmp left, no file descriptor leaked (one was, per failed snapshot) */
+static void test_regress_journal_replace_fsync_fails(void **state)
+{
+    char dir[] = "/tmp/vp_journal_testXXXXXX", path[256], tmp[300], err[256];
+    vp_journal_t jn;
+    vp_jrec_t snap = {VP_JREC_SNAPSHOT, "snapshot", 8};
+    uint32_t last;
+    int fds;
+    (void)state;
+    three_records(&jn, dir, path, sizeof path);
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    fds = open_fds();
+    g_fail_fsync = 1;
+    for (int i = 0; i < 5; i++) {
+        assert_int_not_equal(vp_journal_replace(&jn, &snap, 1, err, sizeof err), 0);
+    }
+    g_fail_fsync = 0;
+    assert_int_equal(open_fds(), fds);
+    assert_int_not_equal(access(tmp, F_OK), 0);
+    assert_int_equal(vp_journal_append(&jn, VP_JREC_MOVE, "mv", 2, err, sizeof err), 0);
+    assert_int_equal(records_in(path, &last), 4);
+    assert_int_equal(last, 4);
+    vp_journal_close(&jn);
+    unlink(path);
+    rmdir(dir);
+}
+
+/* regress_journal_replace_dirsync_fails: the rename done, the directory's fsync fails: the new file
+ * is in place, and the records appended after it go into it (they went into the old file, unlinked
+ * by the rename: lost) */
+static void test_regress_journal_replace_dirsync_fails(void **state)
+{
+    char dir[] = "/tmp/vp_journal_testXXXXXX", path[256], err[256];
+    vp_journal_t jn;
+    vp_jrec_t snap = {VP_JREC_SNAPSHOT, "snapshot", 8};
+    uint32_t last;
+    (void)state;
+    three_records(&jn, dir, path, sizeof path);
+    g_fail_fsync = 2;
+    assert_int_not_equal(vp_journal_replace(&jn, &snap, 1, err, sizeof err), 0);
+    g_fail_fsync = 0;
+    assert_non_null(strstr(err, "in use"));
+    assert_int_equal(vp_journal_append(&jn, VP_JREC_MOVE, "mv", 2, err, sizeof err), 0);
+    assert_int_equal(records_in(path, &last), 2); /* the snapshot (seq 4) and the move (seq 5) */
+    assert_int_equal(last, 5);
+    vp_journal_close(&jn);
+    unlink(path);
+    rmdir(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -304,6 +483,9 @@ int main(void)
         cmocka_unit_test(test_scan_out_of_order_and_zero_tail),
         cmocka_unit_test(test_scan_reader_stops),
         cmocka_unit_test(test_files),
+        cmocka_unit_test(test_replace_order),
+        cmocka_unit_test(test_regress_journal_replace_fsync_fails),
+        cmocka_unit_test(test_regress_journal_replace_dirsync_fails),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
