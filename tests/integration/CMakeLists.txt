@@ -158,7 +158,7 @@ add_test(NAME integration.faults.kill_and_corrupt
          COMMAND $<TARGET_FILE:lcm_faults> $<TARGET_FILE:vp_daemon> ${url} tests/data/default.json ${VP_INT_WORK}
                  50 100 1
          WORKING_DIRECTORY ${VP_INT_SRC})
-set_tests_properties(integration.faults.kill_and_corrupt PROPERTIES TIMEOUT 180)
+set_tests_properties(integration.faults.kill_and_corrupt PROPERTIES TIMEOUT 300) # asan: ~2 min
 
 # A 12000-obstacle map (about 400 KB): published once per round, it must arrive and be applied
 # (recv_buf_size on the daemon's URL); a request for a map never sent is counted (maps_missed).

@@ -818,6 +818,8 @@ static int phase_corrupt(int count)
     char copy[1100], clean[1100];
     double t0 = now_s();
     int truncs = 0, flips = 0;
+    static unsigned long prefix_crc[4097]; /* the state crc of the first k records alone, once each */
+    static bool prefix_known[4097];
     if (orig == NULL || len < 8) {
         fail("phase 2: cannot read the journal %s", g_journal);
         return 1;
@@ -884,15 +886,22 @@ static int phase_corrupt(int count)
             unsigned long damaged = g_state_crc;
             size_t keep = want > 0 ? bound[want - 1] : 8u;
             int st2 = 0;
-            f = fopen(clean, "wb");
-            if (f == NULL || fwrite(orig, 1, keep, f) != keep || fclose(f) != 0) {
-                fail("phase 2: cannot write %s", clean);
-                break;
+            if (!prefix_known[want]) {
+                f = fopen(clean, "wb");
+                if (f == NULL || fwrite(orig, 1, keep, f) != keep || fclose(f) != 0) {
+                    fail("phase 2: cannot write %s", clean);
+                    break;
+                }
+                if (check_replay(clean, &st2) != want) {
+                    fail("phase 2: the first %ld records alone do not replay", want);
+                }
+                prefix_crc[want] = g_state_crc;
+                prefix_known[want] = true;
             }
-            if (check_replay(clean, &st2) != want || damaged != g_state_crc || damaged > 0xFFFFFFFFul) {
+            if (damaged != prefix_crc[want] || damaged > 0xFFFFFFFFul) {
                 fail("phase 2: iteration %d (%s, first damaged byte %zu): the state replayed (crc %08lx) is not the "
                      "state of its valid prefix of %ld records (crc %08lx)", it,
-                     it % 2 == 0 ? "truncation" : "bit flips", first_bad, damaged, want, g_state_crc);
+                     it % 2 == 0 ? "truncation" : "bit flips", first_bad, damaged, want, prefix_crc[want]);
             }
         }
     }
