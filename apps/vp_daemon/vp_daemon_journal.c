@@ -58,12 +58,6 @@ static double get_f64(const uint8_t *p)
 
 #define SNAP_FIXED 37u /* version, diagram, have_map, have_request, req_answered, cur (2 f64), 4 i32 */
 
-/* The snapshot record: the whole state in one payload (docs/journal.md):
- *   u8 version (1), u8 diagram, u8 have_map, u8 have_request, u8 req_answered, f64 cur.x, f64 cur.y,
- *   i32 last_det_seq, i32 last_det_id, i32 last_det_kind, i32 last_answer,
- *   u32 n, map_t bytes [n] (the map held: its config and obstacles, seq = map_seq), u32 n,
- *   plan_request_t bytes [n] (the request: id, map it names, start = cur, goal, diagram; n = 0 if none)
- * Returns a malloc'ed buffer, or NULL. */
 /* In a fleet the planner also holds what this robot did not learn itself: the other robots' discs
  * and the obstacles they reported (d->fleet.shared). Neither is journaled (a disc is stale after a
  * restart, the shared ones come again from the others' snapshots), and a disc id in a snapshot would
@@ -85,6 +79,13 @@ static bool own_obstacle(const daemon_t *d, const vp_obstacle_t *ob)
     return true;
 }
 
+/* The snapshot record: the whole state in one payload (docs/journal.md):
+ *   u8 version (1), u8 diagram, u8 have_map, u8 have_request, u8 req_answered, f64 cur.x, f64 cur.y,
+ *   i32 last_det_seq, i32 last_det_id, i32 last_det_kind, i32 last_answer,
+ *   u32 n, map_t bytes [n] (the map held: its config and its own obstacles, own_obstacle(); seq =
+ *   map_seq), u32 n,
+ *   plan_request_t bytes [n] (the request: id, map it names, start = cur, goal, diagram; n = 0 if none)
+ * Returns a malloc'ed buffer, or NULL. */
 static uint8_t *snapshot_payload(daemon_t *d, uint32_t *len, size_t *n_own)
 {
     size_t n_all = g_planner.n_obst, n = 0, pos;
