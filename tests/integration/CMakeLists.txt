@@ -135,17 +135,21 @@ add_test(NAME integration.regress_stale_request_new_map
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.regress_stale_request_new_map PROPERTIES TIMEOUT 90)
 
-# The journal on its own (CMocka): CRC-32 vectors, truncation at every byte, every bit flipped.
+# The journal on its own (CMocka): CRC-32 vectors, truncation at every byte, every bit flipped, the
+# order of a replace (write, fsync, rename, fsync of the directory) and replaces whose fsync fails.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 add_executable(test_vp_journal test_vp_journal.c)
 target_compile_options(test_vp_journal PRIVATE ${VP_APP_FLAGS})
 target_link_libraries(test_vp_journal PRIVATE vp_journal PkgConfig::CMOCKA)
+# fsync and rename wrapped: the order of a replace, and replaces whose fsync fails
+target_link_options(test_vp_journal PRIVATE -Wl,--wrap=fsync -Wl,--wrap=rename)
 add_test(NAME unit.vp_journal COMMAND test_vp_journal)
 
-# Fault tests (issue 13): the daemon killed with SIGKILL 50 times during an LCM run, restarted on
-# its journal (map and paths checked against the library's own plan), then 100 truncated or
-# bit-flipped copies of the journal replayed (no crash, exactly the valid prefix).
+# Fault tests (issue 13): the daemon killed with SIGKILL 50 times during an LCM run (and again during
+# some restarts), restarted on its journal (map and paths checked against the library's fresh build,
+# status_t's journal counters), then 100 truncated or bit-flipped copies of the journal replayed (no
+# crash, exactly the valid prefix and its state), then the daemon on a torn and on corrupt journals.
 add_executable(lcm_faults lcm_faults.c)
 target_compile_options(lcm_faults PRIVATE ${VP_LIGHT_FLAGS})
 target_link_libraries(lcm_faults PRIVATE vp_lcm_common)
@@ -154,7 +158,7 @@ add_test(NAME integration.faults.kill_and_corrupt
          COMMAND $<TARGET_FILE:lcm_faults> $<TARGET_FILE:vp_daemon> ${url} tests/data/default.json ${VP_INT_WORK}
                  50 100 1
          WORKING_DIRECTORY ${VP_INT_SRC})
-set_tests_properties(integration.faults.kill_and_corrupt PROPERTIES TIMEOUT 180)
+set_tests_properties(integration.faults.kill_and_corrupt PROPERTIES TIMEOUT 300) # asan: ~2 min
 
 # A 12000-obstacle map (about 400 KB): published once per round, it must arrive and be applied
 # (recv_buf_size on the daemon's URL); a request for a map never sent is counted (maps_missed).
@@ -168,8 +172,8 @@ add_test(NAME integration.big_map
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.big_map PROPERTIES TIMEOUT 180)
 
-# Packet loss (netem in the test's own namespace, else the fake sensor's --drop) and a fake sensor
-# killed mid-run and resumed.
+# Packet loss (20%: netem in the test's own namespace, or nftables' random drop where the kernel has
+# no netem; neither: the test fails) and a fake sensor killed mid-run and resumed.
 vp_int_url(url)
 add_test(NAME integration.faults.packet_loss
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_loss.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:vp_fake_sensor>
@@ -190,6 +194,24 @@ add_test(NAME integration.faults.kill_batch
                  15 20 2 8
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.faults.kill_batch PROPERTIES TIMEOUT 120)
+# regress_journal_known_detection: a detection of an obstacle the map held exactly so (a new seq and
+# pose) was answered but not journaled: killed after it, the restarted daemon published the older
+# path. 20 kills with 40% of the changes such detections.
+vp_int_url(url)
+add_test(NAME integration.regress_journal_known_detection
+         COMMAND $<TARGET_FILE:lcm_faults> $<TARGET_FILE:vp_daemon> ${url} tests/data/default.json ${VP_INT_WORK}
+                 20 10 3 1 0.4
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.regress_journal_known_detection PROPERTIES TIMEOUT 120)
+# regress_fleet_journal_snapshot: a fleet daemon's snapshot held the other robots' discs, which its
+# own replay refuses: restarted, it lost its whole journal. Two robots, snapshots, both journals replayed.
+vp_int_url(url)
+add_test(NAME integration.regress_fleet_journal_snapshot
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_journal.sh $<TARGET_FILE:vp_daemon>
+                 $<TARGET_FILE:vp_fake_sensor> ${VP_INT_WORK} ${url}
+                 tests/data/fleet_corridor_r1.json tests/data/fleet_corridor_r2.json
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.regress_fleet_journal_snapshot PROPERTIES TIMEOUT 90)
 
 # The fleet (issue 14): robots sharing detections and avoiding each other's discs. fleet_check is
 # the independent checker of the tracks (no two discs overlap, no rediscovery, all reached).
