@@ -24,6 +24,7 @@
 #include "voroplan/voroplan.h"
 #include "vp_daemon.h"
 #include "vp_journal.h"
+#include "vp_json_out.h"
 #include "vp_lcm_convert.h"
 #include "vp_lcm_util.h"
 
@@ -993,14 +994,8 @@ int main(int argc, char **argv)
                     return 2;
                 }
                 d.opts.clearance = (vp_real)x;
-            } else if (strcmp(v, "shortest") == 0) {
-                d.opts.path = VP_PATH_SHORTEST;
-            } else if (strcmp(v, "shortcut") == 0) {
-                d.opts.path = VP_PATH_SHORTCUT;
-            } else if (strcmp(v, "roadmap") == 0) {
-                d.opts.path = VP_PATH_ROADMAP;
-            } else {
-                fprintf(stderr, DAEMON_NAME ": --path: shortest, shortcut or roadmap (got '%s')\n", v);
+            } else if (!vp_path_kind_parse(v, &d.opts.path)) {
+                fprintf(stderr, DAEMON_NAME ": --path: " VP_PATH_KIND_NAMES " (got '%s')\n", v);
                 return 2;
             }
         } else if (strcmp(a, "--model") == 0 || strcmp(a, "--tolerance") == 0) {
