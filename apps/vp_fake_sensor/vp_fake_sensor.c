@@ -151,6 +151,8 @@ static void usage(FILE *f)
           "At the end it writes the trajectory JSON (the fields of `vp_plan sim`) to stdout or --json and\n"
           "checks the trajectory against every true obstacle with libccd (the robot disc swept along\n"
           "each segment); a collision is reported on stderr.\n"
+          "The scenario format: docs/scenario.md; the channels and messages: docs/lcm-protocol.md (installed:\n"
+          "share/doc/voroplan/docs/).\n"
           "\n",
           f);
     vp_lcm_channels_usage(f);
