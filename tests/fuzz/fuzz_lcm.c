@@ -3,8 +3,8 @@
  * the *_from_msg validation and conversion (apps/common/vp_lcm_convert.c), as vp_daemon and
  * vp_fake_sensor run them on every message they receive.
  *
- * Input: the first byte picks the message type (value % 7: map, detection, plan_request, pose, path,
- * roadmap, status), the rest is the message as it arrives on the wire (gen_lcm_seeds.c writes seeds).
+ * Input: the first byte picks the message type (value % 9: map, detection, plan_request, pose, path,
+ * roadmap, status, forget, move), the rest is the message as it arrives on the wire (gen_lcm_seeds.c writes seeds).
  * Checks: no crash, leak or sanitizer report (ASan's leak check runs at exit); a rejection has a kind
  * and a one-line message; an accepted message re-encodes to exactly the bytes received (nothing was
  * skipped or invented); what the conversion accepts obeys its promises (finite values, radius > 0,
@@ -89,7 +89,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     b = data + 1;
     len = size - 1;
     memset(&err, 0, sizeof err);
-    switch (data[0] % 7) {
+    switch (data[0] % 9) {
     case 0: {
         voroplan_map_t m;
         vp_planner_cfg_t cfg;
@@ -219,7 +219,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         voroplan_roadmap_t_decode_cleanup(&m);
         break;
     }
-    default: {
+    case 6: {
         voroplan_status_t m;
         k = vp_lcm_decode_status(b, len, &m, &err);
         if (k != VP_LCM_OK) {
@@ -228,6 +228,50 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         same_bytes(voroplan_status_t_encode(g_buf, 0, (int)sizeof g_buf, &m), b, len, "status_t");
         voroplan_status_t_decode_cleanup(&m);
+        break;
+    }
+    case 7: {
+        voroplan_forget_t m;
+        vp_vec2_t pos;
+        double heading;
+        int32_t id = -7;
+        k = vp_lcm_decode_forget(b, len, &m, &err);
+        if (k != VP_LCM_OK) {
+            check_err(k, &err);
+            break;
+        }
+        same_bytes(voroplan_forget_t_encode(g_buf, 0, (int)sizeof g_buf, &m), b, len, "forget_t");
+        k = vp_lcm_forget_from_msg(&m, &pos, &heading, &id, &err);
+        if (k != VP_LCM_OK) {
+            check_err(k, &err);
+        } else if (!isfinite(pos.x) || !isfinite(pos.y) || !isfinite(heading) || id != m.obstacle_id) {
+            finding("lcm-forget-invalid", "%s", "an accepted forget has a non-finite pose or another id");
+        }
+        voroplan_forget_t_decode_cleanup(&m);
+        break;
+    }
+    default: {
+        voroplan_move_t m;
+        vp_vec2_t pos;
+        double heading;
+        int32_t old_id = -7;
+        vp_obstacle_t ob;
+        k = vp_lcm_decode_move(b, len, &m, &err);
+        if (k != VP_LCM_OK) {
+            check_err(k, &err);
+            break;
+        }
+        same_bytes(voroplan_move_t_encode(g_buf, 0, (int)sizeof g_buf, &m), b, len, "move_t");
+        k = vp_lcm_move_from_msg(&m, &pos, &heading, &old_id, &ob, &err);
+        if (k != VP_LCM_OK) {
+            check_err(k, &err);
+        } else {
+            if (!isfinite(pos.x) || !isfinite(pos.y) || !isfinite(heading) || old_id != m.old_id) {
+                finding("lcm-move-invalid", "%s", "an accepted move has a non-finite pose or another old id");
+            }
+            check_obstacle(&ob, &m.obstacle);
+        }
+        voroplan_move_t_decode_cleanup(&m);
         break;
     }
     }

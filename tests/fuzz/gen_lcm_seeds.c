@@ -5,7 +5,9 @@
  * (tests/fuzz/corpus/lcm/, tests/fuzz/lcm.dict); tools/fuzz --regen-seeds rewrites them.
  */
 #include "voroplan_detection_t.h"
+#include "voroplan_forget_t.h"
 #include "voroplan_map_t.h"
+#include "voroplan_move_t.h"
 #include "voroplan_obstacle_t.h"
 #include "voroplan_path_t.h"
 #include "voroplan_plan_request_t.h"
@@ -170,6 +172,31 @@ int main(int argc, char **argv)
         s.last_error = "map: obstacles[3].radius: must be > 0 (got -1)";
         put(6, "status", voroplan_status_t_encode(g_buf, 0, sizeof g_buf, &s));
         fingerprint("status_t");
+    }
+    {
+        voroplan_forget_t f;
+        memset(&f, 0, sizeof f);
+        f.seq = 4;
+        f.pose.x = 3;
+        f.pose.y = 2;
+        f.pose.heading = -1;
+        f.obstacle_id = 7;
+        put(7, "forget", voroplan_forget_t_encode(g_buf, 0, sizeof g_buf, &f));
+        fingerprint("forget_t");
+    }
+    {
+        voroplan_move_t mv;
+        memset(&mv, 0, sizeof mv);
+        mv.seq = 5;
+        mv.pose.x = 3;
+        mv.pose.y = 2;
+        mv.old_id = 7;
+        mv.obstacle = ob[2];
+        put(8, "move_circle", voroplan_move_t_encode(g_buf, 0, sizeof g_buf, &mv));
+        fingerprint("move_t");
+        mv.obstacle = ob[1];
+        mv.obstacle.id = 9;
+        put(8, "move_polygon", voroplan_move_t_encode(g_buf, 0, sizeof g_buf, &mv));
     }
     fprintf(g_dict, "count_max_u32=\"\\x7F\\xFF\\xFF\\xFF\"\ncount_neg=\"\\xFF\\xFF\\xFF\\xFF\"\n");
     fprintf(g_dict, "nan=\"\\x7F\\xF8\\x00\\x00\\x00\\x00\\x00\\x00\"\ninf=\"\\x7F\\xF0\\x00\\x00\\x00\\x00\\x00\\x00\"\n");
