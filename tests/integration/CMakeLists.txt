@@ -94,10 +94,15 @@ add_test(NAME integration.target.pythonrobotics_length
                  -DOUT=${VP_INT_WORK}/pythonrobotics_length.json -P ${CMAKE_CURRENT_SOURCE_DIR}/path_length_target.cmake
          WORKING_DIRECTORY ${VP_INT_SRC})
 
+# lcm_it.c: what the LCM integration tests share (the last status and path, pumping LCM)
+add_library(lcm_it STATIC lcm_it.c)
+target_compile_options(lcm_it PRIVATE ${VP_APP_FLAGS})
+target_link_libraries(lcm_it PUBLIC vp_lcm_common)
+
 # The hostile publisher: bad messages of every kind, floods; the daemon stays up and counts them.
 add_executable(lcm_hostile lcm_hostile.c)
 target_compile_options(lcm_hostile PRIVATE ${VP_LIGHT_FLAGS})
-target_link_libraries(lcm_hostile PRIVATE vp_lcm_common)
+target_link_libraries(lcm_hostile PRIVATE lcm_it vp_lcm_common)
 vp_int_url(url)
 add_test(NAME integration.hostile
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_hostile.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:lcm_hostile>
@@ -152,7 +157,7 @@ add_test(NAME unit.vp_journal COMMAND test_vp_journal)
 # crash, exactly the valid prefix and its state), then the daemon on a torn and on corrupt journals.
 add_executable(lcm_faults lcm_faults.c)
 target_compile_options(lcm_faults PRIVATE ${VP_LIGHT_FLAGS})
-target_link_libraries(lcm_faults PRIVATE vp_lcm_common)
+target_link_libraries(lcm_faults PRIVATE lcm_it vp_lcm_common)
 vp_int_url(url)
 add_test(NAME integration.faults.kill_and_corrupt
          COMMAND $<TARGET_FILE:lcm_faults> $<TARGET_FILE:vp_daemon> ${url} tests/data/default.json ${VP_INT_WORK}
@@ -164,7 +169,7 @@ set_tests_properties(integration.faults.kill_and_corrupt PROPERTIES TIMEOUT 300)
 # (recv_buf_size on the daemon's URL); a request for a map never sent is counted (maps_missed).
 add_executable(lcm_bigmap lcm_bigmap.c)
 target_compile_options(lcm_bigmap PRIVATE ${VP_LIGHT_FLAGS})
-target_link_libraries(lcm_bigmap PRIVATE vp_lcm_common)
+target_link_libraries(lcm_bigmap PRIVATE lcm_it vp_lcm_common)
 vp_int_url(url)
 add_test(NAME integration.big_map
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_bigmap.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:lcm_bigmap>
@@ -273,7 +278,7 @@ set_tests_properties(integration.fleet.soak PROPERTIES TIMEOUT 180 ENVIRONMENT "
 # Bad and good messages on the fleet channels, the daemon's counters checked exactly.
 add_executable(lcm_fleet_hostile lcm_fleet_hostile.c)
 target_compile_options(lcm_fleet_hostile PRIVATE ${VP_LIGHT_FLAGS})
-target_link_libraries(lcm_fleet_hostile PRIVATE vp_lcm_common)
+target_link_libraries(lcm_fleet_hostile PRIVATE lcm_it vp_lcm_common)
 vp_int_url(url)
 add_test(NAME integration.fleet.hostile
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_hostile.sh $<TARGET_FILE:vp_daemon>
@@ -299,7 +304,7 @@ set_tests_properties(integration.fleet.late_join PROPERTIES TIMEOUT 90)
 # Every robot's detections, moves and forgets reach every daemon's map (two daemons, exact contents).
 add_executable(lcm_fleet_spread lcm_fleet_spread.c)
 target_compile_options(lcm_fleet_spread PRIVATE ${VP_LIGHT_FLAGS})
-target_link_libraries(lcm_fleet_spread PRIVATE vp_lcm_common m)
+target_link_libraries(lcm_fleet_spread PRIVATE lcm_it vp_lcm_common m)
 vp_int_url(url)
 add_test(NAME integration.fleet.spread
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_spread.sh $<TARGET_FILE:vp_daemon>
@@ -310,7 +315,7 @@ set_tests_properties(integration.fleet.spread PROPERTIES TIMEOUT 60)
 # update + replan per pose and a full build + plan of the same map printed (docs/lcm-protocol.md).
 add_executable(lcm_fleet_cost lcm_fleet_cost.c)
 target_compile_options(lcm_fleet_cost PRIVATE ${VP_LIGHT_FLAGS})
-target_link_libraries(lcm_fleet_cost PRIVATE vp_lcm_common)
+target_link_libraries(lcm_fleet_cost PRIVATE lcm_it vp_lcm_common)
 vp_int_url(url)
 add_test(NAME integration.fleet.pose_cost
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_fleet_cost.sh $<TARGET_FILE:vp_daemon>
@@ -362,7 +367,7 @@ endforeach()
 # answered, a thicker wall with the id in use rejected (regress_wall_thickness_repeat), a bad wall counted.
 add_executable(lcm_walls_daemon lcm_walls_daemon.c)
 target_compile_options(lcm_walls_daemon PRIVATE ${VP_LIGHT_FLAGS})
-target_link_libraries(lcm_walls_daemon PRIVATE vp_lcm_common)
+target_link_libraries(lcm_walls_daemon PRIVATE lcm_it vp_lcm_common)
 vp_int_url(url)
 add_test(NAME integration.walls_daemon
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_walls_daemon.sh $<TARGET_FILE:vp_daemon>

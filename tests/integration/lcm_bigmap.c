@@ -15,6 +15,7 @@
 #include <lcm/lcm.h>
 
 #include "voroplan/voroplan.h"
+#include "lcm_it.h"
 #include "vp_lcm_convert.h"
 #include "vp_lcm_util.h"
 
@@ -25,9 +26,7 @@ static lcm_t *g_lcm;
 static vp_lcm_channels_t g_ch;
 static voroplan_status_t g_st;
 static bool g_have_st;
-static int32_t g_req = -1, g_map = -1, g_n;
-static int8_t g_status;
-static double (*g_pts)[2];
+static lcm_it_path_t g_path = {.request_id = -1, .map_seq = -1};
 static vp_planner_t g_ref;
 static vp_path_t g_refpath;
 static vp_obstacle_t g_obst[N_OBST];
@@ -36,37 +35,18 @@ static voroplan_obstacle_t g_msg[N_OBST];
 
 static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *u)
 {
-    vp_lcm_error_t e;
-    voroplan_status_t m;
     (void)ch;
     (void)u;
-    if (vp_lcm_decode_status(rb->data, rb->data_size, &m, &e) == VP_LCM_OK) {
-        g_st = m;
-        g_st.last_error = NULL;
+    if (lcm_it_status(rb, &g_st)) {
         g_have_st = true;
-        voroplan_status_t_decode_cleanup(&m);
     }
 }
 
 static void on_path(const lcm_recv_buf_t *rb, const char *ch, void *u)
 {
-    vp_lcm_error_t e;
-    voroplan_path_t m;
     (void)ch;
     (void)u;
-    if (vp_lcm_decode_path(rb->data, rb->data_size, &m, &e) == VP_LCM_OK) {
-        g_req = m.request_id;
-        g_map = m.map_seq;
-        g_status = m.status;
-        g_n = m.n_points;
-        free(g_pts);
-        g_pts = malloc((size_t)(m.n_points > 0 ? m.n_points : 1) * sizeof *g_pts);
-        for (int32_t i = 0; i < m.n_points; i++) {
-            g_pts[i][0] = m.points[i][0];
-            g_pts[i][1] = m.points[i][1];
-        }
-        voroplan_path_t_decode_cleanup(&m);
-    }
+    (void)lcm_it_path(rb, &g_path);
 }
 
 static void pump(double s)
@@ -172,15 +152,15 @@ int main(int argc, char **argv)
         req.map_seq = map.seq;
         voroplan_map_t_publish(g_lcm, g_ch.map, &map); /* once: it must arrive */
         voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &req);
-        while (vp_lcm_mono_us() < end && !(g_req == req.request_id && g_map == map.seq)) {
+        while (vp_lcm_mono_us() < end && !(g_path.request_id == req.request_id && g_path.map_seq == map.seq)) {
             lcm_handle_timeout(g_lcm, 20);
         }
         pump(0.3);
-        if (g_req == req.request_id && g_map == map.seq && g_status == VOROPLAN_PATH_T_STATUS_OK &&
-            g_n == (int32_t)g_refpath.n) {
+        if (g_path.request_id == req.request_id && g_path.map_seq == map.seq && g_path.status == VOROPLAN_PATH_T_STATUS_OK &&
+            g_path.n == (int32_t)g_refpath.n) {
             ok = true;
-            for (int32_t i = 0; i < g_n; i++) {
-                ok = ok && g_pts[i][0] == (double)g_refpath.pts[i].x && g_pts[i][1] == (double)g_refpath.pts[i].y;
+            for (int32_t i = 0; i < g_path.n; i++) {
+                ok = ok && g_path.pts[i][0] == (double)g_refpath.pts[i].x && g_path.pts[i][1] == (double)g_refpath.pts[i].y;
             }
         }
         ok = ok && g_st.map_seq == map.seq && g_st.n_obstacles == N_OBST;
@@ -197,13 +177,13 @@ int main(int argc, char **argv)
         voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &req);
         pump(0.5);
         printf("lcm_bigmap: request for map 77777 (never sent): maps_missed %lld -> %lld, answered: %s\n",
-               (long long)before, (long long)g_st.maps_missed, g_req == 900 ? "yes (wrong)" : "no");
-        if (g_st.maps_missed != before + 1 || g_req == 900) {
+               (long long)before, (long long)g_st.maps_missed, g_path.request_id == 900 ? "yes (wrong)" : "no");
+        if (g_st.maps_missed != before + 1 || g_path.request_id == 900) {
             fails++;
         }
     }
     printf("lcm_bigmap: %s\n", fails == 0 ? "PASS" : "FAIL");
-    free(g_pts);
+    lcm_it_path_free(&g_path);
     lcm_destroy(g_lcm);
     return fails == 0 ? 0 : 1;
 }

@@ -51,6 +51,7 @@
 #include <lcm/lcm.h>
 
 #include "voroplan/voroplan.h"
+#include "lcm_it.h"
 #include "vp_lcm_convert.h"
 #include "vp_lcm_util.h"
 #include "vp_scenario.h"
@@ -108,15 +109,10 @@ static void fail(const char *fmt, ...)
 
 static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *u)
 {
-    vp_lcm_error_t e;
-    voroplan_status_t m;
     (void)ch;
     (void)u;
-    if (vp_lcm_decode_status(rb->data, rb->data_size, &m, &e) == VP_LCM_OK) {
-        g_st = m;
-        g_st.last_error = NULL;
+    if (lcm_it_status(rb, &g_st)) {
         g_have_st = true;
-        voroplan_status_t_decode_cleanup(&m);
     }
 }
 

@@ -20,6 +20,7 @@
 
 #include <lcm/lcm.h>
 
+#include "lcm_it.h"
 #include "vp_lcm_convert.h"
 #include "vp_lcm_util.h"
 
@@ -37,14 +38,9 @@ typedef struct {
 static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *user)
 {
     ctx_t *c = user;
-    voroplan_status_t m;
-    vp_lcm_error_t err;
     (void)ch;
-    if (vp_lcm_decode_status(rb->data, rb->data_size, &m, &err) == VP_LCM_OK) {
-        c->st = m;
-        c->st.last_error = NULL;
+    if (lcm_it_status(rb, &c->st)) {
         c->have_status = true;
-        voroplan_status_t_decode_cleanup(&m);
     }
 }
 

@@ -22,6 +22,7 @@
 #include "voroplan_plan_request_t.h"
 #include "voroplan_pose_t.h"
 #include "voroplan_status_t.h"
+#include "lcm_it.h"
 #include "vp_lcm_convert.h"
 #include "vp_lcm_util.h"
 
@@ -52,14 +53,9 @@ static void on_shared(const lcm_recv_buf_t *rb, const char *ch, void *user)
 static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *user)
 {
     ctx_t *c = user;
-    voroplan_status_t m;
-    vp_lcm_error_t err;
     (void)ch;
-    if (vp_lcm_decode_status(rb->data, rb->data_size, &m, &err) == VP_LCM_OK) {
-        c->st = m;
-        c->st.last_error = NULL;
+    if (lcm_it_status(rb, &c->st)) {
         c->have = true;
-        voroplan_status_t_decode_cleanup(&m);
     }
 }
 

@@ -23,6 +23,7 @@
 
 #include <lcm/lcm.h>
 
+#include "lcm_it.h"
 #include "vp_lcm_convert.h"
 #include "vp_lcm_util.h"
 
@@ -58,15 +59,10 @@ static int robot_of(const char *ch)
 
 static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *user)
 {
-    voroplan_status_t m;
-    vp_lcm_error_t err;
     int k = robot_of(ch);
     (void)user;
-    if (k != 0 && vp_lcm_decode_status(rb->data, rb->data_size, &m, &err) == VP_LCM_OK) {
-        g_r[k].st = m;
-        g_r[k].st.last_error = NULL;
+    if (k != 0 && lcm_it_status(rb, &g_r[k].st)) {
         g_r[k].have_status = true;
-        voroplan_status_t_decode_cleanup(&m);
     }
 }
 

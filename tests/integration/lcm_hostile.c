@@ -18,6 +18,7 @@
 #include <lcm/lcm.h>
 
 #include "voroplan/voroplan.h"
+#include "lcm_it.h"
 #include "vp_lcm_convert.h"
 #include "vp_lcm_util.h"
 #include "vp_scenario.h"
@@ -26,9 +27,7 @@ static lcm_t *g_lcm;
 static vp_lcm_channels_t g_ch;
 static voroplan_status_t g_st;
 static bool g_have_st;
-static int32_t g_path_seq, g_path_req, g_path_det, g_path_n;
-static int8_t g_path_status;
-static double (*g_path_pts)[2];
+static lcm_it_path_t g_path;
 static long g_paths;
 static int g_fail;
 static vp_planner_t g_planner;
@@ -36,38 +35,19 @@ static vp_path_t g_ref;
 
 static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *u)
 {
-    vp_lcm_error_t e;
-    voroplan_status_t m;
     (void)ch;
     (void)u;
-    if (vp_lcm_decode_status(rb->data, rb->data_size, &m, &e) == VP_LCM_OK) {
-        g_st = m;
-        g_st.last_error = NULL;
+    if (lcm_it_status(rb, &g_st)) {
         g_have_st = true;
-        voroplan_status_t_decode_cleanup(&m);
     }
 }
 
 static void on_path(const lcm_recv_buf_t *rb, const char *ch, void *u)
 {
-    vp_lcm_error_t e;
-    voroplan_path_t m;
     (void)ch;
     (void)u;
-    if (vp_lcm_decode_path(rb->data, rb->data_size, &m, &e) == VP_LCM_OK) {
+    if (lcm_it_path(rb, &g_path)) {
         g_paths++;
-        g_path_seq = m.seq;
-        g_path_req = m.request_id;
-        g_path_det = m.detection_seq;
-        g_path_status = m.status;
-        g_path_n = m.n_points;
-        free(g_path_pts);
-        g_path_pts = malloc((size_t)(m.n_points > 0 ? m.n_points : 1) * sizeof *g_path_pts);
-        for (int32_t i = 0; i < m.n_points; i++) {
-            g_path_pts[i][0] = m.points[i][0];
-            g_path_pts[i][1] = m.points[i][1];
-        }
-        voroplan_path_t_decode_cleanup(&m);
     }
 }
 
@@ -81,10 +61,7 @@ static void check(bool ok, const char *what)
 
 static void pump_ms(int ms)
 {
-    double end = vp_lcm_mono_us() + ms * 1e3;
-    while (vp_lcm_mono_us() < end) {
-        lcm_handle_timeout(g_lcm, 5);
-    }
+    lcm_it_pump_ms(g_lcm, ms);
 }
 
 static void sleep_us(long us)
@@ -110,10 +87,10 @@ static bool wait_rejected(int64_t n, double timeout_s)
 static bool wait_path(int32_t req, int32_t det, double timeout_s)
 {
     double end = vp_lcm_mono_us() + timeout_s * 1e6;
-    g_path_req = -99;
+    g_path.request_id = -99;
     while (vp_lcm_mono_us() < end) {
         lcm_handle_timeout(g_lcm, 10);
-        if (g_path_req == req && g_path_det == det) {
+        if (g_path.request_id == req && g_path.detection_seq == det) {
             return true;
         }
     }
@@ -230,11 +207,11 @@ static bool reference2(int32_t skip_id, const vp_obstacle_t *extra)
 
 static bool same_as(const vp_path_t *ref)
 {
-    if (g_path_status != VOROPLAN_PATH_T_STATUS_OK || g_path_n != (int32_t)ref->n) {
+    if (g_path.status != VOROPLAN_PATH_T_STATUS_OK || g_path.n != (int32_t)ref->n) {
         return false;
     }
-    for (int32_t i = 0; i < g_path_n; i++) {
-        if (g_path_pts[i][0] != (double)ref->pts[i].x || g_path_pts[i][1] != (double)ref->pts[i].y) {
+    for (int32_t i = 0; i < g_path.n; i++) {
+        if (g_path.pts[i][0] != (double)ref->pts[i].x || g_path.pts[i][1] != (double)ref->pts[i].y) {
             return false;
         }
     }
@@ -243,11 +220,11 @@ static bool same_as(const vp_path_t *ref)
 
 static bool same_as_reference(void)
 {
-    if (g_path_status != VOROPLAN_PATH_T_STATUS_OK || g_path_n != (int32_t)g_ref.n) {
+    if (g_path.status != VOROPLAN_PATH_T_STATUS_OK || g_path.n != (int32_t)g_ref.n) {
         return false;
     }
-    for (int32_t i = 0; i < g_path_n; i++) {
-        if (g_path_pts[i][0] != (double)g_ref.pts[i].x || g_path_pts[i][1] != (double)g_ref.pts[i].y) {
+    for (int32_t i = 0; i < g_path.n; i++) {
+        if (g_path.pts[i][0] != (double)g_ref.pts[i].x || g_path.pts[i][1] != (double)g_ref.pts[i].y) {
             return false;
         }
     }
@@ -624,7 +601,7 @@ int main(int argc, char **argv)
     pump_ms(300);
     check(g_have_st, "the daemon stopped publishing status");
     printf("lcm_hostile: %s\n", g_fail == 0 ? "PASS" : "FAIL");
-    free(g_path_pts);
+    lcm_it_path_free(&g_path);
     lcm_destroy(g_lcm);
     vp_scenario_free(&g_scn);
     return g_fail == 0 ? 0 : 1;

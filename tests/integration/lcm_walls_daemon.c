@@ -20,6 +20,7 @@
 #include <lcm/lcm.h>
 
 #include "voroplan/voroplan.h"
+#include "lcm_it.h"
 #include "vp_lcm_convert.h"
 #include "vp_lcm_util.h"
 
@@ -27,10 +28,7 @@ static lcm_t *g_lcm;
 static vp_lcm_channels_t g_ch;
 static voroplan_status_t g_st;
 static bool g_have_st;
-static int32_t g_path_req, g_path_det, g_path_n;
-static int8_t g_path_status;
-static double g_path_len;
-static double (*g_path_pts)[2];
+static lcm_it_path_t g_path;
 static long g_paths;
 static int g_fail;
 static vp_planner_t g_planner;
@@ -38,38 +36,19 @@ static vp_path_t g_ref;
 
 static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *u)
 {
-    vp_lcm_error_t e;
-    voroplan_status_t m;
     (void)ch;
     (void)u;
-    if (vp_lcm_decode_status(rb->data, rb->data_size, &m, &e) == VP_LCM_OK) {
-        g_st = m;
-        g_st.last_error = NULL;
+    if (lcm_it_status(rb, &g_st)) {
         g_have_st = true;
-        voroplan_status_t_decode_cleanup(&m);
     }
 }
 
 static void on_path(const lcm_recv_buf_t *rb, const char *ch, void *u)
 {
-    vp_lcm_error_t e;
-    voroplan_path_t m;
     (void)ch;
     (void)u;
-    if (vp_lcm_decode_path(rb->data, rb->data_size, &m, &e) == VP_LCM_OK) {
+    if (lcm_it_path(rb, &g_path)) {
         g_paths++;
-        g_path_req = m.request_id;
-        g_path_det = m.detection_seq;
-        g_path_status = m.status;
-        g_path_n = m.n_points;
-        g_path_len = m.length;
-        free(g_path_pts);
-        g_path_pts = malloc((size_t)(m.n_points > 0 ? m.n_points : 1) * sizeof *g_path_pts);
-        for (int32_t i = 0; g_path_pts != NULL && i < m.n_points; i++) {
-            g_path_pts[i][0] = m.points[i][0];
-            g_path_pts[i][1] = m.points[i][1];
-        }
-        voroplan_path_t_decode_cleanup(&m);
     }
 }
 
@@ -85,10 +64,7 @@ static void check(bool ok, const char *what)
 
 static void pump_ms(int ms)
 {
-    double end = vp_lcm_mono_us() + ms * 1e3;
-    while (vp_lcm_mono_us() < end) {
-        lcm_handle_timeout(g_lcm, 5);
-    }
+    lcm_it_pump_ms(g_lcm, ms);
 }
 
 static bool wait_path(int32_t req, int32_t det, double timeout_s)
@@ -96,7 +72,7 @@ static bool wait_path(int32_t req, int32_t det, double timeout_s)
     double end = vp_lcm_mono_us() + timeout_s * 1e6;
     while (vp_lcm_mono_us() < end) {
         lcm_handle_timeout(g_lcm, 10);
-        if (g_path_req == req && g_path_det == det) {
+        if (g_path.request_id == req && g_path.detection_seq == det) {
             return true;
         }
     }
@@ -135,14 +111,14 @@ static bool same_as_library(const vp_obstacle_t *obst, size_t n, vp_vec2_t from,
     if (vp_planner_build(&g_planner) != VP_OK || vp_planner_plan(&g_planner, from, goal, &opts, &g_ref) != VP_OK) {
         return false;
     }
-    if (g_path_pts == NULL || g_path_status != VOROPLAN_PATH_T_STATUS_OK || (vp_idx_t)g_path_n != g_ref.n ||
-        g_path_len != (double)g_ref.length) {
-        printf("lcm_walls_daemon: daemon %d points %.9g m, library %u points %.9g m\n", (int)g_path_n, g_path_len,
+    if (g_path.pts == NULL || g_path.status != VOROPLAN_PATH_T_STATUS_OK || (vp_idx_t)g_path.n != g_ref.n ||
+        g_path.length != (double)g_ref.length) {
+        printf("lcm_walls_daemon: daemon %d points %.9g m, library %u points %.9g m\n", (int)g_path.n, g_path.length,
                (unsigned)g_ref.n, (double)g_ref.length);
         return false;
     }
     for (vp_idx_t i = 0; i < g_ref.n; i++) {
-        if (g_path_pts[i][0] != (double)g_ref.pts[i].x || g_path_pts[i][1] != (double)g_ref.pts[i].y) {
+        if (g_path.pts[i][0] != (double)g_ref.pts[i].x || g_path.pts[i][1] != (double)g_ref.pts[i].y) {
             return false;
         }
     }
@@ -237,7 +213,7 @@ int main(int argc, char **argv)
     check(same_as_library(obst, 2, start, goal), "it is the library's plan on the same walls (cover model)");
 
     /* 2. a wall detected across the route */
-    g_path_req = -99;
+    g_path.request_id = -99;
     publish_detection(1, pos, &obst[2], 0);
     check(wait_path(42, 1, 5.0), "a path after the wall's detection");
     check(same_as_library(obst, 3, pos, goal), "it is the library's plan from the pose with the three walls");
@@ -248,14 +224,14 @@ int main(int argc, char **argv)
     rejc0 = g_st.rejected_count;
 
     /* 3. the same wall again: a repeat */
-    g_path_req = -99;
+    g_path.request_id = -99;
     publish_detection(2, pos, &obst[2], 0);
     check(wait_path(42, 2, 5.0), "the same wall again is answered with a path");
     fresh_status();
     check(g_st.duplicates == dup0 + 1 && g_st.rejected_duplicate == rej0, "counted as a repeat, not a rejection");
 
     /* 4. the same id and ends, twice as thick: not the same obstacle */
-    g_path_req = -99;
+    g_path.request_id = -99;
     paths0 = g_paths;
     publish_detection(3, pos, &thick, 0);
     pump_ms(400);
@@ -270,7 +246,7 @@ int main(int argc, char **argv)
     fresh_status();
     check(g_st.rejected_count == rejc0 + 1, "a wall with n_vertices 3 is rejected as a count");
 
-    free(g_path_pts);
+    lcm_it_path_free(&g_path);
     lcm_destroy(g_lcm);
     if (g_fail == 0) {
         printf("lcm_walls_daemon: PASS\n");
