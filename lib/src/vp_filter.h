@@ -42,11 +42,14 @@ typedef double vp_ft;
 #define VP_FT_S1 0x1p-16
 #define VP_FT_S2 0x1p-32
 #define VP_FT_BOUND 0x1p-48
+#define VP_FT_FABS(x) fabs(x) /* one AND of the sign bit, no branch (a compare-and-negate is a branch on a
+                               * random sign: mispredicted half the time) */
 #elif VP_PRED_FILTER == 2
 typedef float vp_ft;
 #define VP_FT_S1 0x1p-16f
 #define VP_FT_S2 0x1p-32f
 #define VP_FT_BOUND 0x1p-19f
+#define VP_FT_FABS(x) fabsf(x) /* vabs.f32 on the M4F */
 #elif VP_PRED_FILTER != 0
 #error "VP_PRED_FILTER must be 0, 1 or 2"
 #endif
@@ -113,7 +116,7 @@ static inline int vp_ft_power(const vp_ipoint_t *a, const vp_ipoint_t *b, const 
     vp_ft sa = ax * ax + ay * ay, sb = bx * bx + by * by, sc = cx * cx + cy * cy;
     vp_ft det = (sa - lw0) * (p1 - p2) + (sb - lw1) * (p3 - p4) + (sc - lw2) * (p5 - p6);
     vp_ft perm;
-#define VP_FT_ABS(x) (((x) < (vp_ft)0) ? -(x) : (x))
+#define VP_FT_ABS(x) VP_FT_FABS(x)
     perm = (sa + VP_FT_ABS(lw0)) * (VP_FT_ABS(p1) + VP_FT_ABS(p2)) +
            (sb + VP_FT_ABS(lw1)) * (VP_FT_ABS(p3) + VP_FT_ABS(p4)) +
            (sc + VP_FT_ABS(lw2)) * (VP_FT_ABS(p5) + VP_FT_ABS(p6));

@@ -139,7 +139,7 @@ int main(int argc, char **argv)
                     }
                     best_ins_vp = std::min(best_ins_vp, (now_ms() - t0) * 1000.0 / K);
                     for (unsigned i = 0; i < K; ++i) {
-                        hidden[i] = g_tri.vert[n + i].state == VP_TV_HIDDEN;
+                        hidden[i] = vp_tri_vstate(&g_tri, (vp_idx_t)(n + i)) == VP_TV_HIDDEN;
                     }
                     t0 = now_ms();
                     for (unsigned i = 0; i < K; ++i) {
