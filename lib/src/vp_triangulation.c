@@ -136,16 +136,20 @@ static uint32_t vp_link_index(vp_idx_t v) { return (v == VP_VINF) ? VP_LINK_INF 
 /* Position 0..2 of vertex v in the triangle, 3 if absent. */
 static uint32_t vp_index_in(const vp_tri_t *tr, vp_idx_t v)
 {
-    uint32_t i;
-    for (i = 0; i < 3u; ++i) {
-        if (tr->v[i] == v) {
-            return i;
-        }
-    }
-    return 3u;
+    /* the first match, by arithmetic rather than a branch on the position (random in a star: a loop
+     * that exits there is mispredicted about once a call) */
+    uint32_t n0 = (uint32_t)(tr->v[0] != v), n1 = (uint32_t)(tr->v[1] != v), n2 = (uint32_t)(tr->v[2] != v);
+    return n0 * (1u + n1 * (1u + n2)); /* 0 if v[0] = v, else 1 if v[1] = v, else 2 if v[2] = v, else 3 */
 }
 
-static uint32_t vp_inf_index(const vp_tri_t *tr) { return vp_index_in(tr, VP_VINF); }
+/* Position of VP_VINF, 3 if finite: a loop, as most triangles are finite (three predicted tests). */
+static uint32_t vp_inf_index(const vp_tri_t *tr)
+{
+    uint32_t i;
+    for (i = 0; i < 3u && tr->v[i] != VP_VINF; ++i) {
+    }
+    return i;
+}
 
 static bool vp_slot_live(const vp_triangulation_t *t, vp_idx_t s)
 {
@@ -698,14 +702,16 @@ static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t
             if (t->mark[u] == VP_MARK_CAVITY) {
                 continue;
             }
-            if (t->mark[u] == 0u && vp_conflict(t, &t->tri[u], p, w)) {
+            if (vp_conflict(t, &t->tri[u], p, w)) {
                 /* each slot is marked once, so c and ns stay below n_slots <= VP_MAX_TRIANGLES */
                 t->mark[u] = VP_MARK_CAVITY;
                 t->cavity[c++] = u;
                 t->stack[ns++] = u;
                 continue;
             }
-            t->mark[u] = VP_MARK_OUTSIDE;
+            /* not in conflict: a boundary edge. An outside triangle met again across another edge is
+             * tested again (same answer); that happens only when the boundary is not a simple cycle,
+             * which vp_cavity_check rejects, so no mark (and no pass to clear it) is needed */
             if (b >= VP_BND_CAP) {
                 err = VP_ERR_INTERNAL;
                 break;
@@ -714,9 +720,6 @@ static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t
             t->bnd_edge[b] = (uint8_t)i;
             ++b;
         }
-    }
-    for (k = 0; k < b; ++k) {
-        t->mark[t->tri[t->bnd[k]].n[t->bnd_edge[k]]] = 0;
     }
     for (k = 0; k < c; ++k) {
         t->mark[t->cavity[k]] = 0;
@@ -750,12 +753,10 @@ static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t n
         uint32_t e = t->bnd_edge[k], j;
         vp_idx_t u = tr->v[vp_next3[e]], w = tr->v[vp_prev3[e]], o = tr->n[e];
         const vp_tri_t *ot = &t->tri[o];
-        for (j = 0; j < 3u; ++j) {
-            if (ot->n[j] == t->bnd[k] && ot->v[vp_next3[j]] == w && ot->v[vp_prev3[j]] == u) {
-                break;
-            }
-        }
-        if (j == 3u || u == w) {
+        /* the edge w -> u in o: index j with v[prev3[j]] = u (a triangle's vertices are distinct),
+         * found without a branch on the random position, then checked */
+        j = vp_next3[(uint32_t)(ot->v[1] == u) + 2u * (uint32_t)(ot->v[2] == u)];
+        if (ot->n[j] != t->bnd[k] || ot->v[vp_next3[j]] != w || ot->v[vp_prev3[j]] != u || u == w) {
             err = VP_ERR_INTERNAL;
         } else if (u != VP_VINF && w != VP_VINF && vp_orient_inline(t->vert[u].p, t->vert[w].p, p) <= 0) {
             err = VP_ERR_INTERNAL; /* the new triangle would not be counter-clockwise */
@@ -1310,12 +1311,8 @@ static vp_err_t vp_star_collect(vp_triangulation_t *t, vp_idx_t v, uint32_t *pd,
             return VP_ERR_INTERNAL;
         }
         ot = &t->tri[o];
-        for (j = 0; j < 3u; ++j) {
-            if (ot->n[j] == cur && ot->v[vp_next3[j]] == c2 && ot->v[vp_prev3[j]] == c) {
-                break;
-            }
-        }
-        if (j == 3u) {
+        j = vp_next3[(uint32_t)(ot->v[1] == c) + 2u * (uint32_t)(ot->v[2] == c)]; /* as in vp_cavity_check */
+        if (ot->n[j] != cur || ot->v[vp_next3[j]] != c2 || ot->v[vp_prev3[j]] != c) {
             vp_hole_unmark(t, d);
             return VP_ERR_INTERNAL;
         }
@@ -1372,10 +1369,12 @@ static vp_idx_t vp_ear_blocker(const vp_triangulation_t *t, uint32_t m, uint32_t
         vp_orient_inline(t->vert[a].p, t->vert[b].p, t->vert[c].p) <= 0) {
         return b;
     }
-    for (k = 0; k < m; ++k) {
+    /* the m - 3 other vertices, from the one after c (ia, ib, ic are consecutive). Which blocker is
+     * found first does not matter: an ear is cut exactly when it has none */
+    for (k = (ic + 1u == m) ? 0u : ic + 1u; k != ia; k = (k + 1u == m) ? 0u : k + 1u) {
         vp_idx_t x = t->hole[k];
         int r;
-        if (k == ia || k == ib || k == ic || x == VP_VINF) {
+        if (x == VP_VINF) {
             continue;
         }
         r = vp_side(t, ear, t->vert[x].p, t->vert[x].w);
