@@ -82,8 +82,7 @@ static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t
 static void vp_cavity_unlink(vp_triangulation_t *t, uint32_t nc);
 static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb, uint32_t *nk);
 static vp_idx_t vp_star_find(const vp_triangulation_t *t, vp_ipoint_t p, uint32_t nb, vp_ipoint_t q);
-static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb,
-                                      uint32_t inner);
+static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb, uint32_t n);
 static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint32_t nb, uint32_t nk);
 static vp_err_t vp_insert_2d(vp_triangulation_t *t, vp_idx_t v);
 
@@ -207,6 +206,29 @@ static int vp_side(const vp_triangulation_t *t, const vp_idx_t *v, vp_ipoint_t p
 static bool vp_conflict(const vp_triangulation_t *t, const vp_tri_t *tr, vp_ipoint_t p, int64_t w)
 {
     return vp_side(t, tr->v, p, w) > 0;
+}
+
+/* vp_conflict as the cavity's growth asks it (the test a build runs most, about ten per insertion). On
+ * hosts (double filter), for a finite triangle: the in-circle / power filter inline and the exact test
+ * only when it is uncertain, without vp_side's call and dispatch. Elsewhere, and for ghosts,
+ * vp_conflict itself (on the Cortex-M4F an inline copy would cost flash). */
+static inline bool vp_grow_conflict(const vp_triangulation_t *t, const vp_tri_t *tr, vp_ipoint_t p, int64_t w)
+{
+#if VP_PRED_FILTER == 1
+    vp_idx_t a = tr->v[0], b = tr->v[1], c = tr->v[2];
+    bool finite = a != VP_VINF && b != VP_VINF && c != VP_VINF;
+    if (!t->weighted && finite) {
+        const vp_ipoint_t *pa = &t->vert[a].p, *pb = &t->vert[b].p, *pc = &t->vert[c].p;
+        int o = vp_ft_unweighted(pa, pb, pc, &p);
+        return ((o != 0) ? o : vp_incircle_exact(*pa, *pb, *pc, p)) > 0;
+    }
+    if (finite) {
+        const vp_tvert_t *x = &t->vert[a], *y = &t->vert[b], *z = &t->vert[c];
+        int o = vp_ft_weighted(&x->p, x->w, &y->p, y->w, &z->p, z->w, &p, w);
+        return ((o != 0) ? o : vp_power_test_exact(x->p, x->w, y->p, y->w, z->p, z->w, p, w)) > 0;
+    }
+#endif
+    return vp_conflict(t, tr, p, w);
 }
 
 /* For p with vp_side == 0: does p lie on the closed triangle (finite), or on the closed hull edge (ghost)? */
@@ -681,7 +703,8 @@ static vp_err_t vp_walk(vp_triangulation_t *t, vp_ipoint_t p, vp_idx_t *out)
 
 /* ---- insertion in two dimensions (Bowyer-Watson) --------------------------------------------- */
 /* Grow the cavity from seed (in conflict) over neighbours in conflict. Fills cavity[0..nc) and the
- * boundary bnd/bnd_edge[0..nb) as (cavity triangle, edge index). Marks are cleared before returning. */
+ * boundary bnd/bnd_edge[0..nb) as (cavity triangle, edge index). The cavity's triangles stay marked
+ * (VP_MARK_CAVITY) on success, for vp_cavity_check to clear; on failure the marks are cleared here. */
 static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t p, int64_t w, uint32_t *nc,
                                uint32_t *nb)
 {
@@ -702,7 +725,7 @@ static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t
             if (t->mark[u] == VP_MARK_CAVITY) {
                 continue;
             }
-            if (vp_conflict(t, &t->tri[u], p, w)) {
+            if (vp_grow_conflict(t, &t->tri[u], p, w)) {
                 /* each slot is marked once, so c and ns stay below n_slots <= VP_MAX_TRIANGLES */
                 t->mark[u] = VP_MARK_CAVITY;
                 t->cavity[c++] = u;
@@ -721,8 +744,10 @@ static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t
             ++b;
         }
     }
-    for (k = 0; k < c; ++k) {
-        t->mark[t->cavity[k]] = 0;
+    if (err != VP_OK) {
+        for (k = 0; k < c; ++k) {
+            t->mark[t->cavity[k]] = 0;
+        }
     }
     *nc = c;
     *nb = b;
@@ -742,12 +767,15 @@ static void vp_cavity_unlink(vp_triangulation_t *t, uint32_t nc)
 }
 
 /* Check the cavity before anything changes, and rewrite the boundary as (outside triangle, its edge index).
- * Afterwards link[u] = boundary index of the edge starting at u, link[x] = VP_LINK_INNER for the nk inner
- * vertices (which will be hidden). On failure link[] is reset and the structure is untouched. */
+ * Clears the cavity's marks. Plans where the cavity's hidden vertices go (stack[], see
+ * vp_cavity_plan_hidden). Afterwards link[u] = boundary index of the edge starting at u, link[x] =
+ * VP_LINK_PLANNED for the nk inner vertices (which will be hidden). On failure link[] is reset and the
+ * structure is untouched. The passes over the boundary and the cavity are as few as the checks allow: a
+ * pass whose length varies costs a mispredicted branch at its end. */
 static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb, uint32_t *nk)
 {
-    uint32_t k, i, inner = 0;
-    vp_err_t err = VP_OK;
+    uint32_t k, i, inner = 0, n_hid = 0, e0;
+    vp_err_t err = VP_OK, perr = VP_OK;
     for (k = 0; k < nb && err == VP_OK; ++k) {
         const vp_tri_t *tr = &t->tri[t->bnd[k]];
         uint32_t e = t->bnd_edge[k], j;
@@ -768,14 +796,26 @@ static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t n
             t->bnd_edge[k] = (uint8_t)j;
         }
     }
-    for (k = 0; k < nb && err == VP_OK; ++k) {
-        const vp_tri_t *ot = &t->tri[t->bnd[k]];
-        if (t->link[vp_link_index(ot->v[vp_next3[t->bnd_edge[k]]])] == VP_NONE) {
-            err = VP_ERR_INTERNAL; /* an edge ends where no edge starts */
+    /* follow the boundary from edge 0, edge to edge by link[] of each end: it must come back to edge 0
+     * after exactly nb edges, so that the boundary is one simple cycle and every boundary vertex ends
+     * exactly one edge (vp_cavity_fill relies on it) */
+    for (k = 0, e0 = 0; k < nb && err == VP_OK; ++k) {
+        const vp_tri_t *ot = &t->tri[t->bnd[e0]];
+        vp_idx_t nx = t->link[vp_link_index(ot->v[vp_next3[t->bnd_edge[e0]]])];
+        if (nx >= nb || (nx == 0u) != (k + 1u == nb)) {
+            err = VP_ERR_INTERNAL; /* an edge ends where no edge starts, or the edges form several cycles */
         }
+        e0 = nx;
     }
-    for (k = 0; k < nc && err == VP_OK; ++k) {
-        const vp_tri_t *tr = &t->tri[t->cavity[k]];
+    /* one pass over the cavity, whatever happened before: clear its marks; find its inner vertices;
+     * plan its hidden vertices (an error of the plan is reported after the checks that come first) */
+    for (k = 0; k < nc; ++k) {
+        vp_idx_t s = t->cavity[k], h;
+        const vp_tri_t *tr = &t->tri[s];
+        t->mark[s] = 0;
+        if (err != VP_OK) {
+            continue;
+        }
         for (i = 0; i < 3u; ++i) {
             vp_idx_t x = tr->v[i];
             if (t->link[vp_link_index(x)] != VP_NONE) {
@@ -788,6 +828,19 @@ static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t n
             t->link[x] = VP_LINK_INNER;
             ++inner;
         }
+        for (h = t->hid_head[s]; h != VP_NONE && perr == VP_OK; h = t->hid_next[h]) {
+            vp_idx_t e;
+            if (h >= VP_MAX_GENERATORS || n_hid >= (uint32_t)VP_MAX_GENERATORS) {
+                perr = VP_ERR_INTERNAL;
+                break;
+            }
+            e = vp_star_find(t, p, nb, t->vert[h].p);
+            if (e == VP_NONE) {
+                perr = VP_ERR_INTERNAL;
+                break;
+            }
+            t->stack[n_hid++] = e;
+        }
     }
     if (err == VP_OK && (nc + 2u != nb + 2u * inner || (!t->weighted && inner > 0u) || nb < 3u)) {
         err = VP_ERR_INTERNAL; /* not a topological disk, or a Delaunay vertex to hide */
@@ -796,7 +849,10 @@ static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t n
         err = VP_ERR_CAPACITY;
     }
     if (err == VP_OK) {
-        err = vp_cavity_plan_hidden(t, p, nc, nb, inner);
+        err = perr;
+    }
+    if (err == VP_OK && inner > 0u) {
+        err = vp_cavity_plan_hidden(t, p, nc, nb, n_hid);
     }
     if (err != VP_OK) {
         vp_cavity_unlink(t, nc);
@@ -825,30 +881,14 @@ static vp_idx_t vp_star_find(const vp_triangulation_t *t, vp_ipoint_t p, uint32_
     return VP_NONE;
 }
 
-/* Where the hidden vertices of the cavity and its inner vertices (to be hidden) go: stack[i] = the
- * boundary edge whose new triangle contains the i-th of them, taken in the order of the cavity's lists,
- * then of the inner vertices as met in cavity[] (their link[] becomes VP_LINK_PLANNED). Before any
- * change, so that a point found in no new triangle is reported. Cost: (hidden + inner) * nb orientations. */
-static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb,
-                                      uint32_t inner)
+/* Where the inner vertices of the cavity (to be hidden) go: stack[n..] = the boundary edge whose new
+ * triangle contains each, as met in cavity[] (their link[] becomes VP_LINK_PLANNED), after the n
+ * hidden vertices of the cavity's lists that vp_cavity_check planned. Before any change, so that a point
+ * found in no new triangle is reported. Cost: inner * nb orientations. */
+static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb, uint32_t n)
 {
-    uint32_t k, i, n = 0;
+    uint32_t k, i;
     for (k = 0; k < nc; ++k) {
-        vp_idx_t h = t->hid_head[t->cavity[k]];
-        while (h != VP_NONE) {
-            vp_idx_t e;
-            if (h >= VP_MAX_GENERATORS || n >= (uint32_t)VP_MAX_GENERATORS) {
-                return VP_ERR_INTERNAL;
-            }
-            e = vp_star_find(t, p, nb, t->vert[h].p);
-            if (e == VP_NONE) {
-                return VP_ERR_INTERNAL;
-            }
-            t->stack[n++] = e;
-            h = t->hid_next[h];
-        }
-    }
-    for (k = 0; k < nc && inner > 0u; ++k) { /* the inner vertices (none: nothing to plan) */
         const vp_tri_t *tr = &t->tri[t->cavity[k]];
         for (i = 0; i < 3u; ++i) {
             vp_idx_t x = tr->v[i], e;
@@ -867,15 +907,23 @@ static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint
 }
 
 /* Replace the checked cavity by the star of v: hide the inner vertices, reuse the cavity slots (then
- * free ones) for one triangle (u, w, v) per boundary edge u -> w, and link the star. */
+ * free ones) for one triangle (u, w, v) per boundary edge u -> w, and link the star. The slot of
+ * boundary edge k is cavity[k] (the slots taken from the free list are put there, past nc); link[u],
+ * the index of the edge starting at u, is cleared as the edge ending at u is built. */
 static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint32_t nb, uint32_t nk)
 {
     uint32_t k, i;
     vp_idx_t last = VP_NONE, head = VP_NONE, tail = VP_NONE, h;
     /* the hidden vertices of the cavity, then its inner vertices (hidden now), in the order of
-     * vp_cavity_plan_hidden, as one list */
+     * vp_cavity_check and vp_cavity_plan_hidden, as one list. The slots below min(nb, nc) are reused in
+     * place: to the change log each is a triangle gone and a new one; then the slots added, then those
+     * freed (the log's order as before) */
     for (k = 0; k < nc; ++k) {
         (void)vp_hid_take(t, t->cavity[k], &head, &tail);
+        if (k < nb) {
+            vp_log_dead(t, t->cavity[k]);
+            vp_log_new(t, t->cavity[k]);
+        }
     }
     for (k = 0; k < nc && nk > 0u; ++k) { /* no inner vertex: none is planned */
         const vp_tri_t *tr = &t->tri[t->cavity[k]];
@@ -894,14 +942,8 @@ static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint3
             }
         }
     }
-    for (k = 0; k < nb; ++k) {
-        vp_idx_t u = t->tri[t->bnd[k]].v[vp_prev3[t->bnd_edge[k]]];
-        if (k < nc) {
-            /* a cavity slot reused in place: to the change log it is a triangle gone and a new one */
-            vp_log_dead(t, t->cavity[k]);
-            vp_log_new(t, t->cavity[k]);
-        }
-        t->link[vp_link_index(u)] = (k < nc) ? t->cavity[k] : vp_slot_alloc(t);
+    for (k = nc; k < nb; ++k) {
+        t->cavity[k] = vp_slot_alloc(t); /* nb <= VP_MAX_TRIANGLES: the nb slots are distinct */
     }
     for (k = nb; k < nc; ++k) {
         vp_slot_free(t, t->cavity[k]);
@@ -910,8 +952,10 @@ static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint3
         vp_idx_t o = t->bnd[k];
         uint32_t j = t->bnd_edge[k];
         vp_idx_t w = t->tri[o].v[vp_next3[j]], u = t->tri[o].v[vp_prev3[j]];
-        vp_idx_t s = t->link[vp_link_index(u)], s_next = t->link[vp_link_index(w)];
+        uint32_t lw = vp_link_index(w);
+        vp_idx_t s = t->cavity[k], s_next = t->cavity[t->link[lw]];
         vp_tri_t *tr = &t->tri[s];
+        t->link[lw] = VP_NONE; /* w ends this edge only */
         tr->v[0] = u;
         tr->v[1] = w;
         tr->v[2] = v;
@@ -926,13 +970,9 @@ static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint3
     }
     /* each hidden vertex into the new triangle planned for it (the triangle of boundary edge stack[k]) */
     for (h = head, k = 0; h != VP_NONE && k < (uint32_t)VP_MAX_GENERATORS; ++k) {
-        vp_idx_t next = t->hid_next[h], e = t->stack[k];
-        vp_idx_t u = t->tri[t->bnd[e]].v[vp_prev3[t->bnd_edge[e]]];
-        vp_hid_attach(t, h, t->link[vp_link_index(u)]);
+        vp_idx_t next = t->hid_next[h];
+        vp_hid_attach(t, h, t->cavity[t->stack[k]]);
         h = next;
-    }
-    for (k = 0; k < nb; ++k) {
-        t->link[vp_link_index(t->tri[t->bnd[k]].v[vp_prev3[t->bnd_edge[k]]])] = VP_NONE;
     }
     t->vtri[v] = last;
     t->vstate[v] = (uint8_t)VP_TV_ACTIVE;
