@@ -44,6 +44,8 @@ static uint32_t vp_l1(int32_t a, int32_t b);
 static uint32_t vp_link_index(vp_idx_t v);
 static uint32_t vp_index_in(const vp_tri_t *tr, vp_idx_t v);
 static uint32_t vp_inf_index(const vp_tri_t *tr);
+static bool vp_tri_has(const vp_tri_t *tr, vp_idx_t v);
+static void vp_star_reverse(vp_triangulation_t *t, uint32_t lo, uint32_t hi);
 static bool vp_slot_live(const vp_triangulation_t *t, vp_idx_t s);
 static uint32_t vp_coin3(vp_triangulation_t *t);
 static bool vp_conflict(const vp_triangulation_t *t, const vp_tri_t *tr, vp_ipoint_t p, int64_t w);
@@ -139,6 +141,12 @@ static uint32_t vp_index_in(const vp_tri_t *tr, vp_idx_t v)
      * that exits there is mispredicted about once a call) */
     uint32_t n0 = (uint32_t)(tr->v[0] != v), n1 = (uint32_t)(tr->v[1] != v), n2 = (uint32_t)(tr->v[2] != v);
     return n0 * (1u + n1 * (1u + n2)); /* 0 if v[0] = v, else 1 if v[1] = v, else 2 if v[2] = v, else 3 */
+}
+
+/* Does the triangle hold v? (no branch) */
+static bool vp_tri_has(const vp_tri_t *tr, vp_idx_t v)
+{
+    return ((uint32_t)(tr->v[0] == v) | (uint32_t)(tr->v[1] == v) | (uint32_t)(tr->v[2] == v)) != 0u;
 }
 
 /* Position of VP_VINF, 3 if finite: a loop, as most triangles are finite (three predicted tests). */
@@ -1327,26 +1335,43 @@ static void vp_hole_unmark(vp_triangulation_t *t, uint32_t m)
     }
 }
 
+/* Reverse the entries [lo, hi) of the star's four arrays together (lo < hi). */
+static void vp_star_reverse(vp_triangulation_t *t, uint32_t lo, uint32_t hi)
+{
+    for (--hi; lo < hi; ++lo, --hi) {
+        vp_idx_t x;
+        uint8_t e;
+        x = t->cavity[lo]; t->cavity[lo] = t->cavity[hi]; t->cavity[hi] = x;
+        x = t->hole[lo]; t->hole[lo] = t->hole[hi]; t->hole[hi] = x;
+        x = t->bnd[lo]; t->bnd[lo] = t->bnd[hi]; t->bnd[hi] = x;
+        e = t->bnd_edge[lo]; t->bnd_edge[lo] = t->bnd_edge[hi]; t->bnd_edge[hi] = e;
+    }
+}
+
 /* The star of active v (dim 2), counter-clockwise from the triangle after VP_VINF (so that VP_VINF, if
  * there, comes last): cavity[k] = (v, hole[k], hole[k+1]) and (bnd[k], bnd_edge[k]) the triangle across
- * the edge hole[k] -> hole[k+1] with that edge's index in it. Checks the star (each triangle holds v once,
- * neighbours agree, the polygon's vertices are distinct: marked in link[] with VP_LINK_HOLE, which the
- * caller resets); *pd = size, *pnfin = finite vertices of the polygon. Nothing else changes. */
+ * the edge hole[k] -> hole[k+1] with that edge's index in it. Checks the star (each triangle is live and
+ * holds v, the ring closes, neighbours agree, the polygon's vertices are distinct: marked in link[] with
+ * VP_LINK_HOLE, which the caller resets; distinct vertices also bound the walk); *pd = size, *pnfin =
+ * finite vertices of the polygon. One walk from vtri[v]; a hull vertex's star is then rotated so that
+ * VP_VINF comes last. Nothing else changes. */
 static vp_err_t vp_star_collect(vp_triangulation_t *t, vp_idx_t v, uint32_t *pd, uint32_t *pnfin)
 {
-    vp_idx_t start = t->vtri[v], begin = VP_NONE, cur;
-    uint32_t count = 0, d = 0, nfin = 0;
-    if (!vp_ring_walk(t, v, start, NULL, 0, &count, &begin) || count < 3u ||
-        count > (uint32_t)VP_MAX_GENERATORS + 1u) {
-        return VP_ERR_INTERNAL;
-    }
-    cur = (begin != VP_NONE) ? begin : start;
-    while (d < count) {
-        const vp_tri_t *tr = &t->tri[cur];
-        uint32_t i = vp_index_in(tr, v), j;
-        vp_idx_t c = tr->v[vp_next3[i]], c2 = tr->v[vp_prev3[i]], o = tr->n[i];
-        const vp_tri_t *ot;
-        if (!vp_slot_live(t, o) || vp_index_in(&t->tri[o], v) != 3u || t->link[vp_link_index(c)] != VP_NONE) {
+    vp_idx_t start = t->vtri[v], cur = start;
+    uint32_t d = 0, nfin = 0, q = VP_NONE;
+    for (;;) {
+        const vp_tri_t *tr, *ot;
+        uint32_t i, j;
+        vp_idx_t c, c2, o;
+        if (d > (uint32_t)VP_MAX_GENERATORS || !vp_slot_live(t, cur) || (i = vp_index_in(&t->tri[cur], v)) == 3u) {
+            vp_hole_unmark(t, d);
+            return VP_ERR_INTERNAL;
+        }
+        tr = &t->tri[cur];
+        c = tr->v[vp_next3[i]];
+        c2 = tr->v[vp_prev3[i]];
+        o = tr->n[i];
+        if (!vp_slot_live(t, o) || vp_tri_has(&t->tri[o], v) || t->link[vp_link_index(c)] != VP_NONE) {
             vp_hole_unmark(t, d);
             return VP_ERR_INTERNAL;
         }
@@ -1361,9 +1386,25 @@ static vp_err_t vp_star_collect(vp_triangulation_t *t, vp_idx_t v, uint32_t *pd,
         t->hole[d] = c;
         t->bnd[d] = o;
         t->bnd_edge[d] = (uint8_t)j;
-        nfin += (c != VP_VINF) ? 1u : 0u;
+        if (c == VP_VINF) {
+            q = d;
+        } else {
+            ++nfin;
+        }
         ++d;
         cur = tr->n[vp_next3[i]];
+        if (cur == start) {
+            break;
+        }
+    }
+    if (d < 3u) {
+        vp_hole_unmark(t, d);
+        return VP_ERR_INTERNAL;
+    }
+    if (q != VP_NONE && q + 1u < d) { /* rotate left by q + 1: three reversals */
+        vp_star_reverse(t, 0u, q + 1u);
+        vp_star_reverse(t, q + 1u, d);
+        vp_star_reverse(t, 0u, d);
     }
     *pd = d;
     *pnfin = nfin;
@@ -1391,15 +1432,16 @@ static bool vp_hole_collinear(const vp_triangulation_t *t, uint32_t d)
     return true;
 }
 
-/* The ear (hole[ia], hole[ib], hole[ic]) of the current polygon hole[0..m): VP_NONE when it is a triangle
- * of the triangulation without the removed vertex, else a vertex that blocks it (the tip itself for a
- * finite ear that is not counter-clockwise). An ear is accepted when no other vertex of the polygon is in
- * conflict with it, nor on it (closed triangle, closed hull edge) while on its circle / plane. As the
- * polygon's edges are edges of the new triangulation, a conflict from outside the polygon would cross one
- * of them, which is impossible: the polygon's vertices suffice. Cost: m conflict tests. */
+/* The ear (hole[line[ia]], hole[line[ib]], hole[line[ic]]) of the current polygon (line[0..m): the
+ * original positions of its vertices, in order): VP_NONE when it is a triangle of the triangulation
+ * without the removed vertex, else a vertex that blocks it (the tip itself for a finite ear that is not
+ * counter-clockwise). An ear is accepted when no other vertex of the polygon is in conflict with it, nor
+ * on it (closed triangle, closed hull edge) while on its circle / plane. As the polygon's edges are edges
+ * of the new triangulation, a conflict from outside the polygon would cross one of them, which is
+ * impossible: the polygon's vertices suffice. Cost: m - 3 conflict tests. */
 static vp_idx_t vp_ear_blocker(const vp_triangulation_t *t, uint32_t m, uint32_t ia, uint32_t ib, uint32_t ic)
 {
-    vp_idx_t a = t->hole[ia], b = t->hole[ib], c = t->hole[ic];
+    vp_idx_t a = t->hole[t->line[ia]], b = t->hole[t->line[ib]], c = t->hole[t->line[ic]];
     vp_idx_t ear[3];
     uint32_t k;
     ear[0] = a;
@@ -1412,7 +1454,7 @@ static vp_idx_t vp_ear_blocker(const vp_triangulation_t *t, uint32_t m, uint32_t
     /* the m - 3 other vertices, from the one after c (ia, ib, ic are consecutive). Which blocker is
      * found first does not matter: an ear is cut exactly when it has none */
     for (k = (ic + 1u == m) ? 0u : ic + 1u; k != ia; k = (k + 1u == m) ? 0u : k + 1u) {
-        vp_idx_t x = t->hole[k];
+        vp_idx_t x = t->hole[t->line[k]];
         int r;
         if (x == VP_VINF) {
             continue;
@@ -1426,15 +1468,18 @@ static vp_idx_t vp_ear_blocker(const vp_triangulation_t *t, uint32_t m, uint32_t
 }
 
 /* Ear elimination on the polygon hole[0..d) (marked in link[]): cut accepted ears until three vertices
- * remain; stack[j] = position of the j-th tip in the polygon as it was then. hole[] and hole_blk[] are
- * compacted as ears go; the marks are reset. A blocked ear is tested again only when its blocker has
- * been cut or its neighbours changed. Fails (VP_ERR_INTERNAL) only if no ear is found, which a valid
- * triangulation excludes. Cost: O(d) ear tests of O(d) each per cut in the worst case, O(d^2) typically. */
+ * remain; stack[j] = original position (index into hole[]) of the j-th tip. hole[] stays as it is: the
+ * current polygon is line[0..m), the original positions of its vertices (line[] is unused in dim 2),
+ * compacted with hole_blk[] as ears go; the marks are reset. A blocked ear is tested again only when its
+ * blocker has been cut or its neighbours changed. Fails (VP_ERR_INTERNAL) only if no ear is found, which
+ * a valid triangulation excludes. Cost: O(d) ear tests of O(d) each per cut in the worst case, O(d^2)
+ * typically. */
 static vp_err_t vp_ear_plan(vp_triangulation_t *t, uint32_t d)
 {
     uint32_t m = d, pos = 0, fails = 0, j = 0, k, guard;
     vp_err_t err = VP_OK;
     for (k = 0; k < d; ++k) {
+        t->line[k] = (vp_idx_t)k;
         t->hole_blk[k] = VP_NONE;
     }
     for (guard = 0; m > 3u && err == VP_OK && guard < d * d + d; ++guard) {
@@ -1454,10 +1499,10 @@ static vp_err_t vp_ear_plan(vp_triangulation_t *t, uint32_t d)
             continue;
         }
         /* cut the ear at pos */
-        t->stack[j++] = (vp_idx_t)pos;
-        t->link[vp_link_index(t->hole[pos])] = VP_NONE;
+        t->stack[j++] = t->line[pos];
+        t->link[vp_link_index(t->hole[t->line[pos]])] = VP_NONE;
         for (k = pos; k + 1u < m; ++k) {
-            t->hole[k] = t->hole[k + 1u];
+            t->line[k] = t->line[k + 1u];
             t->hole_blk[k] = t->hole_blk[k + 1u];
         }
         --m;
@@ -1471,26 +1516,34 @@ static vp_err_t vp_ear_plan(vp_triangulation_t *t, uint32_t d)
     if (err == VP_OK && m > 3u) {
         err = VP_ERR_INTERNAL;
     }
-    if (err == VP_OK && t->hole[0] != VP_VINF && t->hole[1] != VP_VINF && t->hole[2] != VP_VINF &&
-        vp_orient_inline(t->vert[t->hole[0]].p, t->vert[t->hole[1]].p, t->vert[t->hole[2]].p) <= 0) {
-        err = VP_ERR_INTERNAL;
+    if (err == VP_OK) {
+        vp_idx_t a = t->hole[t->line[0]], b = t->hole[t->line[1]], c = t->hole[t->line[2]];
+        if (a != VP_VINF && b != VP_VINF && c != VP_VINF &&
+            vp_orient_inline(t->vert[a].p, t->vert[b].p, t->vert[c].p) <= 0) {
+            err = VP_ERR_INTERNAL;
+        }
     }
-    vp_hole_unmark(t, m);
+    for (k = 0; k < m; ++k) {
+        t->link[vp_link_index(t->hole[t->line[k]])] = VP_NONE;
+    }
     return err;
 }
 
 /* Replace the star of v by the planned ears, reusing its slots: d - 2 triangles, the last two slots are
- * freed. Replays the plan with the edges' owners: (bnd[k], bnd_edge[k]) is the triangle beyond the edge
- * hole[k] -> hole[k+1] of the current polygon and that edge's index in it. Returns the hidden vertices
- * of the star as one list (hid_next), now UNUSED, for the caller to insert again. */
+ * freed. Replays the plan on the original polygon hole[0..d) as a circular list (next in hole_blk[],
+ * previous in line[], both free after the plan): the j-th tip b = stack[j] and its neighbours a, c then.
+ * An edge is named by the position of its start: (bnd[k], bnd_edge[k]) is the triangle beyond the edge
+ * from hole[k] to its successor and that edge's index in it. Returns the hidden vertices of the star as
+ * one list (hid_next), now UNUSED, for the caller to insert again. */
 static vp_idx_t vp_hole_commit(vp_triangulation_t *t, vp_idx_t v, uint32_t d)
 {
     vp_idx_t head = VP_NONE, tail = VP_NONE, h;
-    uint32_t k, j, m = d;
+    vp_idx_t *nxt = t->hole_blk, *prv = t->line;
+    uint32_t k, j, first = 0;
     for (k = 0; k < d; ++k) {
-        const vp_tri_t *tr = &t->tri[t->cavity[k]];
-        t->hole[k] = tr->v[vp_next3[vp_index_in(tr, v)]];
         (void)vp_hid_take(t, t->cavity[k], &head, &tail);
+        nxt[k] = (vp_idx_t)((k + 1u == d) ? 0u : k + 1u);
+        prv[k] = (vp_idx_t)((k == 0u) ? d - 1u : k - 1u);
     }
     for (h = head, k = 0; h != VP_NONE && k < (uint32_t)VP_MAX_GENERATORS; ++k) {
         t->vstate[h] = (uint8_t)VP_TV_UNUSED;
@@ -1505,15 +1558,15 @@ static vp_idx_t vp_hole_commit(vp_triangulation_t *t, vp_idx_t v, uint32_t d)
     for (j = 0; j + 2u < d; ++j) {
         vp_idx_t s = t->cavity[j];
         vp_tri_t *tr = &t->tri[s];
-        uint32_t pos, ia, ic, i;
-        if (m > 3u) {
+        uint32_t ia, pos, ic, i;
+        if (j + 3u < d) {
             pos = t->stack[j];
-            ia = (pos + m - 1u) % m;
-            ic = (pos + 1u) % m;
-        } else {
-            ia = 0;
-            pos = 1;
-            ic = 2;
+            ia = prv[pos];
+            ic = nxt[pos];
+        } else { /* the last three, from the first in the original order (as the plan left them) */
+            ia = first;
+            pos = nxt[ia];
+            ic = nxt[pos];
         }
         tr->v[0] = t->hole[ia];
         tr->v[1] = t->hole[pos];
@@ -1522,19 +1575,18 @@ static vp_idx_t vp_hole_commit(vp_triangulation_t *t, vp_idx_t v, uint32_t d)
         tr->n[2] = t->bnd[ia];  /* across hole[ia] -> hole[pos] */
         t->tri[t->bnd[pos]].n[t->bnd_edge[pos]] = s;
         t->tri[t->bnd[ia]].n[t->bnd_edge[ia]] = s;
-        if (m == 3u) {
+        if (j + 3u == d) {
             tr->n[1] = t->bnd[ic]; /* across hole[ic] -> hole[ia] */
             t->tri[t->bnd[ic]].n[t->bnd_edge[ic]] = s;
         } else {
             tr->n[1] = VP_NONE; /* set by the triangle on the other side */
             t->bnd[ia] = s;     /* the new edge hole[ia] -> hole[ic] belongs to s, as its edge 1 */
             t->bnd_edge[ia] = 1u;
-            for (k = pos; k + 1u < m; ++k) {
-                t->hole[k] = t->hole[k + 1u];
-                t->bnd[k] = t->bnd[k + 1u];
-                t->bnd_edge[k] = t->bnd_edge[k + 1u];
+            nxt[ia] = (vp_idx_t)ic;
+            prv[ic] = (vp_idx_t)ia;
+            if (pos == first) {
+                first = ic; /* the first remaining is the next one in the original order */
             }
-            --m;
         }
         for (i = 0; i < 3u; ++i) {
             if (tr->v[i] != VP_VINF) {
