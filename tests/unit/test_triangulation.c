@@ -2169,6 +2169,81 @@ static void test_remove_hull(void **state)
     }
 }
 
+/* The removal of a hull vertex does not depend on which triangle of its star vtri[] names: the star is
+ * collected in one walk from there and rotated so that VP_VINF comes last (vp_star_collect), and the
+ * result, slot for slot, is the same from every start (and equals a fresh build). Interior vertices: the
+ * same triangulation from every start (their slots may differ) in general position; with ties
+ * (cocircular holes) each start gives a valid triangulation (rem validates it and checks its log). Both
+ * modes, random and cocircular sets. */
+static int remove_from_every_start(int v, int ties)
+{
+    vp_idx_t ring[64], start = g_copy.vtri[v], cur = start;
+    int n = 0, k, hull = 0;
+    do { /* the star's triangles, by the ring (counter-clockwise around v) */
+        const vp_tri_t *tr = &g_copy.tri[cur];
+        int i = tr->v[0] == v ? 0 : tr->v[1] == v ? 1 : 2;
+        assert_int_equal(tr->v[i], v);
+        assert_true(n < 64);
+        ring[n++] = cur;
+        hull |= vp_tri_ghost(tr);
+        cur = tr->n[(i + 1) % 3];
+    } while (cur != start);
+    for (k = 0; k < n; ++k) {
+        memcpy(&g_seq, &g_copy, sizeof g_seq);
+        g_seq.vtri[v] = ring[k];
+        rem(&g_seq, v);
+        if (k == 0) {
+            memcpy(&g_t, &g_seq, sizeof g_t);
+            if (!ties) {
+                assert_same_as_fresh(&g_t);
+            }
+        } else if (hull) {
+            assert_int_equal(g_seq.n_slots, g_t.n_slots);
+            assert_int_equal(g_seq.free_head, g_t.free_head);
+            assert_int_equal(g_seq.hint, g_t.hint);
+            assert_memory_equal(g_seq.tri, g_t.tri, (size_t)g_t.n_slots * sizeof g_t.tri[0]);
+            assert_memory_equal(g_seq.vtri, g_t.vtri, (size_t)g_t.v_init * sizeof g_t.vtri[0]);
+            assert_memory_equal(g_seq.vstate, g_t.vstate, (size_t)g_t.v_init);
+            assert_memory_equal(g_seq.log_new, g_t.log_new, (size_t)g_t.n_log_new * sizeof g_t.log_new[0]);
+        } else if (!ties) { /* with ties (cocircular holes) the interior's triangles depend on the start */
+            assert_same(&g_seq, &g_t);
+        }
+    }
+    return hull;
+}
+
+static void test_remove_from_every_start(void **state)
+{
+    int it, iters = vp_test_iters(6), weighted, hulls = 0;
+    (void)state;
+    for (it = 0; it < iters; ++it) {
+        for (weighted = 0; weighted < 2; ++weighted) {
+            int n, i;
+            if (it % 2 == 0) {
+                n = 60;
+                random_points(g_pts, n, 0, 0, 1 << 20, weighted ? (int64_t)1 << 34 : 0);
+            } else {
+                n = circle65(g_pts, 0, 0, weighted ? 12345 : 0); /* cocircular: ties in every hole */
+                g_pts[n].p = P(0, 0);
+                g_pts[n++].w = weighted ? 12345 : 0;
+            }
+            vp_tri_init(&g_copy, weighted != 0);
+            insert_all(&g_copy, g_pts, n, 0);
+            for (i = 0; i < n && g_copy.dim == 2 && g_copy.n_active > 4; ++i) {
+                int v = (int)vp_test_randint(0, n - 1);
+                if (vp_tri_vstate(&g_copy, v) != VP_TV_ACTIVE) {
+                    continue;
+                }
+                hulls += remove_from_every_start(v, it % 2);
+                memcpy(&g_seq, &g_copy, sizeof g_seq); /* carry on from the removal */
+                rem(&g_seq, v);
+                memcpy(&g_copy, &g_seq, sizeof g_copy);
+            }
+        }
+    }
+    assert_true(hulls > 0); /* the rotation was exercised */
+}
+
 /* Random sequences of insertions and removals, up to capacity and back to empty, both modes: after each
  * operation the structure validates and its log is right; it equals a fresh build of the vertices in use
  * (after each operation while small, every few operations when large, and at the turning points). */
@@ -2543,6 +2618,7 @@ int main(void)
         cmocka_unit_test(test_remove_uncovers),
         cmocka_unit_test(test_remove_flat),
         cmocka_unit_test(test_remove_hull),
+        cmocka_unit_test(test_remove_from_every_start),
         cmocka_unit_test(test_remove_random),
         cmocka_unit_test(test_remove_all),
         cmocka_unit_test(test_remove_line),
