@@ -44,8 +44,6 @@ static uint32_t vp_l1(int32_t a, int32_t b);
 static uint32_t vp_link_index(vp_idx_t v);
 static uint32_t vp_index_in(const vp_tri_t *tr, vp_idx_t v);
 static uint32_t vp_inf_index(const vp_tri_t *tr);
-static bool vp_tri_has(const vp_tri_t *tr, vp_idx_t v);
-static void vp_star_reverse(vp_triangulation_t *t, uint32_t lo, uint32_t hi);
 static bool vp_slot_live(const vp_triangulation_t *t, vp_idx_t s);
 static uint32_t vp_coin3(vp_triangulation_t *t);
 static bool vp_conflict(const vp_triangulation_t *t, const vp_tri_t *tr, vp_ipoint_t p, int64_t w);
@@ -143,20 +141,7 @@ static uint32_t vp_index_in(const vp_tri_t *tr, vp_idx_t v)
     return n0 * (1u + n1 * (1u + n2)); /* 0 if v[0] = v, else 1 if v[1] = v, else 2 if v[2] = v, else 3 */
 }
 
-/* Does the triangle hold v? (no branch) */
-static bool vp_tri_has(const vp_tri_t *tr, vp_idx_t v)
-{
-    return ((uint32_t)(tr->v[0] == v) | (uint32_t)(tr->v[1] == v) | (uint32_t)(tr->v[2] == v)) != 0u;
-}
-
-/* Position of VP_VINF, 3 if finite: a loop, as most triangles are finite (three predicted tests). */
-static uint32_t vp_inf_index(const vp_tri_t *tr)
-{
-    uint32_t i;
-    for (i = 0; i < 3u && tr->v[i] != VP_VINF; ++i) {
-    }
-    return i;
-}
+static uint32_t vp_inf_index(const vp_tri_t *tr) { return vp_index_in(tr, VP_VINF); }
 
 static bool vp_slot_live(const vp_triangulation_t *t, vp_idx_t s)
 {
@@ -1335,76 +1320,68 @@ static void vp_hole_unmark(vp_triangulation_t *t, uint32_t m)
     }
 }
 
-/* Reverse the entries [lo, hi) of the star's four arrays together (lo < hi). */
-static void vp_star_reverse(vp_triangulation_t *t, uint32_t lo, uint32_t hi)
-{
-    for (--hi; lo < hi; ++lo, --hi) {
-        vp_idx_t x;
-        uint8_t e;
-        x = t->cavity[lo]; t->cavity[lo] = t->cavity[hi]; t->cavity[hi] = x;
-        x = t->hole[lo]; t->hole[lo] = t->hole[hi]; t->hole[hi] = x;
-        x = t->bnd[lo]; t->bnd[lo] = t->bnd[hi]; t->bnd[hi] = x;
-        e = t->bnd_edge[lo]; t->bnd_edge[lo] = t->bnd_edge[hi]; t->bnd_edge[hi] = e;
-    }
-}
-
 /* The star of active v (dim 2), counter-clockwise from the triangle after VP_VINF (so that VP_VINF, if
  * there, comes last): cavity[k] = (v, hole[k], hole[k+1]) and (bnd[k], bnd_edge[k]) the triangle across
  * the edge hole[k] -> hole[k+1] with that edge's index in it. Checks the star (each triangle is live and
  * holds v, the ring closes, neighbours agree, the polygon's vertices are distinct: marked in link[] with
  * VP_LINK_HOLE, which the caller resets; distinct vertices also bound the walk); *pd = size, *pnfin =
- * finite vertices of the polygon. One walk from vtri[v]; a hull vertex's star is then rotated so that
- * VP_VINF comes last. Nothing else changes. */
+ * finite vertices of the polygon. One walk from vtri[v], and for a hull vertex whose walk did not end
+ * with VP_VINF a second one from the triangle after it. Nothing else changes. */
 static vp_err_t vp_star_collect(vp_triangulation_t *t, vp_idx_t v, uint32_t *pd, uint32_t *pnfin)
 {
-    vp_idx_t start = t->vtri[v], cur = start;
-    uint32_t d = 0, nfin = 0, q = VP_NONE;
-    for (;;) {
-        const vp_tri_t *tr, *ot;
-        uint32_t i, j;
-        vp_idx_t c, c2, o;
-        if (d > (uint32_t)VP_MAX_GENERATORS || !vp_slot_live(t, cur) || (i = vp_index_in(&t->tri[cur], v)) == 3u) {
+    vp_idx_t start = t->vtri[v];
+    uint32_t d = 0, nfin = 0, pass;
+    for (pass = 0; pass < 2u; ++pass) {
+        vp_idx_t cur = start, after_inf = VP_NONE;
+        d = 0;
+        nfin = 0;
+        for (;;) {
+            const vp_tri_t *tr, *ot;
+            uint32_t i, j;
+            vp_idx_t c, c2, o;
+            if (d > (uint32_t)VP_MAX_GENERATORS || !vp_slot_live(t, cur) ||
+                (i = vp_index_in(&t->tri[cur], v)) == 3u) {
+                vp_hole_unmark(t, d);
+                return VP_ERR_INTERNAL;
+            }
+            tr = &t->tri[cur];
+            c = tr->v[vp_next3[i]];
+            c2 = tr->v[vp_prev3[i]];
+            o = tr->n[i];
+            if (!vp_slot_live(t, o) || vp_index_in(&t->tri[o], v) != 3u || t->link[vp_link_index(c)] != VP_NONE) {
+                vp_hole_unmark(t, d);
+                return VP_ERR_INTERNAL;
+            }
+            ot = &t->tri[o];
+            j = vp_next3[(uint32_t)(ot->v[1] == c) + 2u * (uint32_t)(ot->v[2] == c)]; /* as in vp_cavity_check */
+            if (ot->n[j] != cur || ot->v[vp_next3[j]] != c2 || ot->v[vp_prev3[j]] != c) {
+                vp_hole_unmark(t, d);
+                return VP_ERR_INTERNAL;
+            }
+            t->link[vp_link_index(c)] = VP_LINK_HOLE;
+            t->cavity[d] = cur;
+            t->hole[d] = c;
+            t->bnd[d] = o;
+            t->bnd_edge[d] = (uint8_t)j;
+            nfin += (c != VP_VINF) ? 1u : 0u;
+            ++d;
+            cur = tr->n[vp_next3[i]];
+            if (c == VP_VINF) {
+                after_inf = cur;
+            }
+            if (cur == start) {
+                break;
+            }
+        }
+        if (d < 3u) {
             vp_hole_unmark(t, d);
             return VP_ERR_INTERNAL;
         }
-        tr = &t->tri[cur];
-        c = tr->v[vp_next3[i]];
-        c2 = tr->v[vp_prev3[i]];
-        o = tr->n[i];
-        if (!vp_slot_live(t, o) || vp_tri_has(&t->tri[o], v) || t->link[vp_link_index(c)] != VP_NONE) {
-            vp_hole_unmark(t, d);
-            return VP_ERR_INTERNAL;
+        if (after_inf == VP_NONE || after_inf == start) {
+            break; /* VP_VINF is not there, or comes last */
         }
-        ot = &t->tri[o];
-        j = vp_next3[(uint32_t)(ot->v[1] == c) + 2u * (uint32_t)(ot->v[2] == c)]; /* as in vp_cavity_check */
-        if (ot->n[j] != cur || ot->v[vp_next3[j]] != c2 || ot->v[vp_prev3[j]] != c) {
-            vp_hole_unmark(t, d);
-            return VP_ERR_INTERNAL;
-        }
-        t->link[vp_link_index(c)] = VP_LINK_HOLE;
-        t->cavity[d] = cur;
-        t->hole[d] = c;
-        t->bnd[d] = o;
-        t->bnd_edge[d] = (uint8_t)j;
-        if (c == VP_VINF) {
-            q = d;
-        } else {
-            ++nfin;
-        }
-        ++d;
-        cur = tr->n[vp_next3[i]];
-        if (cur == start) {
-            break;
-        }
-    }
-    if (d < 3u) {
-        vp_hole_unmark(t, d);
-        return VP_ERR_INTERNAL;
-    }
-    if (q != VP_NONE && q + 1u < d) { /* rotate left by q + 1: three reversals */
-        vp_star_reverse(t, 0u, q + 1u);
-        vp_star_reverse(t, q + 1u, d);
-        vp_star_reverse(t, 0u, d);
+        vp_hole_unmark(t, d); /* a hull vertex: walk again from the triangle after VP_VINF */
+        start = after_inf;
     }
     *pd = d;
     *pnfin = nfin;
@@ -1523,9 +1500,7 @@ static vp_err_t vp_ear_plan(vp_triangulation_t *t, uint32_t d)
             err = VP_ERR_INTERNAL;
         }
     }
-    for (k = 0; k < m; ++k) {
-        t->link[vp_link_index(t->hole[t->line[k]])] = VP_NONE;
-    }
+    vp_hole_unmark(t, d); /* the polygon as it was (the cut tips are unmarked already) */
     return err;
 }
 
@@ -1542,9 +1517,11 @@ static vp_idx_t vp_hole_commit(vp_triangulation_t *t, vp_idx_t v, uint32_t d)
     uint32_t k, j, first = 0;
     for (k = 0; k < d; ++k) {
         (void)vp_hid_take(t, t->cavity[k], &head, &tail);
-        nxt[k] = (vp_idx_t)((k + 1u == d) ? 0u : k + 1u);
-        prv[k] = (vp_idx_t)((k == 0u) ? d - 1u : k - 1u);
+        nxt[k] = (vp_idx_t)(k + 1u);
+        prv[k] = (vp_idx_t)(k - 1u); /* prv[0] and nxt[d - 1] are set below */
     }
+    nxt[d - 1u] = 0;
+    prv[0] = (vp_idx_t)(d - 1u);
     for (h = head, k = 0; h != VP_NONE && k < (uint32_t)VP_MAX_GENERATORS; ++k) {
         t->vstate[h] = (uint8_t)VP_TV_UNUSED;
         h = t->hid_next[h];
