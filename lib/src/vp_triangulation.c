@@ -135,13 +135,32 @@ static uint32_t vp_link_index(vp_idx_t v) { return (v == VP_VINF) ? VP_LINK_INF 
 /* Position 0..2 of vertex v in the triangle, 3 if absent. */
 static uint32_t vp_index_in(const vp_tri_t *tr, vp_idx_t v)
 {
-    /* the first match, by arithmetic rather than a branch on the position (random in a star: a loop
-     * that exits there is mispredicted about once a call) */
+#if VP_HAVE_INT128
+    /* 64-bit hosts: the first match by arithmetic rather than a branch on the position (random in a
+     * star: a loop that exits there is mispredicted about once a call) */
     uint32_t n0 = (uint32_t)(tr->v[0] != v), n1 = (uint32_t)(tr->v[1] != v), n2 = (uint32_t)(tr->v[2] != v);
     return n0 * (1u + n1 * (1u + n2)); /* 0 if v[0] = v, else 1 if v[1] = v, else 2 if v[2] = v, else 3 */
+#else
+    /* Cortex-M: short pipelines, little or no prediction; the loop is fewer instructions */
+    uint32_t i;
+    for (i = 0; i < 3u && tr->v[i] != v; ++i) {
+    }
+    return i;
+#endif
 }
 
-static uint32_t vp_inf_index(const vp_tri_t *tr) { return vp_index_in(tr, VP_VINF); }
+/* Position of VP_VINF, 3 if finite: by a loop (most triangles are finite: three predicted tests). */
+static uint32_t vp_inf_index(const vp_tri_t *tr)
+{
+#if VP_HAVE_INT128
+    uint32_t i;
+    for (i = 0; i < 3u && tr->v[i] != VP_VINF; ++i) {
+    }
+    return i;
+#else
+    return vp_index_in(tr, VP_VINF); /* the same loop */
+#endif
+}
 
 static bool vp_slot_live(const vp_triangulation_t *t, vp_idx_t s)
 {
