@@ -44,6 +44,7 @@ static uint32_t vp_l1(int32_t a, int32_t b);
 static uint32_t vp_link_index(vp_idx_t v);
 static uint32_t vp_index_in(const vp_tri_t *tr, vp_idx_t v);
 static uint32_t vp_inf_index(const vp_tri_t *tr);
+static uint32_t vp_edge_ending(const vp_tri_t *tr, vp_idx_t u);
 static bool vp_slot_live(const vp_triangulation_t *t, vp_idx_t s);
 static uint32_t vp_coin3(vp_triangulation_t *t);
 static bool vp_conflict(const vp_triangulation_t *t, const vp_tri_t *tr, vp_ipoint_t p, int64_t w);
@@ -96,14 +97,6 @@ static vp_idx_t vp_hole_commit(vp_triangulation_t *t, vp_idx_t v, uint32_t d);
 static vp_err_t vp_remove_rebuild(vp_triangulation_t *t, vp_idx_t v, uint32_t d, uint32_t hidden);
 static vp_err_t vp_remove_2d(vp_triangulation_t *t, vp_idx_t v);
 
-static int vp_hs_cmp(const vp_triangulation_t *t, vp_idx_t a, vp_idx_t b, uint32_t axis, bool down);
-static int32_t vp_hs_key(const vp_triangulation_t *t, vp_idx_t a, uint32_t axis, int32_t flip);
-static void vp_hs_sift(const vp_triangulation_t *t, vp_idx_t *o, uint32_t root, uint32_t n, uint32_t axis,
-                       bool down);
-static void vp_hs_heapsort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t n, uint32_t axis, bool down);
-static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, uint32_t hi, uint32_t axis,
-                            bool down);
-static void vp_hs_sort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, uint32_t hi);
 static void vp_brio_order(vp_triangulation_t *t, vp_idx_t *o, uint32_t n);
 static void vp_dup_canonical(vp_triangulation_t *t, vp_idx_t n);
 
@@ -146,6 +139,18 @@ static uint32_t vp_index_in(const vp_tri_t *tr, vp_idx_t v)
     for (i = 0; i < 3u && tr->v[i] != v; ++i) {
     }
     return i;
+#endif
+}
+
+/* The index j of the edge of tr that ends at its vertex u: v[prev3[j]] = u (0..2; any value when u is
+ * not in tr, which the caller's check of the edge then rejects). On 64-bit hosts without a branch on the
+ * random position (a triangle's vertices are distinct, so at most one test holds). */
+static uint32_t vp_edge_ending(const vp_tri_t *tr, vp_idx_t u)
+{
+#if VP_HAVE_INT128
+    return vp_next3[(uint32_t)(tr->v[1] == u) + 2u * (uint32_t)(tr->v[2] == u)];
+#else
+    return vp_next3[vp_index_in(tr, u) % 3u];
 #endif
 }
 
@@ -715,8 +720,9 @@ static vp_err_t vp_walk(vp_triangulation_t *t, vp_ipoint_t p, vp_idx_t *out)
 
 /* ---- insertion in two dimensions (Bowyer-Watson) --------------------------------------------- */
 /* Grow the cavity from seed (in conflict) over neighbours in conflict. Fills cavity[0..nc) and the
- * boundary bnd/bnd_edge[0..nb) as (cavity triangle, edge index). The cavity's triangles stay marked
- * (VP_MARK_CAVITY) on success, for vp_cavity_check to clear; on failure the marks are cleared here. */
+ * boundary bnd/bnd_edge[0..nb) as (cavity triangle, edge index). The cavity's triangles and the outside
+ * ones tested stay marked on success, for vp_cavity_check to clear in its passes; on failure the marks
+ * are cleared here. */
 static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t p, int64_t w, uint32_t *nc,
                                uint32_t *nb)
 {
@@ -737,16 +743,14 @@ static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t
             if (t->mark[u] == VP_MARK_CAVITY) {
                 continue;
             }
-            if (vp_grow_conflict(t, &t->tri[u], p, w)) {
+            if (t->mark[u] == 0u && vp_grow_conflict(t, &t->tri[u], p, w)) {
                 /* each slot is marked once, so c and ns stay below n_slots <= VP_MAX_TRIANGLES */
                 t->mark[u] = VP_MARK_CAVITY;
                 t->cavity[c++] = u;
                 t->stack[ns++] = u;
                 continue;
             }
-            /* not in conflict: a boundary edge. An outside triangle met again across another edge is
-             * tested again (same answer); that happens only when the boundary is not a simple cycle,
-             * which vp_cavity_check rejects, so no mark (and no pass to clear it) is needed */
+            t->mark[u] = VP_MARK_OUTSIDE; /* tested once even if met across two edges */
             if (b >= VP_BND_CAP) {
                 err = VP_ERR_INTERNAL;
                 break;
@@ -757,6 +761,9 @@ static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t
         }
     }
     if (err != VP_OK) {
+        for (k = 0; k < b; ++k) {
+            t->mark[t->tri[t->bnd[k]].n[t->bnd_edge[k]]] = 0;
+        }
         for (k = 0; k < c; ++k) {
             t->mark[t->cavity[k]] = 0;
         }
@@ -779,7 +786,7 @@ static void vp_cavity_unlink(vp_triangulation_t *t, uint32_t nc)
 }
 
 /* Check the cavity before anything changes, and rewrite the boundary as (outside triangle, its edge index).
- * Clears the cavity's marks. Plans where the cavity's hidden vertices go (stack[], see
+ * Clears the growth's marks. Plans where the cavity's hidden vertices go (stack[], see
  * vp_cavity_plan_hidden). Afterwards link[u] = boundary index of the edge starting at u, link[x] =
  * VP_LINK_PLANNED for the nk inner vertices (which will be hidden). On failure link[] is reset and the
  * structure is untouched. The passes over the boundary and the cavity are as few as the checks allow: a
@@ -788,14 +795,17 @@ static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t n
 {
     uint32_t k, i, inner = 0, n_hid = 0, e0;
     vp_err_t err = VP_OK, perr = VP_OK;
-    for (k = 0; k < nb && err == VP_OK; ++k) {
+    for (k = 0; k < nb; ++k) { /* every edge, to clear the growth's OUTSIDE marks even after an error */
         const vp_tri_t *tr = &t->tri[t->bnd[k]];
         uint32_t e = t->bnd_edge[k], j;
         vp_idx_t u = tr->v[vp_next3[e]], w = tr->v[vp_prev3[e]], o = tr->n[e];
         const vp_tri_t *ot = &t->tri[o];
-        /* the edge w -> u in o: index j with v[prev3[j]] = u (a triangle's vertices are distinct),
-         * found without a branch on the random position, then checked */
-        j = vp_next3[(uint32_t)(ot->v[1] == u) + 2u * (uint32_t)(ot->v[2] == u)];
+        t->mark[o] = 0;
+        if (err != VP_OK) {
+            continue;
+        }
+        /* the edge w -> u in o, then checked */
+        j = vp_edge_ending(ot, u);
         if (ot->n[j] != t->bnd[k] || ot->v[vp_next3[j]] != w || ot->v[vp_prev3[j]] != u || u == w) {
             err = VP_ERR_INTERNAL;
         } else if (u != VP_VINF && w != VP_VINF && vp_orient_inline(t->vert[u].p, t->vert[w].p, p) <= 0) {
@@ -1057,38 +1067,62 @@ typedef struct {
     uint8_t up0, up1; /* descending along the first / second axis */
 } vp_hs_frame_t;
 
-/* Order of vertices a and b along axis (0 = x, 1 = y), descending if down: -1, 0, +1. Equal
- * coordinates compare equal; the quickselect is deterministic all the same (same input, same steps). */
-static int vp_hs_cmp(const vp_triangulation_t *t, vp_idx_t a, vp_idx_t b, uint32_t axis, bool down)
-{
-    int32_t ka = (axis == 0u) ? t->vert[a].p.x : t->vert[a].p.y;
-    int32_t kb = (axis == 0u) ? t->vert[b].p.x : t->vert[b].p.y;
-    int r = (ka > kb) - (ka < kb);
-    return down ? -r : r;
-}
+/* The elements sorted. With large capacities (vp_idx_t of 32 bits) a record: the two coordinates,
+ * biased to unsigned order (x + 2^31 mod 2^32), and the vertex, in the slots of the triangle array (a
+ * bulk build starts empty: no slot is in use yet, and the 2n + 2 slots hold n records), so that the
+ * splits scan memory in order instead of reading every key through a random index into vert[] (at
+ * 100,000 points the vertices do not fit a core's cache: two thirds of a build's cache misses were
+ * the sort's). Otherwise (Cortex-M capacities) the vertex index, keys read from vert[]. The same
+ * comparisons either way, so the same order. */
+#if VP_MAX_GENERATORS >= 32767 /* then VP_MAX_TRIANGLES >= 65535: vp_idx_t has 32 bits */
+#define VP_HS_RECORDS 1
+VP_STATIC_ASSERT(sizeof(vp_idx_t) == 4u, hs_records_hold_coordinates);
+typedef vp_tri_t vp_hs_el; /* v[0], v[1]: biased x, y; v[2]: the vertex */
+typedef uint32_t vp_hs_k;
+#else
+#define VP_HS_RECORDS 0
+typedef vp_idx_t vp_hs_el;
+typedef int32_t vp_hs_k;
+#endif
 
-/* The key of vertex a for a split along axis, ascending or descending: the coordinate, bitwise
- * inverted when descending (~k orders int32 values exactly in reverse, with no overflow), so that a
+static vp_hs_k vp_hs_key(const vp_triangulation_t *t, const vp_hs_el *a, uint32_t axis, vp_hs_k flip);
+static void vp_hs_sift(const vp_triangulation_t *t, vp_hs_el *o, uint32_t root, uint32_t n, uint32_t axis,
+                       bool down);
+static void vp_hs_heapsort(const vp_triangulation_t *t, vp_hs_el *o, uint32_t n, uint32_t axis, bool down);
+static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_hs_el *o, uint32_t lo, uint32_t hi, uint32_t axis,
+                            bool down);
+static void vp_hs_sort(const vp_triangulation_t *t, vp_hs_el *o, uint32_t lo, uint32_t hi);
+
+/* The key of element a for a split along axis, ascending or descending: the coordinate, bitwise
+ * inverted when descending (~k orders the values exactly in reverse, with no overflow), so that a
  * split compares plain integers without branching on the axis or the sense. */
-static int32_t vp_hs_key(const vp_triangulation_t *t, vp_idx_t a, uint32_t axis, int32_t flip)
+static vp_hs_k vp_hs_key(const vp_triangulation_t *t, const vp_hs_el *a, uint32_t axis, vp_hs_k flip)
 {
-    return ((axis == 0u) ? t->vert[a].p.x : t->vert[a].p.y) ^ flip;
+#if VP_HS_RECORDS
+    (void)t;
+    return (vp_hs_k)a->v[axis] ^ flip;
+#else
+    return ((axis == 0u) ? t->vert[*a].p.x : t->vert[*a].p.y) ^ flip;
+#endif
 }
 
-static void vp_hs_sift(const vp_triangulation_t *t, vp_idx_t *o, uint32_t root, uint32_t n, uint32_t axis,
+/* Sift o[root] down the heap o[0..n) ordered by the keys (equal coordinates compare equal; the
+ * quickselect is deterministic all the same: same input, same steps). */
+static void vp_hs_sift(const vp_triangulation_t *t, vp_hs_el *o, uint32_t root, uint32_t n, uint32_t axis,
                        bool down)
 {
     uint32_t guard;
+    vp_hs_k flip = down ? (vp_hs_k)~(vp_hs_k)0 : (vp_hs_k)0;
     for (guard = 0; guard < 32u; ++guard) {
         uint32_t c = 2u * root + 1u;
-        vp_idx_t tmp;
+        vp_hs_el tmp;
         if (c >= n) {
             return;
         }
-        if (c + 1u < n && vp_hs_cmp(t, o[c], o[c + 1u], axis, down) < 0) {
+        if (c + 1u < n && vp_hs_key(t, &o[c], axis, flip) < vp_hs_key(t, &o[c + 1u], axis, flip)) {
             ++c;
         }
-        if (vp_hs_cmp(t, o[root], o[c], axis, down) >= 0) {
+        if (vp_hs_key(t, &o[root], axis, flip) >= vp_hs_key(t, &o[c], axis, flip)) {
             return;
         }
         tmp = o[root];
@@ -1099,14 +1133,14 @@ static void vp_hs_sift(const vp_triangulation_t *t, vp_idx_t *o, uint32_t root, 
 }
 
 /* Sort o[0..n) (the fallback of a quickselect that takes too many rounds). */
-static void vp_hs_heapsort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t n, uint32_t axis, bool down)
+static void vp_hs_heapsort(const vp_triangulation_t *t, vp_hs_el *o, uint32_t n, uint32_t axis, bool down)
 {
     uint32_t i;
     for (i = n / 2u; i > 0u; --i) {
         vp_hs_sift(t, o, i - 1u, n, axis, down);
     }
     for (i = n; i > 1u; --i) {
-        vp_idx_t tmp = o[0];
+        vp_hs_el tmp = o[0];
         o[0] = o[i - 1u];
         o[i - 1u] = tmp;
         vp_hs_sift(t, o, 0u, i - 1u, axis, down);
@@ -1115,16 +1149,16 @@ static void vp_hs_heapsort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t n,
 
 /* Put the median of o[lo..hi) at m = lo + (hi - lo) / 2 with nothing greater before it and nothing
  * smaller after it; returns m. Quickselect (median of three, Hoare partition), at most 64 rounds. */
-static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, uint32_t hi, uint32_t axis,
+static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_hs_el *o, uint32_t lo, uint32_t hi, uint32_t axis,
                             bool down)
 {
     uint32_t m = lo + (hi - lo) / 2u, l = lo, r = hi - 1u, round;
-    int32_t flip = down ? -1 : 0;
+    vp_hs_k flip = down ? (vp_hs_k)~(vp_hs_k)0 : (vp_hs_k)0;
     for (round = 0; round < 64u && r > l; ++round) {
         uint32_t mid = l + (r - l) / 2u, i = l, j = r;
-        vp_idx_t tmp;
-        int32_t kl = vp_hs_key(t, o[l], axis, flip), km = vp_hs_key(t, o[mid], axis, flip),
-                kr = vp_hs_key(t, o[r], axis, flip), piv;
+        vp_hs_el tmp;
+        vp_hs_k kl = vp_hs_key(t, &o[l], axis, flip), km = vp_hs_key(t, &o[mid], axis, flip),
+                kr = vp_hs_key(t, &o[r], axis, flip), piv;
         /* median of three to o[mid] */
         if (km < kl) {
             tmp = o[mid]; o[mid] = o[l]; o[l] = tmp;
@@ -1141,10 +1175,10 @@ static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_idx_t *o, uint32_t l
         piv = km;
         /* Hoare: afterwards [l, j] <= piv <= [i, r], i > j; o[l] <= piv <= o[r] keep both scans in range */
         while (i <= j) {
-            while (vp_hs_key(t, o[i], axis, flip) < piv) {
+            while (vp_hs_key(t, &o[i], axis, flip) < piv) {
                 ++i;
             }
-            while (vp_hs_key(t, o[j], axis, flip) > piv) {
+            while (vp_hs_key(t, &o[j], axis, flip) > piv) {
                 --j;
             }
             if (i <= j) {
@@ -1172,7 +1206,7 @@ static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_idx_t *o, uint32_t l
 
 /* Hilbert order of o[lo..hi) by median splits: split by the first axis, each half by the second, and
  * visit the quadrants in the curve's order with the sub-curves turned (the frame's axis and senses). */
-static void vp_hs_sort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, uint32_t hi)
+static void vp_hs_sort(const vp_triangulation_t *t, vp_hs_el *o, uint32_t lo, uint32_t hi)
 {
     vp_hs_frame_t st[VP_HS_STACK];
     uint32_t n = 0;
@@ -1203,10 +1237,11 @@ static void vp_hs_sort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, ui
     }
 }
 
-/* o[0..n) = the vertices 0..n-1 in BRIO order (see the banner). */
+/* o[0..n) = the vertices 0..n-1 in BRIO order (see the banner). dim -1, no slot in use (records). */
 static void vp_brio_order(vp_triangulation_t *t, vp_idx_t *o, uint32_t n)
 {
     uint32_t i, hi = n, rng = VP_RNG_SEED;
+    vp_hs_el *e;
     for (i = 0; i < n; ++i) {
         o[i] = (vp_idx_t)i;
     }
@@ -1219,12 +1254,28 @@ static void vp_brio_order(vp_triangulation_t *t, vp_idx_t *o, uint32_t n)
         o[i - 1u] = o[j];
         o[j] = tmp;
     }
+#if VP_HS_RECORDS
+    e = t->tri; /* n <= VP_MAX_GENERATORS < VP_MAX_TRIANGLES records */
+    for (i = 0; i < n; ++i) {
+        const vp_ipoint_t *q = &t->vert[o[i]].p;
+        e[i].v[0] = (uint32_t)q->x ^ 0x80000000u; /* int32 -> uint32 is modulo 2^32 (C99 6.3.1.3) */
+        e[i].v[1] = (uint32_t)q->y ^ 0x80000000u;
+        e[i].v[2] = o[i];
+    }
+#else
+    e = o;
+#endif
     while (hi > 64u) {
         uint32_t lo = hi / 4u;
-        vp_hs_sort(t, o, lo, hi);
+        vp_hs_sort(t, e, lo, hi);
         hi = lo;
     }
-    vp_hs_sort(t, o, 0u, hi);
+    vp_hs_sort(t, e, 0u, hi);
+#if VP_HS_RECORDS
+    for (i = 0; i < n; ++i) {
+        o[i] = e[i].v[2];
+    }
+#endif
 }
 
 /* Among exact duplicates (same point, and same weight when weighted) the lowest index is the active
@@ -1372,7 +1423,7 @@ static vp_err_t vp_star_collect(vp_triangulation_t *t, vp_idx_t v, uint32_t *pd,
                 return VP_ERR_INTERNAL;
             }
             ot = &t->tri[o];
-            j = vp_next3[(uint32_t)(ot->v[1] == c) + 2u * (uint32_t)(ot->v[2] == c)]; /* as in vp_cavity_check */
+            j = vp_edge_ending(ot, c); /* the edge c2 -> c */
             if (ot->n[j] != cur || ot->v[vp_next3[j]] != c2 || ot->v[vp_prev3[j]] != c) {
                 vp_hole_unmark(t, d);
                 return VP_ERR_INTERNAL;
@@ -1428,16 +1479,15 @@ static bool vp_hole_collinear(const vp_triangulation_t *t, uint32_t d)
     return true;
 }
 
-/* The ear (hole[line[ia]], hole[line[ib]], hole[line[ic]]) of the current polygon (line[0..m): the
- * original positions of its vertices, in order): VP_NONE when it is a triangle of the triangulation
- * without the removed vertex, else a vertex that blocks it (the tip itself for a finite ear that is not
- * counter-clockwise). An ear is accepted when no other vertex of the polygon is in conflict with it, nor
- * on it (closed triangle, closed hull edge) while on its circle / plane. As the polygon's edges are edges
- * of the new triangulation, a conflict from outside the polygon would cross one of them, which is
- * impossible: the polygon's vertices suffice. Cost: m - 3 conflict tests. */
+/* The ear (hole[ia], hole[ib], hole[ic]) of the current polygon hole[0..m): VP_NONE when it is a triangle
+ * of the triangulation without the removed vertex, else a vertex that blocks it (the tip itself for a
+ * finite ear that is not counter-clockwise). An ear is accepted when no other vertex of the polygon is in
+ * conflict with it, nor on it (closed triangle, closed hull edge) while on its circle / plane. As the
+ * polygon's edges are edges of the new triangulation, a conflict from outside the polygon would cross one
+ * of them, which is impossible: the polygon's vertices suffice. Cost: m conflict tests. */
 static vp_idx_t vp_ear_blocker(const vp_triangulation_t *t, uint32_t m, uint32_t ia, uint32_t ib, uint32_t ic)
 {
-    vp_idx_t a = t->hole[t->line[ia]], b = t->hole[t->line[ib]], c = t->hole[t->line[ic]];
+    vp_idx_t a = t->hole[ia], b = t->hole[ib], c = t->hole[ic];
     vp_idx_t ear[3];
     uint32_t k;
     ear[0] = a;
@@ -1450,7 +1500,7 @@ static vp_idx_t vp_ear_blocker(const vp_triangulation_t *t, uint32_t m, uint32_t
     /* the m - 3 other vertices, from the one after c (ia, ib, ic are consecutive). Which blocker is
      * found first does not matter: an ear is cut exactly when it has none */
     for (k = (ic + 1u == m) ? 0u : ic + 1u; k != ia; k = (k + 1u == m) ? 0u : k + 1u) {
-        vp_idx_t x = t->hole[t->line[k]];
+        vp_idx_t x = t->hole[k];
         int r;
         if (x == VP_VINF) {
             continue;
@@ -1464,18 +1514,15 @@ static vp_idx_t vp_ear_blocker(const vp_triangulation_t *t, uint32_t m, uint32_t
 }
 
 /* Ear elimination on the polygon hole[0..d) (marked in link[]): cut accepted ears until three vertices
- * remain; stack[j] = original position (index into hole[]) of the j-th tip. hole[] stays as it is: the
- * current polygon is line[0..m), the original positions of its vertices (line[] is unused in dim 2),
- * compacted with hole_blk[] as ears go; the marks are reset. A blocked ear is tested again only when its
- * blocker has been cut or its neighbours changed. Fails (VP_ERR_INTERNAL) only if no ear is found, which
- * a valid triangulation excludes. Cost: O(d) ear tests of O(d) each per cut in the worst case, O(d^2)
- * typically. */
+ * remain; stack[j] = position of the j-th tip in the polygon as it was then. hole[] and hole_blk[] are
+ * compacted as ears go; the marks are reset. A blocked ear is tested again only when its blocker has
+ * been cut or its neighbours changed. Fails (VP_ERR_INTERNAL) only if no ear is found, which a valid
+ * triangulation excludes. Cost: O(d) ear tests of O(d) each per cut in the worst case, O(d^2) typically. */
 static vp_err_t vp_ear_plan(vp_triangulation_t *t, uint32_t d)
 {
     uint32_t m = d, pos = 0, fails = 0, j = 0, k, guard;
     vp_err_t err = VP_OK;
     for (k = 0; k < d; ++k) {
-        t->line[k] = (vp_idx_t)k;
         t->hole_blk[k] = VP_NONE;
     }
     for (guard = 0; m > 3u && err == VP_OK && guard < d * d + d; ++guard) {
@@ -1495,10 +1542,10 @@ static vp_err_t vp_ear_plan(vp_triangulation_t *t, uint32_t d)
             continue;
         }
         /* cut the ear at pos */
-        t->stack[j++] = t->line[pos];
-        t->link[vp_link_index(t->hole[t->line[pos]])] = VP_NONE;
+        t->stack[j++] = (vp_idx_t)pos;
+        t->link[vp_link_index(t->hole[pos])] = VP_NONE;
         for (k = pos; k + 1u < m; ++k) {
-            t->line[k] = t->line[k + 1u];
+            t->hole[k] = t->hole[k + 1u];
             t->hole_blk[k] = t->hole_blk[k + 1u];
         }
         --m;
@@ -1512,35 +1559,27 @@ static vp_err_t vp_ear_plan(vp_triangulation_t *t, uint32_t d)
     if (err == VP_OK && m > 3u) {
         err = VP_ERR_INTERNAL;
     }
-    if (err == VP_OK) {
-        vp_idx_t a = t->hole[t->line[0]], b = t->hole[t->line[1]], c = t->hole[t->line[2]];
-        if (a != VP_VINF && b != VP_VINF && c != VP_VINF &&
-            vp_orient_inline(t->vert[a].p, t->vert[b].p, t->vert[c].p) <= 0) {
-            err = VP_ERR_INTERNAL;
-        }
+    if (err == VP_OK && t->hole[0] != VP_VINF && t->hole[1] != VP_VINF && t->hole[2] != VP_VINF &&
+        vp_orient_inline(t->vert[t->hole[0]].p, t->vert[t->hole[1]].p, t->vert[t->hole[2]].p) <= 0) {
+        err = VP_ERR_INTERNAL;
     }
-    vp_hole_unmark(t, d); /* the polygon as it was (the cut tips are unmarked already) */
+    vp_hole_unmark(t, m);
     return err;
 }
 
 /* Replace the star of v by the planned ears, reusing its slots: d - 2 triangles, the last two slots are
- * freed. Replays the plan on the original polygon hole[0..d) as a circular list (next in hole_blk[],
- * previous in line[], both free after the plan): the j-th tip b = stack[j] and its neighbours a, c then.
- * An edge is named by the position of its start: (bnd[k], bnd_edge[k]) is the triangle beyond the edge
- * from hole[k] to its successor and that edge's index in it. Returns the hidden vertices of the star as
- * one list (hid_next), now UNUSED, for the caller to insert again. */
+ * freed. Replays the plan with the edges' owners: (bnd[k], bnd_edge[k]) is the triangle beyond the edge
+ * hole[k] -> hole[k+1] of the current polygon and that edge's index in it. Returns the hidden vertices
+ * of the star as one list (hid_next), now UNUSED, for the caller to insert again. */
 static vp_idx_t vp_hole_commit(vp_triangulation_t *t, vp_idx_t v, uint32_t d)
 {
     vp_idx_t head = VP_NONE, tail = VP_NONE, h;
-    vp_idx_t *nxt = t->hole_blk, *prv = t->line;
-    uint32_t k, j, first = 0;
+    uint32_t k, j, m = d;
     for (k = 0; k < d; ++k) {
+        const vp_tri_t *tr = &t->tri[t->cavity[k]];
+        t->hole[k] = tr->v[vp_next3[vp_index_in(tr, v)]];
         (void)vp_hid_take(t, t->cavity[k], &head, &tail);
-        nxt[k] = (vp_idx_t)(k + 1u);
-        prv[k] = (vp_idx_t)(k - 1u); /* prv[0] and nxt[d - 1] are set below */
     }
-    nxt[d - 1u] = 0;
-    prv[0] = (vp_idx_t)(d - 1u);
     for (h = head, k = 0; h != VP_NONE && k < (uint32_t)VP_MAX_GENERATORS; ++k) {
         t->vstate[h] = (uint8_t)VP_TV_UNUSED;
         h = t->hid_next[h];
@@ -1554,15 +1593,15 @@ static vp_idx_t vp_hole_commit(vp_triangulation_t *t, vp_idx_t v, uint32_t d)
     for (j = 0; j + 2u < d; ++j) {
         vp_idx_t s = t->cavity[j];
         vp_tri_t *tr = &t->tri[s];
-        uint32_t ia, pos, ic, i;
-        if (j + 3u < d) {
+        uint32_t pos, ia, ic, i;
+        if (m > 3u) {
             pos = t->stack[j];
-            ia = prv[pos];
-            ic = nxt[pos];
-        } else { /* the last three, from the first in the original order (as the plan left them) */
-            ia = first;
-            pos = nxt[ia];
-            ic = nxt[pos];
+            ia = (pos + m - 1u) % m;
+            ic = (pos + 1u) % m;
+        } else {
+            ia = 0;
+            pos = 1;
+            ic = 2;
         }
         tr->v[0] = t->hole[ia];
         tr->v[1] = t->hole[pos];
@@ -1571,18 +1610,19 @@ static vp_idx_t vp_hole_commit(vp_triangulation_t *t, vp_idx_t v, uint32_t d)
         tr->n[2] = t->bnd[ia];  /* across hole[ia] -> hole[pos] */
         t->tri[t->bnd[pos]].n[t->bnd_edge[pos]] = s;
         t->tri[t->bnd[ia]].n[t->bnd_edge[ia]] = s;
-        if (j + 3u == d) {
+        if (m == 3u) {
             tr->n[1] = t->bnd[ic]; /* across hole[ic] -> hole[ia] */
             t->tri[t->bnd[ic]].n[t->bnd_edge[ic]] = s;
         } else {
             tr->n[1] = VP_NONE; /* set by the triangle on the other side */
             t->bnd[ia] = s;     /* the new edge hole[ia] -> hole[ic] belongs to s, as its edge 1 */
             t->bnd_edge[ia] = 1u;
-            nxt[ia] = (vp_idx_t)ic;
-            prv[ic] = (vp_idx_t)ia;
-            if (pos == first) {
-                first = ic; /* the first remaining is the next one in the original order */
+            for (k = pos; k + 1u < m; ++k) {
+                t->hole[k] = t->hole[k + 1u];
+                t->bnd[k] = t->bnd[k + 1u];
+                t->bnd_edge[k] = t->bnd_edge[k + 1u];
             }
+            --m;
         }
         for (i = 0; i < 3u; ++i) {
             if (tr->v[i] != VP_VINF) {
