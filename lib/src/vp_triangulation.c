@@ -1067,31 +1067,23 @@ typedef struct {
     uint8_t up0, up1; /* descending along the first / second axis */
 } vp_hs_frame_t;
 
-/* The elements sorted. With large capacities (vp_idx_t of 32 bits) a record: the two coordinates,
- * biased to unsigned order (x + 2^31 mod 2^32), and the vertex, in the slots of the triangle array (a
- * bulk build starts empty: no slot is in use yet, and the 2n + 2 slots hold n records), so that the
- * splits scan memory in order instead of reading every key through a random index into vert[] (at
- * 100,000 points the vertices do not fit a core's cache: two thirds of a build's cache misses were
- * the sort's). Otherwise (Cortex-M capacities) the vertex index, keys read from vert[]. The same
- * comparisons either way, so the same order. */
-#if VP_MAX_GENERATORS >= 32767 /* then VP_MAX_TRIANGLES >= 65535: vp_idx_t has 32 bits */
+/* The elements sorted. Above firmware capacities (VP_MAX_GENERATORS >= 256) a record: the two
+ * coordinates, biased to unsigned order (x + 2^31 mod 2^32) and split in 16-bit halves (x: v[0], v[1];
+ * y: v[2], n[0]), and the vertex (n[1]), in unused slots of the triangle array (a bulk build starts
+ * with no triangle: above n_slots nothing is in use, and there are 2n + 2 slots), so that the splits
+ * scan memory in order instead of reading every key through a random index into vert[] (at 100,000
+ * points the vertices do not fit a core's cache: two thirds of a build's cache misses were the sort's).
+ * On Cortex-M capacities (all in cache) the vertex index, keys read from vert[]. The same comparisons
+ * either way, so the same order. */
+#if VP_MAX_GENERATORS >= 256
 #define VP_HS_RECORDS 1
-VP_STATIC_ASSERT(sizeof(vp_idx_t) == 4u, hs_records_hold_coordinates);
-typedef vp_tri_t vp_hs_el; /* v[0], v[1]: biased x, y; v[2]: the vertex */
+typedef vp_tri_t vp_hs_el;
 typedef uint32_t vp_hs_k;
 #else
 #define VP_HS_RECORDS 0
 typedef vp_idx_t vp_hs_el;
 typedef int32_t vp_hs_k;
 #endif
-
-static vp_hs_k vp_hs_key(const vp_triangulation_t *t, const vp_hs_el *a, uint32_t axis, vp_hs_k flip);
-static void vp_hs_sift(const vp_triangulation_t *t, vp_hs_el *o, uint32_t root, uint32_t n, uint32_t axis,
-                       bool down);
-static void vp_hs_heapsort(const vp_triangulation_t *t, vp_hs_el *o, uint32_t n, uint32_t axis, bool down);
-static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_hs_el *o, uint32_t lo, uint32_t hi, uint32_t axis,
-                            bool down);
-static void vp_hs_sort(const vp_triangulation_t *t, vp_hs_el *o, uint32_t lo, uint32_t hi);
 
 /* The key of element a for a split along axis, ascending or descending: the coordinate, bitwise
  * inverted when descending (~k orders the values exactly in reverse, with no overflow), so that a
@@ -1100,7 +1092,8 @@ static vp_hs_k vp_hs_key(const vp_triangulation_t *t, const vp_hs_el *a, uint32_
 {
 #if VP_HS_RECORDS
     (void)t;
-    return (vp_hs_k)a->v[axis] ^ flip;
+    return ((axis == 0u) ? ((uint32_t)a->v[0] << 16 | (uint32_t)a->v[1]) : ((uint32_t)a->v[2] << 16 | (uint32_t)a->n[0])) ^
+           flip;
 #else
     return ((axis == 0u) ? t->vert[*a].p.x : t->vert[*a].p.y) ^ flip;
 #endif
@@ -1255,12 +1248,22 @@ static void vp_brio_order(vp_triangulation_t *t, vp_idx_t *o, uint32_t n)
         o[j] = tmp;
     }
 #if VP_HS_RECORDS
-    e = t->tri; /* n <= VP_MAX_GENERATORS < VP_MAX_TRIANGLES records */
+    /* dim -1: no triangle is live, slots from n_slots on are unused (those below are on the free list);
+     * when the records do not fit above n_slots, the free slots are all dropped (the slots handed out
+     * then start at 0) */
+    if ((uint32_t)t->n_slots + n > (uint32_t)VP_MAX_TRIANGLES) {
+        t->n_slots = 0;
+        t->free_head = VP_NONE;
+    }
+    e = &t->tri[t->n_slots]; /* n <= VP_MAX_GENERATORS < VP_MAX_TRIANGLES records */
     for (i = 0; i < n; ++i) {
         const vp_ipoint_t *q = &t->vert[o[i]].p;
-        e[i].v[0] = (uint32_t)q->x ^ 0x80000000u; /* int32 -> uint32 is modulo 2^32 (C99 6.3.1.3) */
-        e[i].v[1] = (uint32_t)q->y ^ 0x80000000u;
-        e[i].v[2] = o[i];
+        uint32_t ux = (uint32_t)q->x ^ 0x80000000u, uy = (uint32_t)q->y ^ 0x80000000u; /* modulo 2^32 (C99 6.3.1.3) */
+        e[i].v[0] = (vp_idx_t)(ux >> 16);
+        e[i].v[1] = (vp_idx_t)(ux & 0xFFFFu);
+        e[i].v[2] = (vp_idx_t)(uy >> 16);
+        e[i].n[0] = (vp_idx_t)(uy & 0xFFFFu);
+        e[i].n[1] = o[i];
     }
 #else
     e = o;
@@ -1273,7 +1276,7 @@ static void vp_brio_order(vp_triangulation_t *t, vp_idx_t *o, uint32_t n)
     vp_hs_sort(t, e, 0u, hi);
 #if VP_HS_RECORDS
     for (i = 0; i < n; ++i) {
-        o[i] = e[i].v[2];
+        o[i] = e[i].n[1];
     }
 #endif
 }

@@ -1895,6 +1895,48 @@ static void test_insert_all_equals_sequential(void **state)
     assert_true(compared > 0);
 }
 
+/* A bulk build into a triangulation emptied by removals (dim -1 with free slots below n_slots): the sort's
+ * records go in the slots above n_slots, or, when they do not fit there, the free slots are dropped;
+ * either way the free list stays whole (no leak, validate) and the result is the triangulation of a
+ * fresh bulk build. Small refills (records above n_slots) and near-capacity ones (the pool dropped). */
+static void test_insert_all_after_emptied(void **state)
+{
+    int iters = vp_test_iters(8), it, weighted, dropped = 0, above = 0;
+    (void)state;
+    for (it = 0; it < iters; ++it) {
+        for (weighted = 0; weighted < 2; ++weighted) {
+            int big = it % 2, m = big ? NMAX : 40, n = big ? NMAX - (int)vp_test_randint(0, 5) : 30, i;
+            uint32_t slots;
+            make_points(0, weighted, m);
+            build_bulk(&g_t, weighted, m);
+            for (i = 0; i < m; ++i) {
+                g_order[i] = i;
+            }
+            shuffle(g_order, m);
+            for (i = 0; i < m; ++i) {
+                if (vp_tri_vstate(&g_t, g_order[i]) != VP_TV_UNUSED) {
+                    assert_int_equal(vp_tri_remove(&g_t, (vp_idx_t)g_order[i]), VP_OK);
+                }
+            }
+            assert_int_equal(g_t.dim, -1);
+            check_structure(&g_t, 1);
+            slots = g_t.n_slots;
+            assert_true(slots > 0u);
+            make_points(0, weighted, n);
+            for (i = 0; i < n; ++i) {
+                assert_int_equal(vp_tri_stage(&g_t, (vp_idx_t)i, g_pts[i].p, g_pts[i].w), VP_OK);
+            }
+            assert_int_equal(vp_tri_insert_all(&g_t, (vp_idx_t)n), VP_OK);
+            check_structure(&g_t, 1);
+            dropped += slots + (uint32_t)n > (uint32_t)VP_MAX_TRIANGLES;
+            above += slots + (uint32_t)n <= (uint32_t)VP_MAX_TRIANGLES;
+            build_bulk(&g_seq, weighted, n);
+            assert_same(&g_t, &g_seq);
+        }
+    }
+    assert_true(iters < 2 || (dropped > 0 && above > 0));
+}
+
 /* Regression guard of the canonical duplicate rule: many vertices on few points, equal weights per point:
  * the lowest index of each group is the active one, whatever the BRIO order put first. */
 static void test_insert_all_duplicates_lowest_index(void **state)
@@ -2602,6 +2644,7 @@ int main(void)
         cmocka_unit_test(test_random_property),
         cmocka_unit_test(test_insert_all_equals_sequential),
         cmocka_unit_test(test_insert_all_duplicates_lowest_index),
+        cmocka_unit_test(test_insert_all_after_emptied),
         cmocka_unit_test(test_insert_all_invalid),
         cmocka_unit_test(test_locate_jump),
         cmocka_unit_test(test_orders),
