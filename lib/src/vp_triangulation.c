@@ -1053,6 +1053,15 @@ static vp_err_t vp_insert_2d(vp_triangulation_t *t, vp_idx_t v)
  * VP_HS_STACK frames). Each split is a quickselect that falls back to heapsort after too many rounds,
  * so a level costs O(n) expected and O(n log n) at worst: the sort is O(n log n) expected. */
 
+/* Hosts (gcc, clang; the 64-bit targets of VP_HAVE_INT128): the bulk build prefetches the vertex entries
+ * of the insertion after next, which its Hilbert order scatters over the vertex arrays (a cache miss
+ * each at 100,000 points). A hint only: nothing is read or written through it. */
+#if VP_HAVE_INT128 && defined(__GNUC__)
+#define VP_PREFETCH 1
+#else
+#define VP_PREFETCH 0
+#endif
+
 /* 3 pending frames per level and at most log4(n) + 2 levels. */
 #if VP_MAX_GENERATORS <= 1024
 #define VP_HS_STACK 24u
@@ -1258,6 +1267,11 @@ static void vp_brio_order(vp_triangulation_t *t, vp_idx_t *o, uint32_t n)
     e = &t->tri[t->n_slots]; /* n <= VP_MAX_GENERATORS < VP_MAX_TRIANGLES records */
     for (i = 0; i < n; ++i) {
         const vp_ipoint_t *q = &t->vert[o[i]].p;
+#if VP_PREFETCH
+        if (i + 8u < n) {
+            __builtin_prefetch(&t->vert[o[i + 8u]], 0);
+        }
+#endif
         uint32_t ux = (uint32_t)q->x ^ 0x80000000u, uy = (uint32_t)q->y ^ 0x80000000u; /* modulo 2^32 (C99 6.3.1.3) */
         e[i].v[0] = (vp_idx_t)(ux >> 16);
         e[i].v[1] = (vp_idx_t)(ux & 0xFFFFu);
@@ -2266,6 +2280,14 @@ vp_err_t vp_tri_insert_all(vp_triangulation_t *t, vp_idx_t n)
     t->bulk = true; /* Hilbert neighbours: the walk from the last insertion is short, no jump */
     for (i = 0; i < n && err == VP_OK; ++i) {
         vp_idx_t v = o[i];
+#if VP_PREFETCH
+        if (i + 2u < n) { /* the entries of the vertex after next (scattered: generator numbers) */
+            vp_idx_t x = o[i + 2u];
+            __builtin_prefetch(&t->vert[x], 1);
+            __builtin_prefetch(&t->vtri[x], 1);
+            __builtin_prefetch(&t->vstate[x], 1);
+        }
+#endif
         t->vstate[v] = (uint8_t)VP_TV_UNUSED;
         err = vp_tri_insert(t, v, t->vert[v].p, t->vert[v].w);
         if (err != VP_OK) {
