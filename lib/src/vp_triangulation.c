@@ -44,6 +44,7 @@ static uint32_t vp_l1(int32_t a, int32_t b);
 static uint32_t vp_link_index(vp_idx_t v);
 static uint32_t vp_index_in(const vp_tri_t *tr, vp_idx_t v);
 static uint32_t vp_inf_index(const vp_tri_t *tr);
+static uint32_t vp_edge_ending(const vp_tri_t *tr, vp_idx_t u);
 static bool vp_slot_live(const vp_triangulation_t *t, vp_idx_t s);
 static uint32_t vp_coin3(vp_triangulation_t *t);
 static bool vp_conflict(const vp_triangulation_t *t, const vp_tri_t *tr, vp_ipoint_t p, int64_t w);
@@ -82,8 +83,7 @@ static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t
 static void vp_cavity_unlink(vp_triangulation_t *t, uint32_t nc);
 static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb, uint32_t *nk);
 static vp_idx_t vp_star_find(const vp_triangulation_t *t, vp_ipoint_t p, uint32_t nb, vp_ipoint_t q);
-static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb,
-                                      uint32_t inner);
+static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb, uint32_t n);
 static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint32_t nb, uint32_t nk);
 static vp_err_t vp_insert_2d(vp_triangulation_t *t, vp_idx_t v);
 
@@ -97,14 +97,6 @@ static vp_idx_t vp_hole_commit(vp_triangulation_t *t, vp_idx_t v, uint32_t d);
 static vp_err_t vp_remove_rebuild(vp_triangulation_t *t, vp_idx_t v, uint32_t d, uint32_t hidden);
 static vp_err_t vp_remove_2d(vp_triangulation_t *t, vp_idx_t v);
 
-static int vp_hs_cmp(const vp_triangulation_t *t, vp_idx_t a, vp_idx_t b, uint32_t axis, bool down);
-static int32_t vp_hs_key(const vp_triangulation_t *t, vp_idx_t a, uint32_t axis, int32_t flip);
-static void vp_hs_sift(const vp_triangulation_t *t, vp_idx_t *o, uint32_t root, uint32_t n, uint32_t axis,
-                       bool down);
-static void vp_hs_heapsort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t n, uint32_t axis, bool down);
-static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, uint32_t hi, uint32_t axis,
-                            bool down);
-static void vp_hs_sort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, uint32_t hi);
 static void vp_brio_order(vp_triangulation_t *t, vp_idx_t *o, uint32_t n);
 static void vp_dup_canonical(vp_triangulation_t *t, vp_idx_t n);
 
@@ -136,16 +128,44 @@ static uint32_t vp_link_index(vp_idx_t v) { return (v == VP_VINF) ? VP_LINK_INF 
 /* Position 0..2 of vertex v in the triangle, 3 if absent. */
 static uint32_t vp_index_in(const vp_tri_t *tr, vp_idx_t v)
 {
+#if VP_HAVE_INT128
+    /* 64-bit hosts: the first match by arithmetic rather than a branch on the position (random in a
+     * star: a loop that exits there is mispredicted about once a call) */
+    uint32_t n0 = (uint32_t)(tr->v[0] != v), n1 = (uint32_t)(tr->v[1] != v), n2 = (uint32_t)(tr->v[2] != v);
+    return n0 * (1u + n1 * (1u + n2)); /* 0 if v[0] = v, else 1 if v[1] = v, else 2 if v[2] = v, else 3 */
+#else
+    /* Cortex-M: short pipelines, little or no prediction; the loop is fewer instructions */
     uint32_t i;
-    for (i = 0; i < 3u; ++i) {
-        if (tr->v[i] == v) {
-            return i;
-        }
+    for (i = 0; i < 3u && tr->v[i] != v; ++i) {
     }
-    return 3u;
+    return i;
+#endif
 }
 
-static uint32_t vp_inf_index(const vp_tri_t *tr) { return vp_index_in(tr, VP_VINF); }
+/* The index j of the edge of tr that ends at its vertex u: v[prev3[j]] = u (0..2; any value when u is
+ * not in tr, which the caller's check of the edge then rejects). On 64-bit hosts without a branch on the
+ * random position (a triangle's vertices are distinct, so at most one test holds). */
+static uint32_t vp_edge_ending(const vp_tri_t *tr, vp_idx_t u)
+{
+#if VP_HAVE_INT128
+    return vp_next3[(uint32_t)(tr->v[1] == u) + 2u * (uint32_t)(tr->v[2] == u)];
+#else
+    return vp_next3[vp_index_in(tr, u) % 3u];
+#endif
+}
+
+/* Position of VP_VINF, 3 if finite: by a loop (most triangles are finite: three predicted tests). */
+static uint32_t vp_inf_index(const vp_tri_t *tr)
+{
+#if VP_HAVE_INT128
+    uint32_t i;
+    for (i = 0; i < 3u && tr->v[i] != VP_VINF; ++i) {
+    }
+    return i;
+#else
+    return vp_index_in(tr, VP_VINF); /* the same loop */
+#endif
+}
 
 static bool vp_slot_live(const vp_triangulation_t *t, vp_idx_t s)
 {
@@ -203,6 +223,29 @@ static int vp_side(const vp_triangulation_t *t, const vp_idx_t *v, vp_ipoint_t p
 static bool vp_conflict(const vp_triangulation_t *t, const vp_tri_t *tr, vp_ipoint_t p, int64_t w)
 {
     return vp_side(t, tr->v, p, w) > 0;
+}
+
+/* vp_conflict as the cavity's growth asks it (the test a build runs most, about ten per insertion). On
+ * hosts (double filter), for a finite triangle: the in-circle / power filter inline and the exact test
+ * only when it is uncertain, without vp_side's call and dispatch. Elsewhere, and for ghosts,
+ * vp_conflict itself (on the Cortex-M4F an inline copy would cost flash). */
+static inline bool vp_grow_conflict(const vp_triangulation_t *t, const vp_tri_t *tr, vp_ipoint_t p, int64_t w)
+{
+#if VP_PRED_FILTER == 1
+    vp_idx_t a = tr->v[0], b = tr->v[1], c = tr->v[2];
+    bool finite = a != VP_VINF && b != VP_VINF && c != VP_VINF;
+    if (!t->weighted && finite) {
+        const vp_ipoint_t *pa = &t->vert[a].p, *pb = &t->vert[b].p, *pc = &t->vert[c].p;
+        int o = vp_ft_unweighted(pa, pb, pc, &p);
+        return ((o != 0) ? o : vp_incircle_exact(*pa, *pb, *pc, p)) > 0;
+    }
+    if (finite) {
+        const vp_tvert_t *x = &t->vert[a], *y = &t->vert[b], *z = &t->vert[c];
+        int o = vp_ft_weighted(&x->p, x->w, &y->p, y->w, &z->p, z->w, &p, w);
+        return ((o != 0) ? o : vp_power_test_exact(x->p, x->w, y->p, y->w, z->p, z->w, p, w)) > 0;
+    }
+#endif
+    return vp_conflict(t, tr, p, w);
 }
 
 /* For p with vp_side == 0: does p lie on the closed triangle (finite), or on the closed hull edge (ghost)? */
@@ -677,7 +720,9 @@ static vp_err_t vp_walk(vp_triangulation_t *t, vp_ipoint_t p, vp_idx_t *out)
 
 /* ---- insertion in two dimensions (Bowyer-Watson) --------------------------------------------- */
 /* Grow the cavity from seed (in conflict) over neighbours in conflict. Fills cavity[0..nc) and the
- * boundary bnd/bnd_edge[0..nb) as (cavity triangle, edge index). Marks are cleared before returning. */
+ * boundary bnd/bnd_edge[0..nb) as (cavity triangle, edge index). The cavity's triangles and the outside
+ * ones tested stay marked on success, for vp_cavity_check to clear in its passes; on failure the marks
+ * are cleared here. */
 static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t p, int64_t w, uint32_t *nc,
                                uint32_t *nb)
 {
@@ -698,14 +743,14 @@ static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t
             if (t->mark[u] == VP_MARK_CAVITY) {
                 continue;
             }
-            if (t->mark[u] == 0u && vp_conflict(t, &t->tri[u], p, w)) {
+            if (t->mark[u] == 0u && vp_grow_conflict(t, &t->tri[u], p, w)) {
                 /* each slot is marked once, so c and ns stay below n_slots <= VP_MAX_TRIANGLES */
                 t->mark[u] = VP_MARK_CAVITY;
                 t->cavity[c++] = u;
                 t->stack[ns++] = u;
                 continue;
             }
-            t->mark[u] = VP_MARK_OUTSIDE;
+            t->mark[u] = VP_MARK_OUTSIDE; /* tested once even if met across two edges */
             if (b >= VP_BND_CAP) {
                 err = VP_ERR_INTERNAL;
                 break;
@@ -715,11 +760,13 @@ static vp_err_t vp_cavity_grow(vp_triangulation_t *t, vp_idx_t seed, vp_ipoint_t
             ++b;
         }
     }
-    for (k = 0; k < b; ++k) {
-        t->mark[t->tri[t->bnd[k]].n[t->bnd_edge[k]]] = 0;
-    }
-    for (k = 0; k < c; ++k) {
-        t->mark[t->cavity[k]] = 0;
+    if (err != VP_OK) {
+        for (k = 0; k < b; ++k) {
+            t->mark[t->tri[t->bnd[k]].n[t->bnd_edge[k]]] = 0;
+        }
+        for (k = 0; k < c; ++k) {
+            t->mark[t->cavity[k]] = 0;
+        }
     }
     *nc = c;
     *nb = b;
@@ -739,23 +786,27 @@ static void vp_cavity_unlink(vp_triangulation_t *t, uint32_t nc)
 }
 
 /* Check the cavity before anything changes, and rewrite the boundary as (outside triangle, its edge index).
- * Afterwards link[u] = boundary index of the edge starting at u, link[x] = VP_LINK_INNER for the nk inner
- * vertices (which will be hidden). On failure link[] is reset and the structure is untouched. */
+ * Clears the growth's marks. Plans where the cavity's hidden vertices go (stack[], see
+ * vp_cavity_plan_hidden). Afterwards link[u] = boundary index of the edge starting at u, link[x] =
+ * VP_LINK_PLANNED for the nk inner vertices (which will be hidden). On failure link[] is reset and the
+ * structure is untouched. The passes over the boundary and the cavity are as few as the checks allow: a
+ * pass whose length varies costs a mispredicted branch at its end. */
 static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb, uint32_t *nk)
 {
-    uint32_t k, i, inner = 0;
-    vp_err_t err = VP_OK;
-    for (k = 0; k < nb && err == VP_OK; ++k) {
+    uint32_t k, i, inner = 0, n_hid = 0, e0;
+    vp_err_t err = VP_OK, perr = VP_OK;
+    for (k = 0; k < nb; ++k) { /* every edge, to clear the growth's OUTSIDE marks even after an error */
         const vp_tri_t *tr = &t->tri[t->bnd[k]];
         uint32_t e = t->bnd_edge[k], j;
         vp_idx_t u = tr->v[vp_next3[e]], w = tr->v[vp_prev3[e]], o = tr->n[e];
         const vp_tri_t *ot = &t->tri[o];
-        for (j = 0; j < 3u; ++j) {
-            if (ot->n[j] == t->bnd[k] && ot->v[vp_next3[j]] == w && ot->v[vp_prev3[j]] == u) {
-                break;
-            }
+        t->mark[o] = 0;
+        if (err != VP_OK) {
+            continue;
         }
-        if (j == 3u || u == w) {
+        /* the edge w -> u in o, then checked */
+        j = vp_edge_ending(ot, u);
+        if (ot->n[j] != t->bnd[k] || ot->v[vp_next3[j]] != w || ot->v[vp_prev3[j]] != u || u == w) {
             err = VP_ERR_INTERNAL;
         } else if (u != VP_VINF && w != VP_VINF && vp_orient_inline(t->vert[u].p, t->vert[w].p, p) <= 0) {
             err = VP_ERR_INTERNAL; /* the new triangle would not be counter-clockwise */
@@ -767,14 +818,26 @@ static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t n
             t->bnd_edge[k] = (uint8_t)j;
         }
     }
-    for (k = 0; k < nb && err == VP_OK; ++k) {
-        const vp_tri_t *ot = &t->tri[t->bnd[k]];
-        if (t->link[vp_link_index(ot->v[vp_next3[t->bnd_edge[k]]])] == VP_NONE) {
-            err = VP_ERR_INTERNAL; /* an edge ends where no edge starts */
+    /* follow the boundary from edge 0, edge to edge by link[] of each end: it must come back to edge 0
+     * after exactly nb edges, so that the boundary is one simple cycle and every boundary vertex ends
+     * exactly one edge (vp_cavity_fill relies on it) */
+    for (k = 0, e0 = 0; k < nb && err == VP_OK; ++k) {
+        const vp_tri_t *ot = &t->tri[t->bnd[e0]];
+        vp_idx_t nx = t->link[vp_link_index(ot->v[vp_next3[t->bnd_edge[e0]]])];
+        if (nx >= nb || (nx == 0u) != (k + 1u == nb)) {
+            err = VP_ERR_INTERNAL; /* an edge ends where no edge starts, or the edges form several cycles */
         }
+        e0 = nx;
     }
-    for (k = 0; k < nc && err == VP_OK; ++k) {
-        const vp_tri_t *tr = &t->tri[t->cavity[k]];
+    /* one pass over the cavity, whatever happened before: clear its marks; find its inner vertices;
+     * plan its hidden vertices (an error of the plan is reported after the checks that come first) */
+    for (k = 0; k < nc; ++k) {
+        vp_idx_t s = t->cavity[k], h;
+        const vp_tri_t *tr = &t->tri[s];
+        t->mark[s] = 0;
+        if (err != VP_OK) {
+            continue;
+        }
         for (i = 0; i < 3u; ++i) {
             vp_idx_t x = tr->v[i];
             if (t->link[vp_link_index(x)] != VP_NONE) {
@@ -787,6 +850,19 @@ static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t n
             t->link[x] = VP_LINK_INNER;
             ++inner;
         }
+        for (h = t->hid_head[s]; h != VP_NONE && perr == VP_OK; h = t->hid_next[h]) {
+            vp_idx_t e;
+            if (h >= VP_MAX_GENERATORS || n_hid >= (uint32_t)VP_MAX_GENERATORS) {
+                perr = VP_ERR_INTERNAL;
+                break;
+            }
+            e = vp_star_find(t, p, nb, t->vert[h].p);
+            if (e == VP_NONE) {
+                perr = VP_ERR_INTERNAL;
+                break;
+            }
+            t->stack[n_hid++] = e;
+        }
     }
     if (err == VP_OK && (nc + 2u != nb + 2u * inner || (!t->weighted && inner > 0u) || nb < 3u)) {
         err = VP_ERR_INTERNAL; /* not a topological disk, or a Delaunay vertex to hide */
@@ -795,7 +871,10 @@ static vp_err_t vp_cavity_check(vp_triangulation_t *t, vp_ipoint_t p, uint32_t n
         err = VP_ERR_CAPACITY;
     }
     if (err == VP_OK) {
-        err = vp_cavity_plan_hidden(t, p, nc, nb, inner);
+        err = perr;
+    }
+    if (err == VP_OK && inner > 0u) {
+        err = vp_cavity_plan_hidden(t, p, nc, nb, n_hid);
     }
     if (err != VP_OK) {
         vp_cavity_unlink(t, nc);
@@ -824,30 +903,14 @@ static vp_idx_t vp_star_find(const vp_triangulation_t *t, vp_ipoint_t p, uint32_
     return VP_NONE;
 }
 
-/* Where the hidden vertices of the cavity and its inner vertices (to be hidden) go: stack[i] = the
- * boundary edge whose new triangle contains the i-th of them, taken in the order of the cavity's lists,
- * then of the inner vertices as met in cavity[] (their link[] becomes VP_LINK_PLANNED). Before any
- * change, so that a point found in no new triangle is reported. Cost: (hidden + inner) * nb orientations. */
-static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb,
-                                      uint32_t inner)
+/* Where the inner vertices of the cavity (to be hidden) go: stack[n..] = the boundary edge whose new
+ * triangle contains each, as met in cavity[] (their link[] becomes VP_LINK_PLANNED), after the n
+ * hidden vertices of the cavity's lists that vp_cavity_check planned. Before any change, so that a point
+ * found in no new triangle is reported. Cost: inner * nb orientations. */
+static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint32_t nc, uint32_t nb, uint32_t n)
 {
-    uint32_t k, i, n = 0;
+    uint32_t k, i;
     for (k = 0; k < nc; ++k) {
-        vp_idx_t h = t->hid_head[t->cavity[k]];
-        while (h != VP_NONE) {
-            vp_idx_t e;
-            if (h >= VP_MAX_GENERATORS || n >= (uint32_t)VP_MAX_GENERATORS) {
-                return VP_ERR_INTERNAL;
-            }
-            e = vp_star_find(t, p, nb, t->vert[h].p);
-            if (e == VP_NONE) {
-                return VP_ERR_INTERNAL;
-            }
-            t->stack[n++] = e;
-            h = t->hid_next[h];
-        }
-    }
-    for (k = 0; k < nc && inner > 0u; ++k) { /* the inner vertices (none: nothing to plan) */
         const vp_tri_t *tr = &t->tri[t->cavity[k]];
         for (i = 0; i < 3u; ++i) {
             vp_idx_t x = tr->v[i], e;
@@ -866,15 +929,23 @@ static vp_err_t vp_cavity_plan_hidden(vp_triangulation_t *t, vp_ipoint_t p, uint
 }
 
 /* Replace the checked cavity by the star of v: hide the inner vertices, reuse the cavity slots (then
- * free ones) for one triangle (u, w, v) per boundary edge u -> w, and link the star. */
+ * free ones) for one triangle (u, w, v) per boundary edge u -> w, and link the star. The slot of
+ * boundary edge k is cavity[k] (the slots taken from the free list are put there, past nc); link[u],
+ * the index of the edge starting at u, is cleared as the edge ending at u is built. */
 static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint32_t nb, uint32_t nk)
 {
     uint32_t k, i;
     vp_idx_t last = VP_NONE, head = VP_NONE, tail = VP_NONE, h;
     /* the hidden vertices of the cavity, then its inner vertices (hidden now), in the order of
-     * vp_cavity_plan_hidden, as one list */
+     * vp_cavity_check and vp_cavity_plan_hidden, as one list. The slots below min(nb, nc) are reused in
+     * place: to the change log each is a triangle gone and a new one; then the slots added, then those
+     * freed (the log's order as before) */
     for (k = 0; k < nc; ++k) {
         (void)vp_hid_take(t, t->cavity[k], &head, &tail);
+        if (k < nb) {
+            vp_log_dead(t, t->cavity[k]);
+            vp_log_new(t, t->cavity[k]);
+        }
     }
     for (k = 0; k < nc && nk > 0u; ++k) { /* no inner vertex: none is planned */
         const vp_tri_t *tr = &t->tri[t->cavity[k]];
@@ -893,14 +964,8 @@ static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint3
             }
         }
     }
-    for (k = 0; k < nb; ++k) {
-        vp_idx_t u = t->tri[t->bnd[k]].v[vp_prev3[t->bnd_edge[k]]];
-        if (k < nc) {
-            /* a cavity slot reused in place: to the change log it is a triangle gone and a new one */
-            vp_log_dead(t, t->cavity[k]);
-            vp_log_new(t, t->cavity[k]);
-        }
-        t->link[vp_link_index(u)] = (k < nc) ? t->cavity[k] : vp_slot_alloc(t);
+    for (k = nc; k < nb; ++k) {
+        t->cavity[k] = vp_slot_alloc(t); /* nb <= VP_MAX_TRIANGLES: the nb slots are distinct */
     }
     for (k = nb; k < nc; ++k) {
         vp_slot_free(t, t->cavity[k]);
@@ -909,8 +974,10 @@ static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint3
         vp_idx_t o = t->bnd[k];
         uint32_t j = t->bnd_edge[k];
         vp_idx_t w = t->tri[o].v[vp_next3[j]], u = t->tri[o].v[vp_prev3[j]];
-        vp_idx_t s = t->link[vp_link_index(u)], s_next = t->link[vp_link_index(w)];
+        uint32_t lw = vp_link_index(w);
+        vp_idx_t s = t->cavity[k], s_next = t->cavity[t->link[lw]];
         vp_tri_t *tr = &t->tri[s];
+        t->link[lw] = VP_NONE; /* w ends this edge only */
         tr->v[0] = u;
         tr->v[1] = w;
         tr->v[2] = v;
@@ -925,13 +992,9 @@ static void vp_cavity_fill(vp_triangulation_t *t, vp_idx_t v, uint32_t nc, uint3
     }
     /* each hidden vertex into the new triangle planned for it (the triangle of boundary edge stack[k]) */
     for (h = head, k = 0; h != VP_NONE && k < (uint32_t)VP_MAX_GENERATORS; ++k) {
-        vp_idx_t next = t->hid_next[h], e = t->stack[k];
-        vp_idx_t u = t->tri[t->bnd[e]].v[vp_prev3[t->bnd_edge[e]]];
-        vp_hid_attach(t, h, t->link[vp_link_index(u)]);
+        vp_idx_t next = t->hid_next[h];
+        vp_hid_attach(t, h, t->cavity[t->stack[k]]);
         h = next;
-    }
-    for (k = 0; k < nb; ++k) {
-        t->link[vp_link_index(t->tri[t->bnd[k]].v[vp_prev3[t->bnd_edge[k]]])] = VP_NONE;
     }
     t->vtri[v] = last;
     t->vstate[v] = (uint8_t)VP_TV_ACTIVE;
@@ -990,6 +1053,15 @@ static vp_err_t vp_insert_2d(vp_triangulation_t *t, vp_idx_t v)
  * VP_HS_STACK frames). Each split is a quickselect that falls back to heapsort after too many rounds,
  * so a level costs O(n) expected and O(n log n) at worst: the sort is O(n log n) expected. */
 
+/* Hosts (gcc, clang; the 64-bit targets of VP_HAVE_INT128): the bulk build prefetches the vertex entries
+ * of the insertion after next, which its Hilbert order scatters over the vertex arrays (a cache miss
+ * each at 100,000 points). A hint only: nothing is read or written through it. */
+#if VP_HAVE_INT128 && defined(__GNUC__)
+#define VP_PREFETCH 1
+#else
+#define VP_PREFETCH 0
+#endif
+
 /* 3 pending frames per level and at most log4(n) + 2 levels. */
 #if VP_MAX_GENERATORS <= 1024
 #define VP_HS_STACK 24u
@@ -1004,38 +1076,55 @@ typedef struct {
     uint8_t up0, up1; /* descending along the first / second axis */
 } vp_hs_frame_t;
 
-/* Order of vertices a and b along axis (0 = x, 1 = y), descending if down: -1, 0, +1. Equal
- * coordinates compare equal; the quickselect is deterministic all the same (same input, same steps). */
-static int vp_hs_cmp(const vp_triangulation_t *t, vp_idx_t a, vp_idx_t b, uint32_t axis, bool down)
-{
-    int32_t ka = (axis == 0u) ? t->vert[a].p.x : t->vert[a].p.y;
-    int32_t kb = (axis == 0u) ? t->vert[b].p.x : t->vert[b].p.y;
-    int r = (ka > kb) - (ka < kb);
-    return down ? -r : r;
-}
+/* The elements sorted. Above firmware capacities (VP_MAX_GENERATORS >= 256) a record: the two
+ * coordinates, biased to unsigned order (x + 2^31 mod 2^32) and split in 16-bit halves (x: v[0], v[1];
+ * y: v[2], n[0]), and the vertex (n[1]), in unused slots of the triangle array (a bulk build starts
+ * with no triangle: above n_slots nothing is in use, and there are 2n + 2 slots), so that the splits
+ * scan memory in order instead of reading every key through a random index into vert[] (at 100,000
+ * points the vertices do not fit a core's cache: two thirds of a build's cache misses were the sort's).
+ * On Cortex-M capacities (all in cache) the vertex index, keys read from vert[]. The same comparisons
+ * either way, so the same order. */
+#if VP_MAX_GENERATORS >= 256
+#define VP_HS_RECORDS 1
+typedef vp_tri_t vp_hs_el;
+typedef uint32_t vp_hs_k;
+#else
+#define VP_HS_RECORDS 0
+typedef vp_idx_t vp_hs_el;
+typedef int32_t vp_hs_k;
+#endif
 
-/* The key of vertex a for a split along axis, ascending or descending: the coordinate, bitwise
- * inverted when descending (~k orders int32 values exactly in reverse, with no overflow), so that a
+/* The key of element a for a split along axis, ascending or descending: the coordinate, bitwise
+ * inverted when descending (~k orders the values exactly in reverse, with no overflow), so that a
  * split compares plain integers without branching on the axis or the sense. */
-static int32_t vp_hs_key(const vp_triangulation_t *t, vp_idx_t a, uint32_t axis, int32_t flip)
+static vp_hs_k vp_hs_key(const vp_triangulation_t *t, const vp_hs_el *a, uint32_t axis, vp_hs_k flip)
 {
-    return ((axis == 0u) ? t->vert[a].p.x : t->vert[a].p.y) ^ flip;
+#if VP_HS_RECORDS
+    (void)t;
+    return ((axis == 0u) ? ((uint32_t)a->v[0] << 16 | (uint32_t)a->v[1]) : ((uint32_t)a->v[2] << 16 | (uint32_t)a->n[0])) ^
+           flip;
+#else
+    return ((axis == 0u) ? t->vert[*a].p.x : t->vert[*a].p.y) ^ flip;
+#endif
 }
 
-static void vp_hs_sift(const vp_triangulation_t *t, vp_idx_t *o, uint32_t root, uint32_t n, uint32_t axis,
+/* Sift o[root] down the heap o[0..n) ordered by the keys (equal coordinates compare equal; the
+ * quickselect is deterministic all the same: same input, same steps). */
+static void vp_hs_sift(const vp_triangulation_t *t, vp_hs_el *o, uint32_t root, uint32_t n, uint32_t axis,
                        bool down)
 {
     uint32_t guard;
+    vp_hs_k flip = down ? (vp_hs_k)~(vp_hs_k)0 : (vp_hs_k)0;
     for (guard = 0; guard < 32u; ++guard) {
         uint32_t c = 2u * root + 1u;
-        vp_idx_t tmp;
+        vp_hs_el tmp;
         if (c >= n) {
             return;
         }
-        if (c + 1u < n && vp_hs_cmp(t, o[c], o[c + 1u], axis, down) < 0) {
+        if (c + 1u < n && vp_hs_key(t, &o[c], axis, flip) < vp_hs_key(t, &o[c + 1u], axis, flip)) {
             ++c;
         }
-        if (vp_hs_cmp(t, o[root], o[c], axis, down) >= 0) {
+        if (vp_hs_key(t, &o[root], axis, flip) >= vp_hs_key(t, &o[c], axis, flip)) {
             return;
         }
         tmp = o[root];
@@ -1046,14 +1135,14 @@ static void vp_hs_sift(const vp_triangulation_t *t, vp_idx_t *o, uint32_t root, 
 }
 
 /* Sort o[0..n) (the fallback of a quickselect that takes too many rounds). */
-static void vp_hs_heapsort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t n, uint32_t axis, bool down)
+static void vp_hs_heapsort(const vp_triangulation_t *t, vp_hs_el *o, uint32_t n, uint32_t axis, bool down)
 {
     uint32_t i;
     for (i = n / 2u; i > 0u; --i) {
         vp_hs_sift(t, o, i - 1u, n, axis, down);
     }
     for (i = n; i > 1u; --i) {
-        vp_idx_t tmp = o[0];
+        vp_hs_el tmp = o[0];
         o[0] = o[i - 1u];
         o[i - 1u] = tmp;
         vp_hs_sift(t, o, 0u, i - 1u, axis, down);
@@ -1062,16 +1151,16 @@ static void vp_hs_heapsort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t n,
 
 /* Put the median of o[lo..hi) at m = lo + (hi - lo) / 2 with nothing greater before it and nothing
  * smaller after it; returns m. Quickselect (median of three, Hoare partition), at most 64 rounds. */
-static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, uint32_t hi, uint32_t axis,
+static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_hs_el *o, uint32_t lo, uint32_t hi, uint32_t axis,
                             bool down)
 {
     uint32_t m = lo + (hi - lo) / 2u, l = lo, r = hi - 1u, round;
-    int32_t flip = down ? -1 : 0;
+    vp_hs_k flip = down ? (vp_hs_k)~(vp_hs_k)0 : (vp_hs_k)0;
     for (round = 0; round < 64u && r > l; ++round) {
         uint32_t mid = l + (r - l) / 2u, i = l, j = r;
-        vp_idx_t tmp;
-        int32_t kl = vp_hs_key(t, o[l], axis, flip), km = vp_hs_key(t, o[mid], axis, flip),
-                kr = vp_hs_key(t, o[r], axis, flip), piv;
+        vp_hs_el tmp;
+        vp_hs_k kl = vp_hs_key(t, &o[l], axis, flip), km = vp_hs_key(t, &o[mid], axis, flip),
+                kr = vp_hs_key(t, &o[r], axis, flip), piv;
         /* median of three to o[mid] */
         if (km < kl) {
             tmp = o[mid]; o[mid] = o[l]; o[l] = tmp;
@@ -1088,10 +1177,10 @@ static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_idx_t *o, uint32_t l
         piv = km;
         /* Hoare: afterwards [l, j] <= piv <= [i, r], i > j; o[l] <= piv <= o[r] keep both scans in range */
         while (i <= j) {
-            while (vp_hs_key(t, o[i], axis, flip) < piv) {
+            while (vp_hs_key(t, &o[i], axis, flip) < piv) {
                 ++i;
             }
-            while (vp_hs_key(t, o[j], axis, flip) > piv) {
+            while (vp_hs_key(t, &o[j], axis, flip) > piv) {
                 --j;
             }
             if (i <= j) {
@@ -1119,7 +1208,7 @@ static uint32_t vp_hs_split(const vp_triangulation_t *t, vp_idx_t *o, uint32_t l
 
 /* Hilbert order of o[lo..hi) by median splits: split by the first axis, each half by the second, and
  * visit the quadrants in the curve's order with the sub-curves turned (the frame's axis and senses). */
-static void vp_hs_sort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, uint32_t hi)
+static void vp_hs_sort(const vp_triangulation_t *t, vp_hs_el *o, uint32_t lo, uint32_t hi)
 {
     vp_hs_frame_t st[VP_HS_STACK];
     uint32_t n = 0;
@@ -1150,10 +1239,11 @@ static void vp_hs_sort(const vp_triangulation_t *t, vp_idx_t *o, uint32_t lo, ui
     }
 }
 
-/* o[0..n) = the vertices 0..n-1 in BRIO order (see the banner). */
+/* o[0..n) = the vertices 0..n-1 in BRIO order (see the banner). dim -1, no slot in use (records). */
 static void vp_brio_order(vp_triangulation_t *t, vp_idx_t *o, uint32_t n)
 {
     uint32_t i, hi = n, rng = VP_RNG_SEED;
+    vp_hs_el *e;
     for (i = 0; i < n; ++i) {
         o[i] = (vp_idx_t)i;
     }
@@ -1166,12 +1256,43 @@ static void vp_brio_order(vp_triangulation_t *t, vp_idx_t *o, uint32_t n)
         o[i - 1u] = o[j];
         o[j] = tmp;
     }
+#if VP_HS_RECORDS
+    /* dim -1: no triangle is live, slots from n_slots on are unused (those below are on the free list);
+     * when the records do not fit above n_slots, the free slots are all dropped (the slots handed out
+     * then start at 0) */
+    if ((uint32_t)t->n_slots + n > (uint32_t)VP_MAX_TRIANGLES) {
+        t->n_slots = 0;
+        t->free_head = VP_NONE;
+    }
+    e = &t->tri[t->n_slots]; /* n <= VP_MAX_GENERATORS < VP_MAX_TRIANGLES records */
+    for (i = 0; i < n; ++i) {
+        const vp_ipoint_t *q = &t->vert[o[i]].p;
+#if VP_PREFETCH
+        if (i + 8u < n) {
+            __builtin_prefetch(&t->vert[o[i + 8u]], 0);
+        }
+#endif
+        uint32_t ux = (uint32_t)q->x ^ 0x80000000u, uy = (uint32_t)q->y ^ 0x80000000u; /* modulo 2^32 (C99 6.3.1.3) */
+        e[i].v[0] = (vp_idx_t)(ux >> 16);
+        e[i].v[1] = (vp_idx_t)(ux & 0xFFFFu);
+        e[i].v[2] = (vp_idx_t)(uy >> 16);
+        e[i].n[0] = (vp_idx_t)(uy & 0xFFFFu);
+        e[i].n[1] = o[i];
+    }
+#else
+    e = o;
+#endif
     while (hi > 64u) {
         uint32_t lo = hi / 4u;
-        vp_hs_sort(t, o, lo, hi);
+        vp_hs_sort(t, e, lo, hi);
         hi = lo;
     }
-    vp_hs_sort(t, o, 0u, hi);
+    vp_hs_sort(t, e, 0u, hi);
+#if VP_HS_RECORDS
+    for (i = 0; i < n; ++i) {
+        o[i] = e[i].n[1];
+    }
+#endif
 }
 
 /* Among exact duplicates (same point, and same weight when weighted) the lowest index is the active
@@ -1288,45 +1409,66 @@ static void vp_hole_unmark(vp_triangulation_t *t, uint32_t m)
 
 /* The star of active v (dim 2), counter-clockwise from the triangle after VP_VINF (so that VP_VINF, if
  * there, comes last): cavity[k] = (v, hole[k], hole[k+1]) and (bnd[k], bnd_edge[k]) the triangle across
- * the edge hole[k] -> hole[k+1] with that edge's index in it. Checks the star (each triangle holds v once,
- * neighbours agree, the polygon's vertices are distinct: marked in link[] with VP_LINK_HOLE, which the
- * caller resets); *pd = size, *pnfin = finite vertices of the polygon. Nothing else changes. */
+ * the edge hole[k] -> hole[k+1] with that edge's index in it. Checks the star (each triangle is live and
+ * holds v, the ring closes, neighbours agree, the polygon's vertices are distinct: marked in link[] with
+ * VP_LINK_HOLE, which the caller resets; distinct vertices also bound the walk); *pd = size, *pnfin =
+ * finite vertices of the polygon. One walk from vtri[v], and for a hull vertex whose walk did not end
+ * with VP_VINF a second one from the triangle after it. Nothing else changes. */
 static vp_err_t vp_star_collect(vp_triangulation_t *t, vp_idx_t v, uint32_t *pd, uint32_t *pnfin)
 {
-    vp_idx_t start = t->vtri[v], begin = VP_NONE, cur;
-    uint32_t count = 0, d = 0, nfin = 0;
-    if (!vp_ring_walk(t, v, start, NULL, 0, &count, &begin) || count < 3u ||
-        count > (uint32_t)VP_MAX_GENERATORS + 1u) {
-        return VP_ERR_INTERNAL;
-    }
-    cur = (begin != VP_NONE) ? begin : start;
-    while (d < count) {
-        const vp_tri_t *tr = &t->tri[cur];
-        uint32_t i = vp_index_in(tr, v), j;
-        vp_idx_t c = tr->v[vp_next3[i]], c2 = tr->v[vp_prev3[i]], o = tr->n[i];
-        const vp_tri_t *ot;
-        if (!vp_slot_live(t, o) || vp_index_in(&t->tri[o], v) != 3u || t->link[vp_link_index(c)] != VP_NONE) {
-            vp_hole_unmark(t, d);
-            return VP_ERR_INTERNAL;
-        }
-        ot = &t->tri[o];
-        for (j = 0; j < 3u; ++j) {
-            if (ot->n[j] == cur && ot->v[vp_next3[j]] == c2 && ot->v[vp_prev3[j]] == c) {
+    vp_idx_t start = t->vtri[v];
+    uint32_t d = 0, nfin = 0, pass;
+    for (pass = 0; pass < 2u; ++pass) {
+        vp_idx_t cur = start, after_inf = VP_NONE;
+        d = 0;
+        nfin = 0;
+        for (;;) {
+            const vp_tri_t *tr, *ot;
+            uint32_t i, j;
+            vp_idx_t c, c2, o;
+            if (d > (uint32_t)VP_MAX_GENERATORS || !vp_slot_live(t, cur) ||
+                (i = vp_index_in(&t->tri[cur], v)) == 3u) {
+                vp_hole_unmark(t, d);
+                return VP_ERR_INTERNAL;
+            }
+            tr = &t->tri[cur];
+            c = tr->v[vp_next3[i]];
+            c2 = tr->v[vp_prev3[i]];
+            o = tr->n[i];
+            if (!vp_slot_live(t, o) || vp_index_in(&t->tri[o], v) != 3u || t->link[vp_link_index(c)] != VP_NONE) {
+                vp_hole_unmark(t, d);
+                return VP_ERR_INTERNAL;
+            }
+            ot = &t->tri[o];
+            j = vp_edge_ending(ot, c); /* the edge c2 -> c */
+            if (ot->n[j] != cur || ot->v[vp_next3[j]] != c2 || ot->v[vp_prev3[j]] != c) {
+                vp_hole_unmark(t, d);
+                return VP_ERR_INTERNAL;
+            }
+            t->link[vp_link_index(c)] = VP_LINK_HOLE;
+            t->cavity[d] = cur;
+            t->hole[d] = c;
+            t->bnd[d] = o;
+            t->bnd_edge[d] = (uint8_t)j;
+            nfin += (c != VP_VINF) ? 1u : 0u;
+            ++d;
+            cur = tr->n[vp_next3[i]];
+            if (c == VP_VINF) {
+                after_inf = cur;
+            }
+            if (cur == start) {
                 break;
             }
         }
-        if (j == 3u) {
+        if (d < 3u) {
             vp_hole_unmark(t, d);
             return VP_ERR_INTERNAL;
         }
-        t->link[vp_link_index(c)] = VP_LINK_HOLE;
-        t->cavity[d] = cur;
-        t->hole[d] = c;
-        t->bnd[d] = o;
-        t->bnd_edge[d] = (uint8_t)j;
-        nfin += (c != VP_VINF) ? 1u : 0u;
-        ++d;
-        cur = tr->n[vp_next3[i]];
+        if (after_inf == VP_NONE || after_inf == start) {
+            break; /* VP_VINF is not there, or comes last */
+        }
+        vp_hole_unmark(t, d); /* a hull vertex: walk again from the triangle after VP_VINF */
+        start = after_inf;
     }
     *pd = d;
     *pnfin = nfin;
@@ -1372,10 +1514,12 @@ static vp_idx_t vp_ear_blocker(const vp_triangulation_t *t, uint32_t m, uint32_t
         vp_orient_inline(t->vert[a].p, t->vert[b].p, t->vert[c].p) <= 0) {
         return b;
     }
-    for (k = 0; k < m; ++k) {
+    /* the m - 3 other vertices, from the one after c (ia, ib, ic are consecutive). Which blocker is
+     * found first does not matter: an ear is cut exactly when it has none */
+    for (k = (ic + 1u == m) ? 0u : ic + 1u; k != ia; k = (k + 1u == m) ? 0u : k + 1u) {
         vp_idx_t x = t->hole[k];
         int r;
-        if (k == ia || k == ib || k == ic || x == VP_VINF) {
+        if (x == VP_VINF) {
             continue;
         }
         r = vp_side(t, ear, t->vert[x].p, t->vert[x].w);
@@ -2136,6 +2280,14 @@ vp_err_t vp_tri_insert_all(vp_triangulation_t *t, vp_idx_t n)
     t->bulk = true; /* Hilbert neighbours: the walk from the last insertion is short, no jump */
     for (i = 0; i < n && err == VP_OK; ++i) {
         vp_idx_t v = o[i];
+#if VP_PREFETCH
+        if (i + 2u < n) { /* the entries of the vertex after next (scattered: generator numbers) */
+            vp_idx_t x = o[i + 2u];
+            __builtin_prefetch(&t->vert[x], 1);
+            __builtin_prefetch(&t->vtri[x], 1);
+            __builtin_prefetch(&t->vstate[x], 1);
+        }
+#endif
         t->vstate[v] = (uint8_t)VP_TV_UNUSED;
         err = vp_tri_insert(t, v, t->vert[v].p, t->vert[v].w);
         if (err != VP_OK) {

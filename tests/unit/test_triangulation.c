@@ -1895,6 +1895,48 @@ static void test_insert_all_equals_sequential(void **state)
     assert_true(compared > 0);
 }
 
+/* A bulk build into a triangulation emptied by removals (dim -1 with free slots below n_slots): the sort's
+ * records go in the slots above n_slots, or, when they do not fit there, the free slots are dropped;
+ * either way the free list stays whole (no leak, validate) and the result is the triangulation of a
+ * fresh bulk build. Small refills (records above n_slots) and near-capacity ones (the pool dropped). */
+static void test_insert_all_after_emptied(void **state)
+{
+    int iters = vp_test_iters(8), it, weighted, dropped = 0, above = 0;
+    (void)state;
+    for (it = 0; it < iters; ++it) {
+        for (weighted = 0; weighted < 2; ++weighted) {
+            int big = it % 2, m = big ? NMAX : 40, n = big ? NMAX - (int)vp_test_randint(0, 5) : 30, i;
+            uint32_t slots;
+            make_points(0, weighted, m);
+            build_bulk(&g_t, weighted, m);
+            for (i = 0; i < m; ++i) {
+                g_order[i] = i;
+            }
+            shuffle(g_order, m);
+            for (i = 0; i < m; ++i) {
+                if (vp_tri_vstate(&g_t, g_order[i]) != VP_TV_UNUSED) {
+                    assert_int_equal(vp_tri_remove(&g_t, (vp_idx_t)g_order[i]), VP_OK);
+                }
+            }
+            assert_int_equal(g_t.dim, -1);
+            check_structure(&g_t, 1);
+            slots = g_t.n_slots;
+            assert_true(slots > 0u);
+            make_points(0, weighted, n);
+            for (i = 0; i < n; ++i) {
+                assert_int_equal(vp_tri_stage(&g_t, (vp_idx_t)i, g_pts[i].p, g_pts[i].w), VP_OK);
+            }
+            assert_int_equal(vp_tri_insert_all(&g_t, (vp_idx_t)n), VP_OK);
+            check_structure(&g_t, 1);
+            dropped += slots + (uint32_t)n > (uint32_t)VP_MAX_TRIANGLES;
+            above += slots + (uint32_t)n <= (uint32_t)VP_MAX_TRIANGLES;
+            build_bulk(&g_seq, weighted, n);
+            assert_same(&g_t, &g_seq);
+        }
+    }
+    assert_true(iters < 2 || (dropped > 0 && above > 0));
+}
+
 /* Regression guard of the canonical duplicate rule: many vertices on few points, equal weights per point:
  * the lowest index of each group is the active one, whatever the BRIO order put first. */
 static void test_insert_all_duplicates_lowest_index(void **state)
@@ -2167,6 +2209,81 @@ static void test_remove_hull(void **state)
             }
         }
     }
+}
+
+/* The removal of a hull vertex does not depend on which triangle of its star vtri[] names: the star is
+ * collected in one walk from there and rotated so that VP_VINF comes last (vp_star_collect), and the
+ * result, slot for slot, is the same from every start (and equals a fresh build). Interior vertices: the
+ * same triangulation from every start (their slots may differ) in general position; with ties
+ * (cocircular holes) each start gives a valid triangulation (rem validates it and checks its log). Both
+ * modes, random and cocircular sets. */
+static int remove_from_every_start(int v, int ties)
+{
+    vp_idx_t ring[64], start = g_copy.vtri[v], cur = start;
+    int n = 0, k, hull = 0;
+    do { /* the star's triangles, by the ring (counter-clockwise around v) */
+        const vp_tri_t *tr = &g_copy.tri[cur];
+        int i = tr->v[0] == v ? 0 : tr->v[1] == v ? 1 : 2;
+        assert_int_equal(tr->v[i], v);
+        assert_true(n < 64);
+        ring[n++] = cur;
+        hull |= vp_tri_ghost(tr);
+        cur = tr->n[(i + 1) % 3];
+    } while (cur != start);
+    for (k = 0; k < n; ++k) {
+        memcpy(&g_seq, &g_copy, sizeof g_seq);
+        g_seq.vtri[v] = ring[k];
+        rem(&g_seq, v);
+        if (k == 0) {
+            memcpy(&g_t, &g_seq, sizeof g_t);
+            if (!ties) {
+                assert_same_as_fresh(&g_t);
+            }
+        } else if (hull) {
+            assert_int_equal(g_seq.n_slots, g_t.n_slots);
+            assert_int_equal(g_seq.free_head, g_t.free_head);
+            assert_int_equal(g_seq.hint, g_t.hint);
+            assert_memory_equal(g_seq.tri, g_t.tri, (size_t)g_t.n_slots * sizeof g_t.tri[0]);
+            assert_memory_equal(g_seq.vtri, g_t.vtri, (size_t)g_t.v_init * sizeof g_t.vtri[0]);
+            assert_memory_equal(g_seq.vstate, g_t.vstate, (size_t)g_t.v_init);
+            assert_memory_equal(g_seq.log_new, g_t.log_new, (size_t)g_t.n_log_new * sizeof g_t.log_new[0]);
+        } else if (!ties) { /* with ties (cocircular holes) the interior's triangles depend on the start */
+            assert_same(&g_seq, &g_t);
+        }
+    }
+    return hull;
+}
+
+static void test_remove_from_every_start(void **state)
+{
+    int it, iters = vp_test_iters(6), weighted, hulls = 0;
+    (void)state;
+    for (it = 0; it < iters; ++it) {
+        for (weighted = 0; weighted < 2; ++weighted) {
+            int n, i;
+            if (it % 2 == 0) {
+                n = 60;
+                random_points(g_pts, n, 0, 0, 1 << 20, weighted ? (int64_t)1 << 34 : 0);
+            } else {
+                n = circle65(g_pts, 0, 0, weighted ? 12345 : 0); /* cocircular: ties in every hole */
+                g_pts[n].p = P(0, 0);
+                g_pts[n++].w = weighted ? 12345 : 0;
+            }
+            vp_tri_init(&g_copy, weighted != 0);
+            insert_all(&g_copy, g_pts, n, 0);
+            for (i = 0; i < n && g_copy.dim == 2 && g_copy.n_active > 4; ++i) {
+                int v = (int)vp_test_randint(0, n - 1);
+                if (vp_tri_vstate(&g_copy, v) != VP_TV_ACTIVE) {
+                    continue;
+                }
+                hulls += remove_from_every_start(v, it % 2);
+                memcpy(&g_seq, &g_copy, sizeof g_seq); /* carry on from the removal */
+                rem(&g_seq, v);
+                memcpy(&g_copy, &g_seq, sizeof g_copy);
+            }
+        }
+    }
+    assert_true(hulls > 0); /* the rotation was exercised */
 }
 
 /* Random sequences of insertions and removals, up to capacity and back to empty, both modes: after each
@@ -2527,6 +2644,7 @@ int main(void)
         cmocka_unit_test(test_random_property),
         cmocka_unit_test(test_insert_all_equals_sequential),
         cmocka_unit_test(test_insert_all_duplicates_lowest_index),
+        cmocka_unit_test(test_insert_all_after_emptied),
         cmocka_unit_test(test_insert_all_invalid),
         cmocka_unit_test(test_locate_jump),
         cmocka_unit_test(test_orders),
@@ -2543,6 +2661,7 @@ int main(void)
         cmocka_unit_test(test_remove_uncovers),
         cmocka_unit_test(test_remove_flat),
         cmocka_unit_test(test_remove_hull),
+        cmocka_unit_test(test_remove_from_every_start),
         cmocka_unit_test(test_remove_random),
         cmocka_unit_test(test_remove_all),
         cmocka_unit_test(test_remove_line),
