@@ -65,13 +65,18 @@
  * within the largest radius of the segment (a disc can refuse a segment only when its centre lies within
  * its radius of it), the free arcs of a node at the cells its circle's neighbours can be in, the margin
  * points at the cells around the start's (goal's) discs. The candidates of a node at p: every
- * candidate to disc m has f - g >= |p - m| + |m - goal| (distances to the disc), and those after the
- * cursor also f - g >= S0 = max(cf - g, |p - goal|); next_cand scans the cells whose bound (the
- * distances from p and from the goal to the cell, grown by the largest radius) is at most S = S0 + the
- * cell side times 4^k, k = 0, 1, ..., until the least candidate found has f - g <= S (then nothing
- * outside can come before it) — the discs of a thin ellipse about the segment from p to the goal, not
- * every disc. The result is the same as a scan of all discs (the unit-test builds check every scan,
- * segment check and free arc against it: VP_PATH_CHECK_SCAN), so the argument below is unchanged.
+ * candidate ends at a point q with f - g >= |p - q| + |q - goal|, and those after the cursor also have
+ * f - g >= S0 = max(cf - g, |p - goal|); next_cand scans the cells that may hold a disc meeting the
+ * ellipse |p - q| + |q - goal| <= S (scan_level: per row of cells the ellipse's x-extent, grown by the
+ * largest radius), S = S0 + the cell side times 4^k / 16, k = 0, 1, ..., until the least candidate found
+ * has f - g <= S (then nothing outside can come before it) — the discs of a thin ellipse about the
+ * segment from p to the goal, not every disc. Within it a disc is passed by lower bounds of its
+ * candidates' f (scan_disc: the distances, the ellipse's own bound beside the segment, the wedge of an
+ * arc node's free arc), a candidate with an arc by its chord before the arc's atan2 (cand_lb), and one
+ * whose tangent point lies inside another disc is passed as refuted (cand_covered). The result is the
+ * same as a scan of all discs (the unit-test builds check every scan, segment check and free arc against
+ * it, and that no disc or candidate passed by a bound or the wedge had a candidate below it:
+ * VP_PATH_CHECK_SCAN), so the argument below is unchanged.
  * The first goal edge popped ends the search with the least length over all paths in the graph, and the
  * graph holds every taut path of the model (start and goal outside every disc, or the discs their own
  * shapes; see above for true-shape margins) — so the result is then the global optimum, not the best
@@ -82,12 +87,14 @@
  * chord enters the disc; where such a polygon would cut into a neighbouring disc or leave the rectangle,
  * the steps are halved until it does not (bounded).
  *
- * Cost: O(discs log discs) to sort the discs by cell; per reached node a free-arc set-up over the discs
+ * Cost: O(discs + cells) to sort the discs by cell (a counting sort); per reached node a free-arc set-up over the discs
  * near its circle and, per cursor move, a scan of the discs in the ellipse of its next candidates; per
  * checked segment the discs near it (all of them for the discs larger than a cell). Memory:
  * vp_path_ws_t; no heap, no recursion; stack well below 1 KiB.
  */
 #include "voroplan/vp_path.h"
+
+#include <string.h>
 
 #ifdef VP_PATH_CHECK_SCAN
 /* The configuration that asks for the checks says what a mismatch does (tests/unit/vp_test_config.h:
@@ -105,9 +112,11 @@
 #ifdef VP_REAL_FLOAT
 #define VP_PATH_EPS VP_REAL(4e-6)
 #define VP_PATH_AEPS VP_REAL(2e-5)
+#define VP_PATH_SQRT_EPS VP_REAL(4e-4) /* above the root of float's epsilon */
 #else
 #define VP_PATH_EPS VP_REAL(1e-11)
 #define VP_PATH_AEPS VP_REAL(1e-9)
+#define VP_PATH_SQRT_EPS VP_REAL(2e-8) /* above the root of double's epsilon */
 #endif
 
 /* Halvings of the polyline step around an arc before giving up on a neighbour's clearance. */
@@ -140,6 +149,7 @@ static uint32_t hash_of(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst);
 static void hash_resize(vp_path_ws_t *ws, uint32_t n);
 static vp_idx_t lookup(const vp_path_ws_t *ws, uint32_t ksrc, uint32_t kdst);
 static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, vp_real g, vp_idx_t *out);
+static bool cand_lb(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c, vp_real lbmax);
 static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c);
 static bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec2_t pb, uint32_t ib);
 static bool next_cand(vp_path_ws_t *ws, vp_idx_t x);
@@ -521,15 +531,11 @@ static uint32_t grid_key(const vp_path_ws_t *ws, uint32_t i)
     return grid_ix(c->c.y, ws->gorg.y, ws->ginv, ws->gny) * ws->gnx + grid_ix(c->c.x, ws->gorg.x, ws->ginv, ws->gnx);
 }
 
-/* The order of the discs: by cell, then x, y, r, tag (geometry first: the same order for the same
+/* The order of the discs within a cell: by x, y, r, tag (geometry first: the same order for the same
  * circles whatever order they were added in). */
 static bool disc_before(const vp_path_ws_t *ws, uint32_t a, uint32_t b)
 {
     const vp_circle_t *ca = &ws->disc[a], *cb = &ws->disc[b];
-    uint32_t ka = grid_key(ws, a), kb = grid_key(ws, b);
-    if (ka != kb) {
-        return ka < kb;
-    }
     if (ca->c.x != cb->c.x) {
         return ca->c.x < cb->c.x;
     }
@@ -537,6 +543,24 @@ static bool disc_before(const vp_path_ws_t *ws, uint32_t a, uint32_t b)
         return ca->c.y < cb->c.y;
     }
     return ca->r != cb->r ? ca->r < cb->r : ws->tag[a] < ws->tag[b];
+}
+
+/* The sort's scratch: one cell key per disc, in the node table's memory (no node exists while the grid
+ * is built: vp_path_shortest empties the table after every search), read and written as bytes (memcpy:
+ * no other type's lvalue touches the nodes' storage). */
+VP_STATIC_ASSERT(sizeof(((vp_path_ws_t *)0)->node) >= VP_PATH_MAX_DISCS * sizeof(vp_idx_t), path_sort_scratch);
+VP_STATIC_ASSERT(VP_MAX_PATH_GRID < VP_NONE, path_grid_keys_fit);
+
+static vp_idx_t key_get(const vp_path_ws_t *ws, uint32_t i)
+{
+    vp_idx_t v;
+    memcpy(&v, (const unsigned char *)ws->node + (size_t)i * sizeof v, sizeof v);
+    return v;
+}
+
+static void key_set(vp_path_ws_t *ws, uint32_t i, vp_idx_t v)
+{
+    memcpy((unsigned char *)ws->node + (size_t)i * sizeof v, &v, sizeof v);
 }
 
 static void disc_swap(vp_path_ws_t *ws, uint32_t a, uint32_t b)
@@ -549,35 +573,39 @@ static void disc_swap(vp_path_ws_t *ws, uint32_t a, uint32_t b)
     ws->tag[b] = t;
 }
 
-/* Heap sort's sift-down of k in [0, n). */
-static void disc_sift(vp_path_ws_t *ws, uint32_t k, uint32_t n)
+/* Heap sort's sift-down of k in [0, n) of the discs from o on. */
+static void disc_sift(vp_path_ws_t *ws, uint32_t o, uint32_t k, uint32_t n)
 {
     uint32_t guard = 0;
     while (guard++ < 64u) {
         uint32_t l = 2u * k + 1u, m = k;
-        if (l < n && disc_before(ws, m, l)) {
+        if (l < n && disc_before(ws, o + m, o + l)) {
             m = l;
         }
-        if (l + 1u < n && disc_before(ws, m, l + 1u)) {
+        if (l + 1u < n && disc_before(ws, o + m, o + l + 1u)) {
             m = l + 1u;
         }
         if (m == k) {
             break;
         }
-        disc_swap(ws, k, m);
+        disc_swap(ws, o + k, o + m);
         k = m;
     }
 }
 
 /* The grid of the discs: cells of side gs over the rectangle, about one disc per cell (at most
  * VP_MAX_PATH_GRID), gs grown while more than an eighth of the discs are larger than a cell (those are
- * scanned by every check); disc[] and tag[] sorted by cell (heap sort, in place) and cell[] set. O(discs
- * log discs). */
+ * scanned by every check); disc[] and tag[] sorted by cell, then by disc_before within a cell, and cell[]
+ * set: a counting sort (each disc's key computed once, counted, then every disc swapped straight to the
+ * next free place of its cell: a placed disc's key is VP_NONE), then a heap sort of each cell (mostly
+ * 0-3 discs; the large ones' may hold an eighth of them). O(discs + cells + the large discs' log); the
+ * heap sort of all discs by (cell, x, y, r, tag) it replaces, the same order, took 0.9 ms of a 1.4 ms
+ * plan at 5,064 discs. */
 static VP_NOINLINE void grid_build(vp_path_ws_t *ws)
 {
     const uint32_t n = ws->n_disc;
     vp_real w = ws->hi.x - ws->lo.x, h = ws->hi.y - ws->lo.y, s, rm = VP_REAL(0.0);
-    uint32_t cells = n < (uint32_t)VP_MAX_PATH_GRID ? n : (uint32_t)VP_MAX_PATH_GRID, it, i, k, nc;
+    uint32_t cells = n < (uint32_t)VP_MAX_PATH_GRID ? n : (uint32_t)VP_MAX_PATH_GRID, it, i, k, nc, sum;
     w = w > VP_REAL(0.0) ? w : VP_REAL(0.0);
     h = h > VP_REAL(0.0) ? h : VP_REAL(0.0);
     cells = cells > 0u ? cells : 1u;
@@ -610,18 +638,52 @@ static VP_NOINLINE void grid_build(vp_path_ws_t *ws)
     }
     /* the margin: a centre rounded into a neighbouring cell, the tolerance of the checks */
     ws->grmax = rm + s * VP_REAL(0.015625) + VP_REAL(4.0) * ws->tol;
-    for (i = n / 2u; i > 0u; --i) {
-        disc_sift(ws, i - 1u, n);
+    /* counts, then the first place of each cell (cell nc: the large discs) */
+    for (k = 0; k <= nc; ++k) {
+        ws->cell[k] = 0;
     }
-    for (i = n; i > 1u; --i) {
-        disc_swap(ws, 0, i - 1u);
-        disc_sift(ws, 0, i - 1u);
+    for (i = 0; i < n; ++i) {
+        vp_idx_t key = (vp_idx_t)grid_key(ws, i);
+        key_set(ws, i, key);
+        ws->cell[key]++;
     }
-    for (k = 0, i = 0; k <= nc; ++k) {
-        while (i < n && grid_key(ws, i) < k) {
-            ++i;
+    for (k = 0, sum = 0; k <= nc; ++k) {
+        uint32_t c = ws->cell[k];
+        ws->cell[k] = (vp_idx_t)sum;
+        sum += c;
+    }
+    /* every place before i holds its disc; the one at i goes to its cell's next free place (at or after
+     * i: the places before are taken), the disc there comes to i, until i's own comes (at most n moves
+     * in all) */
+    for (i = 0; i < n; ++i) {
+        uint32_t guard = 0;
+        vp_idx_t key;
+        while ((key = key_get(ws, i)) != VP_NONE && guard++ < n) {
+            uint32_t d = ws->cell[key]++;
+            if (d != i) {
+                disc_swap(ws, i, d);
+                key_set(ws, i, key_get(ws, d));
+            }
+            key_set(ws, d, VP_NONE);
         }
-        ws->cell[k] = (vp_idx_t)i;
+    }
+    /* cell[k] is the end of cell k now: the starts one further on */
+    for (k = nc; k > 0u; --k) {
+        ws->cell[k] = ws->cell[k - 1u];
+    }
+    ws->cell[0] = 0;
+    for (k = 0; k <= nc; ++k) {
+        uint32_t o = ws->cell[k], m = (k < nc ? (uint32_t)ws->cell[k + 1u] : n) - o;
+        if (m < 2u) {
+            continue;
+        }
+        for (i = m / 2u; i > 0u; --i) {
+            disc_sift(ws, o, i - 1u, m);
+        }
+        for (i = m; i > 1u; --i) {
+            disc_swap(ws, o, o + i - 1u);
+            disc_sift(ws, o, 0, i - 1u);
+        }
     }
 }
 
@@ -865,8 +927,9 @@ static vp_err_t new_node(vp_path_ws_t *ws, const vp_cand_t *c, vp_idx_t parent, 
  * arriving with sense (q - 2) & 1 ? +1 : -1); then 8 n + 8 k + q for target k (q 0: segment from the
  * point; q 1, 2: arc with sense -1 / +1 then the tangent to the target; q 3, 4: arc with sense -1 / +1 to
  * the target on the same disc); then 8 n + 8 VP_PATH_TARGETS + e for the start's exit point e. False when the candidate
- * does not exist or its arc is not free. */
-static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
+ * does not exist or its arc is not free; also (cand_lb, the scans) when it has an arc and a lower bound of
+ * its f, the arc's chord for the arc, is above lbmax: then the arc's sweep (an atan2) is not needed. */
+static bool cand_lb(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c, vp_real lbmax)
 {
     const vp_pnode_t *nd = &ws->node[x];
     const uint32_t nd8 = 8u * (uint32_t)ws->n_disc;
@@ -982,15 +1045,26 @@ static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
     if (o != 0) {
         /* the arc along the node's disc from its point to c->from */
         const vp_circle_t *ci = &ws->disc[nd->disc];
-        vp_real sw = arc_sweep(ws, nd->disc, nd->pt, c->from, o);
+        vp_real sl = c->seg ? dist(c->from, c->arr) : VP_REAL(0.0), sw;
+        if (lbmax < VP_REAL_INF && nd->g + (dist(nd->pt, c->from) + sl) + dist(c->arr, ws->goal) > lbmax) {
+            /* f = g + (sweep r + sl) + h, term by term at least this (an arc is no shorter than its
+             * chord), up to rounding far below the margin scan_disc gives lbmax */
+            return false;
+        }
+        sw = arc_sweep(ws, nd->disc, nd->pt, c->from, o);
         if (sw > nd->lim[o > 0 ? 1 : 0]) {
             return false;
         }
         c->dep = sw;
         c->dep_o = (int8_t)o;
-        c->cost = sw * ci->r + (c->seg ? dist(c->from, c->arr) : VP_REAL(0.0));
+        c->cost = sw * ci->r + sl;
     }
     return true;
+}
+
+static bool cand(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *c)
+{
+    return cand_lb(ws, x, id, c, VP_REAL_INF);
 }
 
 /* The order of candidate edges: by f, equal f by where the edge ends (x, then y), then by candidate id
@@ -1006,6 +1080,44 @@ static bool key_before(vp_real fa, vp_vec2_t pa, uint32_t ia, vp_real fb, vp_vec
         return pa.x < pb.x;
     }
     return pa.y != pb.y ? pa.y < pb.y : ia < ib;
+}
+
+/* Does the segment of candidate c (an edge to a tangent point on a disc, PN_ARC) certainly fail seg_free
+ * because its end point c->arr lies inside a disc? Then the scan passes it as if it were refuted: it can
+ * never be an edge of the path, and without this test such candidates filled the scan's buffer (in the
+ * cover model three blocked tangents in four end inside another circle of the same obstacle's cover,
+ * and three next_cand calls in four found all VP_MAX_PATH_SCAN kept ones blocked and scanned again).
+ * Exact, not a heuristic: let b = c->arr with |b - cj| < rj - 2 tol for some disc j. seg_free(a, b)
+ * checks disc j (seg_free_grid visits every disc whose centre lies within grmax of the segment, and b is
+ * within rj <= grmax of cj; a larger disc than a cell is visited always): the bounding boxes are not
+ * apart (b is in both); b_may is false (b is not the goal: tested here, exactly as seg_free does); so
+ * (i) with the caller's rule and a_may && a_in, seg_disc returns !(a_in && b_in), and b_in holds; (ii)
+ * otherwise disc_rule with b_in false: when a_in (a the start, inside j, and no caller's rule) it only
+ * tests the direction, so this case is left out here (a == start inside j without a rule); when not,
+ * the point of the segment nearest cj is at most |b - cj| from it, and its computed distance at most
+ * rounding (far below tol) more, so below rj - tol: refused. Either way the segment is refused, for
+ * every edge with c's key. Only discs near b are looked at (a disc missed only costs the refutation
+ * later). O(discs within grmax of b). */
+static bool cand_covered(const vp_path_ws_t *ws, const vp_cand_t *c)
+{
+    const vp_real R = ws->grmax;
+    const vp_vec2_t b = c->arr;
+    const bool a_may = ws->seg_ok == NULL && c->from.x == ws->start.x && c->from.y == ws->start.y;
+    vp_gq_t q;
+    vp_idx_t j;
+    if (c->kind != PN_ARC || (b.x == ws->goal.x && b.y == ws->goal.y)) {
+        return false;
+    }
+    gq_start(ws, &q, b.x - R, b.y - R, b.x + R, b.y + R);
+    while ((j = gq_next(ws, &q)) != VP_NONE) {
+        const vp_circle_t *cj = &ws->disc[j];
+        vp_real rj = cj->r - VP_REAL(2.0) * ws->tol, dx = b.x - cj->c.x, dy = b.y - cj->c.y;
+        if (rj > VP_REAL(0.0) && dx * dx + dy * dy < rj * rj &&
+            !(a_may && dist(ws->start, cj->c) < cj->r - ws->tol)) {
+            return true;
+        }
+    }
+    return false;
 }
 
 /* A node's cursor and the least candidates after it (vp_path.h: vp_path_scan_t), for next_cand. */
@@ -1027,7 +1139,7 @@ static void scan_keep(const vp_path_ws_t *ws, vp_scan_t *b, vp_real f, vp_vec2_t
     if (w > 0u && b->e[w - 1u].id == id) {
         return; /* kept already (a level scans the cells of the levels before it again) */
     }
-    if (lookup(ws, c->ksrc, c->kdst) != VP_NONE) {
+    if (lookup(ws, c->ksrc, c->kdst) != VP_NONE || cand_covered(ws, c)) {
         return;
     }
     if (b->n < VP_MAX_PATH_SCAN) {
@@ -1039,6 +1151,76 @@ static void scan_keep(const vp_path_ws_t *ws, vp_scan_t *b, vp_real f, vp_vec2_t
     b->e[w].f = f;
     b->e[w].at = at;
     b->e[w].id = id;
+}
+
+/* The wedge of an arc node (scan_cone, for scan_disc): a node at p on disc i (centre c, radius r) that
+ * goes on in sense o has edges that leave i at the points P(phi) of its free arc, phi from the angle a
+ * of p to b = a + o L (L = lim[o], the sweep cand allows), along the travel direction T(phi) there (a
+ * tangent segment leaves its disc tangentially). Let u(phi) be the outward unit radius. Every point q =
+ * P(phi) + s T(phi), s >= 0, with L <= pi, lies in the wedge at p
+ *     u(a) . (q - p) <= 0   and   u(b) . (q - p) >= 0:
+ * with d = o (phi - a) in [0, L], u(a) . (P(phi) - p) = r (cos d - 1) <= 0 and u(a) . T(phi) = -sin d
+ * <= 0; u(b) . (P(phi) - p) = r (cos(L - d) - cos L) >= 0 and u(b) . T(phi) = sin(L - d) >= 0. A disc m
+ * whose every point is outside it (its centre farther than rm + slack beyond one of the two lines) gets
+ * no candidate past cand's arc test. The slack: cand also takes a departure up to tol along the circle
+ * behind p (sweep 0: arc_sweep), which leaves the first line by at most s tol / r, and rounding of the
+ * sweep and of the tangent's direction (far below the angle tolerance atol) moves q by at most s atol;
+ * s <= |cm - p| + rm + 4 r (the departure lies within pi r of p along the arc). So slack = (|cm - p| +
+ * rm + 4 r) (tol / r + atol) + 8 tol. Set up per scan (lim does not change): cone[0..1] u(a), [2..3]
+ * u(b), [4] tol / r + atol (-1: off, for other nodes and for L > pi / 2, where the wedge prunes little). */
+static void scan_cone(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
+{
+    const vp_pnode_t *nd = &ws->node[x];
+    vp_real L, vx, vy, l, sn, cs;
+    const vp_circle_t *ci;
+    b->cone[4] = -VP_REAL(1.0);
+    if (nd->kind != PN_ARC || nd->disc == VP_NONE) {
+        return;
+    }
+    ci = &ws->disc[nd->disc];
+    L = nd->lim[nd->orient > 0 ? 1 : 0];
+    vx = nd->pt.x - ci->c.x;
+    vy = nd->pt.y - ci->c.y;
+    l = VP_SQRT(vx * vx + vy * vy);
+    if (!(L <= VP_REAL(0.5) * VP_PI) || !(l > VP_REAL(0.0)) || !(ci->r > VP_REAL(0.0))) {
+        return;
+    }
+    sin_cos((vp_real)nd->orient * L, &sn, &cs);
+    b->cone[0] = vx / l;
+    b->cone[1] = vy / l;
+    b->cone[2] = cs * b->cone[0] - sn * b->cone[1];
+    b->cone[3] = sn * b->cone[0] + cs * b->cone[1];
+    b->cone[4] = ws->tol / ci->r + ws->atol;
+}
+
+/* Is disc m (its centre dp from the node's point) outside the node's wedge (scan_cone)? */
+static bool cone_out(const vp_path_ws_t *ws, const vp_pnode_t *nd, const vp_scan_t *b, const vp_circle_t *cm,
+                     vp_real dp)
+{
+    vp_real wx = cm->c.x - nd->pt.x, wy = cm->c.y - nd->pt.y;
+    vp_real e = cm->r + (dp + cm->r + VP_REAL(4.0) * ws->disc[nd->disc].r) * b->cone[4] + VP_REAL(8.0) * ws->tol;
+    return b->cone[0] * wx + b->cone[1] * wy > e || b->cone[2] * wx + b->cone[3] * wy < -e;
+}
+
+/* The same for disc m of node x's scan b (dp: its centre's distance from the node's point); the unit-test
+ * builds check that cand accepts none of its candidates. */
+static bool disc_cone_out(const vp_path_ws_t *ws, vp_idx_t x, vp_idx_t m, const vp_scan_t *b, vp_real dp)
+{
+    if (!(b->cone[4] >= VP_REAL(0.0)) || !cone_out(ws, &ws->node[x], b, &ws->disc[m], dp)) {
+        return false;
+    }
+#ifdef VP_PATH_CHECK_SCAN
+    {
+        uint32_t q;
+        for (q = 0; q < 6u; ++q) {
+            vp_cand_t t;
+            if (((b->qs >> q) & 1u) != 0u && cand(ws, x, 8u * (uint32_t)m + q, &t)) {
+                VP_PATH_CHECK_FAIL(); /* a candidate outside the wedge */
+            }
+        }
+    }
+#endif
+    return true;
 }
 
 /* Node x's candidates to disc m (ids 8 m + q) into b (scan_keep). */
@@ -1053,15 +1235,47 @@ static void scan_disc(const vp_path_ws_t *ws, vp_idx_t x, vp_idx_t m, vp_scan_t 
          * to the goal (arc and segment are at least the first, the rest at least the second); above
          * the last kept (when there is no room) or above the level's bound (b->lim), none is needed */
         const vp_circle_t *cm = &ws->disc[m];
-        vp_real d1 = dist(nd->pt, cm->c) - cm->r, lb = nd->g + (d1 > VP_REAL(0.0) ? d1 : VP_REAL(0.0));
+        vp_real dp = dist(nd->pt, cm->c), d1 = dp - cm->r, lb = nd->g + (d1 > VP_REAL(0.0) ? d1 : VP_REAL(0.0));
         thr = thr * (VP_REAL(1.0) + VP_REAL(4.0) * VP_PATH_EPS) + ws->tol;
+        if (!(lb > thr) && disc_cone_out(ws, x, m, b, dp)) {
+            return;
+        }
         if (!(lb > thr)) { /* else lb + the second term is above thr too (rounding is monotone) */
-            vp_real d2 = dist(cm->c, ws->goal) - cm->r;
+            vp_real dg = dist(cm->c, ws->goal), d2 = dg - cm->r;
             lb += d2 > VP_REAL(0.0) ? d2 : VP_REAL(0.0);
+            if (!(lb > thr) && dp > VP_REAL(2.0) * cm->r && dg > VP_REAL(2.0) * cm->r) {
+                /* tighter beside the segment from p to the goal: an edge ends at a point q of the
+                 * disc, and its f - g >= F(q) = |q - p| + |q - goal| >= F(c) - r G, G a bound of
+                 * |grad F| = |u_p + u_g| (the unit vectors from p and from the goal) on the disc:
+                 * |u_p(q) - u_p(c)| <= 2 |q - c| / |c - p| (|x/|x| - y/|y|| <= 2 |x - y| / |y|), so
+                 * G = |u_p(c) + u_g(c)| + 2 r / dp + 2 r / dg (the disc holds neither p nor the goal:
+                 * F is smooth on it). Beside a long segment |u_p + u_g| is small, where the bound
+                 * above takes 2 r off: the discs of a thin ellipse, not of one grown by 2 r. */
+                vp_real ip = VP_REAL(1.0) / dp, ig = VP_REAL(1.0) / dg;
+                vp_real sx = (cm->c.x - nd->pt.x) * ip + (cm->c.x - ws->goal.x) * ig;
+                vp_real sy = (cm->c.y - nd->pt.y) * ip + (cm->c.y - ws->goal.y) * ig;
+                vp_real G = VP_SQRT(sx * sx + sy * sy) + VP_REAL(2.0) * cm->r * (ip + ig);
+                vp_real l2 = nd->g + (dp + dg - cm->r * (G < VP_REAL(2.0) ? G : VP_REAL(2.0)));
+#ifdef VP_PATH_CHECK_SCAN
+                if (l2 > thr) {
+                    for (q = 0; q < 6u; ++q) {
+                        vp_cand_t t;
+                        if (((b->qs >> q) & 1u) != 0u && cand(ws, x, 8u * (uint32_t)m + q, &t) &&
+                            !(nd->g + t.cost + dist(t.arr, ws->goal) > thr - ws->tol)) {
+                            VP_PATH_CHECK_FAIL(); /* a candidate below the bound */
+                        }
+                    }
+                }
+#endif
+                lb = l2 > lb ? l2 : lb;
+            }
         }
         if (lb > thr) {
             return;
         }
+    }
+    if (thr == VP_REAL_INF && disc_cone_out(ws, x, m, b, dist(nd->pt, ws->disc[m].c))) {
+        return;
     }
     for (q = 0; q < 6u; ++q) {
         uint32_t id = 8u * (uint32_t)m + q;
@@ -1070,31 +1284,14 @@ static void scan_disc(const vp_path_ws_t *ws, vp_idx_t x, vp_idx_t m, vp_scan_t 
             continue;
         }
         b->work++;
-        if (cand(ws, x, id, b->c)) {
+        /* the bound as above, now for this candidate (cand_lb: above it, its f is too, scan_keep would
+         * not keep it, or it lies beyond the level's bound, whose candidates next_cand does not take) */
+        thr = b->n == VP_MAX_PATH_SCAN && b->e[b->n - 1u].f < b->lim ? b->e[b->n - 1u].f : b->lim;
+        thr = thr < VP_REAL_INF ? thr * (VP_REAL(1.0) + VP_REAL(4.0) * VP_PATH_EPS) + ws->tol : thr;
+        if (cand_lb(ws, x, id, b->c, thr)) {
             scan_keep(ws, b, nd->g + b->c->cost + dist(b->c->arr, ws->goal), b->c->arr, id, b->c);
         }
     }
-}
-
-/* A lower bound of g + cost + h - g(node) for every candidate of a node at p to a disc whose centre lies
- * in cell (i, j): the distances from p and from the goal to the cell grown by grmax (it holds the disc;
- * the outer cells reach to infinity). */
-static vp_real cell_lb(const vp_path_ws_t *ws, vp_vec2_t p, uint32_t i, uint32_t j)
-{
-    const vp_real R = ws->grmax;
-    vp_real x0 = i == 0u ? -VP_REAL_INF : ws->gorg.x + (vp_real)i * ws->gs - R;
-    vp_real x1 = i + 1u == ws->gnx ? VP_REAL_INF : ws->gorg.x + (vp_real)(i + 1u) * ws->gs + R;
-    vp_real y0 = j == 0u ? -VP_REAL_INF : ws->gorg.y + (vp_real)j * ws->gs - R;
-    vp_real y1 = j + 1u == ws->gny ? VP_REAL_INF : ws->gorg.y + (vp_real)(j + 1u) * ws->gs + R;
-    vp_real d = VP_REAL(0.0);
-    int e;
-    for (e = 0; e < 2; ++e) {
-        vp_vec2_t a = e ? ws->goal : p;
-        vp_real dx = x0 - a.x > VP_REAL(0.0) ? x0 - a.x : (a.x - x1 > VP_REAL(0.0) ? a.x - x1 : VP_REAL(0.0));
-        vp_real dy = y0 - a.y > VP_REAL(0.0) ? y0 - a.y : (a.y - y1 > VP_REAL(0.0) ? a.y - y1 : VP_REAL(0.0));
-        d += VP_SQRT(dx * dx + dy * dy);
-    }
-    return d;
 }
 
 static void scan_cell(const vp_path_ws_t *ws, vp_idx_t x, uint32_t i, uint32_t j, vp_scan_t *b)
@@ -1105,74 +1302,73 @@ static void scan_cell(const vp_path_ws_t *ws, vp_idx_t x, uint32_t i, uint32_t j
     }
 }
 
-/* Scan the discs of every cell whose bound (cell_lb) is at most sp: per row, the bound is a convex
- * function of the column (the distance to a translated convex set is convex in the translation), so
- * those cells are a run of columns. The run is found from the column where the segment from the node to
- * the goal meets the row (a bound of at most |p - goal| <= sp there) or, when it does not, by walking
- * down the bound from the nearest such column; cells found beyond sp end the run. (Rounding can make the
- * computed bound not quite convex only where it is flat within rounding: a cell it hides lies above sp
- * less that rounding, which the caller's margin on sp covers.) True if some cell was left out. */
+/* Scan the discs of every cell that may hold a disc with a candidate of f - g <= sp (sp = VP_REAL_INF:
+ * every cell). Such a candidate ends at a point q of its disc with |q - p| + |q - goal| <= f - g (no edge
+ * is shorter than the distance it covers), so the disc meets the ellipse E = {q : |q - p| + |q - goal| <=
+ * sp}, and its centre lies within its radius (at most grmax) of E. Per row of cells, the columns of E's
+ * part in the row's band grown by the margin mg, that part's x-extent grown by mg: E has its centre m
+ * at the middle of p and the goal, semi-axes a = sp / 2 along e = (goal - p) / |goal - p| and b =
+ * sqrt((a - D/2)(a + D/2)) across; with y' = y - m.y, its points at height y' have x' = x - m.x =
+ * y' (a^2 - b^2) e.x e.y / rho^2 +- (a b / rho^2) sqrt(rho^2 - y'^2) (rho = sqrt(a^2 e.y^2 + b^2 e.x^2)
+ * its half height: from x' = a e.x cos t - b e.y sin t, y' = a e.y cos t + b e.x sin t), so over a band
+ * the right end is largest at the y' of E's rightmost point, (a^2 - b^2) e.x e.y / sqrt(a^2 e.x^2 + b^2
+ * e.y^2), or at the band's edge nearest it (the right end is concave in y'), the left end likewise. mg =
+ * grmax + gs / 64 + 16 tol + 4 a sqrt(eps): the discs' radii, a centre rounded across a cell edge, and
+ * the rounding of the ends (largest where sqrt(rho^2 - y'^2) is small: a sqrt(eps) there). Before this
+ * the cells were walked by a bound of the distances from p and from the goal to each cell grown by
+ * grmax, which beside a long segment admits cells as far out as E grown by the cell's diagonal: about
+ * 400 cells a scan at 45 m between p and the goal (5,064 discs), against about 150 now. True if some
+ * cell was left out. */
 static bool scan_level(const vp_path_ws_t *ws, vp_idx_t x, vp_real sp, vp_scan_t *b)
 {
     const vp_vec2_t p = ws->node[x].pt, g = ws->goal;
-    const vp_real R = ws->grmax, ymn = p.y < g.y ? p.y : g.y, ymx = p.y < g.y ? g.y : p.y;
+    const vp_real D = dist(p, g);
+    vp_real a = VP_REAL(0.5) * sp, hd = VP_REAL(0.5) * D, bq, bm, ex = VP_REAL(1.0), ey = VP_REAL(0.0), rho, wx, yr, cxy, hw;
+    vp_real mx = VP_REAL(0.5) * (p.x + g.x), my = VP_REAL(0.5) * (p.y + g.y), mg;
     bool more = false;
-    uint32_t j;
+    uint32_t j, i, i0, i1;
+    bq = (a - hd) * (a + hd);
+    bm = bq > VP_REAL(0.0) ? VP_SQRT(bq) : VP_REAL(0.0);
+    if (D > VP_REAL(0.0)) {
+        ex = (g.x - p.x) / D;
+        ey = (g.y - p.y) / D;
+    }
+    rho = VP_SQRT(a * a * ey * ey + bm * bm * ex * ex);
+    wx = VP_SQRT(a * a * ex * ex + bm * bm * ey * ey);
+    if (!(sp < VP_REAL_INF) || !(rho > VP_REAL(0.0)) || !(wx > VP_REAL(0.0)) || !VP_ISFINITE(rho * wx)) {
+        /* every cell (no bound, or one this cannot use) */
+        for (j = 0; j < ws->gny; ++j) {
+            for (i = 0; i < ws->gnx; ++i) {
+                scan_cell(ws, x, i, j, b);
+            }
+        }
+        return false;
+    }
+    mg = ws->grmax + ws->gs * VP_REAL(0.015625) + VP_REAL(16.0) * ws->tol + VP_REAL(4.0) * a * VP_PATH_SQRT_EPS;
+    yr = (a - bm) * (a + bm) * ex * ey / wx;
+    cxy = (a - bm) * (a + bm) * ex * ey / (rho * rho);
+    hw = a * bm / (rho * rho);
     for (j = 0; j < ws->gny; ++j) {
-        vp_real ylo = j == 0u ? -VP_REAL_INF : ws->gorg.y + (vp_real)j * ws->gs - R;
-        vp_real yhi = j + 1u == ws->gny ? VP_REAL_INF : ws->gorg.y + (vp_real)(j + 1u) * ws->gs + R;
-        vp_real gp = ylo - p.y > VP_REAL(0.0) ? ylo - p.y : (p.y - yhi > VP_REAL(0.0) ? p.y - yhi : VP_REAL(0.0));
-        vp_real gg = ylo - g.y > VP_REAL(0.0) ? ylo - g.y : (g.y - yhi > VP_REAL(0.0) ? g.y - yhi : VP_REAL(0.0));
-        vp_real ys = ws->gorg.y + ((vp_real)j + VP_REAL(0.5)) * ws->gs, t = VP_REAL(0.0), v;
-        uint32_t i, l, steps;
-        if (gp + gg > sp) {
-            more = true; /* the row's bound (its y distances alone) */
+        vp_real u0 = j == 0u ? -rho : ws->gorg.y + (vp_real)j * ws->gs - mg - my;
+        vp_real u1 = j + 1u == ws->gny ? rho : ws->gorg.y + (vp_real)(j + 1u) * ws->gs + mg - my;
+        vp_real yl, yh, xl, xh;
+        if (u1 < -rho || u0 > rho) {
+            more = true; /* the row's band misses E */
             continue;
         }
-        ys = ys < ymn ? ymn : (ys > ymx ? ymx : ys);
-        if (g.y != p.y) {
-            t = (ys - p.y) / (g.y - p.y);
-            t = t < VP_REAL(0.0) ? VP_REAL(0.0) : (t > VP_REAL(1.0) ? VP_REAL(1.0) : t);
+        u0 = u0 > -rho ? u0 : -rho;
+        u1 = u1 < rho ? u1 : rho;
+        yh = yr < u0 ? u0 : (yr > u1 ? u1 : yr);    /* the right end's largest */
+        yl = -yr < u0 ? u0 : (-yr > u1 ? u1 : -yr); /* the left end's least */
+        xh = yh * cxy + hw * VP_SQRT((rho - yh) * (rho + yh) > VP_REAL(0.0) ? (rho - yh) * (rho + yh) : VP_REAL(0.0));
+        xl = yl * cxy - hw * VP_SQRT((rho - yl) * (rho + yl) > VP_REAL(0.0) ? (rho - yl) * (rho + yl) : VP_REAL(0.0));
+        i0 = grid_ix(mx + xl - mg, ws->gorg.x, ws->ginv, ws->gnx);
+        i1 = grid_ix(mx + xh + mg, ws->gorg.x, ws->ginv, ws->gnx);
+        if (i0 > 0u || i1 + 1u < ws->gnx) {
+            more = true;
         }
-        i = grid_ix(p.x + t * (g.x - p.x), ws->gorg.x, ws->ginv, ws->gnx);
-        v = cell_lb(ws, p, i, j);
-        if (v > sp) {
-            /* walk down the bound while it falls, to the first cell within sp */
-            vp_real vl = i > 0u ? cell_lb(ws, p, i - 1u, j) : VP_REAL_INF;
-            vp_real vr = i + 1u < ws->gnx ? cell_lb(ws, p, i + 1u, j) : VP_REAL_INF;
-            bool left = vl < vr, found = false;
-            vp_real vn = left ? vl : vr;
-            for (steps = 0; steps < ws->gnx && vn < v; ++steps) {
-                i = left ? i - 1u : i + 1u;
-                v = vn;
-                if (v <= sp) {
-                    found = true;
-                    break;
-                }
-                if (left ? i == 0u : i + 1u >= ws->gnx) {
-                    break;
-                }
-                vn = cell_lb(ws, p, left ? i - 1u : i + 1u, j);
-            }
-            if (!found) {
-                more = true;
-                continue;
-            }
-        }
-        scan_cell(ws, x, i, j, b);
-        for (l = i; l > 0u; --l) {
-            if (cell_lb(ws, p, l - 1u, j) > sp) {
-                more = true;
-                break;
-            }
-            scan_cell(ws, x, l - 1u, j, b);
-        }
-        for (l = i + 1u; l < ws->gnx; ++l) {
-            if (cell_lb(ws, p, l, j) > sp) {
-                more = true;
-                break;
-            }
-            scan_cell(ws, x, l, j, b);
+        for (i = i0; i <= i1; ++i) {
+            scan_cell(ws, x, i, j, b);
         }
     }
     return more;
@@ -1180,14 +1376,15 @@ static bool scan_level(const vp_path_ws_t *ws, vp_idx_t x, vp_real sp, vp_scan_t
 
 /* Scan node x's candidates after its cursor (their keys not taken) for the least ones in (f, end, id)
  * order (key_before) into b: every candidate after the cursor has f - g >= S0 = max(cf - g, |p - goal|)
- * (no edge is shorter than the distance it covers). The discs are scanned by levels S = S0 + gs 4^k:
- * at each, the large discs (the first level) and the cells whose bound (cell_lb) is at most S, with a
- * margin for rounding; then every candidate with f - g <= S is in those cells (its disc's bound is at
- * most its f - g), so the ones kept up to there are the least of all. The scan ends at the first level
+ * (no edge is shorter than the distance it covers). The discs are scanned by levels S = S0 + gs 4^k / 16
+ * (a sixteenth of a cell first: most scans end there, in an ellipse a quarter as wide as the cell side's,
+ * 1.33 against 1.88 ms a plan at 5,064 discs): at each, the large discs (the first level) and the cells
+ * that may hold a disc with a candidate of f - g at most S (scan_level), with a margin for rounding; then
+ * every candidate with f - g <= S is in those cells, so the ones kept up to there are the least of all. The scan ends at the first level
  * where one is, or when no cell is left. Then the targets and exit points (all). The bound of the kept
- * ones returned: those with f - g <= it are exact (VP_REAL_INF: all). A node looks at the discs of the
- * ellipse {q : |p - q| + |q - goal| <= S + 2 grmax} of its next candidates, not at every disc (unless
- * the candidates left are far out). */
+ * ones returned: those with f - g <= it are exact (VP_REAL_INF: all). A node looks at the discs that meet
+ * the ellipse {q : |p - q| + |q - goal| <= S} of its next candidates, not at every disc (unless the
+ * candidates left are far out). */
 static VP_NOINLINE vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
 {
     const vp_pnode_t *nd = &ws->node[x];
@@ -1197,6 +1394,7 @@ static VP_NOINLINE vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b
     bool more;
     b->n = 0;
     b->lim = VP_REAL_INF;
+    scan_cone(ws, x, b);
     if (b->qs != 0u) {
         vp_real base = dist(nd->pt, ws->goal);
         for (k = ws->cell[ws->gnx * ws->gny]; k < ws->n_disc; ++k) {
@@ -1205,7 +1403,7 @@ static VP_NOINLINE vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b
         if (b->cf > -VP_REAL_INF && b->cf - nd->g > base) {
             base = b->cf - nd->g;
         }
-        for (lev = 0, dl = ws->gs; lev < 64u; ++lev, dl *= VP_REAL(4.0)) {
+        for (lev = 0, dl = ws->gs * VP_REAL(0.0625); lev < 64u; ++lev, dl *= VP_REAL(4.0)) {
             vp_real sp;
             S = base + dl;
             sp = S * (VP_REAL(1.0) + VP_REAL(64.0) * VP_PATH_EPS) + VP_REAL(8.0) * ws->tol;

@@ -107,6 +107,8 @@ typedef struct {
 typedef struct {
     vp_real cf, lim;
     vp_vec2_t cur;
+    vp_real cone[5]; /* an arc node's wedge of reachable points (vp_path.c scan_cone): u(a), u(b), the
+                        slack's factor (-1: no wedge) */
     uint32_t cid, qs, n;
     uint64_t work; /* candidates evaluated */
     vp_path_sb_t *e;
