@@ -597,8 +597,8 @@ static void disc_sift(vp_path_ws_t *ws, uint32_t o, uint32_t k, uint32_t n)
  * VP_MAX_PATH_GRID), gs grown while more than an eighth of the discs are larger than a cell (those are
  * scanned by every check); disc[] and tag[] sorted by cell, then by disc_before within a cell, and cell[]
  * set: a counting sort (each disc's key computed once, counted, then every disc swapped straight to the
- * next free place of its cell: a placed disc's key is VP_NONE), then a heap sort of each cell (mostly
- * 0-3 discs; the large ones' may hold an eighth of them). O(discs + cells + the large discs' log); the
+ * next free place of its cell: a placed disc's key is VP_NONE), then an insertion sort of each cell
+ * (mostly 0-3 discs), a heap sort of more than 8 (the large ones' may hold an eighth of them). O(discs + cells + the large discs' log); the
  * heap sort of all discs by (cell, x, y, r, tag) it replaces, the same order, took 0.9 ms of a 1.4 ms
  * plan at 5,064 discs. */
 static VP_NOINLINE void grid_build(vp_path_ws_t *ws)
@@ -675,6 +675,16 @@ static VP_NOINLINE void grid_build(vp_path_ws_t *ws)
     for (k = 0; k <= nc; ++k) {
         uint32_t o = ws->cell[k], m = (k < nc ? (uint32_t)ws->cell[k + 1u] : n) - o;
         if (m < 2u) {
+            continue;
+        }
+        if (m <= 8u) {
+            /* insertion sort: a cell's few discs */
+            for (i = 1u; i < m; ++i) {
+                uint32_t l;
+                for (l = i; l > 0u && disc_before(ws, o + l, o + l - 1u); --l) {
+                    disc_swap(ws, o + l, o + l - 1u);
+                }
+            }
             continue;
         }
         for (i = m / 2u; i > 0u; --i) {
@@ -1153,6 +1163,8 @@ static void scan_keep(const vp_path_ws_t *ws, vp_scan_t *b, vp_real f, vp_vec2_t
     b->e[w].id = id;
 }
 
+VP_STATIC_ASSERT(VP_PATH_AWAY >= 3, path_wedge_fits);
+
 /* The wedge of an arc node (scan_cone, for scan_disc): a node at p on disc i (centre c, radius r) that
  * goes on in sense o has edges that leave i at the points P(phi) of its free arc, phi from the angle a
  * of p to b = a + o L (L = lim[o], the sweep cand allows), along the travel direction T(phi) there (a
@@ -1166,14 +1178,16 @@ static void scan_keep(const vp_path_ws_t *ws, vp_scan_t *b, vp_real f, vp_vec2_t
  * behind p (sweep 0: arc_sweep), which leaves the first line by at most s tol / r, and rounding of the
  * sweep and of the tangent's direction (far below the angle tolerance atol) moves q by at most s atol;
  * s <= |cm - p| + rm + 4 r (the departure lies within pi r of p along the arc). So slack = (|cm - p| +
- * rm + 4 r) (tol / r + atol) + 8 tol. Set up per scan (lim does not change): cone[0..1] u(a), [2..3]
- * u(b), [4] tol / r + atol (-1: off, for other nodes and for L > pi / 2, where the wedge prunes little). */
-static void scan_cone(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
+ * rm + 4 r) (tol / r + atol) + 8 tol. Set up per next_cand (lim does not change) in ws->mp_u[0], which
+ * margin_points uses before the search only: [0] u(a), [1] u(b), [2].x tol / r + atol (-1: off, for
+ * other nodes and for L > pi / 2, where the wedge prunes little). */
+static void scan_cone(vp_path_ws_t *ws, vp_idx_t x)
 {
+    vp_vec2_t *w = ws->mp_u[0];
     const vp_pnode_t *nd = &ws->node[x];
     vp_real L, vx, vy, l, sn, cs;
     const vp_circle_t *ci;
-    b->cone[4] = -VP_REAL(1.0);
+    w[2].x = -VP_REAL(1.0);
     if (nd->kind != PN_ARC || nd->disc == VP_NONE) {
         return;
     }
@@ -1186,27 +1200,28 @@ static void scan_cone(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b)
         return;
     }
     sin_cos((vp_real)nd->orient * L, &sn, &cs);
-    b->cone[0] = vx / l;
-    b->cone[1] = vy / l;
-    b->cone[2] = cs * b->cone[0] - sn * b->cone[1];
-    b->cone[3] = sn * b->cone[0] + cs * b->cone[1];
-    b->cone[4] = ws->tol / ci->r + ws->atol;
+    w[0].x = vx / l;
+    w[0].y = vy / l;
+    w[1].x = cs * w[0].x - sn * w[0].y;
+    w[1].y = sn * w[0].x + cs * w[0].y;
+    w[2].x = ws->tol / ci->r + ws->atol;
 }
 
 /* Is disc m (its centre dp from the node's point) outside the node's wedge (scan_cone)? */
-static bool cone_out(const vp_path_ws_t *ws, const vp_pnode_t *nd, const vp_scan_t *b, const vp_circle_t *cm,
-                     vp_real dp)
+static bool cone_out(const vp_path_ws_t *ws, const vp_pnode_t *nd, const vp_circle_t *cm, vp_real dp)
 {
+    const vp_vec2_t *w = ws->mp_u[0];
     vp_real wx = cm->c.x - nd->pt.x, wy = cm->c.y - nd->pt.y;
-    vp_real e = cm->r + (dp + cm->r + VP_REAL(4.0) * ws->disc[nd->disc].r) * b->cone[4] + VP_REAL(8.0) * ws->tol;
-    return b->cone[0] * wx + b->cone[1] * wy > e || b->cone[2] * wx + b->cone[3] * wy < -e;
+    vp_real e = cm->r + (dp + cm->r + VP_REAL(4.0) * ws->disc[nd->disc].r) * w[2].x + VP_REAL(8.0) * ws->tol;
+    return w[0].x * wx + w[0].y * wy > e || w[1].x * wx + w[1].y * wy < -e;
 }
 
 /* The same for disc m of node x's scan b (dp: its centre's distance from the node's point); the unit-test
  * builds check that cand accepts none of its candidates. */
 static bool disc_cone_out(const vp_path_ws_t *ws, vp_idx_t x, vp_idx_t m, const vp_scan_t *b, vp_real dp)
 {
-    if (!(b->cone[4] >= VP_REAL(0.0)) || !cone_out(ws, &ws->node[x], b, &ws->disc[m], dp)) {
+    (void)b; /* its q mask: the check's */
+    if (!(ws->mp_u[0][2].x >= VP_REAL(0.0)) || !cone_out(ws, &ws->node[x], &ws->disc[m], dp)) {
         return false;
     }
 #ifdef VP_PATH_CHECK_SCAN
@@ -1394,7 +1409,6 @@ static VP_NOINLINE vp_real scan(const vp_path_ws_t *ws, vp_idx_t x, vp_scan_t *b
     bool more;
     b->n = 0;
     b->lim = VP_REAL_INF;
-    scan_cone(ws, x, b);
     if (b->qs != 0u) {
         vp_real base = dist(nd->pt, ws->goal);
         for (k = ws->cell[ws->gnx * ws->gny]; k < ws->n_disc; ++k) {
@@ -1478,6 +1492,7 @@ static bool next_cand(vp_path_ws_t *ws, vp_idx_t x)
     if (nd->cf > -VP_REAL_INF && cand(ws, x, nd->cid, c)) {
         b->cur = c->arr; /* the cursor's end, its tie key */
     }
+    scan_cone(ws, x);
     for (round = 0; round < 2u && ws->work <= ws->work_max; ++round) {
         vp_real S = scan(ws, x, b);
         ws->work += b->work;

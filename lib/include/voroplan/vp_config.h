@@ -193,7 +193,7 @@ typedef double vp_real;
     (VP_MAX_PATH_NODES * (7 * sizeof(vp_real) + 16 + 7 * sizeof(vp_idx_t)) +                                \
      (VP_MAX_GENERATORS + VP_MAX_OBSTACLES) * (3 * sizeof(vp_real) + sizeof(vp_idx_t)) +                   \
      (VP_MAX_PATH_GRID + 1) * sizeof(vp_idx_t) + VP_MAX_PATH_SCAN * (3 * sizeof(vp_real) + 4) +            \
-     37 * sizeof(vp_real) + 416)
+     33 * sizeof(vp_real) + 416)
 #define VP_RAM_ROAD_WS (VP_MAX_POINTS * (sizeof(vp_real) + 4 * sizeof(vp_idx_t) + 2) + 20)
 #define VP_RAM_UPD_WS                                                                                       \
     (VP_MAX_GENERATORS * (3 * sizeof(vp_real) + 2 * sizeof(vp_idx_t)) +                                     \

@@ -107,8 +107,6 @@ typedef struct {
 typedef struct {
     vp_real cf, lim;
     vp_vec2_t cur;
-    vp_real cone[5]; /* an arc node's wedge of reachable points (vp_path.c scan_cone): u(a), u(b), the
-                        slack's factor (-1: no wedge) */
     uint32_t cid, qs, n;
     uint64_t work; /* candidates evaluated */
     vp_path_sb_t *e;
@@ -163,7 +161,8 @@ typedef struct {
     vp_path_cand_t sc, nc;
     vp_path_scan_t ns;
     vp_path_mr_t mr; /* the margin rule's walk (seg_free): not on the stack while the caller's rule runs */
-    vp_vec2_t mp_u[2][VP_PATH_AWAY]; /* margin_points' cone directions and grid walks, likewise */
+    vp_vec2_t mp_u[2][VP_PATH_AWAY]; /* margin_points' cone directions and grid walks, likewise; during
+                                      * the search mp_u[0] holds a scan's wedge (vp_path.c scan_cone) */
     vp_path_gq_t mp_q[2];
     vp_vec2_t cone_u[VP_PATH_AWAY]; /* the caller's directions of a cone test (vp_path.c in_cone) */
     vp_real tol, atol;       /* length and angle tolerances */
