@@ -9,8 +9,10 @@
  * mode. Figures: build time, roadmap size, and over Q random free start/goal pairs the plan time with
  * each Dijkstra, both evaluation counters, the path length before and after the shortcut pass (the
  * shortcut path, asked for by name), and of the exact shortest path (--path shortest, the default) its
- * median and largest plan time, its length over the shortcut path's and its fallbacks. All
- * times are wall-clock medians of this run on this machine (CLOCK_MONOTONIC); the counters are exact.
+ * median and largest plan time, its length over the shortcut path's and its fallbacks, and its median
+ * CPU time (plan_cpu_ms_shortest_median: the thread's CPU time, which leaves out waiting for a core on a
+ * loaded machine). The other times are wall-clock medians of this run on this machine
+ * (CLOCK_MONOTONIC); the counters are exact.
  * local_updates (each diagram mode): on the same maps, the median time of a full build (5 runs) and of one
  * local add and one local remove (R random circles, each added then removed), their ratio to the
  * build, and whether the updated map is identical to a full build from its obstacles (checked after
@@ -97,6 +99,15 @@ static double now_s(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* This thread's CPU time (CLOCK_THREAD_CPUTIME_ID): on a loaded machine it leaves out the time the
+ * thread waited for a core, which the wall clock counts. */
+static double cpu_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -255,7 +266,7 @@ static void bench_cold_warm(const map_t *m, vp_diagram_t d, int queries)
 
 static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
 {
-    double t0, t_build, *t_imp, *t_cls, *t_sp;
+    double t0, c0, t_build, *t_imp, *t_cls, *t_sp, *c_sp;
     double sum_raw = 0, sum_len = 0, sum_sp = 0, worst_sp = 0, max_sp = 0;
     uint64_t ev_c = 0, ev_i = 0, pts = 0;
     int q, ok = 0, no_path = 0, n_t = 0, sp_other = 0;
@@ -278,7 +289,8 @@ static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
     t_imp = calloc((size_t)queries + 1, sizeof(double));
     t_cls = calloc((size_t)queries + 1, sizeof(double));
     t_sp = calloc((size_t)queries + 1, sizeof(double));
-    if (t_imp == NULL || t_cls == NULL || t_sp == NULL) {
+    c_sp = calloc((size_t)queries + 1, sizeof(double));
+    if (t_imp == NULL || t_cls == NULL || t_sp == NULL || c_sp == NULL) {
         exit(1);
     }
     for (q = 0; q < queries; ++q) {
@@ -317,9 +329,11 @@ static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
          * shortcut path's */
         o.search = VP_SEARCH_IMPROVED;
         o.path = VP_PATH_SHORTEST;
+        c0 = cpu_s();
         t0 = now_s();
         e = vp_planner_plan(&g_planner, s, g, &o, &g_path);
         t_sp[n_t] = now_s() - t0;
+        c_sp[n_t] = cpu_s() - c0;
         max_sp = t_sp[n_t] > max_sp ? t_sp[n_t] : max_sp;
         if (e != VP_OK) {
             fprintf(stderr, "vp_bench: shortest: %s where the shortcut path exists\n", vp_strerror(e));
@@ -345,6 +359,7 @@ static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
         printf(",\"plan_ms_shortest_median\":%.3f,\"plan_ms_shortest_max\":%.3f,\"shortest_over_shortcut_mean\":%.4f,"
                "\"shortest_over_shortcut_worst\":%.4f,\"shortest_fallbacks\":%d",
                1e3 * median(t_sp, n_t), 1e3 * max_sp, sum_sp / ok, worst_sp, sp_other);
+        printf(",\"plan_cpu_ms_shortest_median\":%.3f", 1e3 * median(c_sp, n_t));
     } else {
         printf("\"mean_path_points\":0");
     }
@@ -354,6 +369,7 @@ static void bench(const map_t *m, vp_diagram_t d, int queries, int first)
     free(t_imp);
     free(t_cls);
     free(t_sp);
+    free(c_sp);
 }
 
 /* ---- local updates against a full build -------------------------------------------------------- */
