@@ -1059,6 +1059,13 @@ static bool cand_lb(const vp_path_ws_t *ws, vp_idx_t x, uint32_t id, vp_cand_t *
         if (lbmax < VP_REAL_INF && nd->g + (dist(nd->pt, c->from) + sl) + dist(c->arr, ws->goal) > lbmax) {
             /* f = g + (sweep r + sl) + h, term by term at least this (an arc is no shorter than its
              * chord), up to rounding far below the margin scan_disc gives lbmax */
+#ifdef VP_PATH_CHECK_SCAN
+            vp_cand_t t;
+            if (cand_lb(ws, x, id, &t, VP_REAL_INF) &&
+                nd->g + t.cost + dist(t.arr, ws->goal) < lbmax - VP_REAL(2.0) * ws->tol - VP_REAL(8.0) * VP_PATH_EPS * lbmax) {
+                VP_PATH_CHECK_FAIL(); /* the chord's bound above the candidate's f */
+            }
+#endif
             return false;
         }
         sw = arc_sweep(ws, nd->disc, nd->pt, c->from, o);
@@ -1124,6 +1131,13 @@ static bool cand_covered(const vp_path_ws_t *ws, const vp_cand_t *c)
         vp_real rj = cj->r - VP_REAL(2.0) * ws->tol, dx = b.x - cj->c.x, dy = b.y - cj->c.y;
         if (rj > VP_REAL(0.0) && dx * dx + dy * dy < rj * rj &&
             !(a_may && dist(ws->start, cj->c) < cj->r - ws->tol)) {
+#ifdef VP_PATH_CHECK_SCAN
+            /* the segment check must refuse it (only scans call this: no check is under way, so the
+             * margin rule's walk state in the workspace is free) */
+            if (seg_free((vp_path_ws_t *)(uintptr_t)ws, c->from, c->arr)) {
+                VP_PATH_CHECK_FAIL();
+            }
+#endif
             return true;
         }
     }
