@@ -1319,6 +1319,23 @@ static vp_real cover_lower_bound(const vp_planner_t *p, vp_idx_t i)
     return c > VP_REAL(0.0) ? VP_REAL(0.5) * lmax / c : VP_REAL(0.0);
 }
 
+/* Every circle of the cover in p->ws.upd.merged[0..n) makes a generator (gen_fill: its centre on the
+ * predicate grid, its inflated radius within VP_COORD_MAX). A cover reaches up to the tolerance beyond
+ * the shape and so beyond the circumscribed circle that vp_planner_add_obstacle checked: a shape at
+ * the edge of the range was accepted by the add and refused by the build (fuzz api_f, float, a triangle
+ * at x = -29999.97 with the tolerance 0.4: regress_cover_beyond_coord_max). */
+static bool cover_on_grid(const vp_planner_t *p, size_t n)
+{
+    size_t j;
+    for (j = 0; j < n; j++) {
+        vp_gen_t probe;
+        if (gen_fill(p, p->ws.upd.merged[j], &probe) != VP_OK) {
+            return false;
+        }
+    }
+    return true;
+}
+
 /* The circles obstacle i stands for in the map, into p->ws.upd.merged[0..*k): its cover within the
  * tolerance (vp_cover), or its circumscribed circle (the circumscribed model, or a shape vp_cover refuses
  * as out of range for the tolerance). VP_ERR_CAPACITY when more than cap (*k then says how many). Out of
@@ -1346,10 +1363,15 @@ static VP_NOINLINE vp_err_t obst_circles(vp_planner_t *p, vp_idx_t i, vp_idx_t c
     if (err == VP_OK && n > (size_t)cap) {
         err = VP_ERR_CAPACITY;
     }
+    if (err == VP_OK && !cover_on_grid(p, n)) {
+        err = VP_ERR_RANGE; /* regress_cover_beyond_coord_max */
+    }
     if (err == VP_ERR_RANGE) {
         /* a shape too large for the tolerance in vp_real (kilometres at 0.05 m in float) or needing more
-         * than 2^20 slabs: it stands as its circumscribed circle, which contains it (safe; the tolerance's
-         * completeness does not hold beside it) */
+         * than 2^20 slabs, or a cover with a circle beyond VP_COORD_MAX (the cover reaches up to the
+         * tolerance past the shape; the circumscribed circle was checked when the obstacle was added): it
+         * stands as its circumscribed circle, which contains it (safe; the tolerance's completeness does
+         * not hold beside it) */
         *k = 1;
         if (cap < 1u) {
             return VP_ERR_CAPACITY;

@@ -189,7 +189,10 @@ int fz_cover_in_range(const shape_t *sh, double r, double t, double eps)
     for (int k = 0; !sh->is_capsule && !sh->is_circle && k < sh->n; k++) {
         M = fmax(M, fmax(fabs(sh->v[k].x), fabs(sh->v[k].y)));
     }
-    return t >= 4.0 * (32.0 * eps * (M + size) + 1024.0 * eps * (size + t)) && size <= 1024.0 * t;
+    /* and the cover's circles (within t of the shape) on the library's grid, |coordinate| <= 30000
+     * (VP_COORD_MAX): otherwise the planner holds the circumscribed circle (regress_cover_beyond_coord_max) */
+    return t >= 4.0 * (32.0 * eps * (M + size) + 1024.0 * eps * (size + t)) && size <= 1024.0 * t &&
+           M + 2.0 * t + 1.0 < 30000.0;
 }
 
 static double delta_of(const fz_world_t *w, int i)

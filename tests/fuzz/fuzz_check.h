@@ -94,7 +94,9 @@ double fz_shape_gap(const fz_world_t *w, int i, pt_t a, pt_t b);
 /* May vp_cover not refuse the shape (enclosing radius r) as out of range at the tolerance t (vp_cover.h:
  * VP_ERR_RANGE for a tolerance below 32 eps (|coordinates| + size) + 1024 eps (size + tolerance), eps
  * the vp_real machine epsilon, or for more than 2^20 slabs or cells)? 1 with a factor of 4 on the first
- * and a size of at most 1024 tolerances (slabs and cells then number far below 2^20); 0 when it may. */
+ * and a size of at most 1024 tolerances (slabs and cells then number far below 2^20), and the shape's
+ * coordinates + 2 t + 1 m below 30000 (VP_COORD_MAX: a cover circle beyond it makes the planner hold the
+ * circumscribed circle too); 0 when it may. */
 int fz_cover_in_range(const shape_t *sh, double r, double t, double eps);
 
 /* the smallest circle enclosing the shape (a capsule: its axis' midpoint) */

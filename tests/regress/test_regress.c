@@ -1326,6 +1326,47 @@ static void regress_search_tie_same_place(void **state)
     assert_fresh_equal(v2(-22500, 22500), v2(-7430.07568359375, 0), &opts);
 }
 
+/* Fuzz api_f (float, found by h-path8's run, FUZZ_SEED=77123): in the cover model (tolerance 0.4 m) a
+ * triangle at x = -29999.97 was accepted by vp_planner_add_obstacle (its inflated circumscribed circle
+ * is on the grid) and the build then said VP_ERR_RANGE: a circle of its cover, which may reach the
+ * tolerance beyond the shape, had its centre beyond VP_COORD_MAX. Such a cover now stands as the
+ * circumscribed circle (as a shape vp_cover refuses does): the build and a local add succeed, and a
+ * locally added map plans as a fresh build. */
+static void regress_cover_beyond_coord_max(void **state)
+{
+    static const double hex[] = {6.2114181518554688, 7.5944352149963379, 5.9318161010742188, 7.7215423583984375,
+                                 5.8376965522766113, 7.6655406951904297, 5.7755088806152344, 7.4424009323120117,
+                                 5.9376592636108398, 7.2769746780395508, 6.1619982719421387, 7.3346881866455078};
+    static const double tri[] = {-29998.029296875, 29922.58203125, -29999.685546875, 29923.86328125,
+                                 -29999.966796875, 29921.7890625};
+    vp_planner_cfg_t cfg;
+    vp_obstacle_t a = polygon(1, hex, 6), b = polygon(2, tri, 3);
+    vp_plan_opts_t opts;
+    vp_vec2_t s = v2(0.40009155869483948, 0.058594644069671631), g = v2(0, 7.5001144409179688);
+    int built_first;
+    (void)state;
+    for (built_first = 0; built_first < 2; ++built_first) {
+        vp_test_cfg(&cfg, 0, 0, 20, 15, 0.25, 0, VP_DIAGRAM_POWER);
+        cfg.model = VP_MODEL_COVER;
+        cfg.tolerance = (vp_real)0.40000000596046448;
+        assert_int_equal(vp_planner_init(&g_p, &cfg), VP_OK);
+        assert_int_equal(vp_planner_add_obstacle(&g_p, &a), VP_OK);
+        if (built_first) {
+            assert_int_equal(vp_planner_build(&g_p), VP_OK);
+            assert_int_equal(vp_planner_add_obstacle(&g_p, &b), VP_OK); /* a local add */
+        } else {
+            assert_int_equal(vp_planner_add_obstacle(&g_p, &b), VP_OK);
+            assert_int_equal(vp_planner_build(&g_p), VP_OK); /* was VP_ERR_RANGE */
+        }
+        vp_plan_opts_default(&opts);
+        opts.path = VP_PATH_SHORTCUT;
+        opts.search = VP_SEARCH_CLASSICAL;
+        assert_fresh_equal(s, g, &opts);
+        opts.path = VP_PATH_SHORTEST;
+        assert_fresh_equal(s, g, &opts);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1354,6 +1395,7 @@ int main(void)
         cmocka_unit_test(regress_voronoi_absorb_merge_rule),
         cmocka_unit_test(regress_voronoi_join_same_place),
         cmocka_unit_test(regress_search_tie_same_place),
+        cmocka_unit_test(regress_cover_beyond_coord_max),
     };
     (void)vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
