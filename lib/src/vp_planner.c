@@ -67,7 +67,7 @@ typedef struct {
     vp_vec2_t c; /* where the join would end */
     uint32_t id; /* a point or edge slot: the last resort only */
 } vp_cand_t;
-static bool cand_less(const vp_cand_t *a, const vp_cand_t *b);
+static bool cand_less(const vp_roadmap_t *rm, uint32_t base, const vp_cand_t *a, const vp_cand_t *b);
 static void nearest_on_edge(const vp_roadmap_t *rm, vp_idx_t e, vp_vec2_t q, vp_vec2_t *c, vp_real *t);
 static vp_err_t link_at(vp_planner_t *p, vp_idx_t s, vp_idx_t e, vp_vec2_t c, vp_real t, uint8_t kind,
                         vp_idx_t *split, vp_idx_t *n_split);
@@ -429,13 +429,34 @@ static void restore_map(vp_planner_t *p, const vp_idx_t *split, vp_idx_t n_split
     }
 }
 
-/* Join candidates in (distance, end point x, end point y, slot) order. Slots are the last resort:
- * a locally updated roadmap holds its edges in other slots than a fresh build, and distances tie in
- * floating point (a join end on a split edge's half and the foot of the perpendicular on the other
- * half, 1.4e-4 m apart, at the same float distance), so a tie broken by slot made the two maps join
- * differently (regress_join_tie_by_slot). */
-static bool cand_less(const vp_cand_t *a, const vp_cand_t *b)
+/* The place of join candidate k as cand_less compares it: the ends of its edge in (x, y) order (ids
+ * from base on are edges: id - base), or its end point twice (a point, or no candidate). */
+static void cand_ends(const vp_roadmap_t *rm, uint32_t base, const vp_cand_t *k, vp_vec2_t *e0, vp_vec2_t *e1)
 {
+    if (k->id >= base && k->id - base < (uint32_t)rm->n_edges) {
+        const vp_redge_t *ed = &rm->edge[k->id - base];
+        vp_vec2_t a = rm->pt[ed->a], b = rm->pt[ed->b];
+        bool swap = b.x < a.x || (b.x == a.x && b.y < a.y);
+        *e0 = swap ? b : a;
+        *e1 = swap ? a : b;
+    } else {
+        *e0 = k->c;
+        *e1 = k->c;
+    }
+}
+
+/* Join candidates in (distance, end point x, end point y, the candidate's edge ends, slot) order
+ * (ids from base on are edge slots + base). Slots are the last resort: a locally updated roadmap holds
+ * its edges in other slots than a fresh build, and distances tie in floating point (a join end on a
+ * split edge's half and the foot of the perpendicular on the other half, 1.4e-4 m apart, at the same
+ * float distance), so a tie broken by slot made the two maps join differently
+ * (regress_join_tie_by_slot). Two edges can hold the same nearest point too: a power edge that lies
+ * on a side of the shrunk workspace (two equal circles whose bisector is that side) gives a Voronoi
+ * edge and a boundary piece along the same line, cut by the two circles at floats 3e-7 m apart; they
+ * tied in distance and end point and the slot chose (fuzz G55, regress_join_tie_overlapping_edges). */
+static bool cand_less(const vp_roadmap_t *rm, uint32_t base, const vp_cand_t *a, const vp_cand_t *b)
+{
+    vp_vec2_t a0, a1, b0, b1;
     if (a->d != b->d) {
         return a->d < b->d;
     }
@@ -444,6 +465,20 @@ static bool cand_less(const vp_cand_t *a, const vp_cand_t *b)
     }
     if (a->c.y != b->c.y) {
         return a->c.y < b->c.y;
+    }
+    cand_ends(rm, base, a, &a0, &a1);
+    cand_ends(rm, base, b, &b0, &b1);
+    if (a0.x != b0.x) {
+        return a0.x < b0.x;
+    }
+    if (a0.y != b0.y) {
+        return a0.y < b0.y;
+    }
+    if (a1.x != b1.x) {
+        return a1.x < b1.x;
+    }
+    if (a1.y != b1.y) {
+        return a1.y < b1.y;
     }
     return a->id < b->id;
 }
@@ -547,7 +582,7 @@ static vp_err_t join_voronoi(vp_planner_t *p, vp_idx_t s, vp_idx_t *split, vp_id
                 k.c.y = VP_REAL(0.5) * (rm->pt[rm->edge[e].a].y + rm->pt[rm->edge[e].b].y);
             }
             k.d = dist2(q, k.c);
-            if (cand_less(&last, &k) && cand_less(&k, &best)) { /* the next after last */
+            if (cand_less(rm, p->base_pts, &last, &k) && cand_less(rm, p->base_pts, &k, &best)) { /* the next after last */
                 best = k;
             }
         }
@@ -620,7 +655,7 @@ static vp_err_t join_free(vp_planner_t *p, vp_idx_t s, bool reached, vp_idx_t *s
             }
             nearest_on_edge(rm, (vp_idx_t)k.id, q, &k.c, &t);
             k.d = dist2(q, k.c);
-            if (cand_less(&last, &k) && cand_less(&k, &best)) { /* the next after last */
+            if (cand_less(rm, 0, &last, &k) && cand_less(rm, 0, &k, &best)) { /* the next after last */
                 best = k;
                 best_t = t;
             }
@@ -714,7 +749,7 @@ static VP_NOINLINE vp_err_t join_power(vp_planner_t *p, vp_idx_t s, vp_idx_t *sp
         k.id = e;
         nearest_on_edge(rm, e, x, &k.c, &u);
         k.d = dist2(k.c, x);
-        if (cand_less(&k, &best)) {
+        if (cand_less(rm, 0, &k, &best)) {
             best = k;
             best_t = u;
         }

@@ -1568,6 +1568,73 @@ static void regress_retry_join_stale_search_labels(void **state)
     vp_test_reseed(vp_test_seed());
 }
 
+/* regress_join_tie_overlapping_edges (fuzz G55: the api_f long run of session 8; float, power mode,
+ * cover model, the roadmap path). The wall's cover circles at x = 0 and x = 0.5 have equal radii, so
+ * their power edge is the line x = 0.25: the left side of the shrunk workspace. The roadmap holds that
+ * edge's piece (cut by the circles at y = 0.61902827) and the boundary piece along the same side (cut
+ * at 0.61902857), up to the vertex with circle 8, which lies on the side (0.25, 6.63944006 computed as
+ * the vertex, 6.63944054 as the crossing of the other edge there). The goal, 0.5 mm from the side,
+ * has the same nearest point on both pieces at the same distance; the join then chose by edge slot,
+ * and after these updates the slots differ from a fresh build's: a path of 7 points against 6
+ * (12.2033443 m against 12.2033434 m). Joins now compare the candidates' edge ends before the slot
+ * (vp_planner.c cand_less). */
+static void regress_join_tie_overlapping_edges(void **state)
+{
+    static const struct {
+        int op; /* 0 add circle, 1 remove, 2 build */
+        int32_t id;
+        double x, y, r;
+    } ops[] = {
+        {0, 2, 18.125, 7.5, 1.525978950667195e-05}, {2, 0, 0, 0, 0},
+        {0, 3, 16.5, 12.375, 0.12500572204589844}, {2, 0, 0, 0, 0},
+        {0, 4, 16.5, 12.375, 0.086029410362243652}, {0, 5, 6.5, 5.4375, 0.086029410362243652},
+        {0, 6, 3.5, 12.375, 0.0013814755948260427}, {2, 0, 0, 0, 0},
+        {1, 3, 0, 0, 0}, {2, 0, 0, 0, 0},
+        {1, 5, 0, 0, 0},
+        {0, 7, 3.5, 12.375, 0.086029410362243652}, {0, 8, 3.5, 12.375, 0.086044669151306152},
+        {0, 9, 3.5, 12.375, 1.6611815690994263}, {1, 6, 0, 0, 0},
+        {0, 10, 1.46875, 12.375, 2.1186470985412598}, {1, 4, 0, 0, 0},
+        {1, 9, 0, 0, 0}, {1, 10, 0, 0, 0},
+    };
+    vp_planner_cfg_t cfg;
+    vp_obstacle_t ob;
+    vp_plan_opts_t opts;
+    static vp_path_t other;
+    vp_vec2_t s = v2(2.000152587890625, 1.465552806854248), g = v2(0.25052642822265625, 4.3405814170837402);
+    size_t k;
+    (void)state;
+    vp_test_cfg(&cfg, 0, 0, 20, 15, 0.25, 0.0, VP_DIAGRAM_POWER);
+    cfg.model = VP_MODEL_COVER;
+    cfg.tolerance = (vp_real)0.20000000298023224;
+    assert_int_equal(vp_planner_init(&g_planner, &cfg), VP_OK);
+    assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+    memset(&ob, 0, sizeof ob);
+    assert_int_equal(vp_segment_obstacle(&ob, v2(0, 0.029297322034835815), v2(1, 0.029297322034835815),
+                                         (vp_real)0.60000002384185791, true), VP_OK);
+    ob.id = 1;
+    assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+    for (k = 0; k < sizeof ops / sizeof ops[0]; ++k) {
+        if (ops[k].op == 0) {
+            ob = circle_ob(ops[k].id, ops[k].x, ops[k].y, ops[k].r);
+            assert_int_equal(vp_planner_add_obstacle(&g_planner, &ob), VP_OK);
+        } else if (ops[k].op == 1) {
+            assert_int_equal(vp_planner_remove_obstacle(&g_planner, ops[k].id), VP_OK);
+        } else {
+            assert_int_equal(vp_planner_build(&g_planner), VP_OK);
+        }
+    }
+    vp_plan_opts_default(&opts);
+    opts.path = VP_PATH_SHORTCUT;
+    opts.shortcut = false;
+    rebuild_from(&g_planner);
+    assert_int_equal(vp_planner_plan(&g_planner, s, g, &opts, &g_path), VP_OK);
+    assert_int_equal(vp_planner_plan(&g_rebuilt, s, g, &opts, &other), VP_OK);
+    assert_int_equal(g_path.n, other.n);
+    assert_true(g_path.length == other.length);
+    assert_memory_equal(g_path.pts, other.pts, sizeof(vp_vec2_t) * g_path.n);
+    check_equals_rebuild(&g_planner);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1604,6 +1671,7 @@ int main(void)
         cmocka_unit_test(regress_join_tie_by_slot),
         cmocka_unit_test(regress_voronoi_add_merge_out_of_range),
         cmocka_unit_test(regress_member_order_local_merge),
+        cmocka_unit_test(regress_join_tie_overlapping_edges),
     };
     vp_test_seed();
     return cmocka_run_group_tests(tests, NULL, NULL);
