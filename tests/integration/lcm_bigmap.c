@@ -24,30 +24,12 @@
 
 static lcm_t *g_lcm;
 static vp_lcm_channels_t g_ch;
-static voroplan_status_t g_st;
-static bool g_have_st;
-static lcm_it_path_t g_path = {.request_id = -1, .map_seq = -1};
+static lcm_it_daemon_t g_d; /* the daemon's last status and path */
 static vp_planner_t g_ref;
 static vp_path_t g_refpath;
 static vp_obstacle_t g_obst[N_OBST];
 static vp_lcm_obstacle_buf_t g_buf[N_OBST];
 static voroplan_obstacle_t g_msg[N_OBST];
-
-static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *u)
-{
-    (void)ch;
-    (void)u;
-    if (lcm_it_status(rb, &g_st)) {
-        g_have_st = true;
-    }
-}
-
-static void on_path(const lcm_recv_buf_t *rb, const char *ch, void *u)
-{
-    (void)ch;
-    (void)u;
-    (void)lcm_it_path(rb, &g_path);
-}
 
 static void pump(double s)
 {
@@ -113,16 +95,8 @@ int main(int argc, char **argv)
         return 1;
     }
     vp_lcm_channels_default(&g_ch, VP_LCM_DEFAULT_PREFIX);
-    lcm_subscribe(g_lcm, g_ch.status, on_status, NULL);
-    lcm_subscribe(g_lcm, g_ch.path, on_path, NULL);
-    pump(0.0);
-    {
-        double end = vp_lcm_mono_us() + 5e6;
-        while (!g_have_st && vp_lcm_mono_us() < end) {
-            lcm_handle_timeout(g_lcm, 20);
-        }
-    }
-    if (!g_have_st) {
+    lcm_it_watch(g_lcm, &g_ch, &g_d);
+    if (!lcm_it_wait_status(g_lcm, &g_d, 5000)) {
         printf("lcm_bigmap: FAIL: no status from the daemon within 5 s\n");
         return 1;
     }
@@ -152,38 +126,38 @@ int main(int argc, char **argv)
         req.map_seq = map.seq;
         voroplan_map_t_publish(g_lcm, g_ch.map, &map); /* once: it must arrive */
         voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &req);
-        while (vp_lcm_mono_us() < end && !(g_path.request_id == req.request_id && g_path.map_seq == map.seq)) {
+        while (vp_lcm_mono_us() < end && !(g_d.path.request_id == req.request_id && g_d.path.map_seq == map.seq)) {
             lcm_handle_timeout(g_lcm, 20);
         }
         pump(0.3);
-        if (g_path.request_id == req.request_id && g_path.map_seq == map.seq && g_path.status == VOROPLAN_PATH_T_STATUS_OK &&
-            g_path.n == (int32_t)g_refpath.n) {
+        if (g_d.path.request_id == req.request_id && g_d.path.map_seq == map.seq && g_d.path.status == VOROPLAN_PATH_T_STATUS_OK &&
+            g_d.path.n == (int32_t)g_refpath.n) {
             ok = true;
-            for (int32_t i = 0; i < g_path.n; i++) {
-                ok = ok && g_path.pts[i][0] == (double)g_refpath.pts[i].x && g_path.pts[i][1] == (double)g_refpath.pts[i].y;
+            for (int32_t i = 0; i < g_d.path.n; i++) {
+                ok = ok && g_d.path.pts[i][0] == (double)g_refpath.pts[i].x && g_d.path.pts[i][1] == (double)g_refpath.pts[i].y;
             }
         }
-        ok = ok && g_st.map_seq == map.seq && g_st.n_obstacles == N_OBST;
+        ok = ok && g_d.st.map_seq == map.seq && g_d.st.n_obstacles == N_OBST;
         printf("lcm_bigmap: round %d: map %ld %s (status: map %ld, %ld obstacles, maps_missed %lld), path %s, %.2f s\n",
-               r, (long)map.seq, g_st.map_seq == map.seq ? "applied" : "NOT applied", (long)g_st.map_seq,
-               (long)g_st.n_obstacles, (long long)g_st.maps_missed,
+               r, (long)map.seq, g_d.st.map_seq == map.seq ? "applied" : "NOT applied", (long)g_d.st.map_seq,
+               (long)g_d.st.n_obstacles, (long long)g_d.st.maps_missed,
                ok ? "= the library's plan" : "missing or different", (vp_lcm_mono_us() - t0) / 1e6);
         fails += ok ? 0 : 1;
     }
     { /* a request for a map never sent: counted, not answered */
-        int64_t before = g_st.maps_missed;
+        int64_t before = g_d.st.maps_missed;
         req.request_id = 900;
         req.map_seq = 77777;
         voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &req);
         pump(0.5);
         printf("lcm_bigmap: request for map 77777 (never sent): maps_missed %lld -> %lld, answered: %s\n",
-               (long long)before, (long long)g_st.maps_missed, g_path.request_id == 900 ? "yes (wrong)" : "no");
-        if (g_st.maps_missed != before + 1 || g_path.request_id == 900) {
+               (long long)before, (long long)g_d.st.maps_missed, g_d.path.request_id == 900 ? "yes (wrong)" : "no");
+        if (g_d.st.maps_missed != before + 1 || g_d.path.request_id == 900) {
             fails++;
         }
     }
     printf("lcm_bigmap: %s\n", fails == 0 ? "PASS" : "FAIL");
-    lcm_it_path_free(&g_path);
+    lcm_it_path_free(&g_d.path);
     lcm_destroy(g_lcm);
     return fails == 0 ? 0 : 1;
 }

@@ -806,11 +806,29 @@ static long check_replay(const char *path, int *status)
     return n;
 }
 
+/* The end of every whole record of the journal j (len bytes), at most cap: this program's own walk of
+ * the format (docs/journal.md: the 8-byte magic, then records of length:u32 type:u8 seq:u32,
+ * payload[length], crc:u32). Returns how many. */
+static size_t record_ends(const uint8_t *j, size_t len, size_t *bound, size_t cap)
+{
+    size_t nb = 0;
+    for (size_t pos = 8; pos + 9 <= len && nb < cap;) {
+        uint32_t l = (uint32_t)j[pos] | ((uint32_t)j[pos + 1] << 8) | ((uint32_t)j[pos + 2] << 16) |
+                     ((uint32_t)j[pos + 3] << 24);
+        pos += 9u + l + 4u;
+        if (pos > len) {
+            break;
+        }
+        bound[nb++] = pos;
+    }
+    return nb;
+}
+
 static int phase_corrupt(int count)
 {
-    size_t len, nb = 0;
+    size_t len, nb;
     uint8_t *orig = read_all(g_journal, &len);
-    size_t bound[4096]; /* record ends, this program's own walk: u32 length at each record start */
+    size_t bound[4096]; /* record ends (record_ends) */
     char copy[1100], clean[1100];
     double t0 = now_s();
     int truncs = 0, flips = 0;
@@ -820,15 +838,7 @@ static int phase_corrupt(int count)
         fail("phase 2: cannot read the journal %s", g_journal);
         return 1;
     }
-    for (size_t pos = 8; pos + 9 <= len && nb < 4096;) {
-        uint32_t l = (uint32_t)orig[pos] | ((uint32_t)orig[pos + 1] << 8) | ((uint32_t)orig[pos + 2] << 16) |
-                     ((uint32_t)orig[pos + 3] << 24);
-        pos += 9u + l + 4u;
-        if (pos > len) {
-            break;
-        }
-        bound[nb++] = pos;
-    }
+    nb = record_ends(orig, len, bound, 4096);
     snprintf(copy, sizeof copy, "%s/corrupt%s.jnl", g_work, g_tag);
     snprintf(clean, sizeof clean, "%s/prefix%s.jnl", g_work, g_tag);
     for (int it = 0; it < count && g_fail < 5; it++) {
@@ -1024,7 +1034,7 @@ static void corrupt_record(const uint8_t *orig, size_t len, long k, size_t at, c
 
 static void phase_recovery(void)
 {
-    size_t len, l2, nb = 0, bound[4096];
+    size_t len, l2, nb, bound[4096];
     uint8_t *orig = read_all(g_journal, &len), *b;
     char path[1100], bad[1200], log[1100];
     int st;
@@ -1034,15 +1044,7 @@ static void phase_recovery(void)
         free(orig);
         return;
     }
-    for (size_t pos = 8; pos + 9 <= len && nb < 4096;) {
-        uint32_t l = (uint32_t)orig[pos] | ((uint32_t)orig[pos + 1] << 8) | ((uint32_t)orig[pos + 2] << 16) |
-                     ((uint32_t)orig[pos + 3] << 24);
-        pos += 9u + l + 4u;
-        if (pos > len) {
-            break;
-        }
-        bound[nb++] = pos;
-    }
+    nb = record_ends(orig, len, bound, 4096);
     snprintf(path, sizeof path, "%s/recover%s.jnl", g_work, g_tag);
     snprintf(bad, sizeof bad, "%s.bad", path);
     snprintf(log, sizeof log, "%s/recover%s.log", g_work, g_tag);

@@ -172,6 +172,15 @@ static void snapshots(lcm_t *lcm, int who)
     }
 }
 
+/* After a step: the statuses of what it did, both daemons' snapshots (robot *who, then *who + 1 next
+ * time), and the statuses after them. */
+static void settle(lcm_t *lcm, int *who)
+{
+    fresh_status(lcm);
+    snapshots(lcm, (*who)++);
+    fresh_status(lcm);
+}
+
 static void check(const char *step, int k, const circ_t *want, int n_want, bool straight, const double start[2],
                   const double goal[2], int64_t shared)
 {
@@ -277,9 +286,7 @@ int main(int argc, char **argv)
     memcpy(req.start, s2, sizeof req.start);
     memcpy(req.goal, g2, sizeof req.goal);
     voroplan_plan_request_t_publish(lcm, "VOROPLAN_R2_PLAN_REQUEST", &req);
-    fresh_status(lcm);
-    snapshots(lcm, who++);
-    fresh_status(lcm);
+    settle(lcm, &who);
     {
         circ_t w[2] = {o1, o2};
         check("the maps", 1, w, 2, true, s1, g1, 0);
@@ -294,9 +301,7 @@ int main(int argc, char **argv)
         m.pose = pose_at(s2[0], s2[1]);
         m.obstacle = circle(o50);
         voroplan_detection_t_publish(lcm, "VOROPLAN_R2_DETECTION", &m);
-        fresh_status(lcm);
-        snapshots(lcm, who++);
-        fresh_status(lcm);
+        settle(lcm, &who);
         circ_t w[3] = {o1, o2, o50};
         check("robot 2 detects 50", 1, w, 3, false, s1, g1, 1);
         check("robot 2 detects 50", 2, w, 3, false, s2, g2, 0);
@@ -310,9 +315,7 @@ int main(int argc, char **argv)
         m.old_id = 50;
         m.obstacle = circle(o51);
         voroplan_move_t_publish(lcm, "VOROPLAN_R2_MOVE", &m);
-        fresh_status(lcm);
-        snapshots(lcm, who++);
-        fresh_status(lcm);
+        settle(lcm, &who);
         circ_t w[3] = {o1, o2, o51};
         check("robot 2 moves 50 -> 51", 1, w, 3, false, s1, g1, 2);
         check("robot 2 moves 50 -> 51", 2, w, 3, false, s2, g2, 0);
@@ -326,9 +329,7 @@ int main(int argc, char **argv)
         m.old_id = 51;
         m.obstacle = circle(o51b);
         voroplan_move_t_publish(lcm, "VOROPLAN_R1_MOVE", &m);
-        fresh_status(lcm);
-        snapshots(lcm, who++);
-        fresh_status(lcm);
+        settle(lcm, &who);
         circ_t w[3] = {o1, o2, o51b};
         check("robot 1 moves 51 in place", 1, w, 3, false, s1, g1, 2);
         check("robot 1 moves 51 in place", 2, w, 3, false, s2, g2, 1);
@@ -341,9 +342,7 @@ int main(int argc, char **argv)
         m.pose = pose_at(s1[0], s1[1]);
         m.obstacle_id = 51;
         voroplan_forget_t_publish(lcm, "VOROPLAN_R1_FORGET", &m);
-        fresh_status(lcm);
-        snapshots(lcm, who++);
-        fresh_status(lcm);
+        settle(lcm, &who);
         circ_t w[2] = {o1, o2};
         check("robot 1 forgets 51", 1, w, 2, true, s1, g1, 2);
         check("robot 1 forgets 51", 2, w, 2, true, s2, g2, 2);
@@ -356,9 +355,7 @@ int main(int argc, char **argv)
         m.pose = pose_at(s2[0], s2[1]);
         m.obstacle_id = 1;
         voroplan_forget_t_publish(lcm, "VOROPLAN_R2_FORGET", &m);
-        fresh_status(lcm);
-        snapshots(lcm, who++);
-        fresh_status(lcm);
+        settle(lcm, &who);
         circ_t w[1] = {o2};
         check("robot 2 forgets map obstacle 1", 1, w, 1, true, s1, g1, 3);
         check("robot 2 forgets map obstacle 1", 2, w, 1, true, s2, g2, 2);

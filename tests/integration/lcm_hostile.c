@@ -25,31 +25,10 @@
 
 static lcm_t *g_lcm;
 static vp_lcm_channels_t g_ch;
-static voroplan_status_t g_st;
-static bool g_have_st;
-static lcm_it_path_t g_path;
-static long g_paths;
+static lcm_it_daemon_t g_d; /* the daemon's last status and path */
 static int g_fail;
 static vp_planner_t g_planner;
 static vp_path_t g_ref;
-
-static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *u)
-{
-    (void)ch;
-    (void)u;
-    if (lcm_it_status(rb, &g_st)) {
-        g_have_st = true;
-    }
-}
-
-static void on_path(const lcm_recv_buf_t *rb, const char *ch, void *u)
-{
-    (void)ch;
-    (void)u;
-    if (lcm_it_path(rb, &g_path)) {
-        g_paths++;
-    }
-}
 
 static void check(bool ok, const char *what)
 {
@@ -76,7 +55,7 @@ static bool wait_rejected(int64_t n, double timeout_s)
     double end = vp_lcm_mono_us() + timeout_s * 1e6;
     while (vp_lcm_mono_us() < end) {
         lcm_handle_timeout(g_lcm, 10);
-        if (g_have_st && g_st.rejected >= n) {
+        if (g_d.have_st && g_d.st.rejected >= n) {
             pump_ms(150); /* a later status would show more than expected */
             return true;
         }
@@ -87,10 +66,10 @@ static bool wait_rejected(int64_t n, double timeout_s)
 static bool wait_path(int32_t req, int32_t det, double timeout_s)
 {
     double end = vp_lcm_mono_us() + timeout_s * 1e6;
-    g_path.request_id = -99;
+    g_d.path.request_id = -99;
     while (vp_lcm_mono_us() < end) {
         lcm_handle_timeout(g_lcm, 10);
-        if (g_path.request_id == req && g_path.detection_seq == det) {
+        if (g_d.path.request_id == req && g_d.path.detection_seq == det) {
             return true;
         }
     }
@@ -207,11 +186,11 @@ static bool reference2(int32_t skip_id, const vp_obstacle_t *extra)
 
 static bool same_as(const vp_path_t *ref)
 {
-    if (g_path.status != VOROPLAN_PATH_T_STATUS_OK || g_path.n != (int32_t)ref->n) {
+    if (g_d.path.status != VOROPLAN_PATH_T_STATUS_OK || g_d.path.n != (int32_t)ref->n) {
         return false;
     }
-    for (int32_t i = 0; i < g_path.n; i++) {
-        if (g_path.pts[i][0] != (double)ref->pts[i].x || g_path.pts[i][1] != (double)ref->pts[i].y) {
+    for (int32_t i = 0; i < g_d.path.n; i++) {
+        if (g_d.path.pts[i][0] != (double)ref->pts[i].x || g_d.path.pts[i][1] != (double)ref->pts[i].y) {
             return false;
         }
     }
@@ -220,11 +199,11 @@ static bool same_as(const vp_path_t *ref)
 
 static bool same_as_reference(void)
 {
-    if (g_path.status != VOROPLAN_PATH_T_STATUS_OK || g_path.n != (int32_t)g_ref.n) {
+    if (g_d.path.status != VOROPLAN_PATH_T_STATUS_OK || g_d.path.n != (int32_t)g_ref.n) {
         return false;
     }
-    for (int32_t i = 0; i < g_path.n; i++) {
-        if (g_path.pts[i][0] != (double)g_ref.pts[i].x || g_path.pts[i][1] != (double)g_ref.pts[i].y) {
+    for (int32_t i = 0; i < g_d.path.n; i++) {
+        if (g_d.path.pts[i][0] != (double)g_ref.pts[i].x || g_d.path.pts[i][1] != (double)g_ref.pts[i].y) {
             return false;
         }
     }
@@ -267,15 +246,8 @@ int main(int argc, char **argv)
         return 1;
     }
     vp_lcm_channels_default(&g_ch, VP_LCM_DEFAULT_PREFIX);
-    lcm_subscribe(g_lcm, g_ch.status, on_status, NULL);
-    lcm_subscribe(g_lcm, g_ch.path, on_path, NULL);
-    {
-        double end = vp_lcm_mono_us() + 5e6;
-        while (!g_have_st && vp_lcm_mono_us() < end) {
-            lcm_handle_timeout(g_lcm, 20);
-        }
-    }
-    if (!g_have_st) {
+    lcm_it_watch(g_lcm, &g_ch, &g_d);
+    if (!lcm_it_wait_status(g_lcm, &g_d, 5000)) {
         printf("lcm_hostile: FAIL: no status from the daemon within 5 s\n");
         return 1;
     }
@@ -289,7 +261,7 @@ int main(int argc, char **argv)
     check(same_as_reference(), "first path differs from the library's plan");
     pump_ms(150);
     /* the daemon runs with --journal (lcm_hostile.sh): one record each for the map and the request */
-    check(g_st.journal_written == 2, "status_t.journal_written is not 2 after a map and a request");
+    check(g_d.st.journal_written == 2, "status_t.journal_written is not 2 after a map and a request");
 
     /* 2. the hostile messages */
     for (int k = 0; k < 40; k++) { /* garbage on every input channel */
@@ -466,21 +438,21 @@ int main(int argc, char **argv)
         check(wait_rejected(total, 10.0), "the daemon did not count every hostile message in 10 s");
         printf("lcm_hostile: sent %lld bad messages; daemon: rejected %lld (decode %lld, count %lld, value %lld, "
                "duplicate %lld, state %lld), expected decode %lld, count %lld, value %lld, duplicate %lld, state %lld\n",
-               (long long)total, (long long)g_st.rejected, (long long)g_st.rejected_decode,
-               (long long)g_st.rejected_count, (long long)g_st.rejected_value, (long long)g_st.rejected_duplicate,
-               (long long)g_st.rejected_state, (long long)g_expect[1], (long long)g_expect[2],
+               (long long)total, (long long)g_d.st.rejected, (long long)g_d.st.rejected_decode,
+               (long long)g_d.st.rejected_count, (long long)g_d.st.rejected_value, (long long)g_d.st.rejected_duplicate,
+               (long long)g_d.st.rejected_state, (long long)g_expect[1], (long long)g_expect[2],
                (long long)g_expect[3], (long long)g_expect[4], (long long)g_expect[5]);
-        check(g_st.rejected == total && g_st.rejected_decode == g_expect[1] && g_st.rejected_count == g_expect[2] &&
-                  g_st.rejected_value == g_expect[3] && g_st.rejected_duplicate == g_expect[4] &&
-                  g_st.rejected_state == g_expect[5],
+        check(g_d.st.rejected == total && g_d.st.rejected_decode == g_expect[1] && g_d.st.rejected_count == g_expect[2] &&
+                  g_d.st.rejected_value == g_expect[3] && g_d.st.rejected_duplicate == g_expect[4] &&
+                  g_d.st.rejected_state == g_expect[5],
               "status counters differ from what was sent");
-        check(g_st.n_obstacles == (int32_t)g_scn.n_obst && g_st.map_seq == 1, "the map changed");
-        check(g_st.journal_written == 2, "a rejected message was written to the journal");
+        check(g_d.st.n_obstacles == (int32_t)g_scn.n_obst && g_d.st.map_seq == 1, "the map changed");
+        check(g_d.st.journal_written == 2, "a rejected message was written to the journal");
     }
     make_request(&req, 2);
     voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &req);
     check(wait_path(2, -1, 5.0) && same_as_reference(), "after the hostile messages: path differs");
-    rejected_before_2b = g_st.rejected;
+    rejected_before_2b = g_d.st.rejected;
 
     /* 2b. a valid move, removal and detection of a known obstacle: one path each, the library's plan */
     if (g_scn.n_obst > 0) {
@@ -504,14 +476,14 @@ int main(int argc, char **argv)
         vp_lcm_obstacle_to_msg(&moved, &b);
         mv.obstacle = b.msg;
         pump_ms(100);
-        jw = g_st.journal_written;
-        dup = g_st.duplicates;
-        paths = g_paths;
+        jw = g_d.st.journal_written;
+        dup = g_d.st.duplicates;
+        paths = g_d.paths;
         voroplan_move_t_publish(g_lcm, g_ch.move, &mv);
         check(wait_path(2, 400, 5.0) && reference2(orig.id, &moved) && same_as(&g_ref2),
               "move: no path, or not the library's plan on the moved map");
         pump_ms(150);
-        check(g_paths - paths == 1 && g_st.journal_written == jw + 1,
+        check(g_d.paths - paths == 1 && g_d.st.journal_written == jw + 1,
               "move: not one change (one path, one journal record)");
         voroplan_move_t_publish(g_lcm, g_ch.move, &mv); /* sent again: answered, not applied twice */
         check(wait_path(2, 400, 5.0) && same_as(&g_ref2), "move sent again: no path or another one");
@@ -525,7 +497,7 @@ int main(int argc, char **argv)
         voroplan_forget_t_publish(g_lcm, g_ch.forget, &fg); /* sent again: answered, not applied twice */
         check(wait_path(2, 401, 5.0) && same_as(&g_ref2), "forget sent again: no path or another one");
         pump_ms(150);
-        check(g_st.duplicates == dup + 2 && g_st.journal_written == jw + 2,
+        check(g_d.st.duplicates == dup + 2 && g_d.st.journal_written == jw + 2,
               "move and forget sent again: not counted as duplicates, or journaled again");
         make_detection(&det, 402, orig.id, 0, 0, 1);
         vp_lcm_obstacle_to_msg(&orig, &g_dob);
@@ -533,12 +505,12 @@ int main(int argc, char **argv)
         voroplan_detection_t_publish(g_lcm, g_ch.detection, &det);
         check(wait_path(2, 402, 5.0) && same_as_reference(), "the obstacle back: path differs from the first one");
         pump_ms(150);
-        check(g_st.rejected == rejected_before_2b && g_st.n_obstacles == (int32_t)g_scn.n_obst,
+        check(g_d.st.rejected == rejected_before_2b && g_d.st.n_obstacles == (int32_t)g_scn.n_obst,
               "move / forget / detection: something was rejected or the map differs");
-        check(g_st.journal_written == jw + 3, "move, forget and detection: not one journal record each");
+        check(g_d.st.journal_written == jw + 3, "move, forget and detection: not one journal record each");
         printf("lcm_hostile: move, forget (each twice) and detection back: each answered by the library's plan, the "
                "move by one path; the repeats counted as duplicates (%lld), not journaled; journal_written %lld\n",
-               (long long)(g_st.duplicates - dup), (long long)g_st.journal_written);
+               (long long)(g_d.st.duplicates - dup), (long long)g_d.st.journal_written);
     }
 
     /* 3. a flood of duplicate detections */
@@ -548,12 +520,12 @@ int main(int argc, char **argv)
     for (int k = 0; k < 3000; k++) {
         send_raw(g_ch.detection, g_buf, (size_t)n, VP_LCM_REJ_DUPLICATE);
     }
-    check(wait_rejected(g_st.rejected + 3000, 20.0), "the flood was not counted in 20 s");
+    check(wait_rejected(g_d.st.rejected + 3000, 20.0), "the flood was not counted in 20 s");
     t1 = vp_lcm_mono_us();
     printf("lcm_hostile: flood of 3000 duplicate detections: rejected_duplicate %lld (expected %lld), %.0f messages/s "
            "end to end (paced sender, status at the daemon's rate)\n",
-           (long long)g_st.rejected_duplicate, (long long)g_expect[4], 3000.0 / ((t1 - t0) / 1e6));
-    check(g_st.rejected_duplicate == g_expect[4], "flood: counter");
+           (long long)g_d.st.rejected_duplicate, (long long)g_expect[4], 3000.0 / ((t1 - t0) / 1e6));
+    check(g_d.st.rejected_duplicate == g_expect[4], "flood: counter");
 
     /* 4. valid detections, each answered by a path: throughput of add + replan + publish */
     {
@@ -562,8 +534,8 @@ int main(int argc, char **argv)
         int64_t before, hbefore, want = 300;
         double end;
         pump_ms(100);
-        before = g_st.paths_published;
-        hbefore = g_st.handled;
+        before = g_d.st.paths_published;
+        hbefore = g_d.st.handled;
         t0 = vp_lcm_mono_us();
         for (int k = 0; k < want; k++) {
             /* tiny obstacles in two rows along the top border, away from the path */
@@ -577,18 +549,18 @@ int main(int argc, char **argv)
             }
         }
         end = vp_lcm_mono_us() + 20e6;
-        while (g_st.paths_published - before < want && vp_lcm_mono_us() < end) {
+        while (g_d.st.paths_published - before < want && vp_lcm_mono_us() < end) {
             lcm_handle_timeout(g_lcm, 1);
         }
         t1 = vp_lcm_mono_us();
         printf("lcm_hostile: %lld valid detections -> %lld paths published in %.3f s: %.0f detections/s sustained "
                "(each: add + replan + path + roadmap; status at 20 Hz bounds the resolution)\n", (long long)want,
-               (long long)(g_st.paths_published - before), (t1 - t0) / 1e6,
-               (double)(g_st.paths_published - before) / ((t1 - t0) / 1e6));
+               (long long)(g_d.st.paths_published - before), (t1 - t0) / 1e6,
+               (double)(g_d.st.paths_published - before) / ((t1 - t0) / 1e6));
         pump_ms(200);
         /* UDP may drop a message under load: every detection the daemon took got its path */
-        check(g_st.paths_published - before == g_st.handled - hbefore, "a handled detection got no path");
-        check(g_st.handled - hbefore >= want * 9 / 10, "more than 10% of the valid detections were lost");
+        check(g_d.st.paths_published - before == g_d.st.handled - hbefore, "a handled detection got no path");
+        check(g_d.st.handled - hbefore >= want * 9 / 10, "more than 10% of the valid detections were lost");
     }
 
     /* 5. the original map again */
@@ -597,11 +569,11 @@ int main(int argc, char **argv)
     make_request(&req, 3);
     voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &req);
     check(wait_path(3, -1, 5.0) && same_as_reference(), "the original map again: path differs");
-    g_have_st = false;
+    g_d.have_st = false;
     pump_ms(300);
-    check(g_have_st, "the daemon stopped publishing status");
+    check(g_d.have_st, "the daemon stopped publishing status");
     printf("lcm_hostile: %s\n", g_fail == 0 ? "PASS" : "FAIL");
-    lcm_it_path_free(&g_path);
+    lcm_it_path_free(&g_d.path);
     lcm_destroy(g_lcm);
     vp_scenario_free(&g_scn);
     return g_fail == 0 ? 0 : 1;

@@ -2,6 +2,7 @@
 #include "lcm_it.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 #include "vp_lcm_convert.h"
 #include "vp_lcm_util.h"
@@ -62,4 +63,41 @@ void lcm_it_pump_ms(lcm_t *lcm, int ms)
     while (vp_lcm_mono_us() < end) {
         lcm_handle_timeout(lcm, 5);
     }
+}
+
+static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *u)
+{
+    lcm_it_daemon_t *d = u;
+    (void)ch;
+    if (lcm_it_status(rb, &d->st)) {
+        d->have_st = true;
+    }
+}
+
+static void on_path(const lcm_recv_buf_t *rb, const char *ch, void *u)
+{
+    lcm_it_daemon_t *d = u;
+    (void)ch;
+    if (lcm_it_path(rb, &d->path)) {
+        d->paths++;
+    }
+}
+
+void lcm_it_watch(lcm_t *lcm, const vp_lcm_channels_t *ch, lcm_it_daemon_t *d)
+{
+    memset(d, 0, sizeof *d);
+    d->path.request_id = -1;
+    d->path.map_seq = -1;
+    d->path.detection_seq = -1;
+    lcm_subscribe(lcm, ch->status, on_status, d);
+    lcm_subscribe(lcm, ch->path, on_path, d);
+}
+
+bool lcm_it_wait_status(lcm_t *lcm, lcm_it_daemon_t *d, int timeout_ms)
+{
+    double end = vp_lcm_mono_us() + timeout_ms * 1e3;
+    while (!d->have_st && vp_lcm_mono_us() < end) {
+        lcm_handle_timeout(lcm, 10);
+    }
+    return d->have_st;
 }

@@ -11,6 +11,7 @@
 
 #include "voroplan_path_t.h"
 #include "voroplan_status_t.h"
+#include "vp_lcm_util.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -34,6 +35,22 @@ void lcm_it_path_free(lcm_it_path_t *p);
 
 /* Handle LCM messages for ms milliseconds. */
 void lcm_it_pump_ms(lcm_t *lcm, int ms);
+
+/* What a test keeps of the daemon it talks to: its last status (have_st once one arrived) and its
+ * last path, with the number of paths received. */
+typedef struct {
+    voroplan_status_t st;
+    bool have_st;
+    lcm_it_path_t path;
+    long paths;
+} lcm_it_daemon_t;
+
+/* Clear *d (no status; a path with request_id, map_seq and detection_seq -1) and subscribe it to the
+ * status and path channels of ch. */
+void lcm_it_watch(lcm_t *lcm, const vp_lcm_channels_t *ch, lcm_it_daemon_t *d);
+
+/* Handle messages until a status has arrived (true) or timeout_ms have passed (false). */
+bool lcm_it_wait_status(lcm_t *lcm, lcm_it_daemon_t *d, int timeout_ms);
 
 #ifdef __cplusplus
 }

@@ -26,31 +26,10 @@
 
 static lcm_t *g_lcm;
 static vp_lcm_channels_t g_ch;
-static voroplan_status_t g_st;
-static bool g_have_st;
-static lcm_it_path_t g_path;
-static long g_paths;
+static lcm_it_daemon_t g_d; /* the daemon's last status and path */
 static int g_fail;
 static vp_planner_t g_planner;
 static vp_path_t g_ref;
-
-static void on_status(const lcm_recv_buf_t *rb, const char *ch, void *u)
-{
-    (void)ch;
-    (void)u;
-    if (lcm_it_status(rb, &g_st)) {
-        g_have_st = true;
-    }
-}
-
-static void on_path(const lcm_recv_buf_t *rb, const char *ch, void *u)
-{
-    (void)ch;
-    (void)u;
-    if (lcm_it_path(rb, &g_path)) {
-        g_paths++;
-    }
-}
 
 static void check(bool ok, const char *what)
 {
@@ -72,7 +51,7 @@ static bool wait_path(int32_t req, int32_t det, double timeout_s)
     double end = vp_lcm_mono_us() + timeout_s * 1e6;
     while (vp_lcm_mono_us() < end) {
         lcm_handle_timeout(g_lcm, 10);
-        if (g_path.request_id == req && g_path.detection_seq == det) {
+        if (g_d.path.request_id == req && g_d.path.detection_seq == det) {
             return true;
         }
     }
@@ -82,9 +61,9 @@ static bool wait_path(int32_t req, int32_t det, double timeout_s)
 /* the next status after now (the counters of what was sent before) */
 static void fresh_status(void)
 {
-    g_have_st = false;
+    g_d.have_st = false;
     pump_ms(150);
-    for (int i = 0; i < 200 && !g_have_st; i++) {
+    for (int i = 0; i < 200 && !g_d.have_st; i++) {
         lcm_handle_timeout(g_lcm, 10);
     }
 }
@@ -111,14 +90,14 @@ static bool same_as_library(const vp_obstacle_t *obst, size_t n, vp_vec2_t from,
     if (vp_planner_build(&g_planner) != VP_OK || vp_planner_plan(&g_planner, from, goal, &opts, &g_ref) != VP_OK) {
         return false;
     }
-    if (g_path.pts == NULL || g_path.status != VOROPLAN_PATH_T_STATUS_OK || (vp_idx_t)g_path.n != g_ref.n ||
-        g_path.length != (double)g_ref.length) {
-        printf("lcm_walls_daemon: daemon %d points %.9g m, library %u points %.9g m\n", (int)g_path.n, g_path.length,
+    if (g_d.path.pts == NULL || g_d.path.status != VOROPLAN_PATH_T_STATUS_OK || (vp_idx_t)g_d.path.n != g_ref.n ||
+        g_d.path.length != (double)g_ref.length) {
+        printf("lcm_walls_daemon: daemon %d points %.9g m, library %u points %.9g m\n", (int)g_d.path.n, g_d.path.length,
                (unsigned)g_ref.n, (double)g_ref.length);
         return false;
     }
     for (vp_idx_t i = 0; i < g_ref.n; i++) {
-        if (g_path.pts[i][0] != (double)g_ref.pts[i].x || g_path.pts[i][1] != (double)g_ref.pts[i].y) {
+        if (g_d.path.pts[i][0] != (double)g_ref.pts[i].x || g_d.path.pts[i][1] != (double)g_ref.pts[i].y) {
             return false;
         }
     }
@@ -163,12 +142,8 @@ int main(int argc, char **argv)
         return 1;
     }
     vp_lcm_channels_default(&g_ch, VP_LCM_DEFAULT_PREFIX);
-    lcm_subscribe(g_lcm, g_ch.status, on_status, NULL);
-    lcm_subscribe(g_lcm, g_ch.path, on_path, NULL);
-    for (int i = 0; i < 500 && !g_have_st; i++) {
-        lcm_handle_timeout(g_lcm, 20);
-    }
-    if (!g_have_st) {
+    lcm_it_watch(g_lcm, &g_ch, &g_d);
+    if (!lcm_it_wait_status(g_lcm, &g_d, 10000)) {
         printf("lcm_walls_daemon: FAIL: no status from the daemon\n");
         return 1;
     }
@@ -213,40 +188,40 @@ int main(int argc, char **argv)
     check(same_as_library(obst, 2, start, goal), "it is the library's plan on the same walls (cover model)");
 
     /* 2. a wall detected across the route */
-    g_path.request_id = -99;
+    g_d.path.request_id = -99;
     publish_detection(1, pos, &obst[2], 0);
     check(wait_path(42, 1, 5.0), "a path after the wall's detection");
     check(same_as_library(obst, 3, pos, goal), "it is the library's plan from the pose with the three walls");
     fresh_status();
-    check(g_st.n_obstacles == 3, "the daemon holds 3 obstacles");
-    dup0 = g_st.duplicates;
-    rej0 = g_st.rejected_duplicate;
-    rejc0 = g_st.rejected_count;
+    check(g_d.st.n_obstacles == 3, "the daemon holds 3 obstacles");
+    dup0 = g_d.st.duplicates;
+    rej0 = g_d.st.rejected_duplicate;
+    rejc0 = g_d.st.rejected_count;
 
     /* 3. the same wall again: a repeat */
-    g_path.request_id = -99;
+    g_d.path.request_id = -99;
     publish_detection(2, pos, &obst[2], 0);
     check(wait_path(42, 2, 5.0), "the same wall again is answered with a path");
     fresh_status();
-    check(g_st.duplicates == dup0 + 1 && g_st.rejected_duplicate == rej0, "counted as a repeat, not a rejection");
+    check(g_d.st.duplicates == dup0 + 1 && g_d.st.rejected_duplicate == rej0, "counted as a repeat, not a rejection");
 
     /* 4. the same id and ends, twice as thick: not the same obstacle */
-    g_path.request_id = -99;
-    paths0 = g_paths;
+    g_d.path.request_id = -99;
+    paths0 = g_d.paths;
     publish_detection(3, pos, &thick, 0);
     pump_ms(400);
     fresh_status();
-    check(g_st.rejected_duplicate == rej0 + 1 && g_st.duplicates == dup0 + 1,
+    check(g_d.st.rejected_duplicate == rej0 + 1 && g_d.st.duplicates == dup0 + 1,
           "regress_wall_thickness_repeat: a thicker wall with the id in use is rejected as a duplicate id");
-    check(g_paths == paths0 && g_st.n_obstacles == 3, "no path for it, the map unchanged");
+    check(g_d.paths == paths0 && g_d.st.n_obstacles == 3, "no path for it, the map unchanged");
 
     /* 5. a wall of three vertices */
     publish_detection(4, pos, &obst[2], 3);
     pump_ms(300);
     fresh_status();
-    check(g_st.rejected_count == rejc0 + 1, "a wall with n_vertices 3 is rejected as a count");
+    check(g_d.st.rejected_count == rejc0 + 1, "a wall with n_vertices 3 is rejected as a count");
 
-    lcm_it_path_free(&g_path);
+    lcm_it_path_free(&g_d.path);
     lcm_destroy(g_lcm);
     if (g_fail == 0) {
         printf("lcm_walls_daemon: PASS\n");
