@@ -312,6 +312,9 @@ static vp_sim_status_t start(sim_t *s)
     e = vp_planner_build(s->p);
     t1 = now_us();
     r->build_us = t1 - t0;
+    if (e == VP_ERR_RANGE && s->o->diagram == VP_DIAGRAM_VORONOI) {
+        return fail(r, VP_SIM_INVALID, "%s: obstacles: " VP_MERGE_RANGE_MSG, s->file);
+    }
     if (e != VP_OK) {
         return fail(r, e == VP_ERR_CAPACITY ? VP_SIM_CAPACITY : VP_SIM_ERROR, "%s: building the map of %zu obstacles: %s",
                     s->file, scn->n_obst, vp_strerror(e));

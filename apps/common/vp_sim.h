@@ -38,8 +38,17 @@ extern "C" {
 
 #define VP_SIM_DEFAULT_DT 0.05     /* seconds per step */
 #define VP_SIM_MAX_STEPS 20000000L /* a guard: more steps than this is VP_SIM_ERROR (dt too small) */
+
 #define VP_SIM_GOAL_TOL 1e-6       /* metres: closer than this to the goal at the end of a path is the goal */
 #define VP_SIM_CLEAR_TOL 1e-6      /* metres: clearance the safety net forgives (rounding of the planner) */
+
+/* The message (after "FILE: obstacles: ") for vp_planner_build's VP_ERR_RANGE in voronoi mode: every inflated
+ * circle passed the scenario's range check, so only the merge made a circle beyond VP_COORD_MAX (docs/model.md,
+ * G4); invalid input for that mode (vp_plan exit 2), not an internal error. */
+#define VP_MERGE_RANGE_MSG                                                                                      \
+    "in voronoi mode overlapping inflated circles merge into their smallest enclosing circle, and a merged "    \
+    "circle of this map lies beyond the planner's coordinate range of +-30000 m (each circle alone is within " \
+    "it; --diagram power plans this map)"
 
 /* ---- geometry -------------------------------------------------------------------------------- */
 

@@ -437,7 +437,13 @@ static int run_plan(const args_t *a)
     if (e != VP_OK) {
         snprintf(msg, sizeof msg, "%s: building the %s diagram of %zu obstacles: %s", a->file,
                  diagram_name(a->diagram), scn.n_obst, vp_strerror(e));
-        if (e == VP_ERR_CAPACITY) {
+        if (e == VP_ERR_RANGE && a->diagram == VP_DIAGRAM_VORONOI) {
+            /* every inflated circle passed the scenario's range check: only voronoi mode's merge makes a
+             * circle beyond VP_COORD_MAX (docs/model.md, G4). The map, not the program, is at fault. */
+            snprintf(msg, sizeof msg, "%s: obstacles: " VP_MERGE_RANGE_MSG, a->file);
+            print_error("invalid", msg);
+            rc = EXIT_INVALID;
+        } else if (e == VP_ERR_CAPACITY) {
             print_error("capacity", msg);
             rc = EXIT_CAPACITY;
         } else {

@@ -632,6 +632,20 @@ foreach(map regress_polygon_margin_escape regress_near_collinear_poles regress_j
     endforeach()
 endforeach()
 
+# regress_voronoi_merge_out_of_range (issue 8, reproducer 4's symptom in voronoi mode): every inflated circle
+# passes the range check, but voronoi mode's merge of the three makes a circle beyond VP_COORD_MAX (G4);
+# vp_plan said "coordinate out of range" from the build with exit 1 (internal error). Now exit 2 naming
+# obstacles and the cause, in plan and sim; power mode plans the same map.
+set(vp_merge_range_msg "tests/data/regress_voronoi_merge_out_of_range.json: obstacles: in voronoi mode overlapping inflated circles merge into their smallest enclosing circle, and a merged circle of this map lies beyond the planner's coordinate range of +-30000 m")
+vp_app_test(regress_voronoi_merge_out_of_range.voronoi
+            ARGS plan|tests/data/regress_voronoi_merge_out_of_range.json|--diagram|voronoi
+            EXIT 2 STATUS invalid STDERR "${vp_merge_range_msg}")
+vp_app_test(regress_voronoi_merge_out_of_range.sim_voronoi
+            ARGS sim|tests/data/regress_voronoi_merge_out_of_range.json|--diagram|voronoi
+            EXIT 2 STATUS invalid STDERR "${vp_merge_range_msg}")
+vp_app_test(regress_voronoi_merge_out_of_range.power ARGS plan|tests/data/regress_voronoi_merge_out_of_range.json
+            EXIT 0 STATUS ok PATH tests/data/regress_voronoi_merge_out_of_range.json)
+
 # ---- vp_bench ---------------------------------------------------------------------------------------
 # a small run of every part (cold/warm, plans in three kinds, local updates): it exits 1 when the
 # classical and improved searches disagree, when the shortest path fails where the shortcut path exists,
