@@ -410,8 +410,15 @@ static void regress_plan_restores_slots(void **state)
             }
             memcpy(&g_before, &g_p.rm, sizeof(g_before));
             vp_plan_opts_default(&opts);
-            opts.path = VP_PATH_SHORTCUT;
-            opts.shortcut = q % 2 == 0;
+            /* every path kind: the shortcut and roadmap paths, and the shortest (the default since this
+             * test was written), alone and with count_both (the roadmap's joins and search as well; a
+             * shortest search that finds none falls back to the roadmap too) */
+            switch (q % 4) {
+            case 0: opts.path = VP_PATH_SHORTCUT; break;
+            case 1: opts.path = VP_PATH_SHORTCUT; opts.shortcut = false; break;
+            case 2: opts.path = VP_PATH_SHORTEST; break;
+            default: opts.path = VP_PATH_SHORTEST; opts.count_both = true; break;
+            }
             err = vp_planner_plan(&g_p, s, g, &opts, &g_path);
             (void)err;
             memcpy(&g_after, &g_p.rm, sizeof(g_after));
