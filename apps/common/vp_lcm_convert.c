@@ -312,7 +312,7 @@ vp_lcm_reject_t vp_lcm_decode_status(const void *buf, size_t len, voroplan_statu
     walk_t w;
     memset(out, 0, sizeof *out);
     w_init(&w, buf, len, "status", err);
-    if (!w_fingerprint(&w, __voroplan_status_t_get_hash()) || !w_skip(&w, 8 + 4 + 1 + 4 + 4 + 8 * 8 + 8 + 7 * 8 + 4 + 4 + 7 * 8, "fields") ||
+    if (!w_fingerprint(&w, __voroplan_status_t_get_hash()) || !w_skip(&w, 8 + 4 + 1 + 4 + 4 + 8 * 8 + 8 + 8 * 8 + 4 + 4 + 7 * 8, "fields") ||
         !w_string(&w, "last_error") || !w_end(&w)) {
         return err->kind;
     }

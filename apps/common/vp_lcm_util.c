@@ -2,9 +2,11 @@
 #define _POSIX_C_SOURCE 200809L /* clock_gettime with -std=c99 */
 #include "vp_lcm_util.h"
 
+#include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 static bool set_name(char *dst, const char *prefix, const char *name)
 {
@@ -104,4 +106,68 @@ double vp_lcm_mono_us(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec * 1e6 + (double)ts.tv_nsec / 1e3;
+}
+
+/* The socket inodes among this process's open files, at most cap of them. */
+static size_t socket_inodes(unsigned long *ino, size_t cap)
+{
+    size_t n = 0;
+    DIR *dir = opendir("/proc/self/fd");
+    struct dirent *de;
+    if (dir == NULL) {
+        return 0;
+    }
+    while (n < cap && (de = readdir(dir)) != NULL) {
+        char path[300], link[64];
+        ssize_t k;
+        unsigned long v;
+        if (de->d_name[0] == '.') {
+            continue;
+        }
+        snprintf(path, sizeof path, "/proc/self/fd/%s", de->d_name);
+        k = readlink(path, link, sizeof link - 1);
+        if (k <= 0) {
+            continue;
+        }
+        link[k] = '\0';
+        if (sscanf(link, "socket:[%lu]", &v) == 1) {
+            ino[n++] = v;
+        }
+    }
+    closedir(dir);
+    return n;
+}
+
+int64_t vp_lcm_udp_drops(void)
+{
+    static const char *const tables[2] = {"/proc/self/net/udp", "/proc/self/net/udp6"};
+    unsigned long ino[64];
+    size_t n = socket_inodes(ino, sizeof ino / sizeof ino[0]);
+    int64_t total = 0;
+    bool any = false;
+    for (int t = 0; t < 2; t++) {
+        FILE *f = fopen(tables[t], "r");
+        char line[512];
+        if (f == NULL) {
+            continue;
+        }
+        any = true;
+        /* sl local_address rem_address st tx_queue:rx_queue tr:tm->when retrnsmt uid timeout inode ref
+         * pointer drops (the first line names them) */
+        while (fgets(line, sizeof line, f) != NULL) {
+            unsigned long inode;
+            unsigned long long drops;
+            if (sscanf(line, "%*s %*s %*s %*s %*s %*s %*s %*s %*s %lu %*s %*s %llu", &inode, &drops) != 2) {
+                continue;
+            }
+            for (size_t i = 0; i < n; i++) {
+                if (ino[i] == inode) {
+                    total += (int64_t)drops;
+                    break;
+                }
+            }
+        }
+        fclose(f);
+    }
+    return any ? total : -1;
 }

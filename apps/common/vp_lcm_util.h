@@ -55,6 +55,11 @@ bool vp_lcm_url_with_recv_buf(const char *url, long bytes, char *out, size_t cap
 int64_t vp_lcm_utime_now(void);
 double vp_lcm_mono_us(void);
 
+/* Datagrams the kernel dropped at this process's UDP sockets since they opened (a full receive
+ * buffer: a lost LCM message or fragment), IPv4 and IPv6: the drops column of /proc/self/net/udp and
+ * udp6 for the socket inodes among /proc/self/fd. -1 when /proc cannot tell (not Linux, no procfs). */
+int64_t vp_lcm_udp_drops(void);
+
 #ifdef __cplusplus
 }
 #endif

@@ -185,6 +185,7 @@ static void publish_status(daemon_t *d)
     s.maps_missed = d->maps_missed;
     s.changes_missed = d->changes_missed;
     s.requests_dropped = d->requests_dropped;
+    s.udp_drops = vp_lcm_udp_drops();
     s.journal_written = (int64_t)d->jn.written;
     s.journal_replayed = d->journal_replayed;
     s.journal_dropped = d->journal_dropped;
@@ -858,6 +859,7 @@ int main(int argc, char **argv)
     lcm_subscription_t *subs[6];
     long recv_buf = VP_LCM_RECV_BUF_DEFAULT;
     bool check_only = false, prefix_given = false;
+    int64_t udp_drops;
     char fleet_prefix[FLEET_BASE_MAX + 16];
     char url_buf[1024];
 
@@ -1146,6 +1148,7 @@ int main(int argc, char **argv)
     for (int i = 0; i < 6; i++) {
         lcm_unsubscribe(d.lcm, subs[i]);
     }
+    udp_drops = vp_lcm_udp_drops(); /* before the sockets close */
     lcm_destroy(d.lcm);
     fprintf(stderr,
             DAEMON_NAME ": exit: %lld handled, %lld rejected, %lld paths published, %lld duplicates answered, "
@@ -1157,5 +1160,7 @@ int main(int argc, char **argv)
             d.fleet.n_poses > 0 ? d.fleet.pose_us_sum / (double)d.fleet.n_poses : 0.0, d.fleet.pose_us_max,
             (long long)d.fleet.n_timeouts, (long long)d.fleet.n_pose_msgs, (long long)d.fleet.n_snapshots,
             (long long)d.fleet.n_yields);
+    fprintf(stderr, DAEMON_NAME ": exit: the kernel dropped %lld UDP datagrams at its sockets (-1: unknown)\n",
+            (long long)udp_drops);
     return 0;
 }

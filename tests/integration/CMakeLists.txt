@@ -176,6 +176,15 @@ add_test(NAME integration.big_map
                  ${VP_INT_WORK} ${url} 3
          WORKING_DIRECTORY ${VP_INT_SRC})
 set_tests_properties(integration.big_map PROPERTIES TIMEOUT 180)
+# The same map against a daemon whose receive buffer (--recv-buf 16384: 32 KB in the kernel) cannot hold
+# one LCM fragment: the map is lost, and the loss is counted (status_t.udp_drops), the request naming it
+# in maps_missed.
+vp_int_url(url)
+add_test(NAME integration.big_map_loss_counted
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lcm_bigmap.sh $<TARGET_FILE:vp_daemon> $<TARGET_FILE:lcm_bigmap>
+                 ${VP_INT_WORK}/loss ${url} 0 --recv-buf 16384
+         WORKING_DIRECTORY ${VP_INT_SRC})
+set_tests_properties(integration.big_map_loss_counted PROPERTIES TIMEOUT 60)
 
 # Packet loss (20%: netem in the test's own namespace, or nftables' random drop where the kernel has
 # no netem; neither: the test fails) and a fake sensor killed mid-run and resumed.

@@ -5,7 +5,11 @@
  * (status: map_seq and 12000 obstacles) and answer the request on it with the library's own plan
  * (this process, the same map). LCM's default receive buffer lost such a map in one of two runs;
  * the daemon asks for recv_buf_size (vp_lcm_util.h). Then a request naming a map that was never
- * sent must be counted in status_t.maps_missed and get no path. Exit 0 on success. */
+ * sent must be counted in status_t.maps_missed and get no path.
+ * ROUNDS 0: the daemon runs with a receive buffer smaller than one LCM fragment (lcm_bigmap.sh's
+ * --recv-buf): the map, published once, must be lost and the loss counted (status_t.udp_drops, the
+ * kernel's count at the daemon's sockets), and a request naming it counted in maps_missed, unanswered.
+ * Exit 0 on success. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <stdio.h>
@@ -114,6 +118,33 @@ int main(int argc, char **argv)
     req.goal[0] = (double)goal.x;
     req.goal[1] = (double)goal.y;
     printf("lcm_bigmap: map of %d obstacles: %d bytes encoded\n", N_OBST, voroplan_map_t_encoded_size(&map));
+    if (rounds == 0) { /* the daemon's buffer cannot hold a fragment: the map is lost, and counted */
+        int64_t drops0, missed0;
+        map.seq = 299; /* first a map of 10 obstacles, which fits: the daemon then holds a map */
+        map.n_obstacles = 10;
+        voroplan_map_t_publish(g_lcm, g_ch.map, &map);
+        map.n_obstacles = N_OBST;
+        pump(1.0);
+        drops0 = g_d.st.udp_drops;
+        missed0 = g_d.st.maps_missed;
+        fails += g_d.st.map_seq == 299 ? 0 : 1;
+        map.seq = 300;
+        voroplan_map_t_publish(g_lcm, g_ch.map, &map);
+        pump(1.0);
+        req.request_id = 700;
+        req.map_seq = map.seq;
+        voroplan_plan_request_t_publish(g_lcm, g_ch.plan_request, &req);
+        pump(1.0);
+        printf("lcm_bigmap: a tiny receive buffer: a map of 10 obstacles %s; map %ld %s, status udp_drops %lld -> %lld, maps_missed %lld -> %lld, "
+               "request answered: %s\n",
+               g_d.st.map_seq >= 299 ? "applied" : "NOT applied", (long)map.seq,
+               g_d.st.map_seq == map.seq ? "applied (not lost?)" : "not applied", (long long)drops0,
+               (long long)g_d.st.udp_drops, (long long)missed0, (long long)g_d.st.maps_missed,
+               g_d.path.request_id == req.request_id ? "yes (wrong)" : "no");
+        fails += g_d.st.map_seq == map.seq ? 1 : 0;
+        fails += drops0 >= 0 && g_d.st.udp_drops > drops0 ? 0 : 1;
+        fails += g_d.st.maps_missed == missed0 + 1 && g_d.path.request_id != req.request_id ? 0 : 1;
+    }
     for (int r = 0; r < rounds; r++) {
         double t0 = vp_lcm_mono_us(), end = t0 + 30e6;
         bool ok = false;
