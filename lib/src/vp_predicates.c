@@ -218,6 +218,21 @@ static vp_real vp_limbs_real(uint32_t *w, int n)
 #define VP_LDEXP(x, e) ldexp((x), (e))
 #endif
 #define VP_MANT_LO ((uint64_t)1 << (VP_REAL_BITS - 1)) /* the least mantissa of a binade */
+/* Conversions between vp_real and the mantissa m (< 2^(VP_REAL_BITS + 1)) or the rounding step j (a few
+ * units): through 32 bits where they fit (float), so that a float build needs no 64-bit conversion
+ * (on Cortex-M, libgcc's __aeabi_f2ulz and __aeabi_f2lz go through double and pull in the soft-double
+ * library, 1.5 KB of flash); 64-bit casts in double. */
+#if VP_REAL_BITS < 31
+#define VP_REAL_TO_MANT(x) ((uint64_t)(uint32_t)(x))
+#define VP_MANT_TO_REAL(m) ((vp_real)(uint32_t)(m))
+#define VP_REAL_TO_STEP(x) ((int64_t)(int32_t)(x))
+#define VP_STEP_TO_REAL(j) ((vp_real)(int32_t)(j))
+#else
+#define VP_REAL_TO_MANT(x) ((uint64_t)(x))
+#define VP_MANT_TO_REAL(m) ((vp_real)(m))
+#define VP_REAL_TO_STEP(x) ((int64_t)(x))
+#define VP_STEP_TO_REAL(j) ((vp_real)(j))
+#endif
 
 /* a <<= k (mod 2^192), 0 <= k */
 static void vp_wide_shl(vp_wide_t *a, int k)
@@ -267,7 +282,7 @@ static uint64_t vp_split(vp_real y, int *e)
 {
     vp_real f = VP_FREXP(y, e);
     *e -= VP_REAL_BITS;
-    return (uint64_t)VP_LDEXP(f, VP_REAL_BITS);
+    return VP_REAL_TO_MANT(VP_LDEXP(f, VP_REAL_BITS));
 }
 
 /* The exact quotient n / d (n >= 0 on return, its sign given back; d > 0 a magnitude, dr its rounded
@@ -290,11 +305,11 @@ static vp_real vp_quot_round(vp_wide_t *n, const vp_factor_t *d, vp_real dr)
     }
     y = vp_limbs_real(n->w, VP_WIDE_LIMBS) / dr; /* n >= 0: left as it is */
     m = vp_split(y, &e);
-    p2 = y / (vp_real)m; /* 2^e, exactly */
+    p2 = y / VP_MANT_TO_REAL(m); /* 2^e, exactly */
     for (step = 0; step < 3; ++step) {
         (void)vp_quot_rem(n, d, m, e, dr, p2, &t);
-        j = (int64_t)VP_FLOOR(t);
-        fr = t - (vp_real)j;
+        j = VP_REAL_TO_STEP(VP_FLOOR(t));
+        fr = t - VP_STEP_TO_REAL(j);
         if (VP_FABS(fr - VP_REAL(0.5)) < VP_REAL(0.015625)) { /* near a tie: the midpoint, exactly */
             s = vp_quot_rem(n, d, 2u * m + (uint64_t)(2 * j + 1), e - 1, dr, VP_REAL(0.5) * p2, &t);
             j += (s > 0 || (s == 0 && ((m + (uint64_t)j) & 1u) != 0u)) ? 1 : 0;
@@ -314,7 +329,7 @@ static vp_real vp_quot_round(vp_wide_t *n, const vp_factor_t *d, vp_real dr)
             break;
         }
     }
-    y = (vp_real)m * p2;
+    y = VP_MANT_TO_REAL(m) * p2;
     return neg ? -y : y;
 }
 
