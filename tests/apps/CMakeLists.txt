@@ -624,7 +624,11 @@ vp_grid_test(capacity ARGS plan|--map|${VP_GRID_WORK}/office.yaml|${VP_OFFICE_TA
 # ---- issue 8 reproducers: a collision-free path (checked against the true shapes) in both diagrams ----
 foreach(map regress_polygon_margin_escape regress_near_collinear_poles regress_join_split_edge)
     foreach(diagram power voronoi)
-        vp_app_test(${map}.${diagram} ARGS plan|tests/data/${map}.json|--diagram|${diagram}
+        # the path kinds the reproducers broke (the shortcut path, the default then, and the roadmap
+        # path it shortens); shortest is the default now
+        vp_app_test(${map}.${diagram} ARGS plan|tests/data/${map}.json|--diagram|${diagram}|--path|shortcut
+                    EXIT 0 STATUS ok PATH tests/data/${map}.json PATH_ARGS --diagram|${diagram})
+        vp_app_test(${map}.${diagram}.roadmap ARGS plan|tests/data/${map}.json|--diagram|${diagram}|--path|roadmap
                     EXIT 0 STATUS ok PATH tests/data/${map}.json PATH_ARGS --diagram|${diagram})
         # the shortest-path search obeys the same margin rule (regress_shortest_margin_escape)
         vp_app_test(${map}.${diagram}.shortest ARGS plan|tests/data/${map}.json|--diagram|${diagram}|--path|shortest
