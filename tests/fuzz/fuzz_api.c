@@ -25,7 +25,15 @@
  *     FZ_GRID_MAX_SHAPES shapes, by a conservative grid (fuzz_check.h) in the planner's model: a shape
  *     the planner holds as its cover (k > 1 circles, read from the planner) blocks the points within
  *     robot radius + safety + tolerance of the true shape, any other its inflated circumscribed circle;
- *   - a non-convex polygon must be refused;
+ *   - a non-convex polygon must be refused; every refusal of init, add, remove and build must be deserved
+ *     by the harness's own tests of the input (INVALID, RANGE, CAPACITY, DUPLICATE, NOT_FOUND; bands where
+ *     float may decide either way), and an input those tests find certainly invalid or out of range must
+ *     be refused ("refusals" below, before check_fresh);
+ *   - voronoi mode (G4): a VP_ERR_RANGE of the build, a local add or a remove only where the harness's
+ *     own bound of the merged circles may pass VP_COORD_MAX, and a built map never where its lower
+ *     bound certainly does; a local add or remove that says VP_ERR_RANGE must be what a fresh build of
+ *     the obstacles it would leave says, and an accepted one what a fresh build accepts (the bounds and
+ *     their proof: "refusals" below);
  *   - the path kind (check_kind): out->kind is the one asked for (VP_PATH_ROADMAP when opts.shortcut is
  *     false; a shortest request may fall back to VP_PATH_SHORTCUT, and its path is then the shortcut
  *     path bit for bit); lengths: length is the polyline's, length_exact == length except for the
@@ -46,6 +54,7 @@
 #include "fuzz_shape.h"
 #include "voroplan/voroplan.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -61,10 +70,12 @@
 #define FZ_MAX_OPS 32
 
 /* Known, open findings (FINDINGS.md) that a long run may suppress so that it keeps finding others: only
- * those named in the environment variable FZ_SUPPRESS (e.g. "G1,G4"; `tools/fuzz --long --suppress
- * G1,G4` sets it; --ci never does). A temporary list: remove an entry when its fix is merged.
+ * those named in the environment variable FZ_SUPPRESS (e.g. "G9,G13"; tools/fuzz sets it from the
+ * `suppress:` line of findings/OPEN, or from --suppress, for the fuzzing runs of --ci and --long, never
+ * for the replay of findings). A temporary list: remove an entry when its fix is merged.
  *   G1  voronoi mode: adding an obstacle to a built map returns VP_ERR_INTERNAL (fixed: VP_ERR_RANGE now)
- *   G4  voronoi mode: build returns VP_ERR_RANGE (a merged circle beyond VP_COORD_MAX)
+ *   (G4, voronoi mode's VP_ERR_RANGE for a merged circle beyond VP_COORD_MAX, is no longer suppressible:
+ *   it is the documented contract, and the harness checks it, "refusals" below)
  *   G9  a locally updated map's path has the same length as a fresh build's, one point more or less
  *   G13 the shortest path with a clearance: a locally updated map's path differs from a fresh build's
  *   G14 the shortest path with start or goal in an inflated circle (a margin): the same
@@ -486,9 +497,8 @@ static void shadow_del(int k)
     g_cov[k] = g_cov[g_n];
 }
 
-/* a finding about an obstacle the planner refused: printed as the scenario's "unknown" obstacle */
-static void pending_finding(const vp_obstacle_t *ob, vp_vec2_t s, vp_vec2_t gl, const char *kind, const char *what,
-                            vp_err_t e)
+/* a finding's reproducer prints ob as the scenario's "unknown" obstacle */
+static void set_pending(const vp_obstacle_t *ob, vp_vec2_t s, vp_vec2_t gl)
 {
     static shape_t sh;
     static fz_wall_t wall;
@@ -499,6 +509,13 @@ static void pending_finding(const vp_obstacle_t *ob, vp_vec2_t s, vp_vec2_t gl, 
     g_w.has_query = 1;
     g_w.qs = (pt_t){(double)s.x, (double)s.y};
     g_w.qg = (pt_t){(double)gl.x, (double)gl.y};
+}
+
+/* a finding about an obstacle the planner refused (or accepted) */
+static void pending_finding(const vp_obstacle_t *ob, vp_vec2_t s, vp_vec2_t gl, const char *kind, const char *what,
+                            vp_err_t e)
+{
+    set_pending(ob, s, gl);
     fz_finding(&g_w, kind, "%s id %ld: %s", what, (long)ob->id, vp_strerror(e));
 }
 
@@ -718,6 +735,484 @@ static void check_shadow(void)
     }
 }
 
+/* ---- refusals, and voronoi mode's merge against VP_COORD_MAX (G4), judged by the harness ----------
+ *
+ * Every refusal of vp_planner_init, vp_planner_add_obstacle, vp_planner_remove_obstacle and
+ * vp_planner_build is checked against the harness's own tests of the input (verdicts 0: the harness
+ * says the refusal is not deserved, 1: a band where float and the harness may disagree, either answer
+ * accepted, 2: the refusal is certain — and then VP_OK is a finding):
+ *   INVALID  circle: a value not finite or r <= 0 (exact: the stored vp_real values, compared in
+ *            double). Polygon: 3..VP_MAX_POLY_VERTS finite vertices, strictly convex: each turn
+ *            (b - a) x (c - b) and each vertex's side of every edge it is not an end of, relative to the
+ *            product of the two lengths (the sine of the angle), in double from the stored values; the
+ *            band is |sine| <= 64 eps (eps the vp_real epsilon: the library's vp_real turn is within
+ *            about 6 eps |e1| |e2| of exact, the difference of two products of rounded differences), so
+ *            near-collinear vertices (slivers, near-duplicates) may go either way, and a zero-length edge
+ *            (repeated vertex) is certain. Walls: two ends, finite, half-width > 0, ends apart (exact);
+ *            a flat wall's rectangle is made by the library in vp_real, its corners within
+ *            d = 4 eps (|a.x| + |a.y| + |b.x| + |b.y| + hw) of exact (fuzz_check.h), which can turn the
+ *            right angles of a rectangle whose sides are a few d long by as much as the angle itself: band
+ *            when min(length, 2 hw) <= 64 d, else certainly valid (an exact rectangle is never invalid).
+ *   RANGE    a stored coordinate, radius or half-width beyond VP_COORD_MAX: certain (exact). The inflated
+ *            circumscribed circle (the harness's enclosing circle + robot radius + safety) or its centre,
+ *            or a flat wall's corner, beyond VP_COORD_MAX by more than the band b = 1e-4 (float) or 1e-10
+ *            (double) x VP_COORD_MAX + 2^-14 m (3 m / 0.06 mm): certain; within b of it: band. b covers
+ *            the library's rounding up of a generator radius (relative 1e-6 / 2e-15 plus two grid steps
+ *            and the snapping), its enclosing circle's containment tolerance (64 eps relative) and the
+ *            float sums, each far below b. Voronoi mode: the merge bound below.
+ *   CAPACITY the planner holds VP_MAX_OBSTACLES obstacles; or, in the cover model of power mode on a
+ *            built map, a shape other than a circle (the harness has no upper bound of its cover's
+ *            count: accepted) or a circle when the map's generators (read from the planner) would pass
+ *            VP_MAX_OBSTACLES. Otherwise — the circumscribed model and voronoi mode, one circle per
+ *            obstacle, so at most VP_MAX_OBSTACLES = 24 generators against triangles, points, edges and
+ *            cuts sized for VP_MAX_GENERATORS = 64 (fuzz_config.h) — CAPACITY is a finding, from an add,
+ *            a remove or a build.
+ *   init     INVALID: min >= max, radius <= 0, safety < 0, tolerance < 0, or <= 0 in the cover model of
+ *            power mode (exact); a side not wider than 2 radii (band: 8 eps of the coordinates). RANGE: a
+ *            value beyond VP_COORD_MAX (exact); radius + safety within the band b of it (the probe
+ *            generator).
+ *
+ * G4, voronoi mode. The library merges circumscribed circles (not inflated) while two touch,
+ * |c1 - c2| <= r1 + r2 + 2 infl (infl = robot radius + safety), each merge the smallest circle
+ * enclosing the two (vp_circles.h), and a merged circle whose centre or inflated radius is beyond
+ * VP_COORD_MAX is VP_ERR_RANGE for the build, a local add and a remove (voroplan.h; nothing changes).
+ * Upper bound (merge_may_range): every merged circle E made from a set S of m input circles (in any
+ * order of merges: a binary tree over S) has
+ *   (a) its centre in the convex hull of S's centres (the enclosing circle of two circles is centred on
+ *       the segment between their centres, or is the larger one), so within S's bounding box B_S, and
+ *   (b) r_E <= rho + (D / 2) log2 m, rho the largest radius of S, D the diagonal of B_S.
+ * Proof of (b) by induction: a leaf has r = rho at most (log2 1 = 0). E = enclose(A, B): either one
+ * holds the other, r_E = max(r_A, r_B), or r_E = (|c_A - c_B| + r_A + r_B) / 2 <= D / 2 + (r_A + r_B) / 2
+ * (both centres in B_S by (a)) <= rho + (D / 2)(1 + (log2 m_A + log2 m_B) / 2) = rho + (D / 2) log2(2
+ * sqrt(m_A m_B)) <= rho + (D / 2) log2(m_A + m_B) (2 sqrt(xy) <= x + y).
+ * Groups: starting from singletons, two sets are joined while their regions (centre in B_S, radius at
+ * most U_S = the bound (b)) may touch: distance(B_S, B_T) <= U_S + U_T + 2 infl + slack (slack: the
+ * band's relative part of the magnitudes, + 2^-14 m). When no two sets may touch, no merge can ever
+ * join circles of two sets (by induction over the merges: a merged circle of S stays in S's region),
+ * so every merged circle lies in the region of one set: a centre in B_S, a radius <= U_S. VP_ERR_RANGE
+ * is accepted only when, for some set, U_S + infl or a coordinate of B_S comes within the band b of
+ * VP_COORD_MAX; otherwise a finding.
+ * Lower bound (merge_must_range): circles that touch by more than the slack are in one group at the end
+ * (a merged circle holds its inputs, so the circles holding two touching ones touch too), and a merged
+ * circle holding circles i and j has r >= (|c_i - c_j| + r_i + r_j) / 2 and >= r_i. When that bound of
+ * some group + infl passes VP_COORD_MAX by more than b, a built voronoi map (VP_OK) is a finding.
+ * Local == fresh (the contract: the map equals a full build of its obstacles): an add or a remove that
+ * says VP_ERR_RANGE (voronoi, built map) must be the answer of a fresh build of the obstacles it would
+ * have made; an accepted update whose obstacles a fresh build refuses with VP_ERR_RANGE is a finding
+ * (check_fresh). */
+typedef struct {
+    pt_t c;
+    double r;
+} fz_circ_t;
+
+static double range_band(void)
+{
+    return (FZ_IS_FLOAT ? 1e-4 : 1e-10) * (double)VP_COORD_MAX + 0x1p-14;
+}
+
+static double range_rel(void)
+{
+    return FZ_IS_FLOAT ? 1e-4 : 1e-10;
+}
+
+/* strict convexity of v[0..n) (either orientation): 0 certain, 1 band, 2 certainly not */
+static int convex_verdict(const pt_t *v, int n)
+{
+    double band = 64.0 * FZ_REAL_EPS;
+    int pos = 0, neg = 0, amb = 0, sign;
+    if (n < 3 || n > VP_MAX_POLY_VERTS) {
+        return 2;
+    }
+    for (int i = 0; i < n; i++) {
+        pt_t a = v[i], b = v[(i + 1) % n], c = v[(i + 2) % n];
+        double ex = b.x - a.x, ey = b.y - a.y, fx = c.x - b.x, fy = c.y - b.y;
+        double l = hypot(ex, ey) * hypot(fx, fy), t = ex * fy - ey * fx;
+        if (l == 0.0) {
+            return 2; /* a repeated vertex: the turn is 0 in vp_real too */
+        }
+        if (fabs(t) <= band * l) {
+            amb = 1;
+        } else if (t > 0) {
+            pos++;
+        } else {
+            neg++;
+        }
+    }
+    if (pos > 0 && neg > 0) {
+        return 2;
+    }
+    if (pos == 0 && neg == 0) {
+        return 1;
+    }
+    sign = pos > 0 ? 1 : -1;
+    for (int i = 0; i < n; i++) {
+        pt_t a = v[i], b = v[(i + 1) % n];
+        for (int j = 0; j < n; j++) {
+            double s, l;
+            if (j == i || j == (i + 1) % n) {
+                continue;
+            }
+            s = cross(a, b, v[j]);
+            l = dist(a, b) * dist(a, v[j]);
+            if (fabs(s) <= band * l) {
+                amb = 1;
+            } else if (s * sign < 0) {
+                return 2; /* a star: a vertex on the outer side of an edge */
+            }
+        }
+    }
+    return amb;
+}
+
+/* VP_ERR_INVALID for ob: 0 certainly valid, 1 band, 2 certainly invalid (the header above) */
+static int invalid_verdict(const vp_obstacle_t *ob)
+{
+    if (ob->shape == VP_SHAPE_CIRCLE) {
+        double x = (double)ob->circle.c.x, y = (double)ob->circle.c.y, r = (double)ob->circle.r;
+        return (!isfinite(x) || !isfinite(y) || !isfinite(r) || !(r > 0.0)) ? 2 : 0;
+    }
+    if (ob->shape == VP_SHAPE_POLYGON) {
+        pt_t v[MAX_VERTS];
+        int n = ob->n_verts;
+        if (n < 3 || n > VP_MAX_POLY_VERTS) {
+            return 2;
+        }
+        for (int i = 0; i < n; i++) {
+            v[i] = (pt_t){(double)ob->verts[i].x, (double)ob->verts[i].y};
+            if (!isfinite(v[i].x) || !isfinite(v[i].y)) {
+                return 2;
+            }
+        }
+        return convex_verdict(v, n);
+    }
+    if (ob->shape == VP_SHAPE_SEGMENT || ob->shape == VP_SHAPE_CAPSULE) {
+        pt_t a = {(double)ob->verts[0].x, (double)ob->verts[0].y}, b = {(double)ob->verts[1].x, (double)ob->verts[1].y};
+        double hw = (double)ob->circle.r, d;
+        if (ob->n_verts != 2 || !isfinite(a.x) || !isfinite(a.y) || !isfinite(b.x) || !isfinite(b.y) ||
+            !isfinite(hw) || !(hw > 0.0) || (a.x == b.x && a.y == b.y)) {
+            return 2;
+        }
+        if (ob->shape == VP_SHAPE_CAPSULE) {
+            return 0;
+        }
+        d = 4.0 * FZ_REAL_EPS * (fabs(a.x) + fabs(a.y) + fabs(b.x) + fabs(b.y) + hw);
+        return fmin(dist(a, b), 2.0 * hw) > 64.0 * d ? 0 : 1;
+    }
+    return 2;
+}
+
+/* VP_ERR_RANGE for ob on its own: 0 certainly in range, 1 band, 2 certainly out (the header above) */
+static int range_verdict(const vp_obstacle_t *ob)
+{
+    double M = 0.0, big, lim = (double)VP_COORD_MAX, band = range_band(), delta, r;
+    shape_t sh = fz_to_shape(ob, &delta);
+    pt_t c;
+    if (ob->shape == VP_SHAPE_CIRCLE) {
+        M = fmax(fmax(fabs((double)ob->circle.c.x), fabs((double)ob->circle.c.y)), (double)ob->circle.r);
+    } else {
+        int n = ob->shape == VP_SHAPE_POLYGON ? ob->n_verts : 2;
+        for (int i = 0; i < n && i < VP_MAX_POLY_VERTS; i++) {
+            M = fmax(M, fmax(fabs((double)ob->verts[i].x), fabs((double)ob->verts[i].y)));
+        }
+        if (ob->shape != VP_SHAPE_POLYGON) {
+            M = fmax(M, (double)ob->circle.r);
+        }
+    }
+    if (M > lim) {
+        return 2;
+    }
+    fz_shape_enclosing(&sh, &c, &r);
+    big = fmax(r + g_w.radius + g_w.safety, fmax(fabs(c.x), fabs(c.y)));
+    for (int i = 0; ob->shape == VP_SHAPE_SEGMENT && i < 4; i++) { /* the rectangle's corners */
+        big = fmax(big, fmax(fabs(sh.v[i].x), fabs(sh.v[i].y)));
+    }
+    return big > lim + band ? 2 : (big > lim - band ? 1 : 0);
+}
+
+/* the generators the built map holds (read from the planner: counts, no geometry) */
+static int gens_in_use(void)
+{
+    int k = 0;
+    for (int i = 0; i < g_n; i++) {
+        k += fz_obstacle_circles(&g_p, (int32_t)g_shape[i].id);
+    }
+    return k;
+}
+
+/* may an add of ob say VP_ERR_CAPACITY (the header above)? */
+static int add_capacity_ok(const vp_obstacle_t *ob)
+{
+    if (g_n >= VP_MAX_OBSTACLES) {
+        return 1;
+    }
+    if (!g_p.built || !g_cover) {
+        return 0;
+    }
+    return ob->shape != VP_SHAPE_CIRCLE || gens_in_use() + 1 > VP_MAX_OBSTACLES;
+}
+
+/* may a remove (of a known id) or a build say VP_ERR_CAPACITY? Only in the cover model with more
+ * generators than the circumscribed model can reach (a build: in the cover model) */
+static int remove_capacity_ok(void)
+{
+    return g_p.built && g_cover && gens_in_use() > VP_MAX_OBSTACLES;
+}
+
+/* the circles the voronoi-mode merge starts from: the enclosing circle of each shape of the record but
+ * the one with id `without`, and of `extra` (or NULL) */
+static int merge_inputs(fz_circ_t *out, const vp_obstacle_t *extra, long without)
+{
+    int n = 0;
+    for (int i = 0; i < g_n; i++) {
+        if (g_shape[i].id != without) {
+            fz_shape_enclosing(&g_shape[i], &out[n].c, &out[n].r);
+            n++;
+        }
+    }
+    if (extra != NULL) {
+        double delta;
+        shape_t sh = fz_to_shape(extra, &delta);
+        fz_shape_enclosing(&sh, &out[n].c, &out[n].r);
+        n++;
+    }
+    return n;
+}
+
+/* the upper bound of the header: 1 when some merged circle of in[0..n) may be beyond VP_COORD_MAX (within
+ * the band); *worst: the largest U_S + infl and box coordinate found (for the message) */
+static int merge_may_range(const fz_circ_t *in, int n, double *worst)
+{
+    static int lab[VP_MAX_OBSTACLES + 1];
+    static double x0[VP_MAX_OBSTACLES + 1], x1[VP_MAX_OBSTACLES + 1], y0[VP_MAX_OBSTACLES + 1],
+        y1[VP_MAX_OBSTACLES + 1], U[VP_MAX_OBSTACLES + 1];
+    double infl = g_w.radius + g_w.safety, lim = (double)VP_COORD_MAX, band = range_band(), rel = range_rel();
+    int changed = 1;
+    for (int i = 0; i < n; i++) {
+        lab[i] = i;
+    }
+    for (int round = 0; changed && round <= n; round++) {
+        changed = 0;
+        /* the sets' boxes and bounds (a set is named by its smallest member) */
+        for (int s = 0; s < n; s++) {
+            double rho = 0.0;
+            int m = 0;
+            if (lab[s] != s) {
+                continue;
+            }
+            x0[s] = y0[s] = INFINITY;
+            x1[s] = y1[s] = -INFINITY;
+            for (int i = s; i < n; i++) {
+                if (lab[i] == s) {
+                    x0[s] = fmin(x0[s], in[i].c.x);
+                    x1[s] = fmax(x1[s], in[i].c.x);
+                    y0[s] = fmin(y0[s], in[i].c.y);
+                    y1[s] = fmax(y1[s], in[i].c.y);
+                    rho = fmax(rho, in[i].r);
+                    m++;
+                }
+            }
+            U[s] = rho + 0.5 * hypot(x1[s] - x0[s], y1[s] - y0[s]) * log2((double)m);
+        }
+        for (int s = 0; s < n && !changed; s++) {
+            for (int t = s + 1; t < n && lab[s] == s && !changed; t++) {
+                double dx, dy, mag, gap;
+                if (lab[t] != t) {
+                    continue;
+                }
+                dx = fmax(0.0, fmax(x0[t] - x1[s], x0[s] - x1[t]));
+                dy = fmax(0.0, fmax(y0[t] - y1[s], y0[s] - y1[t]));
+                mag = fmax(fmax(fabs(x0[s]), fabs(x1[s])), fmax(fabs(y0[s]), fabs(y1[s]))) +
+                      fmax(fmax(fabs(x0[t]), fabs(x1[t])), fmax(fabs(y0[t]), fabs(y1[t]))) + U[s] + U[t] + infl;
+                gap = hypot(dx, dy) - (U[s] + U[t] + 2.0 * infl + rel * mag + 0x1p-14);
+                if (gap <= 0.0) {
+                    for (int i = 0; i < n; i++) {
+                        lab[i] = lab[i] == t ? s : lab[i];
+                    }
+                    changed = 1;
+                }
+            }
+        }
+    }
+    *worst = 0.0;
+    for (int s = 0; s < n; s++) {
+        if (lab[s] == s) {
+            double w = fmax(U[s] + infl, fmax(fmax(fabs(x0[s]), fabs(x1[s])), fmax(fabs(y0[s]), fabs(y1[s]))));
+            *worst = fmax(*worst, w);
+        }
+    }
+    return *worst > lim - band;
+}
+
+/* the lower bound of the header: 1 when a merged circle of in[0..n) is certainly beyond VP_COORD_MAX */
+static int merge_must_range(const fz_circ_t *in, int n, double *worst)
+{
+    static int par[VP_MAX_OBSTACLES + 1];
+    double infl = g_w.radius + g_w.safety, lim = (double)VP_COORD_MAX, rel = range_rel();
+    *worst = 0.0;
+    for (int i = 0; i < n; i++) {
+        par[i] = i;
+    }
+    for (int i = 0; i < n; i++) {
+        for (int j = i + 1; j < n; j++) {
+            double d = dist(in[i].c, in[j].c);
+            double slack = rel * (fabs(in[i].c.x) + fabs(in[i].c.y) + fabs(in[j].c.x) + fabs(in[j].c.y) + in[i].r +
+                                  in[j].r + infl) + 0x1p-14;
+            if (d < in[i].r + in[j].r + 2.0 * infl - slack) {
+                int a = i, b = j;
+                while (par[a] != a) {
+                    a = par[a];
+                }
+                while (par[b] != b) {
+                    b = par[b];
+                }
+                par[a < b ? b : a] = a < b ? a : b;
+            }
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        int a = i;
+        while (par[a] != a) {
+            a = par[a];
+        }
+        *worst = fmax(*worst, in[i].r + infl);
+        for (int j = i + 1; j < n; j++) {
+            int b = j;
+            while (par[b] != b) {
+                b = par[b];
+            }
+            if (a == b) {
+                *worst = fmax(*worst, 0.5 * (dist(in[i].c, in[j].c) + in[i].r + in[j].r) + infl);
+            }
+        }
+    }
+    return *worst > lim + range_band();
+}
+
+/* g_ref := a fresh planner of the map's obstacles but id `without`, and `extra` (or NULL); its build's
+ * result */
+static vp_err_t fresh_build_of(const vp_obstacle_t *extra, long without)
+{
+    if (vp_planner_init(&g_ref, &g_p.cfg) != VP_OK) {
+        fz_finding(&g_w, "fresh-init", "the planner's own configuration is refused");
+    }
+    for (vp_idx_t i = 0; i < g_p.n_obst; i++) {
+        vp_err_t ea;
+        if ((long)g_p.obst[i].id == without) {
+            continue;
+        }
+        ea = vp_planner_add_obstacle(&g_ref, &g_p.obst[i]);
+        if (ea != VP_OK) {
+            fz_finding(&g_w, "fresh-add", "obstacle id %ld of the map refused by a fresh planner: %s",
+                       (long)g_p.obst[i].id, vp_strerror(ea));
+        }
+    }
+    if (extra != NULL) {
+        vp_err_t ea = vp_planner_add_obstacle(&g_ref, extra);
+        if (ea != VP_OK) {
+            fz_finding(&g_w, "fresh-add", "obstacle id %ld refused by a fresh planner (unbuilt): %s", (long)extra->id,
+                       vp_strerror(ea));
+        }
+    }
+    return vp_planner_build(&g_ref);
+}
+
+/* a voronoi-mode VP_ERR_RANGE of a local add (extra) or remove (without) on the built map: the merge
+ * bound must allow it, and a fresh build of the obstacles the change would have made must say it too */
+static void check_merge_refusal(const vp_obstacle_t *extra, long without, vp_vec2_t s, vp_vec2_t gl, const char *what)
+{
+    static fz_circ_t in[VP_MAX_OBSTACLES + 1];
+    double worst;
+    int n = merge_inputs(in, extra, without);
+    vp_err_t eb;
+    if (extra != NULL) {
+        set_pending(extra, s, gl);
+    }
+    if (!merge_may_range(in, n, &worst)) {
+        fz_finding(&g_w, "range-refused", "%s: VP_ERR_RANGE, but the harness bounds every merged circle of the %d "
+                   "obstacles by %.17g (its |centre coordinates| and inflated radius; VP_COORD_MAX %d, band %.3g)",
+                   what, n, worst, (int)VP_COORD_MAX, range_band());
+    }
+    eb = fresh_build_of(extra, without);
+    g_w.pending = NULL;
+    if (eb != VP_ERR_RANGE) {
+        if (extra != NULL) {
+            set_pending(extra, s, gl);
+        }
+        fz_finding(&g_w, "local-vs-fresh", "%s on the built map: VP_ERR_RANGE (a merged circle beyond VP_COORD_MAX); a "
+                   "fresh build of the obstacles it would leave: %s", what, vp_strerror(eb));
+    }
+}
+
+/* the harness's judgement of an add's result e (ob not yet in the record); 1 when ob is now held */
+static int judge_add(const vp_obstacle_t *ob, vp_err_t e, vp_vec2_t s, vp_vec2_t gl, const char *what)
+{
+    int inv = invalid_verdict(ob), rng = range_verdict(ob), dup = shadow_find(ob->id) >= 0;
+    switch (e) {
+    case VP_OK:
+        if (dup) {
+            fz_finding(&g_w, "duplicate-accepted", "id %ld added twice", (long)ob->id);
+        }
+        if (inv == 2) {
+            pending_finding(ob, s, gl, "invalid-accepted", what, e);
+        }
+        if (rng == 2) {
+            pending_finding(ob, s, gl, "range-accepted", what, e);
+        }
+        return 1;
+    case VP_ERR_INVALID:
+        if (inv == 0) {
+            pending_finding(ob, s, gl, "invalid-refused", what, e);
+        }
+        return 0;
+    case VP_ERR_RANGE:
+        if (rng == 0) {
+            if (!g_w.voronoi || !g_p.built || dup) {
+                pending_finding(ob, s, gl, "range-refused", what, e);
+            }
+            check_merge_refusal(ob, LONG_MIN, s, gl, what);
+        }
+        return 0;
+    case VP_ERR_DUPLICATE:
+        if (!dup) {
+            pending_finding(ob, s, gl, "add-error", what, e);
+        }
+        return 0;
+    case VP_ERR_CAPACITY:
+        if (!add_capacity_ok(ob)) {
+            pending_finding(ob, s, gl, "capacity-refused", what, e);
+        }
+        return 0;
+    case VP_ERR_INTERNAL:
+        if (!(g_w.voronoi && suppressed("G1"))) {
+            pending_finding(ob, s, gl, "add-error", what, e);
+        }
+        return 0;
+    default:
+        pending_finding(ob, s, gl, "add-error", what, e);
+        return 0;
+    }
+}
+
+/* the harness's judgement of vp_planner_init's result e for cfg (the header above) */
+static void judge_init(const vp_planner_cfg_t *cfg, vp_err_t e)
+{
+    double lx = (double)cfg->ws_min.x, ly = (double)cfg->ws_min.y, hx = (double)cfg->ws_max.x,
+           hy = (double)cfg->ws_max.y, rr = (double)cfg->robot_radius, sf = (double)cfg->safety,
+           tl = (double)cfg->tolerance, lim = (double)VP_COORD_MAX, band = range_band();
+    double wb = 8.0 * FZ_REAL_EPS * (fabs(lx) + fabs(ly) + fabs(hx) + fabs(hy) + rr);
+    double mx = fmax(fmax(fabs(lx), fabs(ly)), fmax(fabs(hx), fabs(hy))), ws = fmin(hx - lx - 2 * rr, hy - ly - 2 * rr);
+    int rng = (mx > lim || rr > lim || sf > lim || tl > lim || rr + sf > lim + band) ? 2 : (rr + sf > lim - band ? 1 : 0);
+    int inv = !(lx < hx && ly < hy) || !(rr > 0) || sf < 0 || tl < 0 ||
+                      (cfg->diagram == VP_DIAGRAM_POWER && cfg->model == VP_MODEL_COVER && !(tl > 0)) || ws < -wb
+                  ? 2
+                  : (ws <= wb ? 1 : 0);
+    if (e == VP_OK ? (inv == 2 || rng == 2)
+                   : !((e == VP_ERR_INVALID && inv >= 1) || (e == VP_ERR_RANGE && rng >= 1))) {
+        fz_finding(&g_w, "init-error", "vp_planner_init: %s; the harness's verdict: invalid %d, out of range %d "
+                   "(0 no, 1 either, 2 certain)", vp_strerror(e), inv, rng);
+    }
+}
+
 /* plan the query on the updated map and on a fresh build of the same obstacles: bit for bit */
 static void check_fresh(vp_vec2_t s, vp_vec2_t gl, const vp_plan_opts_t *opts)
 {
@@ -733,8 +1228,16 @@ static void check_fresh(vp_vec2_t s, vp_vec2_t gl, const vp_plan_opts_t *opts)
         }
     }
     eb = vp_planner_build(&g_ref);
-    if (eb == VP_ERR_CAPACITY || (eb == VP_ERR_RANGE && g_w.voronoi && suppressed("G4"))) {
-        return; /* an update may fit where a full build does not (or the reverse: the update refused) */
+    if (eb == VP_ERR_CAPACITY && g_cover) {
+        return; /* the cover model: an update may fit where a full build does not (or the reverse) */
+    }
+    if (eb == VP_ERR_RANGE && g_w.voronoi) {
+        static fz_circ_t in[VP_MAX_OBSTACLES + 1];
+        double worst;
+        int may = merge_may_range(in, merge_inputs(in, NULL, LONG_MIN), &worst);
+        fz_finding(&g_w, "local-vs-fresh", "the locally updated map holds obstacles whose fresh build says VP_ERR_RANGE "
+                   "(a merged circle beyond VP_COORD_MAX; the harness's bound %.17g: %s); the update should have "
+                   "said so", worst, may ? "may be beyond" : "within the range");
     }
     if (eb != VP_OK) {
         fz_finding(&g_w, "fresh-build", "fresh build of the updated map's obstacles: %s", vp_strerror(eb));
@@ -915,8 +1418,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     g_n = 0;
     world_update();
 
-    if (vp_planner_init(&g_p, &cfg) != VP_OK) {
-        return 0; /* an invalid configuration: refused, nothing more to try */
+    {
+        vp_err_t ei = vp_planner_init(&g_p, &cfg);
+        judge_init(&cfg, ei);
+        if (ei != VP_OK) {
+            return 0; /* an invalid configuration, refused as it deserved: nothing more to try */
+        }
     }
     {
         pt_t a = gen_point(&r, &g), b = gen_point(&r, &g);
@@ -949,11 +1456,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             remember(&g, c, rad);
             e = vp_planner_add_obstacle(&g_p, &ob);
             trace_ob("add circle", &ob, e);
-            if (e == VP_OK) {
+            if (judge_add(&ob, e, s, gl, "add circle")) {
                 shadow_add(&ob);
-            } else if (e == VP_ERR_DUPLICATE ||
-                       (e == VP_ERR_INTERNAL && !(g_w.voronoi && suppressed("G1")))) {
-                pending_finding(&ob, s, gl, "add-error", "add circle", e);
             }
             mutated = 1;
             break;
@@ -973,11 +1477,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             trace_ob(ob.shape == VP_SHAPE_POLYGON ? "add polygon" : "add wall", &ob, e);
             if (e == VP_OK && nonconvex && clearly_nonconvex(&ob)) {
                 pending_finding(&ob, s, gl, "nonconvex-accepted", "a non-convex polygon", e);
-            } else if (e == VP_OK) {
+            } else if (judge_add(&ob, e, s, gl, ob.shape == VP_SHAPE_POLYGON ? "add polygon" : "add wall")) {
                 shadow_add(&ob);
-            } else if (e == VP_ERR_DUPLICATE ||
-                       (e == VP_ERR_INTERNAL && !(g_w.voronoi && suppressed("G1")))) {
-                pending_finding(&ob, s, gl, "add-error", ob.shape == VP_SHAPE_POLYGON ? "add polygon" : "add wall", e);
             }
             mutated = 1;
             break;
@@ -993,12 +1494,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     fz_finding(&g_w, "remove-unknown", "removing unknown id %ld succeeded", (long)id);
                 }
                 shadow_del(k);
-            } else if (e == VP_ERR_NOT_FOUND ? k >= 0
-                                              : e != VP_ERR_CAPACITY && !(e == VP_ERR_RANGE && g_w.voronoi && k >= 0)) {
-                /* VP_ERR_RANGE: voronoi mode, a merged circle of the rest beyond VP_COORD_MAX (the
-                 * contract of vp_planner_remove_obstacle; nothing changed), as an add may say (G47) */
-                fz_finding(&g_w, "remove-error", "remove id %ld (%s to the harness): %s", (long)id,
-                           k >= 0 ? "known" : "unknown", vp_strerror(e));
+            } else if (e == VP_ERR_RANGE && g_w.voronoi && g_p.built && k >= 0) {
+                /* voronoi mode, a merged circle of the rest beyond VP_COORD_MAX (the contract of
+                 * vp_planner_remove_obstacle; nothing changed, G47): the bound must allow it, and a
+                 * fresh build of the rest must say it */
+                check_merge_refusal(NULL, (long)id, s, gl, "remove");
+            } else if (e == VP_ERR_CAPACITY && k >= 0 && remove_capacity_ok()) {
+                /* the cover model beyond the circumscribed model's generator count */
+            } else if (e != VP_ERR_NOT_FOUND || k >= 0) {
+                fz_finding(&g_w, e == VP_ERR_CAPACITY ? "capacity-refused" : "remove-error",
+                           "remove id %ld (%s to the harness, map %s): %s", (long)id, k >= 0 ? "known" : "unknown",
+                           g_p.built ? "built" : "not built", vp_strerror(e));
             }
             mutated = 1;
             break;
@@ -1006,8 +1512,18 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         case 5: { /* build */
             vp_err_t e = vp_planner_build(&g_p);
             TRACE("op build: %s\n", vp_strerror(e));
-            if (e != VP_OK && e != VP_ERR_CAPACITY && !(e == VP_ERR_RANGE && g_w.voronoi && suppressed("G4"))) {
-                fz_finding(&g_w, "build-error", "build: %s", vp_strerror(e));
+            if (e == VP_ERR_RANGE && g_w.voronoi) {
+                /* G4: accepted only where the harness's merge bound allows it */
+                static fz_circ_t in[VP_MAX_OBSTACLES + 1];
+                double worst;
+                if (!merge_may_range(in, merge_inputs(in, NULL, LONG_MIN), &worst)) {
+                    fz_finding(&g_w, "build-error", "build: VP_ERR_RANGE, but the harness bounds every merged circle "
+                               "by %.17g (its |centre coordinates| and inflated radius; VP_COORD_MAX %d, band %.3g)",
+                               worst, (int)VP_COORD_MAX, range_band());
+                }
+            } else if (e == VP_ERR_CAPACITY ? !g_cover : e != VP_OK) {
+                /* CAPACITY: only the cover model's k circles per obstacle can pass the capacities */
+                fz_finding(&g_w, e == VP_ERR_CAPACITY ? "capacity-refused" : "build-error", "build: %s", vp_strerror(e));
             }
             break;
         }
@@ -1048,14 +1564,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             ob.circle.r = (vp_real)gen_radius(&r, &g, c);
             e = vp_planner_add_obstacle(&g_p, &ob);
             trace_ob("add extreme id", &ob, e);
-            if (e == VP_OK) {
-                if (shadow_find(ob.id) >= 0) {
-                    fz_finding(&g_w, "duplicate-accepted", "id %ld added twice", (long)ob.id);
-                }
+            if (judge_add(&ob, e, s, gl, "add extreme id")) {
                 shadow_add(&ob);
-            } else if ((e == VP_ERR_DUPLICATE) != (shadow_find(ob.id) >= 0) && e != VP_ERR_INVALID &&
-                       e != VP_ERR_RANGE && e != VP_ERR_CAPACITY) {
-                fz_finding(&g_w, "add-error", "add id %ld: %s", (long)ob.id, vp_strerror(e));
             }
             mutated = 1;
             break;
@@ -1063,6 +1573,20 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         world_update();
         check_shadow();
+        if (g_w.voronoi && g_p.built) {
+            /* G4, the other side: a built voronoi map whose merge certainly passes VP_COORD_MAX */
+            static fz_circ_t in[VP_MAX_OBSTACLES];
+            double worst;
+            for (int i = 0; i < g_n; i++) {
+                in[i].c = g_enc_c[i];
+                in[i].r = g_enc_r[i];
+            }
+            if (merge_must_range(in, g_n, &worst)) {
+                fz_finding(&g_w, "range-accepted", "voronoi mode: the map is built, but a merged circle certainly "
+                           "reaches %.17g (inflated radius; VP_COORD_MAX %d, band %.3g)", worst, (int)VP_COORD_MAX,
+                           range_band());
+            }
+        }
         if (!g_p.built) {
             vp_err_t e = vp_planner_plan(&g_p, s, gl, &opts, &g_path);
             if (e != VP_ERR_STATE) {
