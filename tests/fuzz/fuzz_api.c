@@ -800,11 +800,6 @@ static void check_shadow(void)
  * says VP_ERR_RANGE (voronoi, built map) must be the answer of a fresh build of the obstacles it would
  * have made; an accepted update whose obstacles a fresh build refuses with VP_ERR_RANGE is a finding
  * (check_fresh). */
-typedef struct {
-    pt_t c;
-    double r;
-} fz_circ_t;
-
 static double range_band(void)
 {
     return (FZ_IS_FLOAT ? 1e-4 : 1e-10) * (double)VP_COORD_MAX + 0x1p-14;
@@ -978,69 +973,12 @@ static int merge_inputs(fz_circ_t *out, const vp_obstacle_t *extra, long without
     return n;
 }
 
-/* the upper bound of the header: 1 when some merged circle of in[0..n) may be beyond VP_COORD_MAX (within
- * the band); *worst: the largest U_S + infl and box coordinate found (for the message) */
+VP_STATIC_ASSERT(VP_COORD_MAX == 30000, fz_coord_max_is_the_librarys);
+
+/* the upper bound of the header (fz_merge_may_range, fuzz_check.c: the scenario harness uses it too) */
 static int merge_may_range(const fz_circ_t *in, int n, double *worst)
 {
-    static int lab[VP_MAX_OBSTACLES + 1];
-    static double x0[VP_MAX_OBSTACLES + 1], x1[VP_MAX_OBSTACLES + 1], y0[VP_MAX_OBSTACLES + 1],
-        y1[VP_MAX_OBSTACLES + 1], U[VP_MAX_OBSTACLES + 1];
-    double infl = g_w.radius + g_w.safety, lim = (double)VP_COORD_MAX, band = range_band(), rel = range_rel();
-    int changed = 1;
-    for (int i = 0; i < n; i++) {
-        lab[i] = i;
-    }
-    for (int round = 0; changed && round <= n; round++) {
-        changed = 0;
-        /* the sets' boxes and bounds (a set is named by its smallest member) */
-        for (int s = 0; s < n; s++) {
-            double rho = 0.0;
-            int m = 0;
-            if (lab[s] != s) {
-                continue;
-            }
-            x0[s] = y0[s] = INFINITY;
-            x1[s] = y1[s] = -INFINITY;
-            for (int i = s; i < n; i++) {
-                if (lab[i] == s) {
-                    x0[s] = fmin(x0[s], in[i].c.x);
-                    x1[s] = fmax(x1[s], in[i].c.x);
-                    y0[s] = fmin(y0[s], in[i].c.y);
-                    y1[s] = fmax(y1[s], in[i].c.y);
-                    rho = fmax(rho, in[i].r);
-                    m++;
-                }
-            }
-            U[s] = rho + 0.5 * hypot(x1[s] - x0[s], y1[s] - y0[s]) * log2((double)m);
-        }
-        for (int s = 0; s < n && !changed; s++) {
-            for (int t = s + 1; t < n && lab[s] == s && !changed; t++) {
-                double dx, dy, mag, gap;
-                if (lab[t] != t) {
-                    continue;
-                }
-                dx = fmax(0.0, fmax(x0[t] - x1[s], x0[s] - x1[t]));
-                dy = fmax(0.0, fmax(y0[t] - y1[s], y0[s] - y1[t]));
-                mag = fmax(fmax(fabs(x0[s]), fabs(x1[s])), fmax(fabs(y0[s]), fabs(y1[s]))) +
-                      fmax(fmax(fabs(x0[t]), fabs(x1[t])), fmax(fabs(y0[t]), fabs(y1[t]))) + U[s] + U[t] + infl;
-                gap = hypot(dx, dy) - (U[s] + U[t] + 2.0 * infl + rel * mag + 0x1p-14);
-                if (gap <= 0.0) {
-                    for (int i = 0; i < n; i++) {
-                        lab[i] = lab[i] == t ? s : lab[i];
-                    }
-                    changed = 1;
-                }
-            }
-        }
-    }
-    *worst = 0.0;
-    for (int s = 0; s < n; s++) {
-        if (lab[s] == s) {
-            double w = fmax(U[s] + infl, fmax(fmax(fabs(x0[s]), fabs(x1[s])), fmax(fabs(y0[s]), fabs(y1[s]))));
-            *worst = fmax(*worst, w);
-        }
-    }
-    return *worst > lim - band;
+    return fz_merge_may_range(in, n, g_w.radius + g_w.safety, FZ_IS_FLOAT, worst);
 }
 
 /* the lower bound of the header: 1 when a merged circle of in[0..n) is certainly beyond VP_COORD_MAX */

@@ -406,3 +406,78 @@ int fz_path_exists(const fz_world_t *w, pt_t start, pt_t goal, int use_grid, con
     }
     return 0;
 }
+
+int fz_merge_may_range(const fz_circ_t *in, int n, double infl, int is_float, double *worst)
+{
+    const double rel = is_float ? 1e-4 : 1e-10, lim = FZ_COORD_MAX, band = rel * lim + 0x1p-14;
+    int *lab = malloc((size_t)(n > 0 ? n : 1) * sizeof *lab), changed = 1, may;
+    double *x0 = malloc((size_t)(n > 0 ? n : 1) * 5 * sizeof *x0), *x1, *y0, *y1, *U;
+    if (lab == NULL || x0 == NULL) {
+        free(lab);
+        free(x0);
+        *worst = INFINITY;
+        return 1; /* no memory: no verdict against the library */
+    }
+    x1 = x0 + n;
+    y0 = x1 + n;
+    y1 = y0 + n;
+    U = y1 + n;
+    for (int i = 0; i < n; i++) {
+        lab[i] = i;
+    }
+    for (int round = 0; changed && round <= n; round++) {
+        changed = 0;
+        /* the sets' boxes and bounds (a set is named by its smallest member) */
+        for (int s = 0; s < n; s++) {
+            double rho = 0.0;
+            int m = 0;
+            if (lab[s] != s) {
+                continue;
+            }
+            x0[s] = y0[s] = INFINITY;
+            x1[s] = y1[s] = -INFINITY;
+            for (int i = s; i < n; i++) {
+                if (lab[i] == s) {
+                    x0[s] = fmin(x0[s], in[i].c.x);
+                    x1[s] = fmax(x1[s], in[i].c.x);
+                    y0[s] = fmin(y0[s], in[i].c.y);
+                    y1[s] = fmax(y1[s], in[i].c.y);
+                    rho = fmax(rho, in[i].r);
+                    m++;
+                }
+            }
+            U[s] = rho + 0.5 * hypot(x1[s] - x0[s], y1[s] - y0[s]) * log2((double)m);
+        }
+        for (int s = 0; s < n && !changed; s++) {
+            for (int t = s + 1; t < n && lab[s] == s && !changed; t++) {
+                double dx, dy, mag, gap;
+                if (lab[t] != t) {
+                    continue;
+                }
+                dx = fmax(0.0, fmax(x0[t] - x1[s], x0[s] - x1[t]));
+                dy = fmax(0.0, fmax(y0[t] - y1[s], y0[s] - y1[t]));
+                mag = fmax(fmax(fabs(x0[s]), fabs(x1[s])), fmax(fabs(y0[s]), fabs(y1[s]))) +
+                      fmax(fmax(fabs(x0[t]), fabs(x1[t])), fmax(fabs(y0[t]), fabs(y1[t]))) + U[s] + U[t] + infl;
+                gap = hypot(dx, dy) - (U[s] + U[t] + 2.0 * infl + rel * mag + 0x1p-14);
+                if (gap <= 0.0) {
+                    for (int i = 0; i < n; i++) {
+                        lab[i] = lab[i] == t ? s : lab[i];
+                    }
+                    changed = 1;
+                }
+            }
+        }
+    }
+    *worst = 0.0;
+    for (int s = 0; s < n; s++) {
+        if (lab[s] == s) {
+            double w = fmax(U[s] + infl, fmax(fmax(fabs(x0[s]), fabs(x1[s])), fmax(fabs(y0[s]), fabs(y1[s]))));
+            *worst = fmax(*worst, w);
+        }
+    }
+    may = *worst > lim - band;
+    free(lab);
+    free(x0);
+    return may;
+}
+

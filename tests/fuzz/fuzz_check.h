@@ -102,6 +102,22 @@ int fz_cover_in_range(const shape_t *sh, double r, double t, double eps);
 /* the smallest circle enclosing the shape (a capsule: its axis' midpoint) */
 void fz_shape_enclosing(const shape_t *sh, pt_t *c, double *r);
 
+/* the library's VP_COORD_MAX (this library is built without the planner's headers; the harnesses
+ * static-assert that the two agree) */
+#define FZ_COORD_MAX 30000.0
+
+/* a circle, as the voronoi-mode merge bound takes its inputs */
+typedef struct {
+    pt_t c;
+    double r;
+} fz_circ_t;
+
+/* Voronoi mode (G4): may a merged circle of the circumscribed circles in[0..n) (inflated by infl) lie
+ * beyond VP_COORD_MAX, within the band of the float or double library? 1 when it may (VP_ERR_RANGE is
+ * then allowed), 0 when every merged circle certainly stays inside; *worst: the largest bound found.
+ * The bound and its proof: tests/fuzz/fuzz_api.c, "refusals". */
+int fz_merge_may_range(const fz_circ_t *in, int n, double infl, int is_float, double *worst);
+
 /* smallest circle enclosing pts[0..n), n <= MAX_VERTS (brute force: exact enough for a check) */
 void fz_enclosing_circle(const pt_t *pts, int n, pt_t *c, double *r);
 

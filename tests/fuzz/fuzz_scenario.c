@@ -142,6 +142,29 @@ static void plan_and_check(fz_world_t *w, const vp_scenario_t *scn, vp_diagram_t
     plan_kind(w, scn, diagram, VP_PATH_SHORTEST, (g_size & 1) ? (double)scn->robot_radius : 0.0);
 }
 
+VP_STATIC_ASSERT(VP_COORD_MAX == 30000, fz_coord_max_is_the_librarys);
+
+/* Voronoi mode (G4): may the merge of the world's circumscribed circles (and of extra, if not NULL) make
+ * a circle beyond VP_COORD_MAX? (fz_merge_may_range) */
+static int merge_may_range(const fz_world_t *w, const shape_t *extra, double *worst)
+{
+    int n = w->n + (extra != NULL ? 1 : 0), may;
+    fz_circ_t *in = malloc((size_t)(n > 0 ? n : 1) * sizeof *in);
+    if (in == NULL) {
+        *worst = INFINITY;
+        return 1;
+    }
+    for (int i = 0; i < w->n; i++) {
+        fz_shape_enclosing(&w->shape[i], &in[i].c, &in[i].r);
+    }
+    if (extra != NULL) {
+        fz_shape_enclosing(extra, &in[w->n].c, &in[w->n].r);
+    }
+    may = fz_merge_may_range(in, n, w->radius + w->safety, FZ_IS_FLOAT, worst);
+    free(in);
+    return may;
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -201,6 +224,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (e == VP_ERR_CAPACITY) {
             continue;
         }
+        if (e == VP_ERR_RANGE && diagram == VP_DIAGRAM_VORONOI) {
+            /* G4: the merge made a circle beyond VP_COORD_MAX, where the API harness's bound allows it */
+            double worst;
+            if (!merge_may_range(&w, NULL, &worst)) {
+                fz_finding(&w, "build-error", "voronoi build: %s, but every merged circle stays within %.9g m of "
+                           "the origin (the harness's bound, fz_merge_may_range)", vp_strerror(e), worst);
+            }
+            continue;
+        }
         if (e != VP_OK) {
             fz_finding(&w, "build-error", "build: %s", vp_strerror(e));
         }
@@ -213,8 +245,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 add_shape(&w, &scn.unknown[i]);
                 fz_world_prepare(&w, FZ_IS_FLOAT, enc_c, enc_r);
             } else if (e != VP_ERR_CAPACITY) {
-                double delta;
+                double delta, worst;
                 shape_t sh = fz_to_shape(&scn.unknown[i], &delta);
+                if (e == VP_ERR_RANGE && diagram == VP_DIAGRAM_VORONOI && merge_may_range(&w, &sh, &worst)) {
+                    continue; /* G4 in a local add: nothing changed (voroplan.h) */
+                }
                 w.pending = &sh;
                 fz_finding(&w, "add-error", "adding unknown[%zu] (id %ld) to the built map: %s", i,
                            (long)scn.unknown[i].id, vp_strerror(e));
