@@ -429,34 +429,35 @@ static void restore_map(vp_planner_t *p, const vp_idx_t *split, vp_idx_t n_split
     }
 }
 
-/* The place of join candidate k as cand_less compares it: the ends of its edge in (x, y) order (ids
- * from base on are edges: id - base), or its end point twice (a point, or no candidate). */
-static void cand_ends(const vp_roadmap_t *rm, uint32_t base, const vp_cand_t *k, vp_vec2_t *e0, vp_vec2_t *e1)
+/* The place of join candidate k as cand_less compares it: the ends of its edge (ids from base on are
+ * edges: id - base) in the order of their bytes, so whichever way round the edge is stored, or its end
+ * point twice (a point, or no candidate). */
+static void cand_ends(const vp_roadmap_t *rm, uint32_t base, const vp_cand_t *k, vp_vec2_t *e)
 {
+    e[0] = k->c;
+    e[1] = k->c;
     if (k->id >= base && k->id - base < (uint32_t)rm->n_edges) {
         const vp_redge_t *ed = &rm->edge[k->id - base];
-        vp_vec2_t a = rm->pt[ed->a], b = rm->pt[ed->b];
-        bool swap = b.x < a.x || (b.x == a.x && b.y < a.y);
-        *e0 = swap ? b : a;
-        *e1 = swap ? a : b;
-    } else {
-        *e0 = k->c;
-        *e1 = k->c;
+        int swap = memcmp(&rm->pt[ed->b], &rm->pt[ed->a], sizeof(vp_vec2_t)) < 0;
+        e[0] = rm->pt[swap ? ed->b : ed->a];
+        e[1] = rm->pt[swap ? ed->a : ed->b];
     }
 }
 
-/* Join candidates in (distance, end point x, end point y, the candidate's edge ends, slot) order
- * (ids from base on are edge slots + base). Slots are the last resort: a locally updated roadmap holds
- * its edges in other slots than a fresh build, and distances tie in floating point (a join end on a
- * split edge's half and the foot of the perpendicular on the other half, 1.4e-4 m apart, at the same
- * float distance), so a tie broken by slot made the two maps join differently
- * (regress_join_tie_by_slot). Two edges can hold the same nearest point too: a power edge that lies
- * on a side of the shrunk workspace (two equal circles whose bisector is that side) gives a Voronoi
- * edge and a boundary piece along the same line, cut by the two circles at floats 3e-7 m apart; they
- * tied in distance and end point and the slot chose (fuzz G55, regress_join_tie_overlapping_edges). */
+/* Join candidates in (distance, end point x, end point y, the candidate's edge ends, slot) order (ids
+ * from base on are edge slots + base; the edge ends compared as bytes: any fixed order of the values
+ * does). Slots are the last resort: a locally updated roadmap holds its edges in other slots than a
+ * fresh build, and distances tie in floating point (a join end on a split edge's half and the foot of
+ * the perpendicular on the other half, 1.4e-4 m apart, at the same float distance), so a tie broken by
+ * slot made the two maps join differently (regress_join_tie_by_slot). Two edges can hold the same
+ * nearest point too: a power edge that lies on a side of the shrunk workspace (two equal circles whose
+ * bisector is that side) gives a Voronoi edge and a boundary piece along the same line, cut by the two
+ * circles at floats 3e-7 m apart; they tied in distance and end point and the slot chose (fuzz G55,
+ * regress_join_tie_overlapping_edges). */
 static bool cand_less(const vp_roadmap_t *rm, uint32_t base, const vp_cand_t *a, const vp_cand_t *b)
 {
-    vp_vec2_t a0, a1, b0, b1;
+    vp_vec2_t ea[2], eb[2];
+    int k;
     if (a->d != b->d) {
         return a->d < b->d;
     }
@@ -466,21 +467,10 @@ static bool cand_less(const vp_roadmap_t *rm, uint32_t base, const vp_cand_t *a,
     if (a->c.y != b->c.y) {
         return a->c.y < b->c.y;
     }
-    cand_ends(rm, base, a, &a0, &a1);
-    cand_ends(rm, base, b, &b0, &b1);
-    if (a0.x != b0.x) {
-        return a0.x < b0.x;
-    }
-    if (a0.y != b0.y) {
-        return a0.y < b0.y;
-    }
-    if (a1.x != b1.x) {
-        return a1.x < b1.x;
-    }
-    if (a1.y != b1.y) {
-        return a1.y < b1.y;
-    }
-    return a->id < b->id;
+    cand_ends(rm, base, a, ea);
+    cand_ends(rm, base, b, eb);
+    k = memcmp(ea, eb, sizeof ea);
+    return k != 0 ? k < 0 : a->id < b->id;
 }
 
 /* The point of roadmap edge e nearest to q: *c, at parameter *t in [0, 1] from its end a. */

@@ -223,16 +223,16 @@ static vp_real vp_limbs_real(uint32_t *w, int n)
  * (on Cortex-M, libgcc's __aeabi_f2ulz and __aeabi_f2lz go through double and pull in the soft-double
  * library, 1.5 KB of flash); 64-bit casts in double. */
 #if VP_REAL_BITS < 31
+typedef int32_t vp_step_t;
 #define VP_REAL_TO_MANT(x) ((uint64_t)(uint32_t)(x))
 #define VP_MANT_TO_REAL(m) ((vp_real)(uint32_t)(m))
-#define VP_REAL_TO_STEP(x) ((int64_t)(int32_t)(x))
-#define VP_STEP_TO_REAL(j) ((vp_real)(int32_t)(j))
 #else
+typedef int64_t vp_step_t;
 #define VP_REAL_TO_MANT(x) ((uint64_t)(x))
 #define VP_MANT_TO_REAL(m) ((vp_real)(m))
-#define VP_REAL_TO_STEP(x) ((int64_t)(x))
-#define VP_STEP_TO_REAL(j) ((vp_real)(j))
 #endif
+#define VP_REAL_TO_STEP(x) ((vp_step_t)(x))
+#define VP_STEP_TO_REAL(j) ((vp_real)(j))
 
 /* a <<= k (mod 2^192), 0 <= k */
 static void vp_wide_shl(vp_wide_t *a, int k)
@@ -295,7 +295,7 @@ static vp_real vp_quot_round(vp_wide_t *n, const vp_factor_t *d, vp_real dr)
 {
     vp_real y, p2, t, fr;
     uint64_t m;
-    int64_t j;
+    vp_step_t j;
     int neg = vp_limbs_sign(n->w, VP_WIDE_LIMBS) < 0, e, s, step;
     if (neg) {
         vp_limbs_neg(n->w, VP_WIDE_LIMBS);
