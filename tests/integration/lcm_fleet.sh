@@ -189,8 +189,12 @@ if [ "$mode" = one ]; then
     # Under AddressSanitizer (the asan preset) the RSS is the sanitizer's allocator (its quarantine
     # keeps every freed LCM message buffer for a while): printed, not checked; LeakSanitizer checks leaks.
     # Flat: from the first sample (3 s in) to the last (after the last robot), growing by less than
-    # 128 kB in all and by less than 64 kB over the second half of the samples (about 2600 poses per
-    # daemon: a leak of 50 bytes a pose would show; the runs grow by 0-20 kB).
+    # 256 kB in all and by less than 128 kB over the second half of the samples (about 2600 poses per
+    # daemon: a leak of 100 bytes a pose would show). Quiet runs grow by 0-20 kB; with the 2 cores
+    # loaded by other work (two fuzzers, session 8) the daemons fell behind, their LCM queues grew, and
+    # the heap's high-water mark rose in steps: 64-76 kB in the second half, 128-136 kB in all, then
+    # flat, on main too (the limits were 64 and 128 kB then, and failed there). LeakSanitizer (the asan
+    # preset) checks for memory that is lost.
     ns=$(wc -l <"$dir/rss.samples")
     for k in $(seq 1 $n); do
         col=$(awk -v k="$k" '{print $k}' "$dir/rss.samples")
@@ -199,8 +203,8 @@ if [ "$mode" = one ]; then
         hi2=$(echo "$col" | tail -n $(( ns - (ns + 1) / 2 + 1 )) | sort -n | tail -n 1)
         echo "robot $k daemon VmRSS ($ns samples, 0.5 s apart): $a kB at start, $mid kB half way, $b kB at the end, $hi kB at most"
         if [ $asan = 0 ]; then
-            [ $((b - a)) -lt 128 ] || { echo "FAIL: robot $k: the daemon's RSS grew by $((b - a)) kB"; fail=1; }
-            [ $((hi2 - mid)) -lt 64 ] || { echo "FAIL: robot $k: the daemon's RSS grew by $((hi2 - mid)) kB in the second half"; fail=1; }
+            [ $((b - a)) -lt 256 ] || { echo "FAIL: robot $k: the daemon's RSS grew by $((b - a)) kB"; fail=1; }
+            [ $((hi2 - mid)) -lt 128 ] || { echo "FAIL: robot $k: the daemon's RSS grew by $((hi2 - mid)) kB in the second half"; fail=1; }
         fi
     done
     [ "$ns" -ge 4 ] || { echo "FAIL: only $ns RSS samples"; fail=1; }
