@@ -5,6 +5,7 @@
 
 #include <cjson/cJSON.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
@@ -41,6 +42,7 @@ static vp_scn_status_t as_number(ctx_t *c, const cJSON *item, const char *field,
 static vp_scn_status_t get_number(ctx_t *c, const cJSON *obj, const char *key, const char *prefix,
                                   bool required, double def, double *out);
 static vp_scn_status_t as_coord(ctx_t *c, const cJSON *item, const char *field, double *out);
+static vp_scn_status_t held_positive(ctx_t *c, const char *field, double v);
 static vp_scn_status_t as_vec2(ctx_t *c, const cJSON *item, const char *field, vp_vec2_t *out);
 static vp_scn_status_t get_vec2(ctx_t *c, const cJSON *obj, const char *key, const char *prefix,
                                 vp_vec2_t *out);
@@ -275,6 +277,23 @@ static vp_scn_status_t get_number(ctx_t *c, const cJSON *obj, const char *key, c
     return as_number(c, it, field, out);
 }
 
+/* A positive number (a radius, a thickness, the tolerance, a speed, the sensor's range or angle) as the
+ * planner holds it: v (> 0, checked by the caller) rounded to vp_real must still be a positive, finite,
+ * normal number. A float build turned robot.radius 1e-95 into 0, which the planner then took for a robot
+ * of no size (fuzz G57, regress_float_positive_underflow), and would turn a speed of 1e300 into
+ * infinity; the range test comes before the conversion, which is undefined outside the range. */
+static vp_scn_status_t held_positive(ctx_t *c, const char *field, double v)
+{
+    char b[3][NUM_MAX];
+    const bool is_float = sizeof(vp_real) == sizeof(float);
+    const double lo = is_float ? (double)FLT_MIN : DBL_MIN, hi = is_float ? (double)FLT_MAX : DBL_MAX;
+    if (v < lo || v > hi) {
+        return fail(c, VP_SCN_INVALID, field, "%s is beyond what the planner's numbers (%s) hold: from %s to %s",
+                    num(b[0], v), is_float ? "float" : "double", num(b[1], lo), num(b[2], hi));
+    }
+    return VP_SCN_OK;
+}
+
 /* A coordinate or length: finite and within the planner's range. */
 static vp_scn_status_t as_coord(ctx_t *c, const cJSON *item, const char *field, double *out)
 {
@@ -416,6 +435,9 @@ static vp_scn_status_t parse_obstacle(ctx_t *c, const cJSON *item, const char *f
         if (!(v > 0.0)) {
             return fail(c, VP_SCN_INVALID, sub, "must be > 0 (got %s)", num(b[0], v));
         }
+        if ((st = held_positive(c, sub, v)) != VP_SCN_OK) {
+            return st;
+        }
         if (v > (double)VP_COORD_MAX) {
             return fail(c, VP_SCN_INVALID, sub, "beyond the planner's range of %s m (got %s)",
                         num(b[0], (double)VP_COORD_MAX), num(b[1], v));
@@ -521,6 +543,9 @@ static vp_scn_status_t parse_segment(ctx_t *c, const cJSON *seg, const char *fie
     if (!(t > 0.0) || t > (double)VP_COORD_MAX) {
         return fail(c, VP_SCN_INVALID, sub, "must be > 0 and at most %s (got %s)", num(b[0], (double)VP_COORD_MAX),
                     num(b[1], t));
+    }
+    if ((st = held_positive(c, sub, t)) != VP_SCN_OK) {
+        return st;
     }
     ends = cJSON_GetObjectItemCaseSensitive(seg, "ends");
     join(sub, field, "ends");
@@ -871,6 +896,9 @@ static vp_scn_status_t parse_model(ctx_t *c, const cJSON *root, vp_scenario_t *s
     if (!(v > 0.0) || v > (double)VP_COORD_MAX) {
         return fail(c, VP_SCN_INVALID, "model.tolerance", "must be > 0 and at most %s (got %s)",
                     num(b[0], (double)VP_COORD_MAX), num(b[1], v));
+    }
+    if ((st = held_positive(c, "model.tolerance", v)) != VP_SCN_OK) {
+        return st;
     }
     scn->tolerance = (vp_real)v;
     return VP_SCN_OK;
@@ -1238,6 +1266,9 @@ static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *sc
         return fail(c, VP_SCN_INVALID, "robot.radius", "must be > 0 and at most %s (got %s)",
                     num(b[0], (double)VP_COORD_MAX), num(b[1], v));
     }
+    if ((st = held_positive(c, "robot.radius", v)) != VP_SCN_OK) {
+        return st;
+    }
     scn->robot_radius = (vp_real)v;
     if ((st = get_number(c, robot, "safety", "robot", false, VP_SCENARIO_DEFAULT_SAFETY, &v)) != VP_SCN_OK) {
         return st;
@@ -1259,6 +1290,9 @@ static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *sc
     if (!(v > 0.0)) {
         return fail(c, VP_SCN_INVALID, "robot.speed", "must be > 0 (got %s)", num(b[0], v));
     }
+    if ((st = held_positive(c, "robot.speed", v)) != VP_SCN_OK) {
+        return st;
+    }
     scn->speed = (vp_real)v;
 
     /* sensor (optional, and so are its fields) */
@@ -1274,6 +1308,9 @@ static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *sc
     if (!(v > 0.0)) {
         return fail(c, VP_SCN_INVALID, "sensor.range", "must be > 0 (got %s)", num(b[0], v));
     }
+    if ((st = held_positive(c, "sensor.range", v)) != VP_SCN_OK) {
+        return st;
+    }
     scn->sensor_range = (vp_real)v;
     if ((st = get_number(c, sensor, "fov_deg", "sensor", false, VP_SCENARIO_DEFAULT_FOV_DEG, &v)) !=
         VP_SCN_OK) {
@@ -1281,6 +1318,9 @@ static vp_scn_status_t parse_root(ctx_t *c, const cJSON *root, vp_scenario_t *sc
     }
     if (!(v > 0.0 && v <= 360.0)) {
         return fail(c, VP_SCN_INVALID, "sensor.fov_deg", "must be > 0 and <= 360 (got %s)", num(b[0], v));
+    }
+    if ((st = held_positive(c, "sensor.fov_deg", v)) != VP_SCN_OK) {
+        return st;
     }
     scn->sensor_fov_deg = (vp_real)v;
 

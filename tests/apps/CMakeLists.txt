@@ -14,11 +14,27 @@ add_test(NAME app.check_util COMMAND test_check_util)
 target_compile_options(check_path PRIVATE -std=c99 -Wall -Wextra -Werror)
 target_link_libraries(check_path PRIVATE PkgConfig::CJSON m)
 
+get_filename_component(VP_APP_SRC_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../apps/common ABSOLUTE)
 # the convex pieces of non-convex polygons and segments (apps/common/vp_scenario.c), checked with the
 # test's own geometry on random simple polygons
 add_executable(test_scenario_pieces test_scenario_pieces.c)
 target_link_libraries(test_scenario_pieces PRIVATE vp_app_common m)
 add_test(NAME app.scenario_pieces COMMAND test_scenario_pieces)
+
+# regress_float_positive_underflow (fuzz G57): a positive field must stay positive and finite as vp_real;
+# the parser compiled against the float and the double host library
+foreach(v f d)
+    set(lib voroplan_host)
+    if(v STREQUAL "f")
+        set(lib voroplan_host_f)
+    endif()
+    add_executable(test_scenario_numbers_${v} test_scenario_numbers.c ${VP_APP_SRC_DIR}/vp_scenario.c
+                   ${VP_APP_SRC_DIR}/vp_json_out.c)
+    target_include_directories(test_scenario_numbers_${v} PRIVATE ${VP_APP_SRC_DIR})
+    target_compile_options(test_scenario_numbers_${v} PRIVATE ${VP_APP_FLAGS})
+    target_link_libraries(test_scenario_numbers_${v} PRIVATE ${lib} PkgConfig::CJSON m)
+    add_test(NAME app.regress_float_positive_underflow.${v} COMMAND test_scenario_numbers_${v})
+endforeach()
 
 # issue 11: the wall shapes of obstacle_t (SHAPE_SEGMENT, SHAPE_CAPSULE) through the LCM edge validation
 if(VP_HAVE_LCM AND TARGET vp_lcm_common)
