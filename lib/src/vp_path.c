@@ -2003,28 +2003,57 @@ void vp_path_reset(vp_path_ws_t *ws, vp_vec2_t lo, vp_vec2_t hi)
     ws->atol = VP_PATH_AEPS;
 }
 
+/* Does disc c come within a margin of the rectangle [lo, hi]? One that does not can block no segment and
+ * no arc of the search, which all lie in the rectangle grown by tol (seg_free refuses a segment with an
+ * end outside it, arc_limits blocks the part of a circle outside it, emit_arc refines a step that leaves
+ * it), nor hold the start or the goal (inside it), so vp_path_add_disc leaves it out. Kept, such discs
+ * went to the grid's border cells (grid_key clamps a centre to the grid): the cover circles of polygons
+ * kilometres long beyond a 20 m x 15 m workspace, 7,416 of its 8,684 discs, were scanned by every check
+ * near the border, and one plan took 17 s (fuzz G56, regress_far_discs_left_out). The margin beyond r,
+ * 4 tol + r / 1024 + (|x| + |y|) / 2^20, is above the tol by which a segment may enter a disc and far
+ * above the rounding of the distance (a few ulps of the centre, of r and of the rectangle). O(1). */
+static bool disc_near_rect(const vp_path_ws_t *ws, vp_circle_t c)
+{
+    vp_real dx = VP_REAL(0.0), dy = VP_REAL(0.0), m;
+    if (!(ws->lo.x <= ws->hi.x && ws->lo.y <= ws->hi.y)) {
+        return true;
+    }
+    if (c.c.x < ws->lo.x) {
+        dx = ws->lo.x - c.c.x;
+    } else if (c.c.x > ws->hi.x) {
+        dx = c.c.x - ws->hi.x;
+    }
+    if (c.c.y < ws->lo.y) {
+        dy = ws->lo.y - c.c.y;
+    } else if (c.c.y > ws->hi.y) {
+        dy = c.c.y - ws->hi.y;
+    }
+    m = c.r + VP_REAL(4.0) * ws->tol + c.r * VP_REAL(0.0009765625) +
+        (VP_FABS(c.c.x) + VP_FABS(c.c.y)) * VP_REAL(0.00000095367431640625);
+    return dx <= m && dy <= m && dx * dx + dy * dy <= m * m;
+}
+
 vp_err_t vp_path_add_disc(vp_path_ws_t *ws, vp_circle_t c)
+{
+    return vp_path_add_disc_tag(ws, c, VP_NONE);
+}
+
+vp_err_t vp_path_add_disc_tag(vp_path_ws_t *ws, vp_circle_t c, vp_idx_t tag)
 {
     VP_ASSERT(ws != NULL);
     if (!(c.r >= VP_REAL(0.0)) || !VP_ISFINITE(c.c.x) || !VP_ISFINITE(c.c.y) || !VP_ISFINITE(c.r)) {
         return VP_ERR_INVALID;
     }
+    if (!disc_near_rect(ws, c)) {
+        return VP_OK; /* beyond the search's rectangle: it changes no path */
+    }
     if (ws->n_disc >= VP_PATH_MAX_DISCS) {
         return VP_ERR_CAPACITY;
     }
     ws->disc[ws->n_disc] = c;
-    ws->tag[ws->n_disc] = VP_NONE;
+    ws->tag[ws->n_disc] = tag;
     ws->n_disc++;
     return VP_OK;
-}
-
-vp_err_t vp_path_add_disc_tag(vp_path_ws_t *ws, vp_circle_t c, vp_idx_t tag)
-{
-    vp_err_t err = vp_path_add_disc(ws, c);
-    if (err == VP_OK) {
-        ws->tag[ws->n_disc - 1u] = tag;
-    }
-    return err;
 }
 
 void vp_path_set_margin(vp_path_ws_t *ws, vp_path_away_fn away, vp_path_seg_fn seg_ok, const void *ctx)

@@ -980,6 +980,59 @@ static void test_margin_rule(void **state)
     assert_true(ws.away == NULL && ws.seg_ok == NULL);
 }
 
+/* regress_far_discs_left_out (fuzz G56, scenario_host_d: one plan took 17 s under the harness's 10 s
+ * limit): the cover circles of polygons kilometres long beyond a 20 m x 15 m workspace, 7,416 of the
+ * search's 8,684 discs, were put into the grid's border cells, and every check near the border scanned
+ * them. A disc that stays clear of the search's rectangle changes no path: vp_path_add_disc leaves it
+ * out. Here the same discs near and in the rectangle, with and without 400 far ones (a row to the east,
+ * one just beyond the top edge, huge ones far off): the far ones are not counted, the ones that reach
+ * the rectangle (or touch it) are, and the path is the same, point for point. */
+static void regress_far_discs_left_out(void **state)
+{
+    static vp_path_ws_t ws;
+    static vp_vec2_t pts[2][512];
+    static const double near[6][3] = {{10, 7.5, 2}, {5, 3, 1}, {15, 11, 1.5}, {7, 11, 1.2},
+                                      {21, 7.5, 2},    /* centre outside, reaches in */
+                                      {10, 15.8, 1}}; /* touches the top edge from outside */
+    vp_idx_t n[2], k;
+    vp_real len[2], lp[2];
+    int pass, i;
+    (void)state;
+    vp_path_init(&ws);
+    for (pass = 0; pass < 2; ++pass) {
+        vp_circle_t c;
+        vp_path_reset(&ws, v2(0.2, 0.2), v2(19.8, 14.8));
+        for (i = 0; i < 6; ++i) {
+            c.c = v2(near[i][0], near[i][1]);
+            c.r = (vp_real)near[i][2];
+            assert_int_equal(vp_path_add_disc_tag(&ws, c, (vp_idx_t)i), VP_OK);
+            if (pass == 1 && i == 2) {
+                for (k = 0; k < 400u; ++k) {
+                    if (k < 396u) {
+                        c.c = v2(40.0 + 5.0 * (double)k, 7.5); /* 20 m to 2 km east, r 3 */
+                        c.r = 3;
+                    } else if (k == 396u) {
+                        c.c = v2(10, 15.31); /* 0.51 m above the top edge, r 0.5 */
+                        c.r = (vp_real)0.5;
+                    } else {
+                        c.c = v2(k == 397u ? -25000.0 : 25000.0, k == 399u ? -20000.0 : 7.5);
+                        c.r = 20000; /* 5 km and more clear of it */
+                    }
+                    assert_int_equal(vp_path_add_disc_tag(&ws, c, (vp_idx_t)(100u + k)), VP_OK);
+                }
+            }
+        }
+        assert_int_equal(ws.n_disc, 6);
+        assert_int_equal(vp_path_shortest(&ws, v2(1, 7.5), v2(19, 7.6), (vp_real)0.01, pts[pass], 512, &n[pass],
+                                          &len[pass], &lp[pass]),
+                         VP_OK);
+    }
+    assert_true(n[0] > 2u);
+    assert_int_equal(n[0], n[1]);
+    assert_true(len[0] == len[1] && lp[0] == lp[1]);
+    assert_memory_equal(pts[0], pts[1], (size_t)n[0] * sizeof pts[0][0]);
+}
+
 /* regress_margin_dup_disc_order: the start and the goal lie in two near-duplicate discs (centres and
  * radii a few tolerances apart: G13, two tiny circles grown by a clearance of 20 m, float). The cone
  * edges of both discs give exit (entry) points within 16 tol of each other, and margin_points kept the
@@ -1540,6 +1593,7 @@ int main(void)
         cmocka_unit_test(regress_margin_capacity_disc_order), cmocka_unit_test(regress_huge_disc_arc),
         cmocka_unit_test(regress_tie_by_disc_index), cmocka_unit_test(regress_concentric_discs),
         cmocka_unit_test(regress_near_duplicate_discs), cmocka_unit_test(regress_same_margin_bounce),
+        cmocka_unit_test(regress_far_discs_left_out),
     };
     const char *filter = getenv("VP_TEST_FILTER"); /* e.g. VP_TEST_FILTER='regress_*' */
     if (filter != NULL && *filter != '\0') {

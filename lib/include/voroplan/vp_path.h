@@ -175,7 +175,9 @@ typedef struct {
 void vp_path_init(vp_path_ws_t *ws);
 /* Start a new disc set in the rectangle [lo, hi]. */
 void vp_path_reset(vp_path_ws_t *ws, vp_vec2_t lo, vp_vec2_t hi);
-/* Add one disc (copied). Returns VP_OK, VP_ERR_CAPACITY (VP_PATH_MAX_DISCS), VP_ERR_INVALID (r < 0). */
+/* Add one disc (copied). Returns VP_OK, VP_ERR_CAPACITY (VP_PATH_MAX_DISCS), VP_ERR_INVALID (r < 0). A
+ * disc that stays clear of the rectangle by more than a margin (vp_path.c disc_near_rect) changes no path:
+ * it is left out (VP_OK), and n_disc does not count it. */
 vp_err_t vp_path_add_disc(vp_path_ws_t *ws, vp_circle_t c) VP_CHECK_RESULT;
 /* The same, with a tag handed to the margin rule's callbacks. */
 vp_err_t vp_path_add_disc_tag(vp_path_ws_t *ws, vp_circle_t c, vp_idx_t tag) VP_CHECK_RESULT;
