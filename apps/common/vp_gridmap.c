@@ -6,6 +6,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -662,9 +663,17 @@ int vp_gridmap_option(int argc, char **argv, int *i, bool with_map, vp_gridmap_a
         }
     } else {
         double d;
+        /* a radius or tolerance must stay a positive normal number of vp_real, as in a scenario file
+         * (vp_scenario.c held_positive): map2scenario would write 1e-310 into a file the parser refuses */
+        const double least = sizeof(vp_real) == sizeof(float) ? (double)FLT_MIN : DBL_MIN;
         if (!parse_double_arg(v, &d) || (which == 4 ? !(d >= 0.0) : !(d > 0.0))) {
             snprintf(msg, msg_max, "vp_plan: %s: must be a number of metres %s (got '%.64s')", name,
                      which == 4 ? ">= 0" : "> 0", v);
+            return -1;
+        }
+        if (which != 4 && d < least) {
+            snprintf(msg, msg_max, "vp_plan: %s: %.64s is below the least positive normal number of the planner's %s (%g)",
+                     name, v, sizeof(vp_real) == sizeof(float) ? "float" : "double", least);
             return -1;
         }
         if (which == 3) {

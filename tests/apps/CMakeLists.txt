@@ -623,6 +623,13 @@ vp_grid_test(cli.nan_xy ARGS plan|--map|tests/data/grid_tiny.yaml|--start|nan,1|
              STATUS invalid STDERR "--start: must be X,Y in metres, finite numbers (got 'nan,1')")
 vp_grid_test(cli.bad_tolerance ARGS plan|--map|tests/data/grid_tiny.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|0.1|--tolerance|0
              EXIT 2 STATUS invalid STDERR "--tolerance: must be a number of metres > 0 (got '0')")
+# regress_float_positive_underflow's command-line edge: a subnormal radius would be written by map2scenario
+# into a file that the scenario parser refuses
+vp_grid_test(cli.subnormal_radius ARGS plan|--map|tests/data/grid_tiny.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|1e-310
+             EXIT 2 STATUS invalid STDERR "--robot-radius: 1e-310 is below the least positive normal number of the planner's double")
+vp_grid_test(cli.subnormal_radius.map2scenario
+             ARGS map2scenario|tests/data/grid_tiny.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|1e-310
+             EXIT 2 STDERR "--robot-radius: 1e-310 is below the least positive normal number of the planner's double")
 vp_grid_test(cli.tolerance_below_cell ARGS plan|--map|tests/data/grid_tiny.yaml|--start|0.2,0.6|--goal|1.0,0.6|--robot-radius|0.1|--tolerance|0.01
              EXIT 2 STATUS invalid STDERR "tests/data/grid_tiny.yaml: --tolerance 0.01 m: smaller than what one cell's circumscribed circle exceeds the cell by (0.0207106781 m at resolution 0.1 m)")
 vp_grid_test(cli.both ARGS plan|tests/data/default.json|--map|tests/data/grid_tiny.yaml EXIT 2 STATUS invalid

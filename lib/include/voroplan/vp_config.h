@@ -167,6 +167,7 @@ typedef double vp_real;
 #define VP_MAX_PATH_GRID ((VP_MAX_GENERATORS + VP_MAX_OBSTACLES) / 4 + 1)
 #endif
 /* The work one shortest-path search may do: at most VP_PATH_WORK * (discs + 1024) candidate tangents
+ * (discs: those the search keeps, not those clear of its rectangle: vp_path.h vp_path_add_disc)
  * evaluated by its scans (vp_path.c next_cand), then VP_ERR_CAPACITY, and the planner gives the
  * shortcut path instead (vp_path_t.kind says so). A count, not a time, so a plan is deterministic.
  * The PythonRobotics demo map (322 overlapping circles) takes 0.81 M; regular lattices of thousands of
